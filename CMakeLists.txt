@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.16)
+project(inbetween VERSION 0.1.0 LANGUAGES CXX)
+
+# The core is portable C++17: no Emscripten, no I/O, no globals. The same sources build
+# natively (this file) and to WASM (scripts/build-wasm.sh).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(INBETWEEN_BUILD_TESTS "Build the Catch2 suite" ON)
+option(INBETWEEN_BUILD_BENCH "Build the native benchmark" ON)
+option(INBETWEEN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+
+if(INBETWEEN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+file(GLOB INBETWEEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/src/*.cpp)
+add_library(inbetween_core ${INBETWEEN_SOURCES})
+add_library(inbetween::core ALIAS inbetween_core)
+set_target_properties(inbetween_core PROPERTIES EXPORT_NAME core OUTPUT_NAME inbetween)
+target_compile_features(inbetween_core PUBLIC cxx_std_17)
+target_include_directories(inbetween_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>
+  $<INSTALL_INTERFACE:include>)
+target_include_directories(inbetween_core SYSTEM PUBLIC $<BUILD_INTERFACE:${GLM_INCLUDE_DIR}>)
+target_compile_options(inbetween_core PRIVATE -Wall -Wextra -Wpedantic)
+
+# ---- install + find_package(inbetween) ----
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS inbetween_core EXPORT inbetweenTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY core/include/inbetween DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT inbetweenTargets NAMESPACE inbetween:: FILE inbetweenTargets.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/inbetween)
+configure_package_config_file(cmake/inbetweenConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/inbetweenConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/inbetween)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/inbetweenConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/inbetweenConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/inbetweenConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/inbetween)
+
+# ---- tests ----
+if(INBETWEEN_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  file(GLOB INBETWEEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/*.cpp)
+  add_executable(inbetween_tests ${INBETWEEN_TEST_SOURCES})
+  target_link_libraries(inbetween_tests PRIVATE inbetween::core Catch2::Catch2)
+  include(Catch)
+  catch_discover_tests(inbetween_tests)
+endif()
+
+if(INBETWEEN_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/native)
+  file(GLOB INBETWEEN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/native/*.cpp)
+  if(INBETWEEN_BENCH_SOURCES)
+    add_executable(inbetween_bench ${INBETWEEN_BENCH_SOURCES})
+    target_link_libraries(inbetween_bench PRIVATE inbetween::core)
+  endif()
+endif()

@@ -1,0 +1,102 @@
+// inbetween/arclength.hpp: arc length of a Curve and the parameter <-> distance mapping.
+//
+// Length(u1, u2) = integral of |P'(u)| du (EQ 31-33) by adaptive Gauss-Legendre quadrature
+// (EQ 40-43, Fig. 36): panels start at the curve's breakpoints (the speed is only smooth
+// inside a segment), each panel's 10-point rule is compared with the sum over its halves,
+// and a minimum subdivision depth keeps the comparison from being fooled (Fig. 35c).
+//
+// ArcLengthTable holds (u, s) entries (Fig. 34), built by forward differencing at equal
+// steps of u or by the adaptive integration (entries at its subdivision points), and
+// answers distance(u) and parameter(s) to the exact integral within the tolerance.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <cstddef>
+#include <vector>
+
+#include "inbetween/curves.hpp"
+
+namespace inbetween {
+
+struct IntegrationOptions {
+    double tolerance = 1e-10;  // relative to the length being measured; > 0
+    int minDepth = 2;          // every segment is split at least this often (Fig. 35c guard)
+    int maxDepth = 30;         // a panel is never split further than this
+};
+
+struct LengthResult {
+    double length = 0.0;
+    double errorEstimate = 0.0;  // sum over accepted panels of |whole - (left + right)|,
+                                 // an upper estimate of the error of `length`
+    int panels = 0;              // accepted panels
+};
+
+// Signed: u2 < u1 gives a negative length. u1, u2 inside the curve's domain.
+LengthResult arcLength(const Curve& curve, double u1, double u2,
+                       const IntegrationOptions& options = {});
+double length(const Curve& curve, const IntegrationOptions& options = {});
+
+enum class TableMethod {
+    Adaptive,           // entries at the adaptive integration's subdivision points (Fig. 36)
+    ForwardDifference,  // `samples` equal steps of u, s = sum of chord lengths (Fig. 34)
+};
+
+struct ArcLengthTableOptions {
+    TableMethod method = TableMethod::Adaptive;
+    int samples = 256;         // ForwardDifference: number of steps of u, >= 1
+    double tolerance = 1e-10;  // relative to the total length; > 0
+};
+
+struct ArcLengthEntry {
+    double u;  // parameter
+    double s;  // arc length from uMin: exact (Adaptive) or chord sum (ForwardDifference)
+};
+
+class ArcLengthTable {
+public:
+    explicit ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& options = {});
+
+    const Curve& curve() const { return curve_; }
+    double length() const { return total_; }
+    double tolerance() const { return absTol_; }   // absolute, in curve units
+    double errorEstimate() const { return error_; }  // of the exact lengths stored inside
+    TableMethod method() const { return method_; }
+
+    // The table itself (Fig. 34): what the playground shows.
+    const std::vector<ArcLengthEntry>& entries() const { return entries_; }
+    // EQ 36-38: the table's own estimate, binary search + linear interpolation of entries.
+    double interpolate(double u) const;
+
+    // s(u), exact integral to within tolerance(). u in the curve's domain (clamped within
+    // round-off, else InvalidArgument).
+    double distance(double u) const;
+    // u(s): binary search + interpolation for the first guess, then safeguarded Newton on
+    // the exact integral until |distance(u) - s| <= tolerance(). s in [0, length()]
+    // (clamped within round-off, else InvalidArgument).
+    double parameter(double s) const;
+    void parameters(const double* s, std::size_t n, double* out) const;
+    double parameterAtFraction(double fraction) const;  // fraction in [0, 1]
+
+    glm::dvec3 pointAt(double s) const;
+    glm::dvec3 pointAtFraction(double fraction) const;
+    // n >= 2 parameters / points at equal arc length, first and last at the ends.
+    std::vector<double> spacedParameters(int n) const;
+    std::vector<glm::dvec3> spacedPoints(int n) const;
+
+private:
+    double exactBetween(int knotIndex, double u) const;
+    int entryBelow(double s) const;
+
+    Curve curve_;
+    TableMethod method_;
+    double absTol_ = 0.0;
+    double total_ = 0.0;
+    double error_ = 0.0;
+    std::vector<ArcLengthEntry> entries_;
+    // Exact cumulative length at the entries, and each entry's segment.
+    std::vector<double> exactS_;
+    std::vector<int> entrySegment_;
+};
+
+}  // namespace inbetween

@@ -1,0 +1,6 @@
+// inbetween/inbetween.hpp: every public header of the library.
+#pragma once
+
+#include "inbetween/errors.hpp"
+#include "inbetween/curves.hpp"
+#include "inbetween/arclength.hpp"
