@@ -6,8 +6,11 @@
 // and a minimum subdivision depth keeps the comparison from being fooled (Fig. 35c).
 //
 // ArcLengthTable holds (u, s) entries (Fig. 34), built by forward differencing at equal
-// steps of u or by the adaptive integration (entries at its subdivision points), and
-// answers distance(u) and parameter(s) to the exact integral within the tolerance.
+// steps of u or by the adaptive integration (entries at its subdivision points). Whatever
+// the method, distance(u) and parameter(s) answer against the exact integral within the
+// tolerance: the table always keeps the adaptive subdivision points (exact cumulative
+// length and speed) for its lookups; the method decides what entries() shows and what
+// interpolate(u), the method text's EQ 36-38 estimate, uses.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -85,8 +88,8 @@ public:
     std::vector<glm::dvec3> spacedPoints(int n) const;
 
 private:
-    double exactBetween(int knotIndex, double u) const;
-    int entryBelow(double s) const;
+    int nodeBelowU(double u) const;
+    double exactFromNode(int node, double u) const;
 
     Curve curve_;
     TableMethod method_;
@@ -94,9 +97,14 @@ private:
     double total_ = 0.0;
     double error_ = 0.0;
     std::vector<ArcLengthEntry> entries_;
-    // Exact cumulative length at the entries, and each entry's segment.
-    std::vector<double> exactS_;
-    std::vector<int> entrySegment_;
+    // The exact structure behind distance() and parameter(), whatever the method: the
+    // adaptive integration's subdivision points with their exact cumulative length and
+    // speed |P'(u)|, and the segment each node interval lies in.
+    std::vector<double> nodeU_, nodeS_, nodeSpeed_;
+    std::vector<int> nodeSegment_;
+    // Power coefficients of dP/dt per segment (the integrand), and their degree.
+    std::vector<glm::dvec3> speedCoeffs_;
+    int speedDegree_ = 0;
 };
 
 }  // namespace inbetween

@@ -70,7 +70,9 @@ public:
 
     // Parameter handling: u must be finite and inside [uMin, uMax]; values outside by less
     // than 1e-12 of the domain's width are clamped (round-off from u = i / n * segments),
-    // anything else throws InvalidArgument.
+    // anything else throws InvalidArgument naming `what`. Returns the clamped u.
+    double checkParameter(double u, const char* what = "u") const;
+
     glm::dvec3 point(double u) const;
     // d^order P / du^order, order >= 0 (0 is the point itself; above the degree it is 0).
     glm::dvec3 derivative(double u, int order) const;
@@ -100,7 +102,6 @@ public:
     double sizeScale() const { return scale_; }
 
 private:
-    double clampParameter(double u, const char* what) const;
     glm::dvec3 evalLocal(int segment, double t, int order) const;
     Continuity joint(int left, int right, double relTolerance) const;
 

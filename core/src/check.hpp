@@ -1,0 +1,48 @@
+// Internal: argument checks shared by the core's sources. Every failure throws
+// InvalidArgument with "<function>: <argument> <rule>".
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "inbetween/errors.hpp"
+
+namespace inbetween {
+namespace detail {
+
+template <class... Parts>
+[[noreturn]] void fail(const Parts&... parts) {
+    std::ostringstream os;
+    os.precision(17);
+    (os << ... << parts);
+    throw InvalidArgument(os.str());
+}
+
+inline bool finite(const glm::dvec3& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+inline void requireFinite(double v, const char* fn, const char* arg) {
+    if (!std::isfinite(v)) fail(fn, ": ", arg, " must be finite (got ", v, ")");
+}
+
+inline void requirePositive(double v, const char* fn, const char* arg) {
+    if (!(std::isfinite(v) && v > 0.0)) fail(fn, ": ", arg, " must be a finite number > 0 (got ", v, ")");
+}
+
+inline void requireFinitePoints(const std::vector<glm::dvec3>& pts, const char* fn, const char* arg) {
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        if (!finite(pts[i])) fail(fn, ": ", arg, "[", i, "] has a NaN or infinite coordinate");
+}
+
+inline void requireCount(std::size_t n, std::size_t min, const char* fn, const char* arg) {
+    if (n < min) fail(fn, ": ", arg, " needs at least ", min, " points (got ", n, ")");
+}
+
+}  // namespace detail
+}  // namespace inbetween
