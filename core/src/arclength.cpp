@@ -41,6 +41,17 @@ struct Speed {
         for (int k = degree - 1; k >= 0; --k) r = r * t + c[k];
         return glm::length(r);
     }
+    // |P'| / |P''| at local t (infinite where P'' = 0): the speed's boundary-layer width.
+    double layer(int s, double t) const {
+        const dvec3* c = coeffs + static_cast<std::size_t>(s) * (degree + 1);
+        dvec3 v = c[degree], d(0.0);
+        for (int k = degree - 1; k >= 0; --k) {
+            d = d * t + v;
+            v = v * t + c[k];
+        }
+        const double dd = glm::length(d);
+        return dd > 0.0 ? glm::length(v) / dd : std::numeric_limits<double>::infinity();
+    }
     // |dP/du| at local t of segment s.
     double perU(int s, double t) const { return local(s, t) / (breaks[s + 1] - breaks[s]); }
     // Integral of |dP/dt| over local [a, b] of segment s: 10-point rule (EQ 41-43).
@@ -75,9 +86,14 @@ std::vector<dvec3> derivativeCoefficients(const Curve& c, int& degree) {
 namespace {
 
 // Adaptive subdivision (Fig. 36, with its errata fixed): a panel is accepted when its
-// 10-point rule agrees with the sum over its halves, but never before `minDepth` splits of
-// its segment (Fig. 35c: a coarse panel can agree with its halves by chance) and never
-// below round-off. `accept(s, a, mid, b, left, right)` sees each accepted panel in order.
+// 10-point rule agrees with the sum over its halves, but never before `minDepth` splits
+// (Fig. 35c: a coarse panel can agree with its halves by chance), never below round-off,
+// and never while it is wider than twice the speed's boundary layer at either end. That
+// layer, |P'| / |P''|, is the distance to the complex singularity of |P'(t)| next to a
+// near-cusp; a wider panel is outside the regime where whole-vs-halves estimates the
+// error (seen: 4e-11 relative error reported as 4e-12). Layers under 1e-6 of the panel
+// are true cusps in effect: there |P'| is |P''| |t - c| to round-off, which the rule
+// integrates exactly. `accept(s, a, mid, b, left, right)` sees the accepted panels in order.
 struct Adaptive {
     const Speed& speed;
     int minDepth, maxDepth;
@@ -85,22 +101,31 @@ struct Adaptive {
     int panels = 0;
     long budget = 1L << 22;  // evaluation budget: a pathological curve still terminates
 
+    bool resolved(double width, double layer) const { return layer < 1e-6 * width || width <= 2.0 * layer; }
+
     template <class Accept>
-    double run(int s, double a, double b, double whole, double tol, int depth, Accept& accept) {
+    double start(int s, double a, double b, double whole, double tol, Accept& accept) {
+        return run(s, a, b, whole, tol, 0, speed.layer(s, a), speed.layer(s, b), accept);
+    }
+
+    template <class Accept>
+    double run(int s, double a, double b, double whole, double tol, int depth, double layerA, double layerB,
+               Accept& accept) {
         const double mid = 0.5 * (a + b);
         const double left = speed.gauss(s, a, mid), right = speed.gauss(s, mid, b);
         budget -= 2;
         const double diff = std::fabs(whole - (left + right));
         const double roundoff = 64.0 * std::numeric_limits<double>::epsilon() * std::fabs(left + right);
-        const bool small = diff <= tol || diff <= roundoff;
+        const bool small = (diff <= tol || diff <= roundoff) && resolved(b - a, layerA) && resolved(b - a, layerB);
         if (depth >= minDepth && (small || depth >= maxDepth || budget <= 0 || !(mid > a && mid < b))) {
             errorSum += diff;
             ++panels;
             accept(s, a, mid, b, left, right);
             return left + right;
         }
-        return run(s, a, mid, left, 0.5 * tol, depth + 1, accept) +
-               run(s, mid, b, right, 0.5 * tol, depth + 1, accept);
+        const double layerM = speed.layer(s, mid);
+        return run(s, a, mid, left, 0.5 * tol, depth + 1, layerA, layerM, accept) +
+               run(s, mid, b, right, 0.5 * tol, depth + 1, layerM, layerB, accept);
     }
 };
 
@@ -118,7 +143,44 @@ struct Piece {
     double width;    // in u
 };
 
-std::vector<Piece> piecesOf(const Curve& c, double u1, double u2) {
+// Local t in (a, b) where the speed of segment s has a local extremum: the sign changes
+// of P'(t) . P''(t). A near-cusp is a sharp speed minimum, and a Gauss panel straddling one
+// can agree with its halves by chance (Fig. 35c); a panel that ends there cannot.
+std::vector<double> speedExtrema(const Speed& sp, int s, double a, double b) {
+    const int n = sp.degree;  // P' has degree n
+    std::vector<double> out;
+    if (n < 1) return out;
+    const dvec3* d = sp.coeffs + static_cast<std::size_t>(s) * (n + 1);
+    std::vector<double> g(static_cast<std::size_t>(2 * n), 0.0);  // P'.P'' has degree 2n - 1
+    for (int i = 0; i <= n; ++i)
+        for (int j = 1; j <= n; ++j) g[i + j - 1] += j * glm::dot(d[i], d[j]);
+    auto eval = [&](double t) {
+        double r = 0.0;
+        for (std::size_t k = g.size(); k-- > 0;) r = r * t + g[k];
+        return r;
+    };
+    const int samples = 16 * (2 * n);
+    double t0 = a, g0 = eval(a);
+    for (int i = 1; i <= samples; ++i) {
+        const double t1 = a + (b - a) * i / samples, g1 = eval(t1);
+        if ((g0 < 0.0) != (g1 < 0.0) && g0 != 0.0 && g1 != 0.0) {
+            double lo = t0, hi = t1, glo = g0;
+            for (int it = 0; it < 60 && hi - lo > 1e-15; ++it) {
+                const double m = 0.5 * (lo + hi), gm = eval(m);
+                if ((gm < 0.0) == (glo < 0.0)) { lo = m; glo = gm; } else hi = m;
+            }
+            const double root = 0.5 * (lo + hi);
+            if (root > a && root < b) out.push_back(root);
+        }
+        t0 = t1;
+        g0 = g1;
+    }
+    return out;
+}
+
+// [u1, u2] cut at the breakpoints (the speed is only smooth inside a segment) and at the
+// speed's extrema, in local t.
+std::vector<Piece> piecesOf(const Curve& c, const Speed& sp, double u1, double u2) {
     std::vector<Piece> out;
     const auto& br = c.breakpoints();
     const int s1 = c.segmentAt(u1), s2 = c.segmentAt(u2);
@@ -126,7 +188,13 @@ std::vector<Piece> piecesOf(const Curve& c, double u1, double u2) {
         const double lo = std::max(u1, br[s]), hi = std::min(u2, br[s + 1]);
         if (!(hi > lo)) continue;
         const double h = br[s + 1] - br[s];
-        out.push_back({s, (lo - br[s]) / h, (hi - br[s]) / h, hi - lo});
+        double a = (lo - br[s]) / h;
+        const double end = hi == br[s + 1] ? 1.0 : (hi - br[s]) / h;
+        for (double cut : speedExtrema(sp, s, a, end)) {
+            out.push_back({s, a, cut, (cut - a) * h});
+            a = cut;
+        }
+        out.push_back({s, a, end, (end - a) * h});
     }
     return out;
 }
@@ -147,7 +215,7 @@ double integrate(const Speed& speed, const std::vector<Piece>& pieces, const Int
     double total = 0.0;
     for (std::size_t i = 0; i < pieces.size(); ++i) {
         const Piece& p = pieces[i];
-        total += ad.run(p.segment, p.a, p.b, first[i], absTol * p.width / width, 0, accept);
+        total += ad.start(p.segment, p.a, p.b, first[i], absTol * p.width / width, accept);
     }
     return total;
 }
@@ -168,7 +236,7 @@ LengthResult arcLength(const Curve& curve, double u1, double u2, const Integrati
     Adaptive ad{speed, options.minDepth, options.maxDepth};
     double absTol = 0.0;
     auto ignore = [](int, double, double, double, double, double) {};
-    r.length = sign * integrate(speed, piecesOf(curve, u1, u2), options, ad, absTol, ignore);
+    r.length = sign * integrate(speed, piecesOf(curve, speed, u1, u2), options, ad, absTol, ignore);
     r.errorEstimate = ad.errorSum;
     r.panels = ad.panels;
     return r;
@@ -179,6 +247,76 @@ double length(const Curve& curve, const IntegrationOptions& options) {
 }
 
 // ---- ArcLengthTable ----------------------------------------------------------------
+//
+// Inside one node interval [u_k, u_k+1] the exact length from u_k is kept as a polynomial:
+// the speed's Legendre series from its values at the 10 Gauss nodes of the interval
+// (exact discrete transform for degree <= 9), integrated term by term. Its value at the
+// interval's end is the 10-point rule itself, and it is checked at build time against the
+// 10-point rule over partial intervals; intervals that fail are split. distance(u) and
+// the Newton iteration of parameter(s) evaluate it by Horner: no square root per query.
+
+namespace {
+
+constexpr int kQ = 11;  // coefficients of the integrated series (degree 10)
+
+// Monomial coefficients (in y on [-1, 1]) of Q(y) = integral over [-1, y] of the
+// Legendre interpolant of f, times the half width `half` (so Q is in length units).
+void integratedSeries(const double f[10], double half, double q[kQ]) {
+    // Legendre polynomials P_0..P_10 as monomial coefficient rows.
+    double P[11][11] = {};
+    P[0][0] = 1.0;
+    P[1][1] = 1.0;
+    for (int n = 1; n < 10; ++n)
+        for (int k = 0; k <= n + 1; ++k) {
+            const double up = k > 0 ? P[n][k - 1] : 0.0;
+            P[n + 1][k] = ((2 * n + 1) * up - n * P[n - 1][k]) / (n + 1);
+        }
+    auto evalP = [&](int n, double y) {
+        double r = 0.0;
+        for (int k = n; k >= 0; --k) r = r * y + P[n][k];
+        return r;
+    };
+    // Nodes in the order f is given: -x4..-x0, x0..x4.
+    double y[10], w[10];
+    for (int i = 0; i < 5; ++i) {
+        y[4 - i] = -kNode[i];
+        w[4 - i] = kWeight[i];
+        y[5 + i] = kNode[i];
+        w[5 + i] = kWeight[i];
+    }
+    for (int k = 0; k < kQ; ++k) q[k] = 0.0;
+    for (int n = 0; n < 10; ++n) {
+        double c = 0.0;
+        for (int i = 0; i < 10; ++i) c += w[i] * f[i] * evalP(n, y[i]);
+        c *= (2 * n + 1) / 2.0;
+        // Integral of P_n from -1 to y: y + 1 for n = 0, (P_n+1 - P_n-1) / (2n + 1) otherwise.
+        if (n == 0) {
+            q[0] += c * half;
+            q[1] += c * half;
+        } else {
+            for (int k = 0; k < kQ; ++k) q[k] += c * half * (P[n + 1][k] - P[n - 1][k]) / (2 * n + 1);
+        }
+    }
+}
+
+double horner(const double* q, double y) {
+    double r = q[kQ - 1];
+    for (int k = kQ - 2; k >= 0; --k) r = r * y + q[k];
+    return r;
+}
+
+// Value and derivative together (one pass).
+void horner2(const double* q, double y, double& value, double& slope) {
+    double v = q[kQ - 1], d = 0.0;
+    for (int k = kQ - 2; k >= 0; --k) {
+        d = d * y + v;
+        v = v * y + q[k];
+    }
+    value = v;
+    slope = d;
+}
+
+}  // namespace
 
 ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& options)
     : curve_(curve), method_(options.method) {
@@ -189,37 +327,85 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     if (method_ == TableMethod::ForwardDifference && (options.samples < 1 || options.samples > 10000000))
         fail(fn, ": samples must lie in [1, 10000000] (got ", options.samples, ")");
 
-    // The exact structure: adaptive subdivision points over the whole domain.
+    // 1. Adaptive integration over the whole domain; its accepted half panels (Fig. 36).
     speedCoeffs_ = detail::derivativeCoefficients(curve_, speedDegree_);
-    const Speed speed{speedCoeffs_.data(), speedDegree_, curve_.breakpoints().data()};
+    const auto& br = curve_.breakpoints();
+    const Speed speed{speedCoeffs_.data(), speedDegree_, br.data()};
     IntegrationOptions io;
     io.tolerance = options.tolerance;
     Adaptive ad{speed, io.minDepth, io.maxDepth};
-    const auto& br = curve_.breakpoints();
-    nodeU_.push_back(curve_.uMin());
-    nodeS_.push_back(0.0);
-    nodeSpeed_.push_back(speed.perU(0, 0.0));
+    struct Half { int s; double a, b; };
+    std::vector<Half> halves;
+    std::vector<ArcLengthEntry> adaptiveEntries{{curve_.uMin(), 0.0}};
     double cumulative = 0.0;
-    auto record = [&](int s, double, double mid, double b, double left, double right) {
-        const double h = br[s + 1] - br[s];
-        const double umid = br[s] + h * mid, ub = (b == 1.0) ? br[s + 1] : br[s] + h * b;
-        nodeSegment_.push_back(s);
-        nodeU_.push_back(umid);
-        nodeS_.push_back(cumulative + left);
-        nodeSpeed_.push_back(speed.perU(s, mid));
-        nodeSegment_.push_back(s);
-        nodeU_.push_back(ub);
-        nodeS_.push_back(cumulative + left + right);
-        nodeSpeed_.push_back(speed.perU(s, b));
+    auto toU = [&](int s, double t) { return t == 1.0 ? br[s + 1] : br[s] + (br[s + 1] - br[s]) * t; };
+    auto record = [&](int s, double a, double mid, double b, double left, double right) {
+        halves.push_back({s, a, mid});
+        halves.push_back({s, mid, b});
+        adaptiveEntries.push_back({toU(s, mid), cumulative + left});
+        adaptiveEntries.push_back({toU(s, b), cumulative + left + right});
         cumulative += left + right;
     };
-    total_ = integrate(speed, piecesOf(curve_, curve_.uMin(), curve_.uMax()), io, ad, absTol_, record);
-    total_ = cumulative;
+    integrate(speed, piecesOf(curve_, speed, curve_.uMin(), curve_.uMax()), io, ad, absTol_, record);
     error_ = ad.errorSum;
 
+    // 2. Node intervals with their length polynomials, split until each polynomial agrees
+    // with the 10-point rule over partial intervals to a quarter of the tolerance.
+    const double width = curve_.uMax() - curve_.uMin();
+    nodeU_.push_back(curve_.uMin());
+    nodeS_.push_back(0.0);
+    double s0 = 0.0;
+    std::vector<Half> stack;
+    for (auto it = halves.rbegin(); it != halves.rend(); ++it) stack.push_back(*it);
+    while (!stack.empty()) {
+        const Half iv = stack.back();
+        stack.pop_back();
+        const double mid = 0.5 * (iv.a + iv.b), half = 0.5 * (iv.b - iv.a);
+        const double h = br[iv.s + 1] - br[iv.s];
+        double f[10];
+        for (int i = 0; i < 5; ++i) {
+            f[4 - i] = speed.local(iv.s, mid - half * kNode[i]);
+            f[5 + i] = speed.local(iv.s, mid + half * kNode[i]);
+        }
+        double q[kQ];
+        integratedSeries(f, half, q);  // in local t; |dP/dt| dt = |dP/du| du
+        const double budget = 0.25 * absTol_ * std::max(half * 2 * h / width, 1e-3);
+        bool ok = true;
+        for (double y : {-0.75, -0.4, -0.1, 0.2, 0.55, 0.85}) {
+            const double exact = speed.gauss(iv.s, iv.a, mid + half * y);
+            if (std::fabs(horner(q, y) - exact) > budget) { ok = false; break; }
+        }
+        if (!ok && half * h > 1e-9 * width && mid > iv.a && mid < iv.b) {
+            stack.push_back({iv.s, mid, iv.b});
+            stack.push_back({iv.s, iv.a, mid});
+            continue;
+        }
+        nodePoly_.insert(nodePoly_.end(), q, q + kQ);
+        nodeSegment_.push_back(iv.s);
+        s0 += horner(q, 1.0);
+        nodeU_.push_back(toU(iv.s, iv.b));
+        nodeS_.push_back(s0);
+    }
+    total_ = s0;
+    nodeSpeed_.resize(nodeU_.size());
+    for (std::size_t k = 0; k < nodeU_.size(); ++k) {
+        const int s = k < nodeSegment_.size() ? nodeSegment_[k] : nodeSegment_.back();
+        nodeSpeed_[k] = speed.perU(s, (nodeU_[k] - br[s]) / (br[s + 1] - br[s]));
+    }
+    // Buckets of equal length for an O(1) start of the search in parameter(s).
+    const std::size_t buckets = 2 * (nodeU_.size() - 1);
+    bucketScale_ = total_ > 0.0 ? buckets / total_ : 0.0;
+    bucketStart_.resize(buckets + 1);
+    std::size_t k = 0;
+    for (std::size_t b = 0; b <= buckets; ++b) {
+        const double s = b / bucketScale_;
+        while (k + 2 < nodeS_.size() && nodeS_[k + 1] <= s) ++k;
+        bucketStart_[b] = static_cast<int>(k);
+    }
+
+    // 3. The entries the user sees.
     if (method_ == TableMethod::Adaptive) {
-        entries_.reserve(nodeU_.size());
-        for (std::size_t i = 0; i < nodeU_.size(); ++i) entries_.push_back({nodeU_[i], nodeS_[i]});
+        entries_ = std::move(adaptiveEntries);
     } else {
         // Fig. 34: equal steps of u, each entry the running sum of chord lengths.
         const int n = options.samples;
@@ -228,8 +414,8 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
         dvec3 prev = curve_.point(lo);
         double s = 0.0;
         entries_.push_back({lo, 0.0});
-        for (int k = 1; k <= n; ++k) {
-            const double u = k == n ? hi : lo + (hi - lo) * k / n;
+        for (int i = 1; i <= n; ++i) {
+            const double u = i == n ? hi : lo + (hi - lo) * i / n;
             const dvec3 p = curve_.point(u);
             s += glm::length(p - prev);
             prev = p;
@@ -256,14 +442,9 @@ int ArcLengthTable::nodeBelowU(double u) const {
     return std::min(std::max(k, 0), static_cast<int>(nodeU_.size()) - 2);
 }
 
-// Exact length from node k to u (u inside node interval k): one 10-point rule over a part
-// of a panel that the adaptive integration accepted.
 double ArcLengthTable::exactFromNode(int k, double u) const {
-    const int s = nodeSegment_[k];
-    const auto& br = curve_.breakpoints();
-    const double h = br[s + 1] - br[s];
-    const Speed speed{speedCoeffs_.data(), speedDegree_, br.data()};
-    return nodeS_[k] + speed.gauss(s, (nodeU_[k] - br[s]) / h, (u - br[s]) / h);
+    const double y = 2.0 * (u - nodeU_[k]) / (nodeU_[k + 1] - nodeU_[k]) - 1.0;
+    return nodeS_[k] + horner(&nodePoly_[static_cast<std::size_t>(k) * kQ], y);
 }
 
 double ArcLengthTable::distance(double u) const {
@@ -276,48 +457,47 @@ double ArcLengthTable::parameter(double s) const {
     const double slack = 1e-12 * std::max(total_, curve_.sizeScale());
     if (s < -slack || s > total_ + slack)
         fail("ArcLengthTable: s must lie in [0, length = ", total_, "] (got ", s, ")");
-    s = std::min(std::max(s, 0.0), total_);
     const int last = static_cast<int>(nodeU_.size()) - 1;
     if (s <= 0.0) return nodeU_.front();
     if (s >= total_) return nodeU_[last];
 
-    // Binary search: node interval k with nodeS_[k] <= s < nodeS_[k + 1].
-    const auto it = std::upper_bound(nodeS_.begin(), nodeS_.end(), s);
-    const int k = std::min(std::max(static_cast<int>(it - nodeS_.begin()) - 1, 0), last - 1);
-    double lo = nodeU_[k], hi = nodeU_[k + 1];
+    // Node interval k with nodeS_[k] <= s < nodeS_[k + 1]: start from the bucket, walk up.
+    int k = bucketStart_[std::min(static_cast<std::size_t>(s * bucketScale_), bucketStart_.size() - 1)];
+    while (k + 1 < last && nodeS_[k + 1] <= s) ++k;
+    while (k > 0 && nodeS_[k] > s) --k;
     const double s0 = nodeS_[k], ds = nodeS_[k + 1] - s0;
-    if (!(ds > 0.0)) return lo;
+    if (!(ds > 0.0)) return nodeU_[k];
+    const double target = s - s0;
+    const double* q = &nodePoly_[static_cast<std::size_t>(k) * kQ];
 
-    // First guess: cubic Hermite interpolation of the inverse u(s) with du/ds = 1/speed at
-    // the nodes (EQ 39 is its linear special case, used when a speed vanishes).
-    const double x = (s - s0) / ds, du = hi - lo;
-    double u = lo + x * du;
-    const double v0 = nodeSpeed_[k], v1 = nodeSpeed_[k + 1];
+    // First guess (in y on [-1, 1]): cubic Hermite interpolation of the inverse with
+    // du/ds = 1/speed at the nodes; EQ 39's linear interpolation when a speed vanishes.
+    const double x = target / ds;
+    double y = 2.0 * x - 1.0;
+    const double v0 = nodeSpeed_[k], v1 = nodeSpeed_[k + 1], du = nodeU_[k + 1] - nodeU_[k];
     if (v0 > 0.0 && v1 > 0.0) {
-        const double m0 = ds / v0, m1 = ds / v1;  // du/dx at the ends
+        const double m0 = ds / (v0 * du), m1 = ds / (v1 * du);  // dx_u/dx_s at the ends
         const double x2 = x * x, x3 = x2 * x;
-        const double h = (2 * x3 - 3 * x2 + 1) * lo + (x3 - 2 * x2 + x) * m0 + (-2 * x3 + 3 * x2) * hi +
-                         (x3 - x2) * m1;
-        if (h > lo && h < hi) u = h;
+        const double h = (x3 - 2 * x2 + x) * m0 + (-2 * x3 + 3 * x2) + (x3 - x2) * m1;
+        if (h > 0.0 && h < 1.0) y = 2.0 * h - 1.0;
     }
 
-    // Safeguarded Newton on F(u) = exact length(uMin, u) - s: the bracket [lo, hi] shrinks
-    // with every evaluation, and a step leaving it becomes a bisection.
-    const int seg = nodeSegment_[k];
-    const auto& br = curve_.breakpoints();
-    const Speed speed{speedCoeffs_.data(), speedDegree_, br.data()};
-    const double a = br[seg], h = br[seg + 1] - a;
-    for (int iter = 0; iter < 200; ++iter) {
-        const double F = exactFromNode(k, u) - s;
-        if (std::fabs(F) <= absTol_) return u;
-        if (F < 0.0) lo = u; else hi = u;
-        const double v = speed.perU(seg, (u - a) / h);
-        double next = v > 0.0 ? u - F / v : 0.5 * (lo + hi);
+    // Safeguarded Newton on F(y) = length(u_k, u(y)) - target, with the bracket [lo, hi]
+    // shrinking at every evaluation and a bisection whenever a step would leave it.
+    const double stop = 0.5 * absTol_;
+    double lo = -1.0, hi = 1.0;
+    for (int iter = 0; iter < 100; ++iter) {
+        double F, slope;
+        horner2(q, y, F, slope);
+        F -= target;
+        if (std::fabs(F) <= stop) break;
+        if (F < 0.0) lo = y; else hi = y;
+        double next = slope > 0.0 ? y - F / slope : 0.5 * (lo + hi);
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        if (next == u || hi - lo <= 4 * std::numeric_limits<double>::epsilon() * std::fabs(u)) return next;
-        u = next;
+        if (next == y) break;
+        y = next;
     }
-    return u;
+    return nodeU_[k] + 0.5 * (y + 1.0) * du;
 }
 
 void ArcLengthTable::parameters(const double* s, std::size_t n, double* out) const {

@@ -102,6 +102,12 @@ private:
     // speed |P'(u)|, and the segment each node interval lies in.
     std::vector<double> nodeU_, nodeS_, nodeSpeed_;
     std::vector<int> nodeSegment_;
+    // Per node interval: the exact length from its start as a degree-10 polynomial in
+    // y in [-1, 1] (11 coefficients each; see arclength.cpp).
+    std::vector<double> nodePoly_;
+    // Equal-length buckets: the node interval where a search for s in bucket b starts.
+    std::vector<int> bucketStart_;
+    double bucketScale_ = 0.0;
     // Power coefficients of dP/dt per segment (the integrand), and their degree.
     std::vector<glm::dvec3> speedCoeffs_;
     int speedDegree_ = 0;
