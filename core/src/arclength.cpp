@@ -191,6 +191,10 @@ std::vector<Piece> piecesOf(const Curve& c, const Speed& sp, double u1, double u
         double a = (lo - br[s]) / h;
         const double end = hi == br[s + 1] ? 1.0 : (hi - br[s]) / h;
         for (double cut : speedExtrema(sp, s, a, end)) {
+            // [tests fix] A cut within 1e-9 (local t) of a piece end (seen: round-off
+            // "extrema" of a degenerate segment whose coefficients are ~1e-24) made pieces
+            // of zero width in u: repeated table entries at uMax and 0/0 = NaN in distance().
+            if (!(cut - a > 1e-9 && end - cut > 1e-9)) continue;
             out.push_back({s, a, cut, (cut - a) * h});
             a = cut;
         }
@@ -344,7 +348,9 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
         halves.push_back({s, mid, b});
         adaptiveEntries.push_back({toU(s, mid), cumulative + left});
         adaptiveEntries.push_back({toU(s, b), cumulative + left + right});
-        cumulative += left + right;
+        // [tests fix] same rounding as the entry just stored: `cumulative += left + right`
+        // rounds differently and could make the next entry's s 1 ulp smaller (non-monotone).
+        cumulative = adaptiveEntries.back().s;
     };
     integrate(speed, piecesOf(curve_, speed, curve_.uMin(), curve_.uMax()), io, ad, absTol_, record);
     error_ = ad.errorSum;

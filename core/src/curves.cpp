@@ -151,33 +151,49 @@ double Curve::curvature(double u) const {
 
 void Curve::points(const double* us, std::size_t n, double* out) const { derivatives(us, n, 0, out); }
 
+namespace {
+
+// The hot loop of batch evaluation for cubic segments on unit breakpoints (every family but
+// user-knot B-splines): the segment is floor(u), Horner per coordinate, DIM outputs.
+template <int DIM>
+void cubicUnitPoints(const dvec3* coeffs, int segs, const double* us, std::size_t n, double* out) {
+    const double hi = segs;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double u = std::min(std::max(us[i], 0.0), hi);
+        int s = static_cast<int>(u);
+        s -= (s == segs);
+        const double t = u - s;
+        const dvec3* c = coeffs + 4 * s;
+        out[i * DIM] = ((c[3].x * t + c[2].x) * t + c[1].x) * t + c[0].x;
+        out[i * DIM + 1] = ((c[3].y * t + c[2].y) * t + c[1].y) * t + c[0].y;
+        if (DIM == 3) out[i * DIM + 2] = ((c[3].z * t + c[2].z) * t + c[1].z) * t + c[0].z;
+    }
+}
+
+}  // namespace
+
 void Curve::derivatives(const double* us, std::size_t n, int order, double* out) const {
     if (order < 0) fail("Curve: order must be >= 0 (got ", order, ")");
     if (n > 0 && (us == nullptr || out == nullptr)) fail("Curve: us and out must not be null");
     const int segs = segments();
     const double lo = uMin(), hi = uMax(), slack = 1e-12 * (hi - lo);
-    // Uniform unit breakpoints (every family but user-knot B-splines): index by floor(u).
-    const bool unit = breaks_.front() == 0.0 && breaks_.back() == static_cast<double>(segs) &&
-                      std::all_of(breaks_.begin(), breaks_.end(), [&](double b) {
-                          return b == std::floor(b);
-                      }) && order == 0 && degree_ == 3;
+    // Validate first (a NaN fails both comparisons), so the loops below can assume range.
+    for (std::size_t i = 0; i < n; ++i)
+        if (!(us[i] >= lo - slack && us[i] <= hi + slack)) checkParameter(us[i], "us[i]");  // throws
+    const bool unit = lo == 0.0 && hi == static_cast<double>(segs) &&
+                      std::all_of(breaks_.begin(), breaks_.end(), [](double b) { return b == std::floor(b); });
+    if (unit && order == 0 && degree_ == 3) {
+        if (dim_ == 2) cubicUnitPoints<2>(coeffs_.data(), segs, us, n, out);
+        else cubicUnitPoints<3>(coeffs_.data(), segs, us, n, out);
+        return;
+    }
     const std::size_t stride = static_cast<std::size_t>(dim_);
     for (std::size_t i = 0; i < n; ++i) {
-        double u = us[i];
-        if (!(u >= lo - slack && u <= hi + slack)) checkParameter(u, "us[i]");  // throws
-        u = std::min(std::max(u, lo), hi);
-        dvec3 p;
-        if (unit) {
-            int s = std::min(static_cast<int>(u), segs - 1);
-            const double t = u - s;
-            const dvec3* c = &coeffs_[static_cast<std::size_t>(s) * 4];
-            p = ((c[3] * t + c[2]) * t + c[1]) * t + c[0];
-        } else {
-            const auto it = std::upper_bound(breaks_.begin(), breaks_.end(), u);
-            int s = std::min(std::max(static_cast<int>(it - breaks_.begin()) - 1, 0), segs - 1);
-            const double a = breaks_[s], h = breaks_[s + 1] - a;
-            p = evalLocal(s, (u - a) / h, order) / std::pow(h, order);
-        }
+        const double u = std::min(std::max(us[i], lo), hi);
+        const auto it = std::upper_bound(breaks_.begin(), breaks_.end(), u);
+        const int s = std::min(std::max(static_cast<int>(it - breaks_.begin()) - 1, 0), segs - 1);
+        const double a = breaks_[s], h = breaks_[s + 1] - a;
+        const dvec3 p = evalLocal(s, (u - a) / h, order) / std::pow(h, order);
         out[i * stride] = p.x;
         out[i * stride + 1] = p.y;
         if (stride == 3) out[i * stride + 2] = p.z;
