@@ -159,15 +159,27 @@ std::vector<double> speedExtrema(const Speed& sp, int s, double a, double b) {
         for (std::size_t k = g.size(); k-- > 0;) r = r * t + g[k];
         return r;
     };
-    const int samples = 16 * (2 * n);
+    // Sign changes on a grid (8 samples per root the polynomial can have), each refined by
+    // the Illinois variant of regula falsi, which keeps the bracket and converges fast.
+    const int samples = 8 * (2 * n - 1);
     double t0 = a, g0 = eval(a);
     for (int i = 1; i <= samples; ++i) {
         const double t1 = a + (b - a) * i / samples, g1 = eval(t1);
         if ((g0 < 0.0) != (g1 < 0.0) && g0 != 0.0 && g1 != 0.0) {
-            double lo = t0, hi = t1, glo = g0;
-            for (int it = 0; it < 60 && hi - lo > 1e-15; ++it) {
-                const double m = 0.5 * (lo + hi), gm = eval(m);
-                if ((gm < 0.0) == (glo < 0.0)) { lo = m; glo = gm; } else hi = m;
+            double lo = t0, hi = t1, glo = g0, ghi = g1;
+            int side = 0;
+            for (int it = 0; it < 100 && hi - lo > 1e-15; ++it) {
+                const double m = (lo * ghi - hi * glo) / (ghi - glo), gm = eval(m);
+                if (!(m > lo && m < hi) || gm == 0.0) { lo = hi = m > lo && m < hi ? m : 0.5 * (lo + hi); break; }
+                if ((gm < 0.0) == (glo < 0.0)) {
+                    lo = m; glo = gm;
+                    if (side == -1) ghi *= 0.5;
+                    side = -1;
+                } else {
+                    hi = m; ghi = gm;
+                    if (side == 1) glo *= 0.5;
+                    side = 1;
+                }
             }
             const double root = 0.5 * (lo + hi);
             if (root > a && root < b) out.push_back(root);
