@@ -41,16 +41,27 @@ struct Speed {
         for (int k = degree - 1; k >= 0; --k) r = r * t + c[k];
         return glm::length(r);
     }
-    // |P'| / |P''| at local t (infinite where P'' = 0): the speed's boundary-layer width.
+    // Distance from local t to the nearest root of the quadratic model of q = |P'|^2 there:
+    // where |P'| = sqrt(q) stops being smooth. Next to a near-cusp (q' = 0) it is
+    // |P'| / |P''|, the width of the speed's boundary layer; elsewhere it is larger.
     double layer(int s, double t) const {
         const dvec3* c = coeffs + static_cast<std::size_t>(s) * (degree + 1);
-        dvec3 v = c[degree], d(0.0);
+        dvec3 v = c[degree], d(0.0), e(0.0);  // P', P'' and half the third derivative
         for (int k = degree - 1; k >= 0; --k) {
+            e = e * t + d;
             d = d * t + v;
             v = v * t + c[k];
         }
-        const double dd = glm::length(d);
-        return dd > 0.0 ? glm::length(v) / dd : std::numeric_limits<double>::infinity();
+        // q(t + x) ~ C + B x + A x^2
+        const double C = glm::dot(v, v), B = 2.0 * glm::dot(v, d), A = glm::dot(d, d) + 2.0 * glm::dot(v, e);
+        const double inf = std::numeric_limits<double>::infinity();
+        if (C == 0.0) return 0.0;
+        if (A == 0.0) return B != 0.0 ? std::fabs(C / B) : inf;
+        const double disc = B * B - 4.0 * A * C;
+        if (disc < 0.0) return std::sqrt(C / A);  // modulus of the complex pair
+        const double r = std::sqrt(disc), q = -0.5 * (B + (B >= 0.0 ? r : -r));
+        const double x1 = q / A, x2 = q != 0.0 ? C / q : inf;
+        return std::min(std::fabs(x1), std::fabs(x2));
     }
     // |dP/du| at local t of segment s.
     double perU(int s, double t) const { return local(s, t) / (breaks[s + 1] - breaks[s]); }
