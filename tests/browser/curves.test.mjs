@@ -1,0 +1,271 @@
+// tests/browser/curves.test.mjs: the Curves page in headless Chromium (playwright-core).
+//
+// Starts scripts/serve.mjs on a free port, opens the landing page and the Curves page, and
+// checks: no console errors or page errors; dragging a control point with the mouse
+// changes the canvas and the URL; reloading that URL gives the same state and pixels;
+// keyboard nudge and Delete work; switching family works; a garbage URL falls back to the
+// defaults; an invalid configuration shows a friendly message; C++ objects do not leak.
+//
+// Needs dist/inbetween.mjs (scripts/build-wasm.sh) and /usr/bin/chromium. Set
+// INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { chromium } from 'playwright-core';
+import { startServer } from '../../scripts/serve.mjs';
+
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const root = process.env.INBETWEEN_SERVE_ROOT;
+
+let server;
+let context;
+let userDataDir;
+
+before(async () => {
+  assert.ok(existsSync(CHROMIUM), `Chromium not found at ${CHROMIUM}`);
+  server = await startServer({ port: 0, ...(root ? { root } : {}) });
+  userDataDir = mkdtempSync(join(tmpdir(), 'inbetween-chromium-'));
+  context = await chromium.launchPersistentContext(userDataDir, {
+    executablePath: CHROMIUM,
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--no-first-run'],
+    viewport: { width: 1280, height: 900 },
+    deviceScaleFactor: 1,
+  });
+});
+
+after(async () => {
+  await context?.close();
+  await server?.close();
+  if (userDataDir) rmSync(userDataDir, { recursive: true, force: true });
+});
+
+// A page that records console errors, page errors and failed requests.
+async function openPage() {
+  const page = await context.newPage();
+  const problems = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') problems.push(`console.error: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
+  page.on('response', (r) => {
+    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
+  });
+  return { page, problems };
+}
+
+async function gotoCurves(page, search = '') {
+  await page.goto(`${server.url}web/curves.html${search}`);
+  await page.waitForFunction(() => window.__curvesReady === true, null, { timeout: 15000 });
+  await settle(page);
+}
+
+// Two animation frames: every scheduled render has run.
+const settle = (page) =>
+  page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+const pixels = (page) => page.evaluate(() => document.getElementById('stage').toDataURL('image/png'));
+// Compares two canvas data URLs; on a mismatch both images go to test-results/.
+function assertSamePixels(a, b, what) {
+  if (a === b) return;
+  const dir = new URL('../../test-results/', import.meta.url);
+  mkdirSync(dir, { recursive: true });
+  const name = what.replace(/[^a-z0-9]+/gi, '-');
+  for (const [tag, d] of [['a', a], ['b', b]]) {
+    writeFileSync(new URL(`${name}-${tag}.png`, dir), Buffer.from(d.split(',')[1], 'base64'));
+  }
+  assert.fail(`${what}: canvas pixels differ (images in test-results/${name}-*.png)`);
+}
+
+const pageState = (page) => page.evaluate(() => window.__curves.state);
+const statusText = (page) => page.evaluate(() => {
+  const el = document.getElementById('status');
+  return el.hidden ? '' : `${el.dataset.kind}: ${el.textContent}`;
+});
+
+// Page position (CSS pixels) of world point p, from the page's own mapping.
+async function screenOf(page, p) {
+  const box = await page.locator('#stage').boundingBox();
+  const [x, y] = await page.evaluate((q) => window.__curves.toScreen(q), p);
+  return [box.x + x, box.y + y];
+}
+
+test('landing page lists the Curves demo and its link works', async () => {
+  const { page, problems } = await openPage();
+  await page.goto(server.url);
+  assert.match(page.url(), /\/web\/index\.html$/);
+  const link = page.locator('a[href="curves.html"]');
+  assert.equal(await link.count(), 1);
+  assert.match(await link.innerText(), /Curves/);
+  await link.click();
+  await page.waitForFunction(() => window.__curvesReady === true, null, { timeout: 15000 });
+  assert.match(page.url(), /\/web\/curves\.html/);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('drag, URL state, reload, keyboard, family switch, no leaks', async () => {
+  const { page, problems } = await openPage();
+  await gotoCurves(page);
+  assert.equal(await statusText(page), '');
+  const initial = await pageState(page);
+  assert.equal(initial.f, 'catmullRom');
+  assert.ok(initial.p.length >= 4);
+  const model = await page.evaluate(() => ({
+    length: window.__curves.model.length,
+    joints: window.__curves.model.joints.length,
+    entries: window.__curves.model.entries.u.length,
+  }));
+  assert.ok(model.length > 0);
+  assert.equal(model.joints, initial.p.length - 2);
+  assert.ok(model.entries >= 2);
+  const totalText = await page.locator('#total-length').innerText();
+  assert.ok(Math.abs(Number(totalText) - model.length) < 1e-3, `total length shown: ${totalText}`);
+  const before = await pixels(page);
+  const live0 = await page.evaluate(() => window.__curves.liveInstances());
+
+  // Drag control point 2 with the mouse.
+  const [x, y] = await screenOf(page, initial.p[2]);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(x + 4 * k, y + 3 * k);
+  await page.mouse.up();
+  await page.mouse.move(2, 2); // leave the canvas: no hover highlight
+  await page.keyboard.press('Escape'); // no selection highlight
+  await settle(page);
+  const dragged = await pageState(page);
+  const scale = await page.evaluate(() => window.__curves.scale);
+  assert.ok(Math.abs(dragged.p[2][0] - (initial.p[2][0] + 40 / scale)) < 0.2, `x after drag: ${dragged.p[2]}`);
+  assert.ok(Math.abs(dragged.p[2][1] - (initial.p[2][1] + 30 / scale)) < 0.2, `y after drag: ${dragged.p[2]}`);
+  const after = await pixels(page);
+  assert.ok(after !== before, 'canvas pixels changed after the drag');
+  await page.waitForFunction(() => location.search.includes('p='), null, { timeout: 3000 });
+  const sharedUrl = page.url();
+  const query = new URL(sharedUrl).searchParams.get('p');
+  assert.ok(query.split(';').length === initial.p.length, `URL holds the points: ${query}`);
+
+  // Leaks: many edits keep the live C++ object count bounded.
+  const live1 = await page.evaluate(() => window.__curves.liveInstances());
+  assert.ok(live1 <= live0 && live1 <= 2, `live instances ${live0} -> ${live1}`);
+
+  // Reload the shared URL: same state, same pixels.
+  await page.goto(sharedUrl);
+  await page.waitForFunction(() => window.__curvesReady === true, null, { timeout: 15000 });
+  await settle(page);
+  assert.deepEqual(await pageState(page), dragged);
+  assertSamePixels(await pixels(page), after, 'same canvas after reload');
+
+  // Keyboard: select the first point with "]", nudge it right, delete it.
+  await page.locator('#stage').focus();
+  await page.keyboard.press(']');
+  await page.keyboard.press('Shift+ArrowRight');
+  await settle(page);
+  const nudged = await pageState(page);
+  assert.ok(nudged.p[0][0] > dragged.p[0][0] + 1, `nudged: ${nudged.p[0]} vs ${dragged.p[0]}`);
+  await page.keyboard.press('Delete');
+  await settle(page);
+  assert.equal((await pageState(page)).p.length, dragged.p.length - 1);
+
+  // Click on empty canvas adds a point.
+  const [ex, ey] = await screenOf(page, [150, 8]);
+  await page.mouse.click(ex, ey);
+  await settle(page);
+  assert.equal((await pageState(page)).p.length, dragged.p.length);
+
+  // Switch family: every family builds from the current points without an error.
+  const families = ['cardinal', 'kochanekBartels', 'hermite', 'naturalCubic', 'bezier', 'bspline', 'catmullRom'];
+  let previous = await pixels(page);
+  for (const f of families) {
+    // KB with T = C = B = 0 and Hermite with derived tangents draw the cardinal curve
+    // again; the approximating families must change the picture.
+    await page.selectOption('select[data-key="f"]', f);
+    await settle(page);
+    const s = await pageState(page);
+    assert.equal(s.f, f);
+    const st = await statusText(page);
+    assert.ok(!st.startsWith('error'), `${f}: ${st}`);
+    const hasCurve = await page.evaluate(() => window.__curves.model !== null);
+    assert.ok(hasCurve, `${f} draws a curve (${st})`);
+    const px = await pixels(page);
+    if (f === 'bezier' || f === 'bspline') assert.ok(px !== previous, `${f} changes the picture`);
+    previous = px;
+  }
+  await page.waitForFunction(() => !location.search.includes('f='), null, { timeout: 3000 });
+
+  // Bezier with a count that does not fit shows a friendly note and still draws a prefix.
+  await page.selectOption('select[data-key="f"]', 'bezier');
+  await page.locator('#stage').focus();
+  await page.keyboard.press(']');
+  await page.keyboard.press('Delete');
+  await settle(page);
+  const note = await statusText(page);
+  assert.match(note, /^warn: .*3n \+ 1/);
+
+  // Forward-difference table with its sample count.
+  await page.selectOption('select[data-key="method"]', 'forward');
+  await settle(page);
+  const rows = await page.locator('#table tbody tr').count();
+  const samples = (await pageState(page)).samples;
+  assert.equal(rows, samples + 1);
+
+  // A B-spline of too high a degree: friendly note, no crash.
+  await page.selectOption('select[data-key="f"]', 'bspline');
+  await page.evaluate(() => {
+    const r = document.querySelector('input[data-key="degree"]');
+    r.value = '7';
+    r.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await settle(page);
+  assert.match(await statusText(page), /^warn: A degree-7 B-spline needs at least 8/);
+
+  // Reset restores the defaults and a clean URL.
+  await page.click('#reset');
+  await settle(page);
+  assert.deepEqual(await pageState(page), initial);
+  assert.equal(new URL(page.url()).search, '');
+
+  const live2 = await page.evaluate(() => window.__curves.liveInstances());
+  assert.ok(live2 <= 2, `live instances after all edits: ${live2}`);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('garbage in the URL falls back to the defaults without errors', async () => {
+  const { page, problems } = await openPage();
+  await gotoCurves(page);
+  const defaults = await pageState(page);
+  const reference = await pixels(page);
+  const garbage = '?f=spirograph&p=1,2;3&t=x&tension=NaN&alpha=1e999&T=--1&C=%ZZ&degree=2.5' +
+    '&clamped=maybe&closed=2&n=-4&du=&method=psychic&samples=100000&extra=1';
+  await page.goto(`${server.url}web/curves.html${garbage}`);
+  await page.waitForFunction(() => window.__curvesReady === true, null, { timeout: 15000 });
+  await settle(page);
+  assert.deepEqual(await pageState(page), defaults);
+  assertSamePixels(await pixels(page), reference, 'garbage URL draws the defaults');
+  assert.equal(await statusText(page), '');
+  // Out-of-range points are garbage too.
+  await gotoCurves(page, '?p=10,10;5000,20;30,40');
+  assert.deepEqual((await pageState(page)).p, defaults.p);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('server: MIME types, whitelist, no traversal', async () => {
+  const get = (p) => fetch(server.url.replace(/\/$/, '') + p, { redirect: 'manual' });
+  const js = await get('/wasm/js/index.js');
+  assert.equal(js.status, 200);
+  assert.match(js.headers.get('content-type'), /^text\/javascript/);
+  assert.equal(js.headers.get('cache-control'), 'no-store');
+  const html = await get('/web/curves.html');
+  assert.match(html.headers.get('content-type'), /^text\/html/);
+  assert.equal((await get('/')).status, 302);
+  for (const bad of ['/package.json', '/core/include/inbetween/curves.hpp', '/web/../package.json',
+    '/web/%2e%2e/package.json', '/wasm/bindings/', '/dist/../scripts/serve.mjs', '/web/..%2fpackage.json']) {
+    const r = await get(bad);
+    assert.equal(r.status, 404, bad);
+  }
+});

@@ -1,0 +1,819 @@
+// curves.js: the Curves demo (method text Figs. 28-36).
+//
+// The user edits control points on a canvas; the page builds one Curve of the chosen
+// family with the package (`import { load } from 'inbetween'`), draws the control polygon,
+// the curve, its joints coloured by `curve.continuity()` (Fig. 29), two rows of dots at
+// equal steps of u and at equal arc length (`table.spacedPoints(n)`, Fig. 31), and the
+// live (u, s) table of `curve.arcLength()` (Fig. 34). All state is in the query string.
+//
+// Hermite tangents: every point carries a tangent handle, drawn at P + T/3 (where the inner
+// Bezier control point of the segment sits), so dragging the handle sets T = 3 (H - P).
+// Points added in Hermite mode, and points without a stored tangent, get the Catmull-Rom
+// tangent (P[i+1] - P[i-1]) / 2 (one-sided at the ends of an open curve). Delete on a
+// selected tangent handle resets it to that derived tangent.
+import { load } from 'inbetween';
+import { setupCanvas, fitView } from './kit/canvas.js';
+import { dragHandles } from './kit/handles.js';
+import { slider, select, toggle } from './kit/controls.js';
+import { plot } from './kit/plot.js';
+import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
+import { statusLine, describeError } from './kit/status.js';
+
+// ---- constants ----------------------------------------------------------------------
+
+const WORLD = [0, 0, 160, 100]; // x0, y0, x1, y1 (y down, like the screen)
+const MAX_POINTS = 60;
+const ROUND = (v) => Math.round(v * 10) / 10; // state holds values the URL keeps exactly
+
+const FAMILIES = [
+  { value: 'catmullRom', label: 'Catmull-Rom' },
+  { value: 'cardinal', label: 'Cardinal' },
+  { value: 'kochanekBartels', label: 'Kochanek-Bartels (TCB)' },
+  { value: 'hermite', label: 'Hermite (tangent handles)' },
+  { value: 'naturalCubic', label: 'Natural cubic' },
+  { value: 'bezier', label: 'Bezier (piecewise cubic)' },
+  { value: 'bspline', label: 'B-spline' },
+];
+
+const ABOUT = {
+  catmullRom:
+    'Interpolating, local control. Barry-Goldman form with knot spacing |ΔP|^α: 0 uniform, ' +
+    '0.5 centripetal (no cusps), 1 chordal. Each segment is mapped to one unit of u, so for ' +
+    'α > 0 the joints are G1: same direction, different speed.',
+  cardinal:
+    'Interpolating, local control. Tangent (1 − tension)/2 · (P[i+1] − P[i−1]); tension 0 is ' +
+    'the uniform Catmull-Rom spline, 1 gives zero tangents. Joints are C1.',
+  kochanekBartels:
+    'Interpolating, local control. Tension tightens or slackens the curve at the keys, ' +
+    'continuity ≠ 0 gives different incoming and outgoing tangents (corners), bias shifts ' +
+    'the overshoot towards the next or the previous key.',
+  hermite:
+    'Interpolating, local control, tangents given by you: drag the square handle of a point ' +
+    '(it sits at P + T/3). New points get a Catmull-Rom tangent; Delete on a selected ' +
+    'handle resets it. One tangent per point makes the joints C1.',
+  naturalCubic:
+    'Interpolating, global control (Fig. 30b): one tridiagonal solve for all the tangents ' +
+    'makes every joint C2, with zero curvature at the ends (periodic when closed). Moving ' +
+    'one point moves the whole curve a little.',
+  bezier:
+    'Approximating: the curve passes through every third point (filled) and is pulled ' +
+    'towards the others (hollow). 3n + 1 points make n segments (3n when closed). Joints ' +
+    'are C0 unless the handles on either side line up (G1) or mirror each other (C1).',
+  bspline:
+    'Approximating, local control. Degree k joins its segments with C(k−1) continuity; ' +
+    'clamped knots make the curve start and end at the end points, closed makes it periodic.',
+};
+
+const CONTINUITY = [
+  { key: 'none', label: 'gap', color: '#c2413b' },
+  { key: 'C0', label: 'C0 position', color: '#d97a26' },
+  { key: 'G1', label: 'G1 direction', color: '#a88a12' },
+  { key: 'C1', label: 'C1 velocity', color: '#3f6fc1' },
+  { key: 'C2', label: 'C2 acceleration', color: '#2f8a57' },
+];
+const CONT_COLOR = Object.fromEntries(CONTINUITY.map((c) => [c.key, c.color]));
+
+const COLORS = {
+  curve: '#1d2430',
+  polygon: '#a3abb6',
+  point: '#ffffff',
+  pointStroke: '#1d2430',
+  selected: '#2b6f75',
+  tangent: '#b8612c',
+  dotU: '#8a63c9',
+  dotS: '#2b8a8f',
+  grid: '#e9e7e0',
+};
+
+const DEFAULT_POINTS = [
+  [18, 72], [38, 26], [66, 18], [82, 52], [98, 84], [128, 80], [143, 34],
+];
+
+const inWorld = (p) => p[0] >= WORLD[0] && p[0] <= WORLD[2] && p[1] >= WORLD[1] && p[1] <= WORLD[3];
+
+function pointsField(def) {
+  const base = field.points(def, { minCount: 0, maxCount: MAX_POINTS, digits: 2 });
+  return { ...base, parse: (s) => { const v = base.parse(s); return v && v.every(inWorld) ? v : undefined; } };
+}
+
+const SCHEMA = {
+  f: field.choice('catmullRom', FAMILIES.map((f) => f.value)),
+  p: pointsField(DEFAULT_POINTS),
+  t: field.points([], { minCount: 0, maxCount: MAX_POINTS, lo: -1000, hi: 1000, digits: 2 }),
+  tension: field.number(0, { min: -1, max: 1 }),
+  alpha: field.number(0.5, { min: 0, max: 1 }),
+  T: field.number(0, { min: -1, max: 1 }),
+  C: field.number(0, { min: -1, max: 1 }),
+  B: field.number(0, { min: -1, max: 1 }),
+  degree: field.number(3, { min: 1, max: 7, integer: true }),
+  clamped: field.boolean(true),
+  closed: field.boolean(false),
+  n: field.number(13, { min: 2, max: 80, integer: true }),
+  du: field.boolean(true),
+  ds: field.boolean(true),
+  method: field.choice('adaptive', ['adaptive', 'forward']),
+  samples: field.number(20, { min: 1, max: 256, integer: true }),
+};
+
+// ---- state --------------------------------------------------------------------------
+
+const state = readState(SCHEMA);
+const url = urlWriter(SCHEMA, 250);
+const urlState = () => (state.f === 'hermite' ? state : { ...state, t: [] });
+const status = statusLine(document.getElementById('status'));
+
+let ib = null;
+let curve = null;
+let table = null;
+let model = null; // what the last build produced, for drawing
+let view = null;
+let plotCanvas = null;
+
+function derivedTangent(pts, i, closed) {
+  const n = pts.length;
+  if (n < 2) return [0, 0];
+  let a, b, k;
+  if (closed && n > 2) {
+    a = pts[(i - 1 + n) % n];
+    b = pts[(i + 1) % n];
+    k = 0.5;
+  } else if (i === 0) {
+    a = pts[0];
+    b = pts[1];
+    k = 1;
+  } else if (i === n - 1) {
+    a = pts[n - 2];
+    b = pts[n - 1];
+    k = 1;
+  } else {
+    a = pts[i - 1];
+    b = pts[i + 1];
+    k = 0.5;
+  }
+  return [ROUND(k * (b[0] - a[0])), ROUND(k * (b[1] - a[1]))];
+}
+
+function ensureTangents() {
+  if (state.t.length !== state.p.length) {
+    state.t = state.p.map((_, i) => derivedTangent(state.p, i, state.closed));
+  }
+}
+
+// ---- building the curve -------------------------------------------------------------
+
+function disposeAll() {
+  table?.dispose();
+  curve?.dispose();
+  table = null;
+  curve = null;
+}
+
+// Which points a family can use, with a friendly note when they do not fit.
+function usablePoints() {
+  const pts = state.p;
+  const n = pts.length;
+  const f = state.f;
+  if (n === 0) return { pts, note: 'Click on the canvas to add control points.' };
+  if (f === 'bezier') {
+    if (state.closed) {
+      const use = n - (n % 3);
+      if (use < 3) return { pts: [], note: `A closed Bezier curve needs 3n control points (3, 6, 9, …); you have ${n}. Add ${3 - n} more.` };
+      if (use < n) {
+        return {
+          pts: pts.slice(0, use),
+          note: `A closed Bezier curve needs 3n control points (3, 6, 9, …). You have ${n}: the last ${n - use} ${n - use === 1 ? 'is' : 'are'} not used yet; add ${3 - (n % 3)} more for another segment.`,
+        };
+      }
+    } else {
+      const use = n < 4 ? 0 : n - ((n - 1) % 3);
+      if (use < 4) return { pts: [], note: `An open Bezier curve needs 3n + 1 control points (4, 7, 10, …); you have ${n}. Add ${4 - n} more.` };
+      if (use < n) {
+        return {
+          pts: pts.slice(0, use),
+          note: `An open Bezier curve needs 3n + 1 control points (4, 7, 10, …). You have ${n}: the last ${n - use} ${n - use === 1 ? 'is' : 'are'} not used yet; add ${3 - ((n - 1) % 3)} more for another segment.`,
+        };
+      }
+    }
+    return { pts, note: '' };
+  }
+  if (f === 'bspline') {
+    if (n < state.degree + 1) {
+      return { pts: [], note: `A degree-${state.degree} B-spline needs at least ${state.degree + 1} control points; you have ${n}. Add ${state.degree + 1 - n} more or lower the degree.` };
+    }
+    return { pts, note: '' };
+  }
+  const min = state.closed ? 3 : 2;
+  if (n < min) return { pts: [], note: `This curve needs at least ${min} points${state.closed ? ' when closed' : ''}; you have ${n}. Click to add ${min - n} more.` };
+  return { pts, note: '' };
+}
+
+function makeCurve(pts) {
+  const closed = state.closed;
+  switch (state.f) {
+    case 'hermite':
+      ensureTangents();
+      return ib.hermite(pts, state.t, { closed });
+    case 'cardinal':
+      return ib.cardinal(pts, { tension: state.tension, closed });
+    case 'catmullRom':
+      return ib.catmullRom(pts, { alpha: state.alpha, closed });
+    case 'kochanekBartels':
+      return ib.kochanekBartels(pts, { tension: state.T, continuity: state.C, bias: state.B, closed });
+    case 'naturalCubic':
+      return ib.naturalCubic(pts, { closed });
+    case 'bezier':
+      return ib.bezier(pts, { closed });
+    case 'bspline':
+      return ib.bspline(pts, { degree: state.degree, clamped: state.clamped, closed });
+    default:
+      throw new RangeError(`unknown family ${state.f}`);
+  }
+}
+
+const linspace = (a, b, n) => {
+  const out = new Float64Array(n);
+  for (let i = 0; i < n; i++) out[i] = n === 1 ? a : a + ((b - a) * i) / (n - 1);
+  out[n - 1] = b;
+  return out;
+};
+
+function build() {
+  disposeAll();
+  model = null;
+  const { pts, note } = usablePoints();
+  if (note) status.warn(note);
+  else status.clear();
+  if (!pts.length) return;
+  try {
+    curve = makeCurve(pts);
+    table = curve.arcLength(
+      state.method === 'forward' ? { method: 'forward', samples: state.samples } : { method: 'adaptive' },
+    );
+    const [u0, u1] = curve.domain;
+    const breaks = Array.from(curve.breakpoints());
+    // Curve samples: 48 per segment, breakpoints included exactly.
+    const us = [];
+    for (let i = 0; i + 1 < breaks.length; i++) {
+      for (let k = 0; k < 48; k++) us.push(breaks[i] + ((breaks[i + 1] - breaks[i]) * k) / 48);
+    }
+    us.push(u1);
+    const samples = curve.points(Float64Array.from(us));
+    const joints = curve.continuity();
+    const jointPts = joints.length ? curve.points(Float64Array.from(joints.map((j) => j.u))) : new Float64Array(0);
+    const n = state.n;
+    const uEq = linspace(u0, u1, n);
+    const uPts = curve.points(uEq);
+    const uDer = curve.derivatives(uEq, 1);
+    const sPts = table.spacedPoints(n);
+    const sPar = table.spacedParameters(n);
+    const sDer = curve.derivatives(sPar, 1);
+    const entries = table.entries();
+    let exact = null;
+    if (state.method === 'forward') {
+      exact = new Float64Array(entries.u.length);
+      for (let i = 0; i < entries.u.length; i++) exact[i] = table.distance(entries.u[i]);
+    }
+    model = {
+      pts, samples, joints, jointPts, uPts, uDer, sPts, sDer, entries, exact, breaks,
+      domain: [u0, u1], length: table.length, errorEstimate: table.errorEstimate,
+      tolerance: table.tolerance, segments: curve.segments, degree: curve.degree,
+    };
+  } catch (err) {
+    disposeAll();
+    model = null;
+    status.error(err);
+  }
+}
+
+// ---- drawing --------------------------------------------------------------------------
+
+function handleList() {
+  if (!view) return [];
+  const out = state.p.map((p, i) => {
+    const [x, y] = view.toScreen(p);
+    return { id: `p${i}`, x, y };
+  });
+  if (state.f === 'hermite' && state.t.length === state.p.length) {
+    state.p.forEach((p, i) => {
+      const t = state.t[i];
+      const [x, y] = view.toScreen([p[0] + t[0] / 3, p[1] + t[1] / 3]);
+      out.push({ id: `t${i}`, x, y });
+    });
+  }
+  return out;
+}
+
+function dotRow(ctx, pts, ders, offset, color, radius) {
+  const n = pts.length / 2;
+  ctx.fillStyle = color;
+  let nx = 0;
+  let ny = 0;
+  for (let i = 0; i < n; i++) {
+    const dx = ders[2 * i];
+    const dy = ders[2 * i + 1];
+    const len = Math.hypot(dx, dy);
+    if (len > 1e-12) {
+      nx = -dy / len;
+      ny = dx / len;
+    }
+    const [x, y] = view.toScreen([pts[2 * i], pts[2 * i + 1]]);
+    ctx.beginPath();
+    ctx.arc(x + nx * offset, y + ny * offset, radius, 0, 2 * Math.PI);
+    ctx.fill();
+  }
+}
+
+function pill(ctx, x, y, text, color, k = 1) {
+  ctx.font = `600 ${Math.round(11 * Math.max(0.85, k))}px system-ui, sans-serif`;
+  const w = ctx.measureText(text).width + 10 * k;
+  const h = 17 * k;
+  ctx.fillStyle = 'rgba(255,255,255,0.92)';
+  ctx.strokeStyle = color;
+  ctx.lineWidth = 1.25;
+  ctx.beginPath();
+  ctx.roundRect(x - w / 2, y - h / 2, w, h, 8);
+  ctx.fill();
+  ctx.stroke();
+  ctx.fillStyle = color;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+  ctx.fillText(text, x, y + 0.5);
+}
+
+function drawStage(ctx, { width, height }) {
+  view = fitView(WORLD, width, height, 14);
+  // Decorations shrink a little on small canvases (phones); hit radii do not.
+  const k = Math.max(0.7, Math.min(1, width / 760));
+  const [gx0, gy0] = view.toScreen([WORLD[0], WORLD[1]]);
+  const [gx1, gy1] = view.toScreen([WORLD[2], WORLD[3]]);
+
+  // Background: a quiet dot grid every 10 units inside the world box.
+  ctx.fillStyle = COLORS.grid;
+  for (let x = WORLD[0]; x <= WORLD[2]; x += 10) {
+    for (let y = WORLD[1]; y <= WORLD[3]; y += 10) {
+      const [px, py] = view.toScreen([x, y]);
+      ctx.fillRect(px - 1, py - 1, 2, 2);
+    }
+  }
+  ctx.strokeStyle = COLORS.grid;
+  ctx.lineWidth = 1;
+  ctx.strokeRect(gx0 + 0.5, gy0 + 0.5, gx1 - gx0 - 1, gy1 - gy0 - 1);
+
+  const pts = state.p;
+  const sel = handles ? handles.selected : null;
+  const hov = handles ? handles.hovered : null;
+
+  // Control polygon: the points the curve uses (closed if the curve is), then a fainter
+  // dotted tail through points a Bezier curve cannot use yet.
+  const used = model ? model.pts.length : pts.length;
+  const polyline = (from, to, close) => {
+    ctx.beginPath();
+    for (let i = from; i < to; i++) {
+      const [x, y] = view.toScreen(pts[i]);
+      if (i === from) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    }
+    if (close) ctx.closePath();
+    ctx.stroke();
+  };
+  if (pts.length > 1) {
+    ctx.strokeStyle = COLORS.polygon;
+    ctx.lineWidth = 1.2;
+    ctx.setLineDash([5, 4]);
+    polyline(0, Math.max(used, Math.min(2, pts.length)), state.closed && used > 2);
+    if (used < pts.length && used > 0) {
+      ctx.globalAlpha = 0.6;
+      ctx.setLineDash([1.5, 4]);
+      polyline(used - 1, pts.length, false);
+      ctx.globalAlpha = 1;
+    }
+    ctx.setLineDash([]);
+  }
+
+  if (model) {
+    // The curve.
+    const s = model.samples;
+    ctx.strokeStyle = COLORS.curve;
+    ctx.lineWidth = 2.6;
+    ctx.lineJoin = 'round';
+    ctx.lineCap = 'round';
+    ctx.beginPath();
+    for (let i = 0; i < s.length / 2; i++) {
+      const [x, y] = view.toScreen([s[2 * i], s[2 * i + 1]]);
+      if (i === 0) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    }
+    ctx.stroke();
+
+    // Fig. 31: equal steps of u on one side, equal arc length on the other.
+    if (state.du) dotRow(ctx, model.uPts, model.uDer, 11 * k, COLORS.dotU, 3.6 * k);
+    if (state.ds) dotRow(ctx, model.sPts, model.sDer, -11 * k, COLORS.dotS, 3.6 * k);
+  }
+
+  // Hermite tangent handles.
+  if (state.f === 'hermite' && state.t.length === pts.length) {
+    pts.forEach((p, i) => {
+      const t = state.t[i];
+      const [x, y] = view.toScreen(p);
+      const [hx, hy] = view.toScreen([p[0] + t[0] / 3, p[1] + t[1] / 3]);
+      ctx.strokeStyle = COLORS.tangent;
+      ctx.lineWidth = 1.5;
+      ctx.beginPath();
+      ctx.moveTo(x, y);
+      ctx.lineTo(hx, hy);
+      ctx.stroke();
+      const id = `t${i}`;
+      const r = (id === sel ? 6 : 5) * k;
+      if (id === sel || id === hov) {
+        ctx.fillStyle = 'rgba(184,97,44,0.16)';
+        ctx.beginPath();
+        ctx.arc(hx, hy, 13, 0, 2 * Math.PI);
+        ctx.fill();
+      }
+      ctx.fillStyle = id === sel ? COLORS.tangent : '#fff';
+      ctx.strokeStyle = COLORS.tangent;
+      ctx.lineWidth = 1.75;
+      ctx.beginPath();
+      ctx.rect(hx - r, hy - r, 2 * r, 2 * r);
+      ctx.fill();
+      ctx.stroke();
+    });
+  }
+
+  // Control points.
+  pts.forEach((p, i) => {
+    const [x, y] = view.toScreen(p);
+    const id = `p${i}`;
+    const unused = model ? i >= model.pts.length : false;
+    if (id === sel || id === hov) {
+      ctx.fillStyle = id === sel ? 'rgba(43,111,117,0.18)' : 'rgba(29,36,48,0.08)';
+      ctx.beginPath();
+      ctx.arc(x, y, 15, 0, 2 * Math.PI);
+      ctx.fill();
+    }
+    const anchor = state.f !== 'bezier' || i % 3 === 0;
+    ctx.lineWidth = 1.8;
+    ctx.strokeStyle = unused ? COLORS.polygon : id === sel ? COLORS.selected : COLORS.pointStroke;
+    ctx.fillStyle = id === sel ? COLORS.selected : state.f === 'bezier' && anchor && !unused ? COLORS.pointStroke : COLORS.point;
+    ctx.beginPath();
+    ctx.arc(x, y, (anchor ? 6 : 5) * k, 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.stroke();
+    if (id === sel) {
+      ctx.font = '600 11px system-ui, sans-serif';
+      ctx.fillStyle = COLORS.selected;
+      ctx.textAlign = 'left';
+      ctx.textBaseline = 'bottom';
+      ctx.fillText(`P${i}`, x + 9, y - 7);
+    }
+  });
+
+  // Joints with their continuity class (Fig. 29).
+  if (model) {
+    model.joints.forEach((j, idx) => {
+      const color = CONT_COLOR[j.continuity] || '#666';
+      const [x, y] = view.toScreen([model.jointPts[2 * idx], model.jointPts[2 * idx + 1]]);
+      ctx.strokeStyle = color;
+      ctx.lineWidth = 2.5 * k;
+      ctx.beginPath();
+      ctx.arc(x, y, 10 * k, 0, 2 * Math.PI);
+      ctx.stroke();
+      pill(ctx, x, y - 24 * k, j.continuity === 'none' ? 'gap' : j.continuity, color, k);
+    });
+  }
+}
+
+// The s(u) graph of the table.
+function drawPlot(ctx, { width, height }) {
+  if (!model) {
+    ctx.fillStyle = '#98a2b0';
+    ctx.font = '13px system-ui, sans-serif';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.fillText('no curve', width / 2, height / 2);
+    return;
+  }
+  const { entries, domain, length, breaks } = model;
+  const xs = Array.from(entries.u);
+  const ys = Array.from(entries.s);
+  plot(ctx, { x: 0, y: 0, width, height }, {
+    xRange: domain,
+    yRange: [0, Math.max(length, 1e-9)],
+    xLabel: 'u (parameter)',
+    yLabel: 's (arc length)',
+    vlines: breaks.slice(1, -1).map((b) => ({ x: b, color: '#d9d6cc' })),
+    series: [
+      { xs: [domain[0], domain[1]], ys: [0, length], color: '#c9c5b9', dash: [4, 4], width: 1 },
+      { xs, ys, color: COLORS.dotS, width: 1.8, dots: xs.length <= 120 ? 2.4 : 0 },
+    ],
+  });
+}
+
+// ---- the side panel -----------------------------------------------------------------
+
+const fmt = (v, d) => (Number.isFinite(v) ? v.toFixed(d) : String(v));
+const small = (v) => (Math.abs(v) < 1e-9 ? '0' : v.toExponential(1));
+
+function renderPanel() {
+  const stats = document.getElementById('stats');
+  const tableEl = document.getElementById('table');
+  const about = document.getElementById('table-about');
+  if (!model) {
+    stats.innerHTML = '<dt>total length</dt><dd>—</dd>';
+    tableEl.innerHTML = '';
+    about.textContent = '';
+  } else {
+    const e = model.entries;
+    const forward = state.method === 'forward';
+    const last = e.s.length ? e.s[e.s.length - 1] : 0;
+    stats.innerHTML =
+      `<dt>total length</dt><dd id="total-length">${fmt(model.length, 3)}</dd>` +
+      (forward ? `<dt>chord sum (last entry)</dt><dd>${fmt(last, 3)}</dd>` : '') +
+      `<dt>segments</dt><dd>${model.segments} (degree ${model.degree})</dd>` +
+      `<dt>table entries</dt><dd>${e.u.length}</dd>` +
+      `<dt>error estimate</dt><dd>${model.errorEstimate.toExponential(1)}</dd>`;
+    const breaks = new Set(model.breaks.map((b) => b.toFixed(9)));
+    const limit = 400;
+    const rows = [];
+    const n = e.u.length;
+    const pick = n <= limit ? [...Array(n).keys()] : [...Array(limit / 2).keys(), -1, ...Array.from({ length: limit / 2 }, (_, k) => n - limit / 2 + k)];
+    for (const i of pick) {
+      if (i < 0) {
+        rows.push(`<tr><td colspan="4" style="text-align:center">… ${n - limit} more …</td></tr>`);
+        continue;
+      }
+      const u = e.u[i];
+      const s = e.s[i];
+      const third = forward
+        ? `<td class="${model.exact[i] - s > 1e-9 ? 'neg' : ''}">${small(model.exact[i] - s)}</td>`
+        : `<td>${fmt(model.length > 0 ? s / model.length : 0, 4)}</td>`;
+      rows.push(`<tr class="${breaks.has(u.toFixed(9)) ? 'joint' : ''}"><td>${i}</td><td>${fmt(u, 4)}</td><td>${fmt(s, 3)}</td>${third}</tr>`);
+    }
+    tableEl.innerHTML =
+      `<thead><tr><th>index</th><th>u</th><th>s</th><th>${forward ? 'exact − s' : 's / L'}</th></tr></thead>` +
+      `<tbody>${rows.join('')}</tbody>`;
+    about.textContent = forward
+      ? `Forward differences (Fig. 34): ${state.samples} equal steps of u, s summed from chord lengths, so every entry is a little short of the true length (column "exact − s", from table.distance(u)). Shaded rows are segment joints.`
+      : 'Adaptive Gauss-Legendre integration (Fig. 36): entries at the subdivision points, each s exact to the tolerance; steep parts of s(u) are where the curve moves fast. Shaded rows are segment joints.';
+  }
+  document.getElementById('live').textContent = ib ? `live C++ objects: ${ib.liveInstances()}` : '';
+}
+
+function renderLegend() {
+  const el = document.getElementById('legend');
+  el.innerHTML =
+    '<span class="group"><span class="group-title">Joints</span>' +
+    CONTINUITY.map((c) => `<span class="item" style="color:${c.color}"><span class="swatch ring"></span><span style="color:var(--muted)">${c.label}</span></span>`).join('') +
+    '</span><span class="group"><span class="group-title">Dots</span>' +
+    `<span class="item"><span class="swatch" style="background:${COLORS.dotU}"></span>equal steps of u</span>` +
+    `<span class="item"><span class="swatch" style="background:${COLORS.dotS}"></span>equal arc length</span></span>`;
+}
+
+// ---- wiring ------------------------------------------------------------------------
+
+let stage = null;
+let handles = null;
+let controls = [];
+let dirty = true;
+
+function changed({ structural = true, writeUrl = true } = {}) {
+  if (structural) dirty = true;
+  if (writeUrl) url.write(urlState());
+  scheduleRender();
+}
+
+let renderPending = false;
+function scheduleRender() {
+  if (renderPending) return;
+  renderPending = true;
+  requestAnimationFrame(renderNow);
+}
+
+function renderNow() {
+  renderPending = false;
+  if (!ib) return;
+  if (dirty) {
+    dirty = false;
+    build();
+    renderPanel();
+    plotCanvas?.drawNow();
+  }
+  stage.drawNow();
+  if (!document.body.dataset.ready) {
+    document.body.dataset.ready = 'true';
+    window.__curvesReady = true;
+  }
+}
+
+function updateControlVisibility() {
+  const f = state.f;
+  const vis = {
+    tension: f === 'cardinal',
+    alpha: f === 'catmullRom',
+    T: f === 'kochanekBartels',
+    C: f === 'kochanekBartels',
+    B: f === 'kochanekBartels',
+    degree: f === 'bspline',
+    clamped: f === 'bspline',
+    samples: state.method === 'forward',
+  };
+  for (const c of controls) {
+    if (c.key in vis) c.show(vis[c.key]);
+    if (c.key === 'clamped') c.enable(!state.closed);
+  }
+  document.getElementById('family-about').textContent = ABOUT[f] || '';
+  document.getElementById('family-hint').textContent =
+    f === 'hermite' ? 'Square handles set the tangents.' : f === 'bezier' ? 'Filled points lie on the curve.' : '';
+}
+
+function buildControls() {
+  const onChange = (key) => {
+    if (key === 'f' || key === 'closed' || key === 'method') updateControlVisibility();
+    if (key === 'f' && state.f === 'hermite') ensureTangents();
+    changed();
+  };
+  const num2 = (v) => Number(v).toFixed(2);
+  const fam = document.getElementById('family-controls');
+  const spacing = document.getElementById('spacing-controls');
+  const tab = document.getElementById('table-controls');
+  const make = (parent, c) => {
+    parent.append(c.el);
+    controls.push(c);
+    return c;
+  };
+  make(fam, select(state, 'f', { label: 'Family', options: FAMILIES, onChange }));
+  make(fam, slider(state, 'tension', { label: 'Tension', min: -1, max: 1, step: 0.05, format: num2, onChange }));
+  make(fam, slider(state, 'alpha', { label: 'Alpha (knot spacing)', min: 0, max: 1, step: 0.05, format: num2, onChange }));
+  make(fam, slider(state, 'T', { label: 'Tension T', min: -1, max: 1, step: 0.05, format: num2, onChange }));
+  make(fam, slider(state, 'C', { label: 'Continuity C', min: -1, max: 1, step: 0.05, format: num2, onChange }));
+  make(fam, slider(state, 'B', { label: 'Bias B', min: -1, max: 1, step: 0.05, format: num2, onChange }));
+  make(fam, slider(state, 'degree', { label: 'Degree', min: 1, max: 7, step: 1, onChange }));
+  const tg = document.createElement('div');
+  tg.className = 'toggles';
+  fam.append(tg);
+  make(tg, toggle(state, 'closed', { label: 'Closed', onChange }));
+  make(tg, toggle(state, 'clamped', { label: 'Clamped knots', onChange, title: 'Open uniform knots: the curve starts and ends at the end control points' }));
+
+  make(spacing, slider(state, 'n', { label: 'Dots n', min: 2, max: 60, step: 1, onChange }));
+  const tg2 = document.createElement('div');
+  tg2.className = 'toggles';
+  spacing.append(tg2);
+  make(tg2, toggle(state, 'du', { label: 'Equal steps of u', onChange: () => changed({ structural: false }) }));
+  make(tg2, toggle(state, 'ds', { label: 'Equal arc length', onChange: () => changed({ structural: false }) }));
+
+  make(tab, select(state, 'method', {
+    label: 'Method',
+    options: [
+      { value: 'adaptive', label: 'Adaptive integration (Gauss-Legendre)' },
+      { value: 'forward', label: 'Forward differences (equal steps of u)' },
+    ],
+    onChange,
+  }));
+  make(tab, slider(state, 'samples', { label: 'Samples (steps of u)', min: 1, max: 256, step: 1, onChange }));
+  updateControlVisibility();
+}
+
+function pointIndex(id) {
+  return { kind: id[0], i: Number(id.slice(1)) };
+}
+
+const clampWorld = (p) => [
+  ROUND(Math.min(WORLD[2], Math.max(WORLD[0], p[0]))),
+  ROUND(Math.min(WORLD[3], Math.max(WORLD[1], p[1]))),
+];
+
+function distToSegment(p, a, b) {
+  const dx = b[0] - a[0];
+  const dy = b[1] - a[1];
+  const l2 = dx * dx + dy * dy;
+  const t = l2 > 0 ? Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2)) : 0;
+  return Math.hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+}
+
+function addPoint(x, y) {
+  if (state.p.length >= MAX_POINTS) {
+    status.warn(`At most ${MAX_POINTS} points; delete one first.`);
+    return null;
+  }
+  const w = clampWorld(view.toWorld(x, y));
+  const pts = state.p;
+  const scr = pts.map((p) => view.toScreen(p));
+  // Near an edge of the control polygon: insert there; else at the nearer end.
+  let at = pts.length;
+  let best = 14;
+  const edges = pts.length - 1 + (state.closed && pts.length > 2 ? 1 : 0);
+  for (let i = 0; i < edges; i++) {
+    const d = distToSegment([x, y], scr[i], scr[(i + 1) % pts.length]);
+    if (d < best) {
+      best = d;
+      at = i + 1;
+    }
+  }
+  if (at === pts.length && pts.length > 1 && !state.closed) {
+    const d0 = Math.hypot(x - scr[0][0], y - scr[0][1]);
+    const d1 = Math.hypot(x - scr[pts.length - 1][0], y - scr[pts.length - 1][1]);
+    if (d0 < d1) at = 0;
+  }
+  const hadTangents = state.t.length === pts.length && pts.length > 0;
+  pts.splice(at, 0, w);
+  if (hadTangents) state.t.splice(at, 0, derivedTangent(pts, at, state.closed));
+  else if (state.f === 'hermite') ensureTangents();
+  changed();
+  return `p${at}`;
+}
+
+function movePoint(id, x, y) {
+  const { kind, i } = pointIndex(id);
+  if (kind === 'p' && i < state.p.length) {
+    state.p[i] = clampWorld(view.toWorld(x, y));
+  } else if (kind === 't' && i < state.t.length) {
+    const [wx, wy] = view.toWorld(x, y);
+    const p = state.p[i];
+    state.t[i] = [ROUND(3 * (wx - p[0])), ROUND(3 * (wy - p[1]))];
+  } else {
+    return;
+  }
+  changed();
+}
+
+function nudge(id, dx, dy) {
+  const { kind, i } = pointIndex(id);
+  const k = 1 / view.scale;
+  const step = (v, d) => (d === 0 ? v : ROUND(v + Math.sign(d) * Math.max(0.1, Math.abs(d) * k)));
+  if (kind === 'p' && i < state.p.length) {
+    const p = state.p[i];
+    state.p[i] = clampWorld([step(p[0], dx), step(p[1], dy)]);
+  } else if (kind === 't' && i < state.t.length) {
+    const t = state.t[i];
+    state.t[i] = [step(t[0], 3 * dx), step(t[1], 3 * dy)];
+  } else {
+    return;
+  }
+  changed();
+}
+
+function removePoint(id) {
+  const { kind, i } = pointIndex(id);
+  if (kind === 't') {
+    if (i < state.t.length) state.t[i] = derivedTangent(state.p, i, state.closed);
+  } else if (i < state.p.length) {
+    state.p.splice(i, 1);
+    if (state.t.length === state.p.length + 1) state.t.splice(i, 1);
+  } else {
+    return;
+  }
+  changed();
+}
+
+function reset() {
+  Object.assign(state, defaults(SCHEMA));
+  for (const c of controls) c.refresh();
+  updateControlVisibility();
+  handles?.select(null);
+  url.flush(urlState());
+  changed({ writeUrl: false });
+}
+
+async function main() {
+  renderLegend();
+  buildControls();
+  document.getElementById('reset').addEventListener('click', reset);
+  const canvas = document.getElementById('stage');
+  stage = setupCanvas(canvas, drawStage);
+  plotCanvas = setupCanvas(document.getElementById('plot'), drawPlot);
+  if (state.f === 'hermite') ensureTangents();
+  try {
+    ib = await load();
+  } catch (err) {
+    status.error(`Could not load the inbetween library: ${describeError(err)}`);
+    document.body.dataset.ready = 'error';
+    return;
+  }
+  handles = dragHandles(canvas, {
+    handles: handleList,
+    onAdd: addPoint,
+    onMove: movePoint,
+    onNudge: nudge,
+    onDelete: removePoint,
+    onSelect: () => scheduleRender(),
+    onHover: () => scheduleRender(),
+    onDragEnd: () => url.flush(urlState()),
+  });
+  window.__curves = {
+    get state() { return JSON.parse(JSON.stringify(state)); },
+    get model() { return model; },
+    liveInstances: () => ib.liveInstances(),
+    // CSS pixels inside the canvas of a world point, and CSS pixels per world unit.
+    toScreen: (p) => view.toScreen(p),
+    get scale() { return view.scale; },
+    flushUrl: () => url.flush(urlState()),
+    ib,
+  };
+  window.addEventListener('pagehide', () => {
+    url.flush(urlState());
+    disposeAll();
+  });
+  changed({ writeUrl: false });
+}
+
+main();

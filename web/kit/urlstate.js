@@ -1,0 +1,125 @@
+// kit/urlstate.js: page state in the URL's query string, shareable and reload-proof.
+//
+// A schema maps each key to a field: { def, parse(string) -> value | undefined,
+// format(value) -> string, equal?(a, b) }. readState(schema) never throws: a missing,
+// malformed or out-of-range value falls back to the field's default. writeState(state,
+// schema) replaces the current history entry with a URL holding only the non-default
+// values (so the defaults give a clean URL); it is debounced, flush() writes at once.
+
+const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
+const clone = (v) => (v === null || typeof v !== 'object' ? v : JSON.parse(JSON.stringify(v)));
+
+export const field = {
+  number(def, { min = -Infinity, max = Infinity, integer = false, digits = 4 } = {}) {
+    return {
+      def,
+      parse(s) {
+        if (!/^\s*[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?\s*$/i.test(s)) return undefined;
+        let v = Number(s);
+        if (!Number.isFinite(v)) return undefined;
+        if (integer && !Number.isInteger(v)) return undefined;
+        if (v < min || v > max) return undefined;
+        return v;
+      },
+      format: (v) => (integer ? String(v) : String(+v.toFixed(digits))),
+    };
+  },
+  boolean(def) {
+    return {
+      def,
+      parse: (s) => (s === '1' || s === 'true' ? true : s === '0' || s === 'false' ? false : undefined),
+      format: (v) => (v ? '1' : '0'),
+    };
+  },
+  choice(def, values) {
+    return { def, parse: (s) => (values.includes(s) ? s : undefined), format: String };
+  },
+  // Points as "x,y;x,y;...": every number finite and within [lo, hi], count in range.
+  points(def, { minCount = 0, maxCount = 200, lo = -1e6, hi = 1e6, digits = 2 } = {}) {
+    return {
+      def,
+      parse(s) {
+        if (s === '') return minCount === 0 ? [] : undefined;
+        const parts = s.split(';');
+        if (parts.length < minCount || parts.length > maxCount) return undefined;
+        const out = [];
+        for (const part of parts) {
+          const xy = part.split(',');
+          if (xy.length !== 2) return undefined;
+          const p = xy.map((t) => (/^\s*[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?\s*$/i.test(t) ? Number(t) : NaN));
+          if (!p.every((v) => Number.isFinite(v) && v >= lo && v <= hi)) return undefined;
+          out.push(p);
+        }
+        return out;
+      },
+      format: (pts) => pts.map((p) => p.map((v) => String(+v.toFixed(digits))).join(',')).join(';'),
+    };
+  },
+};
+
+export function defaults(schema) {
+  const out = {};
+  for (const [k, f] of Object.entries(schema)) out[k] = clone(f.def);
+  return out;
+}
+
+export function readState(schema, search = typeof location !== 'undefined' ? location.search : '') {
+  const out = defaults(schema);
+  let params;
+  try {
+    params = new URLSearchParams(search);
+  } catch {
+    return out;
+  }
+  for (const [k, f] of Object.entries(schema)) {
+    if (!params.has(k)) continue;
+    try {
+      const v = f.parse(params.get(k));
+      if (v !== undefined) out[k] = v;
+    } catch {
+      /* garbage: keep the default */
+    }
+  }
+  return out;
+}
+
+export function stateToSearch(state, schema) {
+  const params = new URLSearchParams();
+  for (const [k, f] of Object.entries(schema)) {
+    const v = state[k];
+    if (v === undefined) continue;
+    if ((f.equal || same)(v, f.def)) continue;
+    params.set(k, f.format(v));
+  }
+  const s = params.toString().replace(/%2C/g, ',').replace(/%3B/g, ';');
+  return s ? `?${s}` : '';
+}
+
+export function urlWriter(schema, delay = 200) {
+  let timer = null;
+  let latest = null;
+  const write = () => {
+    timer = null;
+    if (!latest) return;
+    const search = stateToSearch(latest, schema);
+    latest = null;
+    if (search !== location.search) {
+      try {
+        history.replaceState(history.state, '', location.pathname + search + location.hash);
+      } catch {
+        /* too many history updates: the next write catches up */
+      }
+    }
+  };
+  return {
+    write(state) {
+      latest = state;
+      if (timer === null) timer = setTimeout(write, delay);
+    },
+    flush(state) {
+      if (state) latest = state;
+      if (timer !== null) clearTimeout(timer);
+      write();
+    },
+  };
+}
