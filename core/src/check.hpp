@@ -15,11 +15,20 @@
 namespace inbetween {
 namespace detail {
 
+// Numbers print as JS would show them (NaN, Infinity), so messages read the same in both.
+template <class T>
+void put(std::ostream& os, const T& v) { os << v; }
+inline void put(std::ostream& os, double v) {
+    if (std::isnan(v)) os << "NaN";
+    else if (std::isinf(v)) os << (v > 0 ? "Infinity" : "-Infinity");
+    else os << v;
+}
+
 template <class... Parts>
 [[noreturn]] void fail(const Parts&... parts) {
     std::ostringstream os;
     os.precision(17);
-    (os << ... << parts);
+    (put(os, parts), ...);
     throw InvalidArgument(os.str());
 }
 

@@ -179,7 +179,8 @@ void Curve::derivatives(const double* us, std::size_t n, int order, double* out)
     const double lo = uMin(), hi = uMax(), slack = 1e-12 * (hi - lo);
     // Validate first (a NaN fails both comparisons), so the loops below can assume range.
     for (std::size_t i = 0; i < n; ++i)
-        if (!(us[i] >= lo - slack && us[i] <= hi + slack)) checkParameter(us[i], "us[i]");  // throws
+        if (!(us[i] >= lo - slack && us[i] <= hi + slack))
+            checkParameter(us[i], ("us[" + std::to_string(i) + "]").c_str());  // throws
     const bool unit = lo == 0.0 && hi == static_cast<double>(segs) &&
                       std::all_of(breaks_.begin(), breaks_.end(), [](double b) { return b == std::floor(b); });
     if (unit && order == 0 && degree_ == 3) {

@@ -1,0 +1,135 @@
+// wasm/bindings/arclength.cpp: Embind glue for inbetween/arclength.hpp.
+//
+// Curve lengths are Curve members on the JS side (curve.length(), curve.measure()); the
+// table is its own owned object, holding its own copy of the curve.
+#include "common.hpp"
+
+#include "inbetween/arclength.hpp"
+
+namespace inbetween::wasm {
+namespace {
+
+using JsCurve = Owned<Curve>;
+using JsTable = Owned<ArcLengthTable>;
+
+IntegrationOptions integration(double tolerance) {
+    IntegrationOptions o;
+    o.tolerance = tolerance;
+    return o;
+}
+
+// { length, errorEstimate, panels }
+val measure(const JsCurve& c, double u1, double u2, double tolerance) {
+    return guard([&] {
+        const LengthResult r = arcLength(c.value, u1, u2, integration(tolerance));
+        val out = val::object();
+        out.set("length", r.length);
+        out.set("errorEstimate", r.errorEstimate);
+        out.set("panels", r.panels);
+        return out;
+    });
+}
+
+double curveLength(const JsCurve& c, double u1, double u2, double tolerance) {
+    return guard([&] { return arcLength(c.value, u1, u2, integration(tolerance)).length; });
+}
+
+// method: 0 adaptive, 1 forward differencing (the JS layer maps the names).
+JsTable makeTable(const JsCurve& c, int method, int samples, double tolerance) {
+    return guard([&] {
+        ArcLengthTableOptions o;
+        o.method = method == 1 ? TableMethod::ForwardDifference : TableMethod::Adaptive;
+        o.samples = samples;
+        o.tolerance = tolerance;
+        return JsTable(ArcLengthTable(c.value, o));
+    });
+}
+
+int dim(const JsTable& t) { return t.value.curve().dim(); }
+double length(const JsTable& t) { return t.value.length(); }
+double tolerance(const JsTable& t) { return t.value.tolerance(); }
+double errorEstimate(const JsTable& t) { return t.value.errorEstimate(); }
+int method(const JsTable& t) {
+    return t.value.method() == TableMethod::ForwardDifference ? 1 : 0;
+}
+
+double distance(const JsTable& t, double u) {
+    return guard([&] { return t.value.distance(u); });
+}
+double interpolate(const JsTable& t, double u) {
+    return guard([&] { return t.value.interpolate(u); });
+}
+double parameter(const JsTable& t, double s) {
+    return guard([&] { return t.value.parameter(s); });
+}
+double parameterAtFraction(const JsTable& t, double f) {
+    return guard([&] { return t.value.parameterAtFraction(f); });
+}
+
+// The batch path, as Curve.points: one copy in, one copy out.
+val parameters(const JsTable& t, val ss, val out) {
+    return guard([&] {
+        Scratch& s = scratch();
+        const std::size_t n = lengthOf(ss);
+        if (s.out.size() < n) s.out.resize(n);
+        copyIn(ss, s.in);
+        t.value.parameters(s.in.data(), n, s.out.data());
+        return copyOut(s.out.data(), n, out);
+    });
+}
+
+val pointAt(const JsTable& t, double s) {
+    return guard([&] { return toArray(t.value.pointAt(s), t.value.curve().dim()); });
+}
+val pointAtFraction(const JsTable& t, double f) {
+    return guard([&] { return toArray(t.value.pointAtFraction(f), t.value.curve().dim()); });
+}
+val spacedParameters(const JsTable& t, int n) {
+    return guard([&] { return copyOut(t.value.spacedParameters(n)); });
+}
+val spacedPoints(const JsTable& t, int n) {
+    return guard([&] { return copyOut(t.value.spacedPoints(n), t.value.curve().dim()); });
+}
+
+// { u: Float64Array, s: Float64Array }
+val entries(const JsTable& t) {
+    const auto& e = t.value.entries();
+    std::vector<double> u(e.size()), s(e.size());
+    for (std::size_t i = 0; i < e.size(); ++i) {
+        u[i] = e[i].u;
+        s[i] = e[i].s;
+    }
+    val out = val::object();
+    out.set("u", copyOut(u));
+    out.set("s", copyOut(s));
+    return out;
+}
+
+}  // namespace
+}  // namespace inbetween::wasm
+
+EMSCRIPTEN_BINDINGS(inbetween_arclength) {
+    using namespace emscripten;
+    using namespace inbetween::wasm;
+
+    class_<JsTable>("ArcLengthTable")
+        .function("dim", &dim)
+        .function("length", &length)
+        .function("tolerance", &tolerance)
+        .function("errorEstimate", &errorEstimate)
+        .function("method", &method)
+        .function("distance", &distance)
+        .function("interpolate", &interpolate)
+        .function("parameter", &parameter)
+        .function("parameters", &parameters)
+        .function("parameterAtFraction", &parameterAtFraction)
+        .function("pointAt", &pointAt)
+        .function("pointAtFraction", &pointAtFraction)
+        .function("spacedParameters", &spacedParameters)
+        .function("spacedPoints", &spacedPoints)
+        .function("entries", &entries);
+
+    function("arcLengthTable", &makeTable);
+    function("curveLength", &curveLength);
+    function("measure", &measure);
+}

@@ -1,0 +1,214 @@
+// wasm/bindings/curves.cpp: Embind glue for inbetween/curves.hpp.
+//
+// The JS layer (wasm/js/curves.js) has already checked types and shapes and hands over flat
+// Float64Arrays plus dim; the core checks the values. Factories return an Owned<Curve> that
+// the JS wrapper disposes.
+#include "common.hpp"
+
+#include "inbetween/curves.hpp"
+
+namespace inbetween::wasm {
+namespace {
+
+using JsCurve = Owned<Curve>;
+
+PointList pointList(const val& flat, int dim) {
+    const std::vector<double> v = toVector(flat);
+    // dim is 2 or 3 (checked in JS); the PointList constructor checks it again.
+    const std::size_t count = dim > 0 ? v.size() / static_cast<std::size_t>(dim) : 0;
+    return PointList(v.data(), count, dim);
+}
+
+// ---- factories -----------------------------------------------------------------------------
+
+JsCurve makeHermite(val points, val tangents, int dim, bool closed) {
+    return guard([&] {
+        HermiteOptions o;
+        o.closed = closed;
+        return JsCurve(hermite(pointList(points, dim), pointList(tangents, dim), o));
+    });
+}
+
+JsCurve makeCardinal(val points, int dim, double tension, bool closed) {
+    return guard([&] {
+        CardinalOptions o;
+        o.tension = tension;
+        o.closed = closed;
+        return JsCurve(cardinal(pointList(points, dim), o));
+    });
+}
+
+JsCurve makeCatmullRom(val points, int dim, double alpha, bool closed) {
+    return guard([&] {
+        CatmullRomOptions o;
+        o.alpha = alpha;
+        o.closed = closed;
+        return JsCurve(catmullRom(pointList(points, dim), o));
+    });
+}
+
+JsCurve makeKochanekBartels(val points, int dim, double tension, double continuity,
+                            double bias, bool closed) {
+    return guard([&] {
+        KochanekBartelsOptions o;
+        o.tension = tension;
+        o.continuity = continuity;
+        o.bias = bias;
+        o.closed = closed;
+        return JsCurve(kochanekBartels(pointList(points, dim), o));
+    });
+}
+
+JsCurve makeNaturalCubic(val points, int dim, bool closed) {
+    return guard([&] {
+        NaturalCubicOptions o;
+        o.closed = closed;
+        return JsCurve(naturalCubic(pointList(points, dim), o));
+    });
+}
+
+JsCurve makeBezier(val points, int dim, bool closed) {
+    return guard([&] {
+        BezierOptions o;
+        o.closed = closed;
+        return JsCurve(bezier(pointList(points, dim), o));
+    });
+}
+
+// knots: an empty Float64Array means "generate" (see BSplineOptions).
+JsCurve makeBSpline(val points, int dim, int degree, val knots, bool clamped, bool closed) {
+    return guard([&] {
+        BSplineOptions o;
+        o.degree = degree;
+        o.knots = toVector(knots);
+        o.clamped = clamped;
+        o.closed = closed;
+        return JsCurve(bspline(pointList(points, dim), o));
+    });
+}
+
+double basis(val knots, int degree, int i, double t) {
+    return guard([&] { return bsplineBasis(toVector(knots), degree, i, t); });
+}
+
+val knotsFor(int count, int degree, bool clamped) {
+    return guard([&] { return copyOut(uniformKnots(count, degree, clamped)); });
+}
+
+// ---- Curve members -------------------------------------------------------------------------
+
+int dim(const JsCurve& c) { return c.value.dim(); }
+int degree(const JsCurve& c) { return c.value.degree(); }
+int segments(const JsCurve& c) { return c.value.segments(); }
+bool closed(const JsCurve& c) { return c.value.closed(); }
+double uMin(const JsCurve& c) { return c.value.uMin(); }
+double uMax(const JsCurve& c) { return c.value.uMax(); }
+double sizeScale(const JsCurve& c) { return c.value.sizeScale(); }
+val breakpoints(const JsCurve& c) { return copyOut(c.value.breakpoints()); }
+
+val point(const JsCurve& c, double u) {
+    return guard([&] { return toArray(c.value.point(u), c.value.dim()); });
+}
+
+val derivative(const JsCurve& c, double u, int order) {
+    return guard([&] { return toArray(c.value.derivative(u, order), c.value.dim()); });
+}
+
+double curvature(const JsCurve& c, double u) {
+    return guard([&] { return c.value.curvature(u); });
+}
+
+// The fast path: one copy in, one loop in C++, one copy out (into `out` when given).
+val points(const JsCurve& c, val us, val out) {
+    return guard([&] {
+        Scratch& s = scratch();
+        const std::size_t n = lengthOf(us);
+        const std::size_t m = n * static_cast<std::size_t>(c.value.dim());
+        if (s.out.size() < m) s.out.resize(m);
+        copyIn(us, s.in);  // after the resize: the view must see the current memory
+        c.value.points(s.in.data(), n, s.out.data());
+        return copyOut(s.out.data(), m, out);
+    });
+}
+
+val derivatives(const JsCurve& c, val us, int order, val out) {
+    return guard([&] {
+        Scratch& s = scratch();
+        const std::size_t n = lengthOf(us);
+        const std::size_t m = n * static_cast<std::size_t>(c.value.dim());
+        if (s.out.size() < m) s.out.resize(m);
+        copyIn(us, s.in);
+        c.value.derivatives(s.in.data(), n, order, s.out.data());
+        return copyOut(s.out.data(), m, out);
+    });
+}
+
+val bezierControlPoints(const JsCurve& c, int segment) {
+    return guard([&] { return copyOut(c.value.bezierControlPoints(segment), c.value.dim()); });
+}
+
+val powerCoefficients(const JsCurve& c, int segment) {
+    return guard([&] { return copyOut(c.value.powerCoefficients(segment), c.value.dim()); });
+}
+
+int segmentAt(const JsCurve& c, double u) {
+    return guard([&] { return c.value.segmentAt(u); });
+}
+
+double localParameter(const JsCurve& c, double u, int segment) {
+    return guard([&] { return c.value.localParameter(u, segment); });
+}
+
+// [{ u, continuity: 'none' | 'C0' | 'G1' | 'C1' | 'C2' }]
+val continuity(const JsCurve& c, double relTolerance) {
+    return guard([&] {
+        val list = val::array();
+        int i = 0;
+        for (const KnotContinuity& k : c.value.continuity(relTolerance)) {
+            val entry = val::object();
+            entry.set("u", k.u);
+            entry.set("continuity", std::string(toString(k.continuity)));
+            list.set(i++, entry);
+        }
+        return list;
+    });
+}
+
+}  // namespace
+}  // namespace inbetween::wasm
+
+EMSCRIPTEN_BINDINGS(inbetween_curves) {
+    using namespace emscripten;
+    using namespace inbetween::wasm;
+
+    class_<JsCurve>("Curve")
+        .function("dim", &dim)
+        .function("degree", &degree)
+        .function("segments", &segments)
+        .function("closed", &closed)
+        .function("uMin", &uMin)
+        .function("uMax", &uMax)
+        .function("sizeScale", &sizeScale)
+        .function("breakpoints", &breakpoints)
+        .function("point", &point)
+        .function("points", &points)
+        .function("derivative", &derivative)
+        .function("derivatives", &derivatives)
+        .function("curvature", &curvature)
+        .function("bezierControlPoints", &bezierControlPoints)
+        .function("powerCoefficients", &powerCoefficients)
+        .function("segmentAt", &segmentAt)
+        .function("localParameter", &localParameter)
+        .function("continuity", &continuity);
+
+    function("hermite", &makeHermite);
+    function("cardinal", &makeCardinal);
+    function("catmullRom", &makeCatmullRom);
+    function("kochanekBartels", &makeKochanekBartels);
+    function("naturalCubic", &makeNaturalCubic);
+    function("bezier", &makeBezier);
+    function("bspline", &makeBSpline);
+    function("bsplineBasis", &basis);
+    function("uniformKnots", &knotsFor);
+    function("liveInstances", optional_override([] { return liveCount; }));
+}

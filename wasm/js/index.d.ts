@@ -1,0 +1,30 @@
+// The npm package `inbetween`: computer-animation interpolation in WebAssembly.
+//
+//   import { load } from 'inbetween';
+//   const ib = await load();
+//   using curve = ib.catmullRom([[0, 0], [1, 2], [3, 1]]);
+//   const xy = curve.points(us);
+import type { CurvesApi } from './curves.js';
+
+export type * from './points.js';
+export type * from './curves.js';
+export type * from './arclength.js';
+export { Curve } from './curves.js';
+export { ArcLengthTable } from './arclength.js';
+
+/** Options for `load()`; only the first call's options take effect. */
+export interface LoadOptions {
+  /** Receives the module's standard output (the library itself prints nothing). */
+  print?: (text: string) => void;
+  /** Receives the module's standard error. */
+  printErr?: (text: string) => void;
+}
+
+/** The API object `load()` resolves to. Names mirror the C++ ones. */
+export interface Inbetween extends CurvesApi {
+  /** C++ objects (curves, tables) not yet freed; tests use it to find leaks. */
+  liveInstances(): number;
+}
+
+/** Instantiates the WASM module once (later calls return the same API object). */
+export function load(options?: LoadOptions): Promise<Inbetween>;

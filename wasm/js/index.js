@@ -1,0 +1,68 @@
+// The npm package `inbetween`: `const ib = await load()` instantiates the WASM module once
+// and returns the API object (one module per topic: curves.js, arclength.js).
+import { curvesApi } from './curves.js';
+
+export { Curve } from './curves.js';
+export { ArcLengthTable } from './arclength.js';
+
+let ready;  // the one instantiation, shared by every load() call
+
+export async function load(options = {}) {
+  ready ??= instantiate(options).catch((e) => {
+    ready = undefined;  // a failed load may be retried
+    throw e;
+  });
+  return ready;
+}
+
+async function instantiate(options) {
+  const { print, printErr } = options ?? {};
+  // dist/inbetween.mjs is the Emscripten ES module with the WASM inlined (SINGLE_FILE), so the
+  // same file loads in Node and in browsers with no fetch or file path to configure.
+  let createInbetween;
+  try {
+    ({ default: createInbetween } = await import('../../dist/inbetween.mjs'));
+  } catch (e) {
+    throw new Error(`inbetween: cannot load dist/inbetween.mjs (build it with \`npm run build\`): ${e.message}`, { cause: e });
+  }
+  const m = await createInbetween({
+    ...(print && { print }),
+    ...(printErr && { printErr }),
+  });
+  restoreStackOnThrow(m);
+  return Object.freeze({
+    ...curvesApi(m),
+    liveInstances: () => m.liveInstances(),
+  });
+}
+
+// A C++ error reaches JS as an exception thrown from inside WASM (common.hpp); the WASM frames
+// it unwinds never pop their share of the C stack (emcc 3.1.6 with -fwasm-exceptions: 32-48
+// bytes per error, so the 5 MB stack overflows after ~160k caught errors and the module then
+// fails). Every call from JS starts at the same stack pointer, so a failed call puts it back.
+// Wrapping the bound functions once keeps the JS layer's call sites plain.
+const BOUND_FUNCTIONS = ['hermite', 'cardinal', 'catmullRom', 'kochanekBartels', 'naturalCubic',
+  'bezier', 'bspline', 'bsplineBasis', 'uniformKnots', 'arcLengthTable', 'curveLength', 'measure'];
+const BOUND_CLASSES = ['Curve', 'ArcLengthTable'];
+
+function restoreStackOnThrow(m) {
+  const top = m.stackSave();
+  const wrap = (f) => function (...args) {
+    try {
+      return f.apply(this, args);
+    } catch (e) {
+      m.stackRestore(top);
+      throw e;
+    }
+  };
+  for (const name of BOUND_FUNCTIONS) {
+    if (typeof m[name] !== 'function') throw new Error(`inbetween: binding '${name}' is missing`);
+    m[name] = wrap(m[name]);
+  }
+  for (const cls of BOUND_CLASSES) {
+    const proto = m[cls]?.prototype;
+    if (!proto) throw new Error(`inbetween: bound class '${cls}' is missing`);
+    for (const name of Object.getOwnPropertyNames(proto))
+      if (name !== 'constructor' && typeof proto[name] === 'function') proto[name] = wrap(proto[name]);
+  }
+}

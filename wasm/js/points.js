@@ -1,0 +1,136 @@
+// Argument checking and conversion for every topic module: points to flat Float64Arrays,
+// numbers, options. Wrong types throw TypeError, bad values RangeError; messages name the
+// function and the argument ("catmullRom: points[3] has 3 coordinates, expected 2").
+// Inputs are read, never modified. Rules that depend on the maths (how many points a family
+// needs, u inside the domain) are checked once, by the core.
+
+function describe(v) {
+  if (v === null) return 'null';
+  if (Array.isArray(v)) return 'an array';
+  if (ArrayBuffer.isView(v)) return `a ${v.constructor.name}`;
+  return typeof v === 'object' ? 'an object' : `${typeof v} ${JSON.stringify(String(v))}`;
+}
+
+const isNumberArray = (v) => ArrayBuffer.isView(v) && !(v instanceof DataView);
+
+/** A finite number, else TypeError (not a number) / RangeError (NaN, Infinity). */
+export function finite(fn, name, v) {
+  if (typeof v !== 'number') throw new TypeError(`${fn}: ${name} must be a number (got ${describe(v)})`);
+  if (!Number.isFinite(v)) throw new RangeError(`${fn}: ${name} must be finite (got ${v})`);
+  return v;
+}
+
+/** An integer (optionally >= min). */
+export function integer(fn, name, v, min = -Infinity) {
+  finite(fn, name, v);
+  if (!Number.isInteger(v)) throw new RangeError(`${fn}: ${name} must be an integer (got ${v})`);
+  if (v < min) throw new RangeError(`${fn}: ${name} must be >= ${min} (got ${v})`);
+  if (Math.abs(v) > 0x7fffffff) throw new RangeError(`${fn}: ${name} is too large (got ${v})`);
+  return v;
+}
+
+export function boolean(fn, name, v) {
+  if (typeof v !== 'boolean') throw new TypeError(`${fn}: ${name} must be a boolean (got ${describe(v)})`);
+  return v;
+}
+
+/**
+ * Options merged over defaults. Unknown keys throw a TypeError: a misspelt option
+ * ({ tenson: 0.5 }) would otherwise be silently ignored.
+ */
+export function options(fn, opts, defaults) {
+  if (opts === undefined) return { ...defaults };
+  if (opts === null || typeof opts !== 'object' || Array.isArray(opts))
+    throw new TypeError(`${fn}: options must be an object (got ${describe(opts)})`);
+  for (const key of Object.keys(opts))
+    if (!(key in defaults))
+      throw new TypeError(`${fn}: unknown option '${key}' (known: ${Object.keys(defaults).join(', ')})`);
+  const out = { ...defaults };
+  for (const key of Object.keys(opts)) if (opts[key] !== undefined) out[key] = opts[key];
+  return out;
+}
+
+/**
+ * Numbers (parameters, knots, distances) as a Float64Array. A Float64Array is passed through
+ * untouched (the bindings copy it into the heap; its values are checked by the core). Arrays
+ * and other typed arrays are copied; array entries must be numbers.
+ */
+export function numbers(fn, name, values) {
+  if (values instanceof Float64Array) return values;
+  if (isNumberArray(values)) return Float64Array.from(values);
+  if (!Array.isArray(values))
+    throw new TypeError(`${fn}: ${name} must be an array of numbers or a Float64Array (got ${describe(values)})`);
+  const out = new Float64Array(values.length);
+  for (let i = 0; i < values.length; i++) {
+    const v = values[i];
+    if (typeof v !== 'number') throw new TypeError(`${fn}: ${name}[${i}] must be a number (got ${describe(v)})`);
+    out[i] = v;
+  }
+  return out;
+}
+
+/** An optional output Float64Array holding at least `n` numbers; undefined passes through. */
+export function output(fn, out, n) {
+  if (out === undefined) return undefined;
+  if (!(out instanceof Float64Array))
+    throw new TypeError(`${fn}: out must be a Float64Array (got ${describe(out)})`);
+  if (out.length < n) throw new RangeError(`${fn}: out holds ${out.length} numbers, needs ${n}`);
+  return out;
+}
+
+function checkDim(fn, dim) {
+  if (typeof dim !== 'number') throw new TypeError(`${fn}: options.dim must be 2 or 3 (got ${describe(dim)})`);
+  if (dim !== 2 && dim !== 3) throw new RangeError(`${fn}: options.dim must be 2 or 3 (got ${dim})`);
+  return dim;
+}
+
+/**
+ * Points as { flat: Float64Array (x0 y0 [z0] x1 ...), dim, count }. Accepts an array of
+ * [x, y] / [x, y, z] (all the same length; `dim`, when given, must agree) or a flat
+ * Float64Array / number[] with `dim`. Every coordinate must be a finite number.
+ */
+export function toPoints(fn, name, points, dim) {
+  if (dim !== undefined) checkDim(fn, dim);
+  const flatInput = isNumberArray(points) ||
+    (Array.isArray(points) && points.length > 0 && typeof points[0] === 'number');
+  if (flatInput) {
+    if (dim === undefined)
+      throw new TypeError(`${fn}: ${name} is a flat array of numbers: pass options.dim (2 or 3)`);
+    const flat = numbers(fn, name, points);
+    if (flat.length % dim !== 0)
+      throw new RangeError(`${fn}: ${name} has ${flat.length} numbers, not a multiple of dim = ${dim}`);
+    for (let i = 0; i < flat.length; i++)
+      if (!Number.isFinite(flat[i]))
+        throw new RangeError(`${fn}: ${name}[${i}] (point ${Math.floor(i / dim)}) must be finite (got ${flat[i]})`);
+    return { flat, dim, count: flat.length / dim };
+  }
+  if (!Array.isArray(points))
+    throw new TypeError(`${fn}: ${name} must be an array of [x, y] / [x, y, z] points or a Float64Array (got ${describe(points)})`);
+  const n = points.length;
+  if (n === 0) return { flat: new Float64Array(0), dim: dim ?? 2, count: 0 };  // the core says how many it needs
+  const d = dim ?? points[0]?.length;
+  const out = new Float64Array(n * (d === 2 || d === 3 ? d : 0));
+  for (let i = 0; i < n; i++) {
+    const p = points[i];
+    if (!Array.isArray(p) && !isNumberArray(p))
+      throw new TypeError(`${fn}: ${name}[${i}] must be an [x, y] or [x, y, z] array (got ${describe(p)})`);
+    if (i === 0 && dim === undefined && p.length !== 2 && p.length !== 3)
+      throw new RangeError(`${fn}: ${name}[0] has ${p.length} coordinates, expected 2 or 3`);
+    if (p.length !== d)
+      throw new RangeError(`${fn}: ${name}[${i}] has ${p.length} coordinates, expected ${d}`);
+    for (let k = 0; k < d; k++) {
+      const v = p[k];
+      if (typeof v !== 'number') throw new TypeError(`${fn}: ${name}[${i}][${k}] must be a number (got ${describe(v)})`);
+      if (!Number.isFinite(v)) throw new RangeError(`${fn}: ${name}[${i}][${k}] must be finite (got ${v})`);
+      out[i * d + k] = v;
+    }
+  }
+  return { flat: out, dim: d, count: n };
+}
+
+/** Interleaved numbers back to an array of points (small results: segment()). */
+export function toPointArrays(flat, dim) {
+  const out = [];
+  for (let i = 0; i < flat.length; i += dim) out.push(Array.from(flat.subarray(i, i + dim)));
+  return out;
+}
