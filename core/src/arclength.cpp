@@ -214,7 +214,7 @@ std::vector<Piece> piecesOf(const Curve& c, const Speed& sp, double u1, double u
         double a = (lo - br[s]) / h;
         const double end = hi == br[s + 1] ? 1.0 : (hi - br[s]) / h;
         for (double cut : speedExtrema(sp, s, a, end)) {
-            // [tests fix] A cut within 1e-9 (local t) of a piece end (seen: round-off
+            // A cut within 1e-9 (local t) of a piece end (seen: round-off
             // "extrema" of a degenerate segment whose coefficients are ~1e-24) made pieces
             // of zero width in u: repeated table entries at uMax and 0/0 = NaN in distance().
             if (!(cut - a > 1e-9 && end - cut > 1e-9)) continue;
@@ -343,6 +343,29 @@ void horner2(const double* q, double y, double& value, double& slope) {
     slope = d;
 }
 
+// The same degree-10 polynomial by Estrin's scheme: a dependency chain of 5 steps instead
+// of Horner's 10, for the per-query evaluations of parameter(s).
+inline double estrin(const double* c, double z) {
+    const double z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+    const double q0 = (c[0] + c[1] * z) + (c[2] + c[3] * z) * z2;
+    const double q1 = (c[4] + c[5] * z) + (c[6] + c[7] * z) * z2;
+    const double q2 = (c[8] + c[9] * z) + c[10] * z2;
+    return (q0 + q1 * z4) + q2 * z8;
+}
+
+// Monomial coefficients of a Chebyshev series on [-1, 1] (T_m+1 = 2 z T_m - T_m-1).
+void chebyshevToMonomial(const double* c, double* out) {
+    double T[kQ][kQ] = {};
+    T[0][0] = 1.0;
+    T[1][1] = 1.0;
+    for (int m = 1; m + 1 < kQ; ++m)
+        for (int k = 0; k < kQ; ++k) T[m + 1][k] = (k > 0 ? 2.0 * T[m][k - 1] : 0.0) - T[m - 1][k];
+    for (int k = 0; k < kQ; ++k) {
+        out[k] = 0.0;
+        for (int m = 0; m < kQ; ++m) out[k] += c[m] * T[m][k];
+    }
+}
+
 }  // namespace
 
 ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& options)
@@ -371,7 +394,7 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
         halves.push_back({s, mid, b});
         adaptiveEntries.push_back({toU(s, mid), cumulative + left});
         adaptiveEntries.push_back({toU(s, b), cumulative + left + right});
-        // [tests fix] same rounding as the entry just stored: `cumulative += left + right`
+        // Same rounding as the entry just stored: `cumulative += left + right`
         // rounds differently and could make the next entry's s 1 ulp smaller (non-monotone).
         cumulative = adaptiveEntries.back().s;
     };
@@ -421,8 +444,41 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
         const int s = k < nodeSegment_.size() ? nodeSegment_[k] : nodeSegment_.back();
         nodeSpeed_[k] = speed.perU(s, (nodeU_[k] - br[s]) / (br[s + 1] - br[s]));
     }
+    // Inverse polynomials u(s) per node interval: Chebyshev interpolation at 11 points of
+    // the solutions found by Newton, kept where it reproduces the length polynomial to a
+    // quarter of the tolerance between those points (it fails next to a stop, where u(s)
+    // has a square-root shape; those intervals start Newton from a Hermite guess instead).
+    const std::size_t intervals = nodeU_.size() - 1;
+    nodeInverse_.assign(intervals * kQ, 0.0);
+    nodeHasInverse_.assign(intervals, 0);
+    const double pi = 3.14159265358979323846;
+    for (std::size_t k = 0; k < intervals; ++k) {
+        const double ds = nodeS_[k + 1] - nodeS_[k];
+        if (!(ds > 0.0)) continue;
+        double ys[kQ], zs[kQ];
+        for (int j = 0; j < kQ; ++j) {
+            zs[j] = std::cos(pi * (j + 0.5) / kQ);
+            const double target = ds * 0.5 * (zs[j] + 1.0);
+            ys[j] = solveInNode(static_cast<int>(k), target, zs[j], 1e-4 * absTol_);  // data: tight
+        }
+        double cheb[kQ];
+        for (int m = 0; m < kQ; ++m) {
+            double sum = 0.0;
+            for (int j = 0; j < kQ; ++j) sum += ys[j] * std::cos(m * pi * (j + 0.5) / kQ);
+            cheb[m] = (m == 0 ? 1.0 : 2.0) * sum / kQ;
+        }
+        double* c = &nodeInverse_[k * kQ];
+        chebyshevToMonomial(cheb, c);
+        bool ok = true;
+        const double* q = &nodePoly_[k * kQ];
+        for (double z : {-0.999, -0.95, -0.8, -0.6, -0.35, -0.1, 0.1, 0.35, 0.6, 0.8, 0.95, 0.999}) {
+            const double y = std::min(std::max(estrin(c, z), -1.0), 1.0);
+            if (!(std::fabs(estrin(q, y) - ds * 0.5 * (z + 1.0)) <= 0.25 * absTol_)) { ok = false; break; }
+        }
+        nodeHasInverse_[k] = ok;
+    }
     // Buckets of equal length for an O(1) start of the search in parameter(s).
-    const std::size_t buckets = 2 * (nodeU_.size() - 1);
+    const std::size_t buckets = 8 * (nodeU_.size() - 1);  // the walk below is then ~0 steps
     bucketScale_ = total_ > 0.0 ? buckets / total_ : 0.0;
     bucketStart_.resize(buckets + 1);
     std::size_t k = 0;
@@ -481,6 +537,26 @@ double ArcLengthTable::distance(double u) const {
     return exactFromNode(nodeBelowU(u), u);
 }
 
+// Safeguarded Newton on F(y) = length(u_k, u(y)) - target inside node interval k, from the
+// first guess y: the bracket [lo, hi] shrinks at every evaluation and a step that would
+// leave it becomes a bisection. Stops at |F| <= stop.
+double ArcLengthTable::solveInNode(int k, double target, double y, double stop) const {
+    const double* q = &nodePoly_[static_cast<std::size_t>(k) * kQ];
+    double lo = -1.0, hi = 1.0;
+    for (int iter = 0; iter < 100; ++iter) {
+        double F, slope;
+        horner2(q, y, F, slope);
+        F -= target;
+        if (std::fabs(F) <= stop) break;
+        if (F < 0.0) lo = y; else hi = y;
+        double next = slope > 0.0 ? y - F / slope : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (next == y) break;
+        y = next;
+    }
+    return y;
+}
+
 double ArcLengthTable::parameter(double s) const {
     if (!std::isfinite(s)) fail("ArcLengthTable: s must be finite (got ", s, ")");
     const double slack = 1e-12 * std::max(total_, curve_.sizeScale());
@@ -496,36 +572,28 @@ double ArcLengthTable::parameter(double s) const {
     while (k > 0 && nodeS_[k] > s) --k;
     const double s0 = nodeS_[k], ds = nodeS_[k + 1] - s0;
     if (!(ds > 0.0)) return nodeU_[k];
-    const double target = s - s0;
-    const double* q = &nodePoly_[static_cast<std::size_t>(k) * kQ];
-
-    // First guess (in y on [-1, 1]): cubic Hermite interpolation of the inverse with
-    // du/ds = 1/speed at the nodes; EQ 39's linear interpolation when a speed vanishes.
+    const double target = s - s0, du = nodeU_[k + 1] - nodeU_[k];
     const double x = target / ds;
-    double y = 2.0 * x - 1.0;
-    const double v0 = nodeSpeed_[k], v1 = nodeSpeed_[k + 1], du = nodeU_[k + 1] - nodeU_[k];
-    if (v0 > 0.0 && v1 > 0.0) {
-        const double m0 = ds / (v0 * du), m1 = ds / (v1 * du);  // dx_u/dx_s at the ends
-        const double x2 = x * x, x3 = x2 * x;
-        const double h = (x3 - 2 * x2 + x) * m0 + (-2 * x3 + 3 * x2) + (x3 - x2) * m1;
-        if (h > 0.0 && h < 1.0) y = 2.0 * h - 1.0;
+    double y;
+    if (nodeHasInverse_[k]) {
+        // The interval's inverse polynomial, checked at build time to within a quarter of
+        // the tolerance: Newton below then usually stops at its first test.
+        y = std::min(std::max(estrin(&nodeInverse_[static_cast<std::size_t>(k) * kQ], 2.0 * x - 1.0), -1.0), 1.0);
+        if (std::fabs(estrin(&nodePoly_[static_cast<std::size_t>(k) * kQ], y) - target) <= 0.5 * absTol_)
+            return nodeU_[k] + 0.5 * (y + 1.0) * du;
+    } else {
+        // Cubic Hermite interpolation of the inverse with du/ds = 1/speed at the nodes; EQ
+        // 39's linear interpolation when a speed vanishes.
+        y = 2.0 * x - 1.0;
+        const double v0 = nodeSpeed_[k], v1 = nodeSpeed_[k + 1];
+        if (v0 > 0.0 && v1 > 0.0) {
+            const double m0 = ds / (v0 * du), m1 = ds / (v1 * du);  // dx_u/dx_s at the ends
+            const double x2 = x * x, x3 = x2 * x;
+            const double h = (x3 - 2 * x2 + x) * m0 + (-2 * x3 + 3 * x2) + (x3 - x2) * m1;
+            if (h > 0.0 && h < 1.0) y = 2.0 * h - 1.0;
+        }
     }
-
-    // Safeguarded Newton on F(y) = length(u_k, u(y)) - target, with the bracket [lo, hi]
-    // shrinking at every evaluation and a bisection whenever a step would leave it.
-    const double stop = 0.5 * absTol_;
-    double lo = -1.0, hi = 1.0;
-    for (int iter = 0; iter < 100; ++iter) {
-        double F, slope;
-        horner2(q, y, F, slope);
-        F -= target;
-        if (std::fabs(F) <= stop) break;
-        if (F < 0.0) lo = y; else hi = y;
-        double next = slope > 0.0 ? y - F / slope : 0.5 * (lo + hi);
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        if (next == y) break;
-        y = next;
-    }
+    y = solveInNode(k, target, y, 0.5 * absTol_);
     return nodeU_[k] + 0.5 * (y + 1.0) * du;
 }
 

@@ -90,6 +90,7 @@ public:
 private:
     int nodeBelowU(double u) const;
     double exactFromNode(int node, double u) const;
+    double solveInNode(int node, double target, double y, double stop) const;
 
     Curve curve_;
     TableMethod method_;
@@ -105,6 +106,10 @@ private:
     // Per node interval: the exact length from its start as a degree-10 polynomial in
     // y in [-1, 1] (11 coefficients each; see arclength.cpp).
     std::vector<double> nodePoly_;
+    // Per node interval: u(s) from Chebyshev interpolation, as monomial coefficients in
+    // [-1, 1] (11 each), where it was verified; see arclength.cpp.
+    std::vector<double> nodeInverse_;
+    std::vector<char> nodeHasInverse_;
     // Equal-length buckets: the node interval where a search for s in bucket b starts.
     std::vector<int> bucketStart_;
     double bucketScale_ = 0.0;
