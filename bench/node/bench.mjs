@@ -1,0 +1,398 @@
+// inbetween Node benchmark: the WASM package (imported as a user does) against bezier-js and
+// three.js, merged with the native results into one table (bench/README.md).
+//
+//   node bench/node/bench.mjs [--native FILE.jsonl] [--json OUT.json] [--quick]
+//
+// FILE.jsonl is the output of build/inbetween_bench --out FILE.jsonl (same data sets).
+import { readFileSync, writeFileSync, mkdirSync } from 'node:fs';
+import { dirname } from 'node:path';
+import os from 'node:os';
+import { performance } from 'node:perf_hooks';
+
+import { load } from 'inbetween';
+import { Bezier } from 'bezier-js';
+import { CubicBezierCurve, Vector2, REVISION } from 'three';
+
+import {
+  EVAL_POINTS, LENGTH_CURVES, QUERIES, QUERY_SEED, EVAL_CONTROL, PARAM_CUBIC,
+  isNearCusp, lengthSet, mulberry32, referenceLength, referenceDistance,
+} from './data.mjs';
+
+// ---- arguments ---------------------------------------------------------------------------
+const args = process.argv.slice(2);
+const opt = (name) => {
+  const i = args.indexOf(name);
+  return i >= 0 ? args[i + 1] : undefined;
+};
+const quick = args.includes('--quick');
+const nativeFile = opt('--native');
+const jsonOut = opt('--json');
+const BUDGET = quick ? 1.0 : 4.0; // seconds per measurement, at most
+
+const startLoad = os.loadavg()[0]; // timings on a busy machine are not worth much
+let sink = 0; // results feed this so that no work can be optimised away
+
+// Repeat until two consecutive runs (after `minRuns`) agree within `tol`, then take `extra`
+// more; report the median and the best of the settled runs. cold = the first run.
+function settle(run, { budget = BUDGET, tol = 0.03, minRuns = 5, extra = 5, maxRuns = 300 } = {}) {
+  const times = [];
+  const start = performance.now();
+  let settledAt = -1;
+  for (;;) {
+    const t0 = performance.now();
+    run();
+    times.push((performance.now() - t0) / 1e3);
+    const n = times.length;
+    if (settledAt < 0 && n >= minRuns) {
+      const a = times[n - 1], b = times[n - 2];
+      if (Math.abs(a - b) <= tol * Math.min(a, b)) settledAt = n - 2;
+    }
+    if (settledAt >= 0 && n - settledAt >= 2 + extra) break;
+    if (n >= maxRuns || ((performance.now() - start) / 1e3 > budget && n >= 3)) break;
+  }
+  const from = settledAt >= 0 ? settledAt : Math.max(0, times.length - 5);
+  const s = times.slice(from).sort((x, y) => x - y);
+  return {
+    cold: times[0], settled: s[Math.floor(s.length / 2)], best: s[0],
+    runs: times.length, isSettled: settledAt >= 0,
+  };
+}
+const per = (t, unit) => ({
+  cold: t.cold / unit, settled: t.settled / unit, best: t.best / unit,
+  runs: t.runs, isSettled: t.isSettled,
+});
+function stats(values) {
+  const v = Float64Array.from(values).sort();
+  return v.length ? { max: v[v.length - 1], median: v[v.length >> 1] } : { max: NaN, median: NaN };
+}
+
+// ---- native results ----------------------------------------------------------------------
+const native = {};
+if (nativeFile) {
+  for (const line of readFileSync(nativeFile, 'utf8').split('\n')) {
+    if (!line.trim()) continue;
+    const rec = JSON.parse(line);
+    native[rec.bench] = rec;
+  }
+}
+
+const results = { eval: {}, length: {}, parameter: {}, notes: [] };
+let ib = null;
+{
+  // Emscripten prints its own abort text on a failed instantiation: keep it out of the table.
+  const warn = console.warn, error = console.error;
+  console.warn = console.error = () => {};
+  try {
+    ib = await load();
+  } catch (e) {
+    results.notes.push(`the WASM package failed to load, its rows are missing: ${String(e.message ?? e).slice(0, 200)}`);
+  } finally {
+    console.warn = warn;
+    console.error = error;
+  }
+}
+
+// ---- 1. batch evaluation of 1M points ----------------------------------------------------
+{
+  const segs = (EVAL_CONTROL.length - 1) / 3;
+  const us = new Float64Array(EVAL_POINTS);
+  for (let i = 0; i < EVAL_POINTS; i++) us[i] = (segs * i) / (EVAL_POINTS - 1);
+  let last;
+  if (ib) {
+    const curve = ib.bezier(EVAL_CONTROL);
+    if (curve.segments !== segs) throw new Error(`bezier: expected ${segs} segments, got ${curve.segments}`);
+    const tw = settle(() => {
+      last = curve.points(us);
+      let s = 0;
+      for (let k = 0; k < last.length; k += 4096) s += last[k];
+      sink += s;
+    });
+    let checksum = 0;
+    for (let k = 0; k < last.length; k++) checksum += last[k];
+    results.eval.wasm = { ...per(tw, EVAL_POINTS * 1e-9), checksum };
+    // The same 1M points in 100 calls of 10k: small outputs, so what remains is the
+    // evaluation plus the per-call binding cost (no 16 MB allocation per call).
+    const chunks = [];
+    for (let k = 0; k < EVAL_POINTS; k += 10_000) chunks.push(us.subarray(k, k + 10_000));
+    const tc = settle(() => {
+      for (const c of chunks) sink += curve.points(c)[0];
+    });
+    results.eval.wasmChunked = per(tc, EVAL_POINTS * 1e-9);
+    curve.dispose();
+  }
+
+  // Context for the WASM row: what copying the 16 MB result out of the heap costs by itself
+  // (a fresh Float64Array: allocation, page faults, copy).
+  {
+    const src = new Float64Array(2 * EVAL_POINTS).fill(1);
+    const tc = settle(() => {
+      const c = src.slice();
+      sink += c[EVAL_POINTS];
+    });
+    results.eval.copyOut = per(tc, EVAL_POINTS * 1e-9);
+  }
+
+  const beziers = [];
+  for (let i = 0; i < segs; i++) {
+    const p = EVAL_CONTROL.slice(3 * i, 3 * i + 4).flat();
+    beziers.push(new Bezier(...p));
+  }
+  const out = new Float64Array(2 * EVAL_POINTS);
+  const tb = settle(() => {
+    for (let i = 0; i < EVAL_POINTS; i++) {
+      const u = us[i];
+      const k = Math.min(Math.floor(u), segs - 1);
+      const p = beziers[k].get(u - k);
+      out[2 * i] = p.x;
+      out[2 * i + 1] = p.y;
+    }
+    sink += out[2 * (EVAL_POINTS >> 1)];
+  });
+  results.eval.bezierjs = { ...per(tb, EVAL_POINTS * 1e-9), maxDiff: maxDiff(out, last) };
+
+  const threeSegs = [];
+  for (let i = 0; i < segs; i++) {
+    const v = EVAL_CONTROL.slice(3 * i, 3 * i + 4).map(([x, y]) => new Vector2(x, y));
+    threeSegs.push(new CubicBezierCurve(...v));
+  }
+  const target = new Vector2();
+  out.fill(0);
+  const tt = settle(() => {
+    for (let i = 0; i < EVAL_POINTS; i++) {
+      const u = us[i];
+      const k = Math.min(Math.floor(u), segs - 1);
+      threeSegs[k].getPoint(u - k, target);
+      out[2 * i] = target.x;
+      out[2 * i + 1] = target.y;
+    }
+    sink += out[2 * (EVAL_POINTS >> 1)];
+  });
+  results.eval.three = { ...per(tt, EVAL_POINTS * 1e-9), maxDiff: maxDiff(out, last) };
+}
+
+function maxDiff(a, b) {
+  if (!b) return NaN;
+  let m = 0;
+  for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i] - b[i]));
+  return m;
+}
+
+// ---- 2. arc length of 1000 cubics --------------------------------------------------------
+{
+  const set = lengthSet();
+  const ref = set.map((c) => referenceLength(c));
+  const refSum = ref.reduce((a, b) => a + b, 0);
+  let refSelf = 0;
+  set.forEach((c, i) => {
+    refSelf = Math.max(refSelf, Math.abs(referenceLength(c, 4) - ref[i]) / ref[i]);
+  });
+  results.length.reference = { refSum, refSelfCheck: refSelf };
+  if (native.length && Math.abs(native.length.refSum - refSum) > 1e-12 * refSum) {
+    results.notes.push(`native and JS data sets differ: reference sums ${native.length.refSum} vs ${refSum}`);
+  }
+  const errors = (got) => {
+    const all = [], cusp = [], mid = [], off = [];
+    got.forEach((g, i) => {
+      const e = Math.abs(g - ref[i]) / ref[i];
+      all.push(e);
+      if (isNearCusp(i)) {
+        cusp.push(e);
+        (Math.floor(i / 10) % 2 === 1 ? off : mid).push(e);
+      }
+    });
+    const a = stats(all), c = stats(cusp);
+    return { errMax: a.max, errMedian: a.median, cuspErrMax: c.max, cuspErrMedian: c.median,
+      cuspMidErrMax: stats(mid).max, cuspOffErrMax: stats(off).max };
+  };
+
+  if (ib) {
+    const curves = set.map((c) => ib.bezier(c));
+    const got = new Float64Array(set.length);
+    const tw = settle(() => {
+      for (let i = 0; i < curves.length; i++) got[i] = curves[i].length();
+      sink += got[0];
+    });
+    results.length.wasm = { ...per(tw, LENGTH_CURVES * 1e-6), ...errors(got) };
+    for (const c of curves) c.dispose();
+  }
+
+  const beziers = set.map((c) => new Bezier(...c.flat()));
+  const gotB = new Float64Array(set.length);
+  const tb = settle(() => {
+    for (let i = 0; i < beziers.length; i++) gotB[i] = beziers[i].length();
+    sink += gotB[0];
+  });
+  results.length.bezierjs = { ...per(tb, LENGTH_CURVES * 1e-6), ...errors(gotB) };
+}
+
+// ---- 3. 1M parameter(s) queries ----------------------------------------------------------
+{
+  const sref = referenceDistance(PARAM_CUBIC, 4096);
+  const Lref = referenceLength(PARAM_CUBIC);
+  const queryErrors = (us, ss) => {
+    const e = new Float64Array(us.length);
+    for (let i = 0; i < us.length; i++) e[i] = Math.abs(sref(us[i]) - ss[i]);
+    const s = stats(e);
+    return { errMax: s.max, errMedian: s.median };
+  };
+
+  // s uniform in [0, L]: L is the table's length (the reference length if WASM is missing).
+  let table, curve, buildUs, L = Lref;
+  if (ib) {
+    curve = ib.bezier(PARAM_CUBIC);
+    const b0 = performance.now();
+    table = curve.arcLength();
+    buildUs = (performance.now() - b0) * 1e3;
+    L = table.length;
+  }
+  results.parameter.reference = { length: Lref, selfCheck: Math.abs(sref(1) - Lref) };
+  const r = mulberry32(QUERY_SEED);
+  const ss = new Float64Array(QUERIES);
+  for (let i = 0; i < QUERIES; i++) ss[i] = r() * L;
+  if (ib) {
+    let us;
+    const tw = settle(() => {
+      us = table.parameters(ss);
+      sink += us[0];
+    });
+    const chunks = [];
+    for (let k = 0; k < QUERIES; k += 10_000) chunks.push(ss.subarray(k, k + 10_000));
+    const tc = settle(() => {
+      for (const c of chunks) sink += table.parameters(c)[0];
+    });
+    results.parameter.wasmChunked = per(tc, QUERIES * 1e-9);
+    results.parameter.wasm = {
+      ...per(tw, QUERIES * 1e-9), ...queryErrors(us, ss), length: L, refLength: Lref,
+      tableBuildUs: buildUs, refSelfCheck: Math.abs(sref(1) - Lref),
+    };
+
+    // One-off calls through the binding, on a 100k subset, for comparison.
+    const SUB = 100_000;
+    const usOne = new Float64Array(SUB);
+    const to = settle(() => {
+      for (let i = 0; i < SUB; i++) usOne[i] = table.parameter(ss[i]);
+      sink += usOne[0];
+    }, { budget: BUDGET / 2 });
+    results.parameter.wasmOneOff = { ...per(to, SUB * 1e-9), ...queryErrors(usOne, ss.subarray(0, SUB)) };
+    table.dispose();
+    curve.dispose();
+  }
+
+  const c3 = new CubicBezierCurve(...PARAM_CUBIC.map(([x, y]) => new Vector2(x, y)));
+  const L3 = c3.getLength(); // chord sum over arcLengthDivisions = 200, cached
+  const us3 = new Float64Array(QUERIES);
+  const tt = settle(() => {
+    for (let i = 0; i < QUERIES; i++) {
+      // three returns NaN for a distance beyond its own (chord-sum) length: clamp, as a
+      // caller must.
+      const s = ss[i];
+      us3[i] = c3.getUtoTmapping(0, s < L3 ? s : L3);
+    }
+    sink += us3[0];
+  });
+  results.parameter.three = {
+    ...per(tt, QUERIES * 1e-9), ...queryErrors(us3, ss), length: L3,
+    divisions: c3.arcLengthDivisions,
+  };
+}
+
+// ---- the table ---------------------------------------------------------------------------
+const fmt = (v, d = 3) => (v === undefined || Number.isNaN(v) ? '-' : v.toPrecision(d));
+const fmtE = (v) => (v === undefined || Number.isNaN(v) ? '-' : v.toExponential(1));
+const ratio = (a, b) => (a && b ? `${(a / b).toFixed(2)}x` : '-');
+const pad = (s, n) => String(s).padEnd(n);
+const padL = (s, n) => String(s).padStart(n);
+const lines = [];
+const say = (s = '') => lines.push(s);
+
+function row(name, r, base, baseName, extra = []) {
+  if (!r) return say(`  ${pad(name, 34)} (not run)`);
+  const cols = [
+    pad(name, 34), padL(fmt(r.cold), 9), padL(fmt(r.settled), 9), padL(fmt(r.best), 9),
+    padL(r.isSettled ? r.runs : `${r.runs}!`, 5), padL(base ? ratio(r.best, base.best) : '', 8),
+    pad(base ? ` ${baseName}` : '', 8), ...extra,
+  ];
+  say(`  ${cols.join(' ')}`);
+}
+const head = (unit, extra = '') =>
+  say(`  ${pad('', 34)} ${padL('cold', 9)} ${padL('settled', 9)} ${padL('best', 9)} ${padL('runs', 5)} ${padL('ratio', 8)} ${pad(' (vs)', 8)}${extra}   [${unit}]`);
+
+const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
+say(`inbetween bench  ${new Date().toISOString().slice(0, 16).replace('T', ' ')} UTC  node ${process.version}  ` +
+  `${os.cpus().length} cores (${cpu})  load avg ${os.loadavg()[0].toFixed(2)} (start ${startLoad.toFixed(2)})  ` +
+  `three r${REVISION}  bezier-js 6.1.4${quick ? '  QUICK' : ''}`);
+if (Math.max(startLoad, os.loadavg()[0]) > os.cpus().length)
+  say(`WARNING: load average above ${os.cpus().length} (other processes are running): timings are noisy, rerun on a quiet machine`);
+say('times: cold = first run; settled = median of runs after two consecutive runs agreed within 3%; ' +
+  'best = fastest settled run; runs! = never settled (median of the last 5)');
+say('ratio = this row\'s best time / the (vs) row\'s: < 1 means this row is faster. Ratios and targets use the best settled run,');
+say('the estimate least disturbed by other load on the machine (a disturbed run is only ever slower); median beside it.');
+say();
+const E = results.eval, nE = native.eval;
+say(`1. Batch evaluation: ${EVAL_POINTS.toLocaleString('en')} points on a 4-segment 2D cubic Bezier (same curve, same u)`);
+head('ns/point');
+row('native Curve::points', nE);
+row('wasm curve.points(us)', E.wasm, nE, 'native');
+row('  (wasm, as 100 calls of 10k points)', E.wasmChunked, nE, 'native', [' small outputs: no 16 MB allocation per call']);
+row('  (JS 16 MB Float64Array.slice())', E.copyOut, E.wasm, 'wasm', [' the copy-out alone, for context']);
+row('bezier-js Bezier.get(t) per point', E.bezierjs, E.wasm, 'wasm', [` max |diff| ${fmtE(E.bezierjs.maxDiff)}`]);
+row('three CubicBezierCurve.getPoint', E.three, E.wasm, 'wasm', [` max |diff| ${fmtE(E.three.maxDiff)}`]);
+if (E.wasm && nE) say(`   output checksums: wasm ${E.wasm.checksum.toPrecision(15)}, native ${nE.checksum.toPrecision(15)}` +
+  ` (${Math.abs(E.wasm.checksum - nE.checksum) <= 1e-9 * Math.abs(nE.checksum) ? 'agree' : 'DIFFER'}); max |diff| = largest coordinate difference from the wasm output`);
+say();
+const Lr = results.length, nL = native.length;
+say(`2. Arc length of ${LENGTH_CURVES} cubics (100 near-cusp: P2 moved 1e-8..1e-2 off an exact cusp, the near-cusp at t = 1/2 in 50, at random t in 50), tolerance 1e-10`);
+say(`   reference: graded composite 20-point Gauss-Legendre split at the speed extrema; self-check ${fmtE(Lr.reference.refSelfCheck)}` +
+  (nL ? `, native/JS data sets ${Math.abs(nL.refSum - Lr.reference.refSum) <= 1e-12 * Lr.reference.refSum ? 'identical' : 'DIFFER'}` : ''));
+const errCols = (r) => r ? [` rel err max ${fmtE(r.errMax)} med ${fmtE(r.errMedian)} | near-cusp max ${fmtE(r.cuspErrMax)} med ${fmtE(r.cuspErrMedian)} (max at t=1/2 ${fmtE(r.cuspMidErrMax)}, elsewhere ${fmtE(r.cuspOffErrMax)})`] : [];
+head('us/curve');
+row('native arcLength (length())', nL, undefined, '', errCols(nL));
+row('wasm curve.length()', Lr.wasm, nL, 'native', errCols(Lr.wasm));
+row('bezier-js length()', Lr.bezierjs, Lr.wasm, 'wasm', errCols(Lr.bezierjs));
+say();
+const P = results.parameter, nP = native.parameter;
+say(`3. ${QUERIES.toLocaleString('en')} parameter(s) queries, s uniform in [0, L], on one cubic segment; error = |s_ref(u) - s| in curve units (L = ${fmt(P.reference.length, 6)})`);
+const pCols = (r) => r ? [` abs err max ${fmtE(r.errMax)} med ${fmtE(r.errMedian)}`] : [];
+head('ns/query');
+row('native table.parameters (batch)', nP, undefined, '', pCols(nP));
+row('wasm table.parameters(ss) (batch)', P.wasm, nP, 'native', pCols(P.wasm));
+row('  (wasm, as 100 calls of 10k)', P.wasmChunked, nP, 'native');
+row('wasm table.parameter(s) (100k, 1 by 1)', P.wasmOneOff, P.wasm, 'batch', pCols(P.wasmOneOff));
+row('three getUtoTmapping(0, s) (200 div)', P.three, P.wasm, 'wasm', pCols(P.three));
+say(`   table build: wasm ${fmt(P.wasm?.tableBuildUs)} us${nP ? `, native ${fmt(nP.tableBuildUs)} us (${nP.entries} entries)` : ''}; ` +
+  `three chord-sum length ${fmt(P.three.length, 10)} vs reference ${fmt(P.reference.length, 10)}`);
+say();
+
+// ---- targets -----------------------------------------------------------------------------
+const targets = [];
+// pass(): a missing measurement (a row that did not run) is a MISS, never a PASS.
+const target = (name, goal, value, pass) => targets.push({ name, goal, value: value || 'not measured', pass: !!pass });
+const have = (...rs) => rs.every((r) => r && Number.isFinite(r.best));
+target('1a WASM batch eval vs native', '<= 1.5x native',
+  have(E.wasm, nE) && `${ratio(E.wasm.best, nE.best)} native`, have(E.wasm, nE) && E.wasm.best <= 1.5 * nE.best);
+target('1b WASM batch eval vs bezier-js get()', '>= 10x faster',
+  have(E.wasm, E.bezierjs) && `${(E.bezierjs.best / E.wasm.best).toFixed(1)}x faster`,
+  have(E.wasm, E.bezierjs) && E.bezierjs.best >= 10 * E.wasm.best);
+target('2a length() time vs bezier-js length()', 'no slower',
+  have(Lr.wasm, Lr.bezierjs) && `${(Lr.wasm.best / Lr.bezierjs.best).toFixed(2)}x the time`,
+  have(Lr.wasm, Lr.bezierjs) && Lr.wasm.best <= Lr.bezierjs.best);
+target('2b length() error on near-cusp', '<= 1e-10 rel',
+  have(Lr.wasm) && `max ${fmtE(Lr.wasm.cuspErrMax)} (native ${fmtE(nL?.cuspErrMax)})`,
+  have(Lr.wasm) && Lr.wasm.cuspErrMax <= 1e-10);
+target('3a parameters() vs three getUtoTmapping', '>= 5x faster/query',
+  have(P.wasm, P.three) && `${(P.three.best / P.wasm.best).toFixed(2)}x faster`,
+  have(P.wasm, P.three) && P.three.best >= 5 * P.wasm.best);
+target('3b parameters() error vs three', '>= 1000x smaller',
+  have(P.wasm, P.three) && `max ${fmtE(P.three.errMax / P.wasm.errMax)}x, median ${fmtE(P.three.errMedian / P.wasm.errMedian)}x smaller`,
+  have(P.wasm, P.three) && P.three.errMax >= 1000 * P.wasm.errMax);
+say('Targets');
+for (const t of targets) say(`  ${t.pass ? 'PASS' : 'MISS'}  ${pad(t.name, 42)} ${pad(t.goal, 20)} ${t.value}`);
+for (const n of results.notes) say(`note: ${n}`);
+if (sink === 42.4242) say('');
+
+console.log(lines.join('\n'));
+if (jsonOut) {
+  mkdirSync(dirname(jsonOut), { recursive: true });
+  writeFileSync(jsonOut, JSON.stringify({ date: new Date().toISOString(), node: process.version,
+    cores: os.cpus().length, cpu, native, results, targets, table: lines }, null, 2));
+}

@@ -1,0 +1,201 @@
+// Data sets and the independent reference for the Node bench. This file mirrors
+// bench/native/bench.cpp operation by operation, so both benches see bit-identical curves
+// (the PRNG is integer-exact; the transforms use only + - * / and sqrt, which IEEE 754
+// rounds the same way everywhere). bench.mjs checks the sums against the native run.
+
+export const EVAL_POINTS = 1_000_000;
+export const LENGTH_CURVES = 1000;
+export const QUERIES = 1_000_000;
+const LENGTH_SEED = 12345;
+export const QUERY_SEED = 777;
+
+export function mulberry32(seed) {
+  let a = seed >>> 0;
+  return function next() {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1) >>> 0;
+    t = ((t + Math.imul(t ^ (t >>> 7), t | 61)) >>> 0) ^ t;
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+// Task 1: 4-segment piecewise cubic Bezier, 13 control points.
+export const EVAL_CONTROL = [
+  [0, 0], [1, 2], [3, 3], [4, 1], [5, -1], [7, -1], [8, 1],
+  [9, 3], [11, 2], [12, 0], [13, -2], [15, -1], [16, 1],
+];
+// Task 3: one cubic segment with a large speed variation (no cusp).
+export const PARAM_CUBIC = [[0, 0], [2, 20], [40, 25], [50, 0]];
+
+export const isNearCusp = (i) => i % 10 === 9;
+
+// Polar form of a cubic Bezier: de Casteljau with t1, t2, t3 at the three levels.
+const lerp = (p, q, t) => [p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t];
+function blossom(c, t1, t2, t3) {
+  const a0 = lerp(c[0], c[1], t1), a1 = lerp(c[1], c[2], t1), a2 = lerp(c[2], c[3], t1);
+  const b0 = lerp(a0, a1, t2), b1 = lerp(a1, a2, t2);
+  return lerp(b0, b1, t3);
+}
+
+// Task 2: 1000 cubics ([[x,y] x 4]); every 10th is near-cusp (see bench.cpp).
+export function lengthSet() {
+  const r = mulberry32(LENGTH_SEED);
+  const out = [];
+  for (let i = 0; i < LENGTH_CURVES; i++) {
+    if (!isNearCusp(i)) {
+      const c = [];
+      for (let k = 0; k < 4; k++) {
+        const x = 100 * r();
+        const y = 100 * r();
+        c.push([x, y]);
+      }
+      out.push(c);
+    } else {
+      const delta = Math.pow(10, -2 - 6 * r());
+      let dx = 2 * r() - 1, dy = 2 * r() - 1;
+      const dh = Math.sqrt(dx * dx + dy * dy);
+      dx /= dh; dy /= dh;
+      const scale = 10 + 90 * r();
+      let cs = 2 * r() - 1, sn = 2 * r() - 1;
+      const rh = Math.sqrt(cs * cs + sn * sn);
+      cs /= rh; sn /= rh;
+      const tx = 100 * r(), ty = 100 * r();
+      let base = [[0, 0], [1, 1], [delta * dx, 1 + delta * dy], [1, 0]];
+      // Every other one: the piece over [a, b] (a in [0, 0.4], b in [0.6, 1]), so that the
+      // near-cusp sits at a random t instead of t = 1/2.
+      if (Math.floor(i / 10) % 2 === 1) {
+        const a = 0.4 * r(), b = 0.6 + 0.4 * r();
+        base = [blossom(base, a, a, a), blossom(base, a, a, b), blossom(base, a, b, b), blossom(base, b, b, b)];
+      }
+      out.push(base.map(([x, y]) => [scale * (cs * x - sn * y) + tx, scale * (sn * x + cs * y) + ty]));
+    }
+  }
+  return out;
+}
+
+// ---- independent reference arc length ----------------------------------------------------
+
+export function gaussLegendre(n) {
+  const x = new Float64Array(n), w = new Float64Array(n);
+  for (let i = 0; i < n; i++) {
+    let z = Math.cos((Math.PI * (i + 0.75)) / (n + 0.5)), pp = 1;
+    for (let it = 0; it < 100; it++) {
+      let p1 = 1, p2 = 0;
+      for (let j = 1; j <= n; j++) {
+        const p3 = p2;
+        p2 = p1;
+        p1 = ((2 * j - 1) * z * p2 - (j - 1) * p3) / j;
+      }
+      pp = (n * (z * p1 - p2)) / (z * z - 1);
+      const z1 = z;
+      z = z1 - p1 / pp;
+      if (Math.abs(z - z1) < 1e-16) break;
+    }
+    x[i] = z;
+    w[i] = 2 / ((1 - z * z) * pp * pp);
+  }
+  return { x, w };
+}
+const GL20 = gaussLegendre(20);
+const GL12 = gaussLegendre(12);
+
+class Speed {
+  constructor(c) {
+    this.d0x = c[1][0] - c[0][0]; this.d0y = c[1][1] - c[0][1];
+    this.d1x = c[2][0] - c[1][0]; this.d1y = c[2][1] - c[1][1];
+    this.d2x = c[3][0] - c[2][0]; this.d2y = c[3][1] - c[2][1];
+  }
+  at(t) {
+    const m = 1 - t, a = 3 * m * m, b = 6 * m * t, c = 3 * t * t;
+    const x = a * this.d0x + b * this.d1x + c * this.d2x;
+    const y = a * this.d0y + b * this.d1y + c * this.d2y;
+    return Math.sqrt(x * x + y * y);
+  }
+  g(t) {
+    const m = 1 - t, a = 3 * m * m, b = 6 * m * t, c = 3 * t * t;
+    const x = a * this.d0x + b * this.d1x + c * this.d2x;
+    const y = a * this.d0y + b * this.d1y + c * this.d2y;
+    const ex = 6 * (m * (this.d1x - this.d0x) + t * (this.d2x - this.d1x));
+    const ey = 6 * (m * (this.d1y - this.d0y) + t * (this.d2y - this.d1y));
+    return x * ex + y * ey;
+  }
+}
+
+function glPanel(f, a, b, g) {
+  const h = 0.5 * (b - a), m = 0.5 * (a + b);
+  let s = 0;
+  for (let i = 0; i < g.x.length; i++) s += g.w[i] * f.at(m + h * g.x[i]);
+  return s * h;
+}
+
+class Neumaier {
+  s = 0; c = 0;
+  add(v) {
+    const t = this.s + v;
+    if (Math.abs(this.s) >= Math.abs(v)) this.c += this.s - t + v;
+    else this.c += v - t + this.s;
+    this.s = t;
+  }
+  value() { return this.s + this.c; }
+}
+
+// Length over [0, 1]: split at the speed's extrema (roots of P'.P''), panels graded
+// geometrically towards both ends of each piece (50 halvings), `sub` parts per panel,
+// 20-point Gauss-Legendre on each. Same algorithm as referenceLength in bench.cpp.
+export function referenceLength(c, sub = 2) {
+  const f = new Speed(c);
+  const br = [0];
+  const samples = 256;
+  let ta = 0, ga = f.g(0);
+  for (let k = 1; k <= samples; k++) {
+    const tb = k / samples, gb = f.g(tb);
+    if ((ga < 0 && gb > 0) || (ga > 0 && gb < 0)) {
+      let lo = ta, hi = tb, glo = ga;
+      for (let it = 0; it < 80; it++) {
+        const mid = 0.5 * (lo + hi), gm = f.g(mid);
+        if (gm < 0 === glo < 0) { lo = mid; glo = gm; } else hi = mid;
+      }
+      const root = 0.5 * (lo + hi);
+      if (root > br[br.length - 1] && root < 1) br.push(root);
+    }
+    ta = tb; ga = gb;
+  }
+  br.push(1);
+  const sum = new Neumaier();
+  const addPanel = (a, b) => {
+    const w = (b - a) / sub;
+    for (let j = 0; j < sub; j++) sum.add(glPanel(f, a + j * w, j + 1 === sub ? b : a + (j + 1) * w, GL20));
+  };
+  for (let k = 0; k + 1 < br.length; k++) {
+    const a = br[k], b = br[k + 1], m = 0.5 * (a + b);
+    let hiL = m, hiR = m;
+    for (let l = 1; l <= 50; l++) {
+      const loL = a + (m - a) * 2 ** -l;
+      addPanel(loL, hiL); hiL = loL;
+      const loR = b - (b - m) * 2 ** -l;
+      addPanel(hiR, loR); hiR = loR;
+    }
+    addPanel(a, hiL);
+    addPanel(hiR, b);
+  }
+  return sum.value();
+}
+
+// s(t) from 0 for a smooth cubic: cumulative lengths at K equal panels plus one short
+// 12-point panel. Returns a function t -> s.
+export function referenceDistance(c, K = 4096) {
+  const f = new Speed(c);
+  const cum = new Float64Array(K + 1);
+  const s = new Neumaier();
+  for (let k = 0; k < K; k++) {
+    s.add(glPanel(f, k / K, (k + 1) / K, GL20));
+    cum[k + 1] = s.value();
+  }
+  return (t) => {
+    let k = Math.floor(t * K);
+    if (k >= K) k = K - 1;
+    if (k < 0) k = 0;
+    return cum[k] + glPanel(f, k / K, t, GL12);
+  };
+}

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# npm run bench: builds the native benchmark (Release, build/) and the WASM package, runs the
+# native bench and the Node bench, and prints one table (bench/README.md).
+#   bash scripts/bench.sh [--quick]     --quick: shorter timing budgets (a smoke run)
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+QUICK=()
+for a in "$@"; do
+  case "$a" in
+    --quick) QUICK=(--quick) ;;
+    *) echo "usage: bash scripts/bench.sh [--quick]" >&2; exit 2 ;;
+  esac
+done
+
+# The bench wants an optimised, uninstrumented build. build/ is shared with other scripts:
+# use it when it is (or can become) a plain Release build; otherwise (another build type,
+# sanitizers, or a configure that fails, e.g. on the test suite) a private build-bench/
+# with the tests off.
+BUILD=build
+if [ -f build/CMakeCache.txt ]; then
+  if ! grep -q '^CMAKE_BUILD_TYPE:STRING=Release$' build/CMakeCache.txt ||
+     grep -q '^INBETWEEN_SANITIZE:BOOL=ON$' build/CMakeCache.txt; then
+    BUILD=build-bench
+  fi
+fi
+configure() {
+  if [ "$1" = build ]; then
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DINBETWEEN_BUILD_BENCH=ON
+  else
+    cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=Release -DINBETWEEN_BUILD_BENCH=ON -DINBETWEEN_BUILD_TESTS=OFF
+  fi
+}
+mkdir -p build
+if [ "$BUILD" = build ] && ! configure build >build/.bench-configure.log 2>&1; then
+  echo "bench: configuring build/ failed (see build/.bench-configure.log); using build-bench/" >&2
+  BUILD=build-bench
+fi
+[ "$BUILD" = build ] || configure "$BUILD" >/dev/null
+echo "== native build ($BUILD, Release, target inbetween_bench)" >&2
+cmake --build "$BUILD" --target inbetween_bench -j2 >&2
+
+echo "== wasm build" >&2
+bash scripts/build-wasm.sh >&2
+
+[ -d node_modules/bezier-js ] && [ -d node_modules/three ] || npm install --no-audit --no-fund >&2
+
+mkdir -p build/bench
+echo "== native bench" >&2
+"$BUILD/inbetween_bench" --out build/bench/native.jsonl "${QUICK[@]}"
+echo "== node bench" >&2
+node bench/node/bench.mjs --native build/bench/native.jsonl --json build/bench/results.json "${QUICK[@]}"

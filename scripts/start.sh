@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# scripts/start.sh (npm start): set up, rebuild the WASM module if its sources changed, serve
+# the playground on 127.0.0.1 (PORT, default 8080).
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+cd "$INBETWEEN_ROOT"
+
+bash scripts/setup.sh
+if wasm_is_fresh; then
+  say "start: dist/inbetween.mjs is up to date"
+else
+  bash scripts/build-wasm.sh
+fi
+exec node scripts/serve.mjs

@@ -1,0 +1,202 @@
+#!/usr/bin/env bash
+# scripts/test.sh (npm test, .ci/run): every suite, in order, failing on the first failure.
+#
+#   native    Release build in build/, Catch2 suite through ctest
+#   asan      ASan + UBSan (+ LeakSanitizer) Debug -O1 build in build-asan/, same suite
+#   consumer  cmake --install build, then tests/consumer built against the install prefix
+#   wasm      scripts/build-wasm.sh -> dist/inbetween.mjs
+#   types     tsc --noEmit --strict over the hand-written .d.ts and tests/types
+#   node      node --test tests/node/
+#   browser   node --test tests/browser/ (playwright-core + /usr/bin/chromium)
+#   pack      npm pack, install the tarball into an empty project, import it as a user
+#
+# Local iteration: INBETWEEN_SKIP_<STAGE>=1 skips a stage (e.g. INBETWEEN_SKIP_ASAN=1,
+# INBETWEEN_SKIP_BROWSER=1). By default everything runs; skipped stages show in the summary.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+cd "$INBETWEEN_ROOT"
+
+JOBS="${INBETWEEN_JOBS:-2}"
+TMP_ROOT="$(mktemp -d "${TMPDIR:-/tmp}/inbetween-test.XXXXXX")"
+SUMMARY=()
+CURRENT=""
+T_START=$SECONDS
+
+finish() {
+  local rc=$?
+  rm -rf "$TMP_ROOT"
+  banner "summary"
+  local line
+  for line in "${SUMMARY[@]}"; do say "  $line"; done
+  if [ $rc -ne 0 ]; then
+    say "  ${CURRENT:-setup}: FAILED (exit $rc)"
+    say "test.sh: FAILED in stage '${CURRENT:-setup}' after $((SECONDS - T_START))s"
+  else
+    say "test.sh: all suites passed in $((SECONDS - T_START))s"
+  fi
+  exit $rc
+}
+trap finish EXIT
+
+# stage NAME FUNCTION: runs FUNCTION under set -e (a failing command ends the whole run).
+stage() {
+  local name="$1" fn="$2" var
+  var="INBETWEEN_SKIP_$(printf '%s' "$name" | tr '[:lower:]' '[:upper:]')"
+  if [ "${!var:-0}" = 1 ]; then
+    SUMMARY+=("$name: SKIPPED ($var=1)")
+    return 0
+  fi
+  banner "$name"
+  CURRENT="$name"
+  local t0=$SECONDS
+  "$fn"
+  SUMMARY+=("$name: ok ($((SECONDS - t0))s)")
+  CURRENT=""
+}
+
+# Node's test runner exits 0 on a folder with no test files: refuse that here.
+require_tests() {
+  local dir="$1" n
+  [ -d "$dir" ] || die "$dir does not exist"
+  n="$(find "$dir" -type f \( -name '*.test.*js' -o -name '*-test.*js' -o -name '*_test.*js' \
+        -o -name 'test-*.*js' \) | wc -l)"
+  [ "$n" -gt 0 ] || die "$dir holds no test files (*.test.mjs / *.test.js)"
+}
+
+# ---- stages ----------------------------------------------------------------------------
+
+native() {
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DINBETWEEN_SANITIZE=OFF
+  cmake --build build -j"$JOBS"
+  ctest --test-dir build --output-on-failure -j"$JOBS"
+}
+
+asan() {
+  # Make sure LeakSanitizer really reports leaks here (it cannot run under ptrace, e.g. in
+  # some containers): a canary that leaks on purpose must be caught.
+  local dir="$TMP_ROOT/lsan" leaks=1
+  mkdir -p "$dir"
+  printf '#include <cstdlib>\nint main() { void* volatile p = std::malloc(64); p = nullptr; return 0; }\n' \
+    > "$dir/leak.cpp"
+  g++ -fsanitize=address -g "$dir/leak.cpp" -o "$dir/leak"
+  if ASAN_OPTIONS=detect_leaks=1 "$dir/leak" > "$dir/out" 2>&1 \
+     || ! grep -q 'LeakSanitizer: detected memory leaks' "$dir/out"; then
+    warn "LeakSanitizer does not work in this environment: leak checks are OFF for this run"
+    leaks=0
+  fi
+  # Every report is fatal: ASan aborts at the first error, UBSan is built with
+  # -fno-sanitize-recover=all (CMakeLists.txt) and halts too.
+  export ASAN_OPTIONS="halt_on_error=1:detect_leaks=$leaks:abort_on_error=0:print_stacktrace=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+  export LSAN_OPTIONS="print_suppressions=0"
+  # Debug for assertions, -O1 so the suite runs in reasonable time under ASan.
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
+    -DINBETWEEN_SANITIZE=ON -DINBETWEEN_BUILD_BENCH=OFF
+  cmake --build build-asan -j"$JOBS"
+  ctest --test-dir build-asan --output-on-failure -j"$JOBS"
+  [ $leaks = 1 ] || SUMMARY+=("asan: WARNING LeakSanitizer unavailable, leaks not checked")
+}
+
+consumer() {
+  # Needs the Release build from the native stage.
+  [ -f build/CMakeCache.txt ] || die "build/ is not configured: run the native stage first"
+  local prefix="$TMP_ROOT/prefix" cbuild="$TMP_ROOT/consumer-build"
+  cmake --install build --prefix "$prefix"
+  cmake -S tests/consumer -B "$cbuild" -DCMAKE_PREFIX_PATH="$prefix" \
+    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_BUILD_TYPE=Release
+  # It must have found the installed package, not the source or build tree.
+  grep -q "^inbetween_DIR:PATH=$prefix/" "$cbuild/CMakeCache.txt" \
+    || die "consumer did not find inbetween under $prefix"
+  cmake --build "$cbuild" -j"$JOBS"
+  "$cbuild/consumer"
+}
+
+wasm() {
+  [ -f scripts/build-wasm.sh ] || die "scripts/build-wasm.sh is missing"
+  bash scripts/build-wasm.sh
+  [ -s dist/inbetween.mjs ] || die "scripts/build-wasm.sh did not produce dist/inbetween.mjs"
+}
+
+types() {
+  local tsc=node_modules/.bin/tsc  # not npx: npx would fetch an unrelated 'tsc' package
+  [ -x "$tsc" ] || die "$tsc is missing (npm install did not run?)"
+  if [ -f tests/types/tsconfig.json ]; then
+    "$tsc" -p tests/types/tsconfig.json --noEmit --strict
+  else
+    shopt -s nullglob
+    local files=(wasm/js/*.d.ts tests/types/*.ts)
+    shopt -u nullglob
+    compgen -G 'wasm/js/*.d.ts' >/dev/null || die "no .d.ts files in wasm/js/"
+    compgen -G 'tests/types/*.ts' >/dev/null || die "no type tests in tests/types/"
+    "$tsc" --noEmit --strict --module nodenext --moduleResolution nodenext --target es2022 \
+      "${files[@]}"
+  fi
+}
+
+node_suite() {
+  require_tests tests/node
+  node --test tests/node/
+}
+
+browser() {
+  require_tests tests/browser
+  node --test tests/browser/
+}
+
+# Install the packed tarball into an empty project and use it exactly as a user would.
+pack() {
+  local dir="$TMP_ROOT/pack" app="$TMP_ROOT/app" tarball
+  mkdir -p "$dir" "$app"
+  npm pack --pack-destination "$dir" --loglevel=error >/dev/null
+  tarball="$(ls "$dir"/*.tgz)"
+  # List once into a file: `tar | grep -q` would fail under pipefail (SIGPIPE to tar).
+  tar -tzf "$tarball" | sort > "$dir/contents"
+  say "packed $(basename "$tarball"):"
+  sed 's/^/  /' "$dir/contents"
+
+  # Exactly what a user needs: the JS layer, its types, the single-file WASM module, docs.
+  local f
+  for f in package/package.json package/README.md package/dist/inbetween.mjs \
+           package/wasm/js/index.js package/wasm/js/index.d.ts; do
+    grep -qx "$f" "$dir/contents" || die "tarball lacks $f"
+  done
+  local extra
+  extra="$(grep -Ev '^package/(package\.json|README\.md|LICENSE[^/]*|dist/inbetween\.mjs|wasm/js/.+)$' "$dir/contents" || true)"
+  [ -z "$extra" ] || die "tarball holds files a user does not need: $extra"
+
+  printf '{ "name": "inbetween-smoke", "version": "1.0.0", "private": true, "type": "module" }\n' \
+    > "$app/package.json"
+  # The package has no runtime dependencies, so this reads nothing but the tarball.
+  (cd "$app" && npm install --no-audit --no-fund --loglevel=error "$tarball")
+  cat > "$app/smoke.mjs" <<'JS'
+import assert from 'node:assert/strict';
+import { load } from 'inbetween';
+
+const ib = await load();
+const keys = [[0, 0], [1, 2], [3, 1], [4, 4]];
+const c = ib.catmullRom(keys);
+const p = c.point(1);
+assert.ok(Math.abs(p[0] - 1) < 1e-9 && Math.abs(p[1] - 2) < 1e-9, `point(1) = ${p}`);
+const us = [0, 0.5, 1, 1.5, 2, 2.5, 3];
+const pts = c.points(us);
+assert.ok(pts instanceof Float64Array, 'points() returns a Float64Array');
+assert.equal(pts.length, us.length * 2);
+assert.ok(Math.abs(pts[4] - 1) < 1e-9 && Math.abs(pts[5] - 2) < 1e-9, 'points() at u = 1');
+c.dispose();
+console.log('pack smoke: ok');
+JS
+  (cd "$app" && node smoke.mjs)
+}
+
+# ---- run -------------------------------------------------------------------------------
+
+banner "setup"
+bash scripts/setup.sh
+stage native   native
+stage asan     asan
+stage consumer consumer
+stage wasm     wasm
+stage types    types
+stage node     node_suite
+stage browser  browser
+stage pack     pack
