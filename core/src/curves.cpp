@@ -4,6 +4,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <limits>
 
@@ -154,20 +155,43 @@ void Curve::points(const double* us, std::size_t n, double* out) const { derivat
 namespace {
 
 // The hot loop of batch evaluation for cubic segments on unit breakpoints (every family but
-// user-knot B-splines): the segment is floor(u), Horner per coordinate, DIM outputs.
+// user-knot B-splines): the segment is floor(u), then Horner. x and y are evaluated as one
+// two-lane vector where the compiler has vector extensions (GCC, Clang: SSE2 natively,
+// SIMD128 in WASM), which halves the arithmetic of the loop.
+#if defined(__GNUC__) || defined(__clang__)
+typedef double Lane2 __attribute__((vector_size(16)));
+#define INBETWEEN_LANES 1
+#endif
+
+// Returns n, or the index of the first u outside [-slack, segs + slack] (NaN included).
 template <int DIM>
-void cubicUnitPoints(const dvec3* coeffs, int segs, const double* us, std::size_t n, double* out) {
+std::size_t cubicUnitPoints(const dvec3* coeffs, int segs, double slack, const double* us, std::size_t n,
+                            double* out) {
     const double hi = segs;
+#ifdef INBETWEEN_LANES
+    // Per segment: (x, y) of d, c, b, a as four lane pairs.
+    std::vector<Lane2> xy(static_cast<std::size_t>(segs) * 4);
+    for (int s = 0; s < segs; ++s)
+        for (int k = 0; k < 4; ++k) xy[4 * s + k] = Lane2{coeffs[4 * s + k].x, coeffs[4 * s + k].y};
+#endif
     for (std::size_t i = 0; i < n; ++i) {
+        if (!(us[i] >= -slack && us[i] <= hi + slack)) return i;
         const double u = std::min(std::max(us[i], 0.0), hi);
         int s = static_cast<int>(u);
         s -= (s == segs);
         const double t = u - s;
         const dvec3* c = coeffs + 4 * s;
+#ifdef INBETWEEN_LANES
+        const Lane2* v = &xy[4 * static_cast<std::size_t>(s)];
+        const Lane2 p = ((v[3] * t + v[2]) * t + v[1]) * t + v[0];
+        std::memcpy(out + i * DIM, &p, sizeof p);  // one 16-byte store
+#else
         out[i * DIM] = ((c[3].x * t + c[2].x) * t + c[1].x) * t + c[0].x;
         out[i * DIM + 1] = ((c[3].y * t + c[2].y) * t + c[1].y) * t + c[0].y;
+#endif
         if (DIM == 3) out[i * DIM + 2] = ((c[3].z * t + c[2].z) * t + c[1].z) * t + c[0].z;
     }
+    return n;
 }
 
 }  // namespace
@@ -177,17 +201,18 @@ void Curve::derivatives(const double* us, std::size_t n, int order, double* out)
     if (n > 0 && (us == nullptr || out == nullptr)) fail("Curve: us and out must not be null");
     const int segs = segments();
     const double lo = uMin(), hi = uMax(), slack = 1e-12 * (hi - lo);
-    // Validate first (a NaN fails both comparisons), so the loops below can assume range.
-    for (std::size_t i = 0; i < n; ++i)
-        if (!(us[i] >= lo - slack && us[i] <= hi + slack))
-            checkParameter(us[i], ("us[" + std::to_string(i) + "]").c_str());  // throws
+    // A u outside the domain (a NaN fails both comparisons) throws; `out` is then unspecified.
+    auto reject = [&](std::size_t i) { checkParameter(us[i], ("us[" + std::to_string(i) + "]").c_str()); };
     const bool unit = lo == 0.0 && hi == static_cast<double>(segs) &&
                       std::all_of(breaks_.begin(), breaks_.end(), [](double b) { return b == std::floor(b); });
     if (unit && order == 0 && degree_ == 3) {
-        if (dim_ == 2) cubicUnitPoints<2>(coeffs_.data(), segs, us, n, out);
-        else cubicUnitPoints<3>(coeffs_.data(), segs, us, n, out);
+        const std::size_t done = dim_ == 2 ? cubicUnitPoints<2>(coeffs_.data(), segs, slack, us, n, out)
+                                           : cubicUnitPoints<3>(coeffs_.data(), segs, slack, us, n, out);
+        if (done < n) reject(done);
         return;
     }
+    for (std::size_t i = 0; i < n; ++i)
+        if (!(us[i] >= lo - slack && us[i] <= hi + slack)) reject(i);
     const std::size_t stride = static_cast<std::size_t>(dim_);
     for (std::size_t i = 0; i < n; ++i) {
         const double u = std::min(std::max(us[i], lo), hi);
