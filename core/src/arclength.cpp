@@ -34,9 +34,18 @@ struct Speed {
     const dvec3* coeffs;
     int degree;
     const double* breaks;
+    bool planar;  // z is 0: skip it in the hot loop
 
     double local(int s, double t) const {
         const dvec3* c = coeffs + static_cast<std::size_t>(s) * (degree + 1);
+        if (planar) {
+            double x = c[degree].x, y = c[degree].y;
+            for (int k = degree - 1; k >= 0; --k) {
+                x = x * t + c[k].x;
+                y = y * t + c[k].y;
+            }
+            return std::sqrt(x * x + y * y);
+        }
         dvec3 r = c[degree];
         for (int k = degree - 1; k >= 0; --k) r = r * t + c[k];
         return glm::length(r);
@@ -99,9 +108,9 @@ namespace {
 // Adaptive subdivision (Fig. 36, with its errata fixed): a panel is accepted when its
 // 10-point rule agrees with the sum over its halves, but never before `minDepth` splits
 // (Fig. 35c: a coarse panel can agree with its halves by chance), never below round-off,
-// and never while it is wider than twice the speed's boundary layer at either end. That
-// layer, |P'| / |P''|, is the distance to the complex singularity of |P'(t)| next to a
-// near-cusp; a wider panel is outside the regime where whole-vs-halves estimates the
+// and never while it is wider than four times the speed's boundary layer at either end. That
+// layer (Speed::layer; |P'| / |P''| next to a near-cusp) is the distance to the complex
+// singularity of |P'(t)|; a wider panel is outside the regime where whole-vs-halves estimates the
 // error (seen: 4e-11 relative error reported as 4e-12). Layers under 1e-6 of the panel
 // are true cusps in effect: there |P'| is |P''| |t - c| to round-off, which the rule
 // integrates exactly. `accept(s, a, mid, b, left, right)` sees the accepted panels in order.
@@ -112,7 +121,7 @@ struct Adaptive {
     int panels = 0;
     long budget = 1L << 22;  // evaluation budget: a pathological curve still terminates
 
-    bool resolved(double width, double layer) const { return layer < 1e-6 * width || width <= 2.0 * layer; }
+    bool resolved(double width, double layer) const { return layer < 1e-6 * width || width <= 4.0 * layer; }
 
     template <class Accept>
     double start(int s, double a, double b, double whole, double tol, Accept& accept) {
@@ -259,7 +268,7 @@ LengthResult arcLength(const Curve& curve, double u1, double u2, const Integrati
     if (u1 == u2) return r;
     int degree = 0;
     const auto coeffs = detail::derivativeCoefficients(curve, degree);
-    const Speed speed{coeffs.data(), degree, curve.breakpoints().data()};
+    const Speed speed{coeffs.data(), degree, curve.breakpoints().data(), curve.dim() == 2};
     Adaptive ad{speed, options.minDepth, options.maxDepth};
     double absTol = 0.0;
     auto ignore = [](int, double, double, double, double, double) {};
@@ -380,7 +389,7 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     // 1. Adaptive integration over the whole domain; its accepted half panels (Fig. 36).
     speedCoeffs_ = detail::derivativeCoefficients(curve_, speedDegree_);
     const auto& br = curve_.breakpoints();
-    const Speed speed{speedCoeffs_.data(), speedDegree_, br.data()};
+    const Speed speed{speedCoeffs_.data(), speedDegree_, br.data(), curve_.dim() == 2};
     IntegrationOptions io;
     io.tolerance = options.tolerance;
     Adaptive ad{speed, io.minDepth, io.maxDepth};

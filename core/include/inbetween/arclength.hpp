@@ -24,7 +24,7 @@ namespace inbetween {
 
 struct IntegrationOptions {
     double tolerance = 1e-10;  // relative to the length being measured; > 0
-    int minDepth = 2;          // every segment is split at least this often (Fig. 35c guard)
+    int minDepth = 1;          // every piece is split at least this often (Fig. 35c guard)
     int maxDepth = 30;         // a panel is never split further than this
 };
 
