@@ -375,6 +375,25 @@ void chebyshevToMonomial(const double* c, double* out) {
     }
 }
 
+// Safeguarded Newton on F(y) = q(y) - target, q a node interval's length polynomial, from
+// the first guess y: the bracket [lo, hi] shrinks at every evaluation and a step that would
+// leave it becomes a bisection. Stops at |F| <= stop.
+double solveLength(const double* q, double target, double y, double stop) {
+    double lo = -1.0, hi = 1.0;
+    for (int iter = 0; iter < 100; ++iter) {
+        double F, slope;
+        horner2(q, y, F, slope);
+        F -= target;
+        if (std::fabs(F) <= stop) break;
+        if (F < 0.0) lo = y; else hi = y;
+        double next = slope > 0.0 ? y - F / slope : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (next == y) break;
+        y = next;
+    }
+    return y;
+}
+
 }  // namespace
 
 ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& options)
@@ -410,19 +429,31 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     integrate(speed, piecesOf(curve_, speed, curve_.uMin(), curve_.uMax()), io, ad, absTol_, record);
     error_ = ad.errorSum;
 
-    // 2. Node intervals with their length polynomials, split until each polynomial agrees
-    // with the 10-point rule over partial intervals to a quarter of the tolerance.
+    // 2. Node intervals, each with its length polynomial (checked against the 10-point rule
+    // over partial intervals to a quarter of the tolerance) and, where it can be had, its
+    // inverse u(s): Chebyshev interpolation at 11 points of solutions found by Newton,
+    // checked to reproduce the length polynomial to a quarter of the tolerance. An interval
+    // failing either check is split; the inverse alone is given up after 6 splits (next to
+    // a stop u(s) has a square-root shape), and those intervals start Newton from a Hermite
+    // guess instead.
     const double width = curve_.uMax() - curve_.uMin();
+    const double pi = 3.14159265358979323846;
     nodeU_.push_back(curve_.uMin());
     nodeS_.push_back(0.0);
     double s0 = 0.0;
-    std::vector<Half> stack;
-    for (auto it = halves.rbegin(); it != halves.rend(); ++it) stack.push_back(*it);
+    struct Interval { int s; double a, b; int splits; };
+    std::vector<Interval> stack;
+    for (auto it = halves.rbegin(); it != halves.rend(); ++it) stack.push_back({it->s, it->a, it->b, 0});
     while (!stack.empty()) {
-        const Half iv = stack.back();
+        const Interval iv = stack.back();
         stack.pop_back();
         const double mid = 0.5 * (iv.a + iv.b), half = 0.5 * (iv.b - iv.a);
         const double h = br[iv.s + 1] - br[iv.s];
+        const bool splittable = half * h > 1e-9 * width && mid > iv.a && mid < iv.b;
+        auto split = [&] {
+            stack.push_back({iv.s, mid, iv.b, iv.splits + 1});
+            stack.push_back({iv.s, iv.a, mid, iv.splits + 1});
+        };
         double f[10];
         for (int i = 0; i < 5; ++i) {
             f[4 - i] = speed.local(iv.s, mid - half * kNode[i]);
@@ -436,14 +467,34 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
             const double exact = speed.gauss(iv.s, iv.a, mid + half * y);
             if (std::fabs(horner(q, y) - exact) > budget) { ok = false; break; }
         }
-        if (!ok && half * h > 1e-9 * width && mid > iv.a && mid < iv.b) {
-            stack.push_back({iv.s, mid, iv.b});
-            stack.push_back({iv.s, iv.a, mid});
-            continue;
+        if (!ok && splittable) { split(); continue; }
+
+        const double ds = horner(q, 1.0);
+        double inverse[kQ] = {};
+        bool invertible = ds > 0.0;
+        if (invertible) {
+            double ys[kQ], cheb[kQ];
+            for (int j = 0; j < kQ; ++j) {
+                const double z = std::cos(pi * (j + 0.5) / kQ);
+                ys[j] = solveLength(q, ds * 0.5 * (z + 1.0), z, 1e-4 * absTol_);  // data: tight
+            }
+            for (int m = 0; m < kQ; ++m) {
+                double sum = 0.0;
+                for (int j = 0; j < kQ; ++j) sum += ys[j] * std::cos(m * pi * (j + 0.5) / kQ);
+                cheb[m] = (m == 0 ? 1.0 : 2.0) * sum / kQ;
+            }
+            chebyshevToMonomial(cheb, inverse);
+            for (double z : {-0.999, -0.95, -0.8, -0.6, -0.35, -0.1, 0.1, 0.35, 0.6, 0.8, 0.95, 0.999}) {
+                const double y = std::min(std::max(estrin(inverse, z), -1.0), 1.0);
+                if (!(std::fabs(estrin(q, y) - ds * 0.5 * (z + 1.0)) <= 0.25 * absTol_)) { invertible = false; break; }
+            }
+            if (!invertible && splittable && iv.splits < 6) { split(); continue; }
         }
         nodePoly_.insert(nodePoly_.end(), q, q + kQ);
+        nodeInverse_.insert(nodeInverse_.end(), inverse, inverse + kQ);
+        nodeHasInverse_.push_back(invertible);
         nodeSegment_.push_back(iv.s);
-        s0 += horner(q, 1.0);
+        s0 += ds;
         nodeU_.push_back(toU(iv.s, iv.b));
         nodeS_.push_back(s0);
     }
@@ -452,39 +503,6 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     for (std::size_t k = 0; k < nodeU_.size(); ++k) {
         const int s = k < nodeSegment_.size() ? nodeSegment_[k] : nodeSegment_.back();
         nodeSpeed_[k] = speed.perU(s, (nodeU_[k] - br[s]) / (br[s + 1] - br[s]));
-    }
-    // Inverse polynomials u(s) per node interval: Chebyshev interpolation at 11 points of
-    // the solutions found by Newton, kept where it reproduces the length polynomial to a
-    // quarter of the tolerance between those points (it fails next to a stop, where u(s)
-    // has a square-root shape; those intervals start Newton from a Hermite guess instead).
-    const std::size_t intervals = nodeU_.size() - 1;
-    nodeInverse_.assign(intervals * kQ, 0.0);
-    nodeHasInverse_.assign(intervals, 0);
-    const double pi = 3.14159265358979323846;
-    for (std::size_t k = 0; k < intervals; ++k) {
-        const double ds = nodeS_[k + 1] - nodeS_[k];
-        if (!(ds > 0.0)) continue;
-        double ys[kQ], zs[kQ];
-        for (int j = 0; j < kQ; ++j) {
-            zs[j] = std::cos(pi * (j + 0.5) / kQ);
-            const double target = ds * 0.5 * (zs[j] + 1.0);
-            ys[j] = solveInNode(static_cast<int>(k), target, zs[j], 1e-4 * absTol_);  // data: tight
-        }
-        double cheb[kQ];
-        for (int m = 0; m < kQ; ++m) {
-            double sum = 0.0;
-            for (int j = 0; j < kQ; ++j) sum += ys[j] * std::cos(m * pi * (j + 0.5) / kQ);
-            cheb[m] = (m == 0 ? 1.0 : 2.0) * sum / kQ;
-        }
-        double* c = &nodeInverse_[k * kQ];
-        chebyshevToMonomial(cheb, c);
-        bool ok = true;
-        const double* q = &nodePoly_[k * kQ];
-        for (double z : {-0.999, -0.95, -0.8, -0.6, -0.35, -0.1, 0.1, 0.35, 0.6, 0.8, 0.95, 0.999}) {
-            const double y = std::min(std::max(estrin(c, z), -1.0), 1.0);
-            if (!(std::fabs(estrin(q, y) - ds * 0.5 * (z + 1.0)) <= 0.25 * absTol_)) { ok = false; break; }
-        }
-        nodeHasInverse_[k] = ok;
     }
     // Buckets of equal length for an O(1) start of the search in parameter(s).
     const std::size_t buckets = 8 * (nodeU_.size() - 1);  // the walk below is then ~0 steps
@@ -546,26 +564,6 @@ double ArcLengthTable::distance(double u) const {
     return exactFromNode(nodeBelowU(u), u);
 }
 
-// Safeguarded Newton on F(y) = length(u_k, u(y)) - target inside node interval k, from the
-// first guess y: the bracket [lo, hi] shrinks at every evaluation and a step that would
-// leave it becomes a bisection. Stops at |F| <= stop.
-double ArcLengthTable::solveInNode(int k, double target, double y, double stop) const {
-    const double* q = &nodePoly_[static_cast<std::size_t>(k) * kQ];
-    double lo = -1.0, hi = 1.0;
-    for (int iter = 0; iter < 100; ++iter) {
-        double F, slope;
-        horner2(q, y, F, slope);
-        F -= target;
-        if (std::fabs(F) <= stop) break;
-        if (F < 0.0) lo = y; else hi = y;
-        double next = slope > 0.0 ? y - F / slope : 0.5 * (lo + hi);
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        if (next == y) break;
-        y = next;
-    }
-    return y;
-}
-
 double ArcLengthTable::parameter(double s) const {
     if (!std::isfinite(s)) fail("ArcLengthTable: s must be finite (got ", s, ")");
     const double slack = 1e-12 * std::max(total_, curve_.sizeScale());
@@ -602,7 +600,7 @@ double ArcLengthTable::parameter(double s) const {
             if (h > 0.0 && h < 1.0) y = 2.0 * h - 1.0;
         }
     }
-    y = solveInNode(k, target, y, 0.5 * absTol_);
+    y = solveLength(&nodePoly_[static_cast<std::size_t>(k) * kQ], target, y, 0.5 * absTol_);
     return nodeU_[k] + 0.5 * (y + 1.0) * du;
 }
 

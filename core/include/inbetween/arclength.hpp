@@ -90,7 +90,6 @@ public:
 private:
     int nodeBelowU(double u) const;
     double exactFromNode(int node, double u) const;
-    double solveInNode(int node, double target, double y, double stop) const;
 
     Curve curve_;
     TableMethod method_;
