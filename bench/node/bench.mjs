@@ -110,6 +110,13 @@ let ib = null;
     let checksum = 0;
     for (let k = 0; k < last.length; k++) checksum += last[k];
     results.eval.wasm = { ...per(tw, EVAL_POINTS * 1e-9), checksum };
+    // The call shape native uses: the caller's output buffer reused (points(us, out)).
+    const out = new Float64Array(2 * EVAL_POINTS);
+    const to = settle(() => {
+      curve.points(us, out);
+      sink += out[4096];
+    });
+    results.eval.wasmOut = per(to, EVAL_POINTS * 1e-9);
     // The same 1M points in 100 calls of 10k: small outputs, so what remains is the
     // evaluation plus the per-call binding cost (no 16 MB allocation per call).
     const chunks = [];
@@ -332,7 +339,8 @@ const E = results.eval, nE = native.eval;
 say(`1. Batch evaluation: ${EVAL_POINTS.toLocaleString('en')} points on a 4-segment 2D cubic Bezier (same curve, same u)`);
 head('ns/point');
 row('native Curve::points', nE);
-row('wasm curve.points(us)', E.wasm, nE, 'native');
+row('wasm curve.points(us, out)', E.wasmOut, nE, 'native', [' output buffer reused, as native does']);
+row('wasm curve.points(us)', E.wasm, nE, 'native', [' a fresh 16 MB Float64Array per call']);
 row('  (wasm, as 100 calls of 10k points)', E.wasmChunked, nE, 'native', [' small outputs: no 16 MB allocation per call']);
 row('  (JS 16 MB Float64Array.slice())', E.copyOut, E.wasm, 'wasm', [' the copy-out alone, for context']);
 row('bezier-js Bezier.get(t) per point', E.bezierjs, E.wasm, 'wasm', [` max |diff| ${fmtE(E.bezierjs.maxDiff)}`]);
@@ -368,11 +376,12 @@ const targets = [];
 // pass(): a missing measurement (a row that did not run) is a MISS, never a PASS.
 const target = (name, goal, value, pass) => targets.push({ name, goal, value: value || 'not measured', pass: !!pass });
 const have = (...rs) => rs.every((r) => r && Number.isFinite(r.best));
+// 1a/1b time the call shape native uses (output reused); the fresh-array row is above.
 target('1a WASM batch eval vs native', '<= 1.5x native',
-  have(E.wasm, nE) && `${ratio(E.wasm.best, nE.best)} native`, have(E.wasm, nE) && E.wasm.best <= 1.5 * nE.best);
+  have(E.wasmOut, nE) && `${ratio(E.wasmOut.best, nE.best)} native`, have(E.wasmOut, nE) && E.wasmOut.best <= 1.5 * nE.best);
 target('1b WASM batch eval vs bezier-js get()', '>= 10x faster',
-  have(E.wasm, E.bezierjs) && `${(E.bezierjs.best / E.wasm.best).toFixed(1)}x faster`,
-  have(E.wasm, E.bezierjs) && E.bezierjs.best >= 10 * E.wasm.best);
+  have(E.wasmOut, E.bezierjs) && `${(E.bezierjs.best / E.wasmOut.best).toFixed(1)}x faster`,
+  have(E.wasmOut, E.bezierjs) && E.bezierjs.best >= 10 * E.wasmOut.best);
 target('2a length() time vs bezier-js length()', 'no slower',
   have(Lr.wasm, Lr.bezierjs) && `${(Lr.wasm.best / Lr.bezierjs.best).toFixed(2)}x the time`,
   have(Lr.wasm, Lr.bezierjs) && Lr.wasm.best <= Lr.bezierjs.best);

@@ -202,7 +202,10 @@ std::vector<double> speedExtrema(const Speed& sp, int s, double a, double b) {
                 }
             }
             const double root = 0.5 * (lo + hi);
-            if (root > a && root < b) out.push_back(root);
+            // Only sharp minima need a cut (g goes from - to +, and the speed's boundary
+            // layer there is under 5% of the segment): elsewhere the speed is smooth and the
+            // adaptive rule handles it without the extra pieces.
+            if (root > a && root < b && g0 < 0.0 && sp.layer(s, root) < 0.05) out.push_back(root);
         }
         t0 = t1;
         g0 = g1;
