@@ -271,7 +271,7 @@ LengthResult arcLength(const Curve& curve, double u1, double u2, const Integrati
     if (u1 == u2) return r;
     int degree = 0;
     const auto coeffs = detail::derivativeCoefficients(curve, degree);
-    const Speed speed{coeffs.data(), degree, curve.breakpoints().data(), curve.dim() == 2};
+    const Speed speed{coeffs.data(), degree, curve.breakpoints().data(), curve.dim() <= 2};
     Adaptive ad{speed, options.minDepth, options.maxDepth};
     double absTol = 0.0;
     auto ignore = [](int, double, double, double, double, double) {};
@@ -411,7 +411,7 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     // 1. Adaptive integration over the whole domain; its accepted half panels (Fig. 36).
     speedCoeffs_ = detail::derivativeCoefficients(curve_, speedDegree_);
     const auto& br = curve_.breakpoints();
-    const Speed speed{speedCoeffs_.data(), speedDegree_, br.data(), curve_.dim() == 2};
+    const Speed speed{speedCoeffs_.data(), speedDegree_, br.data(), curve_.dim() <= 2};
     IntegrationOptions io;
     io.tolerance = options.tolerance;
     Adaptive ad{speed, io.minDepth, io.maxDepth};

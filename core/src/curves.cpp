@@ -25,11 +25,11 @@ PointList::PointList(const std::vector<glm::dvec3>& p) : points(p), dim(3) {}
 PointList::PointList(std::initializer_list<glm::dvec2> p) : PointList(std::vector<glm::dvec2>(p)) {}
 PointList::PointList(std::initializer_list<glm::dvec3> p) : PointList(std::vector<glm::dvec3>(p)) {}
 PointList::PointList(const double* flat, std::size_t count, int d) : dim(d) {
-    if (d != 2 && d != 3) fail("PointList: dim must be 2 or 3 (got ", d, ")");
+    if (d < 1 || d > 3) fail("PointList: dim must be 1, 2 or 3 (got ", d, ")");
     if (count > 0 && flat == nullptr) fail("PointList: flat must not be null");
     points.resize(count);
     for (std::size_t i = 0; i < count; ++i)
-        points[i] = dvec3(flat[i * d], flat[i * d + 1], d == 3 ? flat[i * d + 2] : 0.0);
+        points[i] = dvec3(flat[i * d], d >= 2 ? flat[i * d + 1] : 0.0, d == 3 ? flat[i * d + 2] : 0.0);
 }
 
 const char* toString(Continuity c) {
@@ -68,7 +68,7 @@ Curve::Curve(int dim, int degree, std::vector<double> breakpoints, std::vector<d
              bool closed)
     : dim_(dim), degree_(degree), closed_(closed), scale_(0.0), breaks_(std::move(breakpoints)),
       coeffs_(std::move(coefficients)) {
-    if (dim_ != 2 && dim_ != 3) fail("Curve: dim must be 2 or 3 (got ", dim_, ")");
+    if (dim_ < 1 || dim_ > 3) fail("Curve: dim must be 1, 2 or 3 (got ", dim_, ")");
     if (degree_ < 0) fail("Curve: degree must be >= 0 (got ", degree_, ")");
     if (breaks_.size() < 2) fail("Curve: breakpoints needs at least 2 values (got ", breaks_.size(), ")");
     for (std::size_t i = 0; i < breaks_.size(); ++i) {
@@ -82,8 +82,10 @@ Curve::Curve(int dim, int degree, std::vector<double> breakpoints, std::vector<d
         fail("Curve: coefficients needs segments * (degree + 1) = ", expected, " values (got ",
              coeffs_.size(), ")");
     detail::requireFinitePoints(coeffs_, "Curve", "coefficients");
-    if (dim_ == 2)
-        for (auto& c : coeffs_) c.z = 0.0;
+    for (auto& c : coeffs_) {  // unused coordinates are exactly 0
+        if (dim_ < 3) c.z = 0.0;
+        if (dim_ < 2) c.y = 0.0;
+    }
 
     // Size scale: bounding-box diagonal of all Bezier control points (contains the curve).
     dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
@@ -205,7 +207,7 @@ void Curve::derivatives(const double* us, std::size_t n, int order, double* out)
     auto reject = [&](std::size_t i) { checkParameter(us[i], ("us[" + std::to_string(i) + "]").c_str()); };
     const bool unit = lo == 0.0 && hi == static_cast<double>(segs) &&
                       std::all_of(breaks_.begin(), breaks_.end(), [](double b) { return b == std::floor(b); });
-    if (unit && order == 0 && degree_ == 3) {
+    if (unit && order == 0 && degree_ == 3 && dim_ >= 2) {
         const std::size_t done = dim_ == 2 ? cubicUnitPoints<2>(coeffs_.data(), segs, slack, us, n, out)
                                            : cubicUnitPoints<3>(coeffs_.data(), segs, slack, us, n, out);
         if (done < n) reject(done);
@@ -221,7 +223,7 @@ void Curve::derivatives(const double* us, std::size_t n, int order, double* out)
         const double a = breaks_[s], h = breaks_[s + 1] - a;
         const dvec3 p = evalLocal(s, (u - a) / h, order) / std::pow(h, order);
         out[i * stride] = p.x;
-        out[i * stride + 1] = p.y;
+        if (stride >= 2) out[i * stride + 1] = p.y;
         if (stride == 3) out[i * stride + 2] = p.z;
     }
 }
@@ -277,7 +279,7 @@ std::vector<KnotContinuity> Curve::continuity(double relTolerance) const {
 namespace {
 
 void checkPointList(const PointList& p, const char* fn, const char* arg, std::size_t min) {
-    if (p.dim != 2 && p.dim != 3) fail(fn, ": ", arg, " must be 2D or 3D (got dim ", p.dim, ")");
+    if (p.dim < 1 || p.dim > 3) fail(fn, ": ", arg, " must be 1D, 2D or 3D (got dim ", p.dim, ")");
     detail::requireCount(p.size(), min, fn, arg);
     detail::requireFinitePoints(p.points, fn, arg);
 }

@@ -29,11 +29,12 @@ TEST_CASE("InvalidArgument is a std::invalid_argument", "[errors]") {
     }
 }
 
-TEST_CASE("PointList rejects dimensions other than 2 and 3", "[errors]") {
+TEST_CASE("PointList rejects dimensions other than 1, 2 and 3", "[errors]") {
     const double flat[] = {1, 2, 3, 4, 5, 6, 7, 8};
     REQUIRE_THROWS_AS(PointList(flat, 2, 4), InvalidArgument);
     REQUIRE_THROWS_WITH(PointList(flat, 2, 4), has("dim"));
-    REQUIRE_THROWS_AS(PointList(flat, 2, 1), InvalidArgument);
+    REQUIRE_NOTHROW(PointList(flat, 2, 1));  // 1D: fitted position-time functions
+    CHECK(PointList(flat, 2, 1).points[1] == glm::dvec3(2, 0, 0));
     REQUIRE_THROWS_AS(PointList(flat, 2, 0), InvalidArgument);
     REQUIRE_THROWS_AS(PointList(flat, 2, -3), InvalidArgument);
     REQUIRE_NOTHROW(PointList(flat, 4, 2));

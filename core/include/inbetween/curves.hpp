@@ -8,7 +8,8 @@
 // own knot vector keeps the knot values as its parameter, so that its continuity at the
 // knots is the parametric continuity the knot multiplicities promise.
 //
-// Points are glm::dvec3; 2D curves keep z = 0 and report dim() == 2.
+// Points are glm::dvec3; 2D curves keep z = 0 and report dim() == 2 (1D curves, e.g. a
+// fitted position-time function of one coordinate, keep y = z = 0).
 #pragma once
 
 #include <glm/vec2.hpp>
@@ -34,7 +35,7 @@ struct PointList {
     PointList(const std::vector<glm::dvec3>& p);
     PointList(std::initializer_list<glm::dvec2> p);
     PointList(std::initializer_list<glm::dvec3> p);
-    // `flat` holds count * dim numbers: x0 y0 [z0] x1 y1 [z1] ...; dim must be 2 or 3.
+    // `flat` holds count * dim numbers: x0 [y0 [z0]] x1 ...; dim must be 1, 2 or 3.
     PointList(const double* flat, std::size_t count, int dim);
 
     std::size_t size() const { return points.size(); }

@@ -4,3 +4,7 @@
 #include "inbetween/errors.hpp"
 #include "inbetween/curves.hpp"
 #include "inbetween/arclength.hpp"
+#include "inbetween/easing.hpp"
+#include "inbetween/fit.hpp"
+#include "inbetween/motion.hpp"
+#include "inbetween/css.hpp"
