@@ -25,7 +25,11 @@ struct CssLinear {
     double maxError = 0.0;                         // max |s(t) - linear(t)| found on a dense check
 };
 
-// tolerance > 0 (distance-fraction units).
+// tolerance > 0 (distance-fraction units). Numbers are printed with 6 significant digits,
+// more where the rounding itself would break the bound (the printed stops are parsed back
+// and measured); `stops` holds the printed values. maxError <= tolerance, measured away from
+// the jumps themselves (within 1e-12 of a discontinuity the value is a convention); only an
+// ease that jumps where discontinuities() does not say could end above it.
 CssLinear toCssLinear(const DistanceTime& ease, double tolerance = 1e-3);
 std::optional<std::string> toCssCubicBezier(const DistanceTime& ease);
 

@@ -67,7 +67,9 @@ Ease easeConstantAcceleration(double t1, double t2);
 
 // CSS cubic-bezier(x1, y1, x2, y2): x1, x2 in [0, 1], y1, y2 any finite value. Solved for
 // x(u) = t by Newton safeguarded with bisection (x is monotone), so no Newton glitches for
-// x1 = 1, x2 = 0.
+// x1 = 1, x2 = 0. Where x'(u) = 0 (x1 = 0 at t = 0, x2 = 1 at t = 1, x1 = 1 and x2 = 0 at
+// t = 1/2) velocity and acceleration are the one-sided limits: finite when y' vanishes too,
+// else +-Infinity (a vertical tangent); never NaN.
 Ease cubicBezierEase(double x1, double y1, double x2, double y2);
 
 // CSS steps(n, jump): n >= 1 (n >= 2 for JumpNone).
@@ -76,7 +78,10 @@ Ease steps(int n, StepJump jump = StepJump::End);
 
 // Robert Penner's easing equations by name: "linear", and "easeIn" / "easeOut" / "easeInOut"
 // followed by Quad, Cubic, Quart, Quint, Sine, Expo, Circ, Back, Elastic, Bounce
-// (e.g. "easeInOutCubic"). Unknown names throw, listing the valid ones.
+// (e.g. "easeInOutCubic"). Unknown names throw, listing the valid ones. Expo and Elastic are
+// normalized affinely, (g(t) - g(0)) / (g(1) - g(0)), so s(0) = 0 and s(1) = 1 exactly with
+// no jump (the published forms special-case t = 0). Circ's velocity is +Infinity where its
+// tangent is vertical.
 Ease penner(const std::string& name);
 std::vector<std::string> pennerNames();
 

@@ -6,6 +6,11 @@
 //   velocity     = T(u) L ease'(t)                      (T the unit tangent)
 //   acceleration = T(u) L ease''(t) + kappa N (L ease'(t))^2
 // computed from the curve's derivatives by the chain rule (u' = L ease' / |P'|).
+// An ease outside [0, 1] (overshoot: Penner Back / Elastic, cubic-bezier with y outside
+// [0, 1]) is clamped: s = L ease(t) is held in [0, L], so the object stops at the ends of the
+// path (velocity and acceleration 0 there); distance(t) alone reports the unclamped value.
+// Where P' = 0 (a stall of the curve's parameter) the tangent is the one-sided limit from the
+// first non-vanishing higher derivative and the normal term is 0: no NaN.
 //
 // The other way round, impliedDistanceTime(curve) is the distance-time function of a curve
 // whose parameter is time (e.g. a fitPositionTime result): s(t) = length(t_0, t) / L.
@@ -49,8 +54,10 @@ private:
 };
 
 // The distance-time function of a curve whose parameter is time: t in [0, 1] maps to the
-// curve's domain linearly; s(t) = length(uMin, u) / length. Throws for a curve of zero
-// length.
+// curve's domain linearly; s(t) = length(uMin, u) / length, s'(t) = |P'(u)| (uMax - uMin) / L,
+// s''(t) = (P'.P'') / |P'| (uMax - uMin)^2 / L; where P' = 0, the one-sided limit: |P''|, or
+// -|P''| at the end of the domain.
+// Throws for a curve of zero length.
 Ease impliedDistanceTime(const Curve& timeCurve);
 
 }  // namespace inbetween
