@@ -43,7 +43,9 @@ cmake --build "$BUILD" --target inbetween_bench -j2 >&2
 echo "== wasm build" >&2
 bash scripts/build-wasm.sh >&2
 
-[ -d node_modules/bezier-js ] && [ -d node_modules/three ] || npm install --no-audit --no-fund >&2
+for p in bezier-js three bezier-easing d3-ease; do
+  [ -d "node_modules/$p" ] || { npm install --no-audit --no-fund >&2; break; }
+done
 
 mkdir -p build/bench
 echo "== native bench" >&2

@@ -199,3 +199,135 @@ export function referenceDistance(c, K = 4096) {
     return cum[k] + glPanel(f, k / K, t, GL12);
   };
 }
+
+// ---- tasks 4-5: eases (mirrors bench.cpp) ------------------------------------------------
+
+export const EASE_SAMPLES = 1_000_000;
+const EASE_SEED = 4242;
+export const ACCURACY_GRID = 50_000;
+
+// 1M times, random in [0, 1).
+export function easeTimes() {
+  const r = mulberry32(EASE_SEED);
+  const ts = new Float64Array(EASE_SAMPLES);
+  for (let i = 0; i < EASE_SAMPLES; i++) ts[i] = r();
+  return ts;
+}
+
+// Dense t for the accuracy check: an even grid plus t clustered geometrically at 0, 1/2, 1.
+export function accuracyTimes() {
+  const ts = [];
+  for (let i = 0; i <= ACCURACY_GRID; i++) ts.push(i / ACCURACY_GRID);
+  for (let k = 2; k <= 60; k++) {
+    const h = 2 ** -k;
+    ts.push(h, 1 - h, 0.5 - h, 0.5 + h);
+  }
+  return Float64Array.from(ts);
+}
+
+// Double-double arithmetic (error-free transformations, no FMA), the same operations as
+// bench.cpp. Results go to H (high part) and L (low part) to avoid allocating pairs.
+let H = 0, L = 0;
+function twoSum(a, b) { const s = a + b, bb = s - a; H = s; L = (a - (s - bb)) + (b - bb); }
+function quickTwoSum(a, b) { const s = a + b; H = s; L = b - (s - a); }
+function twoProd(a, b) {
+  const p = a * b;
+  const ca = 134217729 * a, ah = ca - (ca - a), al = a - ah;
+  const cb = 134217729 * b, bh = cb - (cb - b), bl = b - bh;
+  H = p; L = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+}
+function ddAdd(xh, xl, yh, yl) {
+  twoSum(xh, yh); const sh = H, sl = L;
+  twoSum(xl, yl); const th = H, tl = L;
+  quickTwoSum(sh, sl + th);
+  quickTwoSum(H, L + tl);
+}
+function ddMulD(xh, xl, u) { twoProd(xh, u); quickTwoSum(H, L + xl * u); }
+const pair = () => [H, L];
+function coefficients(p1, p2) { // power basis of a 1D cubic Bezier 0, p1, p2, 1 (exact in DD)
+  twoProd(3, p1); const c = pair();
+  twoProd(3, p2); const t3 = pair(); twoProd(-6, p1); ddAdd(t3[0], t3[1], H, L); const b = pair();
+  twoProd(3, p1); ddAdd(1, 0, H, L); const t1 = pair(); twoProd(-3, p2); ddAdd(t1[0], t1[1], H, L);
+  return [H, L, b[0], b[1], c[0], c[1]];
+}
+function horner(k, u) {
+  ddMulD(k[0], k[1], u); ddAdd(H, L, k[2], k[3]);
+  ddMulD(H, L, u); ddAdd(H, L, k[4], k[5]);
+  ddMulD(H, L, u);
+}
+
+// The independent reference for cubic-bezier(x1, y1, x2, y2) (see bench.cpp): bisection on
+// x(u) = t over the doubles, the sign of x(u) - t decided in double-double, y interpolated
+// between the bracketing u in double-double. Returns t -> y.
+export function referenceCubicBezier(x1, y1, x2, y2) {
+  const kx = coefficients(x1, x2), ky = coefficients(y1, y2);
+  return (t) => {
+    if (t <= 0) return 0;
+    if (t >= 1) return 1;
+    let lo = 0, hi = 1;
+    for (let it = 0; it < 2000; it++) {
+      const mid = lo + 0.5 * (hi - lo);
+      if (mid <= lo || mid >= hi) break;
+      horner(kx, mid); ddAdd(H, L, -t, 0);
+      if (H < 0 || (H === 0 && L < 0)) lo = mid; else hi = mid;
+    }
+    horner(kx, lo); ddAdd(H, L, -t, 0); const dl = H + L;
+    horner(kx, hi); ddAdd(H, L, -t, 0); const dh = H + L;
+    const f = dh - dl > 0 ? -dl / (dh - dl) : 0;
+    horner(ky, lo); const ylh = H, yll = L;
+    horner(ky, hi); ddAdd(H, L, -ylh, -yll);
+    ddMulD(H, L, f);
+    ddAdd(ylh, yll, H, L);
+    return H + L;
+  };
+}
+
+// Closed form of cubic-bezier(1, 0, 0, 1), the reference's self-check on that curve.
+export function hostileClosedForm(t) {
+  const v = Math.cbrt((t - 0.5) / 4);
+  return 0.5 + 1.5 * v - 2 * v * v * v;
+}
+
+// A CSS linear() easing string -> its control points [[input, output], ...], canonicalised as
+// CSS Easing Level 2 says (missing first/last inputs 0 / 1, inputs made non-decreasing, runs
+// of missing inputs spread evenly). Independent of the library.
+export function parseCssLinear(css) {
+  const m = /^\s*linear\((.*)\)\s*$/s.exec(css);
+  if (!m) throw new Error(`not a linear() easing: ${css.slice(0, 60)}`);
+  const pts = [];
+  for (const entry of m[1].split(',')) {
+    const tok = entry.trim().split(/\s+/);
+    const out = Number(tok[0]);
+    const pcts = tok.slice(1).map((p) => {
+      if (!p.endsWith('%')) throw new Error(`bad linear() stop '${entry}'`);
+      return Number(p.slice(0, -1)) / 100;
+    });
+    if (!Number.isFinite(out) || pcts.length > 2 || pcts.some((p) => !Number.isFinite(p))) throw new Error(`bad linear() stop '${entry}'`);
+    if (pcts.length === 0) pts.push([undefined, out]);
+    for (const p of pcts) pts.push([p, out]);
+  }
+  if (pts[0][0] === undefined) pts[0][0] = 0;
+  if (pts[pts.length - 1][0] === undefined) pts[pts.length - 1][0] = 1;
+  let maxIn = -Infinity;
+  for (const p of pts) if (p[0] !== undefined) { if (p[0] < maxIn) p[0] = maxIn; maxIn = p[0]; }
+  for (let i = 1; i < pts.length; i++) {
+    if (pts[i][0] !== undefined) continue;
+    let j = i;
+    while (pts[j][0] === undefined) j++;
+    const a = pts[i - 1][0], b = pts[j][0];
+    for (let k = i; k < j; k++) pts[k][0] = a + ((b - a) * (k - i + 1)) / (j - i + 1);
+    i = j;
+  }
+  return pts;
+}
+
+// Evaluates the canonical control points at x in [0, 1] (the last point whose input is <= x
+// and the next one; equal inputs: the later point's output).
+export function evalCssLinear(pts, x) {
+  let lo = 0, hi = pts.length - 1;
+  if (x <= pts[0][0]) return pts[0][1];
+  if (x >= pts[hi][0]) return pts[hi][1];
+  while (hi - lo > 1) { const m = (lo + hi) >> 1; if (pts[m][0] <= x) lo = m; else hi = m; }
+  const [x0, y0] = pts[lo], [x1, y1] = pts[lo + 1];
+  return x1 > x0 ? y0 + ((y1 - y0) * (x - x0)) / (x1 - x0) : y1;
+}
