@@ -1,7 +1,8 @@
 // Exercises the hand-written .d.ts as a user would; `npx tsc -p tests/types` must pass.
 // Lines marked @ts-expect-error must stay errors: they pin down what the types reject.
-import { load, Curve, ArcLengthTable } from 'inbetween';
+import { load, Curve, ArcLengthTable, Ease, Motion } from 'inbetween';
 import type { Inbetween, KnotContinuity, LengthResult, Segment, ContinuityClass, PointsInput } from 'inbetween';
+import type { CssLinear, CssStop, NormalizationReport, VelocityEase, FitResult, Keyframes, OffsetPathKeyframe, TransformKeyframe, PennerName, StepJump } from 'inbetween';
 
 const ib: Inbetween = await load();
 const printed: string[] = [];
@@ -72,6 +73,88 @@ table[Symbol.dispose]();
 for (const curve of curves) curve.dispose();
 const gone: boolean = c.disposed && table.disposed;
 
+// Speed control: eases.
+const eases: Ease[] = [
+  ib.easeSine(),
+  ib.easeSineConstant({ k1: 0.2, k2: 0.8 }),
+  ib.easeSineConstant(),
+  ib.easeConstantAcceleration({ t1: 0.1, t2: 0.9 }),
+  ib.cubicBezierEase(0.25, 0.1, 0.25, 1),
+  ib.penner('easeInOutCubic'),
+  ib.penner(ib.pennerNames()[0] ?? 'linear'),
+  ib.steps(4, 'jump-both'),
+  ib.steps(4),
+  ib.distanceTimeFromKeys([{ t: 0, s: 0 }, { t: 1, s: 1 }], { monotone: false }),
+  ib.distanceTimeFromKeys([[0, 0], [0.5, 0.7], [1, 1]]),
+];
+const ve: VelocityEase = ib.distanceTimeFromVelocity([{ t: 0, v: 0 }, { t: 0.5, v: 2, fixed: true }, [1, 0]],
+  { normalize: 'adjustEnd', interpolation: 'spline' });
+const report: NormalizationReport = ve.normalization;
+const factor: number = report.factor + report.originalDistance + report.firstAdjusted + (report.velocities[0] ?? 0);
+const maybeReport: NormalizationReport | undefined = eases[0]!.normalization;
+const e0 = eases[0]!;
+const easeName: string = e0.name;
+const sv: number = e0.at(0.5) + e0.velocity(0.5) + e0.acceleration(0.5);
+const sampled: Float64Array = e0.sample([0, 0.5, 1], new Float64Array(3));
+const jumps: Float64Array = e0.discontinuities();
+const lin: CssLinear = e0.toCssLinear({ tolerance: 1e-3 });
+const stop: CssStop | undefined = lin.stops[0];
+const linCss: string = lin.css + lin.maxError;
+const bez: string | null = e0.toCssCubicBezier();
+const pn: PennerName = 'easeOutBounce';
+const jump: StepJump = 'none';
+
+// Fitting and motion.
+const fit1: FitResult<1> = ib.fitPositionTime([{ t: 0, position: 0 }, { t: 1, position: 2 }], { degree: 1 });
+const fit2 = ib.fitPositionTime([{ t: 0, position: [0, 0] }, [0.5, [1, 1]], { t: 1, position: [2, 0] }], { degree: 2, controlPoints: 3 });
+const fitDim: 2 = fit2.curve.dim;
+const fitInfo: number = fit2.rms + (fit2.residuals[0] ?? 0) + fit2.knots.length + fit2.controlPoints.length + (fit2.exact ? 1 : 0);
+const oneD: 1 = fit1.curve.dim;
+const mo: Motion = ib.motion(c, e0, { tolerance: 1e-9 });
+const mo2: Motion = ib.motion(fit2.curve);
+const mv: number = mo.length + mo.speed(0.5) + mo.distance(0.5) + mo.parameter(0.5) + mo.dim + mo.degree;
+const mp: number[] = mo.position(0.5).concat(mo.velocity(0.5), mo.acceleration(0.5));
+const ms: Float64Array = mo.sample([0, 1], new Float64Array(2 * mo.dim));
+const kfPath: Keyframes<OffsetPathKeyframe> = mo.toKeyframes({ tolerance: 1e-3 });
+const kfPathCss: string = (kfPath.keyframes[0]?.offsetPath ?? '') + kfPath.options.easing;
+const kfT: Keyframes<TransformKeyframe> = mo.toKeyframes({ mode: 'transform', samples: 30 });
+const kfOffset: number = kfT.keyframes[0]?.offset ?? 0;
+const implied: Ease = ib.impliedDistanceTime(fit2.curve);
+const svg: string = ib.svgPath(c, { digits: 6 });
+{
+  using scopedEase = ib.easeSine();
+  scopedEase.at(0.5);
+  using scopedMotion = ib.motion(c);
+  scopedMotion.position(0);
+}
+for (const e of eases) e.dispose();
+ve.dispose();
+implied.dispose();
+mo.dispose();
+mo2[Symbol.dispose]();
+fit1.curve.dispose();
+fit2.curve.dispose();
+const easeGone: boolean = e0.disposed && mo.disposed;
+
+// @ts-expect-error unknown jump term
+ib.steps(3, 'middle');
+// @ts-expect-error unknown normalize mode
+ib.distanceTimeFromVelocity([[0, 1], [1, 1]], { normalize: 'stretch' });
+// @ts-expect-error k1 is a number
+ib.easeSineConstant({ k1: '0.2' });
+// @ts-expect-error eases come from the factories
+new Ease();
+// @ts-expect-error read-only
+e0.name = 'x';
+// @ts-expect-error motion needs a curve
+ib.motion(e0);
+// @ts-expect-error unknown keyframes mode
+mo.toKeyframes({ mode: 'svg' });
+// @ts-expect-error keys need t
+ib.distanceTimeFromKeys([{ s: 0 }]);
+// @ts-expect-error positions are numbers or arrays
+ib.fitPositionTime([{ t: 0, position: '0' }]);
+
 const input: PointsInput = pts3;
 
 // What the types reject.
@@ -92,4 +175,5 @@ c.dim = 3;
 // @ts-expect-error out is a Float64Array
 c.points([0], [0, 0]);
 
+export { factor, maybeReport, easeName, sv, sampled, jumps, stop, linCss, bez, pn, jump, fitDim, fitInfo, oneD, mv, mp, ms, kfPathCss, kfOffset, svg, easeGone, Motion };
 export { reused, dsOut, usOut, n, p, many, many2, d, ds, k, b0, bps, at, cls, len, panels, method, u, us, q, spaced, spacedU, entryCount, basis, knots, live, gone, input };

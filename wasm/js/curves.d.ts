@@ -42,15 +42,16 @@ export interface LengthResult {
 }
 
 /**
- * A piecewise polynomial curve in 2D or 3D, owning C++ state: call `dispose()` (or declare it
+ * A piecewise polynomial curve in 2D or 3D (1D for `fitPositionTime()` of numbers: then `D`
+ * is 1 and every point is `[x]`), owning C++ state: call `dispose()` (or declare it
  * with `using`) when done; a FinalizationRegistry frees forgotten curves eventually.
  * Segment i covers `[breakpoints()[i], breakpoints()[i + 1]]`; u outside `domain` (by more
  * than round-off) throws a RangeError. After `dispose()` every method throws an Error.
  */
-export declare class Curve implements Disposable {
+export declare class Curve<D extends 1 | 2 | 3 = 2 | 3> implements Disposable {
   private constructor();
-  /** 2 or 3: the number of coordinates of every point this curve returns. */
-  readonly dim: 2 | 3;
+  /** 2 or 3 (1 for a 1D fit): the number of coordinates of every point this curve returns. */
+  readonly dim: D;
   /** Polynomial degree of every segment (3 for the cubic families). */
   readonly degree: number;
   /** Number of segments. */

@@ -5,12 +5,20 @@
 //   using curve = ib.catmullRom([[0, 0], [1, 2], [3, 1]]);
 //   const xy = curve.points(us);
 import type { CurvesApi } from './curves.js';
+import type { EasingApi } from './easing.js';
+import type { FitApi } from './fit.js';
+import type { MotionApi } from './motion.js';
 
 export type * from './points.js';
 export type * from './curves.js';
 export type * from './arclength.js';
+export type * from './easing.js';
+export type * from './fit.js';
+export type * from './motion.js';
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
+export { Ease } from './easing.js';
+export { Motion } from './motion.js';
 
 /** Options for `load()`; only the first call's options take effect. */
 export interface LoadOptions {
@@ -21,8 +29,8 @@ export interface LoadOptions {
 }
 
 /** The API object `load()` resolves to. Names mirror the C++ ones. */
-export interface Inbetween extends CurvesApi {
-  /** C++ objects (curves, tables) not yet freed; tests use it to find leaks. */
+export interface Inbetween extends CurvesApi, EasingApi, FitApi, MotionApi {
+  /** C++ objects (curves, tables, eases, motions) not yet freed; tests use it to find leaks. */
   liveInstances(): number;
 }
 

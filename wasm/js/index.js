@@ -1,9 +1,15 @@
 // The npm package `inbetween`: `const ib = await load()` instantiates the WASM module once
-// and returns the API object (one module per topic: curves.js, arclength.js).
+// and returns the API object (one module per topic: curves.js, arclength.js, easing.js,
+// fit.js, motion.js).
 import { curvesApi } from './curves.js';
+import { easingApi } from './easing.js';
+import { fitApi } from './fit.js';
+import { motionApi } from './motion.js';
 
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
+export { Ease } from './easing.js';
+export { Motion } from './motion.js';
 
 let ready;  // the one instantiation, shared by every load() call
 
@@ -32,6 +38,9 @@ async function instantiate(options) {
   restoreStackOnThrow(m);
   return Object.freeze({
     ...curvesApi(m),
+    ...easingApi(m),
+    ...fitApi(m),
+    ...motionApi(m),
     liveInstances: () => m.liveInstances(),
   });
 }
@@ -42,8 +51,11 @@ async function instantiate(options) {
 // fails). Every call from JS starts at the same stack pointer, so a failed call puts it back.
 // Wrapping the bound functions once keeps the JS layer's call sites plain.
 const BOUND_FUNCTIONS = ['hermite', 'cardinal', 'catmullRom', 'kochanekBartels', 'naturalCubic',
-  'bezier', 'bspline', 'bsplineBasis', 'uniformKnots', 'arcLengthTable', 'curveLength', 'measure'];
-const BOUND_CLASSES = ['Curve', 'ArcLengthTable'];
+  'bezier', 'bspline', 'bsplineBasis', 'uniformKnots', 'arcLengthTable', 'curveLength', 'measure',
+  'easeSine', 'easeSineConstant', 'easeConstantAcceleration', 'cubicBezierEase', 'steps', 'penner',
+  'pennerNames', 'distanceTimeFromKeys', 'distanceTimeFromVelocity', 'fitPositionTime', 'motion',
+  'impliedDistanceTime', 'svgPath'];
+const BOUND_CLASSES = ['Curve', 'ArcLengthTable', 'Ease', 'Motion'];
 
 function restoreStackOnThrow(m) {
   const top = m.stackSave();

@@ -4,7 +4,8 @@
 // Inputs are read, never modified. Rules that depend on the maths (how many points a family
 // needs, u inside the domain) are checked once, by the core.
 
-function describe(v) {
+/** How a bad argument is shown in a message: `string "1"`, `an array`, `null`, ... */
+export function describe(v) {
   if (v === null) return 'null';
   if (Array.isArray(v)) return 'an array';
   if (ArrayBuffer.isView(v)) return `a ${v.constructor.name}`;
