@@ -4,7 +4,8 @@
 //   xRange: [x0, x1], yRange: [y0, y1], xLabel, yLabel, xTicks, yTicks (values),
 //   series: [{ xs, ys, color, width, dash, dots: radius }]   xs, ys: arrays of numbers
 //   vlines: [{ x, color, dash }]
-// }) draws in CSS pixels and returns { toScreen(x, y) } for overlays.
+// }) draws in CSS pixels and returns { toScreen(x, y), toData(px, py), area } for overlays
+// and pointer input (area: the plotting rectangle { left, top, width, height }).
 
 const fmt = (v) => {
   const a = Math.abs(v);
@@ -121,5 +122,11 @@ export function plot(ctx, box, spec) {
   }
   ctx.restore();
   ctx.restore();
-  return { toScreen: (vx, vy) => [sx(vx), sy(vy)] };
+  return {
+    toScreen: (vx, vy) => [sx(vx), sy(vy)],
+    // The inverse, for pointer input: CSS pixels -> data values.
+    toData: (px, py) => [x0 + ((px - x - padL) / w) * (x1 - x0), y0 + ((y + padT + h - py) / h) * (y1 - y0)],
+    // The plotting area in CSS pixels.
+    area: { left: x + padL, top: y + padT, width: w, height: h },
+  };
 }

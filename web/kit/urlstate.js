@@ -55,6 +55,33 @@ export const field = {
       format: (pts) => pts.map((p) => p.map((v) => String(+v.toFixed(digits))).join(',')).join(';'),
     };
   },
+  // Tuples of `arity` numbers as "a,b,c;a,b,c;...": e.g. keys (t, v) or pins (t, x, y).
+  // ranges: one [lo, hi] per column (default unbounded); check(list) -> false rejects the
+  // whole list (e.g. times not increasing).
+  tuples(def, { arity = 2, minCount = 0, maxCount = 200, ranges = [], digits = 3, check } = {}) {
+    const num = /^\s*[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?\s*$/i;
+    return {
+      def,
+      parse(s) {
+        const parts = s === '' ? [] : s.split(';');
+        if (parts.length < minCount || parts.length > maxCount) return undefined;
+        const out = [];
+        for (const part of parts) {
+          const cols = part.split(',');
+          if (cols.length !== arity) return undefined;
+          const row = cols.map((t) => (num.test(t) ? Number(t) : NaN));
+          for (let i = 0; i < arity; i++) {
+            const [lo, hi] = ranges[i] || [-1e6, 1e6];
+            if (!Number.isFinite(row[i]) || row[i] < lo || row[i] > hi) return undefined;
+          }
+          out.push(row);
+        }
+        if (check && !check(out)) return undefined;
+        return out;
+      },
+      format: (rows) => rows.map((r) => r.map((v) => String(+v.toFixed(digits))).join(',')).join(';'),
+    };
+  },
 };
 
 export function defaults(schema) {

@@ -1,0 +1,282 @@
+// tests/browser/speed.test.mjs: the Speed page in headless Chromium (playwright-core).
+//
+// Starts scripts/serve.mjs on a free port and checks: the landing page links the demo; the
+// page loads without console or page errors; it plays (the dot moves between frames, the
+// canvas pixels change); dragging on a plot scrubs and the three plots' cursors sit at the
+// same x; switching the ease family changes the plots (every family builds); the exported
+// linear() string is non-empty, parses as CSS and is the easing of the preview element's
+// animation; the CSS-driven and library-driven previews agree; copy reports; the velocity
+// editor shows its normalization; pins mode fits and lists residuals; the URL updates and a
+// reload restores state and pixels; a garbage URL falls back to the defaults; C++ objects
+// do not leak; Reset restores the defaults.
+//
+// Needs dist/inbetween.mjs (scripts/build-wasm.sh) and /usr/bin/chromium. Set
+// INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { chromium } from 'playwright-core';
+import { startServer } from '../../scripts/serve.mjs';
+
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const root = process.env.INBETWEEN_SERVE_ROOT;
+
+let server;
+let context;
+let userDataDir;
+
+before(async () => {
+  assert.ok(existsSync(CHROMIUM), `Chromium not found at ${CHROMIUM}`);
+  server = await startServer({ port: 0, ...(root ? { root } : {}) });
+  userDataDir = mkdtempSync(join(tmpdir(), 'inbetween-chromium-'));
+  context = await chromium.launchPersistentContext(userDataDir, {
+    executablePath: CHROMIUM,
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--no-first-run'],
+    viewport: { width: 1280, height: 900 },
+    deviceScaleFactor: 1,
+  });
+});
+
+after(async () => {
+  await context?.close();
+  await server?.close();
+  if (userDataDir) rmSync(userDataDir, { recursive: true, force: true });
+});
+
+async function openPage() {
+  const page = await context.newPage();
+  const problems = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') problems.push(`console.error: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
+  page.on('response', (r) => {
+    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
+  });
+  return { page, problems };
+}
+
+const settle = (page) =>
+  page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+async function gotoSpeed(page, search = '') {
+  await page.goto(`${server.url}web/speed.html${search}`);
+  await page.waitForFunction(() => window.__speedReady === true, null, { timeout: 15000 });
+  await settle(page);
+}
+
+const pixels = (page, id = 'stage') => page.evaluate((i) => document.getElementById(i).toDataURL('image/png'), id);
+function assertSamePixels(a, b, what) {
+  if (a === b) return;
+  const dir = new URL('../../test-results/', import.meta.url);
+  mkdirSync(dir, { recursive: true });
+  const name = what.replace(/[^a-z0-9]+/gi, '-');
+  for (const [tag, d] of [['a', a], ['b', b]]) {
+    writeFileSync(new URL(`${name}-${tag}.png`, dir), Buffer.from(d.split(',')[1], 'base64'));
+  }
+  assert.fail(`${what}: canvas pixels differ (images in test-results/${name}-*.png)`);
+}
+
+const pageState = (page) => page.evaluate(() => window.__speed.state);
+const statusText = (page) => page.evaluate(() => {
+  const el = document.getElementById('status');
+  return el.hidden ? '' : `${el.dataset.kind}: ${el.textContent}`;
+});
+const plotValues = (page) => page.evaluate(() => {
+  const p = window.__speed.model?.plots;
+  return p ? { s: Array.from(p.s), v: Array.from(p.v), a: Array.from(p.a) } : null;
+});
+
+test('landing page links the Speed demo', async () => {
+  const { page, problems } = await openPage();
+  await page.goto(server.url);
+  const link = page.locator('a[href="speed.html"]');
+  assert.equal(await link.count(), 1);
+  assert.match(await link.innerText(), /Speed/);
+  await link.click();
+  await page.waitForFunction(() => window.__speedReady === true, null, { timeout: 15000 });
+  assert.match(page.url(), /\/web\/speed\.html/);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('plays, scrubs with one cursor, switches eases, exports linear(), URL round trip', async () => {
+  const { page, problems } = await openPage();
+  await gotoSpeed(page);
+  assert.equal(await statusText(page), '');
+  const initial = await pageState(page);
+  const reference = await pixels(page);
+  const live0 = await page.evaluate(() => window.__speed.liveInstances());
+
+  // Play: the dot moves between two frames and the canvas changes.
+  await page.click('#play');
+  assert.equal(await page.evaluate(() => window.__speed.playing), true);
+  await page.waitForTimeout(150);
+  const [d1, d2] = await page.evaluate(() => new Promise((resolve) => {
+    requestAnimationFrame(() => {
+      const a = window.__speed.dot();
+      requestAnimationFrame(() => requestAnimationFrame(() => resolve([a, window.__speed.dot()])));
+    });
+  }));
+  assert.ok(d1 && d2, 'the dot is drawn');
+  assert.ok(Math.hypot(d1[0] - d2[0], d1[1] - d2[1]) > 0.01, `dot moved between frames: ${d1} -> ${d2}`);
+  await page.waitForTimeout(200);
+  assert.notEqual(await pixels(page), reference, 'canvas pixels change while playing');
+  await page.click('#play'); // pause
+  assert.equal(await page.evaluate(() => window.__speed.playing), false);
+
+  // Scrub: drag on the acceleration plot; all three cursors at the same x, under the mouse.
+  await page.locator('#plot-a').scrollIntoViewIfNeeded();
+  const box = await page.locator('#plot-a').boundingBox();
+  const y = box.y + box.height * 0.4;
+  await page.mouse.move(box.x + box.width * 0.3, y);
+  await page.mouse.down();
+  for (let k = 1; k <= 8; k++) await page.mouse.move(box.x + box.width * (0.3 + 0.04 * k), y);
+  const mouseX = box.x + box.width * 0.62;
+  await page.mouse.up();
+  await settle(page);
+  const t = await page.evaluate(() => window.__speed.t);
+  assert.ok(t > 0.45 && t < 0.75, `scrubbed t = ${t}`);
+  const xs = await page.evaluate(() => window.__speed.cursorXs());
+  assert.equal(xs.length, 3);
+  for (const x of xs) {
+    assert.ok(Math.abs(x - xs[0]) < 0.5, `cursors at one x: ${xs}`);
+    assert.ok(Math.abs(x - mouseX) < 1.5, `cursor under the mouse: ${x} vs ${mouseX}`);
+  }
+  // The dot on the path is the motion's position at that t.
+  const [dot, expect] = await page.evaluate(() => {
+    const s = window.__speed;
+    const p = s.position(s.t);
+    const c = document.getElementById('stage').getBoundingClientRect();
+    const q = s.toScreen(p);
+    return [s.dot(), [c.left + q[0], c.top + q[1]]];
+  });
+  assert.ok(Math.hypot(dot[0] - expect[0], dot[1] - expect[1]) < 0.01, `dot at motion.position(t): ${dot} vs ${expect}`);
+  await page.waitForFunction(() => location.search.includes('t='), null, { timeout: 3000 });
+
+  // Switching the ease family changes the plots; every family builds without an error.
+  let previous = await plotValues(page);
+  assert.ok(previous, 'plots drawn');
+  for (const e of ['constAccel', 'sine', 'cubicBezier', 'steps', 'penner', 'keys', 'velocity', 'sineConstant']) {
+    await page.selectOption('select[data-key="e"]', e);
+    await settle(page);
+    assert.equal((await pageState(page)).e, e);
+    const st = await statusText(page);
+    assert.ok(!st.startsWith('error'), `${e}: ${st}`);
+    const now = await plotValues(page);
+    assert.ok(now, `${e} plots`);
+    assert.notDeepEqual(now, previous, `${e} changes the plots`);
+    previous = now;
+  }
+  // Presets set the parameters.
+  await page.selectOption('select[data-key="e"]', 'cubicBezier');
+  await page.click('#presets button[data-preset="ease-in-out"]');
+  await settle(page);
+  const bz = await pageState(page);
+  assert.deepEqual([bz.x1, bz.y1, bz.x2, bz.y2], [0.42, 0, 0.58, 1]);
+  assert.equal(await page.inputValue('#out-bezier'), 'cubic-bezier(0.42, 0, 0.58, 1)');
+
+  // linear(): non-empty, valid CSS, and the easing of the CSS-driven preview.
+  const lin = await page.inputValue('#out-linear');
+  assert.match(lin, /^linear\(.+\)$/);
+  const check = await page.evaluate((css) => {
+    const probe = document.createElement('div');
+    probe.style.animationTimingFunction = css;
+    const anim = document.getElementById('puck-css').getAnimations()[0];
+    return {
+      supported: CSS.supports('animation-timing-function', css),
+      normalized: probe.style.animationTimingFunction,
+      used: anim ? anim.effect.getTiming().easing : null,
+    };
+  }, lin);
+  assert.ok(check.supported, `CSS parses ${lin}`);
+  assert.equal(check.used, check.normalized, 'the preview animation runs on the exported linear()');
+  // The CSS-driven and library-driven previews show the same place (paused at t).
+  for (const tt of [0.2, 0.55, 0.9]) {
+    await page.evaluate((v) => window.__speed.setTime(v), tt);
+    await settle(page);
+    const gap = await page.evaluate(() => window.__speed.previewGap());
+    assert.ok(gap.track < 1.5, `linear() track within 1.5 px of ease.at(t) at t=${tt}: ${gap.track}`);
+    assert.ok(gap.path < 1.5, `keyframes within 1.5 px of motion.position(t) at t=${tt}: ${gap.path}`);
+  }
+  // Copy: the clipboard may be unavailable headless; the page still reports.
+  await page.click('#copy-linear');
+  await page.waitForFunction(() => document.getElementById('copied-linear').textContent !== '', null, { timeout: 3000 });
+  assert.match(await page.textContent('#copied-linear'), /copied|selected/);
+  const kf = await page.inputValue('#out-keyframes');
+  assert.match(kf, /^element\.animate\(\[/);
+
+  // Velocity keys: the normalization report (scale: factor x original distance = 1).
+  await page.selectOption('select[data-key="e"]', 'velocity');
+  await settle(page);
+  const orig = Number(await page.textContent('#orig-distance'));
+  const factor = Number((await page.textContent('#norm-factor')).replace('×', ''));
+  assert.ok(orig > 0 && Math.abs(orig * factor - 1) < 1e-3, `normalization: ${orig} x ${factor}`);
+  // Drag a velocity key up: the distance as drawn grows.
+  await page.locator('#keys').scrollIntoViewIfNeeded();
+  const kbox = await page.locator('#keys').boundingBox();
+  const handle = await page.evaluate(() => window.__speed.keyScreen(1));
+  await page.mouse.move(kbox.x + handle[0], kbox.y + handle[1]);
+  await page.mouse.down();
+  for (let k = 1; k <= 5; k++) await page.mouse.move(kbox.x + handle[0], kbox.y + handle[1] - 5 * k);
+  await page.mouse.up();
+  await settle(page);
+  const orig2 = Number(await page.textContent('#orig-distance'));
+  assert.ok(orig2 > orig, `dragging a key up adds distance: ${orig} -> ${orig2}`);
+
+  // The URL holds the state; a reload restores it, pixels included.
+  await page.evaluate(() => window.__speed.flushUrl());
+  const shared = page.url();
+  assert.match(shared, /e=velocity/);
+  assert.match(shared, /vk=/);
+  const before = await pageState(page);
+  const beforePx = await pixels(page);
+  await gotoSpeed(page, new URL(shared).search);
+  assert.deepEqual(await pageState(page), before);
+  assertSamePixels(await pixels(page), beforePx, 'same canvas after reload');
+
+  // Pins: a fit with one residual per pin; a click places another pin.
+  await page.selectOption('select[data-key="src"]', 'pins');
+  await settle(page);
+  const pins = (await pageState(page)).pins.length;
+  assert.equal(await page.locator('#residuals tbody tr').count(), pins);
+  await page.locator('#stage').scrollIntoViewIfNeeded();
+  const stage = await page.locator('#stage').boundingBox();
+  const [px, py] = await page.evaluate(() => window.__speed.toScreen([80, 92]));
+  await page.mouse.click(stage.x + px, stage.y + py);
+  await settle(page);
+  assert.equal((await pageState(page)).pins.length, pins + 1);
+  assert.equal(await page.locator('#residuals tbody tr').count(), pins + 1);
+  assert.ok(!(await statusText(page)).startsWith('error'), await statusText(page));
+
+  const live1 = await page.evaluate(() => window.__speed.liveInstances());
+  assert.ok(live1 <= Math.max(live0, 3) + 1, `live instances bounded: ${live0} -> ${live1}`);
+
+  // Reset: defaults and a clean URL.
+  await page.click('#reset');
+  await settle(page);
+  assert.deepEqual(await pageState(page), initial);
+  assert.equal(new URL(page.url()).search, '');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('garbage in the URL falls back to the defaults without errors', async () => {
+  const { page, problems } = await openPage();
+  await gotoSpeed(page);
+  const defaults = await pageState(page);
+  const reference = await pixels(page);
+  const garbage = '?src=teleport&pf=spiral&p=1,2;3&e=warp&k1=NaN&k2=1e999&t1=-3&x1=2&y1=x&n=0&jump=sideways' +
+    '&pn=easeInOutNothing&dk=0,0;0,1&vk=0.5,1;1,1&norm=maybe&vfix=-1&pins=2,3,4&deg=9&dur=0&t=7&tol=5&km=teleport&extra=1';
+  await gotoSpeed(page, garbage);
+  assert.deepEqual(await pageState(page), defaults);
+  assertSamePixels(await pixels(page), reference, 'garbage URL draws the defaults');
+  assert.equal(await statusText(page), '');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
