@@ -8,3 +8,5 @@
 #include "inbetween/fit.hpp"
 #include "inbetween/motion.hpp"
 #include "inbetween/css.hpp"
+#include "inbetween/quaternion.hpp"
+#include "inbetween/frames.hpp"
