@@ -216,6 +216,8 @@ public:
         }
         xt_[0] = 0.0;
         xt_[kTable] = 1.0;
+        initShifted();
+        buildFastTable();
     }
     std::string name() const override {
         return "cubicBezier(" + num(x1_) + ", " + num(y1_) + ", " + num(x2_) + ", " + num(y2_) + ")";
@@ -226,15 +228,150 @@ public:
     }
 
 protected:
-    double value(double t) const override { return y(solve(t)); }
-    double slope(double t) const override { return slopeAtU(solve(t)); }
-    double curvature(double t) const override { return curvatureAtU(solve(t)); }
+    double value(double t) const override { return y(solveU(t)); }
+    double slope(double t) const override { return slopeAtU(solveU(t)); }
+    double curvature(double t) const override { return curvatureAtU(solveU(t)); }
+    // Same arithmetic as value(), so sample() and at() agree bit for bit.
     void values(const double* ts, std::size_t n, double* out) const override {
-        for (std::size_t i = 0; i < n; ++i) out[i] = y(solve(ts[i]));
+        for (std::size_t i = 0; i < n; ++i) out[i] = y(solveU(ts[i]));
     }
 
 private:
     static constexpr int kTable = 64;
+    static constexpr int kFast = 128;  // uniform intervals in t of the inverse table
+
+    // ---- fast path ----------------------------------------------------------------------
+    // On [k/N, (k+1)/N] the inverse u(t) is the cubic Hermite interpolant of the nodes
+    // u_k = u(k/N), solved by the robust solver, with slopes du/dt = 1/x'(u_k), stored in
+    // powers of s = t N - k: u ~ c0 + c1 s + c2 s^2 + c3 s^3 (error ~ h^4 |u''''| / 384).
+    // One Newton step on x(u) - t squares that error (~1e-20 and below), leaving the
+    // round-off of x (~1e-16 / x'). An interval where this is not within 1e-13 |y| of the
+    // robust answer at s = 1/4, 1/2, 3/4 (the Hermite error is a smooth bump ~ s^2 (1 - s)^2),
+    // or where x' <= 1e-6 at a node or the slope is not
+    // finite (next to a zero of x': u = 0 with x1 = 0, u = 1 with x2 = 1, u = 1/2 with
+    // x1 = 1, x2 = 0), is marked and its samples go to the robust solver.
+    struct FastInterval {
+        double c[4];
+    };
+    double fastU(double t, int k) const {
+        const double s = t * kFast - k;
+        const double* c = fast_[k].c;
+        double u = c[0] + s * (c[1] + s * (c[2] + s * c[3]));
+        u -= (x(u) - t) / dx(u);
+        return u;
+    }
+    static int fastIndex(double t) {
+        const int k = static_cast<int>(t * kFast);  // t in [0, 1]
+        return k < kFast - 1 ? k : kFast - 1;
+    }
+    double solveU(double t) const {
+        const int k = fastIndex(t);
+        return robust_[k] ? robustSolve(t) : fastU(t, k);
+    }
+    void buildFastTable() {
+        constexpr double h = 1.0 / kFast;
+        double un[kFast + 1], mn[kFast + 1], dn[kFast + 1];
+        for (int i = 0; i <= kFast; ++i) {
+            un[i] = robustSolve(i * h);
+            dn[i] = dx(un[i]);
+            mn[i] = h / dn[i];  // du/ds; inf where x' = 0 (interval marked below)
+        }
+        const double tol = 1e-13 * std::max({1.0, std::fabs(y1_), std::fabs(y2_)});
+        for (int k = 0; k < kFast; ++k) {
+            double* c = fast_[k].c;
+            c[0] = un[k];
+            c[1] = mn[k];
+            c[2] = 3.0 * (un[k + 1] - un[k]) - 2.0 * mn[k] - mn[k + 1];
+            c[3] = 2.0 * (un[k] - un[k + 1]) + mn[k] + mn[k + 1];
+            bool bad = !(dn[k] > 1e-6 && dn[k + 1] > 1e-6);
+            for (double ci : fast_[k].c) bad = bad || !std::isfinite(ci);
+            for (int j = 1; j <= 3 && !bad; ++j) {
+                const double t = (k + 0.25 * j) * h;
+                const double e = std::fabs(y(fastU(t, k)) - y(robustSolve(t)));
+                bad = !(e <= tol);
+            }
+            robust_[k] = bad;
+            if (bad) c[0] = c[1] = c[2] = c[3] = 0.0;
+        }
+    }
+
+    // ---- inflection form (x1 near 1, x2 near 0) -------------------------------------------
+    // With w = u - u0, u0 = -b/(3a) (x'' = 0 there), x = D + C w + B w^2 + A w^3 with
+    // C = x'(u0) = min x' and B ~ 0. When C is tiny the power form pins u only to
+    // cbrt(ulp / a) ~ 3e-6 near t = D (x - t is a difference of O(1) numbers that agree to
+    // A w^3); here D - t is formed exactly (double-double D, Sterbenz) and A w^3 + C w is
+    // evaluated with small relative error, so w keeps full relative accuracy. The
+    // coefficients are formed in double-double from x1, x2 (exact for (1, y1, 0, y2):
+    // u0 = 1/2, C = B = 0, D = 1/2, A = 4).
+    struct DD {
+        double hi, lo;
+    };
+    static DD twoSum(double a, double b) {
+        const double s = a + b, bb = s - a;
+        return {s, (a - (s - bb)) + (b - bb)};
+    }
+    static DD twoProd(double a, double b) {
+        const double p = a * b;
+        const double ca = 134217729.0 * a, ah = ca - (ca - a), al = a - ah;
+        const double cb = 134217729.0 * b, bh = cb - (cb - b), bl = b - bh;
+        return {p, ((ah * bh - p) + ah * bl + al * bh) + al * bl};
+    }
+    static DD ddAdd(DD p, DD q) {
+        DD s = twoSum(p.hi, q.hi);
+        s.lo += p.lo + q.lo;
+        return twoSum(s.hi, s.lo);
+    }
+    static DD ddMul(DD p, double v) {
+        DD r = twoProd(p.hi, v);
+        r.lo += p.lo * v;
+        return twoSum(r.hi, r.lo);
+    }
+    void initShifted() {
+        shifted_ = false;
+        const DD c = twoProd(3.0, x1_);
+        const DD b = ddAdd(twoProd(3.0, x2_), twoProd(-6.0, x1_));
+        const DD a = ddAdd(ddAdd(DD{1.0, 0.0}, twoProd(3.0, x1_)), twoProd(-3.0, x2_));
+        if (!(a.hi > 0.0)) return;
+        const double u0 = -(b.hi + b.lo) / (3.0 * (a.hi + a.lo));
+        if (!(u0 > 0.0 && u0 < 1.0)) return;
+        const DD a3 = ddMul(a, 3.0), b2 = ddMul(b, 2.0);
+        const DD B = ddAdd(ddMul(a3, u0), b);                            // x''(u0) / 2
+        const DD C = ddAdd(ddMul(ddAdd(ddMul(a3, u0), b2), u0), c);      // x'(u0)
+        const DD D = ddMul(ddAdd(ddMul(ddAdd(ddMul(a, u0), b), u0), c), u0);  // x(u0)
+        const double cw = std::max(0.0, C.hi + C.lo);
+        if (!(cw < 1e-2)) return;  // x' >= 0.01 everywhere: the power form is fine
+        shifted_ = true;
+        su0_ = u0;
+        sA_ = a.hi + a.lo;
+        sB_ = B.hi + B.lo;
+        sC_ = cw;
+        sDhi_ = D.hi;
+        sDlo_ = D.lo;
+    }
+    // Solves A w^3 + B w^2 + C w = r, r = (t - D) (A > 0, C >= 0, B ~ 0: increasing, convex
+    // for w > 0, concave for w < 0). Start at min(cbrt(|r|/A), |r|/C) (both bound |w|) with
+    // the sign of r; Newton then moves monotonically towards 0 and the root, so it stops
+    // when a step no longer shrinks |w| (C = 0: the cube root itself, one check).
+    double solveShifted(double t) const {
+        if (t <= 0.0) return 0.0;
+        if (t >= 1.0) return 1.0;
+        const double r = (t - sDhi_) - sDlo_;
+        if (r == 0.0) return su0_;
+        const double ar = std::fabs(r);
+        double w = std::cbrt(ar / sA_);
+        if (sC_ > 0.0) w = std::min(w, ar / sC_);
+        if (r < 0.0) w = -w;
+        for (int it = 0; it < 100; ++it) {
+            const double g = ((sA_ * w + sB_) * w + sC_) * w - r;
+            const double gp = (3.0 * sA_ * w + 2.0 * sB_) * w + sC_;
+            if (!(gp > 0.0)) break;
+            const double next = w - g / gp;
+            if (!(std::fabs(next) < std::fabs(w)) || (next > 0.0) != (w > 0.0)) break;
+            w = next;
+        }
+        return std::min(1.0, std::max(0.0, su0_ + w));
+    }
+    double robustSolve(double t) const { return shifted_ ? solveShifted(t) : solve(t); }
 
     double x(double u) const { return ((ax_ * u + bx_) * u + cx_) * u; }
     double y(double u) const { return ((ay_ * u + by_) * u + cy_) * u; }
@@ -360,6 +497,10 @@ private:
     double x1_, y1_, x2_, y2_;
     double ax_, bx_, cx_, ay_, by_, cy_;
     double xt_[kTable + 1], dxt_[kTable + 1];
+    bool shifted_ = false;
+    double su0_ = 0.5, sA_ = 0.0, sB_ = 0.0, sC_ = 0.0, sDhi_ = 0.0, sDlo_ = 0.0;
+    FastInterval fast_[kFast];
+    bool robust_[kFast];
 };
 
 // ---- CSS steps() --------------------------------------------------------------------

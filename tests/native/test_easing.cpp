@@ -407,6 +407,33 @@ TEST_CASE("cubic-bezier against an independent bisection solver", "[easing]") {
     }
 }
 
+TEST_CASE("cubic-bezier(1, 0, 0, 1) is exact next to its vertical tangent at t = 1/2", "[easing]") {
+    // x(u) - 1/2 = 4 (u - 1/2)^3, so u = 1/2 + cbrt((t - 1/2) / 4) in closed form (t - 1/2 is
+    // exact here). The power form pins u only to ~3e-6 near t = 1/2 (y error ~2e-6).
+    const Bez b{1.0, 0.0, 0.0, 1.0};
+    const auto e = cubicBezierEase(b.x1, b.y1, b.x2, b.y2);
+    std::vector<double> ts{0.5};
+    for (double d : {std::ldexp(1.0, -53), std::ldexp(1.0, -40), 1e-12, 1e-9, 1e-6, 1e-3, 0.02})
+        for (double sgn : {-1.0, 1.0}) ts.push_back(0.5 + sgn * d);
+    std::vector<double> batch(ts.size());
+    e->sample(ts.data(), ts.size(), batch.data());
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+        const double t = ts[i];
+        const double u = 0.5 + std::cbrt((t - 0.5) / 4.0);
+        const double ref = bernY(b, u);
+        INFO("t = " << t << " s = " << e->at(t) << " ref " << ref);
+        CHECK(std::fabs(e->at(t) - ref) <= 1e-12);
+        CHECK(batch[i] == e->at(t));
+    }
+    // The same family with other y: cubic-bezier(1, 0.3, 0, 0.7).
+    const Bez c{1.0, 0.3, 0.0, 0.7};
+    const auto f = cubicBezierEase(c.x1, c.y1, c.x2, c.y2);
+    for (double t : ts) {
+        INFO("t = " << t);
+        CHECK(std::fabs(f->at(t) - bernY(c, 0.5 + std::cbrt((t - 0.5) / 4.0))) <= 1e-12);
+    }
+}
+
 TEST_CASE("cubic-bezier identities, one-sided limits where x' = 0, round trip", "[easing]") {
     // x(u) = y(u) for (0, 0, 1, 1), (1/3, 1/3, 2/3, 2/3) and the Newton-hostile (1, 1, 0, 0):
     // s = t, v = 1, a = 0 everywhere, including where x'(u) = 0 (u = 0, 1 and 1/2), where the
