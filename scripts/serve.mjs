@@ -1,13 +1,16 @@
 #!/usr/bin/env node
 // scripts/serve.mjs: the playground's static server. No dependencies (node:http only).
 //
-// Serves three folders of the repository, nothing else:
+// Serves these folders of the repository, nothing else:
 //   /web/...      the playground pages and their UI kit
 //   /wasm/js/...  the npm package's hand-written ESM layer (pages import it through an
 //                 import map, "inbetween": "/wasm/js/index.js", so the playground runs
 //                 exactly the package's code)
 //   /dist/...     the compiled module (dist/inbetween.mjs)
 //   /README.md, /docs/js-api.md   (as plain text, linked from the landing page)
+//   /node_modules/three/build/...  three.js (a devDependency) for the 3D pages, imported
+//                 through the import map "three": "/node_modules/three/build/three.module.js";
+//                 nothing else under node_modules/ is served
 // `/` and `/index.html` redirect to /web/index.html. Every response carries
 // Cache-Control: no-store so that edits show up on reload.
 //
@@ -20,7 +23,7 @@ import { resolve, join, extname, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const REPO = resolve(fileURLToPath(new URL('..', import.meta.url)));
-const PREFIXES = ['web', 'wasm/js', 'dist'];
+const PREFIXES = ['web', 'wasm/js', 'dist', 'node_modules/three/build'];
 const FILES = ['README.md', 'docs/js-api.md']; // single files the landing page links to
 
 const MIME = {

@@ -1,6 +1,7 @@
 // Exercises the hand-written .d.ts as a user would; `npx tsc -p tests/types` must pass.
 // Lines marked @ts-expect-error must stay errors: they pin down what the types reject.
-import { load, Curve, ArcLengthTable, Ease, Motion } from 'inbetween';
+import { load, Curve, ArcLengthTable, Ease, Motion, QuaternionCurve } from 'inbetween';
+import type { Quat, QuatInput, Vec3, AxisAngle, EulerOrder, QuaternionMethod, Frames, FramesOptions, FrameMethod } from 'inbetween';
 import type { Inbetween, KnotContinuity, LengthResult, Segment, ContinuityClass, PointsInput } from 'inbetween';
 import type { CssLinear, CssStop, NormalizationReport, VelocityEase, FitResult, Keyframes, OffsetPathKeyframe, TransformKeyframe, PennerName, StepJump } from 'inbetween';
 
@@ -177,3 +178,52 @@ c.points([0], [0, 0]);
 
 export { factor, maybeReport, easeName, sv, sampled, jumps, stop, linCss, bez, pn, jump, fitDim, fitInfo, oneD, mv, mp, ms, kfPathCss, kfOffset, svg, easeGone, Motion };
 export { reused, dsOut, usOut, n, p, many, many2, d, ds, k, b0, bps, at, cls, len, panels, method, u, us, q, spaced, spacedU, entryCount, basis, knots, live, gone, input };
+
+// Orientation and frames.
+const qa: Quat = ib.slerp([0, 0, 0, 1], [0, 0.6, 0, 0.8], 0.5);
+const qb: Quat = ib.nlerp(qa, new Float64Array([0, 0, 0, 1]), 0.25, { shortest: false });
+const qc: QuatInput = new Float32Array([0, 0, 0, 1]);
+const batch: Float64Array = ib.slerpBatch(new Float64Array(8), [0, 0, 0, 1, 0, 0, 0, 1], [0, 1], new Float64Array(8));
+const aa: AxisAngle = ib.quaternion.toAxisAngle(ib.quaternion.fromAxisAngle([0, 0, 1], 1));
+const ord: EulerOrder = 'ZYX';
+const eul: Vec3 = ib.quaternion.toEuler(ib.quaternion.fromEuler([0.1, 0.2, 0.3], ord), ord);
+const mat: number[] = ib.quaternion.toMatrix(ib.quaternion.fromMatrix([[1, 0, 0], [0, 1, 0], [0, 0, 1]]));
+const mat2: Quat = ib.quaternion.fromMatrix(new Float64Array(mat));
+const qd: number = ib.quaternion.dot(qa, qb) + aa.angle + eul[0] + (mat[0] ?? 0);
+const qs: Quat[] = [ib.quaternion.closer(qa, qb), ib.quaternion.exp(ib.quaternion.log(qa)), ib.quaternion.pow(qa, 2),
+  ib.quaternion.normalize([0, 0, 0, 2]), ib.quaternion.multiply(qa, qc), ib.quaternion.conjugate(qa), ib.quaternion.identity(), mat2];
+const rv: Vec3 = ib.quaternion.rotate(qa, [1, 0, 0]);
+const qmethod: QuaternionMethod = 'squad';
+using qcurve = ib.quaternionCurve([[0, 0, 0, 1], qa, qb], { method: qmethod, k: 0.3, closed: false });
+const qc2: QuaternionCurve = ib.quaternionCurve(new Float64Array(12), { method: 'catmullRom' });
+qc2.dispose();
+const qn: number = qcurve.segments + qcurve.totalAngle + qcurve.parameterAtFraction(0.5) + qcurve.domain[1] + qcurve.k;
+const qkeys: Quat[] = qcurve.keys();
+const qcp: Quat[] = qcurve.controlPoints(0);
+const qat: Quat = qcurve.at(0.5);
+const qsampled: Float64Array = qcurve.sample([0, 1], new Float64Array(8));
+const omega: Vec3 = qcurve.angularVelocity(0.5);
+const qm: QuaternionMethod = qcurve.method;
+const fmethod: FrameMethod = 'rotationMinimizing';
+const fopts: FramesOptions = { method: fmethod, initialNormal: [0, 0, 1], closeTwist: true, bank: 0.5 };
+const fr: Frames = ib.frames(c, [0, 0.5, 1], fopts);
+const fr2: Frames = ib.frames(c, new Float64Array([0, 1]), { method: 'centerOfInterest', center: c, up: [0, 0, 1] });
+const frArrays: Float64Array[] = [fr.position, fr.tangent, fr.normal, fr2.binormal];
+const span: readonly [number, number] | undefined = fr.filled[0];
+const twist: number = fr.closingTwist;
+// @ts-expect-error a quaternion has 4 numbers
+ib.slerp([0, 0, 1], [0, 0, 0, 1], 0.5);
+// @ts-expect-error unknown Euler order
+ib.quaternion.fromEuler([0, 0, 0], 'XYX');
+// @ts-expect-error unknown quaternion curve method
+ib.quaternionCurve([[0, 0, 0, 1], [0, 0, 0, 1]], { method: 'hermite' });
+// @ts-expect-error unknown frame method
+ib.frames(c, [0], { method: 'bishop' });
+// @ts-expect-error frames need a Curve
+ib.frames(qcurve, [0]);
+// @ts-expect-error quaternion curves come from the factory
+new QuaternionCurve();
+// @ts-expect-error read-only
+qcurve.segments = 2;
+
+export { qd, qs, rv, qn, qkeys, qcp, qat, qsampled, omega, qm, frArrays, span, twist, batch };

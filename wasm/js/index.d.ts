@@ -8,6 +8,8 @@ import type { CurvesApi } from './curves.js';
 import type { EasingApi } from './easing.js';
 import type { FitApi } from './fit.js';
 import type { MotionApi } from './motion.js';
+import type { QuaternionApi } from './quaternion.js';
+import type { FramesApi } from './frames.js';
 
 export type * from './points.js';
 export type * from './curves.js';
@@ -15,10 +17,13 @@ export type * from './arclength.js';
 export type * from './easing.js';
 export type * from './fit.js';
 export type * from './motion.js';
+export type * from './quaternion.js';
+export type * from './frames.js';
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
 export { Ease } from './easing.js';
 export { Motion } from './motion.js';
+export { QuaternionCurve } from './quaternion.js';
 
 /** Options for `load()`; only the first call's options take effect. */
 export interface LoadOptions {
@@ -29,8 +34,8 @@ export interface LoadOptions {
 }
 
 /** The API object `load()` resolves to. Names mirror the C++ ones. */
-export interface Inbetween extends CurvesApi, EasingApi, FitApi, MotionApi {
-  /** C++ objects (curves, tables, eases, motions) not yet freed; tests use it to find leaks. */
+export interface Inbetween extends CurvesApi, EasingApi, FitApi, MotionApi, QuaternionApi, FramesApi {
+  /** C++ objects (curves, tables, eases, motions, quaternion curves) not yet freed; tests use it to find leaks. */
   liveInstances(): number;
 }
 

@@ -1,15 +1,18 @@
 // The npm package `inbetween`: `const ib = await load()` instantiates the WASM module once
 // and returns the API object (one module per topic: curves.js, arclength.js, easing.js,
-// fit.js, motion.js).
+// fit.js, motion.js, quaternion.js, frames.js).
 import { curvesApi } from './curves.js';
 import { easingApi } from './easing.js';
 import { fitApi } from './fit.js';
+import { framesApi } from './frames.js';
 import { motionApi } from './motion.js';
+import { quaternionApi } from './quaternion.js';
 
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
 export { Ease } from './easing.js';
 export { Motion } from './motion.js';
+export { QuaternionCurve } from './quaternion.js';
 
 let ready;  // the one instantiation, shared by every load() call
 
@@ -40,7 +43,9 @@ async function instantiate(options) {
     ...curvesApi(m),
     ...easingApi(m),
     ...fitApi(m),
+    ...framesApi(m),
     ...motionApi(m),
+    ...quaternionApi(m),
     liveInstances: () => m.liveInstances(),
   });
 }
@@ -54,8 +59,10 @@ const BOUND_FUNCTIONS = ['hermite', 'cardinal', 'catmullRom', 'kochanekBartels',
   'bezier', 'bspline', 'bsplineBasis', 'uniformKnots', 'arcLengthTable', 'curveLength', 'measure',
   'easeSine', 'easeSineConstant', 'easeConstantAcceleration', 'cubicBezierEase', 'steps', 'penner',
   'pennerNames', 'distanceTimeFromKeys', 'distanceTimeFromVelocity', 'fitPositionTime', 'motion',
-  'impliedDistanceTime', 'svgPath'];
-const BOUND_CLASSES = ['Curve', 'ArcLengthTable', 'Ease', 'Motion'];
+  'impliedDistanceTime', 'svgPath', 'slerp', 'nlerp', 'slerpBatch', 'quatFromAxisAngle',
+  'quatToAxisAngle', 'quatFromEuler', 'quatToEuler', 'quatFromMatrix', 'quatToMatrix', 'quatDot',
+  'quatCloser', 'quatExp', 'quatLog', 'quatPow', 'quaternionCurve', 'frames'];
+const BOUND_CLASSES = ['Curve', 'ArcLengthTable', 'Ease', 'Motion', 'QuaternionCurve'];
 
 function restoreStackOnThrow(m) {
   const top = m.stackSave();

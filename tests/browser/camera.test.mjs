@@ -1,0 +1,184 @@
+// tests/browser/camera.test.mjs: the Camera path page in headless Chromium (playwright-core).
+//
+// Checks: no console or page errors; two WebGL2 contexts; both views render more than the
+// background; switching the frame method changes the tripods (pixels) and the view through
+// the camera; dragging a control point on the ground and the height slider move it and change
+// the picture; Play moves the camera; the Frenet undefined spans are reported; URL round
+// trip; a garbage URL falls back; Reset; no leaks.
+//
+// Needs dist/inbetween.mjs with the frames API and /usr/bin/chromium. Set
+// INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/, node_modules/three).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { chromium } from 'playwright-core';
+import { startServer } from '../../scripts/serve.mjs';
+
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const root = process.env.INBETWEEN_SERVE_ROOT;
+let server;
+let context;
+let userDataDir;
+
+before(async () => {
+  assert.ok(existsSync(CHROMIUM), `Chromium not found at ${CHROMIUM}`);
+  server = await startServer({ port: 0, ...(root ? { root } : {}) });
+  userDataDir = mkdtempSync(join(tmpdir(), 'inbetween-chromium-'));
+  context = await chromium.launchPersistentContext(userDataDir, {
+    executablePath: CHROMIUM,
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--no-first-run'],
+    viewport: { width: 1280, height: 900 },
+    deviceScaleFactor: 1,
+  });
+});
+
+after(async () => {
+  await context?.close();
+  await server?.close();
+  if (userDataDir) rmSync(userDataDir, { recursive: true, force: true });
+});
+
+async function openPage() {
+  const page = await context.newPage();
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
+  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+  return { page, problems };
+}
+
+const settle = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+async function goto(page, search = '') {
+  await page.goto(`${server.url}web/camera.html${search}`);
+  await page.waitForFunction(() => window.__cameraReady === true || document.body.dataset.ready === 'error', null, { timeout: 15000 });
+  const status = await page.evaluate(() => document.getElementById('status').textContent);
+  assert.equal(await page.evaluate(() => document.body.dataset.ready), 'true', `page failed: ${status}`);
+  await settle(page);
+}
+
+const pixels = (page, id = 'editor') => page.evaluate((i) => document.getElementById(i).toDataURL('image/png'), id);
+const inked = (page, id) => page.evaluate((i) => {
+  const src = document.getElementById(i);
+  const c = document.createElement('canvas');
+  c.width = src.width;
+  c.height = src.height;
+  const ctx = c.getContext('2d');
+  ctx.drawImage(src, 0, 0);
+  const d = ctx.getImageData(0, 0, c.width, c.height).data;
+  let n = 0;
+  for (let k = 0; k < d.length; k += 4) if (Math.abs(d[k] - 253) + Math.abs(d[k + 1] - 253) + Math.abs(d[k + 2] - 251) > 24) n++;
+  return n / (d.length / 4);
+}, id);
+const st = (page) => page.evaluate(() => window.__camera.state);
+
+test('renders with WebGL2; frame methods change the tripods; Frenet gaps reported', async () => {
+  const { page, problems } = await openPage();
+  await goto(page);
+  assert.equal(await page.evaluate(() => window.__camera.webgl2()), true);
+  assert.ok((await inked(page, 'editor')) > 0.05, 'editor view drawn');
+  assert.ok((await inked(page, 'through')) > 0.02, 'camera view drawn');
+  const model = await page.evaluate(() => window.__camera.model);
+  assert.ok(model.length > 1);
+  assert.ok(model.filled.length >= 1, `the straight run leaves the Frenet frame undefined: ${JSON.stringify(model.filled)}`);
+  assert.notEqual(await page.locator('#filled-spans').innerText(), 'nowhere');
+  const seen = new Set();
+  for (const m of ['frenet', 'rotationMinimizing', 'centerOfInterest']) {
+    await page.selectOption('select[data-key="m"]', m);
+    await settle(page);
+    assert.equal((await st(page)).m, m);
+    assert.equal(await page.evaluate(() => document.getElementById('status').dataset.kind === 'error'), false);
+    seen.add(`${await pixels(page)}|${await pixels(page, 'through')}`);
+  }
+  assert.equal(seen.size, 3, 'each frame method draws different tripods');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('drag a point, height slider, play, URL round trip, Reset, no leaks', async () => {
+  const { page, problems } = await openPage();
+  await goto(page);
+  const live0 = await page.evaluate(() => window.__camera.liveInstances());
+  const s0 = await st(page);
+  const before = await pixels(page);
+
+  // Drag control point 5 across the ground.
+  const [x, y] = await page.evaluate(() => window.__camera.handleScreen(5));
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(x - 5 * k, y + 3 * k);
+  await page.mouse.up();
+  await settle(page);
+  const s1 = await st(page);
+  assert.equal(s1.sel, 5);
+  assert.ok(Math.hypot(s1.p[5][0] - s0.p[5][0], s1.p[5][2] - s0.p[5][2]) > 0.5, `moved: ${s0.p[5]} -> ${s1.p[5]}`);
+  assert.equal(s1.p[5][1], s0.p[5][1], 'height kept by a ground drag');
+  const afterDrag = await pixels(page);
+  assert.notEqual(afterDrag, before, 'pixels change after the drag');
+
+  // Height slider.
+  await page.locator('input[data-key="height"]').fill('4.5');
+  await settle(page);
+  assert.equal((await st(page)).p[5][1], 4.5);
+  assert.notEqual(await pixels(page), afterDrag, 'pixels change after the height slider');
+
+  // Play moves the camera.
+  const c0 = await page.evaluate(() => window.__camera.cameraPosition());
+  const through0 = await pixels(page, 'through');
+  await page.click('#play');
+  await page.waitForTimeout(600);
+  await page.click('#play');
+  await settle(page);
+  const c1 = await page.evaluate(() => window.__camera.cameraPosition());
+  assert.ok(Math.hypot(c1[0] - c0[0], c1[1] - c0[1], c1[2] - c0[2]) > 0.05, `camera moved: ${c0} -> ${c1}`);
+  assert.notEqual(await pixels(page, 'through'), through0, 'the view through the camera changes');
+
+  // URL round trip.
+  await page.selectOption('select[data-key="m"]', 'rotationMinimizing');
+  await settle(page);
+  await page.evaluate(() => window.__camera.flushUrl());
+  const shared = page.url();
+  assert.match(shared, /m=rotationMinimizing/);
+  assert.match(shared, /p=/);
+  const sShared = await st(page);
+  const pxShared = await pixels(page);
+  await goto(page, new URL(shared).search);
+  assert.deepEqual(await st(page), sShared);
+  assert.equal(await pixels(page), pxShared, 'same pixels after reload');
+
+  const live1 = await page.evaluate(() => window.__camera.liveInstances());
+  assert.ok(live1 <= live0, `live instances ${live0} -> ${live1}`);
+
+  await page.click('#reset');
+  await settle(page);
+  assert.deepEqual(await st(page), s0);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('garbage URL falls back to the defaults', async () => {
+  const { page, problems } = await openPage();
+  await goto(page);
+  const defaults = await st(page);
+  await goto(page, '?p=1,2,3;4&f=nurbs&closed=7&m=up&c=99,0,0&n=-1&bank=x&u=2&sel=40&len=0');
+  assert.deepEqual(await st(page), defaults);
+  assert.ok((await inked(page, 'editor')) > 0.05);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('landing page links the Camera demo', async () => {
+  const { page, problems } = await openPage();
+  await page.goto(`${server.url}web/index.html`);
+  const link = page.locator('a[href="camera.html"]');
+  assert.equal(await link.count(), 1);
+  await link.click();
+  await page.waitForFunction(() => window.__cameraReady === true, null, { timeout: 15000 });
+  assert.deepEqual(problems, []);
+  await page.close();
+});

@@ -1,0 +1,220 @@
+// wasm/bindings/quaternion.cpp: Embind glue for inbetween/quaternion.hpp.
+//
+// Quaternions cross as [x, y, z, w] arrays (a value_array over glm::dquat's x, y, z, w: the
+// three.js / gl-matrix order, which is also glm's storage order), vectors as [x, y, z]. The
+// JS layer (wasm/js/quaternion.js) has checked shapes, finiteness and unit length; the core
+// checks the rest. slerpBatch is the fast path: one copy in per array, one core call, one
+// copy out, through reused scratch buffers.
+#include "common.hpp"
+
+#include "inbetween/quaternion.hpp"
+
+#include <cstring>
+
+namespace inbetween::wasm {
+namespace {
+
+using JsQuaternionCurve = Owned<QuaternionCurve>;
+
+Quat quatAt(const double* p) { return Quat(p[3], p[0], p[1], p[2]); }  // glm: (w, x, y, z)
+
+std::vector<Quat> quatList(const val& flat) {
+    const std::vector<double> v = toVector(flat);
+    std::vector<Quat> out;
+    out.reserve(v.size() / 4);
+    for (std::size_t i = 0; i + 3 < v.size(); i += 4) out.push_back(quatAt(&v[i]));
+    return out;
+}
+
+val flatQuats(const std::vector<Quat>& qs) {
+    std::vector<double> flat;
+    flat.reserve(qs.size() * 4);
+    for (const Quat& q : qs) {
+        flat.push_back(q.x);
+        flat.push_back(q.y);
+        flat.push_back(q.z);
+        flat.push_back(q.w);
+    }
+    return copyOut(flat);
+}
+
+// ---- one-off functions ---------------------------------------------------------------------
+
+Quat jsSlerp(const Quat& a, const Quat& b, double u, bool shortest) {
+    return guard([&] { return slerp(a, b, u, shortest); });
+}
+Quat jsNlerp(const Quat& a, const Quat& b, double u, bool shortest) {
+    return guard([&] { return nlerp(a, b, u, shortest); });
+}
+
+// Scratch buffers of the batch call: they keep the largest size seen.
+struct BatchScratch {
+    std::vector<double> q1, q2, u, out;
+};
+BatchScratch& batchScratch() {
+    static BatchScratch s;
+    return s;
+}
+
+// The fast path. Lengths were checked in JS (4n, 4n, n; out >= 4n numbers).
+val jsSlerpBatch(val q1s, val q2s, val us, val out) {
+    return guard([&] {
+        BatchScratch& s = batchScratch();
+        const std::size_t n = lengthOf(us);
+        if (s.out.size() < 4 * n) s.out.resize(4 * n);
+        copyIn(q1s, s.q1);  // each view is made after its own resize
+        copyIn(q2s, s.q2);
+        copyIn(us, s.u);
+        slerpBatch(s.q1.data(), s.q2.data(), s.u.data(), n, s.out.data());
+        return copyOut(s.out.data(), 4 * n, out);
+    });
+}
+
+Quat jsFromAxisAngle(const glm::dvec3& axis, double angle) {
+    return guard([&] { return fromAxisAngle(axis, angle); });
+}
+
+val jsToAxisAngle(const Quat& q) {
+    return guard([&] {
+        const AxisAngle r = toAxisAngle(q);
+        val o = val::object();
+        o.set("axis", toArray(r.axis, 3));
+        o.set("angle", r.angle);
+        return o;
+    });
+}
+
+// order: the index of the EulerOrder enumerator (XYZ, XZY, YXZ, YZX, ZXY, ZYX), checked in JS.
+Quat jsFromEuler(const glm::dvec3& angles, int order) {
+    return guard([&] { return fromEuler(angles, static_cast<EulerOrder>(order)); });
+}
+glm::dvec3 jsToEuler(const Quat& q, int order) {
+    return guard([&] { return toEuler(q, static_cast<EulerOrder>(order)); });
+}
+
+// Matrices cross as 9 numbers, row-major (r[3 i + j] = M(i, j)); glm is column-major m[j][i].
+Quat jsFromMatrix(val rowMajor) {
+    return guard([&] {
+        const std::vector<double> r = toVector(rowMajor);
+        glm::dmat3 m(1.0);
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) m[j][i] = r[static_cast<std::size_t>(3 * i + j)];
+        return fromMatrix(m);
+    });
+}
+val jsToMatrix(const Quat& q) {
+    return guard([&] {
+        const glm::dmat3 m = toMatrix(q);
+        val a = val::array();
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) a.set(3 * i + j, m[j][i]);
+        return a;
+    });
+}
+
+double jsDot(const Quat& a, const Quat& b) {
+    return guard([&] { return dot(a, b); });
+}
+Quat jsCloser(const Quat& reference, const Quat& q) {
+    return guard([&] { return closer(reference, q); });
+}
+Quat jsExp(const Quat& q) {
+    return guard([&] { return inbetween::exp(q); });
+}
+Quat jsLog(const Quat& q) {
+    return guard([&] { return inbetween::log(q); });
+}
+Quat jsPow(const Quat& q, double t) {
+    return guard([&] { return inbetween::pow(q, t); });
+}
+
+// ---- QuaternionCurve -----------------------------------------------------------------------
+
+// method: 0 Bezier, 1 Squad, 2 CatmullRom (the QuaternionMethod order), checked in JS.
+JsQuaternionCurve makeQuaternionCurve(val keys, int method, double k, bool closed) {
+    return guard([&] {
+        QuaternionCurveOptions o;
+        o.method = static_cast<QuaternionMethod>(method);
+        o.k = k;
+        o.closed = closed;
+        return JsQuaternionCurve(QuaternionCurve(quatList(keys), o));
+    });
+}
+
+int segments(const JsQuaternionCurve& c) { return c.value.segments(); }
+val keysOf(const JsQuaternionCurve& c) { return flatQuats(c.value.keys()); }
+double totalAngle(const JsQuaternionCurve& c) {
+    return guard([&] { return c.value.totalAngle(); });
+}
+
+val controlPoints(const JsQuaternionCurve& c, int segment) {
+    return guard([&] { return flatQuats(c.value.controlPoints(segment)); });
+}
+
+Quat at(const JsQuaternionCurve& c, double u) {
+    return guard([&] { return c.value.at(u); });
+}
+
+val sample(const JsQuaternionCurve& c, val us, val out) {
+    return guard([&] {
+        Scratch& s = scratch();
+        const std::size_t n = lengthOf(us);
+        if (s.out.size() < 4 * n) s.out.resize(4 * n);
+        copyIn(us, s.in);  // after the resize: the view must see the current memory
+        c.value.sample(s.in.data(), n, s.out.data());
+        return copyOut(s.out.data(), 4 * n, out);
+    });
+}
+
+glm::dvec3 angularVelocity(const JsQuaternionCurve& c, double u) {
+    return guard([&] { return c.value.angularVelocity(u); });
+}
+
+double parameterAtFraction(const JsQuaternionCurve& c, double f) {
+    return guard([&] { return c.value.parameterAtFraction(f); });
+}
+
+}  // namespace
+}  // namespace inbetween::wasm
+
+EMSCRIPTEN_BINDINGS(inbetween_quaternion) {
+    using namespace emscripten;
+    using namespace inbetween::wasm;
+    using inbetween::Quat;
+
+    value_array<Quat>("Quat")
+        .element(&Quat::x)
+        .element(&Quat::y)
+        .element(&Quat::z)
+        .element(&Quat::w);
+    value_array<glm::dvec3>("Vec3")
+        .element(&glm::dvec3::x)
+        .element(&glm::dvec3::y)
+        .element(&glm::dvec3::z);
+
+    class_<JsQuaternionCurve>("QuaternionCurve")
+        .function("segments", &segments)
+        .function("keys", &keysOf)
+        .function("totalAngle", &totalAngle)
+        .function("controlPoints", &controlPoints)
+        .function("at", &at)
+        .function("sample", &sample)
+        .function("angularVelocity", &angularVelocity)
+        .function("parameterAtFraction", &parameterAtFraction);
+
+    function("slerp", &jsSlerp);
+    function("nlerp", &jsNlerp);
+    function("slerpBatch", &jsSlerpBatch);
+    function("quatFromAxisAngle", &jsFromAxisAngle);
+    function("quatToAxisAngle", &jsToAxisAngle);
+    function("quatFromEuler", &jsFromEuler);
+    function("quatToEuler", &jsToEuler);
+    function("quatFromMatrix", &jsFromMatrix);
+    function("quatToMatrix", &jsToMatrix);
+    function("quatDot", &jsDot);
+    function("quatCloser", &jsCloser);
+    function("quatExp", &jsExp);
+    function("quatLog", &jsLog);
+    function("quatPow", &jsPow);
+    function("quaternionCurve", &makeQuaternionCurve);
+}

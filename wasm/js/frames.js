@@ -1,0 +1,62 @@
+// Frames along a path (inbetween/frames.hpp): Frenet, rotation-minimizing and
+// center-of-interest frames at many parameters at once, as interleaved Float64Arrays.
+// Options are checked here (an option that belongs to another method is a TypeError, so it
+// is never silently ignored); the value rules (us in the domain, non-decreasing for the
+// rotation-minimizing frame, degenerate set-ups) are the core's, arriving as RangeErrors.
+import { handleOf } from './owned.js';
+import { Curve } from './curves.js';
+import { choice } from './easing.js';
+import { boolean, describe, finite, numbers, options } from './points.js';
+import { vector } from './quaternion.js';
+
+const METHODS = ['frenet', 'rotationMinimizing', 'centerOfInterest'];  // index = FrameMethod
+const ONLY = {  // options that apply to one method only
+  center: 'centerOfInterest', up: 'centerOfInterest',
+  initialNormal: 'rotationMinimizing', closeTwist: 'rotationMinimizing', bank: 'rotationMinimizing',
+};
+const NONE = new Float64Array(0);
+
+function curveHandle(fn, name, curve) {
+  if (!(curve instanceof Curve)) throw new TypeError(`${fn}: ${name} must be a Curve (got ${describe(curve)})`);
+  return handleOf(curve, fn);
+}
+
+// A point or direction of 3 numbers (2 allowed: z = 0, for 2D scenes).
+function vec3(fn, name, v) {
+  const n = Array.isArray(v) || ArrayBuffer.isView(v) ? (v.length === 2 ? 2 : 3) : 3;
+  const a = vector(fn, name, v, n, '[x, y, z]');
+  return new Float64Array(n === 2 ? [a[0], a[1], 0] : a);
+}
+
+// A fixed vector or a Curve: [vector, handle or null].
+function pointOrPath(fn, name, v, fallback) {
+  if (v === undefined) return [new Float64Array(fallback), null];
+  if (v instanceof Curve) return [new Float64Array(3), curveHandle(fn, name, v)];
+  if (!Array.isArray(v) && !ArrayBuffer.isView(v))
+    throw new TypeError(`${fn}: ${name} must be an [x, y, z] array or a Curve (got ${describe(v)})`);
+  return [vec3(fn, name, v), null];
+}
+
+export function framesApi(m) {
+  return {
+    frames(curve, us, opts) {
+      const fn = 'frames';
+      const c = curveHandle(fn, 'curve', curve);
+      const u = numbers(fn, 'us', us);
+      const o = options(fn, opts, {
+        method: 'frenet', center: undefined, up: undefined, initialNormal: undefined, closeTwist: false, bank: 0,
+      });
+      const method = choice(fn, 'options.method', o.method, METHODS);
+      for (const [key, only] of Object.entries(ONLY))
+        if (opts?.[key] !== undefined && METHODS[method] !== only)
+          throw new TypeError(`${fn}: options.${key} applies to method '${only}' only (method is '${METHODS[method]}')`);
+      const [center, centerPath] = pointOrPath(fn, 'options.center', o.center, [0, 0, 0]);
+      const [up, upPath] = pointOrPath(fn, 'options.up', o.up, [0, 1, 0]);
+      const initialNormal = o.initialNormal === undefined ? NONE : vec3(fn, 'options.initialNormal', o.initialNormal);
+      const r = m.frames(c, u, method, center, centerPath, up, upPath, initialNormal,
+        boolean(fn, 'options.closeTwist', o.closeTwist), finite(fn, 'options.bank', o.bank));
+      r.filled = Object.freeze(r.filled.map((s) => Object.freeze(s)));
+      return Object.freeze(r);
+    },
+  };
+}
