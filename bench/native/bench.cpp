@@ -398,6 +398,66 @@ const std::vector<BezierCase> kAccuracyCurves = {
     {"cbHostile", 1, 0, 0, 1},
 };
 
+// ---- tasks 7-8: orientation (mirrored in data.mjs) -----------------------------------------
+
+constexpr int kSlerpPairs = 1000000;
+constexpr std::uint32_t kSlerpSeed = 5150;
+constexpr int kFrameSamples = 100000;  // frames at kFrameSamples + 1 even u (three: segments)
+constexpr std::uint32_t kFrameSeed = 2024;
+constexpr int kFramePoints = 16;
+
+// A random unit quaternion [x, y, z, w]: uniform in [-1, 1]^4, rejected outside the unit ball
+// and inside radius 1e-2, then normalised (uniform on S^3; only + - * / sqrt, so JS agrees).
+void randomUnitQuat(Mulberry32& r, double* q) {
+    for (;;) {
+        const double x = 2.0 * r.next() - 1.0;
+        const double y = 2.0 * r.next() - 1.0;
+        const double z = 2.0 * r.next() - 1.0;
+        const double w = 2.0 * r.next() - 1.0;
+        const double s = x * x + y * y + z * z + w * w;
+        if (s > 1.0 || s < 1e-4) continue;
+        const double h = std::sqrt(s);
+        q[0] = x / h;
+        q[1] = y / h;
+        q[2] = z / h;
+        q[3] = w / h;
+        return;
+    }
+}
+
+// 1M pairs: per pair q1, then q2, then u in [0, 1), from one PRNG.
+struct SlerpSet {
+    std::vector<double> q1s, q2s, us;
+};
+SlerpSet slerpSet() {
+    Mulberry32 r(kSlerpSeed);
+    SlerpSet s;
+    s.q1s.resize(4 * static_cast<std::size_t>(kSlerpPairs));
+    s.q2s.resize(4 * static_cast<std::size_t>(kSlerpPairs));
+    s.us.resize(kSlerpPairs);
+    for (int i = 0; i < kSlerpPairs; ++i) {
+        randomUnitQuat(r, &s.q1s[4 * static_cast<std::size_t>(i)]);
+        randomUnitQuat(r, &s.q2s[4 * static_cast<std::size_t>(i)]);
+        s.us[i] = r.next();
+    }
+    return s;
+}
+
+// 16 points of a 3D path for task 8: a loose helix (radius 10, 4 per turn, rising 3 per point)
+// with every coordinate jittered by up to +-3, so that the curvature and torsion vary.
+std::vector<glm::dvec3> framePoints() {
+    Mulberry32 r(kFrameSeed);
+    const double c[4] = {1.0, 0.0, -1.0, 0.0}, sn[4] = {0.0, 1.0, 0.0, -1.0};
+    std::vector<glm::dvec3> p;
+    for (int i = 0; i < kFramePoints; ++i) {
+        const double jx = 6.0 * r.next() - 3.0;
+        const double jy = 6.0 * r.next() - 3.0;
+        const double jz = 6.0 * r.next() - 3.0;
+        p.emplace_back(10.0 * c[i % 4] + jx, 10.0 * sn[i % 4] + jy, 3.0 * i + jz);
+    }
+    return p;
+}
+
 // ---- timing -----------------------------------------------------------------------------
 
 struct Timing {
@@ -484,9 +544,11 @@ ib::Curve cubicCurve(const Cubic& c) {
 
 int main(int argc, char** argv) {
     bool quick = false;
+    std::string outPath;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--out") && i + 1 < argc) {
-            out = std::fopen(argv[++i], "w");
+            outPath = argv[++i];
+            out = std::fopen(outPath.c_str(), "w");
             if (!out) {
                 std::perror("inbetween_bench: --out");
                 return 2;
@@ -500,6 +562,7 @@ int main(int argc, char** argv) {
     }
     const double budget = quick ? 1.0 : 5.0;
     const double easeBudget = quick ? 0.5 : 2.0;  // tasks 4-5: 6 eases, keep the total short
+    const double orientBudget = quick ? 0.5 : 2.0;  // tasks 7-8: 3 measurements
     emit("{\"bench\":\"meta\",\"impl\":\"native\",\"compiler\":\"" +
          std::string(__VERSION__) + "\",\"evalPoints\":" + std::to_string(kEvalPoints) +
          ",\"lengthCurves\":" + std::to_string(kLengthCurves) +
@@ -650,6 +713,87 @@ int main(int argc, char** argv) {
                  ",\"errMax\":" + num(errMax) + ",\"errAtT\":" + num(errT) + ",\"errMaxGrid\":" + num(errGrid) +
                  ",\"atVsSample\":" + num(atErr) + ",\"refSum\":" + num(refSum) +
                  (self >= 0 ? ",\"refSelfCheck\":" + num(self) : std::string()) + "}");
+        }
+    }
+    // ---- 7. batch slerp of 1M pairs --------------------------------------------------------
+    {
+        const SlerpSet set = slerpSet();
+        double dataSum = 0;
+        for (std::size_t k = 0; k < set.q1s.size(); ++k) dataSum += set.q1s[k] + set.q2s[k];
+        for (double u : set.us) dataSum += u;
+        std::vector<double> q(4 * static_cast<std::size_t>(kSlerpPairs));
+        const Timing t = settle(
+            [&] {
+                ib::slerpBatch(set.q1s.data(), set.q2s.data(), set.us.data(), kSlerpPairs, q.data());
+                sink = sink + q[2 * static_cast<std::size_t>(kSlerpPairs)];
+            },
+            orientBudget);
+        double checksum = 0, normErr = 0;
+        for (std::size_t i = 0; i < q.size(); i += 4) {
+            checksum += std::fabs(q[i]) + std::fabs(q[i + 1]) + std::fabs(q[i + 2]) + std::fabs(q[i + 3]);
+            const double n2 = q[i] * q[i] + q[i + 1] * q[i + 1] + q[i + 2] * q[i + 2] + q[i + 3] * q[i + 3];
+            normErr = std::max(normErr, std::fabs(std::sqrt(n2) - 1.0));
+        }
+        // The whole output, for the Node side's max |difference| (next to the --out file).
+        std::string file;
+        if (!outPath.empty()) {
+            const std::size_t slash = outPath.find_last_of('/');
+            file = (slash == std::string::npos ? std::string() : outPath.substr(0, slash + 1)) +
+                   "native-slerp.f64";
+            if (FILE* f = std::fopen(file.c_str(), "wb")) {
+                const bool ok = std::fwrite(q.data(), sizeof(double), q.size(), f) == q.size();
+                if (std::fclose(f) != 0 || !ok) file.clear();
+            } else {
+                file.clear();
+            }
+        }
+        emit("{\"bench\":\"slerp\",\"impl\":\"native\",\"unit\":\"ns/pair\"," +
+             timingJson(t, kSlerpPairs * 1e-9) + ",\"dataSum\":" + num(dataSum) +
+             ",\"checksum\":" + num(checksum) + ",\"normErr\":" + num(normErr) +
+             ",\"outFile\":\"" + file + "\"}");
+    }
+
+    // ---- 8. frames at 100k samples along a 3D Catmull-Rom --------------------------------
+    {
+        const std::vector<glm::dvec3> pts = framePoints();
+        double pointsSum = 0;
+        for (const auto& p : pts) pointsSum += p.x + p.y + p.z;
+        const ib::Curve curve = ib::catmullRom(ib::PointList(pts));  // centripetal (alpha 0.5)
+        const int segs = curve.segments();
+        std::vector<double> us(kFrameSamples + 1);
+        for (int i = 0; i <= kFrameSamples; ++i) us[i] = static_cast<double>(segs) * i / kFrameSamples;
+        const struct {
+            const char* key;
+            ib::FrameMethod method;
+        } methods[] = {{"frenet", ib::FrameMethod::Frenet},
+                       {"rmf", ib::FrameMethod::RotationMinimizing}};
+        for (const auto& m : methods) {
+            ib::FrameOptions o;
+            o.method = m.method;
+            ib::FramesResult res;
+            const Timing t = settle(
+                [&] {
+                    res = ib::frames(curve, us, o);
+                    sink = sink + res.frames[kFrameSamples / 2].normal.x;
+                },
+                orientBudget);
+            double checksum = 0, orthoErr = 0;
+            for (const auto& f : res.frames) {
+                checksum += f.position.x + f.position.y + f.position.z + f.tangent.x + f.tangent.y +
+                            f.tangent.z + f.normal.x + f.normal.y + f.normal.z + f.binormal.x +
+                            f.binormal.y + f.binormal.z;
+                orthoErr = std::max({orthoErr, std::fabs(glm::dot(f.tangent, f.normal)),
+                                     std::fabs(glm::length(f.tangent) - 1.0),
+                                     std::fabs(glm::length(f.normal) - 1.0),
+                                     glm::length(glm::cross(f.tangent, f.normal) - f.binormal)});
+            }
+            emit("{\"bench\":\"frames\",\"key\":\"" + std::string(m.key) +
+                 "\",\"impl\":\"native\",\"unit\":\"ns/frame\"," +
+                 timingJson(t, (kFrameSamples + 1) * 1e-9) + ",\"frames\":" +
+                 std::to_string(res.frames.size()) + ",\"segments\":" + std::to_string(segs) +
+                 ",\"pointsSum\":" + num(pointsSum) + ",\"checksum\":" + num(checksum) +
+                 ",\"orthoErr\":" + num(orthoErr) + ",\"filledSpans\":" +
+                 std::to_string(res.filled.size()) + "}");
         }
     }
     if (out != stdout) std::fclose(out);

@@ -1,5 +1,5 @@
 // inbetween Node benchmark: the WASM package (imported as a user does) against bezier-js,
-// three.js, bezier-easing and d3-ease, merged with the native results into one table (bench/README.md).
+// three.js, bezier-easing, d3-ease and gl-matrix, merged with the native results into one table (bench/README.md).
 //
 //   node bench/node/bench.mjs [--native FILE.jsonl] [--json OUT.json] [--quick]
 //
@@ -11,7 +11,8 @@ import { performance } from 'node:perf_hooks';
 
 import { load } from 'inbetween';
 import { Bezier } from 'bezier-js';
-import { CubicBezierCurve, Vector2, REVISION } from 'three';
+import { CubicBezierCurve, Vector2, REVISION, Quaternion, CatmullRomCurve3, Vector3 } from 'three';
+import { quat } from 'gl-matrix';
 import BezierEasing from 'bezier-easing';
 import { easeCubicInOut, easeSinInOut, easeElasticOut, easeBounceOut } from 'd3-ease';
 
@@ -19,7 +20,7 @@ import {
   EVAL_POINTS, LENGTH_CURVES, QUERIES, QUERY_SEED, EVAL_CONTROL, PARAM_CUBIC,
   isNearCusp, lengthSet, mulberry32, referenceLength, referenceDistance,
   EASE_SAMPLES, ACCURACY_GRID, easeTimes, accuracyTimes, referenceCubicBezier, hostileClosedForm,
-  parseCssLinear, evalCssLinear,
+  parseCssLinear, evalCssLinear, SLERP_PAIRS, FRAME_SAMPLES, slerpSet, framePoints,
 } from './data.mjs';
 
 // ---- arguments ---------------------------------------------------------------------------
@@ -80,7 +81,7 @@ if (nativeFile) {
   }
 }
 
-const results = { eval: {}, length: {}, parameter: {}, ease: {}, easeAccuracy: {}, cssLinear: [], notes: [] };
+const results = { eval: {}, length: {}, parameter: {}, ease: {}, easeAccuracy: {}, cssLinear: [], slerp: {}, frames: {}, notes: [] };
 const version = (pkg) => JSON.parse(readFileSync(new URL(`../../node_modules/${pkg}/package.json`, import.meta.url), 'utf8')).version;
 let ib = null;
 {
@@ -456,6 +457,173 @@ if (hasEase) {
   }
 }
 
+// ---- 7. batch slerp of 1M pairs ----------------------------------------------------------
+// The orientation API (wasm/js/quaternion.js, frames.js); older builds of the package lack it.
+const hasSlerp = !!ib && typeof ib.slerpBatch === 'function';
+const hasFrames = !!ib && typeof ib.frames === 'function';
+if (ib && !hasSlerp) results.notes.push('the WASM package has no ib.slerpBatch: its rows in 7 are missing');
+if (ib && !hasFrames) results.notes.push('the WASM package has no ib.frames: its rows in 8 are missing');
+const ORIENT_BUDGET = quick ? 0.5 : 2.5; // per measurement: 4 rows in 7, 3 in 8
+// Largest component difference, modulo sign per quaternion (q and -q are the same rotation).
+function maxDiffQuat(a, b, skip) {
+  if (!a || !b || a.length !== b.length) return NaN;
+  let m = 0;
+  for (let k = 0; k < a.length; k += 4) {
+    if (skip && skip[k >> 2]) continue;
+    let dp = 0, dm = 0;
+    for (let j = k; j < k + 4; j++) {
+      dp = Math.max(dp, Math.abs(a[j] - b[j]));
+      dm = Math.max(dm, Math.abs(a[j] + b[j]));
+    }
+    m = Math.max(m, Math.min(dp, dm));
+  }
+  return m;
+}
+const absSum = (q) => { let s = 0; for (let k = 0; k < q.length; k++) s += Math.abs(q[k]); return s; };
+{
+  const N = SLERP_PAIRS;
+  const { q1s, q2s, us } = slerpSet();
+  let dataSum = 0;
+  for (let k = 0; k < q1s.length; k++) dataSum += q1s[k] + q2s[k];
+  for (let i = 0; i < N; i++) dataSum += us[i];
+  const r = results.slerp;
+  r.dataSum = dataSum;
+  // three r187 switches to a normalized lerp for |q1 . q2| >= 0.9995 (angles below ~3.6 deg):
+  // its difference is also given over the other pairs.
+  const near = new Uint8Array(N);
+  for (let i = 0, k = 0; i < N; i++, k += 4) {
+    near[i] = Math.abs(q1s[k] * q2s[k] + q1s[k + 1] * q2s[k + 1] + q1s[k + 2] * q2s[k + 2] + q1s[k + 3] * q2s[k + 3]) >= 0.9995 ? 1 : 0;
+  }
+  r.nearPairs = near.reduce((a, b) => a + b, 0);
+  // native's whole output (bench.cpp writes it next to its --out file), for max |diff|
+  let nat = null;
+  if (native.slerp?.outFile) {
+    try {
+      const b = readFileSync(native.slerp.outFile);
+      if (b.length === 32 * N) nat = new Float64Array(b.buffer.slice(b.byteOffset, b.byteOffset + b.length));
+    } catch { /* reported as '-' */ }
+  }
+  let ours;
+  if (hasSlerp) {
+    const out = new Float64Array(4 * N);
+    const to = settle(() => {
+      ib.slerpBatch(q1s, q2s, us, out);
+      sink += out[2 * N];
+    }, { budget: ORIENT_BUDGET });
+    r.wasmOut = { ...per(to, N * 1e-9), checksum: absSum(out), maxDiff: maxDiffQuat(out, nat) };
+    const tf = settle(() => {
+      ours = ib.slerpBatch(q1s, q2s, us);
+      sink += ours[2 * N];
+    }, { budget: ORIENT_BUDGET });
+    r.wasm = per(tf, N * 1e-9);
+    r.wasmOutMatchesFresh = maxDiff(out, ours) === 0;
+  }
+  const ref = nat ?? ours; // peers are compared with native's output (wasm's if native is missing)
+  r.diffAgainst = nat ? 'native' : ours ? 'wasm' : '';
+
+  // gl-matrix: quat.slerp(out, a, b, t) on three reused Float64Array(4) (quat.create() would
+  // give Float32Array), the pair copied in and the result out: faster than a subarray view per
+  // pair (an allocation each) and than 3M preallocated quats (~300 MB of small typed arrays).
+  const glOut = new Float64Array(4 * N);
+  {
+    const a = new Float64Array(4), b = new Float64Array(4), o = new Float64Array(4);
+    const tg = settle(() => {
+      for (let i = 0, k = 0; i < N; i++, k += 4) {
+        a[0] = q1s[k]; a[1] = q1s[k + 1]; a[2] = q1s[k + 2]; a[3] = q1s[k + 3];
+        b[0] = q2s[k]; b[1] = q2s[k + 1]; b[2] = q2s[k + 2]; b[3] = q2s[k + 3];
+        quat.slerp(o, a, b, us[i]);
+        glOut[k] = o[0]; glOut[k + 1] = o[1]; glOut[k + 2] = o[2]; glOut[k + 3] = o[3];
+      }
+      sink += glOut[2 * N];
+    }, { budget: ORIENT_BUDGET });
+    r.glMatrix = { ...per(tg, N * 1e-9), maxDiff: maxDiffQuat(glOut, ref) };
+  }
+  // three.js: out.slerpQuaternions(a, b, t) with three reused Quaternion objects.
+  {
+    const a = new Quaternion(), b = new Quaternion(), o = new Quaternion();
+    const thOut = glOut; // reused buffer (gl-matrix's diff is already taken)
+    thOut.fill(0);
+    const tt = settle(() => {
+      for (let i = 0, k = 0; i < N; i++, k += 4) {
+        a.set(q1s[k], q1s[k + 1], q1s[k + 2], q1s[k + 3]);
+        b.set(q2s[k], q2s[k + 1], q2s[k + 2], q2s[k + 3]);
+        o.slerpQuaternions(a, b, us[i]);
+        thOut[k] = o.x; thOut[k + 1] = o.y; thOut[k + 2] = o.z; thOut[k + 3] = o.w;
+      }
+      sink += thOut[2 * N];
+    }, { budget: ORIENT_BUDGET });
+    r.three = { ...per(tt, N * 1e-9), maxDiff: maxDiffQuat(thOut, ref), maxDiffFar: maxDiffQuat(thOut, ref, near) };
+  }
+}
+
+// ---- 8. frames at 100k samples along a 3D Catmull-Rom ------------------------------------
+{
+  const M = FRAME_SAMPLES + 1;
+  const pts = framePoints();
+  let pointsSum = 0;
+  for (const p of pts) pointsSum += p[0] + p[1] + p[2];
+  const r = results.frames;
+  r.pointsSum = pointsSum;
+  const frameSum = (f) => {
+    let s = 0;
+    for (const k of ['position', 'tangent', 'normal', 'binormal']) for (let i = 0; i < f[k].length; i++) s += f[k][i];
+    return s;
+  };
+  let curve, segs = pts.length - 1;
+  if (hasFrames) {
+    curve = ib.catmullRom(pts); // centripetal (alpha 0.5), as three's default
+    segs = curve.segments;
+    const us = new Float64Array(M);
+    for (let i = 0; i < M; i++) us[i] = (segs * i) / FRAME_SAMPLES;
+    // The method names of the JS contract; the first one the package accepts is used.
+    for (const [key, names] of [['frenet', ['frenet']], ['rmf', ['rotationMinimizing', 'rotation-minimizing', 'rmf']]]) {
+      let method, last, error;
+      for (const name of names) {
+        try { ib.frames(curve, us.subarray(0, 3), { method: name }); method = name; break; } catch (e) { error ??= e; }
+      }
+      if (!method) { results.notes.push(`ib.frames(..., { method: '${names[0]}' }) failed: ${String(error?.message ?? error).slice(0, 120)}`); continue; }
+      const t = settle(() => {
+        last = ib.frames(curve, us, { method });
+        sink += last.normal[3 * (M >> 1)];
+      }, { budget: ORIENT_BUDGET });
+      r[key] = { ...per(t, M * 1e-9), method, checksum: frameSum(last), count: last.position.length / 3 };
+    }
+  }
+  const c3 = new CatmullRomCurve3(pts.map(([x, y, z]) => new Vector3(x, y, z)), false, 'centripetal');
+  let fr;
+  const tt = settle(() => {
+    fr = c3.computeFrenetFrames(FRAME_SAMPLES, false);
+    sink += fr.normals[M >> 1].x;
+  }, { budget: ORIENT_BUDGET });
+  r.three = per(tt, M * 1e-9);
+  // Off the clock: three's frames sit at arc-length-even u (getTangentAt); ours (RMF) at the
+  // same points, u = getUtoTmapping(i / n) * segments: position and tangent differences, and
+  // the drift of three's normal about the tangent relative to ours (two rotation-minimizing
+  // frames differ by a constant angle, so the drift is three's transport error).
+  if (hasFrames && r.rmf) {
+    const us3 = new Float64Array(M);
+    for (let i = 0; i < M; i++) us3[i] = Math.min(segs, c3.getUtoTmapping(i / FRAME_SAMPLES) * segs);
+    const f = ib.frames(curve, us3, { method: r.rmf.method });
+    const p = new Vector3();
+    let posDiff = 0, tanDiff = 0, drift = 0, phi0 = 0;
+    for (let i = 0; i < M; i++) {
+      const k = 3 * i;
+      c3.getPoint(us3[i] / segs, p);
+      posDiff = Math.max(posDiff, Math.abs(p.x - f.position[k]), Math.abs(p.y - f.position[k + 1]), Math.abs(p.z - f.position[k + 2]));
+      const t = fr.tangents[i], n = fr.normals[i];
+      tanDiff = Math.max(tanDiff, Math.abs(t.x - f.tangent[k]), Math.abs(t.y - f.tangent[k + 1]), Math.abs(t.z - f.tangent[k + 2]));
+      const phi = Math.atan2(n.x * f.binormal[k] + n.y * f.binormal[k + 1] + n.z * f.binormal[k + 2],
+        n.x * f.normal[k] + n.y * f.normal[k + 1] + n.z * f.normal[k + 2]);
+      if (i === 0) phi0 = phi;
+      let d = Math.abs(phi - phi0);
+      if (d > Math.PI) d = 2 * Math.PI - d;
+      drift = Math.max(drift, d);
+    }
+    r.three = { ...r.three, posDiff, tanDiff, drift };
+  }
+  curve?.dispose?.();
+}
+
 // ---- the table ---------------------------------------------------------------------------
 const fmt = (v, d = 3) => (v === undefined || Number.isNaN(v) ? '-' : v.toPrecision(d));
 const fmtE = (v) => (v === undefined || Number.isNaN(v) ? '-' : v.toExponential(1));
@@ -480,7 +648,7 @@ const head = (unit, extra = '') =>
 const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
 say(`inbetween bench  ${new Date().toISOString().slice(0, 16).replace('T', ' ')} UTC  node ${process.version}  ` +
   `${os.cpus().length} cores (${cpu})  load avg ${os.loadavg()[0].toFixed(2)} (start ${startLoad.toFixed(2)})  ` +
-  `three r${REVISION}  bezier-js 6.1.4  bezier-easing ${version('bezier-easing')}  d3-ease ${version('d3-ease')}${quick ? '  QUICK' : ''}`);
+  `three r${REVISION}  bezier-js 6.1.4  bezier-easing ${version('bezier-easing')}  d3-ease ${version('d3-ease')}  gl-matrix ${version('gl-matrix')}${quick ? '  QUICK' : ''}`);
 if (Math.max(startLoad, os.loadavg()[0]) > os.cpus().length)
   say(`WARNING: load average above ${os.cpus().length} (other processes are running): timings are noisy, rerun on a quiet machine`);
 say('times: cold = first run; settled = median of runs after two consecutive runs agreed within 3%; ' +
@@ -570,6 +738,36 @@ for (const r of results.cssLinear) {
 }
 say();
 
+const S = results.slerp, nS = native.slerp;
+say(`7. Batch slerp: ${SLERP_PAIRS.toLocaleString('en')} pairs of random unit quaternions, u random in [0, 1) (same data native and JS); peers called once per pair, warmed`);
+say(`   data: uniform on S^3 (rejection in the 4-ball), independent pairs (half need the sign flip of the shorter arc)` +
+  (nS ? `; native/JS data sets ${nS.dataSum === S.dataSum ? 'identical' : 'DIFFER'}` : ''));
+head('ns/pair');
+const qd = (r) => [` max |diff| vs ${S.diffAgainst || '-'} ${fmtE(r?.maxDiff)}`];
+row('native slerpBatch', nS, undefined, '', nS ? [` max | |q| - 1 | ${fmtE(nS.normErr)}`] : []);
+row('wasm slerpBatch(q1s, q2s, us, out)', S.wasmOut, nS, 'native', [' output reused' + (S.wasmOut && nS ? `; checksum ${Math.abs(S.wasmOut.checksum - nS.checksum) <= 1e-9 * nS.checksum ? 'agrees with' : 'DIFFERS from'} native` : '') + `; max |diff| vs native ${fmtE(S.wasmOut?.maxDiff)}`]);
+row('wasm slerpBatch(q1s, q2s, us)', S.wasm, nS, 'native', [' a fresh 32 MB Float64Array per call']);
+row('gl-matrix quat.slerp per pair', S.glMatrix, S.wasmOut, 'wasm', qd(S.glMatrix));
+row('three slerpQuaternions per pair', S.three, S.wasmOut, 'wasm', [`${qd(S.three)[0]} (${fmtE(S.three.maxDiffFar)} without the ${S.nearPairs} pairs with |q1.q2| >= 0.9995)`]);
+say('   ratio of a peer row = peer time / wasm slerpBatch(..., out) time; max |diff| = largest component difference, modulo the sign of each quaternion');
+say('   three r187 slerp() is a normalized lerp, not a slerp, for |q1.q2| >= 0.9995 (rotations within ~3.6 deg): hence its ~1e-7');
+say();
+const F = results.frames, nFf = native['frames:frenet'], nFr = native['frames:rmf'];
+say(`8. Frames: ${(FRAME_SAMPLES + 1).toLocaleString('en')} frames along a 16-point 3D centripetal Catmull-Rom (15 segments; ours at even u, three at even arc length)` +
+  (nFf ? `; native/JS points ${nFf.pointsSum === F.pointsSum ? 'identical' : 'DIFFER'}` : ''));
+head('ns/frame');
+const fsum = (r, n) => (r && n ? `; checksum ${Math.abs(r.checksum - n.checksum) <= 1e-9 * Math.abs(n.checksum) ? 'agrees with' : 'DIFFERS from'} native` : '');
+row('native frames(Frenet)', nFf, undefined, '', nFf ? [` filled spans ${nFf.filledSpans}, orthonormality err ${fmtE(nFf.orthoErr)}`] : []);
+row('native frames(RotationMinimizing)', nFr, undefined, '', nFr ? [` orthonormality err ${fmtE(nFr.orthoErr)}`] : []);
+row('wasm ib.frames(Frenet)', F.frenet, nFf, 'native', F.frenet ? [` method '${F.frenet.method}', ${F.frenet.count} frames${fsum(F.frenet, nFf)}`] : []);
+row('wasm ib.frames(RMF)', F.rmf, nFr, 'native', F.rmf ? [` method '${F.rmf.method}', ${F.rmf.count} frames${fsum(F.rmf, nFr)}`] : []);
+row('three computeFrenetFrames(1e5)', F.three, F.rmf, 'wasm rmf', F.three.drift !== undefined
+  ? [` vs ours at its points: pos ${fmtE(F.three.posDiff)}, tangent ${fmtE(F.three.tanDiff)}, normal drift ${fmtE(F.three.drift)} rad`] : []);
+say('   three computeFrenetFrames is not Frenet: tangents by finite differences (getTangentAt, +-1e-4 in t) at even arc length,');
+say('   normals parallel-transported (rotated by the angle between consecutive tangents), i.e. a discrete rotation-minimizing frame;');
+say('   its ratio is against wasm RMF (the same kind of frame); "normal drift" = max change of the angle between its normal and ours');
+say();
+
 // ---- targets -----------------------------------------------------------------------------
 const targets = [];
 // pass(): a missing measurement (a row that did not run) is a MISS, never a PASS.
@@ -607,6 +805,18 @@ target('3b parameters() error vs three', '>= 1000x smaller',
   target('5  cubic-bezier accuracy (ours)', '<= 1e-7 max abs',
     Number.isFinite(wasmMax) && `max ${fmtE(wasmMax)} (native ${fmtE(nativeMax)}, bezier-easing ${fmtE(beMax)})`,
     Number.isFinite(wasmMax) && wasmMax <= 1e-7);
+}
+{
+  // 7: the call shape native uses (output reused); 8: the like-for-like frame (RMF), Frenet beside.
+  const w = S.wasmOut;
+  target('7a WASM slerpBatch vs gl-matrix quat.slerp', '>= 3x faster/pair',
+    have(w, S.glMatrix) && `${(S.glMatrix.best / w.best).toFixed(2)}x faster`, have(w, S.glMatrix) && S.glMatrix.best >= 3 * w.best);
+  target('7b WASM slerpBatch vs three.js slerp', '>= 3x faster/pair',
+    have(w, S.three) && `${(S.three.best / w.best).toFixed(2)}x faster`, have(w, S.three) && S.three.best >= 3 * w.best);
+  target('8  WASM frames vs three FrenetFrames', '>= 3x faster/frame',
+    have(F.rmf, F.three) && `${(F.three.best / F.rmf.best).toFixed(2)}x faster (RMF)` +
+      (have(F.frenet) ? `, Frenet ${(F.three.best / F.frenet.best).toFixed(2)}x` : ''),
+    have(F.rmf, F.three) && F.three.best >= 3 * F.rmf.best);
 }
 say('Targets');
 for (const t of targets) say(`  ${t.pass ? 'PASS' : 'MISS'}  ${pad(t.name, 42)} ${pad(t.goal, 20)} ${t.value}`);

@@ -331,3 +331,55 @@ export function evalCssLinear(pts, x) {
   const [x0, y0] = pts[lo], [x1, y1] = pts[lo + 1];
   return x1 > x0 ? y0 + ((y1 - y0) * (x - x0)) / (x1 - x0) : y1;
 }
+
+// ---- tasks 7-8: orientation (mirrors bench.cpp) ------------------------------------------
+
+export const SLERP_PAIRS = 1_000_000;
+const SLERP_SEED = 5150;
+export const FRAME_SAMPLES = 100_000; // frames at FRAME_SAMPLES + 1 even u (three: segments)
+const FRAME_SEED = 2024;
+const FRAME_POINTS = 16;
+
+// A random unit quaternion [x, y, z, w] into q at offset o: uniform in [-1, 1]^4, rejected
+// outside the unit ball and inside radius 1e-2, normalised (the same operations as bench.cpp).
+function randomUnitQuat(r, q, o) {
+  for (;;) {
+    const x = 2 * r() - 1;
+    const y = 2 * r() - 1;
+    const z = 2 * r() - 1;
+    const w = 2 * r() - 1;
+    const s = x * x + y * y + z * z + w * w;
+    if (s > 1 || s < 1e-4) continue;
+    const h = Math.sqrt(s);
+    q[o] = x / h; q[o + 1] = y / h; q[o + 2] = z / h; q[o + 3] = w / h;
+    return;
+  }
+}
+
+// 1M pairs: per pair q1, then q2, then u in [0, 1), from one PRNG. Flat [x, y, z, w] arrays.
+export function slerpSet() {
+  const r = mulberry32(SLERP_SEED);
+  const q1s = new Float64Array(4 * SLERP_PAIRS), q2s = new Float64Array(4 * SLERP_PAIRS);
+  const us = new Float64Array(SLERP_PAIRS);
+  for (let i = 0; i < SLERP_PAIRS; i++) {
+    randomUnitQuat(r, q1s, 4 * i);
+    randomUnitQuat(r, q2s, 4 * i);
+    us[i] = r();
+  }
+  return { q1s, q2s, us };
+}
+
+// 16 points of a 3D path for task 8 ([[x, y, z], ...]): a loose helix (radius 10, 4 points per
+// turn, rising 3 per point), every coordinate jittered by up to +-3.
+export function framePoints() {
+  const r = mulberry32(FRAME_SEED);
+  const c = [1, 0, -1, 0], sn = [0, 1, 0, -1];
+  const p = [];
+  for (let i = 0; i < FRAME_POINTS; i++) {
+    const jx = 6 * r() - 3;
+    const jy = 6 * r() - 3;
+    const jz = 6 * r() - 3;
+    p.push([10 * c[i % 4] + jx, 10 * sn[i % 4] + jy, 3 * i + jz]);
+  }
+  return p;
+}
