@@ -31,6 +31,10 @@
 
 #include "check.hpp"
 
+#if defined(__wasm_simd128__)
+#include <wasm_simd128.h>
+#endif
+
 namespace inbetween {
 
 using detail::fail;
@@ -140,39 +144,6 @@ void eulerAxes(EulerOrder order, int& i, int& j, int& k, const char* fn) {
 Quat axisQuat(int axis, double angle) {
     const double c = std::cos(0.5 * angle), s = std::sin(0.5 * angle);
     return Quat(c, axis == 0 ? s : 0.0, axis == 1 ? s : 0.0, axis == 2 ? s : 0.0);
-}
-
-// sin(t)/t as a polynomial in t^2, |t| <= pi/2 (Taylor to t^20; error < 1e-18).
-inline double sincPoly(double t) {
-    const double x = t * t;
-    double r = 1.0 / 51090942171709440000.0;                   // 1/21!
-    r = r * -x + 1.0 / 121645100408832000.0;                   // 1/19!
-    r = r * -x + 1.0 / 355687428096000.0;                      // 1/17!
-    r = r * -x + 1.0 / 1307674368000.0;                        // 1/15!
-    r = r * -x + 1.0 / 6227020800.0;                           // 1/13!
-    r = r * -x + 1.0 / 39916800.0;                             // 1/11!
-    r = r * -x + 1.0 / 362880.0;                               // 1/9!
-    r = r * -x + 1.0 / 5040.0;                                 // 1/7!
-    r = r * -x + 1.0 / 120.0;                                  // 1/5!
-    r = r * -x + 1.0 / 6.0;                                    // 1/3!
-    return r * -x + 1.0;
-}
-// atan(r) for 0 <= r <= 0.2 (Taylor to r^25: relative error < 1e-18).
-inline double atanSmall(double r) {
-    const double x = r * r;
-    double p = 1.0 / 25.0;
-    p = p * -x + 1.0 / 23.0;
-    p = p * -x + 1.0 / 21.0;
-    p = p * -x + 1.0 / 19.0;
-    p = p * -x + 1.0 / 17.0;
-    p = p * -x + 1.0 / 15.0;
-    p = p * -x + 1.0 / 13.0;
-    p = p * -x + 1.0 / 11.0;
-    p = p * -x + 1.0 / 9.0;
-    p = p * -x + 1.0 / 7.0;
-    p = p * -x + 1.0 / 5.0;
-    p = p * -x + 1.0 / 3.0;
-    return r * (p * -x + 1.0);
 }
 
 }  // namespace
@@ -311,51 +282,145 @@ Quat nlerp(const Quat& q1, const Quat& q2, double u, bool shortest) {
     return scaled(s, 1.0 / n);
 }
 
-// Branch-light: shortest arc; theta/8 = atan(r2) after two exact half-angle reductions of
-// tan(theta/2) = |q1 - q2| / |q1 + q2| <= 1, then polynomial sinc (theta <= pi/2). No libm
-// call and no data-dependent branch in the main loop; u outside [0, 1] (extrapolation) and
-// validation failures are flagged there and handled in a second pass (scalar slerp / throw
-// naming the first bad index; out may then be partly written).
+// ---- slerpBatch kernel -----------------------------------------------------------------
+// theta/2 = atan(dn / sn) with dn = |q1 - q2|, sn = |q1 + q2| (after the shortest-arc flip,
+// so dn <= sn and theta/2 in [0, pi/4]); above tan(pi/8) the argument is reflected,
+// atan(t) = pi/4 - atan((1 - t) / (1 + t)), so the polynomial only sees r in [0, tan(pi/8)].
+// The weights are x sinc(x theta) / sinc(theta) as in slerpRaw, so the combination has norm
+// 1 + e with |e| <~ 1e-5 for valid input (norms within 1e-6 of 1) and the normalization is the
+// series of 1 / sqrt(1 + e) to e^3 (no sqrt, no division). dd and ss are formed before the flip and
+// swapped by it, off the dot product's path. Polynomials: Chebyshev fits (40-digit mpmath), evaluated
+// by Estrin's scheme; relative error of the rounded coefficients 4e-18 (atan) and 2e-17
+// (sinc, dominated by the rounding of -1/6). Two pairs per step where the compiler has
+// vector extensions (SSE2 natively, SIMD128 in WASM), the same arithmetic in scalar code
+// for the last odd pair (and without vector extensions).
+namespace {
+
+#if defined(__GNUC__) || defined(__clang__)
+typedef double SLane2 __attribute__((vector_size(16)));
+typedef long long SMask2 __attribute__((vector_size(16)));
+#define INBETWEEN_SLERP_LANES 1
+inline SLane2 vsqrt(SLane2 x) {
+#if defined(__wasm_simd128__)
+    return (SLane2)wasm_f64x2_sqrt((v128_t)x);
+#elif defined(__SSE2__)
+    return __builtin_ia32_sqrtpd(x);
+#else
+    return SLane2{std::sqrt(x[0]), std::sqrt(x[1])};
+#endif
+}
+inline SLane2 vsel(SMask2 m, SLane2 a, SLane2 b) { return (SLane2)((m & (SMask2)a) | (~m & (SMask2)b)); }
+inline SLane2 vabs(SLane2 x) { return (SLane2)((SMask2)x & SMask2{0x7fffffffffffffffLL, 0x7fffffffffffffffLL}); }
+#endif
+inline double vsqrt(double x) { return std::sqrt(x); }
+inline double vsel(bool m, double a, double b) { return m ? a : b; }
+inline double vabs(double x) { return std::fabs(x); }
+inline bool vand(bool a, bool b) { return static_cast<bool>(static_cast<int>(a) & static_cast<int>(b)); }
+#ifdef INBETWEEN_SLERP_LANES
+inline SMask2 vand(SMask2 a, SMask2 b) { return a & b; }
+#endif
+
+// atan(r) / r as a polynomial in x = r^2, 0 <= r <= tan(pi/8).
+template <class V>
+inline V atanOverR(V x, V x2, V x4, V x8) {
+    const V p01 = x * -0.3333333333333312 + 1.0;
+    const V p23 = x * -0.14285714279250245 + 0.19999999999940893;
+    const V p45 = x * -0.09090896809064027 + 0.11111110744919658;
+    const V p67 = x * -0.06662951813629191 + 0.07692045330902225;
+    const V p89 = x * -0.05035102456601552 + 0.05846878297330872;
+    const V pab = x * -0.017805397205419446 + 0.03796525745386593;
+    const V q0 = x2 * p23 + p01, q1 = x2 * p67 + p45, q2 = x2 * pab + p89;
+    return x8 * q2 + (x4 * q1 + q0);
+}
+// sin(t) / t as a polynomial in x = t^2, 0 <= t <= pi/2.
+template <class V>
+inline V sincOfSq(V x) {
+    const V x2 = x * x, x4 = x2 * x2;
+    const V p01 = x * -0.16666666666666666 + 1.0;
+    const V p23 = x * -0.00019841269841208676 + 0.008333333333333186;
+    const V p45 = x * -2.505210689056952e-08 + 2.7557319211229606e-06;
+    const V p67 = x * -7.643026557971632e-13 + 1.605894087848656e-10;
+    const V q0 = x2 * p23 + p01, q1 = x2 * p67 + p45;
+    return x4 * (x4 * 2.7215749422983443e-15 + q1) + q0;
+}
+
+// One step: V = double (one pair) or SLane2 (pairs p, p + 1; M the matching mask type).
+// Returns the "all in range" flag (norms near 1, u in [0, 1]) for the second pass.
+template <class V, class M>
+inline M slerpStep(const V& ax, const V& ay, const V& az, const V& aw, const V& b0x, const V& b0y,
+                   const V& b0z, const V& b0w, const V& u, V& ox, V& oy, V& oz, V& ow) {
+    const V n1 = ax * ax + ay * ay + az * az + aw * aw;
+    // same summation order as dot4, so the sign choice at dot ~ 0 matches slerp's
+    const V d0 = aw * b0w + ax * b0x + ay * b0y + az * b0z;
+    const M neg = d0 < 0.0;
+    const V bx = vsel(neg, -b0x, b0x), by = vsel(neg, -b0y, b0y), bz = vsel(neg, -b0z, b0z),
+            bw = vsel(neg, -b0w, b0w);
+    const V n2 = bx * bx + by * by + bz * bz + bw * bw;
+    // |n - 1| <= 1e-6 on the norm <=> about 2e-6 on the squared norm
+    const M ok = vand(vand(vabs(n1 - 1.0) <= 2e-6, vabs(n2 - 1.0) <= 2e-6), vand(u >= 0.0, u <= 1.0));
+    // |q1 -+ q2|^2 before the flip (a - (-b) is a + b exactly), swapped by it: off the dot's path
+    const V dx = ax - b0x, dy = ay - b0y, dz = az - b0z, dw = aw - b0w;
+    const V sx = ax + b0x, sy = ay + b0y, sz = az + b0z, sw = aw + b0w;
+    const V dd0 = dx * dx + dy * dy + dz * dz + dw * dw;
+    const V ss0 = sx * sx + sy * sy + sz * sz + sw * sw;
+    const V dd = vsel(neg, ss0, dd0), ss = vsel(neg, dd0, ss0);
+    const V dn = vsqrt(dd), sn = vsqrt(ss);
+    const M refl = dn > sn * 0.41421356237309503;  // tan(pi/8)
+    const V r = vsel(refl, sn - dn, dn) / vsel(refl, sn + dn, sn);
+    const V x = r * r, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+    const V w = (r + r) * atanOverR(x, x2, x4, x8);
+    const V theta = vsel(refl, kPi / 2 - w, w);
+    const V uc = vsel(u > 0.0, vsel(u < 1.0, u, V{} + 1.0), V{}), v = 1.0 - uc;
+    const V tu = uc * theta, tv = v * theta;
+    const V is = 1.0 / sincOfSq(theta * theta);
+    const V ca = v * sincOfSq(tv * tv) * is, cb = uc * sincOfSq(tu * tu) * is;
+    const V rx = ca * ax + cb * bx, ry = ca * ay + cb * by, rz = ca * az + cb * bz, rw = ca * aw + cb * bw;
+    // |r|^2 = 1 + e with |e| <~ 1e-5 for valid input (the weights are those of unit inputs):
+    // 1 / sqrt(1 + e) by its series to e^3 (next term 35/128 e^4 < 3e-21)
+    const V e = (rx * rx + ry * ry + rz * rz + rw * rw) - 1.0;
+    const V inv = e * (e * (0.375 - 0.3125 * e) - 0.5) + 1.0;
+    ox = rx * inv; oy = ry * inv; oz = rz * inv; ow = rw * inv;
+    return ok;
+}
+
+}  // namespace
+
+// Branch-light: shortest arc, no libm call and no data-dependent branch in the main loop (see
+// the kernel above); u outside [0, 1] (extrapolation) and validation failures are flagged
+// there and handled in a second pass (scalar slerp / throw naming the first bad index; out
+// may then be partly written).
 void slerpBatch(const double* q1s, const double* q2s, const double* us, std::size_t n, double* out) {
     if (n == 0) return;
     if (!q1s) fail("slerpBatch: q1s must not be null");
     if (!q2s) fail("slerpBatch: q2s must not be null");
     if (!us) fail("slerpBatch: us must not be null");
     if (!out) fail("slerpBatch: out must not be null");
-    bool bad = false, extra = false;
-    for (std::size_t p = 0; p < n; ++p) {
-        const double* a = q1s + 4 * p;
-        const double* b0 = q2s + 4 * p;
-        const double u = us[p];
-        const double ax = a[0], ay = a[1], az = a[2], aw = a[3];
-        const double n1 = ax * ax + ay * ay + az * az + aw * aw;
-        // same summation order as dot4, so the sign choice at dot ~ 0 matches slerp's
-        const double d0 = aw * b0[3] + ax * b0[0] + ay * b0[1] + az * b0[2];
-        const double sg = d0 < 0.0 ? -1.0 : 1.0;  // compiles to a select
-        const double bx = sg * b0[0], by = sg * b0[1], bz = sg * b0[2], bw = sg * b0[3];
-        const double n2 = bx * bx + by * by + bz * bz + bw * bw;
-        // |n - 1| <= 1e-6 on the norm <=> about 2e-6 on the squared norm
-        bad |= !(std::fabs(n1 - 1.0) <= 2e-6) | !(std::fabs(n2 - 1.0) <= 2e-6);
-        extra |= !(u >= 0.0) | !(u <= 1.0);  // extrapolation or NaN: second pass
-        const double dx = ax - bx, dy = ay - by, dz = az - bz, dw = aw - bw;
-        const double sx = ax + bx, sy = ay + by, sz = az + bz, sw = aw + bw;
-        const double dd = dx * dx + dy * dy + dz * dz + dw * dw;
-        const double ss = sx * sx + sy * sy + sz * sz + sw * sw;
-        const double dn = std::sqrt(dd), sn = std::sqrt(ss);
-        // tan(theta/4) = dn / (sn + sqrt(dd + ss)); tan(theta/8) = r1 / (1 + sqrt(1 + r1^2))
-        const double r1 = dn / (sn + std::sqrt(dd + ss));
-        const double r2 = r1 / (1.0 + std::sqrt(1.0 + r1 * r1));
-        const double theta = 8.0 * atanSmall(r2);
-        const double is = 1.0 / sincPoly(theta);
-        const double uc = std::min(std::max(u, 0.0), 1.0), v = 1.0 - uc;
-        const double ca = v * sincPoly(v * theta) * is;
-        const double cb = uc * sincPoly(uc * theta) * is;
-        const double rx = ca * ax + cb * bx, ry = ca * ay + cb * by, rz = ca * az + cb * bz,
-                     rw = ca * aw + cb * bw;
-        const double inv = 1.0 / std::sqrt(rx * rx + ry * ry + rz * rz + rw * rw);
-        out[4 * p] = rx * inv; out[4 * p + 1] = ry * inv; out[4 * p + 2] = rz * inv; out[4 * p + 3] = rw * inv;
+    bool allOk = true;
+    std::size_t i = 0;
+#ifdef INBETWEEN_SLERP_LANES
+    SMask2 okv = SMask2{-1, -1};
+    for (; i + 2 <= n; i += 2) {
+        const double* a = q1s + 4 * i;
+        const double* b = q2s + 4 * i;
+        SLane2 ox, oy, oz, ow;
+        okv &= slerpStep<SLane2, SMask2>(SLane2{a[0], a[4]}, SLane2{a[1], a[5]}, SLane2{a[2], a[6]},
+                                         SLane2{a[3], a[7]}, SLane2{b[0], b[4]}, SLane2{b[1], b[5]},
+                                         SLane2{b[2], b[6]}, SLane2{b[3], b[7]}, SLane2{us[i], us[i + 1]},
+                                         ox, oy, oz, ow);
+        double* o = out + 4 * i;
+        o[0] = ox[0]; o[1] = oy[0]; o[2] = oz[0]; o[3] = ow[0];
+        o[4] = ox[1]; o[5] = oy[1]; o[6] = oz[1]; o[7] = ow[1];
     }
-    if (bad || extra) {
+    allOk = okv[0] != 0 && okv[1] != 0;
+#endif
+    for (; i < n; ++i) {
+        const double* a = q1s + 4 * i;
+        const double* b = q2s + 4 * i;
+        double* o = out + 4 * i;
+        allOk &= slerpStep<double, bool>(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], us[i], o[0], o[1],
+                                         o[2], o[3]);
+    }
+    if (!allOk) {
         for (std::size_t p = 0; p < n; ++p) {
             const double* a = q1s + 4 * p;
             const double* b = q2s + 4 * p;

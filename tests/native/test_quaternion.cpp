@@ -240,6 +240,54 @@ TEST_CASE("slerpBatch agrees with slerp ([x, y, z, w] layout)", "[quaternion]") 
     REQUIRE_NOTHROW(slerpBatch(nullptr, nullptr, nullptr, 0, nullptr));
 }
 
+TEST_CASE("slerpBatch against slerp: near-equal, dot ~ 0, off-unit inputs, every lane position", "[quaternion]") {
+    th::Rng r(16);
+    const std::size_t n = 4001;  // odd: the vector loop and the scalar tail both run
+    std::vector<double> a(4 * n), b(4 * n), us(n), out(4 * n);
+    std::vector<Quat> qa(n), qb(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        qa[i] = randomQuat(r);
+        const double sg = (i % 2) ? -1.0 : 1.0;  // both signs of the dot
+        switch (i % 6) {
+            case 0: qb[i] = sg * qa[i] * glm::angleAxis(std::pow(10.0, r.uniform(-9.0, -4.0)), randomAxis(r)); break;
+            case 1: qb[i] = sg * qa[i] * glm::angleAxis(kPi + r.uniform(-1e-6, 1e-6), randomAxis(r)); break;  // dot ~ 0
+            case 2: qb[i] = sg * qa[i] * glm::angleAxis(kPi * (1.0 - 1e-12 * (i % 3)), randomAxis(r)); break;
+            case 3: qb[i] = sg * qa[i] * glm::angleAxis(r.uniform(0.0, 2.0 * kPi), randomAxis(r)); break;
+            case 4: qb[i] = qa[i]; break;
+            default: qb[i] = randomQuat(r);
+        }
+        us[i] = (i % 13 == 5) ? 0.0 : (i % 13 == 6) ? 1.0 : r.uniform();
+        if (i % 7 == 3) {  // off-unit within the tolerance
+            qa[i] = qa[i] * (1.0 + r.uniform(-9e-7, 9e-7));
+            qb[i] = qb[i] * (1.0 + r.uniform(-9e-7, 9e-7));
+        }
+        const Quat* qs[2] = {&qa[i], &qb[i]};
+        double* dst[2] = {&a[4 * i], &b[4 * i]};
+        for (int k = 0; k < 2; ++k) {
+            dst[k][0] = qs[k]->x; dst[k][1] = qs[k]->y; dst[k][2] = qs[k]->z; dst[k][3] = qs[k]->w;
+        }
+    }
+    slerpBatch(a.data(), b.data(), us.data(), n, out.data());
+    double worst = 0.0, worstNorm = 0.0;
+    bool finite = true;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Quat ref = slerp(qa[i], qb[i], us[i]);
+        const Quat got(out[4 * i + 3], out[4 * i], out[4 * i + 1], out[4 * i + 2]);
+        finite = finite && std::isfinite(got.w) && std::isfinite(got.x) && std::isfinite(got.y) && std::isfinite(got.z);
+        worst = std::max(worst, qdist(ref, got));
+        worstNorm = std::max(worstNorm, std::fabs(qnorm(got) - 1.0));
+    }
+    CHECK(finite);
+    CHECK(worst <= 2e-15);
+    CHECK(worstNorm <= 1e-15);
+    // A pair gives the same result wherever it sits (vector lane or scalar tail).
+    for (std::size_t i = 0; i < 12; ++i) {
+        double one[4];
+        slerpBatch(&a[4 * i], &b[4 * i], &us[i], 1, one);
+        for (int k = 0; k < 4; ++k) CHECK(std::fabs(one[k] - out[4 * i + k]) <= 2e-16);
+    }
+}
+
 // ---- exp, log, pow -----------------------------------------------------------------------
 
 TEST_CASE("exp, log and pow against the axis-angle closed forms", "[quaternion]") {
