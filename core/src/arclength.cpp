@@ -568,10 +568,18 @@ double ArcLengthTable::distance(double u) const {
 }
 
 double ArcLengthTable::parameter(double s) const {
-    if (!std::isfinite(s)) fail("ArcLengthTable: s must be finite (got ", s, ")");
+    checkDistance(s, "s");
+    return parameterInRange(s);
+}
+
+void ArcLengthTable::checkDistance(double s, const char* what) const {
+    if (!std::isfinite(s)) fail("ArcLengthTable: ", what, " must be finite (got ", s, ")");
     const double slack = 1e-12 * std::max(total_, curve_.sizeScale());
     if (s < -slack || s > total_ + slack)
-        fail("ArcLengthTable: s must lie in [0, length = ", total_, "] (got ", s, ")");
+        fail("ArcLengthTable: ", what, " must lie in [0, length = ", total_, "] (got ", s, ")");
+}
+
+double ArcLengthTable::parameterInRange(double s) const {
     const int last = static_cast<int>(nodeU_.size()) - 1;
     if (s <= 0.0) return nodeU_.front();
     if (s >= total_) return nodeU_[last];
@@ -609,7 +617,11 @@ double ArcLengthTable::parameter(double s) const {
 
 void ArcLengthTable::parameters(const double* s, std::size_t n, double* out) const {
     if (n > 0 && (s == nullptr || out == nullptr)) fail("ArcLengthTable: s and out must not be null");
-    for (std::size_t i = 0; i < n; ++i) out[i] = parameter(s[i]);
+    // Validate the whole batch first (a NaN fails both comparisons), then solve unchecked.
+    const double slack = 1e-12 * std::max(total_, curve_.sizeScale()), lo = -slack, hi = total_ + slack;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!(s[i] >= lo && s[i] <= hi)) checkDistance(s[i], ("s[" + std::to_string(i) + "]").c_str());
+    for (std::size_t i = 0; i < n; ++i) out[i] = parameterInRange(s[i]);
 }
 
 namespace {

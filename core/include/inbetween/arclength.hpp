@@ -89,6 +89,8 @@ public:
 
 private:
     int nodeBelowU(double u) const;
+    void checkDistance(double s, const char* what) const;  // throws unless s in [0, length]
+    double parameterInRange(double s) const;                // parameter() after the check
     double exactFromNode(int node, double u) const;
 
     Curve curve_;
