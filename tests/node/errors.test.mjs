@@ -117,7 +117,7 @@ describe('bad parameters', () => {
     disposing(ib.catmullRom(P), (c) => disposing(c.arcLength(), (t) => {
       throwsExactly(() => t.parameter(-1), RangeError, /^ArcLengthTable: s must lie in \[0, length = /);
       throwsExactly(() => t.parameter(t.length * 1.01), RangeError, /s must lie in/);
-      throwsExactly(() => t.parameters([0, t.length * 2]), RangeError, /s must lie in/);
+      throwsExactly(() => t.parameters([0, t.length * 2]), RangeError, /^ArcLengthTable: s\[1\] must lie in \[0, length = /);  // the batch names the index
       throwsExactly(() => t.parameterAtFraction(1.5), RangeError, /fraction must lie in \[0, 1\]/);
       throwsExactly(() => t.distance(5), RangeError, /u must lie in \[0, 3\]/);
       throwsExactly(() => t.spacedPoints(1), RangeError, /^ArcLengthTable: n must lie in \[2, /);
