@@ -8,73 +8,20 @@
 //
 // Needs dist/inbetween.mjs with the frames API and /usr/bin/chromium. Set
 // INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/, node_modules/three).
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { chromium } from 'playwright-core';
-import { startServer } from '../../scripts/serve.mjs';
+import { useBrowser, waitForReady, waitForReadyOrError, settle, canvasPixels, inkedShare } from './harness.mjs';
 
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const root = process.env.INBETWEEN_SERVE_ROOT;
-let server;
-let context;
-let userDataDir;
-
-before(async () => {
-  assert.ok(existsSync(CHROMIUM), `Chromium not found at ${CHROMIUM}`);
-  server = await startServer({ port: 0, ...(root ? { root } : {}) });
-  userDataDir = mkdtempSync(join(tmpdir(), 'inbetween-chromium-'));
-  context = await chromium.launchPersistentContext(userDataDir, {
-    executablePath: CHROMIUM,
-    headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', '--no-first-run'],
-    viewport: { width: 1280, height: 900 },
-    deviceScaleFactor: 1,
-  });
-});
-
-after(async () => {
-  await context?.close();
-  await server?.close();
-  if (userDataDir) rmSync(userDataDir, { recursive: true, force: true });
-});
-
-async function openPage() {
-  const page = await context.newPage();
-  const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
-  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
-  return { page, problems };
-}
-
-const settle = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+const { url, openPage } = useBrowser();
 
 async function goto(page, search = '') {
-  await page.goto(`${server.url}web/camera.html${search}`);
-  await page.waitForFunction(() => window.__cameraReady === true || document.body.dataset.ready === 'error', null, { timeout: 15000 });
-  const status = await page.evaluate(() => document.getElementById('status').textContent);
-  assert.equal(await page.evaluate(() => document.body.dataset.ready), 'true', `page failed: ${status}`);
+  await page.goto(url(`web/camera.html${search}`));
+  await waitForReadyOrError(page, '__cameraReady');
   await settle(page);
 }
 
-const pixels = (page, id = 'editor') => page.evaluate((i) => document.getElementById(i).toDataURL('image/png'), id);
-const inked = (page, id) => page.evaluate((i) => {
-  const src = document.getElementById(i);
-  const c = document.createElement('canvas');
-  c.width = src.width;
-  c.height = src.height;
-  const ctx = c.getContext('2d');
-  ctx.drawImage(src, 0, 0);
-  const d = ctx.getImageData(0, 0, c.width, c.height).data;
-  let n = 0;
-  for (let k = 0; k < d.length; k += 4) if (Math.abs(d[k] - 253) + Math.abs(d[k + 1] - 253) + Math.abs(d[k + 2] - 251) > 24) n++;
-  return n / (d.length / 4);
-}, id);
+const pixels = (page, id = 'editor') => canvasPixels(page, id);
+const inked = (page, id) => inkedShare(page, id);
 const st = (page) => page.evaluate(() => window.__camera.state);
 
 test('renders with WebGL2; frame methods change the tripods; Frenet gaps reported', async () => {
@@ -174,11 +121,11 @@ test('garbage URL falls back to the defaults', async () => {
 
 test('landing page links the Camera demo', async () => {
   const { page, problems } = await openPage();
-  await page.goto(`${server.url}web/index.html`);
+  await page.goto(url('web/index.html'));
   const link = page.locator('a[href="camera.html"]');
   assert.equal(await link.count(), 1);
   await link.click();
-  await page.waitForFunction(() => window.__cameraReady === true, null, { timeout: 15000 });
+  await waitForReady(page, '__cameraReady');
   assert.deepEqual(problems, []);
   await page.close();
 });

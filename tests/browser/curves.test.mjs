@@ -8,84 +8,20 @@
 //
 // Needs dist/inbetween.mjs (scripts/build-wasm.sh) and /usr/bin/chromium. Set
 // INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/).
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { chromium } from 'playwright-core';
-import { startServer } from '../../scripts/serve.mjs';
+import { useBrowser, waitForReady, settle, statusText, canvasPixels, assertSamePixels } from './harness.mjs';
 
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const root = process.env.INBETWEEN_SERVE_ROOT;
-
-let server;
-let context;
-let userDataDir;
-
-before(async () => {
-  assert.ok(existsSync(CHROMIUM), `Chromium not found at ${CHROMIUM}`);
-  server = await startServer({ port: 0, ...(root ? { root } : {}) });
-  userDataDir = mkdtempSync(join(tmpdir(), 'inbetween-chromium-'));
-  context = await chromium.launchPersistentContext(userDataDir, {
-    executablePath: CHROMIUM,
-    headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', '--no-first-run'],
-    viewport: { width: 1280, height: 900 },
-    deviceScaleFactor: 1,
-  });
-});
-
-after(async () => {
-  await context?.close();
-  await server?.close();
-  if (userDataDir) rmSync(userDataDir, { recursive: true, force: true });
-});
-
-// A page that records console errors, page errors and failed requests.
-async function openPage() {
-  const page = await context.newPage();
-  const problems = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') problems.push(`console.error: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
-  page.on('response', (r) => {
-    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
-  });
-  return { page, problems };
-}
+const { url, openPage } = useBrowser();
 
 async function gotoCurves(page, search = '') {
-  await page.goto(`${server.url}web/curves.html${search}`);
-  await page.waitForFunction(() => window.__curvesReady === true, null, { timeout: 15000 });
+  await page.goto(url(`web/curves.html${search}`));
+  await waitForReady(page, '__curvesReady');
   await settle(page);
 }
 
-// Two animation frames: every scheduled render has run.
-const settle = (page) =>
-  page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-
-const pixels = (page) => page.evaluate(() => document.getElementById('stage').toDataURL('image/png'));
-// Compares two canvas data URLs; on a mismatch both images go to test-results/.
-function assertSamePixels(a, b, what) {
-  if (a === b) return;
-  const dir = new URL('../../test-results/', import.meta.url);
-  mkdirSync(dir, { recursive: true });
-  const name = what.replace(/[^a-z0-9]+/gi, '-');
-  for (const [tag, d] of [['a', a], ['b', b]]) {
-    writeFileSync(new URL(`${name}-${tag}.png`, dir), Buffer.from(d.split(',')[1], 'base64'));
-  }
-  assert.fail(`${what}: canvas pixels differ (images in test-results/${name}-*.png)`);
-}
-
+const pixels = (page) => canvasPixels(page, 'stage');
 const pageState = (page) => page.evaluate(() => window.__curves.state);
-const statusText = (page) => page.evaluate(() => {
-  const el = document.getElementById('status');
-  return el.hidden ? '' : `${el.dataset.kind}: ${el.textContent}`;
-});
 
 // Page position (CSS pixels) of world point p, from the page's own mapping.
 async function screenOf(page, p) {
@@ -96,13 +32,13 @@ async function screenOf(page, p) {
 
 test('landing page lists the Curves demo and its link works', async () => {
   const { page, problems } = await openPage();
-  await page.goto(server.url);
+  await page.goto(url());
   assert.match(page.url(), /\/web\/index\.html$/);
   const link = page.locator('a[href="curves.html"]');
   assert.equal(await link.count(), 1);
   assert.match(await link.innerText(), /Curves/);
   await link.click();
-  await page.waitForFunction(() => window.__curvesReady === true, null, { timeout: 15000 });
+  await waitForReady(page, '__curvesReady');
   assert.match(page.url(), /\/web\/curves\.html/);
   assert.deepEqual(problems, []);
   await page.close();
@@ -154,7 +90,7 @@ test('drag, URL state, reload, keyboard, family switch, no leaks', async () => {
 
   // Reload the shared URL: same state, same pixels.
   await page.goto(sharedUrl);
-  await page.waitForFunction(() => window.__curvesReady === true, null, { timeout: 15000 });
+  await waitForReady(page, '__curvesReady');
   await settle(page);
   assert.deepEqual(await pageState(page), dragged);
   assertSamePixels(await pixels(page), after, 'same canvas after reload');
@@ -241,8 +177,8 @@ test('garbage in the URL falls back to the defaults without errors', async () =>
   const reference = await pixels(page);
   const garbage = '?f=spirograph&p=1,2;3&t=x&tension=NaN&alpha=1e999&T=--1&C=%ZZ&degree=2.5' +
     '&clamped=maybe&closed=2&n=-4&du=&method=psychic&samples=100000&extra=1';
-  await page.goto(`${server.url}web/curves.html${garbage}`);
-  await page.waitForFunction(() => window.__curvesReady === true, null, { timeout: 15000 });
+  await page.goto(url(`web/curves.html${garbage}`));
+  await waitForReady(page, '__curvesReady');
   await settle(page);
   assert.deepEqual(await pageState(page), defaults);
   assertSamePixels(await pixels(page), reference, 'garbage URL draws the defaults');
@@ -255,7 +191,7 @@ test('garbage in the URL falls back to the defaults without errors', async () =>
 });
 
 test('server: MIME types, whitelist, no traversal', async () => {
-  const get = (p) => fetch(server.url.replace(/\/$/, '') + p, { redirect: 'manual' });
+  const get = (p) => fetch(url().replace(/\/$/, '') + p, { redirect: 'manual' });
   const js = await get('/wasm/js/index.js');
   assert.equal(js.status, 200);
   assert.match(js.headers.get('content-type'), /^text\/javascript/);

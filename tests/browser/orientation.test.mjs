@@ -8,74 +8,20 @@
 //
 // Needs dist/inbetween.mjs with the quaternion API and /usr/bin/chromium. Set
 // INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/, node_modules/three).
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { chromium } from 'playwright-core';
-import { startServer } from '../../scripts/serve.mjs';
+import { useBrowser, waitForReady, waitForReadyOrError, settle, canvasPixels, inkedShare } from './harness.mjs';
 
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const root = process.env.INBETWEEN_SERVE_ROOT;
-let server;
-let context;
-let userDataDir;
-
-before(async () => {
-  assert.ok(existsSync(CHROMIUM), `Chromium not found at ${CHROMIUM}`);
-  server = await startServer({ port: 0, ...(root ? { root } : {}) });
-  userDataDir = mkdtempSync(join(tmpdir(), 'inbetween-chromium-'));
-  context = await chromium.launchPersistentContext(userDataDir, {
-    executablePath: CHROMIUM,
-    headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', '--no-first-run'],
-    viewport: { width: 1280, height: 900 },
-    deviceScaleFactor: 1,
-  });
-});
-
-after(async () => {
-  await context?.close();
-  await server?.close();
-  if (userDataDir) rmSync(userDataDir, { recursive: true, force: true });
-});
-
-async function openPage() {
-  const page = await context.newPage();
-  const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
-  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
-  return { page, problems };
-}
-
-const settle = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+const { url, openPage } = useBrowser();
 
 async function goto(page, search = '') {
-  await page.goto(`${server.url}web/orientation.html${search}`);
-  await page.waitForFunction(() => window.__orientationReady === true || document.body.dataset.ready === 'error', null, { timeout: 15000 });
-  const status = await page.evaluate(() => document.getElementById('status').textContent);
-  assert.equal(await page.evaluate(() => document.body.dataset.ready), 'true', `page failed: ${status}`);
+  await page.goto(url(`web/orientation.html${search}`));
+  await waitForReadyOrError(page, '__orientationReady');
   await settle(page);
 }
 
-const pixels = (page) => page.evaluate(() => document.getElementById('views').toDataURL('image/png'));
-// Share of pixels that differ from the background colour (#fdfdfb).
-const inked = (page) => page.evaluate(() => {
-  const src = document.getElementById('views');
-  const c = document.createElement('canvas');
-  c.width = src.width;
-  c.height = src.height;
-  const ctx = c.getContext('2d');
-  ctx.drawImage(src, 0, 0);
-  const d = ctx.getImageData(0, 0, c.width, c.height).data;
-  let n = 0;
-  for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 253) + Math.abs(d[i + 1] - 253) + Math.abs(d[i + 2] - 251) > 24) n++;
-  return n / (d.length / 4);
-});
+const pixels = (page) => canvasPixels(page, 'views');
+const inked = (page) => inkedShare(page, 'views');
 const st = (page) => page.evaluate(() => window.__orientation.state);
 
 test('renders four methods with WebGL2; angular speed has data; no errors', async () => {
@@ -187,11 +133,11 @@ test('garbage URL falls back to the defaults', async () => {
 
 test('landing page links the Orientation demo', async () => {
   const { page, problems } = await openPage();
-  await page.goto(`${server.url}web/index.html`);
+  await page.goto(url('web/index.html'));
   const link = page.locator('a[href="orientation.html"]');
   assert.equal(await link.count(), 1);
   await link.click();
-  await page.waitForFunction(() => window.__orientationReady === true, null, { timeout: 15000 });
+  await waitForReady(page, '__orientationReady');
   assert.deepEqual(problems, []);
   await page.close();
 });

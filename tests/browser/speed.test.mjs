@@ -12,81 +12,20 @@
 //
 // Needs dist/inbetween.mjs (scripts/build-wasm.sh) and /usr/bin/chromium. Set
 // INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/).
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { chromium } from 'playwright-core';
-import { startServer } from '../../scripts/serve.mjs';
+import { useBrowser, waitForReady, settle, statusText, canvasPixels, assertSamePixels } from './harness.mjs';
 
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const root = process.env.INBETWEEN_SERVE_ROOT;
-
-let server;
-let context;
-let userDataDir;
-
-before(async () => {
-  assert.ok(existsSync(CHROMIUM), `Chromium not found at ${CHROMIUM}`);
-  server = await startServer({ port: 0, ...(root ? { root } : {}) });
-  userDataDir = mkdtempSync(join(tmpdir(), 'inbetween-chromium-'));
-  context = await chromium.launchPersistentContext(userDataDir, {
-    executablePath: CHROMIUM,
-    headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', '--no-first-run'],
-    viewport: { width: 1280, height: 900 },
-    deviceScaleFactor: 1,
-  });
-});
-
-after(async () => {
-  await context?.close();
-  await server?.close();
-  if (userDataDir) rmSync(userDataDir, { recursive: true, force: true });
-});
-
-async function openPage() {
-  const page = await context.newPage();
-  const problems = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') problems.push(`console.error: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
-  page.on('response', (r) => {
-    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
-  });
-  return { page, problems };
-}
-
-const settle = (page) =>
-  page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+const { url, openPage } = useBrowser();
 
 async function gotoSpeed(page, search = '') {
-  await page.goto(`${server.url}web/speed.html${search}`);
-  await page.waitForFunction(() => window.__speedReady === true, null, { timeout: 15000 });
+  await page.goto(url(`web/speed.html${search}`));
+  await waitForReady(page, '__speedReady');
   await settle(page);
 }
 
-const pixels = (page, id = 'stage') => page.evaluate((i) => document.getElementById(i).toDataURL('image/png'), id);
-function assertSamePixels(a, b, what) {
-  if (a === b) return;
-  const dir = new URL('../../test-results/', import.meta.url);
-  mkdirSync(dir, { recursive: true });
-  const name = what.replace(/[^a-z0-9]+/gi, '-');
-  for (const [tag, d] of [['a', a], ['b', b]]) {
-    writeFileSync(new URL(`${name}-${tag}.png`, dir), Buffer.from(d.split(',')[1], 'base64'));
-  }
-  assert.fail(`${what}: canvas pixels differ (images in test-results/${name}-*.png)`);
-}
-
+const pixels = (page, id = 'stage') => canvasPixels(page, id);
 const pageState = (page) => page.evaluate(() => window.__speed.state);
-const statusText = (page) => page.evaluate(() => {
-  const el = document.getElementById('status');
-  return el.hidden ? '' : `${el.dataset.kind}: ${el.textContent}`;
-});
 const plotValues = (page) => page.evaluate(() => {
   const p = window.__speed.model?.plots;
   return p ? { s: Array.from(p.s), v: Array.from(p.v), a: Array.from(p.a) } : null;
@@ -94,12 +33,12 @@ const plotValues = (page) => page.evaluate(() => {
 
 test('landing page links the Speed demo', async () => {
   const { page, problems } = await openPage();
-  await page.goto(server.url);
+  await page.goto(url());
   const link = page.locator('a[href="speed.html"]');
   assert.equal(await link.count(), 1);
   assert.match(await link.innerText(), /Speed/);
   await link.click();
-  await page.waitForFunction(() => window.__speedReady === true, null, { timeout: 15000 });
+  await waitForReady(page, '__speedReady');
   assert.match(page.url(), /\/web\/speed\.html/);
   assert.deepEqual(problems, []);
   await page.close();

@@ -1,0 +1,117 @@
+// tests/browser/harness.mjs: shared set-up for the browser tests (not a test file itself).
+//
+// useBrowser() registers node:test before/after hooks that start scripts/serve.mjs on a free
+// port and one headless Chromium (playwright-core) context, and returns url() for the
+// server and openPage() for a fresh page that records its problems. The other exports are
+// small page helpers the demo tests share: waiting until a page is ready, settling
+// renders, and reading / comparing canvas pixels.
+//
+// Set CHROMIUM to use another browser binary, INBETWEEN_SERVE_ROOT to serve another folder.
+import { before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { chromium } from 'playwright-core';
+import { startServer } from '../../scripts/serve.mjs';
+
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const root = process.env.INBETWEEN_SERVE_ROOT;
+
+// Call once at the top level of a test file.
+export function useBrowser() {
+  let server;
+  let context;
+  let userDataDir;
+
+  before(async () => {
+    assert.ok(existsSync(CHROMIUM), `Chromium not found at ${CHROMIUM}`);
+    server = await startServer({ port: 0, ...(root ? { root } : {}) });
+    userDataDir = mkdtempSync(join(tmpdir(), 'inbetween-chromium-'));
+    context = await chromium.launchPersistentContext(userDataDir, {
+      executablePath: CHROMIUM,
+      headless: true,
+      args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
+        '--disable-component-update', '--disable-sync', '--no-first-run'],
+      viewport: { width: 1280, height: 900 },
+      deviceScaleFactor: 1,
+    });
+  });
+
+  after(async () => {
+    await context?.close();
+    await server?.close();
+    if (userDataDir) rmSync(userDataDir, { recursive: true, force: true });
+  });
+
+  return {
+    // The server's address (ends in "/") followed by path.
+    url: (path = '') => `${server.url}${path}`,
+    // A page that records console errors, page errors and failed requests in problems.
+    async openPage() {
+      const page = await context.newPage();
+      const problems = [];
+      page.on('console', (m) => {
+        if (m.type() === 'error') problems.push(`console.error: ${m.text()}`);
+      });
+      page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+      page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
+      page.on('response', (r) => {
+        if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
+      });
+      return { page, problems };
+    },
+  };
+}
+
+// Waits until window[flag] === true.
+export const waitForReady = (page, flag) =>
+  page.waitForFunction((f) => window[f] === true, flag, { timeout: 15000 });
+
+// Waits until window[flag] === true or the page reports a failed start (body data-ready
+// "error"); fails with the #status text unless body data-ready is "true".
+export async function waitForReadyOrError(page, flag) {
+  await page.waitForFunction((f) => window[f] === true || document.body.dataset.ready === 'error', flag, { timeout: 15000 });
+  const status = await page.evaluate(() => document.getElementById('status').textContent);
+  assert.equal(await page.evaluate(() => document.body.dataset.ready), 'true', `page failed: ${status}`);
+}
+
+// Two animation frames: every scheduled render has run.
+export const settle = (page) =>
+  page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+// The #status element as "kind: text", or '' while it is hidden.
+export const statusText = (page) => page.evaluate(() => {
+  const el = document.getElementById('status');
+  return el.hidden ? '' : `${el.dataset.kind}: ${el.textContent}`;
+});
+
+// The canvas with this id as a PNG data URL.
+export const canvasPixels = (page, id) =>
+  page.evaluate((i) => document.getElementById(i).toDataURL('image/png'), id);
+
+// Share of the canvas's pixels that differ from the background colour (#fdfdfb).
+export const inkedShare = (page, id) => page.evaluate((i) => {
+  const src = document.getElementById(i);
+  const c = document.createElement('canvas');
+  c.width = src.width;
+  c.height = src.height;
+  const ctx = c.getContext('2d');
+  ctx.drawImage(src, 0, 0);
+  const d = ctx.getImageData(0, 0, c.width, c.height).data;
+  let n = 0;
+  for (let k = 0; k < d.length; k += 4) if (Math.abs(d[k] - 253) + Math.abs(d[k + 1] - 253) + Math.abs(d[k + 2] - 251) > 24) n++;
+  return n / (d.length / 4);
+}, id);
+
+// Compares two canvas data URLs; on a mismatch both images go to test-results/.
+export function assertSamePixels(a, b, what) {
+  if (a === b) return;
+  const dir = new URL('../../test-results/', import.meta.url);
+  mkdirSync(dir, { recursive: true });
+  const name = what.replace(/[^a-z0-9]+/gi, '-');
+  for (const [tag, d] of [['a', a], ['b', b]]) {
+    writeFileSync(new URL(`${name}-${tag}.png`, dir), Buffer.from(d.split(',')[1], 'base64'));
+  }
+  assert.fail(`${what}: canvas pixels differ (images in test-results/${name}-*.png)`);
+}
