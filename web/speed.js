@@ -10,6 +10,7 @@
 import { load } from 'inbetween';
 import { setupCanvas, fitView } from './kit/canvas.js';
 import { dragHandles } from './kit/handles.js';
+import { insertionIndex } from './kit/polygon.js';
 import { slider, select, toggle, button } from './kit/controls.js';
 import { plot } from './kit/plot.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
@@ -1286,14 +1287,6 @@ const clampWorld = (p) => [
   ROUND(Math.min(WORLD[3], Math.max(WORLD[1], p[1]))),
 ];
 
-function distToSegment(p, a, b) {
-  const dx = b[0] - a[0];
-  const dy = b[1] - a[1];
-  const l2 = dx * dx + dy * dy;
-  const t = l2 > 0 ? Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2)) : 0;
-  return Math.hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
-}
-
 function addHandle(x, y) {
   const w = clampWorld(view.toWorld(x, y));
   if (state.src === 'pins') {
@@ -1308,21 +1301,7 @@ function addHandle(x, y) {
   }
   const pts = state.p;
   const scr = pts.map((p) => view.toScreen(p));
-  let at = pts.length;
-  let best = 14;
-  const edges = pts.length - 1 + (state.closed && pts.length > 2 ? 1 : 0);
-  for (let i = 0; i < edges; i++) {
-    const d = distToSegment([x, y], scr[i], scr[(i + 1) % pts.length]);
-    if (d < best) {
-      best = d;
-      at = i + 1;
-    }
-  }
-  if (at === pts.length && pts.length > 1 && !state.closed) {
-    const d0 = Math.hypot(x - scr[0][0], y - scr[0][1]);
-    const d1 = Math.hypot(x - scr[pts.length - 1][0], y - scr[pts.length - 1][1]);
-    if (d0 < d1) at = 0;
-  }
+  const at = insertionIndex(scr, [x, y], state.closed);
   pts.splice(at, 0, w);
   changed();
   return `p${at}`;
