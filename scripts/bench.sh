@@ -37,8 +37,8 @@ if [ "$BUILD" = build ] && ! configure build >build/.bench-configure.log 2>&1; t
   BUILD=build-bench
 fi
 [ "$BUILD" = build ] || configure "$BUILD" >/dev/null
-echo "== native build ($BUILD, Release, target inbetween_bench)" >&2
-cmake --build "$BUILD" --target inbetween_bench -j2 >&2
+echo "== native build ($BUILD, Release, target inbetween_benches)" >&2
+cmake --build "$BUILD" --target inbetween_benches -j2 >&2
 
 echo "== wasm build" >&2
 bash scripts/build-wasm.sh >&2
@@ -52,3 +52,18 @@ echo "== native bench" >&2
 "$BUILD/inbetween_bench" --out build/bench/native.jsonl "${QUICK[@]}"
 echo "== node bench" >&2
 node bench/node/bench.mjs --native build/bench/native.jsonl --json build/bench/results.json "${QUICK[@]}"
+
+# One section per topic: bench/native/topics/NAME.cpp (optional) writes build/bench/NAME.jsonl,
+# bench/node/topics/NAME.mjs reads it and prints its table with its peers.
+for js in bench/node/topics/*.mjs; do
+  [ -f "$js" ] || continue
+  name=$(basename "$js" .mjs)
+  echo "== $name" >&2
+  nativeArgs=()
+  if [ -x "$BUILD/inbetween_bench_$name" ]; then
+    "$BUILD/inbetween_bench_$name" --out "build/bench/$name.jsonl" "${QUICK[@]}"
+    nativeArgs=(--native "build/bench/$name.jsonl")
+  fi
+  echo
+  node "$js" "${nativeArgs[@]}" --json "build/bench/$name.json" "${QUICK[@]}"
+done

@@ -10,6 +10,8 @@
 //   inbetween_bench [--out FILE] [--quick]
 #include <inbetween/inbetween.hpp>
 
+#include "common.hpp"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -22,22 +24,12 @@
 #include <vector>
 
 namespace ib = inbetween;
+using namespace bench;
 
 namespace {
 
 // ---- deterministic data (mirrored in bench/node/data.mjs) -------------------------------
 
-struct Mulberry32 {
-    std::uint32_t a;
-    explicit Mulberry32(std::uint32_t seed) : a(seed) {}
-    double next() {
-        a += 0x6D2B79F5u;
-        std::uint32_t t = a;
-        t = (t ^ (t >> 15)) * (t | 1u);
-        t = (t + (t ^ (t >> 7)) * (t | 61u)) ^ t;
-        return static_cast<double>(t ^ (t >> 14)) / 4294967296.0;
-    }
-};
 
 struct P2 {
     double x, y;
@@ -456,82 +448,6 @@ std::vector<glm::dvec3> framePoints() {
         p.emplace_back(10.0 * c[i % 4] + jx, 10.0 * sn[i % 4] + jy, 3.0 * i + jz);
     }
     return p;
-}
-
-// ---- timing -----------------------------------------------------------------------------
-
-struct Timing {
-    double cold = 0, settled = 0, best = 0;  // seconds per run
-    int runs = 0;
-    bool isSettled = false;
-};
-
-double now() {
-    using clock = std::chrono::steady_clock;
-    return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
-}
-
-// Repeat until two consecutive runs agree within `tol`, then take `extra` more runs;
-// report the median and best of the settled runs (cold = the first run).
-Timing settle(const std::function<void()>& run, double budget, double tol = 0.03,
-              int extra = 5, int maxRuns = 200) {
-    Timing t;
-    std::vector<double> times;
-    const double start = now();
-    int settledAt = -1;
-    while (true) {
-        const double t0 = now();
-        run();
-        times.push_back(now() - t0);
-        const std::size_t n = times.size();
-        if (settledAt < 0 && n >= 2) {
-            const double a = times[n - 1], b = times[n - 2];
-            if (std::fabs(a - b) <= tol * std::min(a, b)) settledAt = static_cast<int>(n) - 2;
-        }
-        if (settledAt >= 0 && static_cast<int>(n) - settledAt >= 2 + extra) break;
-        if (static_cast<int>(n) >= maxRuns || (now() - start > budget && n >= 3)) break;
-    }
-    t.cold = times.front();
-    t.runs = static_cast<int>(times.size());
-    t.isSettled = settledAt >= 0;
-    const std::size_t from =
-        settledAt >= 0 ? settledAt : (times.size() > 5 ? times.size() - 5 : 0);
-    std::vector<double> s(times.begin() + from, times.end());
-    std::sort(s.begin(), s.end());
-    t.settled = s[s.size() / 2];
-    t.best = s.front();
-    return t;
-}
-
-struct Stats {
-    double max = 0, median = 0;
-};
-Stats stats(std::vector<double> v) {
-    Stats s;
-    if (v.empty()) return s;
-    std::sort(v.begin(), v.end());
-    s.max = v.back();
-    s.median = v[v.size() / 2];
-    return s;
-}
-
-FILE* out = stdout;
-volatile double sink = 0;
-
-void emit(const std::string& line) {
-    std::fputs(line.c_str(), out);
-    std::fputc('\n', out);
-    std::fflush(out);
-}
-std::string num(double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
-}
-std::string timingJson(const Timing& t, double perUnit) {
-    return "\"cold\":" + num(t.cold / perUnit) + ",\"settled\":" + num(t.settled / perUnit) +
-           ",\"best\":" + num(t.best / perUnit) + ",\"runs\":" + std::to_string(t.runs) +
-           ",\"isSettled\":" + (t.isSettled ? "true" : "false");
 }
 
 ib::Curve cubicCurve(const Cubic& c) {

@@ -10,6 +10,7 @@ import os from 'node:os';
 import { performance } from 'node:perf_hooks';
 
 import { load } from 'inbetween';
+import { BUDGET, quick, option, settle, per, stats, readNative, createTable, fmt, fmtE, ratio, pad, padL } from './common.mjs';
 import { Bezier } from 'bezier-js';
 import { CubicBezierCurve, Vector2, REVISION, Quaternion, CatmullRomCurve3, Vector3 } from 'three';
 import { quat } from 'gl-matrix';
@@ -24,62 +25,14 @@ import {
 } from './data.mjs';
 
 // ---- arguments ---------------------------------------------------------------------------
-const args = process.argv.slice(2);
-const opt = (name) => {
-  const i = args.indexOf(name);
-  return i >= 0 ? args[i + 1] : undefined;
-};
-const quick = args.includes('--quick');
-const nativeFile = opt('--native');
-const jsonOut = opt('--json');
-const BUDGET = quick ? 1.0 : 4.0; // seconds per measurement, at most
+const nativeFile = option('--native');
+const jsonOut = option('--json');
 
 const startLoad = os.loadavg()[0]; // timings on a busy machine are not worth much
 let sink = 0; // results feed this so that no work can be optimised away
 
-// Repeat until two consecutive runs (after `minRuns`) agree within `tol`, then take `extra`
-// more; report the median and the best of the settled runs. cold = the first run.
-function settle(run, { budget = BUDGET, tol = 0.03, minRuns = 5, extra = 5, maxRuns = 300 } = {}) {
-  const times = [];
-  const start = performance.now();
-  let settledAt = -1;
-  for (;;) {
-    const t0 = performance.now();
-    run();
-    times.push((performance.now() - t0) / 1e3);
-    const n = times.length;
-    if (settledAt < 0 && n >= minRuns) {
-      const a = times[n - 1], b = times[n - 2];
-      if (Math.abs(a - b) <= tol * Math.min(a, b)) settledAt = n - 2;
-    }
-    if (settledAt >= 0 && n - settledAt >= 2 + extra) break;
-    if (n >= maxRuns || ((performance.now() - start) / 1e3 > budget && n >= 3)) break;
-  }
-  const from = settledAt >= 0 ? settledAt : Math.max(0, times.length - 5);
-  const s = times.slice(from).sort((x, y) => x - y);
-  return {
-    cold: times[0], settled: s[Math.floor(s.length / 2)], best: s[0],
-    runs: times.length, isSettled: settledAt >= 0,
-  };
-}
-const per = (t, unit) => ({
-  cold: t.cold / unit, settled: t.settled / unit, best: t.best / unit,
-  runs: t.runs, isSettled: t.isSettled,
-});
-function stats(values) {
-  const v = Float64Array.from(values).sort();
-  return v.length ? { max: v[v.length - 1], median: v[v.length >> 1] } : { max: NaN, median: NaN };
-}
-
 // ---- native results ----------------------------------------------------------------------
-const native = {};
-if (nativeFile) {
-  for (const line of readFileSync(nativeFile, 'utf8').split('\n')) {
-    if (!line.trim()) continue;
-    const rec = JSON.parse(line);
-    native[rec.key ? `${rec.bench}:${rec.key}` : rec.bench] = rec; // tasks 4-5: one line per ease
-  }
-}
+const native = readNative(nativeFile);
 
 const results = { eval: {}, length: {}, parameter: {}, ease: {}, easeAccuracy: {}, cssLinear: [], slerp: {}, frames: {}, notes: [] };
 const version = (pkg) => JSON.parse(readFileSync(new URL(`../../node_modules/${pkg}/package.json`, import.meta.url), 'utf8')).version;
@@ -625,26 +578,7 @@ const absSum = (q) => { let s = 0; for (let k = 0; k < q.length; k++) s += Math.
 }
 
 // ---- the table ---------------------------------------------------------------------------
-const fmt = (v, d = 3) => (v === undefined || Number.isNaN(v) ? '-' : v.toPrecision(d));
-const fmtE = (v) => (v === undefined || Number.isNaN(v) ? '-' : v.toExponential(1));
-const ratio = (a, b) => (a && b ? `${(a / b).toFixed(2)}x` : '-');
-const pad = (s, n) => String(s).padEnd(n);
-const padL = (s, n) => String(s).padStart(n);
-const lines = [];
-const say = (s = '') => lines.push(s);
-
-function row(name, r, base, baseName, extra = []) {
-  if (!r) return say(`  ${pad(name, 34)} (not run)`);
-  const cols = [
-    pad(name, 34), padL(fmt(r.cold), 9), padL(fmt(r.settled), 9), padL(fmt(r.best), 9),
-    padL(r.isSettled ? r.runs : `${r.runs}!`, 5), padL(base ? ratio(r.best, base.best) : '', 8),
-    pad(base ? ` ${baseName}` : '', 8), ...extra,
-  ];
-  say(`  ${cols.join(' ')}`);
-}
-const head = (unit, extra = '') =>
-  say(`  ${pad('', 34)} ${padL('cold', 9)} ${padL('settled', 9)} ${padL('best', 9)} ${padL('runs', 5)} ${padL('ratio', 8)} ${pad(' (vs)', 8)}${extra}   [${unit}]`);
-
+const { lines, say, row, head } = createTable();
 const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
 say(`inbetween bench  ${new Date().toISOString().slice(0, 16).replace('T', ' ')} UTC  node ${process.version}  ` +
   `${os.cpus().length} cores (${cpu})  load avg ${os.loadavg()[0].toFixed(2)} (start ${startLoad.toFixed(2)})  ` +

@@ -9,16 +9,9 @@ export const QUERIES = 1_000_000;
 const LENGTH_SEED = 12345;
 export const QUERY_SEED = 777;
 
-export function mulberry32(seed) {
-  let a = seed >>> 0;
-  return function next() {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1) >>> 0;
-    t = ((t + Math.imul(t ^ (t >>> 7), t | 61)) >>> 0) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+import { mulberry32 } from './common.mjs';
+
+export { mulberry32 };
 
 // Task 1: 4-segment piecewise cubic Bezier, 13 control points.
 export const EVAL_CONTROL = [

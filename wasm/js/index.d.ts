@@ -10,6 +10,14 @@ import type { FitApi } from './fit.js';
 import type { MotionApi } from './motion.js';
 import type { QuaternionApi } from './quaternion.js';
 import type { FramesApi } from './frames.js';
+import type { SmoothingApi } from './smoothing.js';
+import type { MeshApi } from './mesh.js';
+import type { SurfaceApi } from './surface.js';
+import type { ShapesApi } from './shapes.js';
+import type { DeformApi } from './deform.js';
+import type { FfdApi } from './ffd.js';
+import type { MorphApi } from './morph.js';
+import type { Shape3dApi } from './shape3d.js';
 
 export type * from './points.js';
 export type * from './curves.js';
@@ -19,6 +27,14 @@ export type * from './fit.js';
 export type * from './motion.js';
 export type * from './quaternion.js';
 export type * from './frames.js';
+export type * from './smoothing.js';
+export type * from './mesh.js';
+export type * from './surface.js';
+export type * from './shapes.js';
+export type * from './deform.js';
+export type * from './ffd.js';
+export type * from './morph.js';
+export type * from './shape3d.js';
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
 export { Ease } from './easing.js';
@@ -34,7 +50,8 @@ export interface LoadOptions {
 }
 
 /** The API object `load()` resolves to. Names mirror the C++ ones. */
-export interface Inbetween extends CurvesApi, EasingApi, FitApi, MotionApi, QuaternionApi, FramesApi {
+export interface Inbetween extends CurvesApi, EasingApi, FitApi, MotionApi, QuaternionApi, FramesApi,
+  SmoothingApi, MeshApi, SurfaceApi, ShapesApi, DeformApi, FfdApi, MorphApi, Shape3dApi {
   /** C++ objects (curves, tables, eases, motions, quaternion curves) not yet freed; tests use it to find leaks. */
   liveInstances(): number;
 }

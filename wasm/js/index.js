@@ -1,12 +1,21 @@
 // The npm package `inbetween`: `const ib = await load()` instantiates the WASM module once
 // and returns the API object (one module per topic: curves.js, arclength.js, easing.js,
-// fit.js, motion.js, quaternion.js, frames.js).
+// fit.js, motion.js, quaternion.js, frames.js, smoothing.js, mesh.js, surface.js, shapes.js,
+// deform.js, ffd.js, morph.js, shape3d.js).
 import { curvesApi } from './curves.js';
 import { easingApi } from './easing.js';
 import { fitApi } from './fit.js';
 import { framesApi } from './frames.js';
 import { motionApi } from './motion.js';
 import { quaternionApi } from './quaternion.js';
+import { smoothingApi, smoothingBindings } from './smoothing.js';
+import { meshApi, meshBindings } from './mesh.js';
+import { surfaceApi, surfaceBindings } from './surface.js';
+import { shapesApi, shapesBindings } from './shapes.js';
+import { deformApi, deformBindings } from './deform.js';
+import { ffdApi, ffdBindings } from './ffd.js';
+import { morphApi, morphBindings } from './morph.js';
+import { shape3dApi, shape3dBindings } from './shape3d.js';
 
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
@@ -46,6 +55,14 @@ async function instantiate(options) {
     ...framesApi(m),
     ...motionApi(m),
     ...quaternionApi(m),
+    ...smoothingApi(m),
+    ...meshApi(m),
+    ...surfaceApi(m),
+    ...shapesApi(m),
+    ...deformApi(m),
+    ...ffdApi(m),
+    ...morphApi(m),
+    ...shape3dApi(m),
     liveInstances: () => m.liveInstances(),
   });
 }
@@ -63,6 +80,12 @@ const BOUND_FUNCTIONS = ['hermite', 'cardinal', 'catmullRom', 'kochanekBartels',
   'quatToAxisAngle', 'quatFromEuler', 'quatToEuler', 'quatFromMatrix', 'quatToMatrix', 'quatDot',
   'quatCloser', 'quatExp', 'quatLog', 'quatPow', 'quaternionCurve', 'frames'];
 const BOUND_CLASSES = ['Curve', 'ArcLengthTable', 'Ease', 'Motion', 'QuaternionCurve'];
+// Later topics list their own names next to their code (wasm/js/<topic>.js).
+const TOPIC_BINDINGS = [smoothingBindings, meshBindings, surfaceBindings, shapesBindings, deformBindings, ffdBindings, morphBindings, shape3dBindings];
+for (const t of TOPIC_BINDINGS) {
+  BOUND_FUNCTIONS.push(...t.functions);
+  BOUND_CLASSES.push(...t.classes);
+}
 
 function restoreStackOnThrow(m) {
   const top = m.stackSave();

@@ -1,0 +1,4 @@
+// mesh: STUB, being written.
+
+/** The mesh part of the API object. */
+export interface MeshApi {}

@@ -1,0 +1,4 @@
+// morph: STUB, being written.
+
+/** The morph part of the API object. */
+export interface MorphApi {}

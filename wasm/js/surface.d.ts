@@ -1,0 +1,4 @@
+// surface: STUB, being written.
+
+/** The surface part of the API object. */
+export interface SurfaceApi {}
