@@ -1,0 +1,52 @@
+// Meshes as plain data, shared by every topic that takes or returns one (surface, deform,
+// ffd, shape3d). A mesh argument is anything with `positions` and `triangles`:
+//   positions: Float64Array / number[] of 3n numbers, or an array of [x, y, z]
+//   triangles: Uint32Array / number[] of 3m indices, or an array of [a, b, c]
+// (a Mesh from ib.mesh() or a generator has both as properties). meshArrays() checks the
+// types and lengths and returns { positions: Float64Array, triangles: Uint32Array } ready for
+// the bindings (wasm/bindings/mesh_io.hpp); the index ranges and finiteness are the core's
+// checks (makeMesh), arriving as RangeErrors. Inputs are never modified.
+import { describe, toPoints } from './points.js';
+
+const isTyped = (v) => ArrayBuffer.isView(v) && !(v instanceof DataView);
+
+function indices(fn, name, triangles) {
+  if (triangles instanceof Uint32Array) {
+    if (triangles.length % 3 !== 0)
+      throw new RangeError(`${fn}: ${name} has ${triangles.length} indices, not a multiple of 3`);
+    return triangles;
+  }
+  const nested = Array.isArray(triangles) && triangles.length > 0 && typeof triangles[0] !== 'number';
+  if (!nested && !Array.isArray(triangles) && !isTyped(triangles))
+    throw new TypeError(`${fn}: ${name} must be a Uint32Array, an array of indices or an array of [a, b, c] (got ${describe(triangles)})`);
+  const n = nested ? triangles.length * 3 : triangles.length;
+  if (n % 3 !== 0) throw new RangeError(`${fn}: ${name} has ${n} indices, not a multiple of 3`);
+  const out = new Uint32Array(n);
+  for (let i = 0; i < n; i++) {
+    let v;
+    if (nested) {
+      const t = triangles[(i / 3) | 0];
+      if ((!Array.isArray(t) && !isTyped(t)) || t.length !== 3)
+        throw new TypeError(`${fn}: ${name}[${(i / 3) | 0}] must be an [a, b, c] array of 3 indices (got ${describe(t)})`);
+      v = t[i % 3];
+    } else {
+      v = triangles[i];
+    }
+    if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > 0xffffffff)
+      throw new RangeError(`${fn}: ${name} index ${i} must be an integer in [0, 2^32) (got ${typeof v === 'number' ? v : describe(v)})`);
+    out[i] = v;
+  }
+  return out;
+}
+
+/** { positions: Float64Array (3n), triangles: Uint32Array (3m) } from a mesh argument. */
+export function meshArrays(fn, name, mesh) {
+  if (mesh === null || typeof mesh !== 'object' || !('positions' in mesh) || !('triangles' in mesh))
+    throw new TypeError(`${fn}: ${name} must be a mesh: an object with positions and triangles (got ${describe(mesh)})`);
+  const p = mesh.positions;
+  const flat = p instanceof Float64Array || (Array.isArray(p) && (p.length === 0 || typeof p[0] === 'number')) || isTyped(p);
+  const positions = toPoints(fn, `${name}.positions`, p, flat ? 3 : undefined);
+  if (positions.count > 0 && positions.dim !== 3)
+    throw new RangeError(`${fn}: ${name}.positions must be 3D points (got ${positions.dim} coordinates)`);
+  return { positions: positions.flat, triangles: indices(fn, `${name}.triangles`, mesh.triangles) };
+}
