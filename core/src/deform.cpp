@@ -1,0 +1,681 @@
+// Deformations (inbetween/deform.hpp): warping (Fig. 82, EQ 64), 2D grid deformation
+// (EQ 65), polyline deformation (Figs. 87-89) and Barr's taper, twist and bend (EQ 66).
+//
+// Decisions where the header leaves room:
+// - Warp by hops: breadth-first over MeshTopology::vertexNeighbours, so i is the fewest
+//   edges from the seed. By 'edges': Dijkstra with edge lengths, stopped past the radius.
+//   Vertices at x >= 1 (i = n + 1 hops, d >= r) have S = 0 and do not move.
+// - Grid: a point exactly on the far edge of the grid belongs to the last cell (u or v = 1),
+//   so the whole closed rectangle is inside.
+// - Polyline: "nearest segment" is the Euclidean distance to the closed segment. The chord
+//   between the two boundary lines at offset d counts as reversed when it is shorter than
+//   1e-9 of the segment's length.
+// - Bend: the bend direction is made perpendicular to the axis (Gram-Schmidt); a direction
+//   within 1e-9 (relative) of the axis is rejected.
+#include "inbetween/deform.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <string>
+
+#include "check.hpp"
+
+namespace inbetween {
+
+namespace {
+
+using glm::dvec2;
+using glm::dvec3;
+using detail::fail;
+
+constexpr int kMaxHops = 1000000;
+constexpr int kMaxCells = 1024;
+
+void requireFinite2(dvec2 p, const char* fn, const char* arg) {
+    if (!(std::isfinite(p.x) && std::isfinite(p.y)))
+        fail(fn, ": ", arg, " must be finite (got (", p.x, ", ", p.y, "))");
+}
+
+void requireFinitePoints2(const std::vector<dvec2>& pts, const char* fn, const char* arg) {
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        if (!(std::isfinite(pts[i].x) && std::isfinite(pts[i].y)))
+            fail(fn, ": ", arg, "[", i, "] has a NaN or infinite coordinate");
+}
+
+void requireFinite3(const dvec3& p, const char* fn, const char* arg) {
+    if (!detail::finite(p)) fail(fn, ": ", arg, " must be finite (got (", p.x, ", ", p.y, ", ", p.z, "))");
+}
+
+// sin(x) / x given sx = sin(x) (series near 0, where the quotient loses digits).
+double sinc(double x, double sx) {
+    return std::abs(x) < 1e-4 ? 1.0 - x * x / 6.0 : sx / x;
+}
+
+// ---- warp ------------------------------------------------------------------------------
+
+void checkWarpOptions(const WarpOptions& o, const char* fn) {
+    detail::requireFinite(o.k, fn, "options.k");
+    if (o.metric == WarpMetric::Hops) {
+        if (o.hops < 0 || o.hops > kMaxHops)
+            fail(fn, ": options.hops must be an integer in 0..", kMaxHops, " (got ", o.hops, ")");
+    } else {
+        detail::requirePositive(o.radius, fn, "options.radius");
+    }
+}
+
+void checkSeed(std::size_t seed, std::size_t n, const char* fn) {
+    if (seed >= n) fail(fn, ": seed must be a vertex index < ", n, " (got ", seed, ")");
+}
+
+std::vector<double> euclideanWeights(const std::vector<dvec3>& pts, std::size_t seed, double radius, double k) {
+    std::vector<double> w(pts.size(), 0.0);
+    const dvec3 s = pts[seed];
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        const double d = glm::length(pts[i] - s);
+        if (d < radius) w[i] = warpAttenuation(d / radius, k);
+    }
+    w[seed] = 1.0;
+    return w;
+}
+
+std::vector<dvec3> displaced(const std::vector<dvec3>& pts, const std::vector<double>& w, const dvec3& disp) {
+    std::vector<dvec3> out(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) out[i] = pts[i] + w[i] * disp;
+    return out;
+}
+
+// ---- grid --------------------------------------------------------------------------------
+
+void checkCells(int nx, int ny, const char* fn) {
+    if (nx < 1 || nx > kMaxCells) fail(fn, ": cellsX must be an integer in 1..", kMaxCells, " (got ", nx, ")");
+    if (ny < 1 || ny > kMaxCells) fail(fn, ": cellsY must be an integer in 1..", kMaxCells, " (got ", ny, ")");
+}
+
+// ---- polyline ------------------------------------------------------------------------------
+
+struct Frame2 {
+    std::vector<dvec2> t, n;   // per segment: unit tangent, left normal
+    std::vector<double> len;   // per segment
+    std::vector<dvec2> b, m;   // per vertex: boundary direction, its forward normal
+};
+
+// Segment and boundary-line geometry of a polyline, checked.
+Frame2 polylineFrame(const std::vector<dvec2>& p, const char* fn, const char* arg) {
+    if (p.size() < 2) fail(fn, ": ", arg, " needs at least 2 vertices (got ", p.size(), ")");
+    requireFinitePoints2(p, fn, arg);
+    Frame2 f;
+    const std::size_t s = p.size() - 1;
+    f.t.resize(s);
+    f.n.resize(s);
+    f.len.resize(s);
+    double scale = 0.0;
+    for (const dvec2& q : p) scale = std::max({scale, std::abs(q.x), std::abs(q.y)});
+    for (std::size_t j = 0; j < s; ++j) {
+        const dvec2 d = p[j + 1] - p[j];
+        const double l = glm::length(d);
+        if (!(l > 1e-12 * std::max(scale, 1e-300)))
+            fail(fn, ": ", arg, "[", j, "] and [", j + 1, "] must be distinct vertices (got (", p[j].x, ", ",
+                 p[j].y, ") twice)");
+        f.len[j] = l;
+        f.t[j] = d / l;
+        f.n[j] = dvec2(-f.t[j].y, f.t[j].x);
+    }
+    f.b.resize(p.size());
+    f.m.resize(p.size());
+    f.b[0] = f.n[0];
+    f.m[0] = f.t[0];
+    f.b[s] = f.n[s - 1];
+    f.m[s] = f.t[s - 1];
+    for (std::size_t i = 1; i < s; ++i) {
+        if (glm::dot(f.t[i - 1], f.t[i]) <= -1.0 + 1e-12)
+            fail(fn, ": ", arg, "[", i, "] turns back by 180 degrees (segments ", i - 1, " and ", i,
+                 " are opposite), so it has no bisector");
+        f.b[i] = glm::normalize(f.n[i - 1] + f.n[i]);
+        f.m[i] = glm::normalize(f.t[i - 1] + f.t[i]);
+    }
+    return f;
+}
+
+// The two boundary-line points of segment j at offset d: A on vertex j's line, B on j + 1's.
+std::pair<dvec2, dvec2> chordAt(const std::vector<dvec2>& p, const Frame2& f, std::size_t j, double d) {
+    const dvec2 a = p[j] + (d / glm::dot(f.b[j], f.n[j])) * f.b[j];
+    const dvec2 b = p[j + 1] + (d / glm::dot(f.b[j + 1], f.n[j])) * f.b[j + 1];
+    return {a, b};
+}
+
+double segmentDistance(dvec2 q, dvec2 a, dvec2 t, double len) {
+    const double s = std::clamp(glm::dot(q - a, t), 0.0, len);
+    return glm::length(q - (a + s * t));
+}
+
+// ---- global deformations -------------------------------------------------------------------
+
+struct AxisFrame {
+    dvec3 a, o;
+};
+
+AxisFrame checkAxis(const DeformAxis& ax, const char* fn) {
+    requireFinite3(ax.axis, fn, "axis");
+    requireFinite3(ax.origin, fn, "origin");
+    const double l = glm::length(ax.axis);
+    if (!(l > 0.0) || !std::isfinite(l)) fail(fn, ": axis must be a non-zero direction (got (", ax.axis.x, ", ",
+                                              ax.axis.y, ", ", ax.axis.z, "))");
+    return {ax.axis / l, ax.origin};
+}
+
+// A taper profile with its slopes for the smooth (monotone cubic) interpolation.
+struct Profile {
+    std::vector<dvec2> keys;
+    std::vector<double> slopes;  // Smooth only
+    bool smooth = false;
+
+    double operator()(double a) const {
+        const std::size_t n = keys.size();
+        if (n == 1 || a <= keys[0].x) return keys[0].y;
+        if (a >= keys[n - 1].x) return keys[n - 1].y;
+        const auto it = std::upper_bound(keys.begin(), keys.end(), a,
+                                         [](double v, const dvec2& k) { return v < k.x; });
+        const std::size_t i = static_cast<std::size_t>(it - keys.begin()) - 1;
+        const double h = keys[i + 1].x - keys[i].x;
+        const double s = (a - keys[i].x) / h;
+        if (!smooth) return keys[i].y + s * (keys[i + 1].y - keys[i].y);
+        // Cubic Hermite on [0, 1] with slopes scaled by h.
+        const double s2 = s * s, s3 = s2 * s;
+        return (2 * s3 - 3 * s2 + 1) * keys[i].y + (s3 - 2 * s2 + s) * h * slopes[i] +
+               (-2 * s3 + 3 * s2) * keys[i + 1].y + (s3 - s2) * h * slopes[i + 1];
+    }
+};
+
+Profile makeProfile(const Taper& t, const char* fn) {
+    const auto& k = t.profile;
+    if (k.empty()) fail(fn, ": profile needs at least 1 key (got 0)");
+    for (std::size_t i = 0; i < k.size(); ++i) {
+        if (!(std::isfinite(k[i].x) && std::isfinite(k[i].y)))
+            fail(fn, ": profile[", i, "] must be finite (got (", k[i].x, ", ", k[i].y, "))");
+        if (i > 0 && !(k[i].x > k[i - 1].x))
+            fail(fn, ": profile keys must have strictly increasing axis coordinates (profile[", i, "] at ", k[i].x,
+                 " after ", k[i - 1].x, ")");
+    }
+    Profile p;
+    p.keys = k;
+    p.smooth = t.interpolation == ProfileInterpolation::Smooth;
+    if (p.smooth && k.size() >= 2) {
+        // Fritsch-Carlson / Fritsch-Butland: weighted harmonic mean of the neighbouring
+        // secants where they agree in sign, 0 at a local extremum; one-sided at the ends.
+        const std::size_t n = k.size();
+        std::vector<double> h(n - 1), delta(n - 1);
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            h[i] = k[i + 1].x - k[i].x;
+            delta[i] = (k[i + 1].y - k[i].y) / h[i];
+        }
+        p.slopes.assign(n, 0.0);
+        p.slopes[0] = delta[0];
+        p.slopes[n - 1] = delta[n - 2];
+        for (std::size_t i = 1; i + 1 < n; ++i) {
+            const double d0 = delta[i - 1], d1 = delta[i];
+            if (d0 * d1 <= 0.0) continue;
+            const double w1 = 2 * h[i] + h[i - 1], w2 = h[i] + 2 * h[i - 1];
+            p.slopes[i] = (w1 + w2) / (w1 / d0 + w2 / d1);
+        }
+    } else if (p.smooth) {
+        p.slopes.assign(1, 0.0);
+    }
+    return p;
+}
+
+void checkTwist(const Twist& t, const char* fn) {
+    checkAxis(t.axis, fn);
+    detail::requireFinite(t.rate, fn, "rate");
+}
+
+struct BendFrame {
+    dvec3 x, y, z, o;
+};
+
+BendFrame checkBend(const Bend& b, const char* fn) {
+    const AxisFrame af = checkAxis(b.axis, fn);
+    requireFinite3(b.direction, fn, "direction");
+    detail::requireFinite(b.rate, fn, "rate");
+    detail::requireFinite(b.center, fn, "center");
+    if (std::isnan(b.regionMin) || std::isnan(b.regionMax) || !(b.regionMin <= b.regionMax) ||
+        b.regionMin == std::numeric_limits<double>::infinity() || b.regionMax == -std::numeric_limits<double>::infinity())
+        fail(fn, ": region must be [min, max] with min <= max (got [", b.regionMin, ", ", b.regionMax, "])");
+    const dvec3 d = b.direction - glm::dot(b.direction, af.a) * af.a;
+    const double l = glm::length(d);
+    if (!(l > 1e-9 * glm::length(b.direction)))
+        fail(fn, ": direction must not be parallel to the axis (got (", b.direction.x, ", ", b.direction.y, ", ",
+             b.direction.z, "))");
+    BendFrame f;
+    f.y = af.a;
+    f.z = d / l;
+    f.x = glm::cross(f.y, f.z);
+    f.o = af.o;
+    return f;
+}
+
+dvec3 taperPoint(const dvec3& p, const AxisFrame& f, const Profile& prof) {
+    const dvec3 q = p - f.o;
+    const double a = glm::dot(q, f.a);
+    const dvec3 r = q - a * f.a;
+    return f.o + a * f.a + prof(a) * r;
+}
+
+dvec3 twistPoint(const dvec3& p, const AxisFrame& f, double rate) {
+    const dvec3 q = p - f.o;
+    const double a = glm::dot(q, f.a);
+    const dvec3 r = q - a * f.a;
+    const double th = rate * a;
+    return f.o + a * f.a + std::cos(th) * r + std::sin(th) * glm::cross(f.a, r);
+}
+
+// Barr's bend in the frame (x, y = axis, z = direction); see deform.hpp.
+dvec3 bendPoint(const dvec3& p, const BendFrame& f, const Bend& b) {
+    const dvec3 q = p - f.o;
+    const double x = glm::dot(q, f.x), y = glm::dot(q, f.y), z = glm::dot(q, f.z);
+    const double yt = std::clamp(y, b.regionMin, b.regionMax);
+    const double d = yt - b.center;
+    // Everything from the half angle h = theta / 2 (two transcendentals per point), in forms
+    // that stay exact as k -> 0: sin(theta) / k = d sinc(h) cos(h), (1 - cos theta) / k =
+    // 2 sin^2(h) / k = d sin(h) sinc(h).
+    const double h = 0.5 * b.rate * d;
+    const double sh = std::sin(h), chh = std::cos(h);
+    const double sinch = sinc(h, sh);
+    const double s = 2.0 * sh * chh, c = 1.0 - 2.0 * sh * sh;
+    const double sk = d * sinch * chh;  // sin(theta) / k
+    const double ck = d * sh * sinch;   // (1 - cos(theta)) / k
+    const double rest = y - yt;                                 // beyond the region: straight on
+    const double Y = -s * z + sk + b.center + c * rest;
+    const double Z = c * z + ck + s * rest;
+    return f.o + x * f.x + Y * f.y + Z * f.z;
+}
+
+void checkVertices(const std::vector<dvec3>& v, const char* fn) {
+    detail::requireFinitePoints(v, fn, "vertices");
+}
+
+}  // namespace
+
+// ---- warp --------------------------------------------------------------------------------
+
+double warpAttenuation(double x, double k) {
+    constexpr const char* fn = "warpAttenuation";
+    if (std::isnan(x)) fail(fn, ": x must be a number in [0, 1] (got ", x, ")");
+    detail::requireFinite(k, fn, "k");
+    x = std::clamp(x, 0.0, 1.0);
+    // EQ 64, with the k < 0 exponent 1 - k (see deform.hpp).
+    return k >= 0.0 ? 1.0 - std::pow(x, k + 1.0) : std::pow(1.0 - x, 1.0 - k);
+}
+
+std::vector<double> warpWeights(const Mesh& mesh, std::size_t seed, const WarpOptions& o) {
+    constexpr const char* fn = "warp";
+    checkMesh(mesh, fn);
+    checkWarpOptions(o, fn);
+    const std::size_t n = mesh.positions.size();
+    checkSeed(seed, n, fn);
+    if (o.metric == WarpMetric::Euclidean) return euclideanWeights(mesh.positions, seed, o.radius, o.k);
+
+    const MeshTopology topo(mesh);
+    std::vector<double> w(n, 0.0);
+    if (o.metric == WarpMetric::Hops) {
+        // Breadth first: ring i gets S(i / (n + 1)); each vertex is visited once.
+        std::vector<int> hop(n, -1);
+        std::vector<std::uint32_t> ring{static_cast<std::uint32_t>(seed)}, next;
+        hop[seed] = 0;
+        for (int i = 0; i <= o.hops && !ring.empty(); ++i) {
+            const double s = warpAttenuation(static_cast<double>(i) / (o.hops + 1.0), o.k);
+            next.clear();
+            for (std::uint32_t v : ring) {
+                w[v] = s;
+                if (i == o.hops) continue;
+                for (std::uint32_t nb : topo.vertexNeighbours(v))
+                    if (hop[nb] < 0) {
+                        hop[nb] = i + 1;
+                        next.push_back(nb);
+                    }
+            }
+            ring.swap(next);
+        }
+        w[seed] = 1.0;
+        return w;
+    }
+    // Edges: Dijkstra along mesh edges, stopped at the radius.
+    std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, std::uint32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    dist[seed] = 0.0;
+    queue.push({0.0, static_cast<std::uint32_t>(seed)});
+    while (!queue.empty()) {
+        const auto [d, v] = queue.top();
+        queue.pop();
+        if (d > dist[v]) continue;
+        for (std::uint32_t nb : topo.vertexNeighbours(v)) {
+            const double nd = d + glm::length(mesh.positions[nb] - mesh.positions[v]);
+            if (nd < dist[nb] && nd < o.radius) {
+                dist[nb] = nd;
+                queue.push({nd, nb});
+            }
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (dist[i] < o.radius) w[i] = warpAttenuation(dist[i] / o.radius, o.k);
+    w[seed] = 1.0;
+    return w;
+}
+
+std::vector<double> warpWeights(const std::vector<dvec3>& points, std::size_t seed, double radius, double k) {
+    constexpr const char* fn = "warp";
+    detail::requireCount(points.size(), 1, fn, "points");
+    detail::requireFinitePoints(points, fn, "points");
+    WarpOptions o;
+    o.metric = WarpMetric::Euclidean;
+    o.radius = radius;
+    o.k = k;
+    checkWarpOptions(o, fn);
+    checkSeed(seed, points.size(), fn);
+    return euclideanWeights(points, seed, radius, k);
+}
+
+std::vector<dvec3> warp(const Mesh& mesh, std::size_t seed, const dvec3& displacement, const WarpOptions& o) {
+    requireFinite3(displacement, "warp", "displacement");
+    return displaced(mesh.positions, warpWeights(mesh, seed, o), displacement);
+}
+
+std::vector<dvec3> warp(const std::vector<dvec3>& points, std::size_t seed, const dvec3& displacement,
+                        double radius, double k) {
+    requireFinite3(displacement, "warp", "displacement");
+    return displaced(points, warpWeights(points, seed, radius, k), displacement);
+}
+
+// ---- grid --------------------------------------------------------------------------------
+
+GridDeformer::GridDeformer(dvec2 origin, dvec2 size, int cellsX, int cellsY, GridOutside outside)
+    : origin_(origin), size_(size), nx_(cellsX), ny_(cellsY), outside_(outside) {
+    constexpr const char* fn = "gridDeformer";
+    requireFinite2(origin, fn, "origin");
+    if (!(std::isfinite(size.x) && std::isfinite(size.y) && size.x > 0.0 && size.y > 0.0))
+        fail(fn, ": size must be finite and > 0 in both coordinates (got (", size.x, ", ", size.y, "))");
+    checkCells(cellsX, cellsY, fn);
+    reset();
+}
+
+void GridDeformer::checkIndex(const char* fn, int i, int j) const {
+    if (i < 0 || i > nx_) fail(fn, ": i must be an integer in 0..", nx_, " (got ", i, ")");
+    if (j < 0 || j > ny_) fail(fn, ": j must be an integer in 0..", ny_, " (got ", j, ")");
+}
+
+glm::dvec2 GridDeformer::restVertex(int i, int j) const {
+    checkIndex("GridDeformer.restVertex", i, j);
+    return origin_ + dvec2(size_.x * i / nx_, size_.y * j / ny_);
+}
+
+glm::dvec2 GridDeformer::vertex(int i, int j) const {
+    checkIndex("GridDeformer.vertex", i, j);
+    return vertices_[static_cast<std::size_t>(j) * (nx_ + 1) + i];
+}
+
+void GridDeformer::setVertex(int i, int j, dvec2 p) {
+    constexpr const char* fn = "GridDeformer.setVertex";
+    checkIndex(fn, i, j);
+    requireFinite2(p, fn, "p");
+    vertices_[static_cast<std::size_t>(j) * (nx_ + 1) + i] = p;
+}
+
+void GridDeformer::setVertices(const std::vector<dvec2>& v) {
+    constexpr const char* fn = "GridDeformer.setVertices";
+    const std::size_t n = static_cast<std::size_t>(nx_ + 1) * (ny_ + 1);
+    if (v.size() != n)
+        fail(fn, ": vertices must hold (cellsX + 1) (cellsY + 1) = ", n, " points (got ", v.size(), ")");
+    requireFinitePoints2(v, fn, "vertices");
+    vertices_ = v;
+}
+
+void GridDeformer::reset() {
+    vertices_.resize(static_cast<std::size_t>(nx_ + 1) * (ny_ + 1));
+    for (int j = 0; j <= ny_; ++j)
+        for (int i = 0; i <= nx_; ++i)
+            vertices_[static_cast<std::size_t>(j) * (nx_ + 1) + i] =
+                origin_ + dvec2(size_.x * i / nx_, size_.y * j / ny_);
+}
+
+GridDeformer::Cell GridDeformer::locate(dvec2 p) const {
+    Cell c;
+    c.rest = p;
+    const double gu = (p.x - origin_.x) / size_.x * nx_;
+    const double gv = (p.y - origin_.y) / size_.y * ny_;
+    const bool inside = gu >= 0.0 && gu <= nx_ && gv >= 0.0 && gv <= ny_;
+    if (!inside && outside_ == GridOutside::Keep) return c;
+    c.i = std::clamp(static_cast<int>(std::floor(std::clamp(gu, 0.0, double(nx_)))), 0, nx_ - 1);
+    c.j = std::clamp(static_cast<int>(std::floor(std::clamp(gv, 0.0, double(ny_)))), 0, ny_ - 1);
+    c.u = gu - c.i;
+    c.v = gv - c.j;
+    return c;
+}
+
+glm::dvec2 GridDeformer::apply(const Cell& c) const {
+    if (c.i < 0) return c.rest;
+    const std::size_t row = static_cast<std::size_t>(nx_ + 1);
+    const std::size_t k = static_cast<std::size_t>(c.j) * row + c.i;
+    const dvec2 p00 = vertices_[k], p10 = vertices_[k + 1], p01 = vertices_[k + row], p11 = vertices_[k + row + 1];
+    // EQ 65: bilinear in the cell, u along i, v along j.
+    const double u = c.u, v = c.v;
+    return (1 - u) * (1 - v) * p00 + (1 - u) * v * p01 + u * (1 - v) * p10 + u * v * p11;
+}
+
+glm::dvec2 GridDeformer::map(dvec2 p) const {
+    requireFinite2(p, "GridDeformer.map", "p");
+    return apply(locate(p));
+}
+
+std::vector<glm::dvec2> GridDeformer::deform(const std::vector<dvec2>& points) const {
+    requireFinitePoints2(points, "GridDeformer.deform", "points");
+    std::vector<dvec2> out(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) out[i] = apply(locate(points[i]));
+    return out;
+}
+
+void GridDeformer::embed(const std::vector<dvec2>& points) {
+    requireFinitePoints2(points, "GridDeformer.embed", "points");
+    std::vector<Cell> cells(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) cells[i] = locate(points[i]);
+    embedded_ = std::move(cells);
+}
+
+std::vector<glm::dvec2> GridDeformer::deformed() const {
+    std::vector<dvec2> out(embedded_.size());
+    for (std::size_t i = 0; i < embedded_.size(); ++i) out[i] = apply(embedded_[i]);
+    return out;
+}
+
+// ---- polyline ------------------------------------------------------------------------------
+
+PolylineDeformer::PolylineDeformer(std::vector<dvec2> polyline) : polyline_(std::move(polyline)) {
+    polylineFrame(polyline_, "polylineDeformer", "polyline");
+}
+
+std::vector<glm::dvec2> PolylineDeformer::boundaries() const {
+    return polylineFrame(polyline_, "PolylineDeformer.boundaries", "polyline").b;
+}
+
+PolylineCoord PolylineDeformer::locate(dvec2 q) const {
+    return locate(std::vector<dvec2>{q}).front();
+}
+
+std::vector<PolylineCoord> PolylineDeformer::locate(const std::vector<dvec2>& points) const {
+    constexpr const char* fn = "PolylineDeformer.locate";
+    requireFinitePoints2(points, fn, "points");
+    const auto& p = polyline_;
+    const Frame2 f = polylineFrame(p, fn, "polyline");
+    const std::size_t segs = p.size() - 1;
+    std::vector<PolylineCoord> out(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        const dvec2 q = points[k];
+        std::size_t best = segs, nearest = 0;
+        double bestDist = std::numeric_limits<double>::infinity(), nearestDist = bestDist;
+        for (std::size_t j = 0; j < segs; ++j) {
+            const double dist = segmentDistance(q, p[j], f.t[j], f.len[j]);
+            if (dist < nearestDist) {
+                nearestDist = dist;
+                nearest = j;
+            }
+            const bool afterStart = j == 0 || glm::dot(q - p[j], f.m[j]) >= 0.0;
+            const bool beforeEnd = j + 1 == segs || glm::dot(q - p[j + 1], f.m[j + 1]) <= 0.0;
+            if (afterStart && beforeEnd && dist < bestDist) {
+                bestDist = dist;
+                best = j;
+            }
+        }
+        const std::size_t j = best < segs ? best : nearest;
+        PolylineCoord c;
+        c.segment = static_cast<int>(j);
+        c.offset = glm::dot(q - p[j], f.n[j]);
+        const auto [a, b] = chordAt(p, f, j, c.offset);
+        const double chord = glm::dot(b - a, f.t[j]);
+        if (chord > 1e-9 * f.len[j]) {
+            c.along = glm::dot(q - a, f.t[j]) / chord;
+        } else {
+            c.alongSegment = true;
+            c.along = glm::dot(q - p[j], f.t[j]) / f.len[j];
+        }
+        out[k] = c;
+    }
+    return out;
+}
+
+namespace {
+
+// Fig. 89: points rebuilt from their coordinates against np; fn names the caller.
+std::vector<dvec2> remapPoints(const std::vector<dvec2>& rest, const std::vector<PolylineCoord>& coords,
+                               const std::vector<dvec2>& np, const char* fn) {
+    if (np.size() != rest.size())
+        fail(fn, ": newPolyline must have the rest polyline's ", rest.size(), " vertices (got ", np.size(), ")");
+    const Frame2 f = polylineFrame(np, fn, "newPolyline");
+    const int segs = static_cast<int>(np.size()) - 1;
+    std::vector<dvec2> out(coords.size());
+    for (std::size_t k = 0; k < coords.size(); ++k) {
+        const PolylineCoord& c = coords[k];
+        if (c.segment < 0 || c.segment >= segs || !std::isfinite(c.along) || !std::isfinite(c.offset))
+            fail(fn, ": coords[", k, "] must have a segment in 0..", segs - 1, " and finite along and offset");
+        const std::size_t j = static_cast<std::size_t>(c.segment);
+        if (c.alongSegment) {
+            out[k] = np[j] + c.along * f.len[j] * f.t[j] + c.offset * f.n[j];
+            continue;
+        }
+        const auto [a, b] = chordAt(np, f, j, c.offset);
+        out[k] = a + c.along * (b - a);
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<glm::dvec2> PolylineDeformer::remap(const std::vector<PolylineCoord>& coords,
+                                                const std::vector<dvec2>& np) const {
+    return remapPoints(polyline_, coords, np, "PolylineDeformer.remap");
+}
+
+std::vector<glm::dvec2> PolylineDeformer::deform(const std::vector<dvec2>& points,
+                                                 const std::vector<dvec2>& newPolyline) const {
+    if (newPolyline.size() != polyline_.size())
+        fail("PolylineDeformer.deform: newPolyline must have the rest polyline's ", polyline_.size(),
+             " vertices (got ", newPolyline.size(), ")");
+    return remapPoints(polyline_, locate(points), newPolyline, "PolylineDeformer.deform");
+}
+
+std::vector<glm::dvec2> PolylineDeformer::deformed(const std::vector<dvec2>& newPolyline) const {
+    return remapPoints(polyline_, embedded_, newPolyline, "PolylineDeformer.deformed");
+}
+
+// ---- global deformations -------------------------------------------------------------------
+
+double taperProfile(const Taper& t, double a) {
+    detail::requireFinite(a, "taperProfile", "a");
+    return makeProfile(t, "taperProfile")(a);
+}
+
+std::vector<dvec3> taper(const std::vector<dvec3>& vertices, const Taper& t) {
+    constexpr const char* fn = "taper";
+    const AxisFrame f = checkAxis(t.axis, fn);
+    const Profile prof = makeProfile(t, fn);
+    checkVertices(vertices, fn);
+    std::vector<dvec3> out(vertices.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) out[i] = taperPoint(vertices[i], f, prof);
+    return out;
+}
+
+std::vector<dvec3> twist(const std::vector<dvec3>& vertices, const Twist& t) {
+    constexpr const char* fn = "twist";
+    checkTwist(t, fn);
+    const AxisFrame f = checkAxis(t.axis, fn);
+    checkVertices(vertices, fn);
+    std::vector<dvec3> out(vertices.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) out[i] = twistPoint(vertices[i], f, t.rate);
+    return out;
+}
+
+std::vector<dvec3> bend(const std::vector<dvec3>& vertices, const Bend& b) {
+    constexpr const char* fn = "bend";
+    const BendFrame f = checkBend(b, fn);
+    checkVertices(vertices, fn);
+    std::vector<dvec3> out(vertices.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) out[i] = bendPoint(vertices[i], f, b);
+    return out;
+}
+
+namespace {
+
+void checkStep(const GlobalDeformation::Step& s, std::size_t i) {
+    const std::string name = "GlobalDeformation: steps[" + std::to_string(i) + "]";
+    if (const auto* t = std::get_if<Taper>(&s)) {
+        checkAxis(t->axis, name.c_str());
+        makeProfile(*t, name.c_str());
+    } else if (const auto* w = std::get_if<Twist>(&s)) {
+        checkTwist(*w, name.c_str());
+    } else {
+        checkBend(std::get<Bend>(s), name.c_str());
+    }
+}
+
+}  // namespace
+
+GlobalDeformation::GlobalDeformation(std::vector<Step> steps) {
+    for (std::size_t i = 0; i < steps.size(); ++i) checkStep(steps[i], i);
+    steps_ = std::move(steps);
+}
+
+GlobalDeformation& GlobalDeformation::then(Step step) {
+    checkStep(step, steps_.size());
+    steps_.push_back(std::move(step));
+    return *this;
+}
+
+glm::dvec3 GlobalDeformation::apply(const dvec3& p) const {
+    return apply(std::vector<dvec3>{p}).front();
+}
+
+std::vector<dvec3> GlobalDeformation::apply(const std::vector<dvec3>& vertices) const {
+    checkVertices(vertices, "GlobalDeformation.apply");
+    std::vector<dvec3> v = vertices;
+    for (std::size_t i = 0; i < steps_.size(); ++i) {
+        const Step& s = steps_[i];
+        const std::string name = "GlobalDeformation: steps[" + std::to_string(i) + "]";
+        if (const auto* t = std::get_if<Taper>(&s)) {
+            const AxisFrame f = checkAxis(t->axis, name.c_str());
+            const Profile prof = makeProfile(*t, name.c_str());
+            for (dvec3& p : v) p = taperPoint(p, f, prof);
+        } else if (const auto* w = std::get_if<Twist>(&s)) {
+            const AxisFrame f = checkAxis(w->axis, name.c_str());
+            for (dvec3& p : v) p = twistPoint(p, f, w->rate);
+        } else {
+            const Bend& b = std::get<Bend>(s);
+            const BendFrame f = checkBend(b, name.c_str());
+            for (dvec3& p : v) p = bendPoint(p, f, b);
+        }
+    }
+    return v;
+}
+
+}  // namespace inbetween

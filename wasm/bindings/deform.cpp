@@ -1,0 +1,275 @@
+// wasm/bindings/deform.cpp: Embind glue for inbetween/deform.hpp.
+//
+// The JS layer (wasm/js/deform.js) has checked types, shapes and option names and hands over
+// flat Float64Arrays (3 numbers per vertex for warp and the global deformations, 2 per point
+// for the grid and polyline deformers), a mesh as positions + triangles (triangles null for
+// bare points) and each global deformation step as a plain object with every field filled
+// in. The core checks the values. The deformers are Owned<T> that the JS wrappers dispose.
+#include "common.hpp"
+#include "mesh_io.hpp"
+
+#include "inbetween/deform.hpp"
+#include "inbetween/errors.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <variant>
+
+namespace inbetween::wasm {
+namespace {
+
+using glm::dvec2;
+using glm::dvec3;
+using JsGrid = Owned<GridDeformer>;
+using JsPolyline = Owned<PolylineDeformer>;
+
+std::vector<dvec3> points3(const val& flat) {
+    std::vector<double> v;
+    copyIn(flat, v);
+    std::vector<dvec3> p(v.size() / 3);
+    for (std::size_t i = 0; i < p.size(); ++i) p[i] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+    return p;
+}
+
+std::vector<dvec2> points2(const val& flat) {
+    std::vector<double> v;
+    copyIn(flat, v);
+    std::vector<dvec2> p(v.size() / 2);
+    for (std::size_t i = 0; i < p.size(); ++i) p[i] = {v[2 * i], v[2 * i + 1]};
+    return p;
+}
+
+val out3(const std::vector<dvec3>& p) {
+    return copyOut(reinterpret_cast<const double*>(p.data()), 3 * p.size());
+}
+
+val out2(const std::vector<dvec2>& p) {
+    return copyOut(reinterpret_cast<const double*>(p.data()), 2 * p.size());
+}
+
+val pair(dvec2 p) {
+    val a = val::array();
+    a.set(0, p.x);
+    a.set(1, p.y);
+    return a;
+}
+
+dvec3 vec3(const val& flat) {
+    const std::vector<double> v = toVector(flat);
+    return v.size() >= 3 ? dvec3(v[0], v[1], v[2]) : dvec3(0.0);
+}
+
+// ---- warp --------------------------------------------------------------------------------
+
+// metric: 0 hops, 1 euclidean, 2 edges (the WarpMetric order).
+WarpOptions warpOptions(int metric, int hops, double radius, double k) {
+    WarpOptions o;
+    o.metric = static_cast<WarpMetric>(metric);
+    o.hops = hops;
+    o.radius = radius;
+    o.k = k;
+    return o;
+}
+
+std::vector<double> weights(const val& positions, const val& triangles, int seed, int metric, int hops,
+                            double radius, double k) {
+    if (seed < 0) throw InvalidArgument("warp: seed must be a vertex index >= 0 (got " + std::to_string(seed) + ")");
+    if (triangles.isNull()) return warpWeights(points3(positions), static_cast<std::size_t>(seed), radius, k);
+    return warpWeights(meshIn(positions, triangles, "warp"), static_cast<std::size_t>(seed),
+                       warpOptions(metric, hops, radius, k));
+}
+
+val jsWarp(val positions, val triangles, int seed, val displacement, int metric, int hops, double radius,
+           double k) {
+    return guard([&] {
+        const dvec3 d = vec3(displacement);
+        if (!(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z)))
+            throw InvalidArgument("warp: displacement must be finite");
+        const std::vector<double> w = weights(positions, triangles, seed, metric, hops, radius, k);
+        std::vector<double> p;
+        copyIn(positions, p);
+        for (std::size_t i = 0; i < w.size(); ++i)
+            for (int c = 0; c < 3; ++c) p[3 * i + c] += w[i] * d[c];
+        return copyOut(p);
+    });
+}
+
+val jsWarpWeights(val positions, val triangles, int seed, int metric, int hops, double radius, double k) {
+    return guard([&] { return copyOut(weights(positions, triangles, seed, metric, hops, radius, k)); });
+}
+
+double jsWarpAttenuation(double x, double k) {
+    return guard([&] { return warpAttenuation(x, k); });
+}
+
+// ---- global deformations -------------------------------------------------------------------
+
+// A step object from deform.js: { type: 0 taper | 1 twist | 2 bend, axis, origin (Float64Array
+// of 3), taper: profile (Float64Array of 2n), smooth; twist / bend: rate; bend: direction,
+// center, regionMin, regionMax (+-Infinity when unbounded) }.
+GlobalDeformation::Step step(const val& s) {
+    const int type = s["type"].as<int>();
+    DeformAxis axis{vec3(s["axis"]), vec3(s["origin"])};
+    if (type == 0) {
+        Taper t;
+        t.axis = axis;
+        const std::vector<double> k = toVector(s["profile"]);
+        t.profile.resize(k.size() / 2);
+        for (std::size_t i = 0; i < t.profile.size(); ++i) t.profile[i] = {k[2 * i], k[2 * i + 1]};
+        t.interpolation = s["smooth"].as<bool>() ? ProfileInterpolation::Smooth : ProfileInterpolation::Linear;
+        return t;
+    }
+    if (type == 1) {
+        Twist t;
+        t.axis = axis;
+        t.rate = s["rate"].as<double>();
+        return t;
+    }
+    Bend b;
+    b.axis = axis;
+    b.direction = vec3(s["direction"]);
+    b.rate = s["rate"].as<double>();
+    b.center = s["center"].as<double>();
+    b.regionMin = s["regionMin"].as<double>();
+    b.regionMax = s["regionMax"].as<double>();
+    return b;
+}
+
+// single: one step through taper / twist / bend (their names in messages); else a chain.
+val jsDeformChain(val vertices, val steps, bool single) {
+    return guard([&] {
+        const std::vector<dvec3> v = points3(vertices);
+        const std::size_t n = lengthOf(steps);
+        if (single && n == 1) {
+            const GlobalDeformation::Step s = step(steps[0]);
+            if (const auto* t = std::get_if<Taper>(&s)) return out3(taper(v, *t));
+            if (const auto* w = std::get_if<Twist>(&s)) return out3(twist(v, *w));
+            return out3(bend(v, std::get<Bend>(s)));
+        }
+        std::vector<GlobalDeformation::Step> list;
+        for (std::size_t i = 0; i < n; ++i) list.push_back(step(steps[i]));
+        return out3(GlobalDeformation(std::move(list)).apply(v));
+    });
+}
+
+// ---- grid ----------------------------------------------------------------------------------
+
+JsGrid makeGridDeformer(double ox, double oy, double w, double h, int nx, int ny, bool extrapolate) {
+    return guard([&] {
+        return JsGrid(GridDeformer(dvec2(ox, oy), dvec2(w, h), nx, ny,
+                                   extrapolate ? GridOutside::Extrapolate : GridOutside::Keep));
+    });
+}
+
+int gridCellsX(const JsGrid& g) { return g.value.cellsX(); }
+int gridCellsY(const JsGrid& g) { return g.value.cellsY(); }
+val gridOrigin(const JsGrid& g) { return pair(g.value.origin()); }
+val gridSize(const JsGrid& g) { return pair(g.value.size()); }
+bool gridExtrapolates(const JsGrid& g) { return g.value.outside() == GridOutside::Extrapolate; }
+val gridVertex(const JsGrid& g, int i, int j) {
+    return guard([&] { return pair(g.value.vertex(i, j)); });
+}
+val gridRestVertex(const JsGrid& g, int i, int j) {
+    return guard([&] { return pair(g.value.restVertex(i, j)); });
+}
+val gridVertices(const JsGrid& g) { return out2(g.value.vertices()); }
+void gridSetVertex(JsGrid& g, int i, int j, double x, double y) {
+    guard([&] { g.value.setVertex(i, j, dvec2(x, y)); });
+}
+void gridSetVertices(JsGrid& g, val flat) {
+    guard([&] { g.value.setVertices(points2(flat)); });
+}
+void gridReset(JsGrid& g) { g.value.reset(); }
+val gridDeform(const JsGrid& g, val flat) {
+    return guard([&] { return out2(g.value.deform(points2(flat))); });
+}
+int gridEmbed(JsGrid& g, val flat) {
+    return guard([&] {
+        g.value.embed(points2(flat));
+        return static_cast<int>(g.value.embeddedCount());
+    });
+}
+val gridDeformed(const JsGrid& g) { return out2(g.value.deformed()); }
+
+// ---- polyline ------------------------------------------------------------------------------
+
+JsPolyline makePolylineDeformer(val flat) {
+    return guard([&] { return JsPolyline(PolylineDeformer(points2(flat))); });
+}
+
+int polyVertexCount(const JsPolyline& p) { return static_cast<int>(p.value.vertexCount()); }
+val polyPolyline(const JsPolyline& p) { return out2(p.value.polyline()); }
+val polyBoundaries(const JsPolyline& p) {
+    return guard([&] { return out2(p.value.boundaries()); });
+}
+val polyRegions(const JsPolyline& p, val flat) {
+    return guard([&] {
+        const std::vector<PolylineCoord> c = p.value.locate(points2(flat));
+        std::vector<std::int32_t> seg(c.size());
+        std::vector<double> along(c.size()), offset(c.size());
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            seg[i] = c[i].segment;
+            along[i] = c[i].along;
+            offset[i] = c[i].offset;
+        }
+        val r = val::object();
+        r.set("segment", val(emscripten::typed_memory_view(seg.size(), seg.data())).call<val>("slice"));
+        r.set("along", copyOut(along));
+        r.set("offset", copyOut(offset));
+        return r;
+    });
+}
+val polyDeform(const JsPolyline& p, val points, val polyline) {
+    return guard([&] { return out2(p.value.deform(points2(points), points2(polyline))); });
+}
+int polyEmbed(JsPolyline& p, val flat) {
+    return guard([&] {
+        p.value.embed(points2(flat));
+        return static_cast<int>(p.value.embeddedCount());
+    });
+}
+val polyDeformed(const JsPolyline& p, val polyline) {
+    return guard([&] { return out2(p.value.deformed(points2(polyline))); });
+}
+
+}  // namespace
+}  // namespace inbetween::wasm
+
+EMSCRIPTEN_BINDINGS(inbetween_deform) {
+    using namespace emscripten;
+    using namespace inbetween::wasm;
+
+    function("deformWarp", &jsWarp);
+    function("deformWarpWeights", &jsWarpWeights);
+    function("deformWarpAttenuation", &jsWarpAttenuation);
+    function("deformChain", &jsDeformChain);
+
+    class_<JsGrid>("GridDeformer")
+        .function("cellsX", &gridCellsX)
+        .function("cellsY", &gridCellsY)
+        .function("origin", &gridOrigin)
+        .function("size", &gridSize)
+        .function("extrapolates", &gridExtrapolates)
+        .function("vertex", &gridVertex)
+        .function("restVertex", &gridRestVertex)
+        .function("vertices", &gridVertices)
+        .function("setVertex", &gridSetVertex)
+        .function("setVertices", &gridSetVertices)
+        .function("reset", &gridReset)
+        .function("deform", &gridDeform)
+        .function("embed", &gridEmbed)
+        .function("deformed", &gridDeformed);
+    function("makeGridDeformer", &makeGridDeformer);
+
+    class_<JsPolyline>("PolylineDeformer")
+        .function("vertexCount", &polyVertexCount)
+        .function("polyline", &polyPolyline)
+        .function("boundaries", &polyBoundaries)
+        .function("regions", &polyRegions)
+        .function("deform", &polyDeform)
+        .function("embed", &polyEmbed)
+        .function("deformed", &polyDeformed);
+    function("makePolylineDeformer", &makePolylineDeformer);
+}
