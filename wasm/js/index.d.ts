@@ -40,6 +40,7 @@ export { ArcLengthTable } from './arclength.js';
 export { Ease } from './easing.js';
 export { Motion } from './motion.js';
 export { QuaternionCurve } from './quaternion.js';
+export { GridDeformer, PolylineDeformer } from './deform.js';
 
 /** Options for `load()`; only the first call's options take effect. */
 export interface LoadOptions {

@@ -22,6 +22,7 @@ export { ArcLengthTable } from './arclength.js';
 export { Ease } from './easing.js';
 export { Motion } from './motion.js';
 export { QuaternionCurve } from './quaternion.js';
+export { GridDeformer, PolylineDeformer } from './deform.js';
 
 let ready;  // the one instantiation, shared by every load() call
 
