@@ -41,6 +41,7 @@ export { Ease } from './easing.js';
 export { Motion } from './motion.js';
 export { QuaternionCurve } from './quaternion.js';
 export { GridDeformer, PolylineDeformer } from './deform.js';
+export { ShapeInterpolator } from './shapes.js';
 
 /** Options for `load()`; only the first call's options take effect. */
 export interface LoadOptions {

@@ -23,6 +23,7 @@ export { Ease } from './easing.js';
 export { Motion } from './motion.js';
 export { QuaternionCurve } from './quaternion.js';
 export { GridDeformer, PolylineDeformer } from './deform.js';
+export { ShapeInterpolator } from './shapes.js';
 
 let ready;  // the one instantiation, shared by every load() call
 

@@ -1,8 +1,194 @@
-// shapes (inbetween/shapes.hpp): STUB, being written.
+// Key-frame shape interpolation (inbetween/shapes.hpp, Figs. 76-80 and 124): associate key
+// shapes with different vertex counts (normalized arc length, the start and direction of
+// closed rings chosen by FFT), then move every vertex along a spline through its key
+// positions over time, with optional moving point constraints (pins).
+// Types and option keys are checked here; the value rules (counts, NaN, mixing open and
+// closed, times increasing) are the core's, whose errors arrive as RangeErrors.
+import { Owned, handleOf } from './owned.js';
+import { boolean, describe, finite, integer, numbers, options, output, toPoints } from './points.js';
+
 // Every Embind function and class this module calls is listed in shapesBindings, so index.js
 // can reset the C stack after a failed call (see restoreStackOnThrow there).
-export const shapesBindings = { functions: [], classes: [] };
+export const shapesBindings = {
+  functions: ['associateShapes', 'shapeInterpolator'],
+  classes: ['ShapeInterpolator'],
+};
+
+const SPLINES = ['linear', 'catmullRom', 'natural'];
+const MODES = ['auto', 'arcLength', 'index'];
+
+function choice(fn, name, v, list) {
+  if (typeof v !== 'string') throw new TypeError(`${fn}: ${name} must be one of ${list.map((s) => `'${s}'`).join(', ')} (got ${describe(v)})`);
+  const i = list.indexOf(v);
+  if (i < 0) throw new RangeError(`${fn}: ${name} must be one of ${list.map((s) => `'${s}'`).join(', ')} (got '${v}')`);
+  return i;
+}
+
+// Key shapes -> { flats: Float64Array[], closed: boolean[] }. A shape is an array of [x, y],
+// a flat Float64Array / number[] (x0, y0, x1, ...), or { points, closed } (its own flag).
+function keyShapes(fn, shapes, closedDefault) {
+  if (!Array.isArray(shapes))
+    throw new TypeError(`${fn}: shapes must be an array of key shapes (got ${describe(shapes)})`);
+  const flats = [], closed = [];
+  shapes.forEach((s, k) => {
+    let pts = s, c = closedDefault;
+    if (s !== null && typeof s === 'object' && !Array.isArray(s) && !ArrayBuffer.isView(s)) {
+      for (const key of Object.keys(s))
+        if (key !== 'points' && key !== 'closed')
+          throw new TypeError(`${fn}: shapes[${k}] has an unknown key '${key}' (known: points, closed)`);
+      pts = s.points;
+      if (s.closed !== undefined) c = boolean(fn, `shapes[${k}].closed`, s.closed);
+    }
+    flats.push(toPoints(fn, `shapes[${k}]`, pts, 2).flat);
+    closed.push(c);
+  });
+  return { flats, closed };
+}
+
+const ASSOCIATION_DEFAULTS = { closed: false, association: 'auto', rotate: true, reverse: true, samples: 0 };
+
+function associationArgs(fn, o) {
+  return [
+    choice(fn, 'options.association', o.association, MODES),
+    boolean(fn, 'options.rotate', o.rotate),
+    boolean(fn, 'options.reverse', o.reverse),
+    integer(fn, 'options.samples', o.samples, 0),
+  ];
+}
+
+function freezeAssociation(r) {
+  r.alignment.forEach(Object.freeze);
+  Object.freeze(r.keys);
+  Object.freeze(r.original);
+  Object.freeze(r.alignment);
+  return Object.freeze(r);
+}
+
+// Pins [{ index | shape + vertex, path: [[t, x, y], ...] or [{ t, x, y }] }] -> arrays.
+function pinArrays(fn, pins, resolve) {
+  if (!Array.isArray(pins)) throw new TypeError(`${fn}: pins must be an array (got ${describe(pins)})`);
+  const idx = new Float64Array(pins.length), counts = new Float64Array(pins.length), data = [];
+  const copies = [];
+  pins.forEach((p, i) => {
+    const name = `pins[${i}]`;
+    if (p === null || typeof p !== 'object' || Array.isArray(p))
+      throw new TypeError(`${fn}: ${name} must be an object { index, path } (got ${describe(p)})`);
+    for (const key of Object.keys(p))
+      if (!['index', 'shape', 'vertex', 'path'].includes(key))
+        throw new TypeError(`${fn}: ${name} has an unknown key '${key}' (known: index, shape, vertex, path)`);
+    let index;
+    if (p.index !== undefined) {
+      if (p.vertex !== undefined || p.shape !== undefined)
+        throw new TypeError(`${fn}: ${name} gives both index and shape / vertex: give one`);
+      index = integer(fn, `${name}.index`, p.index, 0);
+    } else if (p.vertex !== undefined) {
+      index = resolve(integer(fn, `${name}.shape`, p.shape ?? 0, 0), integer(fn, `${name}.vertex`, p.vertex, 0));
+    } else {
+      throw new TypeError(`${fn}: ${name} needs an index (a common vertex) or a vertex (of shapes[shape])`);
+    }
+    if (!Array.isArray(p.path)) throw new TypeError(`${fn}: ${name}.path must be an array of [t, x, y] keys (got ${describe(p.path)})`);
+    const path = p.path.map((key, j) => {
+      const kn = `${name}.path[${j}]`;
+      let t, x, y;
+      if (Array.isArray(key) || ArrayBuffer.isView(key)) {
+        if (key.length !== 3) throw new RangeError(`${fn}: ${kn} must be [t, x, y] (got ${key.length} numbers)`);
+        [t, x, y] = key;
+      } else if (key !== null && typeof key === 'object') {
+        ({ t, x, y } = key);
+      } else {
+        throw new TypeError(`${fn}: ${kn} must be [t, x, y] or { t, x, y } (got ${describe(key)})`);
+      }
+      return [finite(fn, `${kn} t`, t), finite(fn, `${kn} x`, x), finite(fn, `${kn} y`, y)];
+    });
+    idx[i] = index;
+    counts[i] = path.length;
+    for (const k of path) data.push(...k);
+    copies.push(Object.freeze({ index, path: Object.freeze(path.map((k) => Object.freeze(k))) }));
+  });
+  return { idx, counts, data: Float64Array.from(data), copies: Object.freeze(copies) };
+}
+
+export class ShapeInterpolator extends Owned {
+  #pins = Object.freeze([]);
+
+  /** @internal Interpolators come from ib.shapeInterpolator(...). */
+  constructor(handle) {
+    super(handle);
+    this.vertexCount = handle.vertexCount();
+    this.keyCount = handle.keyCount();
+    this.closed = handle.closed();
+    this.pinRadius = handle.pinRadius();
+    this.times = Object.freeze(Array.from(handle.times()));
+    this.domain = Object.freeze([this.times[0], this.times[this.times.length - 1]]);
+    Object.freeze(this);  // the #pins slot stays writable (private fields are not properties)
+  }
+
+  /** The in-between at time t: vertexCount points, interleaved x, y. */
+  at(t, out) {
+    const fn = 'ShapeInterpolator.at';
+    const h = handleOf(this, fn);
+    return h.at(finite(fn, 't', t), output(fn, out, 2 * this.vertexCount));
+  }
+
+  /** The common vertex set: parameters, every key on it, original indices, alignment. */
+  correspondence() {
+    return freezeAssociation(handleOf(this, 'ShapeInterpolator.correspondence').correspondence());
+  }
+
+  /** The common vertex holding original vertex `vertex` of key `shape`. */
+  indexOf(shape, vertex) {
+    const fn = 'ShapeInterpolator.indexOf';
+    const h = handleOf(this, fn);
+    return h.commonIndex(integer(fn, 'shape', shape, 0), integer(fn, 'vertex', vertex, 0));
+  }
+
+  /** Replaces the moving point constraints; [] removes them. */
+  setPins(pins) {
+    const fn = 'ShapeInterpolator.setPins';
+    const h = handleOf(this, fn);
+    const p = pinArrays(fn, pins, (s, v) => h.commonIndex(s, v));
+    h.setPins(p.idx, p.counts, p.data);
+    this.#pins = p.copies;
+  }
+
+  /** The pins last set (frozen copies, with their common indices). */
+  get pins() {
+    return this.#pins;
+  }
+}
 
 export function shapesApi(m) {
-  return {};
+  return {
+    associateShapes(shapes, opts) {
+      const fn = 'associateShapes';
+      const o = options(fn, opts, ASSOCIATION_DEFAULTS);
+      const s = keyShapes(fn, shapes, boolean(fn, 'options.closed', o.closed));
+      return freezeAssociation(m.associateShapes(s.flats, s.closed, ...associationArgs(fn, o)));
+    },
+
+    shapeInterpolator(shapes, opts) {
+      const fn = 'shapeInterpolator';
+      const o = options(fn, opts, {
+        ...ASSOCIATION_DEFAULTS, times: undefined, spline: 'catmullRom', pinRadius: 0.15, pins: undefined,
+      });
+      const s = keyShapes(fn, shapes, boolean(fn, 'options.closed', o.closed));
+      const times = o.times === undefined ? new Float64Array(0) : numbers(fn, 'options.times', o.times);
+      if (o.times !== undefined && times.length === 0)
+        throw new RangeError(`${fn}: options.times needs one time per key (${s.flats.length} keys, got 0)`);
+      const spline = choice(fn, 'options.spline', o.spline, SPLINES);
+      const assoc = associationArgs(fn, o);
+      const pinRadius = finite(fn, 'options.pinRadius', o.pinRadius);
+      const handle = m.shapeInterpolator(s.flats, s.closed, times, spline, ...assoc, pinRadius);
+      const si = new ShapeInterpolator(handle);
+      if (o.pins !== undefined) {
+        try {
+          si.setPins(o.pins);
+        } catch (e) {
+          si.dispose();
+          throw e;
+        }
+      }
+      return si;
+    },
+  };
 }
