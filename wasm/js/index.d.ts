@@ -42,6 +42,7 @@ export { Motion } from './motion.js';
 export { QuaternionCurve } from './quaternion.js';
 export { GridDeformer, PolylineDeformer } from './deform.js';
 export { ShapeInterpolator } from './shapes.js';
+export { Mesh } from './mesh.js';
 
 /** Options for `load()`; only the first call's options take effect. */
 export interface LoadOptions {

@@ -24,6 +24,7 @@ export { Motion } from './motion.js';
 export { QuaternionCurve } from './quaternion.js';
 export { GridDeformer, PolylineDeformer } from './deform.js';
 export { ShapeInterpolator } from './shapes.js';
+export { Mesh } from './mesh.js';
 
 let ready;  // the one instantiation, shared by every load() call
 
