@@ -1,0 +1,436 @@
+// shape3d.js: the Shape 3D demo (method text Figs. 114-124).
+//
+// Two objects of different topology (the shared generators plus star shapes, a vase and a
+// simple character) are morphed by one of three methods of the package:
+// `ib.starInterpolator` (both sampled along the same rays from their kernel points),
+// `ib.axialInterpolator` (slices perpendicular to each object's axis, rays or contours) and
+// `ib.sphereMapInterpolator` (both mapped onto the sphere, edges overlaid into one merged
+// mesh, whose topology the right-hand view draws: A's edges orange, B's blue). A t slider
+// and Play drive the morph; a wireframe toggle shows the in-between mesh's triangles.
+// Errors (a vase for the star method, a torus for the sphere method) are shown in the
+// status line. State is in the URL.
+import * as THREE from 'three';
+import { load } from 'inbetween';
+import { setupView3d, renderViewport, orbitControl, disposeObject } from './kit/view3d.js';
+import { slider, select, toggle } from './kit/controls.js';
+import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
+import { statusLine, describeError } from './kit/status.js';
+
+// ---- constants ----------------------------------------------------------------------
+
+const OBJECTS = [
+  { value: 'cube', label: 'Cube (4 x 4 per face)' },
+  { value: 'sphere', label: 'UV sphere' },
+  { value: 'star', label: 'Star shape (6 spikes)' },
+  { value: 'spiky', label: 'Spiky ball (14 spikes)' },
+  { value: 'character', label: 'Simple character' },
+  { value: 'vase', label: 'Vase (not star-shaped)' },
+  { value: 'bent', label: 'Bent tube (270°, not star-shaped)' },
+  { value: 'cylinder', label: 'Cylinder' },
+  { value: 'torus', label: 'Torus (genus 1)' },
+];
+const METHODS = [
+  { value: 'star', label: 'Star-shaped: rays from the kernel (Figs. 114-115)' },
+  { value: 'axial', label: 'Axial slices (Figs. 116-119)' },
+  { value: 'sphere', label: 'Sphere mapping, merged topology (Figs. 120-124)' },
+];
+const ABOUT = {
+  star: 'Each object must be star-shaped: a linear program finds the point farthest inside all face planes (the kernel). Rays from it along the vertices of a geodesic icosphere sample both objects; the radii and the centres are interpolated and the icosphere\'s triangles make the in-between mesh.',
+  axial: 'Each object gets a central axis (its principal axis through the centroid); slices perpendicular to it are sampled along rays from the axis (star-shaped polygons, Fig. 117) or as plane contours at equal arc length (Fig. 119). Points are interpolated in the axis frames and the slices rebuilt as a tube with caps.',
+  sphere: 'Both genus-0 objects are mapped onto the unit sphere without fold-overs: star-shaped ones by projection from their kernel points, others (the vase) by spherical relaxation. Their edges are overlaid (each edge\'s intersection list, Fig. 121), the merged faces triangulated (Fig. 122), and every merged vertex located in both objects: the merged mesh is exactly A at t = 0 and exactly B at t = 1.',
+};
+const COLOR_A = new THREE.Color(0xd0763a);
+const COLOR_B = new THREE.Color(0x3f6fc1);
+
+const SCHEMA = {
+  a: field.choice('cube', OBJECTS.map((o) => o.value)),
+  b: field.choice('star', OBJECTS.map((o) => o.value)),
+  m: field.choice('sphere', METHODS.map((o) => o.value)),
+  t: field.number(0.5, { min: 0, max: 1, digits: 3 }),
+  dir: field.number(2562, { min: 12, max: 40962, integer: true }),
+  sl: field.number(32, { min: 2, max: 256, integer: true }),
+  ry: field.number(48, { min: 3, max: 256, integer: true }),
+  smp: field.choice('rays', ['rays', 'contours']),
+  wf: field.boolean(false),
+  mg: field.boolean(true),
+  dur: field.number(4, { min: 1, max: 30 }),
+};
+
+// ---- state --------------------------------------------------------------------------
+
+const state = readState(SCHEMA);
+const url = urlWriter(SCHEMA, 250);
+const status = statusLine(document.getElementById('status'));
+
+let ib = null;
+let interp = null;       // the current interpolator (disposed before the next is built)
+let model = null;        // what the panel and the tests read
+let objects = null;      // { a, b }: plain meshes of the chosen objects
+let positions64 = null;  // positionsAt() output, reused
+let view = null;
+let orbit = null;
+let playing = false;
+let clockStart = 0;
+let controls = [];
+let needsBuild = true;
+let pending = false;
+
+// ---- scene --------------------------------------------------------------------------
+
+function lights(scene) {
+  scene.add(new THREE.HemisphereLight(0xffffff, 0xc9c2b4, 2.0));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+  sun.position.set(3, 5, 4);
+  scene.add(sun);
+}
+const scene = new THREE.Scene();
+lights(scene);
+const sphereScene = new THREE.Scene();
+lights(sphereScene);
+const camera = new THREE.PerspectiveCamera(38, 1, 0.05, 100);
+
+const solidMaterial = new THREE.MeshStandardMaterial({
+  color: 0xffffff, roughness: 0.55, metalness: 0.05, side: THREE.DoubleSide,
+  polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
+});
+const wireMaterial = new THREE.MeshBasicMaterial({ color: 0x1d2430, wireframe: true, transparent: true, opacity: 0.35 });
+let geometry = null;
+let solid = null;
+let wire = null;
+let sphereGroup = new THREE.Group();
+sphereScene.add(sphereGroup);
+
+// ---- objects ------------------------------------------------------------------------
+
+// A plain { positions, triangles } copy of a generator's mesh (owned Meshes are disposed).
+function plain(m) {
+  const out = { positions: Float64Array.from(m.positions), triangles: Uint32Array.from(m.triangles) };
+  if (typeof m.dispose === 'function') m.dispose();
+  return out;
+}
+
+function makeObject(name) {
+  switch (name) {
+    case 'cube': return plain(ib.cube({ size: 1.4, subdivisions: 4 }));
+    case 'sphere': return plain(ib.uvSphere({ radius: 0.9, segments: 32, rings: 16 }));
+    case 'star': return plain(ib.starShape({ radius: 0.6, spikes: 6, spike: 0.8, directions: 642 }));
+    case 'spiky': return plain(ib.starShape({ radius: 0.55, spikes: 14, spike: 1.0, directions: 2562 }));
+    case 'character': return plain(ib.character({ height: 2, directions: 2562 }));
+    case 'vase': return plain(ib.vase({ height: 2, segments: 48, stacks: 48 }));
+    case 'cylinder': return plain(ib.cylinder({ radius: 0.5, height: 1.8, segments: 32, stacks: 6 }));
+    case 'bent': return bentTube();
+    case 'torus': return plain(ib.torus({ majorRadius: 0.7, minorRadius: 0.25, radial: 32, tubular: 16 }));
+    default: throw new RangeError(`unknown object ${name}`);
+  }
+}
+
+// A thick C: a capped cylinder bent through 270 degrees (the sphere method cannot map it).
+function bentTube() {
+  const m = plain(ib.cylinder({ radius: 0.22, height: 4, segments: 24, stacks: 40 }));
+  const p = m.positions;
+  for (let i = 0; i < p.length; i += 3) {
+    const a = (p[i + 1] / 4) * 1.5 * Math.PI, r = 0.75 + p[i];
+    p[i] = r * Math.cos(a);
+    p[i + 1] = r * Math.sin(a);
+  }
+  return m;
+}
+
+function disposeInterp() {
+  interp?.dispose();
+  interp = null;
+}
+
+function edgeLines(tris, pos, color, scale) {
+  const seen = new Set();
+  const pts = [];
+  for (let i = 0; i < tris.length; i += 3)
+    for (let k = 0; k < 3; k++) {
+      const a = tris[i + k], b = tris[i + (k + 1) % 3];
+      const key = a < b ? a * 4294967296 + b : b * 4294967296 + a;
+      if (seen.has(key)) continue;
+      seen.add(key);
+      // Drawn as the great arc it is on the sphere (a chord would dip under the surface).
+      const pa = [pos[3 * a], pos[3 * a + 1], pos[3 * a + 2]], pb = [pos[3 * b], pos[3 * b + 1], pos[3 * b + 2]];
+      const n = Math.max(1, Math.ceil(Math.hypot(pa[0] - pb[0], pa[1] - pb[1], pa[2] - pb[2]) / 0.03));
+      let prev = pa;
+      for (let j = 1; j <= n; j++) {
+        const q = pa.map((v, c) => v + (pb[c] - v) * (j / n));
+        const l = Math.hypot(...q);
+        const cur = q.map((v) => v / l);
+        pts.push(prev[0] * scale, prev[1] * scale, prev[2] * scale, cur[0] * scale, cur[1] * scale, cur[2] * scale);
+        prev = cur;
+      }
+    }
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.Float32BufferAttribute(pts, 3));
+  return new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color }));
+}
+
+function buildSphereView() {
+  disposeObject(sphereGroup);
+  sphereScene.remove(sphereGroup);
+  sphereGroup = new THREE.Group();
+  sphereScene.add(sphereGroup);
+  if (!(interp && state.m === 'sphere')) return;
+  const merged = interp.merged();
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.Float32BufferAttribute(Float32Array.from(merged.positions), 3));
+  g.setIndex(new THREE.BufferAttribute(merged.triangles, 1));
+  g.computeVertexNormals();
+  sphereGroup.add(new THREE.Mesh(g, new THREE.MeshStandardMaterial({
+    color: 0xf4f1ea, roughness: 0.9, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
+  })));
+  sphereGroup.add(new THREE.Mesh(g, new THREE.MeshBasicMaterial({ color: 0x9aa3ad, wireframe: true, transparent: true, opacity: 0.45 })));
+  const maps = interp.sphereMaps();
+  sphereGroup.add(edgeLines(objects.a.triangles, maps.a, COLOR_A, 1.003));
+  sphereGroup.add(edgeLines(objects.b.triangles, maps.b, COLOR_B, 1.004));
+}
+
+function build() {
+  needsBuild = false;
+  disposeInterp();
+  model = null;
+  status.clear();
+  const t0 = performance.now();
+  try {
+    objects = { a: makeObject(state.a), b: makeObject(state.b) };
+    if (state.m === 'star') interp = ib.starInterpolator(objects.a, objects.b, { directions: state.dir });
+    else if (state.m === 'axial') interp = ib.axialInterpolator(objects.a, objects.b, { slices: state.sl, rays: state.ry, sampling: state.smp });
+    else interp = ib.sphereMapInterpolator(objects.a, objects.b);
+  } catch (err) {
+    disposeInterp();
+    status.error(err);
+  }
+  const ms = performance.now() - t0;
+  if (solid) {
+    scene.remove(solid, wire);
+    geometry.dispose();
+    solid = wire = geometry = null;
+  }
+  if (interp) {
+    positions64 = new Float64Array(interp.vertexCount * 3);
+    geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(interp.vertexCount * 3), 3));
+    geometry.setIndex(new THREE.BufferAttribute(interp.triangles(), 1));
+    solid = new THREE.Mesh(geometry, solidMaterial);
+    wire = new THREE.Mesh(geometry, wireMaterial);
+    scene.add(solid, wire);
+    model = {
+      method: state.m,
+      vertexCount: interp.vertexCount,
+      triangleCount: interp.triangleCount,
+      buildMs: ms,
+      ...(state.m === 'sphere' ? { intersections: interp.intersections, steinerPoints: interp.steinerPoints, perturbation: interp.perturbation } : {}),
+      ...(state.m === 'star' ? { kernelA: interp.kernelA, kernelB: interp.kernelB } : {}),
+    };
+  }
+  buildSphereView();
+  renderStats();
+  document.getElementById('live').textContent = `live C++ objects: ${ib.liveInstances()}`;
+}
+
+function updateGeometry() {
+  if (!interp) return;
+  interp.positionsAt(state.t, positions64);
+  const attr = geometry.getAttribute('position');
+  attr.array.set(positions64);
+  attr.needsUpdate = true;
+  geometry.computeVertexNormals();
+  geometry.computeBoundingSphere();
+  solidMaterial.color.copy(COLOR_A).lerp(COLOR_B, state.t);
+  wire.visible = state.wf;
+}
+
+function renderStats() {
+  const dl = document.getElementById('stats');
+  document.getElementById('about').textContent = ABOUT[state.m];
+  if (!model) {
+    dl.innerHTML = '';
+    return;
+  }
+  const fmt = (p) => `(${p.map((v) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2)).join(', ')})`;
+  let html = `<dt>in-between mesh</dt><dd id="counts">${model.vertexCount} vertices, ${model.triangleCount} triangles</dd>` +
+    `<dt>built in</dt><dd>${model.buildMs.toFixed(0)} ms</dd>`;
+  if (model.kernelA) html += `<dt>kernel points</dt><dd>A ${fmt(model.kernelA.point)}, B ${fmt(model.kernelB.point)}</dd>`;
+  if (state.m === 'sphere')
+    html += `<dt>edge crossings</dt><dd id="crossings">${model.intersections}</dd><dt>face centres added</dt><dd>${model.steinerPoints}</dd>` +
+      (model.perturbation ? `<dt>B's map turned</dt><dd>${model.perturbation} step(s) (coinciding vertices)</dd>` : '');
+  dl.innerHTML = html;
+  document.getElementById('sub-left').textContent = `A: ${state.a}, B: ${state.b}`;
+  document.getElementById('sub-right').textContent = 'A orange, B blue';
+}
+
+// ---- drawing --------------------------------------------------------------------------
+
+const showMerged = () => state.m === 'sphere' && state.mg && !!interp;
+
+function draw(renderer, { width, height }) {
+  const split = showMerged();
+  document.getElementById('label-right').hidden = !split;
+  const w = split ? Math.floor(width / 2) : width;
+  renderViewport(renderer, scene, camera, { x: 0, y: 0, width: w, height });
+  if (split) renderViewport(renderer, sphereScene, camera, { x: w, y: 0, width: width - w, height });
+}
+
+function frame(now) {
+  pending = false;
+  if (playing) {
+    const d = state.dur * 1000;
+    const phase = ((now - clockStart) % (2 * d)) / d;  // there and back
+    state.t = phase <= 1 ? phase : 2 - phase;
+  }
+  if (needsBuild) build();
+  updateGeometry();
+  view.drawNow();
+  const time = document.getElementById('time');
+  if (document.activeElement !== time || playing) time.value = state.t;
+  document.getElementById('time-out').textContent = `t ${state.t.toFixed(3)}`;
+  if (playing) schedule();
+  if (!document.body.dataset.ready) {
+    document.body.dataset.ready = 'true';
+    window.__shape3dReady = true;
+  }
+}
+
+function schedule() {
+  if (pending) return;
+  pending = true;
+  requestAnimationFrame(frame);
+}
+
+function changed({ rebuild = false, writeUrl = true } = {}) {
+  if (rebuild) needsBuild = true;
+  updateVisibility();
+  if (writeUrl) url.write(state);
+  schedule();
+}
+
+function setPlaying(on) {
+  playing = on;
+  const b = document.getElementById('play');
+  b.textContent = on ? 'Pause' : 'Play';
+  b.setAttribute('aria-label', on ? 'Pause' : 'Play');
+  if (on) {
+    // Continue from the current t (on the way there).
+    clockStart = performance.now() - state.t * state.dur * 1000;
+  } else {
+    url.write(state);
+  }
+  schedule();
+}
+
+function setTime(t) {
+  state.t = Math.min(1, Math.max(0, t));
+  url.write(state);
+  schedule();
+}
+
+// ---- panel ------------------------------------------------------------------------------
+
+function updateVisibility() {
+  controls.updateVisibility?.();
+}
+
+function buildControls() {
+  const mBox = document.getElementById('method-controls');
+  const m = select(state, 'm', { label: 'Method', options: METHODS, onChange: () => changed({ rebuild: true }) });
+  const dir = slider(state, 'dir', { label: 'Rays (icosphere vertices)', min: 12, max: 10242, step: 10, onChange: () => changed({ rebuild: true }) });
+  const sl = slider(state, 'sl', { label: 'Slices', min: 2, max: 128, step: 1, onChange: () => changed({ rebuild: true }) });
+  const ry = slider(state, 'ry', { label: 'Points per slice', min: 3, max: 128, step: 1, onChange: () => changed({ rebuild: true }) });
+  const smp = select(state, 'smp', {
+    label: 'Slice sampling',
+    options: [{ value: 'rays', label: 'Rays from the axis (Fig. 117)' }, { value: 'contours', label: 'Contours by arc length (Fig. 119)' }],
+    onChange: () => changed({ rebuild: true }),
+  });
+  mBox.append(m.el, dir.el, sl.el, ry.el, smp.el);
+  const oBox = document.getElementById('object-controls');
+  const a = select(state, 'a', { label: 'Object A (t = 0)', options: OBJECTS, onChange: () => changed({ rebuild: true }) });
+  const b = select(state, 'b', { label: 'Object B (t = 1)', options: OBJECTS, onChange: () => changed({ rebuild: true }) });
+  oBox.append(a.el, b.el);
+  const vBox = document.getElementById('view-controls');
+  const wf = toggle(state, 'wf', { label: 'Wireframe', onChange: () => changed() });
+  const mg = toggle(state, 'mg', { label: 'Show the merged topology (sphere method)', onChange: () => changed() });
+  const dur = slider(state, 'dur', { label: 'Duration (one way)', min: 1, max: 30, step: 1, format: (v) => `${v} s`, onChange: () => changed() });
+  vBox.append(wf.el, mg.el, dur.el);
+  controls = [m, dir, sl, ry, smp, a, b, wf, mg, dur];
+  controls.updateVisibility = () => {
+    dir.show(state.m === 'star');
+    sl.show(state.m === 'axial');
+    ry.show(state.m === 'axial');
+    smp.show(state.m === 'axial');
+    mg.show(state.m === 'sphere');
+  };
+  updateVisibility();
+}
+
+function reset() {
+  setPlaying(false);
+  Object.assign(state, defaults(SCHEMA));
+  for (const c of controls) c.refresh();
+  url.flush(state);
+  changed({ rebuild: true, writeUrl: false });
+}
+
+// ---- start --------------------------------------------------------------------------------
+
+async function main() {
+  buildControls();
+  const canvas = document.getElementById('view');
+  try {
+    view = setupView3d(canvas, draw);
+  } catch (err) {
+    status.error(`WebGL2 is not available: ${describeError(err)}`);
+    document.body.dataset.ready = 'error';
+    return;
+  }
+  try {
+    ib = await load();
+  } catch (err) {
+    status.error(`Could not load the inbetween library: ${describeError(err)}`);
+    document.body.dataset.ready = 'error';
+    return;
+  }
+  if (typeof ib.sphereMapInterpolator !== 'function') {
+    status.error('This build of the inbetween package has no shape3d API yet (rebuild dist/ with npm run build).');
+    document.body.dataset.ready = 'error';
+    return;
+  }
+  orbit = orbitControl(canvas, {
+    camera, target: new THREE.Vector3(0, 0, 0), yaw: 0.6, pitch: 0.35, distance: 5.2,
+    minDistance: 1.5, maxDistance: 20, onChange: () => schedule(),
+  });
+  document.getElementById('play').addEventListener('click', () => setPlaying(!playing));
+  const time = document.getElementById('time');
+  time.addEventListener('input', () => {
+    setPlaying(false);
+    setTime(Number(time.value));
+  });
+  document.getElementById('reset').addEventListener('click', reset);
+  document.addEventListener('keydown', (ev) => {
+    if (ev.key !== ' ' || ev.target.closest?.('input, select, button, textarea')) return;
+    ev.preventDefault();
+    setPlaying(!playing);
+  });
+  window.__shape3d = {
+    get state() { return JSON.parse(JSON.stringify(state)); },
+    get model() { return model ? JSON.parse(JSON.stringify(model)) : null; },
+    get playing() { return playing; },
+    play: () => setPlaying(true),
+    pause: () => setPlaying(false),
+    setTime: (t) => setTime(t),
+    // The in-between mesh's positions at the current t (a plain array, for tests).
+    positions: () => (interp ? Array.from(interp.positionsAt(state.t)) : null),
+    status: () => status.text,
+    webgl2: () => view.gl instanceof WebGL2RenderingContext,
+    liveInstances: () => ib.liveInstances(),
+    flushUrl: () => url.flush(state),
+  };
+  window.addEventListener('pagehide', () => {
+    url.flush(state);
+    disposeInterp();
+  });
+  schedule();
+}
+
+main();
