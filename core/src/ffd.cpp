@@ -1,0 +1,846 @@
+// Free-form deformation (Sederberg and Parry 1986; EQ 67-72, Figs. 93-103).
+//
+// Decisions where the header leaves room:
+// - EQ 72's Bernstein sum is evaluated as a B-spline (clamped knots): with no interior knot
+//   that is the Bernstein basis itself, so one code path serves both. The per-axis basis is
+//   the Cox-de Boor triangle for the span holding the coordinate; a coordinate outside
+//   [0, 1] (Extrapolate) uses the first / last span's polynomial.
+// - The tensor sum contracts the fastest axis (u, k) first: (d+1)^2 sums of d+1 terms, then
+//   d+1 of d+1, then one: fewer multiplications than forming every weight product, and no
+//   allocation per point.
+// - Periodic theta (cylinder): uniform knots at integers, shifted so that basis j peaks at
+//   theta = j / count.
+// - The 1e-12 margin: a point on a face (round-off either way) must not flip between
+//   deformed and left alone.
+#include "inbetween/ffd.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "check.hpp"
+
+namespace inbetween {
+
+namespace {
+
+using glm::dvec3;
+using detail::fail;
+
+constexpr int kMaxDegree = 20;
+constexpr int kMaxDivisions = 64;
+constexpr double kMargin = 1e-12;
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+
+const char* axisName(int a) { return a == 0 ? "s" : a == 1 ? "t" : "u"; }
+
+// One axis's basis at a coordinate: the degree + 1 non-zero values (and derivatives with
+// respect to the coordinate), for control points first .. first + degree (periodic: mod count).
+struct AxisEval {
+    int first = 0;
+    double n[kMaxDegree + 1];
+    double dn[kMaxDegree + 1];
+};
+
+// Cox-de Boor triangle (the B-spline basis of degree d on knot span `span`, x in or near
+// [knots[span], knots[span + 1]]): n[0..d] = N_{span-d..span}. With `lower`, the degree d - 1
+// values are kept there (for derivatives).
+inline void basisFunctions(const double* knots, int span, double x, int d, double* n, double* lower) {
+    double left[kMaxDegree + 1], right[kMaxDegree + 1];
+    n[0] = 1.0;
+    for (int j = 1; j <= d; ++j) {
+        if (lower && j == d)
+            for (int r = 0; r < d; ++r) lower[r] = n[r];
+        left[j] = x - knots[span + 1 - j];
+        right[j] = knots[span + j] - x;
+        double saved = 0.0;
+        for (int r = 0; r < j; ++r) {
+            const double tmp = n[r] / (right[r + 1] + left[j - r]);
+            n[r] = saved + right[r + 1] * tmp;
+            saved = left[j - r] * tmp;
+        }
+        n[j] = saved;
+    }
+    if (lower && d == 0) lower[0] = 0.0;
+}
+
+// Integer knots 0, 1, 2, ... for the periodic (uniform) axis.
+struct UniformKnots {
+    double k[2 * kMaxDegree + 2];
+    UniformKnots() {
+        for (int i = 0; i < 2 * kMaxDegree + 2; ++i) k[i] = i;
+    }
+};
+const UniformKnots kUniform;
+
+inline void evalAxis(const Lattice::Axis& a, double x, AxisEval& e, bool derivative) {
+    const int d = a.degree;
+    double lower[kMaxDegree + 1];
+    const double* knots;
+    int span;
+    double at;
+    double scale;  // d(knot parameter) / dx
+    if (a.periodic) {
+        const double y = x * a.count + 0.5 * (d + 1);
+        const double fl = std::floor(y);
+        e.first = static_cast<int>(fl) - d;
+        knots = kUniform.k;
+        span = d;
+        at = d + (y - fl);
+        scale = a.count;
+    } else {
+        const int spans = a.count - d;
+        int kk = static_cast<int>(std::floor(x * spans));
+        kk = std::min(std::max(kk, 0), spans - 1);
+        e.first = kk;
+        knots = a.knots.data();
+        span = d + kk;
+        at = x;
+        scale = 1.0;
+    }
+    basisFunctions(knots, span, at, d, e.n, derivative ? lower : nullptr);
+    if (!derivative) return;
+    // N'_{i,d} = d/(u_{i+d} - u_i) N_{i,d-1} - d/(u_{i+d+1} - u_{i+1}) N_{i+1,d-1}
+    for (int r = 0; r <= d; ++r) {
+        const int i = span - d + r;
+        double v = 0.0;
+        if (r >= 1) {
+            const double w = knots[i + d] - knots[i];
+            if (w > 0.0) v += lower[r - 1] / w;
+        }
+        if (r < d) {
+            const double w = knots[i + d + 1] - knots[i + 1];
+            if (w > 0.0) v -= lower[r] / w;
+        }
+        e.dn[r] = d * v * scale;
+    }
+}
+
+Lattice::Axis clampedAxis(int count, int degree) {
+    Lattice::Axis a;
+    a.degree = degree;
+    a.count = count;
+    const int spans = count - degree;
+    a.knots.assign(static_cast<std::size_t>(count + degree + 1), 0.0);
+    for (int i = 0; i < spans - 1; ++i) a.knots[degree + 1 + i] = static_cast<double>(i + 1) / spans;
+    for (int i = count; i < count + degree + 1; ++i) a.knots[i] = 1.0;
+    return a;
+}
+
+// Greville abscissa of control point i: the average of knots i+1 .. i+d (i / (count - 1)
+// for Bernstein). Linear precision: sum N_i(x) g_i = x.
+double greville(const Lattice::Axis& a, int i) {
+    if (a.periodic) return static_cast<double>(i) / a.count;
+    double s = 0.0;
+    for (int k = 1; k <= a.degree; ++k) s += a.knots[i + k];
+    return s / a.degree;
+}
+
+// The Cox-de Boor triangle of basisFunctions() run on polynomials in tau = x - knots[span]:
+// left[j] = tau + (knots[span] - knots[span + 1 - j]), right[j] = (knots[span + j] -
+// knots[span]) - tau, and the divisions are by knot differences (constants). Out: (d + 1)^2
+// coefficients, basis r's coefficient of tau^p at [r * (d + 1) + p].
+void spanPolynomials(const double* knots, int span, int d, double* out) {
+    using Poly = std::array<double, kMaxDegree + 1>;
+    Poly n[kMaxDegree + 1];
+    for (auto& p : n) p.fill(0.0);
+    n[0][0] = 1.0;
+    double left[kMaxDegree + 1], right[kMaxDegree + 1];  // the constant parts
+    for (int j = 1; j <= d; ++j) {
+        left[j] = knots[span] - knots[span + 1 - j];
+        right[j] = knots[span + j] - knots[span];
+        Poly saved;
+        saved.fill(0.0);
+        for (int r = 0; r < j; ++r) {
+            const double den = right[r + 1] + left[j - r];
+            Poly tmp;
+            for (int p = 0; p <= d; ++p) tmp[p] = den != 0.0 ? n[r][p] / den : 0.0;
+            Poly next = saved;  // saved + (right - tau) * tmp
+            for (int p = 0; p <= d; ++p) {
+                next[p] += right[r + 1] * tmp[p];
+                if (p > 0) next[p] -= tmp[p - 1];
+            }
+            n[r] = next;
+            for (int p = 0; p <= d; ++p) saved[p] = left[j - r] * tmp[p] + (p > 0 ? tmp[p - 1] : 0.0);
+        }
+        n[j] = saved;
+    }
+    for (int r = 0; r <= d; ++r)
+        for (int p = 0; p <= d; ++p) out[r * (d + 1) + p] = n[r][p];
+}
+
+void buildPolynomials(Lattice::Axis& a) {
+    const int d = a.degree, w = (d + 1) * (d + 1);
+    a.spans = a.periodic ? 1 : a.count - d;
+    a.coef.assign(static_cast<std::size_t>(a.spans) * w, 0.0);
+    for (int sp = 0; sp < a.spans; ++sp) {
+        if (a.periodic) spanPolynomials(kUniform.k, d, d, &a.coef[0]);
+        else spanPolynomials(a.knots.data(), d + sp, d, &a.coef[static_cast<std::size_t>(sp) * w]);
+    }
+}
+
+double maxAbs(const glm::dmat3& m) {
+    double v = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) v = std::max(v, std::fabs(m[c][r]));
+    return v;
+}
+
+}  // namespace
+
+// ---- Lattice -------------------------------------------------------------------------------
+
+Lattice::Lattice(const LatticeOptions& o) : o_(o) {
+    const char* fn = "lattice";
+    if (o.kind != LatticeKind::Box && o.kind != LatticeKind::Cylinder)
+        fail(fn, ": kind must be box or cylinder (got ", static_cast<int>(o.kind), ")");
+    if (o.outside != OutsidePoints::Keep && o.outside != OutsidePoints::Extrapolate)
+        fail(fn, ": outside must be keep or extrapolate (got ", static_cast<int>(o.outside), ")");
+    const dvec3* vs[4] = {&o.origin, &o.s, &o.t, &o.u};
+    const char* names[4] = {"origin", "s", "t", "u"};
+    for (int i = 0; i < 4; ++i)
+        if (!detail::finite(*vs[i])) fail(fn, ": ", names[i], " must have finite coordinates");
+    const bool cyl = o.kind == LatticeKind::Cylinder;
+    for (int a = 0; a < 3; ++a) {
+        const int div = o.divisions[a], deg = o.degree[a];
+        const bool around = cyl && a == 1;
+        const int lo = around ? 3 : 1;
+        if (div < lo || div > kMaxDivisions)
+            fail(fn, ": divisions[", a, "] must be an integer in [", lo, ", ", kMaxDivisions, "] (got ", div, ")");
+        const int count = around ? div : div + 1;
+        if (deg < 1) fail(fn, ": degree[", a, "] must be >= 1 (got ", deg, ")");
+        if (deg > kMaxDegree) fail(fn, ": degree[", a, "] must be <= ", kMaxDegree, " (got ", deg, ")");
+        if (deg > count - 1)
+            fail(fn, ": degree[", a, "] must be <= ", around ? "the control points around - 1 (" : "divisions (",
+                 count - 1, ") (got ", deg, ")");
+        if (around) {
+            axes_[a].degree = deg;
+            axes_[a].count = count;
+            axes_[a].periodic = true;
+        } else {
+            axes_[a] = clampedAxis(count, deg);
+        }
+        buildPolynomials(axes_[a]);
+    }
+    const double volume = glm::dot(o.s, glm::cross(o.t, o.u));
+    const double scale = glm::length(o.s) * glm::length(o.t) * glm::length(o.u);
+    if (!(std::fabs(volume) > 1e-12 * scale) || !(scale > 0.0) || !std::isfinite(volume))
+        fail(fn, ": s, t, u must span a volume (s . (t x u) = ", volume, ", |s||t||u| = ", scale, ")");
+    // EQ 67-69: the three denominators are the same triple product.
+    rows_[0] = glm::cross(o.t, o.u) / volume;
+    rows_[1] = glm::cross(o.u, o.s) / volume;
+    rows_[2] = glm::cross(o.s, o.t) / volume;
+
+    const int cl = axes_[0].count, cm = axes_[1].count, cn = axes_[2].count;
+    rest_.resize(static_cast<std::size_t>(cl) * cm * cn);
+    for (int i = 0; i < cl; ++i)
+        for (int j = 0; j < cm; ++j)
+            for (int k = 0; k < cn; ++k) {
+                const double g0 = greville(axes_[0], i), g1 = greville(axes_[1], j), g2 = greville(axes_[2], k);
+                dvec3 p;
+                if (cyl) {
+                    const double th = kTwoPi * g1;
+                    p = o.origin + g0 * std::cos(th) * o.s + g0 * std::sin(th) * o.t + g2 * o.u;
+                } else {
+                    p = o.origin + g0 * o.s + g1 * o.t + g2 * o.u;  // EQ 71 (Greville spacing)
+                }
+                rest_[(static_cast<std::size_t>(i) * cm + j) * cn + k] = p;
+            }
+    points_ = rest_;
+    offsets_.assign(rest_.size(), dvec3(0.0));
+    const int d = axes_[0].degree;
+    const std::size_t cells = static_cast<std::size_t>(axes_[0].spans) * axes_[1].spans * axes_[2].spans;
+    if (!cyl && d <= 3 && axes_[1].degree == d && axes_[2].degree == d &&
+        cells * (d + 1) * (d + 1) * (d + 1) * 3 <= (std::size_t(1) << 20)) {
+        fastDegree_ = d;
+        cells_.assign(cells * (d + 1) * (d + 1) * (d + 1) * 3, 0.0);
+        updateCells(-1, 0, 0);
+    }
+}
+
+// Cell (c0, c1, c2)'s polynomial in the offsets (tau0, tau1, tau2) from its corner:
+// coefficient of tau0^p tau1^q tau2^r at [((r * n + q) * n + p) * 3 + xyz], n = d + 1, so
+// that Horner runs over contiguous blocks (tau2 over n^2 x 3 numbers, then tau1, then tau0).
+void Lattice::updateCells(int ci, int cj, int ck) {
+    if (fastDegree_ == 0) return;
+    const int d = fastDegree_, n = d + 1, w = n * n;
+    const int sp[3] = {axes_[0].spans, axes_[1].spans, axes_[2].spans};
+    int lo[3] = {0, 0, 0}, hi[3] = {sp[0] - 1, sp[1] - 1, sp[2] - 1};
+    if (ci >= 0) {  // the cells whose basis includes control point (ci, cj, ck): spans c - d .. c
+        const int c[3] = {ci, cj, ck};
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = std::max(0, c[a] - d);
+            hi[a] = std::min(sp[a] - 1, c[a]);
+        }
+    }
+    const int cm = axes_[1].count, cn = axes_[2].count;
+    const std::size_t block = static_cast<std::size_t>(n) * n * n * 3;
+    for (int s0 = lo[0]; s0 <= hi[0]; ++s0)
+        for (int s1 = lo[1]; s1 <= hi[1]; ++s1)
+            for (int s2 = lo[2]; s2 <= hi[2]; ++s2) {
+                const double* A0 = axes_[0].coef.data() + static_cast<std::size_t>(s0) * w;
+                const double* A1 = axes_[1].coef.data() + static_cast<std::size_t>(s1) * w;
+                const double* A2 = axes_[2].coef.data() + static_cast<std::size_t>(s2) * w;
+                double* C = cells_.data() + ((static_cast<std::size_t>(s0) * sp[1] + s1) * sp[2] + s2) * block;
+                for (int r = 0; r < n; ++r)
+                    for (int q = 0; q < n; ++q)
+                        for (int p = 0; p < n; ++p) {
+                            dvec3 acc(0.0);
+                            for (int i = 0; i < n; ++i)
+                                for (int j = 0; j < n; ++j) {
+                                    const double wij = A0[i * n + p] * A1[j * n + q];
+                                    if (wij == 0.0) continue;
+                                    const dvec3* row = &points_[(static_cast<std::size_t>(s0 + i) * cm + s1 + j) * cn + s2];
+                                    dvec3 z(0.0);
+                                    for (int k = 0; k < n; ++k) z += A2[k * n + r] * row[k];
+                                    acc += wij * z;
+                                }
+                            double* out = C + ((static_cast<std::size_t>(r) * n + q) * n + p) * 3;
+                            out[0] = acc.x;
+                            out[1] = acc.y;
+                            out[2] = acc.z;
+                        }
+            }
+}
+
+std::size_t Lattice::index(int i, int j, int k) const {
+    const int c[3] = {i, j, k};
+    const char* names[3] = {"i", "j", "k"};
+    for (int a = 0; a < 3; ++a)
+        if (c[a] < 0 || c[a] >= axes_[a].count)
+            fail("Lattice.index: ", names[a], " must be in [0, ", axes_[a].count - 1, "] (got ", c[a], ")");
+    return (static_cast<std::size_t>(i) * axes_[1].count + j) * axes_[2].count + k;
+}
+
+void Lattice::setControlPoint(int i, int j, int k, const glm::dvec3& p) {
+    if (!detail::finite(p)) fail("Lattice.setControlPoint: p must have finite coordinates");
+    const int c[3] = {i, j, k};
+    const char* names[3] = {"i", "j", "k"};
+    for (int a = 0; a < 3; ++a)
+        if (c[a] < 0 || c[a] >= axes_[a].count)
+            fail("Lattice.setControlPoint: ", names[a], " must be in [0, ", axes_[a].count - 1, "] (got ", c[a], ")");
+    const std::size_t idx = index(i, j, k);
+    points_[idx] = p;
+    offsets_[idx] = p - rest_[idx];
+    updateCells(i, j, k);
+}
+
+void Lattice::setControlPoints(const std::vector<glm::dvec3>& points) {
+    if (points.size() != points_.size())
+        fail("Lattice.setControlPoints: points must hold ", points_.size(), " control points (got ", points.size(), ")");
+    detail::requireFinitePoints(points, "Lattice.setControlPoints", "points");
+    points_ = points;
+    for (std::size_t i = 0; i < points_.size(); ++i) offsets_[i] = points_[i] - rest_[i];
+    updateCells(-1, 0, 0);
+}
+
+void Lattice::reset() {
+    points_ = rest_;
+    offsets_.assign(rest_.size(), dvec3(0.0));
+    updateCells(-1, 0, 0);
+}
+
+glm::dvec3 Lattice::localCoordinates(const glm::dvec3& x) const {
+    const dvec3 d = x - o_.origin;
+    const dvec3 l(glm::dot(rows_[0], d), glm::dot(rows_[1], d), glm::dot(rows_[2], d));
+    if (o_.kind == LatticeKind::Box) return l;
+    const double r = std::hypot(l.x, l.y);
+    double th = r > 0.0 ? std::atan2(l.y, l.x) / kTwoPi : 0.0;
+    if (th < 0.0) th += 1.0;
+    if (th >= 1.0) th -= 1.0;
+    return {r, th, l.z};
+}
+
+bool Lattice::contains(const glm::dvec3& x) const {
+    const dvec3 l = localCoordinates(x);
+    for (int a = 0; a < 3; ++a) {
+        if (axes_[a].periodic) continue;
+        if (!(l[a] >= -kMargin && l[a] <= 1.0 + kMargin)) return false;
+    }
+    return true;
+}
+
+namespace {
+
+// sum_i sum_j sum_k ns[i] nt[j] nu[k] P[first + (i, j, k)], contracted k first.
+inline dvec3 contract(const dvec3* P, int cm, int cn, const AxisEval* e, const int* deg, const int* counts,
+                      const bool* periodic, const double* const* w) {
+    dvec3 acc(0.0);
+    for (int a = 0; a <= deg[0]; ++a) {
+        const int i = e[0].first + a;
+        dvec3 ri(0.0);
+        for (int b = 0; b <= deg[1]; ++b) {
+            int j = e[1].first + b;
+            if (periodic[1]) j = ((j % counts[1]) + counts[1]) % counts[1];
+            const dvec3* row = P + (static_cast<std::size_t>(i) * cm + j) * cn + e[2].first;
+            dvec3 q(0.0);
+            for (int c = 0; c <= deg[2]; ++c) q += w[2][c] * row[c];
+            ri += w[1][b] * q;
+        }
+        acc += w[0][a] * ri;
+    }
+    return acc;
+}
+
+}  // namespace
+
+glm::dvec3 Lattice::deform(const glm::dvec3& x) const {
+    dvec3 out;
+    deform(&x.x, &out.x, 1);
+    return out;
+}
+
+namespace {
+
+// The non-zero basis values at x from the per-span polynomials (Horner in the offset from
+// the span's start); returns the first control index (periodic: not yet wrapped). D > 0 fixes
+// the degree at compile time (the common cubic lattice unrolls), D = 0 reads it from the axis.
+template <int D>
+inline int weights(const Lattice::Axis& a, double x, double* w) {
+    const int d = D > 0 ? D : a.degree;
+    int sp = 0, first;
+    double tau;
+    if (a.periodic) {
+        const double y = x * a.count + 0.5 * (d + 1);
+        const double fl = std::floor(y);
+        first = static_cast<int>(fl) - d;
+        tau = y - fl;
+    } else {
+        sp = static_cast<int>(std::floor(x * a.spans));
+        sp = sp < 0 ? 0 : sp >= a.spans ? a.spans - 1 : sp;
+        tau = x - a.knots[d + sp];
+        first = sp;
+    }
+    const double* c = a.coef.data() + static_cast<std::size_t>(sp) * (d + 1) * (d + 1);
+    for (int r = 0; r <= d; ++r) {
+        const double* cr = c + r * (d + 1);
+        double v = cr[d];
+        for (int p = d - 1; p >= 0; --p) v = v * tau + cr[p];
+        w[r] = v;
+    }
+    return first;
+}
+
+// Points in -> out through a box (D > 0: every axis of degree D) or, with periodic theta, a
+// cylinder (displacement form). Contracts k first, then j, then i.
+template <int D>
+std::size_t deformKernel(const Lattice::Axis* ax, const dvec3* P, const dvec3* rows, const dvec3& p0, bool keep,
+                  bool cyl, const double* in, double* out, std::size_t n) {
+    constexpr int kW = (D > 0 ? D : kMaxDegree) + 1;
+    const int d0 = D > 0 ? D : ax[0].degree, d1 = D > 0 ? D : ax[1].degree, d2 = D > 0 ? D : ax[2].degree;
+    const int cm = ax[1].count, cn = ax[2].count;
+    const dvec3 r0 = rows[0], r1 = rows[1], r2 = rows[2];
+    double w0[kW], w1[kW], w2[kW];
+    std::size_t bad = 0;  // 1 + the first point whose local coordinates are not finite
+    for (std::size_t p = 0; p < n; ++p) {
+        const dvec3 x(in[3 * p], in[3 * p + 1], in[3 * p + 2]);
+        const dvec3 dx = x - p0;
+        double l0 = glm::dot(r0, dx), l1 = glm::dot(r1, dx), l2 = glm::dot(r2, dx);
+        if (cyl) {
+            const double r = std::sqrt(l0 * l0 + l1 * l1);  // not hypot: slow in glibc, and l is O(1) inside
+            double th = r > 0.0 ? std::atan2(l1, l0) / kTwoPi : 0.0;
+            if (th < 0.0) th += 1.0;
+            l0 = r;
+            l1 = th;
+        }
+        bool inside = std::isfinite(l0) && std::isfinite(l1) && std::isfinite(l2);
+        if (!inside && bad == 0) bad = p + 1;
+        if (keep && !(l0 >= -kMargin && l0 <= 1.0 + kMargin && l2 >= -kMargin && l2 <= 1.0 + kMargin &&
+                      (cyl || (l1 >= -kMargin && l1 <= 1.0 + kMargin))))
+            inside = false;
+        dvec3 y = x;
+        if (inside) {
+            const int f0 = weights<D>(ax[0], l0, w0);
+            const int f1 = weights<D>(ax[1], l1, w1);
+            const int f2 = weights<D>(ax[2], l2, w2);
+            dvec3 acc(0.0);
+            for (int a = 0; a <= d0; ++a) {
+                dvec3 ri(0.0);
+                for (int b = 0; b <= d1; ++b) {
+                    int j = f1 + b;
+                    if (cyl) j = ((j % cm) + cm) % cm;
+                    const dvec3* row = P + (static_cast<std::size_t>(f0 + a) * cm + j) * cn + f2;
+                    dvec3 q = w2[0] * row[0];
+                    for (int c = 1; c <= d2; ++c) q += w2[c] * row[c];
+                    ri += w1[b] * q;
+                }
+                acc += w0[a] * ri;
+            }
+            y = cyl ? x + acc : acc;
+        }
+        out[3 * p] = y.x;
+        out[3 * p + 1] = y.y;
+        out[3 * p + 2] = y.z;
+    }
+    return bad;
+}
+
+// The power-form kernel (box, degree D on every axis): locate the cell, then Horner in tau2,
+// in tau1 and in tau0. Fixed trip counts over contiguous numbers, so the compiler vectorizes
+// them.
+template <int D>
+std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const dvec3* rows, const dvec3& p0, bool keep,
+                 const double* in, double* out, std::size_t n) {
+    constexpr int N = D + 1, B = N * N * N * 3;
+    const int sp0 = ax[0].spans, sp1 = ax[1].spans, sp2 = ax[2].spans;
+    const double* k0 = ax[0].knots.data() + D;
+    const double* k1 = ax[1].knots.data() + D;
+    const double* k2 = ax[2].knots.data() + D;
+    const dvec3 r0 = rows[0], r1 = rows[1], r2 = rows[2];
+    std::size_t bad = 0;
+    for (std::size_t p = 0; p < n; ++p) {
+        const double x = in[3 * p], y = in[3 * p + 1], z = in[3 * p + 2];
+        const double dx = x - p0.x, dy = y - p0.y, dz = z - p0.z;
+        const double l0 = r0.x * dx + r0.y * dy + r0.z * dz;
+        const double l1 = r1.x * dx + r1.y * dy + r1.z * dz;
+        const double l2 = r2.x * dx + r2.y * dy + r2.z * dz;
+        const bool finite = std::isfinite(l0) && std::isfinite(l1) && std::isfinite(l2);
+        const bool inside = l0 >= -kMargin && l0 <= 1.0 + kMargin && l1 >= -kMargin && l1 <= 1.0 + kMargin &&
+                            l2 >= -kMargin && l2 <= 1.0 + kMargin;
+        if (!finite && bad == 0) bad = p + 1;
+        if (!finite || (keep && !inside)) {
+            out[3 * p] = x;
+            out[3 * p + 1] = y;
+            out[3 * p + 2] = z;
+            continue;
+        }
+        int c0 = static_cast<int>(l0 * sp0), c1 = static_cast<int>(l1 * sp1), c2 = static_cast<int>(l2 * sp2);
+        c0 = l0 < 0.0 ? 0 : c0 >= sp0 ? sp0 - 1 : c0;  // truncation = floor for l >= 0
+        c1 = l1 < 0.0 ? 0 : c1 >= sp1 ? sp1 - 1 : c1;
+        c2 = l2 < 0.0 ? 0 : c2 >= sp2 ? sp2 - 1 : c2;
+        const double t0 = l0 - k0[c0], t1 = l1 - k1[c1], t2 = l2 - k2[c2];
+        const double* C = cells + ((static_cast<std::size_t>(c0) * sp1 + c1) * sp2 + c2) * B;
+        // Horner in tau2 for one power of tau1 at a time (n x 3 numbers), folded at once into
+        // the Horner in tau1: the working set stays in registers.
+        constexpr int NN3 = N * N * 3, N3 = N * 3;
+        double g[N3];
+        for (int e = 0; e < N3; ++e) g[e] = C[D * NN3 + D * N3 + e];
+        for (int r = D - 1; r >= 0; --r)
+            for (int e = 0; e < N3; ++e) g[e] = g[e] * t2 + C[r * NN3 + D * N3 + e];
+        for (int q = D - 1; q >= 0; --q) {
+            double hq[N3];
+            for (int e = 0; e < N3; ++e) hq[e] = C[D * NN3 + q * N3 + e];
+            for (int r = D - 1; r >= 0; --r)
+                for (int e = 0; e < N3; ++e) hq[e] = hq[e] * t2 + C[r * NN3 + q * N3 + e];
+            for (int e = 0; e < N3; ++e) g[e] = g[e] * t1 + hq[e];
+        }
+        double v[3] = {g[D * 3], g[D * 3 + 1], g[D * 3 + 2]};
+        for (int q = D - 1; q >= 0; --q)
+            for (int e = 0; e < 3; ++e) v[e] = v[e] * t0 + g[q * 3 + e];
+        out[3 * p] = v[0];
+        out[3 * p + 1] = v[1];
+        out[3 * p + 2] = v[2];
+    }
+    return bad;
+}
+
+}  // namespace
+
+void Lattice::deform(const double* in, double* out, std::size_t n) const {
+    const bool keep = o_.outside == OutsidePoints::Keep;
+    std::size_t bad = 0;
+    if (fastDegree_ == 3) bad = powerKernel<3>(axes_.data(), cells_.data(), rows_, o_.origin, keep, in, out, n);
+    else if (fastDegree_ == 2) bad = powerKernel<2>(axes_.data(), cells_.data(), rows_, o_.origin, keep, in, out, n);
+    else if (fastDegree_ == 1) bad = powerKernel<1>(axes_.data(), cells_.data(), rows_, o_.origin, keep, in, out, n);
+    else {
+        const bool cyl = o_.kind == LatticeKind::Cylinder;
+        const dvec3* P = cyl ? offsets_.data() : points_.data();
+        const int d = axes_[0].degree;
+        const bool same = !cyl && axes_[1].degree == d && axes_[2].degree == d;
+        if (same && d == 3) bad = deformKernel<3>(axes_.data(), P, rows_, o_.origin, keep, false, in, out, n);
+        else if (same && d == 2) bad = deformKernel<2>(axes_.data(), P, rows_, o_.origin, keep, false, in, out, n);
+        else if (same && d == 1) bad = deformKernel<1>(axes_.data(), P, rows_, o_.origin, keep, false, in, out, n);
+        else bad = deformKernel<0>(axes_.data(), P, rows_, o_.origin, keep, cyl, in, out, n);
+    }
+    // Checked in the same pass (no second sweep over the input); out is then unspecified.
+    if (bad) fail("Lattice.deform: vertices[", bad - 1, "] must be finite (got a NaN, infinite or overflowing coordinate)");
+}
+
+std::vector<glm::dvec3> Lattice::deform(const std::vector<glm::dvec3>& points) const {
+    detail::requireFinitePoints(points, "Lattice.deform", "points");
+    std::vector<dvec3> out(points.size());
+    if (!points.empty()) deform(&points[0].x, &out[0].x, points.size());
+    return out;
+}
+
+glm::dmat3 Lattice::jacobian(const glm::dvec3& x) const {
+    if (!detail::finite(x)) fail("Lattice.jacobian: x must have finite coordinates");
+    const bool cyl = o_.kind == LatticeKind::Cylinder;
+    const dvec3 d = x - o_.origin;
+    const dvec3 lin(glm::dot(rows_[0], d), glm::dot(rows_[1], d), glm::dot(rows_[2], d));
+    const dvec3 l = localCoordinates(x);
+    if (o_.outside == OutsidePoints::Keep && !contains(x)) return glm::dmat3(1.0);
+    const int deg[3] = {axes_[0].degree, axes_[1].degree, axes_[2].degree};
+    const int counts[3] = {axes_[0].count, axes_[1].count, axes_[2].count};
+    const bool periodic[3] = {false, cyl, false};
+    AxisEval e[3];
+    for (int a = 0; a < 3; ++a) evalAxis(axes_[a], l[a], e[a], true);
+    const dvec3* P = cyl ? offsets_.data() : points_.data();
+    dvec3 dl[3];  // dF/d(local coordinate a)
+    for (int a = 0; a < 3; ++a) {
+        const double* w[3] = {e[0].n, e[1].n, e[2].n};
+        w[a] = e[a].dn;
+        dl[a] = contract(P, counts[1], counts[2], e, deg, counts, periodic, w);
+    }
+    // Gradients of the local coordinates with respect to x.
+    dvec3 g[3] = {rows_[0], rows_[1], rows_[2]};
+    if (cyl) {
+        const double r = l.x;
+        if (r > 0.0) {
+            g[0] = (lin.x * rows_[0] + lin.y * rows_[1]) / r;
+            g[1] = (lin.x * rows_[1] - lin.y * rows_[0]) / (r * r * kTwoPi);
+        } else {
+            g[0] = rows_[0];  // one-sided along theta = 0
+            g[1] = dvec3(0.0);
+        }
+    }
+    glm::dmat3 J = cyl ? glm::dmat3(1.0) : glm::dmat3(0.0);
+    for (int a = 0; a < 3; ++a) J += glm::outerProduct(dl[a], g[a]);
+    return J;
+}
+
+Lattice Lattice::transformed(const glm::dmat4& m) const {
+    const char* fn = "Lattice.transformed";
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) fail(fn, ": matrix must be finite (entry ", r * 4 + c, " is ", m[c][r], ")");
+    if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
+        fail(fn, ": matrix must be affine (last row 0 0 0 1, got ", m[0][3], " ", m[1][3], " ", m[2][3], " ", m[3][3], ")");
+    const glm::dmat3 L(m);
+    const double det = glm::determinant(L);
+    const double scale = glm::length(L[0]) * glm::length(L[1]) * glm::length(L[2]);
+    if (!(std::fabs(det) > 1e-12 * scale))
+        fail(fn, ": matrix must have an invertible linear part (determinant ", det, ")");
+    LatticeOptions o = o_;
+    o.origin = dvec3(m * glm::dvec4(o_.origin, 1.0));
+    o.s = L * o_.s;
+    o.t = L * o_.t;
+    o.u = L * o_.u;
+    Lattice out(o);
+    std::vector<dvec3> pts(points_.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) pts[i] = dvec3(m * glm::dvec4(points_[i], 1.0));
+    out.setControlPoints(pts);
+    return out;
+}
+
+Lattice Lattice::deformedBy(const Lattice& parent) const {
+    Lattice out = *this;
+    std::vector<dvec3> pts(points_.size());
+    parent.deform(&points_[0].x, &pts[0].x, points_.size());
+    out.setControlPoints(pts);
+    return out;
+}
+
+// ---- joins ---------------------------------------------------------------------------------
+
+namespace {
+
+struct JoinGeometry {
+    int f, g, h;                // face axis, the other two
+    double wa, wb;              // derivative weights: k_a and k_b / lambda
+};
+
+JoinGeometry checkJoin(const Lattice& a, const Lattice& b, const JoinOptions& o, const char* fn) {
+    if (a.kind() != LatticeKind::Box || b.kind() != LatticeKind::Box)
+        fail(fn, ": both lattices must be boxes (got ", a.kind() == LatticeKind::Box ? "box" : "cylinder", " and ",
+             b.kind() == LatticeKind::Box ? "box" : "cylinder", ")");
+    const int f = static_cast<int>(o.face);
+    if (f < 0 || f > 2) fail(fn, ": face must be s, t or u (got ", f, ")");
+    if (o.samples < 2 || o.samples > 64) fail(fn, ": samples must be in [2, 64] (got ", o.samples, ")");
+    const int g = (f + 1) % 3, h = (f + 2) % 3;
+    const LatticeOptions &oa = a.options(), &ob = b.options();
+    const dvec3 axA[3] = {oa.s, oa.t, oa.u}, axB[3] = {ob.s, ob.t, ob.u};
+    const double size = std::max({glm::length(oa.s), glm::length(oa.t), glm::length(oa.u)});
+    const double tol = 1e-9 * size;
+    if (glm::length(ob.origin - (oa.origin + axA[f])) > tol)
+        fail(fn, ": b's origin must be a's origin + a.", axisName(f), " (off by ",
+             glm::length(ob.origin - (oa.origin + axA[f])), ")");
+    for (int x : {g, h})
+        if (glm::length(axA[x] - axB[x]) > tol)
+            fail(fn, ": a.", axisName(x), " and b.", axisName(x), " must be equal (differ by ",
+                 glm::length(axA[x] - axB[x]), ")");
+    const double lambda = glm::dot(axB[f], axA[f]) / glm::dot(axA[f], axA[f]);
+    if (!(lambda > 0.0) || glm::length(axB[f] - lambda * axA[f]) > 1e-9 * glm::length(axB[f]))
+        fail(fn, ": b.", axisName(f), " must point the same way as a.", axisName(f));
+    const auto ca = a.counts(), cb = b.counts();
+    for (int x : {g, h}) {
+        if (ca[x] != cb[x])
+            fail(fn, ": a and b need the same divisions along ", axisName(x), " (got ", ca[x] - 1, " and ", cb[x] - 1, ")");
+        if (oa.degree[x] != ob.degree[x])
+            fail(fn, ": a and b need the same degree along ", axisName(x), " (got ", oa.degree[x], " and ",
+                 ob.degree[x], ")");
+    }
+    // End derivatives of a clamped B-spline: F'(1) = d/(1 - u_last interior) (P_n - P_{n-1}),
+    // F'(0) = d/u_first interior (P_1 - P_0) (d * divisions for Bernstein).
+    const int da = oa.degree[f], db = ob.degree[f];
+    const double spansA = ca[f] - da, spansB = cb[f] - db;
+    JoinGeometry jg;
+    jg.f = f;
+    jg.g = g;
+    jg.h = h;
+    jg.wa = da * spansA;
+    jg.wb = db * spansB / lambda;
+    return jg;
+}
+
+std::size_t at(const std::array<int, 3>& counts, int f, int g, int h, int vf, int vg, int vh) {
+    int c[3];
+    c[f] = vf;
+    c[g] = vg;
+    c[h] = vh;
+    return (static_cast<std::size_t>(c[0]) * counts[1] + c[1]) * counts[2] + c[2];
+}
+
+ContinuityReport measure(const Lattice& a, const Lattice& b, const JoinGeometry& jg, int samples) {
+    ContinuityReport rep;
+    const LatticeOptions& ob = b.options();
+    const dvec3 axB[3] = {ob.s, ob.t, ob.u};
+    const double size = std::max({glm::length(a.options().s), glm::length(a.options().t), glm::length(a.options().u)});
+    double jmax = 0.0;
+    for (int p = 0; p < samples; ++p)
+        for (int q = 0; q < samples; ++q) {
+            const double vp = static_cast<double>(p) / (samples - 1), vq = static_cast<double>(q) / (samples - 1);
+            const dvec3 x = ob.origin + vp * axB[jg.g] + vq * axB[jg.h];
+            rep.positionGap = std::max(rep.positionGap, glm::length(a.deform(x) - b.deform(x)));
+            const glm::dmat3 ja = a.jacobian(x), jb = b.jacobian(x);
+            rep.derivativeJump = std::max(rep.derivativeJump, maxAbs(ja - jb));
+            jmax = std::max({jmax, maxAbs(ja), maxAbs(jb)});
+            ++rep.samples;
+        }
+    rep.relativeJump = jmax > 0.0 ? rep.derivativeJump / jmax : rep.derivativeJump;
+    const bool c0 = rep.positionGap <= 1e-9 * size;
+    rep.continuity = !c0 ? -1 : rep.relativeJump <= 1e-9 ? 1 : 0;
+    return rep;
+}
+
+}  // namespace
+
+ContinuityReport joinLattices(Lattice& a, Lattice& b, const JoinOptions& o) {
+    const JoinGeometry jg = checkJoin(a, b, o, "joinLattices");
+    const auto ca = a.counts(), cb = b.counts();
+    std::vector<dvec3> pa = a.controlPoints(), pb = b.controlPoints();
+    const int last = ca[jg.f] - 1;
+    for (int vg = 0; vg < ca[jg.g]; ++vg)
+        for (int vh = 0; vh < ca[jg.h]; ++vh) {
+            const std::size_t iA = at(ca, jg.f, jg.g, jg.h, last - 1, vg, vh);
+            const std::size_t iQa = at(ca, jg.f, jg.g, jg.h, last, vg, vh);
+            const std::size_t iQb = at(cb, jg.f, jg.g, jg.h, 0, vg, vh);
+            const std::size_t iB = at(cb, jg.f, jg.g, jg.h, 1, vg, vh);
+            const dvec3 A = pa[iA];
+            if (o.keepA) {
+                // Fig. 95: B on the line through A and Q, wa (Q - A) = wb (B - Q).
+                const dvec3 Q = pa[iQa];
+                pb[iQb] = Q;
+                pb[iB] = Q + (jg.wa / jg.wb) * (Q - A);
+            } else {
+                const dvec3 B = pb[iB];
+                const dvec3 Q = (jg.wa * A + jg.wb * B) / (jg.wa + jg.wb);
+                pa[iQa] = Q;
+                pb[iQb] = Q;
+            }
+        }
+    a.setControlPoints(pa);
+    b.setControlPoints(pb);
+    return measure(a, b, jg, o.samples);
+}
+
+ContinuityReport latticeContinuity(const Lattice& a, const Lattice& b, const JoinOptions& o) {
+    const JoinGeometry jg = checkJoin(a, b, o, "latticeContinuity");
+    return measure(a, b, jg, o.samples);
+}
+
+// ---- composition ---------------------------------------------------------------------------
+
+std::vector<glm::dvec3> deformSequential(const std::vector<const Lattice*>& lattices,
+                                         const std::vector<glm::dvec3>& points) {
+    for (std::size_t i = 0; i < lattices.size(); ++i)
+        if (!lattices[i]) fail("deformSequential: lattices[", i, "] must not be null");
+    detail::requireFinitePoints(points, "deformSequential", "points");
+    std::vector<dvec3> out = points;
+    for (const Lattice* l : lattices)
+        if (!out.empty()) l->deform(&out[0].x, &out[0].x, out.size());
+    return out;
+}
+
+std::vector<glm::dvec3> deformHierarchical(const Lattice& parent, const std::vector<const Lattice*>& children,
+                                           const std::vector<glm::dvec3>& points) {
+    for (std::size_t i = 0; i < children.size(); ++i)
+        if (!children[i]) fail("deformHierarchical: children[", i, "] must not be null");
+    detail::requireFinitePoints(points, "deformHierarchical", "points");
+    std::vector<Lattice> carried;
+    carried.reserve(children.size());
+    for (const Lattice* c : children) carried.push_back(c->deformedBy(parent));
+    std::vector<dvec3> out(points.size());
+    for (std::size_t p = 0; p < points.size(); ++p) {
+        const Lattice* use = &parent;
+        for (std::size_t c = 0; c < children.size(); ++c)
+            if (children[c]->contains(points[p])) {
+                use = &carried[c];
+                break;
+            }
+        out[p] = use->deform(points[p]);
+    }
+    return out;
+}
+
+// ---- key-framed lattices -------------------------------------------------------------------
+
+LatticeKeys::LatticeKeys(std::vector<double> times, std::vector<Lattice> keys)
+    : times_(std::move(times)), keys_(std::move(keys)) {
+    const char* fn = "latticeKeys";
+    if (keys_.size() < 2) fail(fn, ": lattices needs at least 2 keys (got ", keys_.size(), ")");
+    if (times_.size() != keys_.size())
+        fail(fn, ": times must hold one time per key (got ", times_.size(), " for ", keys_.size(), " keys)");
+    for (std::size_t i = 0; i < times_.size(); ++i) {
+        detail::requireFinite(times_[i], fn, "times");
+        if (i > 0 && !(times_[i] > times_[i - 1]))
+            fail(fn, ": times must be strictly increasing (times[", i, "] = ", times_[i], " after ", times_[i - 1], ")");
+    }
+    const Lattice& k0 = keys_[0];
+    const LatticeOptions& o0 = k0.options();
+    const double size = std::max({glm::length(o0.s), glm::length(o0.t), glm::length(o0.u)});
+    for (std::size_t i = 1; i < keys_.size(); ++i) {
+        const LatticeOptions& oi = keys_[i].options();
+        if (oi.kind != o0.kind || k0.counts() != keys_[i].counts() || oi.degree != o0.degree)
+            fail(fn, ": lattices[", i, "] must have the kind, divisions and degree of lattices[0]");
+        const double off = glm::length(oi.origin - o0.origin) + glm::length(oi.s - o0.s) +
+                           glm::length(oi.t - o0.t) + glm::length(oi.u - o0.u);
+        if (off > 1e-9 * size)
+            fail(fn, ": lattices[", i, "] must have the frame (origin, s, t, u) of lattices[0] (differs by ", off, ")");
+    }
+}
+
+Lattice LatticeKeys::at(double t) const {
+    detail::requireFinite(t, "LatticeKeys.at", "t");
+    const std::size_t n = keys_.size();
+    t = std::min(std::max(t, times_.front()), times_.back());
+    std::size_t seg = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin());
+    seg = seg == 0 ? 0 : std::min(seg - 1, n - 2);
+    const double t0 = times_[seg], t1 = times_[seg + 1], h = t1 - t0;
+    const double x = (t - t0) / h;
+    const double h00 = (1 + 2 * x) * (1 - x) * (1 - x), h10 = x * (1 - x) * (1 - x);
+    const double h01 = x * x * (3 - 2 * x), h11 = x * x * (x - 1);
+    auto tangent = [&](std::size_t k, std::size_t idx) {
+        const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 >= n ? n - 1 : k + 1;
+        return (keys_[b].controlPoints()[idx] - keys_[a].controlPoints()[idx]) / (times_[b] - times_[a]);
+    };
+    const std::size_t count = keys_[0].controlPoints().size();
+    std::vector<dvec3> pts(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const dvec3 p0 = keys_[seg].controlPoints()[i], p1 = keys_[seg + 1].controlPoints()[i];
+        pts[i] = h00 * p0 + h10 * h * tangent(seg, i) + h01 * p1 + h11 * h * tangent(seg + 1, i);
+    }
+    Lattice out = keys_[0];
+    out.setControlPoints(pts);
+    return out;
+}
+
+std::vector<glm::dvec3> LatticeKeys::deform(double t, const std::vector<glm::dvec3>& points) const {
+    return at(t).deform(points);
+}
+
+}  // namespace inbetween

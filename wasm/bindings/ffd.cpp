@@ -1,0 +1,196 @@
+// wasm/bindings/ffd.cpp: Embind glue for inbetween/ffd.hpp.
+//
+// The JS layer (wasm/js/ffd.js) has checked the options and shapes and hands over vectors as
+// Float64Arrays of 3, counts as plain numbers, matrices as 16 numbers (column-major, like
+// three.js's Matrix4.elements) and lattices as Lattice handles. Batch deformation goes
+// through the shared scratch buffers: no allocation per call after the first large one.
+#include "common.hpp"
+
+#include <cmath>
+
+#include "inbetween/errors.hpp"
+#include "inbetween/ffd.hpp"
+
+namespace inbetween::wasm {
+namespace {
+
+using JsLattice = Owned<Lattice>;
+using JsKeys = Owned<LatticeKeys>;
+
+glm::dvec3 vec3(const val& flat) {
+    const std::vector<double> v = toVector(flat);
+    return v.size() >= 3 ? glm::dvec3(v[0], v[1], v[2]) : glm::dvec3(0.0);
+}
+
+std::vector<glm::dvec3> points3(const val& flat) {
+    const std::vector<double> v = toVector(flat);
+    std::vector<glm::dvec3> p(v.size() / 3);
+    for (std::size_t i = 0; i < p.size(); ++i) p[i] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+    return p;
+}
+
+val flatOut(const std::vector<glm::dvec3>& p) {
+    return copyOut(reinterpret_cast<const double*>(p.data()), 3 * p.size());
+}
+
+// kind: 0 box, 1 cylinder; outside: 0 keep, 1 extrapolate (the enum orders).
+JsLattice makeLattice(int kind, val origin, val s, val t, val u, int l, int m, int n, int dl, int dm, int dn,
+                      int outside) {
+    return guard([&] {
+        LatticeOptions o;
+        o.kind = static_cast<LatticeKind>(kind);
+        o.origin = vec3(origin);
+        o.s = vec3(s);
+        o.t = vec3(t);
+        o.u = vec3(u);
+        o.divisions = {l, m, n};
+        o.degree = {dl, dm, dn};
+        o.outside = static_cast<OutsidePoints>(outside);
+        return JsLattice(Lattice(o));
+    });
+}
+
+val counts(const JsLattice& L) {
+    const auto c = L.value.counts();
+    val a = val::array();
+    for (int i = 0; i < 3; ++i) a.set(i, c[i]);
+    return a;
+}
+val controlPoints(const JsLattice& L) { return flatOut(L.value.controlPoints()); }
+val restPoints(const JsLattice& L) { return flatOut(L.value.restPoints()); }
+void setControlPoint(JsLattice& L, int i, int j, int k, double x, double y, double z) {
+    guard([&] { L.value.setControlPoint(i, j, k, {x, y, z}); });
+}
+void setControlPoints(JsLattice& L, val flat) {
+    guard([&] { L.value.setControlPoints(points3(flat)); });
+}
+void reset(JsLattice& L) { L.value.reset(); }
+val localCoordinates(const JsLattice& L, double x, double y, double z) {
+    return toArray(L.value.localCoordinates({x, y, z}), 3);
+}
+bool contains(const JsLattice& L, double x, double y, double z) { return L.value.contains({x, y, z}); }
+
+val deform(const JsLattice& L, val flat, val out) {
+    return guard([&] {
+        // In place in the scratch buffer: one heap buffer touched instead of two. The core
+        // checks finiteness in the same pass.
+        Scratch& sc = scratch();
+        copyIn(flat, sc.in);
+        const std::size_t n = sc.in.size() / 3;
+        if (n) L.value.deform(sc.in.data(), sc.in.data(), n);
+        return copyOut(sc.in.data(), 3 * n, out);
+    });
+}
+
+val jacobian(const JsLattice& L, double x, double y, double z) {
+    return guard([&] {
+        const glm::dmat3 J = L.value.jacobian({x, y, z});
+        val a = val::array();
+        for (int r = 0; r < 3; ++r) {
+            val row = val::array();
+            for (int c = 0; c < 3; ++c) row.set(c, J[c][r]);
+            a.set(r, row);
+        }
+        return a;
+    });
+}
+
+JsLattice transformed(const JsLattice& L, val matrix) {
+    return guard([&] {
+        const std::vector<double> m = toVector(matrix);
+        glm::dmat4 M(1.0);
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) M[c][r] = m.size() == 16 ? m[4 * c + r] : 0.0;
+        return JsLattice(L.value.transformed(M));
+    });
+}
+
+JsLattice deformedBy(const JsLattice& L, const JsLattice& parent) {
+    return guard([&] { return JsLattice(L.value.deformedBy(parent.value)); });
+}
+
+std::vector<const Lattice*> latticeList(const val& arr) {
+    std::vector<const Lattice*> v(lengthOf(arr));
+    for (std::size_t i = 0; i < v.size(); ++i)
+        v[i] = &arr[i].as<JsLattice*>(emscripten::allow_raw_pointers())->value;
+    return v;
+}
+
+val report(const ContinuityReport& r) {
+    val o = val::object();
+    o.set("samples", r.samples);
+    o.set("positionGap", r.positionGap);
+    o.set("derivativeJump", r.derivativeJump);
+    o.set("relativeJump", r.relativeJump);
+    o.set("continuity", r.continuity);
+    return o;
+}
+
+val join(JsLattice& a, JsLattice& b, int face, bool keepA, int samples) {
+    return guard([&] {
+        JoinOptions o;
+        o.face = static_cast<LatticeFace>(face);
+        o.keepA = keepA;
+        o.samples = samples;
+        return report(joinLattices(a.value, b.value, o));
+    });
+}
+
+val continuity(const JsLattice& a, const JsLattice& b, int face, int samples) {
+    return guard([&] {
+        JoinOptions o;
+        o.face = static_cast<LatticeFace>(face);
+        o.samples = samples;
+        return report(latticeContinuity(a.value, b.value, o));
+    });
+}
+
+val hierarchical(const JsLattice& parent, val children, val flat) {
+    return guard([&] { return flatOut(deformHierarchical(parent.value, latticeList(children), points3(flat))); });
+}
+
+JsKeys makeKeys(val times, val lattices) {
+    return guard([&] {
+        std::vector<Lattice> keys;
+        for (const Lattice* l : latticeList(lattices)) keys.push_back(*l);
+        return JsKeys(LatticeKeys(toVector(times), std::move(keys)));
+    });
+}
+
+JsLattice keysAt(const JsKeys& k, double t) {
+    return guard([&] { return JsLattice(k.value.at(t)); });
+}
+
+val keysTimes(const JsKeys& k) { return copyOut(k.value.times()); }
+
+}  // namespace
+}  // namespace inbetween::wasm
+
+EMSCRIPTEN_BINDINGS(inbetween_ffd) {
+    using namespace emscripten;
+    using namespace inbetween::wasm;
+
+    class_<JsLattice>("Lattice")
+        .function("counts", &counts)
+        .function("controlPoints", &controlPoints)
+        .function("restPoints", &restPoints)
+        .function("setControlPoint", &setControlPoint)
+        .function("setControlPoints", &setControlPoints)
+        .function("reset", &reset)
+        .function("localCoordinates", &localCoordinates)
+        .function("contains", &contains)
+        .function("deform", &deform)
+        .function("jacobian", &jacobian)
+        .function("transformed", &transformed)
+        .function("deformedBy", &deformedBy);
+
+    class_<JsKeys>("LatticeKeys")
+        .function("at", &keysAt)
+        .function("times", &keysTimes);
+
+    function("lattice", &makeLattice);
+    function("joinLattices", &join);
+    function("latticeContinuity", &continuity);
+    function("deformHierarchical", &hierarchical);
+    function("latticeKeys", &makeKeys);
+}
