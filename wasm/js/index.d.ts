@@ -44,6 +44,7 @@ export { GridDeformer, PolylineDeformer } from './deform.js';
 export { ShapeInterpolator } from './shapes.js';
 export { Mesh } from './mesh.js';
 export { Lattice, LatticeKeys } from './ffd.js';
+export { ImageMorph, FeatureMorph, MeshMorph, SequenceMorph } from './morph.js';
 export { StarInterpolator, AxialInterpolator, SphereMapInterpolator } from './shape3d.js';
 
 /** Options for `load()`; only the first call's options take effect. */

@@ -26,6 +26,7 @@ export { GridDeformer, PolylineDeformer } from './deform.js';
 export { ShapeInterpolator } from './shapes.js';
 export { Mesh } from './mesh.js';
 export { Lattice, LatticeKeys } from './ffd.js';
+export { ImageMorph, FeatureMorph, MeshMorph, SequenceMorph } from './morph.js';
 export { StarInterpolator, AxialInterpolator, SphereMapInterpolator } from './shape3d.js';
 
 let ready;  // the one instantiation, shared by every load() call

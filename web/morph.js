@@ -1,0 +1,839 @@
+// morph.js: the Morph demo (method text Figs. 104-113, EQ 73).
+//
+// Two images (procedurally drawn faces by default, or the user's own through the file pickers
+// or drag and drop), morphed by the package: `ib.featureMorph` (Beier-Neely feature lines:
+// drag a line in A, then its match in B) or `ib.meshMorph` (two-pass mesh warp: drag grid
+// points in either image). The t slider / Play drive A warped, B warped and the dissolved
+// result side by side; a frame exports as PNG, the whole morph as WebM (MediaRecorder).
+// Coordinates in the URL are normalized to [0, 1] so they survive a change of working size.
+import { load } from 'inbetween';
+import { slider, select } from './kit/controls.js';
+import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
+import { statusLine, describeError } from './kit/status.js';
+
+// ---- state ---------------------------------------------------------------------------------
+
+// Line pairs (A x1 y1 x2 y2, B x1 y1 x2 y2), normalized: eyes, nose, mouth, cheeks, chin,
+// ears and brow of the cat (A) and the fox (B) drawn below.
+const DEFAULT_LINES = [
+  [0.33, 0.5, 0.43, 0.5, 0.35, 0.46, 0.45, 0.44],
+  [0.57, 0.5, 0.67, 0.5, 0.55, 0.44, 0.65, 0.46],
+  [0.47, 0.615, 0.53, 0.615, 0.47, 0.72, 0.53, 0.72],
+  [0.44, 0.705, 0.56, 0.705, 0.45, 0.785, 0.55, 0.785],
+  [0.2, 0.47, 0.3, 0.76, 0.19, 0.44, 0.4, 0.8],
+  [0.8, 0.47, 0.7, 0.76, 0.81, 0.44, 0.6, 0.8],
+  [0.42, 0.85, 0.58, 0.85, 0.46, 0.865, 0.54, 0.865],
+  [0.24, 0.36, 0.27, 0.13, 0.27, 0.33, 0.25, 0.06],
+  [0.76, 0.36, 0.73, 0.13, 0.73, 0.33, 0.75, 0.06],
+  [0.4, 0.28, 0.6, 0.28, 0.41, 0.27, 0.59, 0.27],
+];
+const unit = [0, 1];
+const SCHEMA = {
+  m: field.choice('lines', ['lines', 'mesh']),
+  t: field.number(0.5, { min: 0, max: 1, digits: 3 }),
+  a: field.number(1, { min: 0.05, max: 20, digits: 2 }),
+  b: field.number(2, { min: 0, max: 4, digits: 2 }),
+  p: field.number(0.5, { min: 0, max: 1, digits: 2 }),
+  mode: field.choice('absolute', ['absolute', 'relative']),
+  interp: field.choice('endpoints', ['endpoints', 'centerAngleLength']),
+  size: field.number(256, { min: 64, max: 512, integer: true }),
+  L: field.tuples(DEFAULT_LINES, { arity: 8, minCount: 0, maxCount: 40, digits: 3, ranges: Array(8).fill(unit) }),
+  gc: field.number(5, { min: 2, max: 12, integer: true }),
+  gr: field.number(5, { min: 2, max: 12, integer: true }),
+  ga: field.tuples([], { arity: 2, minCount: 0, maxCount: 144, digits: 3, ranges: [unit, unit] }),
+  gb: field.tuples([], { arity: 2, minCount: 0, maxCount: 144, digits: 3, ranges: [unit, unit] }),
+  dur: field.number(3, { min: 0.5, max: 20, digits: 1 }),
+};
+const SIZES = [128, 256, 384, 512];
+const ABOUT = {
+  lines: 'Beier-Neely (Figs. 110-113): each pixel of the in-between image finds its place relative to every in-between line (along it, and its distance from it), the same place relative to the line in A and in B gives the two source points, weighted per line by (length^p / (a + distance))^b (EQ 73). Both warps are dissolved.',
+  mesh: 'Two-pass mesh warp (Figs. 104-108): the grids are interpolated to t; each image is resampled along its rows onto an auxiliary grid (x from the in-between grid, y from its own), then along the columns, with monotone splines through the grid lines and area averaging over the covered pixels; then dissolved.',
+};
+const COLORS = ['#d1493f', '#3f6fc1', '#3a9a4c', '#e08a2e', '#8a4fbf', '#2b8f93', '#c2417e', '#6b7a1f', '#b5651d', '#4a5a8c'];
+
+let state = readState(SCHEMA);
+const url = urlWriter(SCHEMA, 250);
+const status = statusLine(document.getElementById('status'));
+let ib;
+
+// Working data: lines as { a: [[x, y], [x, y]] | null, b: ... | null } normalized; grids as
+// arrays of normalized points.
+let pairs = linesFromState(state.L);
+let sel = -1;
+let grids = null;
+const images = { A: null, B: null, custom: { A: null, B: null } };  // ImageData at state.size
+let morph = null;  // { kind, obj } for the current images
+let playing = false;
+let lastMs = 0;
+let lastError = '';
+
+function linesFromState(L) {
+  return L.map((r) => ({ a: [[r[0], r[1]], [r[2], r[3]]], b: [[r[4], r[5]], [r[6], r[7]]] }));
+}
+const R3 = (v) => Math.round(v * 1000) / 1000;
+const clamp01 = (v) => Math.min(1, Math.max(0, v));
+
+function syncLinesToState() {
+  state.L = pairs.filter((p) => p.a && p.b).map((p) => [...p.a[0], ...p.a[1], ...p.b[0], ...p.b[1]].map(R3));
+}
+
+// ---- default images: a cat (A) and a fox (B), drawn with canvas 2D -------------------------
+
+function drawCat(ctx, s) {
+  const P = (x, y) => [x * s, y * s];
+  const g = ctx.createRadialGradient(0.5 * s, 0.45 * s, 0.1 * s, 0.5 * s, 0.5 * s, 0.75 * s);
+  g.addColorStop(0, '#d8ebf5');
+  g.addColorStop(1, '#8fb9d3');
+  ctx.fillStyle = g;
+  ctx.fillRect(0, 0, s, s);
+  const tri = (pts, fill) => {
+    ctx.beginPath();
+    ctx.moveTo(...P(...pts[0]));
+    for (const p of pts.slice(1)) ctx.lineTo(...P(...p));
+    ctx.closePath();
+    ctx.fillStyle = fill;
+    ctx.fill();
+  };
+  tri([[0.2, 0.42], [0.27, 0.12], [0.43, 0.3]], '#e8913a');
+  tri([[0.8, 0.42], [0.73, 0.12], [0.57, 0.3]], '#e8913a');
+  tri([[0.25, 0.36], [0.28, 0.19], [0.37, 0.3]], '#f4b7b0');
+  tri([[0.75, 0.36], [0.72, 0.19], [0.63, 0.3]], '#f4b7b0');
+  ctx.beginPath();
+  ctx.ellipse(0.5 * s, 0.56 * s, 0.31 * s, 0.29 * s, 0, 0, 2 * Math.PI);
+  ctx.fillStyle = '#f0a04b';
+  ctx.fill();
+  // Brow stripes.
+  ctx.strokeStyle = '#c8742a';
+  ctx.lineWidth = 0.018 * s;
+  ctx.lineCap = 'round';
+  for (const dx of [-0.06, 0, 0.06]) {
+    ctx.beginPath();
+    ctx.moveTo(...P(0.5 + dx, 0.29));
+    ctx.lineTo(...P(0.5 + dx * 0.8, 0.37));
+    ctx.stroke();
+  }
+  // Muzzle.
+  ctx.beginPath();
+  ctx.ellipse(0.5 * s, 0.69 * s, 0.13 * s, 0.09 * s, 0, 0, 2 * Math.PI);
+  ctx.fillStyle = '#fbe3c4';
+  ctx.fill();
+  for (const cx of [0.38, 0.62]) {
+    ctx.beginPath();
+    ctx.ellipse(cx * s, 0.5 * s, 0.055 * s, 0.042 * s, 0, 0, 2 * Math.PI);
+    ctx.fillStyle = '#b9dc6a';
+    ctx.fill();
+    ctx.lineWidth = 0.008 * s;
+    ctx.strokeStyle = '#3b2a1a';
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.ellipse(cx * s, 0.5 * s, 0.013 * s, 0.036 * s, 0, 0, 2 * Math.PI);
+    ctx.fillStyle = '#1b1410';
+    ctx.fill();
+  }
+  tri([[0.47, 0.61], [0.53, 0.61], [0.5, 0.645]], '#e07a86');
+  ctx.strokeStyle = '#3b2a1a';
+  ctx.lineWidth = 0.01 * s;
+  ctx.beginPath();
+  ctx.moveTo(...P(0.5, 0.645));
+  ctx.lineTo(...P(0.5, 0.675));
+  ctx.quadraticCurveTo(...P(0.47, 0.715), ...P(0.44, 0.7));
+  ctx.moveTo(...P(0.5, 0.675));
+  ctx.quadraticCurveTo(...P(0.53, 0.715), ...P(0.56, 0.7));
+  ctx.stroke();
+  ctx.lineWidth = 0.006 * s;
+  ctx.strokeStyle = '#fff8ee';
+  for (const side of [-1, 1])
+    for (const dy of [-0.02, 0.01, 0.04]) {
+      ctx.beginPath();
+      ctx.moveTo(...P(0.5 + side * 0.08, 0.66 + dy * 0.5));
+      ctx.lineTo(...P(0.5 + side * 0.3, 0.64 + dy * 1.6));
+      ctx.stroke();
+    }
+}
+
+function drawFox(ctx, s) {
+  const P = (x, y) => [x * s, y * s];
+  const g = ctx.createLinearGradient(0, 0, 0, s);
+  g.addColorStop(0, '#f6e7cf');
+  g.addColorStop(1, '#d9b98f');
+  ctx.fillStyle = g;
+  ctx.fillRect(0, 0, s, s);
+  const poly = (pts, fill) => {
+    ctx.beginPath();
+    ctx.moveTo(...P(...pts[0]));
+    for (const p of pts.slice(1)) ctx.lineTo(...P(...p));
+    ctx.closePath();
+    ctx.fillStyle = fill;
+    ctx.fill();
+  };
+  poly([[0.2, 0.4], [0.25, 0.05], [0.45, 0.28]], '#d9541e');
+  poly([[0.8, 0.4], [0.75, 0.05], [0.55, 0.28]], '#d9541e');
+  poly([[0.25, 0.33], [0.26, 0.13], [0.38, 0.28]], '#4a2412');
+  poly([[0.75, 0.33], [0.74, 0.13], [0.62, 0.28]], '#4a2412');
+  // Head: wide cheeks tapering to the snout.
+  ctx.beginPath();
+  ctx.moveTo(...P(0.5, 0.23));
+  ctx.bezierCurveTo(...P(0.7, 0.23), ...P(0.84, 0.33), ...P(0.83, 0.46));
+  ctx.bezierCurveTo(...P(0.8, 0.6), ...P(0.6, 0.75), ...P(0.5, 0.87));
+  ctx.bezierCurveTo(...P(0.4, 0.75), ...P(0.2, 0.6), ...P(0.17, 0.46));
+  ctx.bezierCurveTo(...P(0.16, 0.33), ...P(0.3, 0.23), ...P(0.5, 0.23));
+  ctx.fillStyle = '#e0662a';
+  ctx.fill();
+  // White cheeks and snout.
+  ctx.beginPath();
+  ctx.moveTo(...P(0.19, 0.5));
+  ctx.quadraticCurveTo(...P(0.36, 0.56), ...P(0.5, 0.58));
+  ctx.quadraticCurveTo(...P(0.64, 0.56), ...P(0.81, 0.5));
+  ctx.bezierCurveTo(...P(0.76, 0.62), ...P(0.6, 0.76), ...P(0.5, 0.87));
+  ctx.bezierCurveTo(...P(0.4, 0.76), ...P(0.24, 0.62), ...P(0.19, 0.5));
+  ctx.fillStyle = '#fbf3e8';
+  ctx.fill();
+  for (const [cx, tilt] of [[0.4, -0.2], [0.6, 0.2]]) {
+    ctx.beginPath();
+    ctx.ellipse(cx * s, 0.45 * s, 0.055 * s, 0.028 * s, tilt, 0, 2 * Math.PI);
+    ctx.fillStyle = '#f2b53a';
+    ctx.fill();
+    ctx.lineWidth = 0.008 * s;
+    ctx.strokeStyle = '#2a160c';
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.arc(cx * s, 0.45 * s, 0.017 * s, 0, 2 * Math.PI);
+    ctx.fillStyle = '#1b1410';
+    ctx.fill();
+  }
+  ctx.beginPath();
+  ctx.ellipse(0.5 * s, 0.72 * s, 0.035 * s, 0.022 * s, 0, 0, 2 * Math.PI);
+  ctx.fillStyle = '#1b1410';
+  ctx.fill();
+  ctx.strokeStyle = '#2a160c';
+  ctx.lineWidth = 0.009 * s;
+  ctx.beginPath();
+  ctx.moveTo(...P(0.5, 0.74));
+  ctx.lineTo(...P(0.5, 0.765));
+  ctx.quadraticCurveTo(...P(0.475, 0.795), ...P(0.45, 0.785));
+  ctx.moveTo(...P(0.5, 0.765));
+  ctx.quadraticCurveTo(...P(0.525, 0.795), ...P(0.55, 0.785));
+  ctx.stroke();
+}
+
+function drawnImage(draw, s) {
+  const c = document.createElement('canvas');
+  c.width = c.height = s;
+  const ctx = c.getContext('2d');
+  draw(ctx, s);
+  return ctx.getImageData(0, 0, s, s);
+}
+
+// A user image, scaled to cover the square working size (centre crop).
+function coverImage(source, s) {
+  const c = document.createElement('canvas');
+  c.width = c.height = s;
+  const ctx = c.getContext('2d');
+  const w = source.width, h = source.height, k = Math.max(s / w, s / h);
+  ctx.fillStyle = '#fdfdfb';
+  ctx.fillRect(0, 0, s, s);
+  ctx.drawImage(source, (s - w * k) / 2, (s - h * k) / 2, w * k, h * k);
+  return ctx.getImageData(0, 0, s, s);
+}
+
+function makeImages() {
+  const s = state.size;
+  images.A = images.custom.A ? coverImage(images.custom.A, s) : drawnImage(drawCat, s);
+  images.B = images.custom.B ? coverImage(images.custom.B, s) : drawnImage(drawFox, s);
+  disposeMorph();
+}
+
+// ---- grids ---------------------------------------------------------------------------------
+
+function regular(c, r) {
+  const pts = [];
+  for (let i = 0; i < r; i++) for (let j = 0; j < c; j++) pts.push([j / (c - 1), i / (r - 1)]);
+  return pts;
+}
+
+// Where a point of A goes in B under the feature lines (Beier-Neely with A's lines as the
+// destination): the default grid B follows the default features.
+function followLines(pt) {
+  const full = pairs.filter((p) => p.a && p.b);
+  if (!full.length) return pt;
+  let sx = 0, sy = 0, ws = 0;
+  for (const { a: [p1, p2], b: [q1, q2] } of full) {
+    const vx = p2[0] - p1[0], vy = p2[1] - p1[1], L = Math.hypot(vx, vy);
+    if (L < 1e-9) continue;
+    const wx = pt[0] - p1[0], wy = pt[1] - p1[1];
+    const u = (wx * vx + wy * vy) / (L * L), perp = (wx * vy - wy * vx) / L;
+    const tx = q2[0] - q1[0], ty = q2[1] - q1[1], LT = Math.hypot(tx, ty) || 1;
+    const qx = q1[0] + u * tx + (perp / LT) * ty, qy = q1[1] + u * ty - (perp / LT) * tx;
+    const d = u < 0 ? Math.hypot(wx, wy) : u > 1 ? Math.hypot(pt[0] - p2[0], pt[1] - p2[1]) : Math.abs(perp);
+    const w = (Math.sqrt(L) / (0.004 + d)) ** 2;
+    sx += w * qx; sy += w * qy; ws += w;
+  }
+  return ws > 0 ? [sx / ws, sy / ws] : pt;
+}
+
+function monotone(pts, c, r) {
+  for (let i = 0; i < r; i++)
+    for (let j = 1; j < c; j++) if (!(pts[i * c + j][0] > pts[i * c + j - 1][0])) return false;
+  for (let j = 0; j < c; j++)
+    for (let i = 1; i < r; i++) if (!(pts[i * c + j][1] > pts[(i - 1) * c + j][1])) return false;
+  return true;
+}
+
+function defaultGrids() {
+  const c = state.gc, r = state.gr, A = regular(c, r);
+  const B = A.map((p, k) => {
+    const i = Math.floor(k / c), j = k % c;
+    if (i === 0 || j === 0 || i === r - 1 || j === c - 1) return [...p];
+    const q = followLines(p);
+    return [clamp01(q[0]), clamp01(q[1])];
+  });
+  return { A, B: monotone(B, c, r) ? B : regular(c, r) };
+}
+
+function gridsFromState() {
+  const n = state.gc * state.gr;
+  if (state.ga.length === n && state.gb.length === n) return { A: state.ga.map((p) => [...p]), B: state.gb.map((p) => [...p]) };
+  return defaultGrids();
+}
+
+function syncGridsToState() {
+  const d = defaultGrids();
+  const same = (u, v) => u.every((p, i) => Math.abs(p[0] - v[i][0]) < 5e-4 && Math.abs(p[1] - v[i][1]) < 5e-4);
+  if (same(grids.A, d.A) && same(grids.B, d.B)) {
+    state.ga = [];
+    state.gb = [];
+  } else {
+    state.ga = grids.A.map((p) => p.map(R3));
+    state.gb = grids.B.map((p) => p.map(R3));
+  }
+}
+
+// ---- the morph -----------------------------------------------------------------------------
+
+function disposeMorph() {
+  morph?.obj.dispose();
+  morph = null;
+}
+
+const px = (pt) => [pt[0] * (state.size - 1), pt[1] * (state.size - 1)];
+
+function featureLines() {
+  return pairs.filter((p) => p.a && p.b).map((p) => [[px(p.a[0]), px(p.a[1])], [px(p.b[0]), px(p.b[1])]]);
+}
+const featureOptions = () => ({ a: state.a, b: state.b, p: state.p, mode: state.mode, interpolation: state.interp });
+const gridOf = (pts) => ({ cols: state.gc, rows: state.gr, points: pts.map(px) });
+
+const views = {};
+const buffers = {};
+function putFrame(id, data) {
+  const v = views[id];
+  if (v.canvas.width !== state.size) {
+    v.canvas.width = v.canvas.height = state.size;
+  }
+  const n = 4 * state.size * state.size;
+  if (!buffers[id] || buffers[id].length !== n) buffers[id] = new Uint8ClampedArray(n);
+  if (data !== buffers[id]) buffers[id].set(data);
+  v.ctx.putImageData(new ImageData(buffers[id], state.size, state.size), 0, 0);
+}
+
+function render() {
+  if (!images.A) return;
+  const t = state.t, n = 4 * state.size * state.size;
+  const out = (id) => {
+    if (!buffers[id] || buffers[id].length !== n) buffers[id] = new Uint8ClampedArray(n);
+    return buffers[id];
+  };
+  const t0 = performance.now();
+  lastError = '';
+  try {
+    if (state.m === 'lines') {
+      const lines = featureLines();
+      if (!lines.length) {
+        disposeMorph();
+        putFrame('warpA', images.A.data);
+        putFrame('warpB', images.B.data);
+        putFrame('result', ib.crossDissolve(images.A, images.B, t).data);
+        status.info('No complete line pair yet: drag a line in A, then its match in B (the result is a plain cross-dissolve).');
+        lastMs = performance.now() - t0;
+        return;
+      }
+      if (morph?.kind !== 'lines') {
+        disposeMorph();
+        morph = { kind: 'lines', obj: ib.featureMorph(images.A, images.B, lines, featureOptions()) };
+      } else {
+        morph.obj.setLines(lines);
+        morph.obj.setOptions(featureOptions());
+      }
+    } else {
+      const ga = gridOf(grids.A), gb = gridOf(grids.B);
+      if (morph?.kind !== 'mesh') {
+        disposeMorph();
+        morph = { kind: 'mesh', obj: ib.meshMorph(images.A, images.B, ga, gb) };
+      } else {
+        morph.obj.setGrids(ga, gb);
+      }
+    }
+    const all = morph.obj.frameAndWarps(t, { frame: out('result'), warpA: out('warpA'), warpB: out('warpB') });
+    putFrame('warpA', all.warpA.data);
+    putFrame('warpB', all.warpB.data);
+    putFrame('result', all.frame.data);
+    const pending = state.m === 'lines' ? pairs.filter((p) => !(p.a && p.b)).length : 0;
+    if (pending) status.info(pending === 1 && pairs.some((p) => p.a && !p.b) ? 'Now drag the matching line in B.' : 'Now drag the matching line in A.');
+    else status.clear();
+  } catch (err) {
+    lastError = describeError(err);
+    status.error(err);
+    if (morph && morph.kind === 'lines' && /lines/.test(lastError)) disposeMorph();
+  }
+  lastMs = performance.now() - t0;
+  document.getElementById('subR').textContent = `t = ${t.toFixed(2)} · ${lastMs.toFixed(1)} ms`;
+}
+
+// ---- editors -------------------------------------------------------------------------------
+
+function setupEditor(id, which) {
+  const canvas = document.getElementById(id);
+  const ctx = canvas.getContext('2d');
+  const v = { canvas, ctx, which };
+  views[id] = v;
+  const toNorm = (ev) => {
+    const r = canvas.getBoundingClientRect();
+    return [clamp01((ev.clientX - r.left) / r.width), clamp01((ev.clientY - r.top) / r.height)];
+  };
+  const scale = () => canvas.getBoundingClientRect().width || 1;
+  let drag = null;
+  canvas.addEventListener('pointerdown', (ev) => {
+    if (ev.button !== 0) return;
+    canvas.focus();
+    const p = toNorm(ev), tol = (ev.pointerType === 'touch' ? 22 : 12) / scale();
+    canvas.setPointerCapture(ev.pointerId);
+    if (state.m === 'mesh') {
+      const pts = grids[which];
+      let best = -1, bd = tol;
+      pts.forEach((q, i) => {
+        const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
+        if (d < bd) { bd = d; best = i; }
+      });
+      if (best >= 0) drag = { kind: 'grid', i: best };
+      return;
+    }
+    // Lines: an endpoint, a segment's body, or a new segment.
+    let hit = null;
+    pairs.forEach((pr, i) => {
+      const s = pr[which === 'A' ? 'a' : 'b'];
+      if (!s) return;
+      for (let e = 0; e < 2; e++) {
+        const d = Math.hypot(s[e][0] - p[0], s[e][1] - p[1]);
+        if (d < tol && (!hit || d < hit.d)) hit = { kind: 'end', i, e, d };
+      }
+    });
+    if (!hit)
+      pairs.forEach((pr, i) => {
+        const s = pr[which === 'A' ? 'a' : 'b'];
+        if (!s || hit) return;
+        if (distToSeg(p, s[0], s[1]) < tol * 0.7) hit = { kind: 'body', i, from: p, orig: s.map((q) => [...q]) };
+      });
+    if (hit) {
+      sel = hit.i;
+      drag = hit;
+    } else {
+      const key = which === 'A' ? 'a' : 'b', other = which === 'A' ? 'b' : 'a';
+      let i = pairs.findIndex((pr) => !pr[key] && pr[other]);
+      if (i < 0) {
+        pairs.push({ a: null, b: null });
+        i = pairs.length - 1;
+      }
+      pairs[i][key] = [[...p], [...p]];
+      sel = i;
+      drag = { kind: 'new', i, key, start: p };
+    }
+    drawEditors();
+  });
+  canvas.addEventListener('pointermove', (ev) => {
+    if (!drag) return;
+    const p = toNorm(ev);
+    if (drag.kind === 'grid') {
+      const pts = grids[which], c = state.gc, r = state.gr;
+      const i = Math.floor(drag.i / c), j = drag.i % c;
+      const q = pts[drag.i];
+      if (j > 0 && j < c - 1) q[0] = p[0];  // border points slide along their border
+      if (i > 0 && i < r - 1) q[1] = p[1];
+    } else {
+      const key = which === 'A' ? 'a' : 'b';
+      const s = pairs[drag.i][drag.key ?? key];
+      if (drag.kind === 'new') s[1] = p;
+      else if (drag.kind === 'end') s[drag.e] = p;
+      else {
+        const dx = p[0] - drag.from[0], dy = p[1] - drag.from[1];
+        for (let e = 0; e < 2; e++) s[e] = [clamp01(drag.orig[e][0] + dx), clamp01(drag.orig[e][1] + dy)];
+      }
+    }
+    changed();
+  });
+  const end = () => {
+    if (!drag) return;
+    if (drag.kind === 'new') {
+      const s = pairs[drag.i][drag.key];
+      if (Math.hypot(s[1][0] - s[0][0], s[1][1] - s[0][1]) * scale() < 4) {  // a click, not a line
+        pairs[drag.i][drag.key] = null;
+        if (!pairs[drag.i].a && !pairs[drag.i].b) pairs.splice(drag.i, 1);
+        sel = -1;
+      }
+    }
+    drag = null;
+    changed();
+  };
+  canvas.addEventListener('pointerup', end);
+  canvas.addEventListener('pointercancel', end);
+  canvas.addEventListener('keydown', (ev) => {
+    if ((ev.key === 'Delete' || ev.key === 'Backspace') && sel >= 0 && state.m === 'lines') {
+      deleteSelected();
+      ev.preventDefault();
+    } else if (ev.key === ' ') {
+      setPlaying(!playing);
+      ev.preventDefault();
+    }
+  });
+  // Drag and drop of an image file.
+  canvas.addEventListener('dragover', (ev) => { ev.preventDefault(); canvas.classList.add('drop'); });
+  canvas.addEventListener('dragleave', () => canvas.classList.remove('drop'));
+  canvas.addEventListener('drop', (ev) => {
+    ev.preventDefault();
+    canvas.classList.remove('drop');
+    const file = ev.dataTransfer?.files?.[0];
+    if (file) loadFile(which, file);
+  });
+}
+
+function distToSeg(p, a, b) {
+  const vx = b[0] - a[0], vy = b[1] - a[1], l2 = vx * vx + vy * vy;
+  const u = l2 > 0 ? Math.min(1, Math.max(0, ((p[0] - a[0]) * vx + (p[1] - a[1]) * vy) / l2)) : 0;
+  return Math.hypot(p[0] - a[0] - u * vx, p[1] - a[1] - u * vy);
+}
+
+const imageCanvases = {};
+function drawEditors() {
+  for (const id of ['editA', 'editB']) {
+    const v = views[id], which = v.which, img = images[which];
+    const dpr = window.devicePixelRatio || 1, cssW = v.canvas.clientWidth || 300;
+    const W = Math.round(cssW * dpr);
+    if (v.canvas.width !== W) v.canvas.width = v.canvas.height = W;
+    const ctx = v.ctx;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.fillStyle = '#fdfdfb';
+    ctx.fillRect(0, 0, W, W);
+    if (img) {
+      let ic = imageCanvases[which];
+      if (!ic || ic.width !== img.width || ic.img !== img) {
+        ic = imageCanvases[which] = document.createElement('canvas');
+        ic.width = img.width;
+        ic.height = img.height;
+        ic.getContext('2d').putImageData(img, 0, 0);
+        ic.img = img;
+      }
+      ctx.drawImage(ic, 0, 0, W, W);
+    }
+    const S = (q) => [q[0] * W, q[1] * W];
+    if (state.m === 'lines') {
+      pairs.forEach((pr, i) => {
+        const s = pr[which === 'A' ? 'a' : 'b'], ghost = pr[which === 'A' ? 'b' : 'a'];
+        const col = COLORS[i % COLORS.length];
+        if (!s && ghost) {  // the other image's line as a hint where to draw
+          ctx.setLineDash([5 * dpr, 5 * dpr]);
+          ctx.strokeStyle = col;
+          ctx.lineWidth = 1.5 * dpr;
+          ctx.beginPath();
+          ctx.moveTo(...S(ghost[0]));
+          ctx.lineTo(...S(ghost[1]));
+          ctx.stroke();
+          ctx.setLineDash([]);
+          return;
+        }
+        if (!s) return;
+        ctx.strokeStyle = 'rgba(255,255,255,0.85)';
+        ctx.lineWidth = (i === sel ? 6 : 4.5) * dpr;
+        ctx.lineCap = 'round';
+        ctx.beginPath();
+        ctx.moveTo(...S(s[0]));
+        ctx.lineTo(...S(s[1]));
+        ctx.stroke();
+        ctx.strokeStyle = col;
+        ctx.lineWidth = (i === sel ? 3.5 : 2.2) * dpr;
+        ctx.stroke();
+        // Direction: a filled start, an arrowhead at the end.
+        const [x1, y1] = S(s[0]), [x2, y2] = S(s[1]);
+        ctx.fillStyle = col;
+        ctx.beginPath();
+        ctx.arc(x1, y1, 3.5 * dpr, 0, 2 * Math.PI);
+        ctx.fill();
+        const ang = Math.atan2(y2 - y1, x2 - x1), h = 8 * dpr;
+        ctx.beginPath();
+        ctx.moveTo(x2, y2);
+        ctx.lineTo(x2 - h * Math.cos(ang - 0.45), y2 - h * Math.sin(ang - 0.45));
+        ctx.lineTo(x2 - h * Math.cos(ang + 0.45), y2 - h * Math.sin(ang + 0.45));
+        ctx.closePath();
+        ctx.fill();
+        ctx.font = `${11 * dpr}px system-ui, sans-serif`;
+        ctx.fillText(String(i + 1), x1 + 5 * dpr, y1 - 5 * dpr);
+      });
+    } else if (grids) {
+      const pts = grids[which], c = state.gc, r = state.gr;
+      ctx.strokeStyle = 'rgba(43,111,117,0.9)';
+      ctx.lineWidth = 1.3 * dpr;
+      ctx.beginPath();
+      for (let i = 0; i < r; i++) for (let j = 0; j < c; j++) {
+        const q = S(pts[i * c + j]);
+        if (j > 0) { ctx.moveTo(...S(pts[i * c + j - 1])); ctx.lineTo(...q); }
+        if (i > 0) { ctx.moveTo(...S(pts[(i - 1) * c + j])); ctx.lineTo(...q); }
+      }
+      ctx.stroke();
+      for (const q of pts) {
+        const [x, y] = S(q);
+        ctx.beginPath();
+        ctx.arc(x, y, 4 * dpr, 0, 2 * Math.PI);
+        ctx.fillStyle = '#fff';
+        ctx.fill();
+        ctx.strokeStyle = '#2b6f75';
+        ctx.stroke();
+      }
+    }
+  }
+  const full = pairs.filter((p) => p.a && p.b).length;
+  document.getElementById('subA').textContent = state.m === 'lines' ? `${pairs.filter((p) => p.a).length} lines` : `${state.gc} x ${state.gr} grid`;
+  document.getElementById('subB').textContent = state.m === 'lines' ? `${full} matched` : '';
+}
+
+// ---- controls, transport, export ----------------------------------------------------------
+
+const controls = [];
+function buildControls() {
+  const add = (parent, c) => { document.getElementById(parent).append(c.el); controls.push(c); return c; };
+  add('method-controls', select(state, 'm', {
+    label: 'Method', options: [{ value: 'lines', label: 'Feature lines (Beier-Neely)' }, { value: 'mesh', label: 'Mesh warp (two-pass)' }],
+    onChange: () => { disposeMorph(); changed(); },
+  }));
+  add('line-controls', slider(state, 'a', { label: 'a (EQ 73)', min: 0.05, max: 20, step: 0.05, format: (v) => v.toFixed(2), onChange: () => changed() }));
+  add('line-controls', slider(state, 'b', { label: 'b', min: 0, max: 4, step: 0.05, format: (v) => v.toFixed(2), onChange: () => changed() }));
+  add('line-controls', slider(state, 'p', { label: 'p', min: 0, max: 1, step: 0.05, format: (v) => v.toFixed(2), onChange: () => changed() }));
+  add('line-controls', select(state, 'mode', {
+    label: 'Distance from a line', options: [{ value: 'absolute', label: 'absolute (Beier-Neely)' }, { value: 'relative', label: 'relative to its length (Fig. 110)' }],
+    onChange: () => changed(),
+  }));
+  add('line-controls', select(state, 'interp', {
+    label: 'In-between lines', options: [{ value: 'endpoints', label: 'endpoints' }, { value: 'centerAngleLength', label: 'centre, angle and length' }],
+    onChange: () => changed(),
+  }));
+  const regrid = () => { grids = defaultGrids(); disposeMorph(); changed(); };
+  add('mesh-controls', slider(state, 'gc', { label: 'Columns', min: 2, max: 12, step: 1, onChange: regrid }));
+  add('mesh-controls', slider(state, 'gr', { label: 'Rows', min: 2, max: 12, step: 1, onChange: regrid }));
+  add('image-controls', select(state, 'size', {
+    label: 'Working size', options: SIZES.map((s) => ({ value: String(s), label: `${s} x ${s}` })),
+    onChange: () => { state.size = Number(state.size); makeImages(); changed(); },
+  }));
+  add('image-controls', slider(state, 'dur', { label: 'Play / export length (s)', min: 0.5, max: 20, step: 0.5, format: (v) => `${v} s`, onChange: () => changed({ render: false }) }));
+  document.getElementById('reset-grid').addEventListener('click', () => {
+    grids = { A: regular(state.gc, state.gr), B: regular(state.gc, state.gr) };
+    changed();
+  });
+  document.getElementById('delete-line').addEventListener('click', deleteSelected);
+  document.getElementById('clear-lines').addEventListener('click', () => { pairs = []; sel = -1; changed(); });
+  document.getElementById('default-images').addEventListener('click', () => {
+    images.custom.A = images.custom.B = null;
+    makeImages();
+    changed();
+  });
+  for (const w of ['A', 'B'])
+    document.getElementById(`file${w}`).addEventListener('change', (ev) => {
+      const f = ev.target.files?.[0];
+      if (f) loadFile(w, f);
+    });
+  document.getElementById('reset').addEventListener('click', () => {
+    state = defaults(SCHEMA);
+    pairs = linesFromState(state.L);
+    grids = gridsFromState();
+    images.custom.A = images.custom.B = null;
+    sel = -1;
+    for (const c of controls) c.refresh();
+    makeImages();
+    changed();
+  });
+  document.getElementById('export-png').addEventListener('click', exportPng);
+  document.getElementById('export-webm').addEventListener('click', exportWebm);
+  document.getElementById('export-note').textContent = typeof MediaRecorder === 'function'
+    ? 'WebM records the result canvas with MediaRecorder while t runs from 0 to 1.'
+    : 'This browser has no MediaRecorder: WebM export is not available (PNG works).';
+}
+
+function deleteSelected() {
+  if (sel < 0 || sel >= pairs.length) return;
+  pairs.splice(sel, 1);
+  sel = -1;
+  changed();
+}
+
+async function loadFile(which, file) {
+  try {
+    const bmp = await createImageBitmap(file);
+    images.custom[which] = bmp;
+    makeImages();
+    changed();
+    status.info(`Loaded ${file.name} as image ${which} (scaled to cover ${state.size} x ${state.size}).`);
+  } catch (err) {
+    status.error(`Could not read ${file.name} as an image: ${describeError(err)}`);
+  }
+}
+
+function download(blob, name) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 5000);
+}
+
+function exportPng() {
+  views.result.canvas.toBlob((b) => b && download(b, `morph-t${state.t.toFixed(2)}.png`), 'image/png');
+}
+
+let recording = false;
+async function exportWebm() {
+  if (typeof MediaRecorder !== 'function' || recording) return;
+  const canvas = views.result.canvas;
+  const type = ['video/webm;codecs=vp9', 'video/webm;codecs=vp8', 'video/webm'].find((t) => MediaRecorder.isTypeSupported(t));
+  if (!type) {
+    status.warn('This browser cannot record WebM.');
+    return;
+  }
+  recording = true;
+  setPlaying(false);
+  const stream = canvas.captureStream(30);
+  const rec = new MediaRecorder(stream, { mimeType: type });
+  const chunks = [];
+  rec.ondataavailable = (e) => e.data.size && chunks.push(e.data);
+  const done = new Promise((r) => { rec.onstop = r; });
+  rec.start();
+  const t0 = performance.now(), dur = state.dur * 1000;
+  await new Promise((resolve) => {
+    const step = () => {
+      const u = Math.min(1, (performance.now() - t0) / dur);
+      state.t = u;
+      syncTime();
+      render();
+      if (u < 1) requestAnimationFrame(step);
+      else resolve();
+    };
+    requestAnimationFrame(step);
+  });
+  rec.stop();
+  await done;
+  recording = false;
+  download(new Blob(chunks, { type: 'video/webm' }), 'morph.webm');
+  window.__morph.lastExport = { type, bytes: chunks.reduce((s, c) => s + c.size, 0) };
+}
+
+const timeInput = () => document.getElementById('time');
+function syncTime() {
+  timeInput().value = state.t;
+  document.getElementById('time-out').textContent = `t = ${state.t.toFixed(3)}`;
+}
+
+let playStart = 0;
+function setPlaying(on) {
+  playing = on;
+  const b = document.getElementById('play');
+  b.textContent = on ? 'Pause' : 'Play';
+  b.setAttribute('aria-label', on ? 'Pause' : 'Play');
+  if (on) {
+    // Continue the ping-pong from the current t.
+    playStart = performance.now() - state.t * state.dur * 1000;
+    requestAnimationFrame(tick);
+  } else {
+    changed({ render: false });
+  }
+}
+function tick(now) {
+  if (!playing) return;
+  const period = state.dur * 1000, ph = ((now - playStart) / period) % 2;
+  state.t = ph <= 1 ? ph : 2 - ph;
+  syncTime();
+  render();
+  requestAnimationFrame(tick);
+}
+
+function changed({ render: doRender = true } = {}) {
+  syncLinesToState();
+  if (grids) syncGridsToState();
+  document.getElementById('sec-lines').hidden = state.m !== 'lines';
+  document.getElementById('sec-mesh').hidden = state.m !== 'mesh';
+  document.getElementById('about').textContent = ABOUT[state.m];
+  document.getElementById('hint').innerHTML = state.m === 'lines'
+    ? 'Drag in <b>A</b> to draw a feature line, then drag its match in <b>B</b> (the dashed hint shows the one waiting). Drag an endpoint or a line to move it; <kbd>Delete</kbd> removes the selected pair; <kbd>Space</kbd> plays. Drop image files on A or B.'
+    : 'Drag a grid point in <b>A</b> or <b>B</b> (border points slide along the border). Rows must stay left-to-right and columns top-to-bottom. <kbd>Space</kbd> plays. Drop image files on A or B.';
+  syncTime();
+  drawEditors();
+  if (doRender) render();
+  if (!playing) url.write(state);
+  document.getElementById('live').textContent = `live C++ objects: ${ib ? ib.liveInstances() : 0}`;
+}
+
+// ---- start ---------------------------------------------------------------------------------
+
+async function main() {
+  setupEditor('editA', 'A');
+  setupEditor('editB', 'B');
+  for (const id of ['warpA', 'warpB', 'result']) {
+    const canvas = document.getElementById(id);
+    views[id] = { canvas, ctx: canvas.getContext('2d') };
+  }
+  try {
+    ib = await load();
+  } catch (err) {
+    status.error(`Could not load the inbetween library: ${describeError(err)}`);
+    document.body.dataset.ready = 'error';
+    return;
+  }
+  if (typeof ib.featureMorph !== 'function') {
+    status.error('This build of the inbetween package has no morph API yet (rebuild dist/ with npm run build).');
+    document.body.dataset.ready = 'error';
+    return;
+  }
+  buildControls();
+  makeImages();
+  grids = gridsFromState();
+  timeInput().addEventListener('input', () => {
+    state.t = Number(timeInput().value);
+    if (playing) setPlaying(false);
+    changed();
+  });
+  document.getElementById('play').addEventListener('click', () => setPlaying(!playing));
+  window.addEventListener('resize', () => drawEditors());
+  changed({ render: true });
+  document.body.dataset.ready = 'true';
+  window.__morphReady = true;
+}
+
+window.__morph = {
+  get state() { return JSON.parse(JSON.stringify(state)); },
+  get model() {
+    return { method: state.m, pairs: pairs.length, complete: pairs.filter((p) => p.a && p.b).length, pending: pairs.filter((p) => !(p.a && p.b)).length,
+      ms: lastMs, error: lastError, size: state.size, grid: grids && { A: grids.A.map((p) => [...p]), B: grids.B.map((p) => [...p]) } };
+  },
+  get playing() { return playing; },
+  play: () => setPlaying(true),
+  pause: () => setPlaying(false),
+  setTime(t) { state.t = t; changed(); },
+  // Page position of a normalized point in editor 'A' or 'B'.
+  toScreen(which, [x, y]) {
+    const r = document.getElementById(`edit${which}`).getBoundingClientRect();
+    return [r.left + x * r.width, r.top + y * r.height];
+  },
+  pixel(id, x, y) { return Array.from(views[id].ctx.getImageData(x, y, 1, 1).data); },
+  exportWebm,
+  lastExport: null,
+  liveInstances: () => ib.liveInstances(),
+  flushUrl: () => url.flush(state),
+};
+
+main();
