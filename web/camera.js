@@ -12,7 +12,9 @@ import { load } from 'inbetween';
 import { setupView3d, renderViewport, orbitControl, makeLines, setLine, tube, disposeObject } from './kit/view3d.js';
 import { slider, select, toggle } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
-import { statusLine, describeError } from './kit/status.js';
+import { statusLine } from './kit/status.js';
+import { frameLoop, playClock, onSpace } from './kit/loop.js';
+import { boot, markReady } from './kit/boot.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -70,9 +72,6 @@ let ib = null;
 let curve = null;
 let model = null;
 let dirty = true;
-let pending = false;
-let playing = false;
-let clockStart = 0;
 let editorView = null;
 let throughView = null;
 let orbit = null;
@@ -547,50 +546,38 @@ function renderStats() {
 
 // ---- time -----------------------------------------------------------------------------------
 
-const durationMs = () => state.dur * 1000;
+const clock = playClock({ durationMs: () => state.dur * 1000, button: document.getElementById('play') });
+const loop = frameLoop(frame);
 
 function setTime(u) {
   state.u = Math.min(1, Math.max(0, u));
-  if (playing) clockStart = performance.now() - state.u * durationMs();
+  if (clock.playing) clock.seek(state.u);
   else url.write({ ...state, u: R3(state.u) });
-  scheduleFrame();
+  loop.request();
 }
 
 function setPlaying(on) {
-  if (on === playing) return;
-  playing = on;
-  const btn = document.getElementById('play');
-  btn.textContent = on ? 'Pause' : 'Play';
-  btn.setAttribute('aria-label', on ? 'Pause' : 'Play');
+  if (on === clock.playing) return;
   if (on) {
     if (state.u >= 1) state.u = 0;
-    clockStart = performance.now() - state.u * durationMs();
+    clock.play(state.u);
   } else {
+    clock.pause();
     state.u = R3(state.u);
     url.write(state);
   }
-  scheduleFrame();
+  loop.request();
 }
 
 function changed({ structural = false, writeUrl = true } = {}) {
   if (structural) dirty = true;
   if (writeUrl) url.write(state);
-  scheduleFrame();
-}
-
-function scheduleFrame() {
-  if (pending) return;
-  pending = true;
-  requestAnimationFrame(frame);
+  loop.request();
 }
 
 function frame(now) {
-  pending = false;
   if (!ib) return;
-  if (playing) {
-    const d = durationMs();
-    state.u = (((now ?? performance.now()) - clockStart) % d) / d;
-  }
+  if (clock.playing) state.u = clock.phase(now);
   if (dirty) {
     dirty = false;
     build();
@@ -602,16 +589,13 @@ function frame(now) {
   editorView.drawNow();
   throughView.drawNow();
   const slider = document.getElementById('time');
-  if (document.activeElement !== slider || playing) slider.value = state.u;
+  if (document.activeElement !== slider || clock.playing) slider.value = state.u;
   if (model) {
     const [u0, u1] = model.domain;
     document.getElementById('time-out').textContent = `u ${(u0 + state.u * (u1 - u0)).toFixed(2)} / ${u1.toFixed(0)}`;
   }
-  if (playing) scheduleFrame();
-  if (!document.body.dataset.ready) {
-    document.body.dataset.ready = 'true';
-    window.__cameraReady = true;
-  }
+  if (clock.playing) loop.request();
+  markReady('__cameraReady');
 }
 
 function reset() {
@@ -630,32 +614,18 @@ async function main() {
   renderLegend();
   buildControls();
   const canvas = document.getElementById('editor');
-  try {
-    editorView = setupView3d(canvas, drawEditor);
-    throughView = setupView3d(document.getElementById('through'), drawThrough);
-  } catch (err) {
-    status.error(`WebGL2 is not available: ${describeError(err)}`);
-    document.body.dataset.ready = 'error';
-    return;
-  }
-  try {
-    ib = await load();
-  } catch (err) {
-    status.error(`Could not load the inbetween library: ${describeError(err)}`);
-    document.body.dataset.ready = 'error';
-    return;
-  }
-  if (typeof ib.frames !== 'function') {
-    status.error('This build of the inbetween package has no frames API yet (rebuild dist/ with npm run build).');
-    document.body.dataset.ready = 'error';
-    return;
-  }
+  const booted = await boot({
+    status, load, needs: ['frames'], api: 'frames',
+    setup: () => [setupView3d(canvas, drawEditor), setupView3d(document.getElementById('through'), drawThrough)],
+  });
+  if (!booted) return;
+  ({ ib, views: [editorView, throughView] } = booted);
   setupEditing(canvas);
   orbit = orbitControl(canvas, {
     camera: editorCamera, target: new THREE.Vector3(0, 1, 0), yaw: 0.5, pitch: 0.62, distance: 20,
-    minDistance: 4, maxDistance: 60, onChange: () => scheduleFrame(),
+    minDistance: 4, maxDistance: 60, onChange: () => loop.request(),
   });
-  document.getElementById('play').addEventListener('click', () => setPlaying(!playing));
+  document.getElementById('play').addEventListener('click', () => setPlaying(!clock.playing));
   const time = document.getElementById('time');
   time.addEventListener('input', () => {
     setPlaying(false);
@@ -664,18 +634,14 @@ async function main() {
   document.getElementById('add-point').addEventListener('click', addPoint);
   document.getElementById('remove-point').addEventListener('click', removePoint);
   document.getElementById('reset').addEventListener('click', reset);
-  document.addEventListener('keydown', (ev) => {
-    if (ev.key !== ' ' || ev.target.closest?.('input, select, button, textarea')) return;
-    ev.preventDefault();
-    setPlaying(!playing);
-  });
+  onSpace(() => setPlaying(!clock.playing));
   window.__camera = {
     get state() { return JSON.parse(JSON.stringify(state)); },
     get model() {
       if (!model) return null;
       return { filled: model.filled, length: model.length, method: state.m, samples: model.us.length };
     },
-    get playing() { return playing; },
+    get playing() { return clock.playing; },
     play: () => setPlaying(true),
     pause: () => setPlaying(false),
     setTime: (u) => setTime(u),
@@ -695,7 +661,7 @@ async function main() {
     disposeCurve();
   });
   dirty = true;
-  scheduleFrame();
+  loop.request();
 }
 
 main();

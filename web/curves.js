@@ -18,7 +18,9 @@ import { insertionIndex } from './kit/polygon.js';
 import { slider, select, toggle } from './kit/controls.js';
 import { plot } from './kit/plot.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
-import { statusLine, describeError } from './kit/status.js';
+import { statusLine } from './kit/status.js';
+import { frameLoop } from './kit/loop.js';
+import { boot, markReady } from './kit/boot.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -580,18 +582,12 @@ let dirty = true;
 function changed({ structural = true, writeUrl = true } = {}) {
   if (structural) dirty = true;
   if (writeUrl) url.write(urlState());
-  scheduleRender();
+  loop.request();
 }
 
-let renderPending = false;
-function scheduleRender() {
-  if (renderPending) return;
-  renderPending = true;
-  requestAnimationFrame(renderNow);
-}
+const loop = frameLoop(renderNow);
 
 function renderNow() {
-  renderPending = false;
   if (!ib) return;
   if (dirty) {
     dirty = false;
@@ -600,10 +596,7 @@ function renderNow() {
     plotCanvas?.drawNow();
   }
   stage.drawNow();
-  if (!document.body.dataset.ready) {
-    document.body.dataset.ready = 'true';
-    window.__curvesReady = true;
-  }
+  markReady('__curvesReady');
 }
 
 function updateControlVisibility() {
@@ -760,21 +753,17 @@ async function main() {
   stage = setupCanvas(canvas, drawStage);
   plotCanvas = setupCanvas(document.getElementById('plot'), drawPlot);
   if (state.f === 'hermite') ensureTangents();
-  try {
-    ib = await load();
-  } catch (err) {
-    status.error(`Could not load the inbetween library: ${describeError(err)}`);
-    document.body.dataset.ready = 'error';
-    return;
-  }
+  const booted = await boot({ status, load });
+  if (!booted) return;
+  ib = booted.ib;
   handles = dragHandles(canvas, {
     handles: handleList,
     onAdd: addPoint,
     onMove: movePoint,
     onNudge: nudge,
     onDelete: removePoint,
-    onSelect: () => scheduleRender(),
-    onHover: () => scheduleRender(),
+    onSelect: () => loop.request(),
+    onHover: () => loop.request(),
     onDragEnd: () => url.flush(urlState()),
   });
   window.__curves = {

@@ -16,6 +16,7 @@ import { insertionIndex } from './kit/polygon.js';
 import { slider, select, toggle, button } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
+import { boot, markReady } from './kit/boot.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -577,10 +578,7 @@ function changed({ rebuild: full = true, writeUrl = true } = {}) {
   stage?.redraw();
   if (writeUrl) url.write(state);
   if (!document.body.dataset.ready && ib) {
-    requestAnimationFrame(() => requestAnimationFrame(() => {
-      document.body.dataset.ready = 'true';
-      window.__deform2dReady = true;
-    }));
+    requestAnimationFrame(() => requestAnimationFrame(() => markReady('__deform2dReady')));
   }
 }
 
@@ -599,13 +597,9 @@ async function main() {
   const canvas = document.getElementById('stage');
   stage = setupCanvas(canvas, drawStage);
   view = fitView(WORLD, stage.width, stage.height, 14);
-  try {
-    ib = await load();
-  } catch (err) {
-    status.error(`Could not load the inbetween library: ${describeError(err)}`);
-    document.body.dataset.ready = 'error';
-    return;
-  }
+  const booted = await boot({ status, load });
+  if (!booted) return;
+  ib = booted.ib;
   installDrawing(canvas);
   handles = dragHandles(canvas, {
     handles: handleList,

@@ -13,7 +13,9 @@ import { load } from 'inbetween';
 import { setupView3d, renderViewport, orbitControl, makeLines, setLine, disposeObject } from './kit/view3d.js';
 import { slider, select, toggle } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
-import { statusLine, describeError } from './kit/status.js';
+import { statusLine } from './kit/status.js';
+import { frameLoop, playClock, onSpace } from './kit/loop.js';
+import { boot, markReady } from './kit/boot.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -84,9 +86,6 @@ let keys = null;          // LatticeKeys for the 'keys' animation
 let model = null;         // { base, barr, triangles, frame, counts, rest }
 let shown = null;         // what is drawn: { positions, control }
 let dirty = { mesh: true, lattice: true };
-let pending = false;
-let playing = false;
-let clockStart = 0;
 let selected = null;      // [i, j, k] or null
 let lastDeformMs = 0;
 
@@ -455,7 +454,7 @@ function setupEditing(canvas) {
     drag = null;
     canvas.style.cursor = 'grab';
     url.write(state);
-    scheduleFrame();
+    loop.request();
   };
   canvas.addEventListener('pointerup', end, { capture: true });
   canvas.addEventListener('pointercancel', end, { capture: true });
@@ -516,29 +515,27 @@ function updateVisibility() {
 
 // ---- time and frames -------------------------------------------------------------------------
 
-const durationMs = () => state.dur * 1000;
+const clock = playClock({ durationMs: () => state.dur * 1000, button: document.getElementById('play') });
+const loop = frameLoop(frame);
 
 function setTime(t) {
   state.t = Math.min(1, Math.max(0, t));
-  if (playing) clockStart = performance.now() - state.t * durationMs();
+  if (clock.playing) clock.seek(state.t);
   else url.write({ ...state, t: R3(state.t) });
   changed({ redraw: true, writeUrl: false });
 }
 
 function setPlaying(on) {
-  if (on === playing) return;
-  playing = on;
-  const btn = document.getElementById('play');
-  btn.textContent = on ? 'Pause' : 'Play';
-  btn.setAttribute('aria-label', on ? 'Pause' : 'Play');
+  if (on === clock.playing) return;
   if (on) {
     if (!state.anim) {
       state.anim = true;
       for (const c of controls) c.refresh();
     }
     selected = null;
-    clockStart = performance.now() - state.t * durationMs();
+    clock.play(state.t);
   } else {
+    clock.pause();
     state.t = R3(state.t);
     url.write(state);
   }
@@ -551,21 +548,13 @@ function changed({ structural = false, mesh = false, redraw = false, writeUrl = 
   if (mesh || structural) dirty.lattice = true;
   if (mesh || structural || redraw) needDeform = true;
   if (writeUrl) url.write(state);
-  scheduleFrame();
-}
-
-function scheduleFrame() {
-  if (pending) return;
-  pending = true;
-  requestAnimationFrame(frame);
+  loop.request();
 }
 
 function frame(now) {
-  pending = false;
   if (!ib) return;
-  if (playing) {
-    const d = durationMs();
-    state.t = (((now ?? performance.now()) - clockStart) % d) / d;
+  if (clock.playing) {
+    state.t = clock.phase(now);
     needDeform = true;
   }
   if (dirty.mesh || dirty.lattice) {
@@ -598,13 +587,10 @@ function frame(now) {
   handles.visible = !!shown;
   view.drawNow();
   const slider = document.getElementById('time');
-  if (document.activeElement !== slider || playing) slider.value = state.t;
+  if (document.activeElement !== slider || clock.playing) slider.value = state.t;
   document.getElementById('time-out').textContent = `t ${state.t.toFixed(2)}`;
-  if (playing) scheduleFrame();
-  if (!document.body.dataset.ready) {
-    document.body.dataset.ready = 'true';
-    window.__deform3dReady = true;
-  }
+  if (clock.playing) loop.request();
+  markReady('__deform3dReady');
 }
 
 function draw(renderer, { width, height }) {
@@ -627,32 +613,18 @@ function reset() {
 
 async function main() {
   const canvas = document.getElementById('view');
-  try {
-    view = setupView3d(canvas, draw);
-  } catch (err) {
-    status.error(`WebGL2 is not available: ${describeError(err)}`);
-    document.body.dataset.ready = 'error';
-    return;
-  }
-  try {
-    ib = await load();
-  } catch (err) {
-    status.error(`Could not load the inbetween library: ${describeError(err)}`);
-    document.body.dataset.ready = 'error';
-    return;
-  }
-  if (typeof ib.lattice !== 'function' || typeof ib.cylinder !== 'function') {
-    status.error('This build of the inbetween package has no FFD or mesh API yet (rebuild dist/ with npm run build).');
-    document.body.dataset.ready = 'error';
-    return;
-  }
+  const booted = await boot({
+    status, load, setup: () => setupView3d(canvas, draw), needs: ['lattice', 'cylinder'], api: 'FFD or mesh',
+  });
+  if (!booted) return;
+  ({ ib, views: view } = booted);
   buildControls();
   setupEditing(canvas);
   orbit = orbitControl(canvas, {
     camera, target: new THREE.Vector3(0, 0, 0), yaw: 0.65, pitch: 0.35, distance: 7.5,
-    minDistance: 2, maxDistance: 30, onChange: () => scheduleFrame(),
+    minDistance: 2, maxDistance: 30, onChange: () => loop.request(),
   });
-  document.getElementById('play').addEventListener('click', () => setPlaying(!playing));
+  document.getElementById('play').addEventListener('click', () => setPlaying(!clock.playing));
   const time = document.getElementById('time');
   time.addEventListener('input', () => {
     setPlaying(false);
@@ -664,11 +636,7 @@ async function main() {
   });
   document.getElementById('reset-lattice').addEventListener('click', resetLattice);
   document.getElementById('reset').addEventListener('click', reset);
-  document.addEventListener('keydown', (ev) => {
-    if (ev.key !== ' ' || ev.target.closest?.('input, select, button, textarea')) return;
-    ev.preventDefault();
-    setPlaying(!playing);
-  });
+  onSpace(() => setPlaying(!clock.playing));
   window.__deform3d = {
     get state() { return JSON.parse(JSON.stringify(state)); },
     get model() {
@@ -686,7 +654,7 @@ async function main() {
         bounds: bounds(shown.positions),
       };
     },
-    get playing() { return playing; },
+    get playing() { return clock.playing; },
     play: () => setPlaying(true),
     pause: () => setPlaying(false),
     setTime: (t) => setTime(t),

@@ -15,7 +15,9 @@ import { setupView3d, renderViewport, orbitControl, arcball, arcballRotation, ma
 import { slider, select, toggle } from './kit/controls.js';
 import { plot } from './kit/plot.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
-import { statusLine, describeError } from './kit/status.js';
+import { statusLine } from './kit/status.js';
+import { frameLoop, playClock, onSpace } from './kit/loop.js';
+import { boot, markReady } from './kit/boot.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -73,9 +75,6 @@ let ib = null;
 let curves = { bezier: null, squad: null };
 let model = null;
 let dirty = true;
-let pending = false;
-let playing = false;
-let clockStart = 0;
 let view = null;
 let speedCanvas = null;
 let speedPlot = null;
@@ -563,29 +562,27 @@ function setupTrackball(canvas) {
 
 // ---- time -----------------------------------------------------------------------------------
 
-const durationMs = () => state.dur * 1000;
+const clock = playClock({ durationMs: () => state.dur * 1000, button: document.getElementById('play') });
+const loop = frameLoop(frame);
 
 function setTime(u, { writeUrl = true } = {}) {
   state.u = Math.min(1, Math.max(0, u));
-  if (playing) clockStart = performance.now() - state.u * durationMs();
-  if (writeUrl && !playing) url.write({ ...state, u: R3(state.u) });
-  scheduleFrame();
+  clock.seek(state.u);
+  if (writeUrl && !clock.playing) url.write({ ...state, u: R3(state.u) });
+  loop.request();
 }
 
 function setPlaying(on) {
-  if (on === playing) return;
-  playing = on;
-  const btn = document.getElementById('play');
-  btn.textContent = on ? 'Pause' : 'Play';
-  btn.setAttribute('aria-label', on ? 'Pause' : 'Play');
+  if (on === clock.playing) return;
   if (on) {
     if (state.u >= 1) state.u = 0;
-    clockStart = performance.now() - state.u * durationMs();
+    clock.play(state.u);
   } else {
+    clock.pause();
     state.u = R3(state.u);
     url.write(state);
   }
-  scheduleFrame();
+  loop.request();
 }
 
 // ---- frame loop -----------------------------------------------------------------------------
@@ -593,23 +590,12 @@ function setPlaying(on) {
 function changed({ structural = false, writeUrl = true } = {}) {
   if (structural) dirty = true;
   if (writeUrl) url.write(state);
-  scheduleFrame();
-}
-
-function scheduleFrame() {
-  if (pending) return;
-  pending = true;
-  requestAnimationFrame(frame);
+  loop.request();
 }
 
 function frame(now) {
-  pending = false;
   if (!ib) return;
-  if (playing) {
-    const d = durationMs();
-    const elapsed = (now ?? performance.now()) - clockStart;
-    state.u = (elapsed % d) / d;
-  }
+  if (clock.playing) state.u = clock.phase(now);
   if (dirty) {
     dirty = false;
     build();
@@ -622,14 +608,11 @@ function frame(now) {
   view.drawNow();
   speedCanvas.drawNow();
   const slider = document.getElementById('time');
-  if (document.activeElement !== slider || playing) slider.value = state.u;
+  if (document.activeElement !== slider || clock.playing) slider.value = state.u;
   const segs = model ? model.segs : 1;
   document.getElementById('time-out').textContent = `u ${(state.u * segs).toFixed(2)} / ${segs}`;
-  if (playing) scheduleFrame();
-  if (!document.body.dataset.ready) {
-    document.body.dataset.ready = 'true';
-    window.__orientationReady = true;
-  }
+  if (clock.playing) loop.request();
+  markReady('__orientationReady');
 }
 
 // ---- keys: add, remove, reset ------------------------------------------------------------
@@ -676,34 +659,24 @@ async function main() {
   renderLegend();
   buildControls();
   const canvas = document.getElementById('views');
-  try {
-    view = setupView3d(canvas, drawViews);
-  } catch (err) {
-    status.error(`WebGL2 is not available: ${describeError(err)}`);
-    document.body.dataset.ready = 'error';
-    return;
-  }
-  speedCanvas = setupCanvas(document.getElementById('speed'), drawSpeed);
-  try {
-    ib = await load();
-  } catch (err) {
-    status.error(`Could not load the inbetween library: ${describeError(err)}`);
-    document.body.dataset.ready = 'error';
-    return;
-  }
-  if (typeof ib.quaternionCurve !== 'function') {
-    status.error('This build of the inbetween package has no quaternion API yet (rebuild dist/ with npm run build).');
-    document.body.dataset.ready = 'error';
-    return;
-  }
+  const booted = await boot({
+    status, load, needs: ['quaternionCurve'], api: 'quaternion',
+    setup: () => {
+      const v = setupView3d(canvas, drawViews);
+      speedCanvas = setupCanvas(document.getElementById('speed'), drawSpeed);
+      return v;
+    },
+  });
+  if (!booted) return;
+  ({ ib, views: view } = booted);
   setupTrackball(canvas);
   orbit = orbitControl(canvas, {
     camera, yaw: 0.65, pitch: 0.42, distance: 4.1, minDistance: 2.2, maxDistance: 12,
     accept: (ev) => ev.button === 2 || ev.shiftKey,
-    onChange: () => scheduleFrame(),
+    onChange: () => loop.request(),
   });
 
-  document.getElementById('play').addEventListener('click', () => setPlaying(!playing));
+  document.getElementById('play').addEventListener('click', () => setPlaying(!clock.playing));
   const time = document.getElementById('time');
   time.addEventListener('input', () => {
     setPlaying(false);
@@ -712,11 +685,7 @@ async function main() {
   document.getElementById('add-key').addEventListener('click', addKey);
   document.getElementById('remove-key').addEventListener('click', removeKey);
   document.getElementById('reset').addEventListener('click', reset);
-  document.addEventListener('keydown', (ev) => {
-    if (ev.key !== ' ' || ev.target.closest?.('input, select, button, textarea')) return;
-    ev.preventDefault();
-    setPlaying(!playing);
-  });
+  onSpace(() => setPlaying(!clock.playing));
   // Scrub on the speed plot.
   const sc = document.getElementById('speed');
   let scrub = null;
@@ -747,7 +716,7 @@ async function main() {
         dots: model.pairs.map((p) => p.dot),
       };
     },
-    get playing() { return playing; },
+    get playing() { return clock.playing; },
     play: () => setPlaying(true),
     pause: () => setPlaying(false),
     setTime: (u) => setTime(u),
@@ -767,7 +736,7 @@ async function main() {
     disposeCurves();
   });
   dirty = true;
-  scheduleFrame();
+  loop.request();
 }
 
 main();

@@ -14,6 +14,8 @@ import { insertionIndex } from './kit/polygon.js';
 import { slider, select, toggle } from './kit/controls.js';
 import { field, readState, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
+import { frameLoop, playClock } from './kit/loop.js';
+import { boot, markReady } from './kit/boot.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -128,7 +130,7 @@ const urlState = () => {
   const out = { ...state };
   for (const key of PRESET_KEYS) if (JSON.stringify(out[key]) === JSON.stringify(pv[key])) out[key] = undefined;
   for (let k = state.nk; k < 4; k++) out[`k${k}`] = undefined;
-  if (playing) out.t = undefined;
+  if (clock.playing) out.t = undefined;
   return out;
 };
 const status = statusLine(document.getElementById('status'));
@@ -143,8 +145,7 @@ let trails = [];        // per pin: the pinned vertex's positions over t
 let view = fitView(WORLD, 800, 500);
 let stage = null;
 let handles = null;
-let playing = false;
-let clockStart = 0;
+const clock = playClock({ durationMs: () => state.dur * 1000 });
 let setupMs = 0;
 let frameUs = 0;
 let dirty = true;
@@ -383,7 +384,7 @@ function renderPanel() {
     `${state.pins.length} pin key(s) on ${si ? si.pins.length : 0} vertex(es). A pinned vertex follows the spline through its (t, x, y) keys; `
     + `the neighbours within ${state.pr} of the shape's length follow smoothly (Wendland kernel).`;
   document.getElementById('live').textContent = ib ? `live C++ objects: ${ib.liveInstances()}` : '';
-  document.getElementById('play').textContent = playing ? 'Pause' : 'Play';
+  document.getElementById('play').textContent = clock.playing ? 'Pause' : 'Play';
 }
 
 function renderLegend() {
@@ -491,21 +492,15 @@ const controls = [];
 function changed({ structural = true, writeUrl = true } = {}) {
   if (structural) dirty = true;
   if (writeUrl) url.write(urlState());
-  scheduleRender();
+  loop.request();
 }
 
-let renderPending = false;
-function scheduleRender() {
-  if (renderPending) return;
-  renderPending = true;
-  requestAnimationFrame(renderNow);
-}
+const loop = frameLoop(renderNow);
 
 function renderNow(now) {
-  renderPending = false;
   if (!ib) return;
-  if (playing) {
-    state.t = (((now - clockStart) / (state.dur * 1000)) % 1 + 1) % 1;
+  if (clock.playing) {
+    state.t = clock.phase(now);
     timeControl?.refresh();
   }
   if (dirty) {
@@ -515,19 +510,16 @@ function renderNow(now) {
   evaluate();
   renderPanel();
   stage.drawNow();
-  if (!document.body.dataset.ready) {
-    document.body.dataset.ready = 'true';
-    window.__shapesReady = true;
-  }
-  if (playing) scheduleRender();
+  markReady('__shapesReady');
+  if (clock.playing) loop.request();
 }
 
 function setPlaying(on) {
-  if (on === playing) return;
-  playing = on;
-  if (on) clockStart = performance.now() - state.t * state.dur * 1000;
+  if (on === clock.playing) return;
+  if (on) clock.play(state.t);
+  else clock.pause();
   url.flush(urlState());
-  scheduleRender();
+  loop.request();
 }
 
 function applyPreset() {
@@ -594,7 +586,7 @@ async function main() {
   renderLegend();
   buildControls();
   document.getElementById('reset').addEventListener('click', reset);
-  document.getElementById('play').addEventListener('click', () => setPlaying(!playing));
+  document.getElementById('play').addEventListener('click', () => setPlaying(!clock.playing));
   document.getElementById('clear-pins').addEventListener('click', () => { state.pins = []; changed(); });
   document.getElementById('clear-key').addEventListener('click', () => {
     state[`k${state.ek}`] = [];
@@ -623,33 +615,29 @@ async function main() {
   });
   const canvas = document.getElementById('stage');
   stage = setupCanvas(canvas, drawStage);
-  try {
-    ib = await load();
-  } catch (err) {
-    status.error(`Could not load the inbetween library: ${describeError(err)}`);
-    document.body.dataset.ready = 'error';
-    return;
-  }
+  const booted = await boot({ status, load });
+  if (!booted) return;
+  ib = booted.ib;
   handles = dragHandles(canvas, {
     handles: handleList,
     onAdd: addAt,
     onMove: moveTo,
     onNudge: nudge,
     onDelete: remove,
-    onSelect: () => scheduleRender(),
-    onHover: () => scheduleRender(),
+    onSelect: () => loop.request(),
+    onHover: () => loop.request(),
     onDragEnd: () => url.flush(urlState()),
   });
   canvas.addEventListener('keydown', (ev) => {
     if (ev.key === ' ') {
       ev.preventDefault();
-      setPlaying(!playing);
+      setPlaying(!clock.playing);
     }
   });
   window.__shapes = {
     get state() { return JSON.parse(JSON.stringify(state)); },
     get model() { return JSON.parse(JSON.stringify(model)); },
-    get playing() { return playing; },
+    get playing() { return clock.playing; },
     get t() { return state.t; },
     play: () => setPlaying(true),
     pause: () => setPlaying(false),

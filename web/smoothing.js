@@ -11,7 +11,8 @@ import { setupCanvas, fitView } from './kit/canvas.js';
 import { slider, select, toggle, button } from './kit/controls.js';
 import { plot } from './kit/plot.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
-import { statusLine, describeError } from './kit/status.js';
+import { statusLine } from './kit/status.js';
+import { boot, markReady } from './kit/boot.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -667,13 +668,9 @@ async function main() {
   const steps = document.getElementById('steps');
   stepsCanvas = setupCanvas(steps, drawSteps);
   kernelCanvas = setupCanvas(document.getElementById('kernel'), drawKernel);
-  try {
-    ib = await load();
-  } catch (err) {
-    status.error(`Could not load the inbetween library: ${describeError(err)}`);
-    document.body.dataset.ready = 'error';
-    return;
-  }
+  const booted = await boot({ status, load });
+  if (!booted) return;
+  ib = booted.ib;
   setupDrawing(canvas);
   setupSampleSelection(steps);
   window.__smoothing = {
@@ -698,10 +695,7 @@ async function main() {
   };
   window.addEventListener('pagehide', () => url.flush(state));
   changed({ writeUrl: false });
-  requestAnimationFrame(() => requestAnimationFrame(() => {
-    document.body.dataset.ready = 'true';
-    window.__smoothingReady = true;
-  }));
+  requestAnimationFrame(() => requestAnimationFrame(() => markReady('__smoothingReady')));
 }
 
 main();

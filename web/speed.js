@@ -15,6 +15,8 @@ import { slider, select, toggle, button } from './kit/controls.js';
 import { plot } from './kit/plot.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
+import { frameLoop, playClock, onSpace } from './kit/loop.js';
+import { boot, markReady } from './kit/boot.js';
 import { copyField } from './kit/copy.js';
 
 // ---- constants ----------------------------------------------------------------------
@@ -200,8 +202,6 @@ let fit = null;     // fitPositionTime result (its curve is `curve`)
 let model = null;   // what the last build produced, for drawing
 let view = null;
 
-let playing = false;
-let clockStart = 0; // timeline time (ms) at which t = 0 of the current loop
 let anims = [];     // the CSS-driven preview animations
 
 // ---- building --------------------------------------------------------------------------
@@ -414,39 +414,40 @@ function buildExports(m) {
 // ---- time -------------------------------------------------------------------------------
 
 const durationMs = () => state.dur * 1000;
-const timelineNow = () => document.timeline.currentTime ?? performance.now();
+// The clock runs on the document timeline, like the CSS previews (its start is theirs).
+const clock = playClock({
+  durationMs, now: () => document.timeline.currentTime ?? performance.now(), button: document.getElementById('play'),
+});
+const loop = frameLoop(frame);
 
 function setTime(t, { writeUrl = true } = {}) {
   state.t = Math.min(1, Math.max(0, t));
-  if (playing) clockStart = timelineNow() - state.t * durationMs();
+  if (clock.playing) clock.seek(state.t);
   else syncAnimations();
-  if (writeUrl && !playing) url.write(state);
-  scheduleFrame();
+  if (writeUrl && !clock.playing) url.write(state);
+  loop.request();
 }
 
 function setPlaying(on) {
-  if (on === playing) return;
-  playing = on;
-  const btn = document.getElementById('play');
-  btn.textContent = on ? 'Pause' : 'Play';
-  btn.setAttribute('aria-label', on ? 'Pause' : 'Play');
+  if (on === clock.playing) return;
   if (on) {
     if (state.t >= 1) state.t = 0;
-    clockStart = timelineNow() - state.t * durationMs();
+    clock.play(state.t);
   } else {
+    clock.pause();
     state.t = R3(state.t);
     url.write(state);
   }
   syncAnimations();
-  scheduleFrame();
+  loop.request();
 }
 
 // The CSS-driven previews run on the document timeline from the same start time as the
 // page's clock, so both show the same t; paused, they are held at t.
 function syncAnimations() {
   for (const a of anims) {
-    if (playing) {
-      a.startTime = clockStart;
+    if (clock.playing) {
+      a.startTime = clock.start;
     } else {
       a.pause();
       a.currentTime = state.t * durationMs();
@@ -1075,29 +1076,16 @@ let handles = null;
 let keyHandles = null;
 let controls = [];
 let dirty = true;
-let pending = false;
 
 function changed({ structural = true, writeUrl = true } = {}) {
   if (structural) dirty = true;
   if (writeUrl) url.write(state);
-  scheduleFrame();
-}
-
-function scheduleFrame() {
-  if (pending) return;
-  pending = true;
-  requestAnimationFrame(frame);
+  loop.request();
 }
 
 function frame(now) {
-  pending = false;
   if (!ib) return;
-  if (playing) {
-    const d = durationMs();
-    const elapsed = (now ?? timelineNow()) - clockStart;
-    const loops = Math.floor(elapsed / d);
-    state.t = (elapsed - loops * d) / d;
-  }
+  if (clock.playing) state.t = clock.phase(now);
   if (dirty) {
     dirty = false;
     build();
@@ -1111,16 +1099,13 @@ function frame(now) {
   for (const p of plots) p.drawNow();
   updatePreviews();
   updateTimeUi();
-  if (playing) scheduleFrame();
-  if (!document.body.dataset.ready) {
-    document.body.dataset.ready = 'true';
-    window.__speedReady = true;
-  }
+  if (clock.playing) loop.request();
+  markReady('__speedReady');
 }
 
 function updateTimeUi() {
   const slider = document.getElementById('time');
-  if (document.activeElement !== slider || playing) slider.value = state.t;
+  if (document.activeElement !== slider || clock.playing) slider.value = state.t;
   document.getElementById('time-out').textContent = `t ${state.t.toFixed(3)} · ${(state.t * state.dur).toFixed(2)} s`;
 }
 
@@ -1274,7 +1259,7 @@ function buildControls() {
       { value: 'transform', label: 'transform samples (any path)' }], onChange,
   }));
   make(exc, slider(state, 'dur', { label: 'Duration', min: 0.5, max: 6, step: 0.25, format: (v) => `${Number(v).toFixed(2)} s`, onChange: () => {
-    if (playing) clockStart = timelineNow() - state.t * durationMs();
+    clock.seek(state.t);
     changed();
   } }));
   updateVisibility();
@@ -1347,7 +1332,7 @@ function selectHandle(id) {
       controls.find((c) => c.key === 'pt')?.refresh();
     }
   }
-  scheduleFrame();
+  loop.request();
 }
 
 // ---- editing: keys ------------------------------------------------------------------------
@@ -1432,7 +1417,7 @@ function scrubbable(canvas, which) {
     if (ev.button !== undefined && ev.button !== 0) return;
     ev.preventDefault();
     active = ev.pointerId;
-    resume = playing;
+    resume = clock.playing;
     setPlaying(false);
     try {
       canvas.setPointerCapture(ev.pointerId);
@@ -1480,7 +1465,7 @@ async function main() {
   renderLegend();
   buildControls();
   document.getElementById('reset').addEventListener('click', reset);
-  document.getElementById('play').addEventListener('click', () => setPlaying(!playing));
+  document.getElementById('play').addEventListener('click', () => setPlaying(!clock.playing));
   const timeSlider = document.getElementById('time');
   timeSlider.addEventListener('input', () => {
     setPlaying(false);
@@ -1489,13 +1474,7 @@ async function main() {
   wireCopy('copy-linear', 'out-linear', 'copied-linear');
   wireCopy('copy-bezier', 'out-bezier', 'copied-bezier');
   wireCopy('copy-keyframes', 'out-keyframes', 'copied-keyframes');
-  document.addEventListener('keydown', (ev) => {
-    if (ev.key !== ' ' || ev.ctrlKey || ev.metaKey || ev.altKey) return;
-    const tag = ev.target?.tagName;
-    if (tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA' || tag === 'BUTTON') return;
-    ev.preventDefault();
-    setPlaying(!playing);
-  });
+  onSpace(() => setPlaying(!clock.playing));
 
   const canvas = document.getElementById('stage');
   stage = setupCanvas(canvas, drawStage);
@@ -1511,17 +1490,13 @@ async function main() {
     layoutMini();
     if (ib) {
       rebuildAnimations();
-      scheduleFrame();
+      loop.request();
     }
   }).observe(mini);
   layoutMini();
-  try {
-    ib = await load();
-  } catch (err) {
-    status.error(`Could not load the inbetween library: ${describeError(err)}`);
-    document.body.dataset.ready = 'error';
-    return;
-  }
+  const booted = await boot({ status, load });
+  if (!booted) return;
+  ib = booted.ib;
   handles = dragHandles(canvas, {
     handles: handleList,
     onAdd: addHandle,
@@ -1529,7 +1504,7 @@ async function main() {
     onNudge: nudgeHandle,
     onDelete: deleteHandle,
     onSelect: selectHandle,
-    onHover: () => scheduleFrame(),
+    onHover: () => loop.request(),
     onDragEnd: () => url.flush(state),
   });
   keyHandles = dragHandles(kc, {
@@ -1545,7 +1520,7 @@ async function main() {
   window.__speed = {
     get state() { return JSON.parse(JSON.stringify(state)); },
     get model() { return model; },
-    get playing() { return playing; },
+    get playing() { return clock.playing; },
     get t() { return state.t; },
     play: () => setPlaying(true),
     pause: () => setPlaying(false),

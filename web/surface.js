@@ -13,6 +13,8 @@ import { setupView3d, orbitControl, tube, disposeObject } from './kit/view3d.js'
 import { slider, toggle } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
+import { frameLoop } from './kit/loop.js';
+import { boot, markReady } from './kit/boot.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -55,7 +57,7 @@ let view = null;
 let orbit = null;
 let controls = [];
 let dirty = true;
-let pending = false;
+const loop = frameLoop(frame);
 
 // ---- the scene ------------------------------------------------------------------------
 
@@ -363,17 +365,10 @@ function setupPicking(canvas) {
 function changed({ rebuild = true } = {}) {
   if (rebuild) dirty = true;
   url.write(state);
-  scheduleFrame();
-}
-
-function scheduleFrame() {
-  if (pending) return;
-  pending = true;
-  requestAnimationFrame(frame);
+  loop.request();
 }
 
 function frame() {
-  pending = false;
   if (dirty) {
     dirty = false;
     try {
@@ -385,10 +380,7 @@ function frame() {
   }
   renderPanel();
   view.drawNow();
-  if (!document.body.dataset.ready) {
-    document.body.dataset.ready = 'true';
-    window.__surfaceReady = true;
-  }
+  markReady('__surfaceReady');
 }
 
 function draw(renderer, { width, height }) {
@@ -413,29 +405,15 @@ async function main() {
   renderLegend();
   buildControls();
   const canvas = document.getElementById('view');
-  try {
-    view = setupView3d(canvas, draw);
-  } catch (err) {
-    status.error(`WebGL2 is not available: ${describeError(err)}`);
-    document.body.dataset.ready = 'error';
-    return;
-  }
-  try {
-    ib = await load();
-  } catch (err) {
-    status.error(`Could not load the inbetween library: ${describeError(err)}`);
-    document.body.dataset.ready = 'error';
-    return;
-  }
-  if (typeof ib.surfacePath !== 'function' || typeof ib.terrain !== 'function') {
-    status.error('This build of the inbetween package has no surface API yet (rebuild dist/ with npm run build).');
-    document.body.dataset.ready = 'error';
-    return;
-  }
+  const booted = await boot({
+    status, load, setup: () => setupView3d(canvas, draw), needs: ['surfacePath', 'terrain'], api: 'surface',
+  });
+  if (!booted) return;
+  ({ ib, views: view } = booted);
   setupPicking(canvas);
   orbit = orbitControl(canvas, {
     camera, target: new THREE.Vector3(0, -0.3, 0), yaw: 0.35, pitch: 0.78, distance: 15.5,
-    minDistance: 3, maxDistance: 50, onChange: () => scheduleFrame(),
+    minDistance: 3, maxDistance: 50, onChange: () => loop.request(),
   });
   document.getElementById('reset').addEventListener('click', reset);
   window.__surface = {
@@ -463,7 +441,7 @@ async function main() {
     disposeTerrain();
   });
   dirty = true;
-  scheduleFrame();
+  loop.request();
 }
 
 main();
