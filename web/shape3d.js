@@ -7,8 +7,10 @@
 // `ib.sphereMapInterpolator` (both mapped onto the sphere, edges overlaid into one merged
 // mesh, whose topology the right-hand view draws: A's edges orange, B's blue). A t slider
 // and Play drive the morph; a wireframe toggle shows the in-between mesh's triangles.
-// Errors (a vase for the star method, a torus for the sphere method) are shown in the
-// status line. State is in the URL.
+// The sphere map of each object (central projection, spherical relaxation, or the
+// front/back split of Fig. 123 for shapes like the bent tube) is automatic or forced by the
+// Sphere map control. Errors (a vase for the star method, a torus for the sphere method)
+// are shown in the status line. State is in the URL.
 import * as THREE from 'three';
 import { load } from 'inbetween';
 import { setupView3d, renderViewport, orbitControl, disposeObject } from './kit/view3d.js';
@@ -34,10 +36,16 @@ const METHODS = [
   { value: 'axial', label: 'Axial slices (Figs. 116-119)' },
   { value: 'sphere', label: 'Sphere mapping, merged topology (Figs. 120-124)' },
 ];
+const MAPPINGS = [
+  { value: 'auto', label: 'Automatic (central, relaxation, split)' },
+  { value: 'central', label: 'Central projection (star-shaped only)' },
+  { value: 'relaxation', label: 'Spherical relaxation' },
+  { value: 'split', label: 'Front/back split, Tutte disks (Fig. 123)' },
+];
 const ABOUT = {
   star: 'Each object must be star-shaped: a linear program finds the point farthest inside all face planes (the kernel). Rays from it along the vertices of a geodesic icosphere sample both objects; the radii and the centres are interpolated and the icosphere\'s triangles make the in-between mesh.',
   axial: 'Each object gets a central axis (its principal axis through the centroid); slices perpendicular to it are sampled along rays from the axis (star-shaped polygons, Fig. 117) or as plane contours at equal arc length (Fig. 119). Points are interpolated in the axis frames and the slices rebuilt as a tube with caps.',
-  sphere: 'Both genus-0 objects are mapped onto the unit sphere without fold-overs: star-shaped ones by projection from their kernel points, others (the vase) by spherical relaxation. Their edges are overlaid (each edge\'s intersection list, Fig. 121), the merged faces triangulated (Fig. 122), and every merged vertex located in both objects: the merged mesh is exactly A at t = 0 and exactly B at t = 1.',
+  sphere: 'Both genus-0 objects are mapped onto the unit sphere without fold-overs: star-shaped ones by projection from their kernel points, others by spherical relaxation (the vase) or, where that cannot untangle them (the bent tube), by splitting them into a front and a back disk along a loop of edges (Fig. 123), embedding each disk in a circle by Tutte\'s barycentric method with the loop placed by normalized arc length (Fig. 124), and lifting the disks onto the two sides of the sphere. Their edges are overlaid (each edge\'s intersection list, Fig. 121), the merged faces triangulated (Fig. 122), and every merged vertex located in both objects: the merged mesh is exactly A at t = 0 and exactly B at t = 1.',
 };
 const COLOR_A = new THREE.Color(0xd0763a);
 const COLOR_B = new THREE.Color(0x3f6fc1);
@@ -51,6 +59,7 @@ const SCHEMA = {
   sl: field.number(32, { min: 2, max: 256, integer: true }),
   ry: field.number(48, { min: 3, max: 256, integer: true }),
   smp: field.choice('rays', ['rays', 'contours']),
+  smap: field.choice('auto', MAPPINGS.map((o) => o.value)),
   wf: field.boolean(false),
   mg: field.boolean(true),
   dur: field.number(4, { min: 1, max: 30 }),
@@ -124,7 +133,8 @@ function makeObject(name) {
   }
 }
 
-// A thick C: a capped cylinder bent through 270 degrees (the sphere method cannot map it).
+// A thick C: a capped cylinder bent through 270 degrees (not star-shaped, and spherical
+// relaxation cannot untangle it: the sphere method maps it by the front/back split).
 function bentTube() {
   const m = plain(ib.cylinder({ radius: 0.22, height: 4, segments: 24, stacks: 40 }));
   const p = m.positions;
@@ -197,7 +207,7 @@ function build() {
     objects = { a: makeObject(state.a), b: makeObject(state.b) };
     if (state.m === 'star') interp = ib.starInterpolator(objects.a, objects.b, { directions: state.dir });
     else if (state.m === 'axial') interp = ib.axialInterpolator(objects.a, objects.b, { slices: state.sl, rays: state.ry, sampling: state.smp });
-    else interp = ib.sphereMapInterpolator(objects.a, objects.b);
+    else interp = ib.sphereMapInterpolator(objects.a, objects.b, { mapping: state.smap });
   } catch (err) {
     disposeInterp();
     status.error(err);
@@ -221,7 +231,10 @@ function build() {
       vertexCount: interp.vertexCount,
       triangleCount: interp.triangleCount,
       buildMs: ms,
-      ...(state.m === 'sphere' ? { intersections: interp.intersections, steinerPoints: interp.steinerPoints, perturbation: interp.perturbation } : {}),
+      ...(state.m === 'sphere' ? {
+        intersections: interp.intersections, steinerPoints: interp.steinerPoints, perturbation: interp.perturbation,
+        mappingA: interp.mappingA, mappingB: interp.mappingB,
+      } : {}),
       ...(state.m === 'star' ? { kernelA: interp.kernelA, kernelB: interp.kernelB } : {}),
     };
   }
@@ -254,7 +267,8 @@ function renderStats() {
     `<dt>built in</dt><dd>${model.buildMs.toFixed(0)} ms</dd>`;
   if (model.kernelA) html += `<dt>kernel points</dt><dd>A ${fmt(model.kernelA.point)}, B ${fmt(model.kernelB.point)}</dd>`;
   if (state.m === 'sphere')
-    html += `<dt>edge crossings</dt><dd id="crossings">${model.intersections}</dd><dt>face centres added</dt><dd>${model.steinerPoints}</dd>` +
+    html += `<dt>sphere maps</dt><dd id="mappings">A ${model.mappingA}, B ${model.mappingB}</dd>` +
+      `<dt>edge crossings</dt><dd id="crossings">${model.intersections}</dd><dt>face centres added</dt><dd>${model.steinerPoints}</dd>` +
       (model.perturbation ? `<dt>B's map turned</dt><dd>${model.perturbation} step(s) (coinciding vertices)</dd>` : '');
   dl.innerHTML = html;
   document.getElementById('sub-left').textContent = `A: ${state.a}, B: ${state.b}`;
@@ -343,7 +357,8 @@ function buildControls() {
     options: [{ value: 'rays', label: 'Rays from the axis (Fig. 117)' }, { value: 'contours', label: 'Contours by arc length (Fig. 119)' }],
     onChange: () => changed({ rebuild: true }),
   });
-  mBox.append(m.el, dir.el, sl.el, ry.el, smp.el);
+  const smap = select(state, 'smap', { label: 'Sphere map', options: MAPPINGS, onChange: () => changed({ rebuild: true }) });
+  mBox.append(m.el, dir.el, sl.el, ry.el, smp.el, smap.el);
   const oBox = document.getElementById('object-controls');
   const a = select(state, 'a', { label: 'Object A (t = 0)', options: OBJECTS, onChange: () => changed({ rebuild: true }) });
   const b = select(state, 'b', { label: 'Object B (t = 1)', options: OBJECTS, onChange: () => changed({ rebuild: true }) });
@@ -353,13 +368,14 @@ function buildControls() {
   const mg = toggle(state, 'mg', { label: 'Show the merged topology (sphere method)', onChange: () => changed() });
   const dur = slider(state, 'dur', { label: 'Duration (one way)', min: 1, max: 30, step: 1, format: (v) => `${v} s`, onChange: () => changed() });
   vBox.append(wf.el, mg.el, dur.el);
-  controls = [m, dir, sl, ry, smp, a, b, wf, mg, dur];
+  controls = [m, dir, sl, ry, smp, smap, a, b, wf, mg, dur];
   controls.updateVisibility = () => {
     dir.show(state.m === 'star');
     sl.show(state.m === 'axial');
     ry.show(state.m === 'axial');
     smp.show(state.m === 'axial');
     mg.show(state.m === 'sphere');
+    smap.show(state.m === 'sphere');
   };
   updateVisibility();
 }

@@ -53,6 +53,15 @@ std::array<std::pair<double, glm::dvec3>, 3> symmetricEigen(const double m[3][3]
 // Geodesic icosphere of frequency n (unit vertices, outward triangles).
 Mesh icosphere(int n);
 
+// Flipped (or degenerate) triangles of a sphere map u, and the area its triangles cover
+// (4 pi exactly once for a valid map: Van Oosterom-Strackee spherical excess).
+std::size_t sphereFlips(const Mesh& mesh, const std::vector<glm::dvec3>& u, double& area);
+
+// Fig. 123's front/back split and its sphere map (shape3d_split.cpp), the mesh already
+// checked genus 0 without zero-area triangles. Throws naming fn and arg when no attempt
+// gives a fold-over-free map. The split itself goes to *info when given.
+SphereMap splitSphereMap(const Mesh& mesh, const char* fn, const char* arg, SphereSplit* info = nullptr);
+
 // t checked to be finite and in [0, 1] (1e-12 of slack, then clamped), else InvalidArgument.
 double checkT(double t, const char* fn);
 

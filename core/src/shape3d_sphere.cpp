@@ -17,27 +17,15 @@ namespace {
 
 constexpr double kFourPi = 4.0 * 3.14159265358979323846;
 
-// Flipped (or degenerate) triangles of a sphere map, and the area its triangles cover
-// (4 pi exactly once for a valid map: Van Oosterom-Strackee spherical excess).
-std::size_t flips(const Mesh& mesh, const std::vector<glm::dvec3>& u, double& area) {
-    std::size_t bad = 0;
-    area = 0.0;
-    for (const auto& t : mesh.triangles) {
-        const glm::dvec3 &a = u[t[0]], &b = u[t[1]], &c = u[t[2]];
-        const double d = glm::dot(a, glm::cross(b, c));
-        if (!(d > 0.0)) ++bad;
-        area += 2.0 * std::atan2(d, 1.0 + glm::dot(a, b) + glm::dot(b, c) + glm::dot(c, a));
-    }
-    return bad;
-}
-
 // Genus-0 meshes that are not star-shaped: start from the central projection about the
 // area centroid and relax on the sphere (Gauss-Seidel sweeps moving each vertex to the
 // normalized mean of its neighbours, then re-centring the whole map so it cannot collapse
 // to a point, in the manner of spherical Tutte embeddings, Gotsman et al. 2003) until no
 // triangle is flipped and the triangles cover the sphere once. Not guaranteed to untangle
 // every mesh: a bounded number of sweeps, then it throws saying so.
-SphereMap relaxedMap(const Mesh& mesh, const char* fn, const char* arg, double outside) {
+// `budget` bounds the work (sweeps x (V + 2E)); the result's positions are empty on failure
+// (`bad` then says how many triangles stayed flipped, `sweeps` how many sweeps ran).
+SphereMap relaxedMap(const Mesh& mesh, double budget, std::size_t& bad, int& sweeps) {
     const MeshTopology topo(mesh);
     const glm::dvec3 c = s3d::surfaceCentroid(mesh);
     std::vector<glm::dvec3> u(mesh.positions.size());
@@ -47,9 +35,10 @@ SphereMap relaxedMap(const Mesh& mesh, const char* fn, const char* arg, double o
         u[i] = len > 0 ? d / len : glm::dvec3(0, 0, 1);
     }
     const std::size_t work = mesh.positions.size() + 2 * topo.edgeCount();
-    const int maxSweeps = static_cast<int>(std::clamp<std::size_t>(200000000 / std::max<std::size_t>(work, 1), 50, 20000));
+    const int maxSweeps = static_cast<int>(std::clamp(budget / static_cast<double>(std::max<std::size_t>(work, 1)), 50.0, 20000.0));
+    sweeps = maxSweeps;
     double area = 0.0;
-    std::size_t bad = flips(mesh, u, area);
+    bad = s3d::sphereFlips(mesh, u, area);
     int sweep = 0;
     for (; sweep < maxSweeps && !(bad == 0 && std::fabs(area - kFourPi) < 1e-6); ++sweep) {
         for (std::size_t i = 0; i < u.size(); ++i) {
@@ -68,30 +57,52 @@ SphereMap relaxedMap(const Mesh& mesh, const char* fn, const char* arg, double o
             const double len = glm::length(q);
             if (len > 1e-300) p = q / len;
         }
-        if (sweep % 4 == 3) bad = flips(mesh, u, area);
+        if (sweep % 4 == 3) bad = s3d::sphereFlips(mesh, u, area);
     }
-    bad = flips(mesh, u, area);
-    if (bad > 0 || !(std::fabs(area - kFourPi) < 1e-6))
-        fail(fn, ": ", arg, " is not star-shaped (the best point is ", outside, " outside a face plane) and ", maxSweeps,
-             " sweeps of spherical relaxation left ", bad, " flipped triangles: no fold-over-free sphere map found");
+    bad = s3d::sphereFlips(mesh, u, area);
     SphereMap m;
     m.center = c;
     m.method = "spherical relaxation";
-    m.positions = std::move(u);
+    m.mapping = SphereMapping::Relaxation;
+    if (bad == 0 && std::fabs(area - kFourPi) < 1e-6) m.positions = std::move(u);
+    else if (bad == 0) bad = 1;  // covers the sphere more than once: count it as a failure
     return m;
 }
 
-SphereMap mapToSphere(const Mesh& mesh, const char* fn, const char* arg) {
+// Work budgets of the relaxation (sweeps x (V + 2E)): forced, it gets the full 2e8; in the
+// automatic chain 1e7 (the vase untangles in a few hundred sweeps; a tangle that survives
+// that is handed to the split, which costs a few conjugate-gradient solves).
+constexpr double kRelaxBudget = 2e8, kAutoRelaxBudget = 1e7;
+
+void requireSphereMappable(const Mesh& mesh, const char* fn, const char* arg) {
     s3d::requireGenus0(mesh, fn, arg);
     const double diag = s3d::diagonal(mesh);
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
         if (!(triangleArea(mesh, i) > 1e-14 * diag * diag))
             fail(fn, ": ", arg, " triangles[", i, "] has zero area (the sphere map needs every triangle to have an area)");
-    const KernelResult k = starKernelChecked(mesh, fn);
-    if (!k.starShaped) return relaxedMap(mesh, fn, arg, -k.clearance);
+}
+
+SphereMap mapToSphere(const Mesh& mesh, const char* fn, const char* arg, SphereMapping mapping) {
+    requireSphereMappable(mesh, fn, arg);
+    if (mapping == SphereMapping::Split) return s3d::splitSphereMap(mesh, fn, arg);
+    const KernelResult k = mapping == SphereMapping::Relaxation ? KernelResult{} : starKernelChecked(mesh, fn);
+    if (!k.starShaped) {
+        if (mapping == SphereMapping::Central)
+            fail(fn, ": ", arg, " is not star-shaped (the best point is ", -k.clearance,
+                 " outside a face plane): central projection needs a star-shaped mesh");
+        std::size_t bad = 0;
+        int sweeps = 0;
+        SphereMap r = relaxedMap(mesh, mapping == SphereMapping::Auto ? kAutoRelaxBudget : kRelaxBudget, bad, sweeps);
+        if (!r.positions.empty()) return r;
+        if (mapping == SphereMapping::Relaxation)
+            fail(fn, ": ", arg, ": ", sweeps, " sweeps of spherical relaxation left ", bad,
+                 " flipped triangles: no fold-over-free sphere map found (try mapping 'split')");
+        return s3d::splitSphereMap(mesh, fn, arg);
+    }
     SphereMap m;
     m.center = k.point;
     m.method = "central projection";
+    m.mapping = SphereMapping::Central;
     m.positions.resize(mesh.positions.size());
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
         const glm::dvec3 d = mesh.positions[i] - k.point;
@@ -101,15 +112,33 @@ SphereMap mapToSphere(const Mesh& mesh, const char* fn, const char* arg) {
     // A kernel point sees every face from inside, so no mapped triangle flips; checked anyway.
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
         const auto& t = mesh.triangles[i];
-        if (!(glm::dot(m.positions[t[0]], glm::cross(m.positions[t[1]], m.positions[t[2]])) > 0.0))
+        if (!(glm::dot(m.positions[t[0]], glm::cross(m.positions[t[1]], m.positions[t[2]])) > 0.0)) {
+            if (mapping == SphereMapping::Auto) return s3d::splitSphereMap(mesh, fn, arg);  // round-off: the split instead
             fail(fn, ": ", arg, " triangles[", i, "] folds over on the sphere (too thin to map)");
+        }
     }
+    return m;
+}
+
+SphereMapping checkedMapping(SphereMapping m, const char* fn) {
+    if (m != SphereMapping::Auto && m != SphereMapping::Central && m != SphereMapping::Relaxation &&
+        m != SphereMapping::Split)
+        fail(fn, ": options.mapping must be Auto, Central, Relaxation or Split (got ", static_cast<int>(m), ")");
     return m;
 }
 
 }  // namespace
 
-SphereMap sphereMap(const Mesh& mesh) { return mapToSphere(mesh, "sphereMap", "mesh"); }
+SphereMap sphereMap(const Mesh& mesh, const SphereMapOptions& options) {
+    return mapToSphere(mesh, "sphereMap", "mesh", checkedMapping(options.mapping, "sphereMap"));
+}
+
+SphereSplit sphereSplit(const Mesh& mesh) {
+    requireSphereMappable(mesh, "sphereSplit", "mesh");
+    SphereSplit split;
+    s3d::splitSphereMap(mesh, "sphereSplit", "mesh", &split);
+    return split;
+}
 
 namespace {
 
@@ -445,13 +474,14 @@ glm::dvec3 rotate(const glm::dvec3& v, const glm::dvec3& axis, double angle) {
 
 }  // namespace
 
-SphereMapInterpolator::SphereMapInterpolator(const Mesh& meshA, const Mesh& meshB) {
+SphereMapInterpolator::SphereMapInterpolator(const Mesh& meshA, const Mesh& meshB, const SphereMapOptions& options) {
     const char* fn = "sphereMapInterpolator";
+    const SphereMapping mapping = checkedMapping(options.mapping, fn);
     checkMesh(meshA, "sphereMapInterpolator: meshA");
     checkMesh(meshB, "sphereMapInterpolator: meshB");
     const Mesh a = compacted(meshA), b = compacted(meshB);
-    mapA_ = mapToSphere(a, fn, "meshA");
-    mapB_ = mapToSphere(b, fn, "meshB");
+    mapA_ = mapToSphere(a, fn, "meshA", mapping);
+    mapB_ = mapToSphere(b, fn, "meshB", mapping);
     const auto eA = edgesOf(a.triangles), eB = edgesOf(b.triangles);
     const double cell = std::clamp(std::max(meanChord(mapA_.positions, eA), meanChord(mapB_.positions, eB)), 2.0 / 1024, 1.0);
     // Coinciding vertices or a vertex on an edge of the other mesh (say two spheres with the

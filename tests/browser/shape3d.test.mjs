@@ -4,6 +4,8 @@
 // view render more than the background; t = 0 puts every merged vertex on the cube (A);
 // t, wireframe and method change the picture; the axial and star methods build; bad inputs
 // (a vase for the star method, a torus for the sphere method) show the library's message;
+// the bent tube (not star-shaped, not untangled by relaxation) morphs through the
+// front/back split (Fig. 123); forcing central projection on it says why;
 // URL round trip; a garbage URL falls back to the defaults; Play moves t; Reset; no leaks.
 //
 // Needs dist/inbetween.mjs with the shape3d API and /usr/bin/chromium.
@@ -76,6 +78,18 @@ test('bad inputs say why; URL round trip; garbage URL; play; reset', async () =>
   await page.selectOption('select[data-key="b"]', 'torus');
   await settle(page);
   assert.match(await statusText(page), /meshB must be genus 0/);
+  await page.selectOption('select[data-key="a"]', 'bent');
+  await page.selectOption('select[data-key="b"]', 'star');
+  await settle(page);
+  assert.equal(await statusText(page), '', 'the bent tube maps by the front/back split');
+  assert.equal((await model(page)).mappingA, 'split');
+  assert.equal((await model(page)).mappingB, 'central');
+  assert.ok((await inkedShare(page, 'view')) > 0.03);
+  await page.selectOption('select[data-key="smap"]', 'central');
+  await settle(page);
+  assert.match(await statusText(page), /meshA is not star-shaped .*central projection needs a star-shaped mesh/);
+  await page.selectOption('select[data-key="smap"]', 'auto');
+  await page.selectOption('select[data-key="a"]', 'cube');
 
   await page.selectOption('select[data-key="b"]', 'character');
   await page.selectOption('select[data-key="m"]', 'star');

@@ -75,15 +75,60 @@ Mesh scaled(Mesh m, dvec3 s, dvec3 shift = dvec3(0)) {
     return m;
 }
 
-// A thick C: a capped cylinder bent through 270 degrees (genus 0, far from star-shaped).
-Mesh bentTube() {
+// A thick C: a capped cylinder bent through 270 degrees (genus 0, far from star-shaped);
+// 180 degrees gives a U.
+Mesh bentTube(double degrees = 270.0) {
     Mesh c = cylinder(0.25, 4.0, 16, 24, true);
     for (auto& p : c.positions) {
-        const double a = (p.y / 4.0) * 4.71238898038469;
+        const double a = (p.y / 4.0) * degrees * 3.14159265358979323846 / 180.0;
         const double r = 1.0 + p.x;
         p = {r * std::cos(a), r * std::sin(a), p.z};
     }
     return c;
+}
+
+// A dumbbell: two balls of radius 1 joined by a neck of radius 0.25, a surface of
+// revolution about y with a pole vertex at each end (outward, closed, genus 0; not
+// star-shaped: no point of the neck sees both balls' far sides).
+Mesh dumbbell(int segments = 24, int stacks = 40) {
+    const double pi = 3.14159265358979323846;
+    Mesh m;
+    m.positions.push_back({0, -3.2, 0});
+    for (int i = 1; i < stacks; ++i) {
+        const double y = -3.2 + 6.4 * i / stacks;
+        const double ay = std::fabs(y);
+        // balls centred at y = +-2.2, the neck a cylinder joined where the balls reach 0.25
+        const double ball = 1.0 - (ay - 2.2) * (ay - 2.2);
+        const double r = std::max(0.25, ball > 0 ? std::sqrt(ball) : 0.0);
+        for (int j = 0; j < segments; ++j) {
+            const double a = 2 * pi * j / segments;
+            m.positions.push_back({r * std::cos(a), y, r * std::sin(a)});
+        }
+    }
+    m.positions.push_back({0, 3.2, 0});
+    const auto ring = [&](int i, int j) { return static_cast<std::uint32_t>(1 + (i - 1) * segments + (j % segments)); };
+    const auto top = static_cast<std::uint32_t>(m.positions.size() - 1);
+    for (int j = 0; j < segments; ++j) m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
+    for (int i = 1; i + 1 < stacks; ++i)
+        for (int j = 0; j < segments; ++j) {
+            m.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
+            m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
+        }
+    for (int j = 0; j < segments; ++j) m.triangles.push_back({top, ring(stacks - 1, j + 1), ring(stacks - 1, j)});
+    return m;
+}
+
+// No flipped triangle and the images tile the sphere once (spherical excesses sum to 4 pi).
+void requireSphereTiling(const Mesh& m, const std::vector<dvec3>& u) {
+    double total = 0;
+    for (const auto& t : m.triangles) {
+        const dvec3 &a = u[t[0]], &b = u[t[1]], &c = u[t[2]];
+        const double d = glm::dot(a, glm::cross(b, c));
+        REQUIRE(d > 0);
+        total += 2 * std::atan2(d, 1 + glm::dot(a, b) + glm::dot(b, c) + glm::dot(c, a));
+    }
+    for (const auto& p : u) REQUIRE(glm::length(p) == Approx(1.0).epsilon(1e-12));
+    CHECK(total == Approx(4 * 3.14159265358979323846).epsilon(1e-9));
 }
 
 void requireClosedManifoldSphere(const Mesh& m) {
@@ -249,7 +294,9 @@ TEST_CASE("sphereMap: central projection with no flipped triangles", "[shape3d]"
         CHECK(total == Approx(4 * 3.14159265358979323846).epsilon(1e-9));
     }
     CHECK_THROWS_WITH(sphereMap(torus(1.0, 0.3, 16, 8)), has("must be genus 0") && has("got 0"));
-    CHECK_THROWS_WITH(sphereMap(bentTube()), has("not star-shaped") && has("no fold-over-free sphere map found"));
+    CHECK_THROWS_WITH(sphereMap(bentTube(), {SphereMapping::Relaxation}),
+                      has("sweeps of spherical relaxation left") && has("no fold-over-free sphere map found"));
+    CHECK_THROWS_WITH(sphereMap(bentTube(), {SphereMapping::Central}), has("is not star-shaped"));
     CHECK_THROWS_WITH(sphereMap(planeGrid(1, 1, 2, 2)), has("must be a closed mesh"));
     // Non-manifold: two tetrahedra sharing one edge (four triangles on it).
     Mesh two;
@@ -326,4 +373,121 @@ TEST_CASE("sphere mapping of a genus-0 mesh that is not star-shaped (spherical r
     CHECK(volume(ip.at(1)) == Approx(volume(B)).epsilon(1e-9));
     CHECK(maxDistanceToMesh(ip.at(0).positions, A) < 1e-9);
     CHECK(smallestArea(ip.at(0)) > 0);
+}
+
+TEST_CASE("front/back split (Fig. 123): two disks, loop by normalized arc length (Fig. 124)", "[shape3d]") {
+    for (const Mesh& m : {bentTube(), dumbbell(), cube(1.0, 3), uvSphere(1.0, 16, 8)}) {
+        const SphereSplit s = sphereSplit(m);
+        const std::size_t L = s.loop.size();
+        REQUIRE(L >= 3);
+        REQUIRE(s.back.size() == m.triangles.size());
+        // Each side a disk: Euler characteristic 1 (V - E + F over its own triangles).
+        std::size_t backCount = 0;
+        for (int side = 0; side < 2; ++side) {
+            Mesh d;
+            d.positions = m.positions;
+            for (std::size_t f = 0; f < m.triangles.size(); ++f)
+                if (s.back[f] == side) d.triangles.push_back(m.triangles[f]);
+            if (side == 1) backCount = d.triangles.size();
+            const MeshTopology topo(d);
+            CHECK(topo.eulerCharacteristic() == 1);
+            CHECK(topo.componentCount() == 1);
+            CHECK(topo.boundaryEdgeCount() == L);
+            CHECK(topo.isManifold());
+        }
+        CHECK(backCount > 0);
+        CHECK(backCount < m.triangles.size());
+        // Consecutive loop vertices share an edge, and the loop visits each vertex once.
+        std::vector<std::uint32_t> sorted = s.loop;
+        std::sort(sorted.begin(), sorted.end());
+        CHECK(std::unique(sorted.begin(), sorted.end()) == sorted.end());
+        // Fig. 124: fraction = arc length so far / loop length, angle 2 pi fraction on the circle.
+        double total = 0;
+        for (std::size_t i = 0; i < L; ++i) total += glm::length(m.positions[s.loop[(i + 1) % L]] - m.positions[s.loop[i]]);
+        double run = 0;
+        for (std::size_t i = 0; i < L; ++i) {
+            REQUIRE(s.loopFractions[i] == Approx(run / total).margin(1e-12));
+            const double a = 2 * 3.14159265358979323846 * run / total;
+            REQUIRE(s.plane[s.loop[i]].x == Approx(std::cos(a)).margin(1e-12));
+            REQUIRE(s.plane[s.loop[i]].y == Approx(std::sin(a)).margin(1e-12));
+            run += glm::length(m.positions[s.loop[(i + 1) % L]] - m.positions[s.loop[i]]);
+        }
+        // Tutte: every vertex off the loop is the mean of its neighbours, inside the unit disk.
+        const MeshTopology topo(m);
+        std::vector<char> onLoop(m.positions.size(), 0);
+        for (auto v : s.loop) onLoop[v] = 1;
+        double worst = 0;
+        for (std::size_t v = 0; v < m.positions.size(); ++v) {
+            if (onLoop[v]) continue;
+            th::dvec2 mean(0.0);
+            for (auto w : topo.vertexNeighbours(v)) mean += s.plane[w];
+            mean /= static_cast<double>(topo.vertexNeighbours(v).size());
+            worst = std::max(worst, glm::length(mean - s.plane[v]));
+            REQUIRE(glm::length(s.plane[v]) < 1.0);
+        }
+        CHECK(worst < 1e-10);
+        // No back triangle has all three corners on the loop (it would flip in the back's lift).
+        for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+            const auto& t = m.triangles[f];
+            if (s.back[f]) REQUIRE_FALSE((onLoop[t[0]] && onLoop[t[1]] && onLoop[t[2]]));
+        }
+        // Planar embeddings free of fold-overs: front counter-clockwise, back clockwise.
+        for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+            const auto& t = m.triangles[f];
+            const th::dvec2 a = s.plane[t[0]], b = s.plane[t[1]], c = s.plane[t[2]];
+            const double cr = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+            REQUIRE((s.back[f] ? -cr : cr) > 0);
+        }
+    }
+}
+
+TEST_CASE("sphere map by the front/back split: non-star genus-0 meshes, forced on a sphere and a cube", "[shape3d]") {
+    const Mesh tube = bentTube(), u = bentTube(180.0), bell = dumbbell();
+    for (const Mesh* m : {&tube, &u, &bell}) {
+        REQUIRE_FALSE(starKernel(*m).starShaped);
+        const SphereMap s = sphereMap(*m);
+        CHECK(s.mapping != SphereMapping::Central);
+        requireSphereTiling(*m, s.positions);
+    }
+    CHECK(sphereMap(tube).mapping == SphereMapping::Split);
+    CHECK(sphereMap(tube).method == "front/back split");
+    for (const Mesh& m : {cube(1.0, 3), uvSphere(1.0, 16, 8), vase(2.0, 24, 24)}) {
+        const SphereMap s = sphereMap(m, {SphereMapping::Split});
+        CHECK(s.mapping == SphereMapping::Split);
+        requireSphereTiling(m, s.positions);
+    }
+    CHECK(sphereMap(cube(1.0, 3)).mapping == SphereMapping::Central);
+    CHECK(sphereMap(vase(2.0, 24, 24)).mapping == SphereMapping::Relaxation);
+    CHECK_THROWS_WITH(sphereSplit(torus(1.0, 0.3, 16, 8)), has("sphereSplit: mesh must be genus 0"));
+    CHECK_THROWS_WITH(sphereMap(cube(), {static_cast<SphereMapping>(7)}), has("options.mapping must be"));
+}
+
+TEST_CASE("SphereMapInterpolator on split-mapped meshes: merged 2-manifold, A at 0, B at 1", "[shape3d]") {
+    struct Pair { Mesh a, b; SphereMapping mapping; };
+    const std::vector<Pair> pairs = {
+        {bentTube(), scaled(starShape(0.8, 5, 0.5, 162), {1.0, 1.0, 1.0}, {0.1, 0.0, 0.0}), SphereMapping::Auto},
+        {dumbbell(16, 24), bentTube(180.0), SphereMapping::Auto},
+        {uvSphere(1.0, 12, 6), cube(1.0, 2), SphereMapping::Split},
+    };
+    for (const auto& [A, B, mapping] : pairs) {
+        const SphereMapInterpolator s(A, B, {mapping});
+        const Mesh& merged = s.merged();
+        requireClosedManifoldSphere(merged);
+        for (const auto& t : merged.triangles)
+            REQUIRE(glm::dot(merged.positions[t[0]], glm::cross(merged.positions[t[1]], merged.positions[t[2]])) > 0);
+        const Mesh m0 = s.at(0), m1 = s.at(1);
+        CHECK(smallestArea(m0) > 0);
+        CHECK(smallestArea(m1) > 0);
+        CHECK(volume(m0) == Approx(volume(A)).epsilon(1e-9));
+        CHECK(area(m0) == Approx(area(A)).epsilon(1e-9));
+        CHECK(volume(m1) == Approx(volume(B)).epsilon(1e-9));
+        CHECK(area(m1) == Approx(area(B)).epsilon(1e-9));
+        // Every merged vertex on A's surface at t = 0 and on B's at t = 1.
+        CHECK(maxDistanceToMesh(m0.positions, A) < 1e-9);
+        CHECK(maxDistanceToMesh(m1.positions, B) < 1e-9);
+        if (mapping == SphereMapping::Split) {
+            CHECK(s.mapA().mapping == SphereMapping::Split);
+            CHECK(s.mapB().mapping == SphereMapping::Split);
+        }
+    }
 }

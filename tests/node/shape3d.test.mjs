@@ -45,6 +45,35 @@ function topology({ positions: p, triangles: t }) {
   return { closed, euler: used.size - directed.size / 2 + t.length / 3, minArea };
 }
 
+// Total spherical area of a sphere map's triangles, each required positive (no fold-over):
+// 4 pi when they tile the sphere once (Van Oosterom-Strackee excess).
+function sphereCover(u, tris) {
+  let total = 0;
+  for (let i = 0; i < tris.length; i += 3) {
+    const [a, b, c] = [tris[i] * 3, tris[i + 1] * 3, tris[i + 2] * 3];
+    const det = u[a] * (u[b + 1] * u[c + 2] - u[b + 2] * u[c + 1]) - u[a + 1] * (u[b] * u[c + 2] - u[b + 2] * u[c]) +
+      u[a + 2] * (u[b] * u[c + 1] - u[b + 1] * u[c]);
+    assert.ok(det > 0, `triangle ${i / 3} flipped`);
+    const dot = (x, y) => u[x] * u[y] + u[x + 1] * u[y + 1] + u[x + 2] * u[y + 2];
+    total += 2 * Math.atan2(det, 1 + dot(a, b) + dot(b, c) + dot(c, a));
+  }
+  return total;
+}
+
+// A tube bent through 270 degrees (a thick C): genus 0, far from star-shaped.
+function bentTube() {
+  const bent = ib.cylinder({ radius: 0.25, height: 4, segments: 16, stacks: 24 });
+  const bp = Float64Array.from(bent.positions);
+  for (let i = 0; i < bp.length; i += 3) {
+    const a = (bp[i + 1] / 4) * 1.5 * Math.PI, r = 1 + bp[i];
+    bp[i] = r * Math.cos(a);
+    bp[i + 1] = r * Math.sin(a);
+  }
+  const mesh = { positions: bp, triangles: Uint32Array.from(bent.triangles) };
+  bent.dispose();
+  return mesh;
+}
+
 // A convex polytope's outward face planes (unit normal, offset).
 function planes({ positions: p, triangles: t }) {
   const out = [];
@@ -165,17 +194,26 @@ test('sphereMap: no flipped triangles; bad inputs say why', (t) => {
   }
   const torus = keep(t, ib.torus({ radial: 16, tubular: 8 }));
   assert.throws(() => ib.sphereMapInterpolator(star, torus), { name: 'RangeError', message: /meshB must be genus 0 .*got 0/ });
-  // A tube bent through 270 degrees: not star-shaped, and relaxation does not untangle it.
-  const bent = ib.cylinder({ radius: 0.25, height: 4, segments: 16, stacks: 24 });
-  const bp = Float64Array.from(bent.positions);
-  for (let i = 0; i < bp.length; i += 3) {
-    const a = (bp[i + 1] / 4) * 1.5 * Math.PI, r = 1 + bp[i];
-    bp[i] = r * Math.cos(a);
-    bp[i + 1] = r * Math.sin(a);
-  }
-  const bentMesh = { positions: bp, triangles: bent.triangles };
-  bent.dispose();
-  assert.throws(() => ib.sphereMapInterpolator(bentMesh, star), { name: 'RangeError', message: /meshA is not star-shaped .* no fold-over-free sphere map found/ });
+  // A tube bent through 270 degrees: not star-shaped, relaxation does not untangle it (forced,
+  // it throws: tested natively, 20000 sweeps take seconds here), the front/back split
+  // (Fig. 123) maps it: 'auto' ends there.
+  const bentMesh = bentTube();
+  assert.throws(() => ib.sphereMap(bentMesh, { mapping: 'central' }), { name: 'RangeError', message: /mesh is not star-shaped/ });
+  const bentMap = ib.sphereMap(bentMesh);
+  assert.equal(bentMap.mapping, 'split');
+  assert.equal(bentMap.method, 'front/back split');
+  assert.ok(Math.abs(sphereCover(bentMap.positions, bentMesh.triangles) - 4 * Math.PI) < 1e-9);
+  const bs = keep(t, ib.sphereMapInterpolator(bentMesh, star));
+  assert.equal(bs.mappingA, 'split');
+  assert.equal(bs.mappingB, 'central');
+  const btop = topology(bs.merged());
+  assert.equal(btop.closed, true);
+  assert.equal(btop.euler, 2);
+  assert.ok(topology(bs.at(0)).minArea > 0);
+  assert.ok(Math.abs(volume(bs.at(0)) - volume(bentMesh)) < 1e-9 * volume(bentMesh));
+  assert.ok(Math.abs(volume(bs.at(1)) - volume(star)) < 1e-9 * volume(star));
+  assert.throws(() => ib.sphereMap(star, { mapping: 'tutte' }), { name: 'RangeError', message: /sphereMap: options.mapping must be 'auto', 'central', 'relaxation' or 'split' \(got string "tutte"\)/ });
+  assert.throws(() => ib.sphereMapInterpolator(star, star, { mappings: 'split' }), { name: 'TypeError', message: /unknown option 'mappings'/ });
   // The vase is not star-shaped either, but relaxation maps it.
   const vase = ib.vase({ segments: 24, stacks: 24 });
   assert.equal(ib.sphereMap(vase).method, 'spherical relaxation');
@@ -192,6 +230,44 @@ test('sphereMap: no flipped triangles; bad inputs say why', (t) => {
   assert.throws(() => ib.sphereMapInterpolator(twoTets, star), { name: 'RangeError', message: /meshA must be a manifold mesh/ });
   assert.throws(() => ib.starInterpolator(star), { name: 'TypeError', message: /meshB must be a mesh/ });
   assert.throws(() => ib.starInterpolator(star, star, { rays: 3 }), { name: 'TypeError', message: /unknown option 'rays'/ });
+});
+
+test('sphereSplit (Fig. 123): two disks sharing a loop placed by normalized arc length (Fig. 124)', (t) => {
+  const cube = keep(t, ib.cube({ size: 1, subdivisions: 3 }));
+  for (const mesh of [bentTube(), cube]) {
+    const s = ib.sphereSplit(mesh);
+    const p = mesh.positions, L = s.loop.length;
+    // Each side a disk: V - E + F = 1 over its own triangles, one boundary of L edges.
+    for (const side of [0, 1]) {
+      const tris = [];
+      for (let f = 0; f < s.back.length; f++) if (s.back[f] === side) tris.push(...mesh.triangles.slice(3 * f, 3 * f + 3));
+      const directed = new Set();
+      for (let i = 0; i < tris.length; i += 3) for (let k = 0; k < 3; k++) directed.add(`${tris[i + k]},${tris[i + (k + 1) % 3]}`);
+      let boundary = 0;
+      for (const e of directed) {
+        const [a, b] = e.split(',');
+        if (!directed.has(`${b},${a}`)) boundary++;
+      }
+      const edges = (directed.size + boundary) / 2;
+      assert.equal(new Set(tris).size - edges + tris.length / 3, 1);
+      assert.equal(boundary, L);
+    }
+    // Fig. 124: loop vertex i at angle 2 pi (arc length so far / loop length).
+    const len = (i) => { const a = 3 * s.loop[i], b = 3 * s.loop[(i + 1) % L]; return Math.hypot(p[b] - p[a], p[b + 1] - p[a + 1], p[b + 2] - p[a + 2]); };
+    let total = 0;
+    for (let i = 0; i < L; i++) total += len(i);
+    let run = 0;
+    for (let i = 0; i < L; i++) {
+      assert.ok(Math.abs(s.loopFractions[i] - run / total) < 1e-12);
+      const v = s.loop[i], a = 2 * Math.PI * run / total;
+      assert.ok(Math.abs(s.plane[2 * v] - Math.cos(a)) < 1e-12 && Math.abs(s.plane[2 * v + 1] - Math.sin(a)) < 1e-12);
+      run += len(i);
+    }
+    const map = ib.sphereMap(mesh, { mapping: 'split' });
+    assert.equal(map.mapping, 'split');
+    assert.ok(Math.abs(sphereCover(map.positions, mesh.triangles) - 4 * Math.PI) < 1e-9);
+  }
+  assert.throws(() => ib.sphereSplit(keep(t, ib.torus({ radial: 16, tubular: 8 }))), { name: 'RangeError', message: /sphereSplit: mesh must be genus 0/ });
 });
 
 test('associateByDistance: Fig. 124', (t) => {

@@ -34,6 +34,13 @@ const fr: Float64Array = assoc.fractions;
 const dirs: MeshData = ib.sphereDirections(162);
 const map = ib.sphereMap(a);
 const method: string = map.method;
+const how: 'central' | 'relaxation' | 'split' = ib.sphereMap(v, { mapping: 'split' }).mapping;
+const cut = ib.sphereSplit(v);
+const loop: Uint32Array = cut.loop;
+const sides: Uint8Array = cut.back;
+const forced: SphereMapInterpolator = ib.sphereMapInterpolator(v, b, { mapping: 'relaxation' });
+const usedA: 'central' | 'relaxation' | 'split' = forced.mappingA;
+forced.dispose();
 
 // @ts-expect-error sampling is 'rays' or 'contours'
 ib.axialInterpolator(v, b, { sampling: 'slices' });
@@ -41,9 +48,11 @@ ib.axialInterpolator(v, b, { sampling: 'slices' });
 ib.starInterpolator(a, b, { rays: 12 });
 // @ts-expect-error a mesh needs positions and triangles
 ib.sphereMapInterpolator({ positions: [] }, b);
+// @ts-expect-error mapping is one of four names
+ib.sphereMap(a, { mapping: 'tutte' });
 // @ts-expect-error at() takes a number
 star.at('0.5');
 // @ts-expect-error the interpolators come from the factories
 new ib.StarInterpolator();
 
-export { m, fast, kernelPoint, axis, slices, merged, ends, crossings, fr, dirs, method, starry };
+export { how, loop, sides, usedA, m, fast, kernelPoint, axis, slices, merged, ends, crossings, fr, dirs, method, starry };

@@ -64,13 +64,50 @@ val makeCharacter(double height, int directions) {
     return guard([&] { return meshOut(character(height, directions)); });
 }
 
-val mapSphere(val p, val t) {
+// mapping: 0 auto, 1 central, 2 relaxation, 3 split (the JS layer checks the names).
+SphereMapOptions mapOptions(int mapping) {
+    SphereMapOptions o;
+    o.mapping = static_cast<SphereMapping>(mapping);
+    return o;
+}
+
+const char* mappingName(SphereMapping m) {
+    switch (m) {
+        case SphereMapping::Central: return "central";
+        case SphereMapping::Relaxation: return "relaxation";
+        case SphereMapping::Split: return "split";
+        default: return "auto";
+    }
+}
+
+val mapSphere(val p, val t, int mapping) {
     return guard([&] {
-        const SphereMap s = sphereMap(meshIn(p, t, "sphereMap: mesh"));
+        const SphereMap s = sphereMap(meshIn(p, t, "sphereMap: mesh"), mapOptions(mapping));
         val o = val::object();
         o.set("positions", positionsOut(s.positions));
         o.set("center", vec(s.center));
         o.set("method", s.method);
+        o.set("mapping", std::string(mappingName(s.mapping)));
+        return o;
+    });
+}
+
+val splitSphere(val p, val t) {
+    return guard([&] {
+        const SphereSplit s = sphereSplit(meshIn(p, t, "sphereSplit: mesh"));
+        val o = val::object();
+        o.set("loop", val(emscripten::typed_memory_view(s.loop.size(), s.loop.data())).call<val>("slice"));
+        o.set("loopFractions", copyOut(s.loopFractions));
+        o.set("back", val(emscripten::typed_memory_view(s.back.size(), s.back.data())).call<val>("slice"));
+        std::vector<double> plane(2 * s.plane.size());
+        for (std::size_t i = 0; i < s.plane.size(); ++i) {
+            plane[2 * i] = s.plane[i].x;
+            plane[2 * i + 1] = s.plane[i].y;
+        }
+        o.set("plane", copyOut(plane));
+        o.set("latitude", s.latitude);
+        o.set("attempt", s.attempt);
+        o.set("solverIterations", static_cast<double>(s.solverIterations));
         return o;
     });
 }
@@ -148,10 +185,10 @@ val axialInfo(const JsAxial& h) {
     return o;
 }
 
-JsSphere makeSphere(val pa, val ta, val pb, val tb) {
+JsSphere makeSphere(val pa, val ta, val pb, val tb, int mapping) {
     return guard([&] {
         return JsSphere(SphereMapInterpolator(meshIn(pa, ta, "sphereMapInterpolator: meshA"),
-                                              meshIn(pb, tb, "sphereMapInterpolator: meshB")));
+                                              meshIn(pb, tb, "sphereMapInterpolator: meshB"), mapOptions(mapping)));
     });
 }
 
@@ -167,6 +204,8 @@ val sphereInfo(const JsSphere& h) {
     o.set("mapB", positionsOut(s.mapB().positions));
     o.set("centerA", vec(s.mapA().center));
     o.set("centerB", vec(s.mapB().center));
+    o.set("mappingA", std::string(mappingName(s.mapA().mapping)));
+    o.set("mappingB", std::string(mappingName(s.mapB().mapping)));
     o.set("intersections", static_cast<double>(s.intersectionCount()));
     o.set("steiner", static_cast<double>(s.steinerCount()));
     o.set("perturbation", s.perturbation());
@@ -187,6 +226,7 @@ EMSCRIPTEN_BINDINGS(inbetween_shape3d) {
     function("shape3dVase", &makeVase);
     function("shape3dCharacter", &makeCharacter);
     function("shape3dSphereMap", &mapSphere);
+    function("shape3dSphereSplit", &splitSphere);
     function("shape3dAssociate", &associate);
     function("shape3dMakeStar", &makeStar);
     function("shape3dMakeAxial", &makeAxial);

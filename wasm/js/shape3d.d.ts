@@ -79,12 +79,46 @@ export declare class SphereMapInterpolator extends MeshInterpolator {
   /** The projection centres (kernel points) of A and B. */
   readonly centerA: readonly [number, number, number];
   readonly centerB: readonly [number, number, number];
+  /** Which sphere map each object got (see SphereMapping). */
+  readonly mappingA: Exclude<SphereMapping, 'auto'>;
+  readonly mappingB: Exclude<SphereMapping, 'auto'>;
   /** The merged mesh on the unit sphere (its topology). */
   merged(): MeshData;
   /** Each merged vertex's position on A (the mesh at t = 0) and on B (t = 1). */
   positions(): { a: Float64Array; b: Float64Array };
   /** The sphere maps of A's and B's own vertices (in their order; vertices no triangle uses are dropped first). */
   sphereMaps(): { a: Float64Array; b: Float64Array };
+}
+
+/**
+ * The sphere map: `'central'` projection from a kernel point (star-shaped meshes),
+ * spherical `'relaxation'`, or the front/back `'split'` of Fig. 123 (two disks, Tutte
+ * embeddings, lifted to a cap and the rest of the sphere). `'auto'` (default) tries them in
+ * that order (relaxation with a smaller work budget).
+ */
+export type SphereMapping = 'auto' | 'central' | 'relaxation' | 'split';
+
+export interface SphereMapOptions {
+  /** Default `'auto'`; a forced method throws when it fails. */
+  mapping?: SphereMapping;
+}
+
+/** Fig. 123's cut of a genus-0 mesh into a front and a back disk (ib.sphereSplit). */
+export interface SphereSplit {
+  /** The cut loop's vertices in order, the front disk on the left. */
+  loop: Uint32Array;
+  /** Normalized arc length of each loop vertex (Fig. 124): its angle on the circle / 2 pi. */
+  loopFractions: Float64Array;
+  /** Per triangle: 0 in the front disk, 1 in the back disk. */
+  back: Uint8Array;
+  /** Per vertex [x, y]: its Tutte position in the unit disk of its own disk (loop vertices on the unit circle). */
+  plane: Float64Array;
+  /** The loop's latitude on the sphere, radians. */
+  latitude: number;
+  /** Which seed / growth rule gave the split (0 = the first). */
+  attempt: number;
+  /** Conjugate-gradient iterations of the Tutte solves. */
+  solverIterations: number;
 }
 
 export interface StarOptions {
@@ -116,8 +150,13 @@ export interface Shape3dApi {
   vase(options?: { height?: number; segments?: number; stacks?: number }): MeshData;
   /** A simple character (head, body, arms, legs), star-shaped, y up. Defaults height 2, directions 2562. */
   character(options?: { height?: number; directions?: number }): MeshData;
-  /** A fold-over-free map of a genus-0 mesh onto the unit sphere: central projection from a kernel point (star-shaped meshes) or spherical relaxation (others; throws when it cannot untangle the mesh). */
-  sphereMap(mesh: MeshInput): { positions: Float64Array; center: readonly [number, number, number]; method: string };
+  /** A fold-over-free map of a closed genus-0 mesh onto the unit sphere: central projection (star-shaped meshes), spherical relaxation, or the front/back split (Fig. 123); `mapping` says which. */
+  sphereMap(
+    mesh: MeshInput,
+    options?: SphereMapOptions,
+  ): { positions: Float64Array; center: readonly [number, number, number]; method: string; mapping: Exclude<SphereMapping, 'auto'> };
+  /** Fig. 123's split into two disks and their Tutte embeddings (what the 'split' mapping uses). */
+  sphereSplit(mesh: MeshInput): SphereSplit;
   /** Fig. 124: two polylines given a vertex at every normalized distance either has. */
   associateByDistance(
     a: ReadonlyArray<readonly number[]>,
@@ -129,5 +168,5 @@ export interface Shape3dApi {
   /** Axial slices (any closed meshes with an extent along their axes). */
   axialInterpolator(meshA: MeshInput, meshB: MeshInput, options?: AxialOptions): AxialInterpolator;
   /** Sphere mapping with merged topology (both closed, manifold, genus 0; see sphereMap for which map). */
-  sphereMapInterpolator(meshA: MeshInput, meshB: MeshInput, options?: Record<string, never>): SphereMapInterpolator;
+  sphereMapInterpolator(meshA: MeshInput, meshB: MeshInput, options?: SphereMapOptions): SphereMapInterpolator;
 }

@@ -11,7 +11,7 @@ import { meshArrays } from './meshdata.js';
 
 export const shape3dBindings = {
   functions: ['shape3dStarKernel', 'shape3dSphereDirections', 'shape3dStarShape', 'shape3dVase', 'shape3dCharacter',
-    'shape3dSphereMap', 'shape3dAssociate', 'shape3dMakeStar', 'shape3dMakeAxial', 'shape3dMakeSphere'],
+    'shape3dSphereMap', 'shape3dSphereSplit', 'shape3dAssociate', 'shape3dMakeStar', 'shape3dMakeAxial', 'shape3dMakeSphere'],
   classes: ['StarInterpolatorHandle', 'AxialInterpolatorHandle', 'SphereMapInterpolatorHandle'],
 };
 
@@ -96,6 +96,8 @@ export class SphereMapInterpolator extends MeshInterpolator {
     this.perturbation = info.perturbation;
     this.centerA = Object.freeze(info.centerA);
     this.centerB = Object.freeze(info.centerB);
+    this.mappingA = info.mappingA;
+    this.mappingB = info.mappingB;
     Object.freeze(this);
   }
 
@@ -119,6 +121,14 @@ export class SphereMapInterpolator extends MeshInterpolator {
 }
 
 const mesh = (fn, name, m) => meshArrays(fn, name, m);
+
+const MAPPINGS = ['auto', 'central', 'relaxation', 'split'];
+function mapping(fn, value) {
+  const i = MAPPINGS.indexOf(value);
+  if (i < 0)
+    throw new RangeError(`${fn}: options.mapping must be 'auto', 'central', 'relaxation' or 'split' (got ${describe(value)})`);
+  return i;
+}
 
 function vector3(fn, name, v) {
   if ((!Array.isArray(v) && !(ArrayBuffer.isView(v) && !(v instanceof DataView))) || v.length !== 3)
@@ -159,10 +169,17 @@ export function shape3dApi(m) {
       return m.shape3dCharacter(finite(fn, 'options.height', o.height), integer(fn, 'options.directions', o.directions));
     },
 
-    sphereMap(meshIn) {
-      const a = mesh('sphereMap', 'mesh', meshIn);
-      const r = m.shape3dSphereMap(a.positions, a.triangles);
-      return { positions: r.positions, center: Object.freeze(r.center), method: r.method };
+    sphereMap(meshIn, opts) {
+      const fn = 'sphereMap';
+      const o = options(fn, opts, { mapping: 'auto' });
+      const a = mesh(fn, 'mesh', meshIn);
+      const r = m.shape3dSphereMap(a.positions, a.triangles, mapping(fn, o.mapping));
+      return { positions: r.positions, center: Object.freeze(r.center), method: r.method, mapping: r.mapping };
+    },
+
+    sphereSplit(meshIn) {
+      const a = mesh('sphereSplit', 'mesh', meshIn);
+      return m.shape3dSphereSplit(a.positions, a.triangles);
     },
 
     associateByDistance(a, b, opts) {
@@ -195,9 +212,10 @@ export function shape3dApi(m) {
 
     sphereMapInterpolator(meshA, meshB, opts) {
       const fn = 'sphereMapInterpolator';
-      options(fn, opts, {});
+      const o = options(fn, opts, { mapping: 'auto' });
+      const mp = mapping(fn, o.mapping);
       const a = mesh(fn, 'meshA', meshA), b = mesh(fn, 'meshB', meshB);
-      return new SphereMapInterpolator(m.shape3dMakeSphere(a.positions, a.triangles, b.positions, b.triangles));
+      return new SphereMapInterpolator(m.shape3dMakeSphere(a.positions, a.triangles, b.positions, b.triangles, mp));
     },
   };
 }

@@ -2,7 +2,8 @@
 //   inbetween_bench_shape3d [--out FILE] [--quick]
 // For input meshes of about 1k, 10k and 100k triangles (A: starShape on a geodesic
 // icosphere of frequency n, 20 n^2 triangles; B: a cube with k x k quads per face, 12 k^2
-// triangles; the vase (2 s (stacks + 1) triangles) for the axial method) it times building
+// triangles; the vase (2 s (stacks + 1) triangles) for the axial method and for the sphere
+// method with the front/back split forced on both, "split") it times building
 // each interpolator plus one at(0.5), and reports the in-between mesh's size, the bytes the
 // interpolator holds and the process's peak resident memory. bench/node/topics/shape3d.mjs
 // builds the same meshes through the package and prints both side by side.
@@ -90,6 +91,20 @@ int main(int argc, char** argv) {
                 },
                 budget);
             report("sphere", tm, trisIn, outTris, bytes);
+        }
+        {
+            // The front/back split (Fig. 123) forced on the vase (not star-shaped) and the cube.
+            std::size_t outTris = 0, bytes = 0;
+            const Timing tm = settle(
+                [&] {
+                    const ib::SphereMapInterpolator sp(v, b, {ib::SphereMapping::Split});
+                    const ib::Mesh m = sp.at(0.5);
+                    outTris = m.triangles.size();
+                    bytes = meshBytes(sp.merged()) + 2 * sp.positionsA().size() * 24;
+                    sink = sink + m.positions[0].x;
+                },
+                budget);
+            report("split", tm, v.triangles.size(), outTris, bytes);
         }
     }
     return 0;

@@ -1,7 +1,8 @@
 // bench/node/topics/shape3d.mjs: 3D shape interpolation (Figs. 114-124) through the package
 // (WASM) beside the native numbers (bench/native/topics/shape3d.cpp's JSON lines), on the
 // same meshes: A = starShape on a geodesic icosphere of frequency n (20 n^2 triangles), B = a
-// cube with k x k quads per face (12 k^2), the vase for the axial method, for about 1k, 10k
+// cube with k x k quads per face (12 k^2), the vase for the axial method and for the sphere
+// method with the front/back split forced ('split'), for about 1k, 10k
 // and 100k triangles. Each time is building the interpolator plus one at(0.5); memory is the
 // in-between mesh's size, the bytes the C++ side holds, and the growth of the WASM heap.
 // No maintained JS library offers these methods, so there is no peer column.
@@ -46,12 +47,13 @@ for (const [key, n, k, seg] of SIZES) {
   run('star', () => ib.starInterpolator(a, b, { directions: a.positions.length / 3 }), a.triangles.length / 3);
   run('axial', () => ib.axialInterpolator(v, b, { slices: seg, rays: seg }), v.triangles.length / 3);
   run('sphere', () => ib.sphereMapInterpolator(a, b), a.triangles.length / 3);
+  run('split', () => ib.sphereMapInterpolator(v, b, { mapping: 'split' }), v.triangles.length / 3);
 }
 
 const { lines, say, head, row, target, printTargets } = createTable();
 say(`Shape 3D: build + at(0.5) on meshes of ~1k / 10k / 100k triangles; Node ${process.version}${quick ? ' (quick)' : ''}`);
 head('ms', '   in -> out triangles, native peak RSS');
-for (const method of ['star', 'axial', 'sphere'])
+for (const method of ['star', 'axial', 'sphere', 'split'])
   for (const [key] of SIZES) {
     const id = `${method}-${key}`;
     const nat = native[`shape3d:${id}`];

@@ -20,7 +20,8 @@
 // - Sphere mapping with merged topology (Figs. 120-124; Kent, Carlson and Parent 1992):
 //   both genus-0 meshes are mapped onto the unit sphere without fold-overs (central
 //   projection from a kernel point, fold-over free for star-shaped meshes; spherical
-//   relaxation for the others, see sphereMap), their edge
+//   relaxation for mildly non-star ones; else the front/back split of Fig. 123 with Tutte
+//   embeddings of the two disks, see sphereMap), their edge
 //   graphs are overlaid (each edge's intersection list, Fig. 121), the faces of the merged
 //   graph (convex spherical polygons, each inside one triangle of A and one of B) are
 //   triangulated (Fig. 122), every merged vertex is located in both meshes (gnomonic
@@ -35,9 +36,11 @@
 // Tolerances are relative to the mesh's bounding-box diagonal. Inputs are not modified.
 #pragma once
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -142,10 +145,20 @@ Association associateByDistance(const std::vector<glm::dvec3>& a, const std::vec
 
 // ---- sphere mapping with merged topology (Figs. 120-124) -------------------------------
 
+// Which sphere map (sphereMap, SphereMapInterpolator): Auto tries central projection
+// (star-shaped meshes), then spherical relaxation (a bounded number of sweeps), then the
+// front/back split (Fig. 123); the others force one method (and throw when it fails).
+enum class SphereMapping { Auto, Central, Relaxation, Split };
+
+struct SphereMapOptions {
+    SphereMapping mapping = SphereMapping::Auto;
+};
+
 struct SphereMap {
     std::vector<glm::dvec3> positions;  // unit vectors, one per vertex
-    glm::dvec3 center{0.0};             // the projection centre (a kernel point)
-    std::string method;                 // "central projection" or "spherical relaxation"
+    glm::dvec3 center{0.0};             // the projection centre (kernel point or area centroid)
+    std::string method;                 // "central projection", "spherical relaxation" or "front/back split"
+    SphereMapping mapping = SphereMapping::Central;  // the method used (never Auto)
 };
 // Fold-over free map of a closed, manifold, genus-0 (one component, V - E + F = 2) mesh
 // without zero-area faces onto the unit sphere. Star-shaped meshes: central projection from
@@ -153,13 +166,33 @@ struct SphereMap {
 // central projection about the area centroid (Gauss-Seidel sweeps to the normalized mean of
 // the neighbours, the map re-centred after each), accepted once no triangle is flipped and
 // the triangles cover the sphere once; it untangles mildly non-star shapes (the vase) but
-// not every mesh (a tube bent through 270 degrees fails): then it throws saying so. Other
-// genera throw naming the Euler characteristic.
-SphereMap sphereMap(const Mesh& mesh);
+// not every mesh (a tube bent through 270 degrees). Then the front/back split (Fig. 123,
+// see sphereSplit): the mesh cut into two disks along a loop of edges, each embedded in the
+// plane by Tutte's barycentric embedding with the loop on a circle by normalized arc length
+// (Fig. 124), the front lifted into a cap by the gnomonic projection (straight edges become
+// great arcs, so no fold-over), the back onto the rest of the sphere by an inversion and
+// the inverse stereographic projection; verified (no flipped triangle, total area 4 pi).
+// Other genera throw naming the Euler characteristic.
+SphereMap sphereMap(const Mesh& mesh, const SphereMapOptions& options = {});
+
+// Fig. 123's split of a genus-0 mesh into a front and a back disk sharing one loop of edges.
+struct SphereSplit {
+    std::vector<std::uint32_t> loop;     // the cut loop's vertices in order (front on the left)
+    std::vector<double> loopFractions;   // normalized arc length of each loop vertex (Fig. 124)
+    std::vector<std::uint8_t> back;      // per triangle: 0 front disk, 1 back disk
+    std::vector<glm::dvec2> plane;       // per vertex: its Tutte position in the unit disk of
+                                         // its disk (loop vertices on the unit circle at angle
+                                         // 2 pi loopFractions, the same for both disks)
+    double latitude = 0.0;               // the loop's latitude on the sphere (radians)
+    int attempt = 0;                     // which seed / growth rule gave it (0 = the first)
+    std::size_t solverIterations = 0;    // conjugate-gradient iterations (both disks, x and y)
+};
+// The split and the planar embeddings the Split mapping uses (checks as sphereMap).
+SphereSplit sphereSplit(const Mesh& mesh);
 
 class SphereMapInterpolator {
 public:
-    SphereMapInterpolator(const Mesh& a, const Mesh& b);
+    SphereMapInterpolator(const Mesh& a, const Mesh& b, const SphereMapOptions& options = {});
 
     Mesh at(double t) const;
     // The merged mesh on the unit sphere (its topology; positions are sphere points).
