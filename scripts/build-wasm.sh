@@ -71,7 +71,10 @@ done
   for i in "${!srcs[@]}"; do
     s=${srcs[$i]} o=${objs[$i]}
     echo "$o: $s $script"
-    printf '\t@echo >> build-wasm/.compiled; em++ %s -MMD -MP -c %s -o %s\n' "$cxxflags" "$s" "$o"
+    # The object is stamped with the time its compile STARTED: a source or header edited while
+    # em++ runs is then newer than the object and is compiled again next time (with the
+    # finish time, such an edit would look built).
+    printf '\t@echo >> build-wasm/.compiled; t0=$$(date +%%s.%%N); em++ %s -MMD -MP -c %s -o %s && touch -d "@$$t0" %s\n' "$cxxflags" "$s" "$o" "$o"
     echo "-include ${o%.o}.d"
   done
   echo "$out: ${objs[*]} $script"
