@@ -869,6 +869,26 @@ struct MeshKernel {
         sp.fit();
     }
 
+    // Grid line k of `lines` as a curve value(k, i) over along(k, i), i over its `knots`
+    // grid points, sampled at the integer positions 0 .. samples - 1: sample s of line k goes
+    // to out[s * lines + k] (one row of crossings per pixel line).
+    template <class Along, class Value>
+    void sampleLines(int lines, int knots, int samples, Along along, Value value, std::vector<double>& out) {
+        out.resize(static_cast<std::size_t>(lines) * samples);
+        double* o = out.data();
+        for (int k = 0; k < lines; ++k) {
+            sp.x.resize(knots);
+            sp.y.resize(knots);
+            for (int i = 0; i < knots; ++i) {
+                sp.x[i] = along(k, i);
+                sp.y[i] = value(k, i);
+            }
+            sp.fit();
+            sp.evalIncreasing(0.0, 1.0, samples, 0.0,
+                              [&](int s, double v) { o[static_cast<std::size_t>(s) * lines + k] = v; });
+        }
+    }
+
     // The two-pass warp of src (float RGBA) from grid `from` to grid `to` into dst.
     // Each destination row is made in rowBuf and handed to sink(y, row) (so a frame can
     // dissolve it at once instead of storing the second warp).
@@ -878,21 +898,10 @@ struct MeshKernel {
         auto P = [&](const MeshGrid& g, int r, int c) { return g.points[static_cast<std::size_t>(r) * cols + c]; };
         // Pass 1 (Figs. 106-107). Grid column c as curves x(y) over the source rows' y: in the
         // source (x of `from`) and in the auxiliary grid (x of `to`, y of `from`).
-        colSrc.resize(static_cast<std::size_t>(cols) * h);
-        colAux.resize(static_cast<std::size_t>(cols) * h);
-        for (int c = 0; c < cols; ++c) {
-            for (int pass = 0; pass < 2; ++pass) {
-                sp.x.resize(rows);
-                sp.y.resize(rows);
-                for (int r = 0; r < rows; ++r) {
-                    sp.x[r] = P(from, r, c).y;
-                    sp.y[r] = pass == 0 ? P(from, r, c).x : P(to, r, c).x;
-                }
-                sp.fit();
-                double* out = (pass == 0 ? colSrc : colAux).data();
-                sp.evalIncreasing(0.0, 1.0, h, 0.0, [&](int y, double v) { out[static_cast<std::size_t>(y) * cols + c] = v; });
-            }
-        }
+        sampleLines(cols, rows, h, [&](int c, int r) { return P(from, r, c).y; },
+                    [&](int c, int r) { return P(from, r, c).x; }, colSrc);
+        sampleLines(cols, rows, h, [&](int c, int r) { return P(from, r, c).y; },
+                    [&](int c, int r) { return P(to, r, c).x; }, colAux);
         for (int y = 0; y < h; ++y) {
             // Scanline y: auxiliary x -> source x through the columns' crossings.
             fitMap(&colAux[static_cast<std::size_t>(y) * cols], &colSrc[static_cast<std::size_t>(y) * cols], cols, 1);
@@ -907,21 +916,10 @@ struct MeshKernel {
         }
         // Pass 2 (Fig. 108). Grid row r as curves y(x) over the destination columns' x: in the
         // auxiliary grid (y of `from`) and in the destination (y of `to`), both at x of `to`.
-        rowAux.resize(static_cast<std::size_t>(rows) * w);
-        rowDst.resize(static_cast<std::size_t>(rows) * w);
-        for (int r = 0; r < rows; ++r) {
-            for (int pass = 0; pass < 2; ++pass) {
-                sp.x.resize(cols);
-                sp.y.resize(cols);
-                for (int c = 0; c < cols; ++c) {
-                    sp.x[c] = P(to, r, c).x;
-                    sp.y[c] = pass == 0 ? P(from, r, c).y : P(to, r, c).y;
-                }
-                sp.fit();
-                double* out = (pass == 0 ? rowAux : rowDst).data();
-                sp.evalIncreasing(0.0, 1.0, w, 0.0, [&](int x, double v) { out[static_cast<std::size_t>(x) * rows + r] = v; });
-            }
-        }
+        sampleLines(rows, cols, w, [&](int r, int c) { return P(to, r, c).x; },
+                    [&](int r, int c) { return P(from, r, c).y; }, rowAux);
+        sampleLines(rows, cols, w, [&](int r, int c) { return P(to, r, c).x; },
+                    [&](int r, int c) { return P(to, r, c).y; }, rowDst);
         for (int x = 0; x < w; ++x) {
             // Column x: destination y -> auxiliary y through the rows' crossings.
             fitMap(&rowDst[static_cast<std::size_t>(x) * rows], &rowAux[static_cast<std::size_t>(x) * rows], rows, 1);
