@@ -79,6 +79,16 @@ function syncLinesToState() {
 
 // ---- default images: a cat (A) and a fox (B), drawn with canvas 2D -------------------------
 
+// A filled polygon with corners given in unit coordinates of an s x s image.
+function fillPolygon(ctx, s, pts, fill) {
+  ctx.beginPath();
+  ctx.moveTo(pts[0][0] * s, pts[0][1] * s);
+  for (const [x, y] of pts.slice(1)) ctx.lineTo(x * s, y * s);
+  ctx.closePath();
+  ctx.fillStyle = fill;
+  ctx.fill();
+}
+
 function drawCat(ctx, s) {
   const P = (x, y) => [x * s, y * s];
   const g = ctx.createRadialGradient(0.5 * s, 0.45 * s, 0.1 * s, 0.5 * s, 0.5 * s, 0.75 * s);
@@ -86,14 +96,7 @@ function drawCat(ctx, s) {
   g.addColorStop(1, '#8fb9d3');
   ctx.fillStyle = g;
   ctx.fillRect(0, 0, s, s);
-  const tri = (pts, fill) => {
-    ctx.beginPath();
-    ctx.moveTo(...P(...pts[0]));
-    for (const p of pts.slice(1)) ctx.lineTo(...P(...p));
-    ctx.closePath();
-    ctx.fillStyle = fill;
-    ctx.fill();
-  };
+  const tri = (pts, fill) => fillPolygon(ctx, s, pts, fill);
   tri([[0.2, 0.42], [0.27, 0.12], [0.43, 0.3]], '#e8913a');
   tri([[0.8, 0.42], [0.73, 0.12], [0.57, 0.3]], '#e8913a');
   tri([[0.25, 0.36], [0.28, 0.19], [0.37, 0.3]], '#f4b7b0');
@@ -158,14 +161,7 @@ function drawFox(ctx, s) {
   g.addColorStop(1, '#d9b98f');
   ctx.fillStyle = g;
   ctx.fillRect(0, 0, s, s);
-  const poly = (pts, fill) => {
-    ctx.beginPath();
-    ctx.moveTo(...P(...pts[0]));
-    for (const p of pts.slice(1)) ctx.lineTo(...P(...p));
-    ctx.closePath();
-    ctx.fillStyle = fill;
-    ctx.fill();
-  };
+  const poly = (pts, fill) => fillPolygon(ctx, s, pts, fill);
   poly([[0.2, 0.4], [0.25, 0.05], [0.45, 0.28]], '#d9541e');
   poly([[0.8, 0.4], [0.75, 0.05], [0.55, 0.28]], '#d9541e');
   poly([[0.25, 0.33], [0.26, 0.13], [0.38, 0.28]], '#4a2412');
