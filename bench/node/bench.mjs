@@ -76,6 +76,19 @@ let ib = null;
       sink += out[4096];
     });
     results.eval.wasmOut = per(to, EVAL_POINTS * 1e-9);
+    // Zero copy: us and out are Float64Buffers in the WASM heap, read and written in place,
+    // the same memory traffic as native's arrays (the user fills us.array, reads out.array).
+    const usBuf = ib.float64Buffer(us), outBuf = ib.float64Buffer(2 * EVAL_POINTS);
+    const tz = settle(() => {
+      curve.points(usBuf, outBuf);
+      sink += outBuf.array[4096];
+    });
+    const zeroCopy = outBuf.array;
+    let zmax = 0;
+    for (let k = 0; k < zeroCopy.length; k++) zmax = Math.max(zmax, Math.abs(zeroCopy[k] - last[k]));
+    results.eval.wasmHeap = { ...per(tz, EVAL_POINTS * 1e-9), maxDiff: zmax };
+    usBuf.dispose();
+    outBuf.dispose();
     // The same 1M points in 100 calls of 10k: small outputs, so what remains is the
     // evaluation plus the per-call binding cost (no 16 MB allocation per call).
     const chunks = [];
@@ -594,7 +607,8 @@ const E = results.eval, nE = native.eval;
 say(`1. Batch evaluation: ${EVAL_POINTS.toLocaleString('en')} points on a 4-segment 2D cubic Bezier (same curve, same u)`);
 head('ns/point');
 row('native Curve::points', nE);
-row('wasm curve.points(us, out)', E.wasmOut, nE, 'native', [' output buffer reused, as native does']);
+row('wasm curve.points(usBuf, outBuf)', E.wasmHeap, nE, 'native', [` Float64Buffers: zero copy, as native's arrays; max |diff| vs copying path ${fmtE(E.wasmHeap?.maxDiff)}`]);
+row('wasm curve.points(us, out)', E.wasmOut, nE, 'native', [' output buffer reused: copy in, copy out']);
 row('wasm curve.points(us)', E.wasm, nE, 'native', [' a fresh 16 MB Float64Array per call']);
 row('  (wasm, as 100 calls of 10k points)', E.wasmChunked, nE, 'native', [' small outputs: no 16 MB allocation per call']);
 row('  (JS 16 MB Float64Array.slice())', E.copyOut, E.wasm, 'wasm', [' the copy-out alone, for context']);
@@ -707,12 +721,14 @@ const targets = [];
 // pass(): a missing measurement (a row that did not run) is a MISS, never a PASS.
 const target = (name, goal, value, pass) => targets.push({ name, goal, value: value || 'not measured', pass: !!pass });
 const have = (...rs) => rs.every((r) => r && Number.isFinite(r.best));
-// 1a/1b time the call shape native uses (output reused); the fresh-array row is above.
+// 1a/1b time the call shape native uses: the caller's arrays read and written in place, i.e.
+// Float64Buffers (zero copy); the copying rows (out reused / fresh array) are above and beside.
 target('1a WASM batch eval vs native', '<= 1.5x native',
-  have(E.wasmOut, nE) && `${ratio(E.wasmOut.best, nE.best)} native`, have(E.wasmOut, nE) && E.wasmOut.best <= 1.5 * nE.best);
+  have(E.wasmHeap, nE) && `${ratio(E.wasmHeap.best, nE.best)} native (copying in/out: ${have(E.wasmOut) ? ratio(E.wasmOut.best, nE.best) : '?'})`,
+  have(E.wasmHeap, nE) && E.wasmHeap.best <= 1.5 * nE.best);
 target('1b WASM batch eval vs bezier-js get()', '>= 10x faster',
-  have(E.wasmOut, E.bezierjs) && `${(E.bezierjs.best / E.wasmOut.best).toFixed(1)}x faster`,
-  have(E.wasmOut, E.bezierjs) && E.bezierjs.best >= 10 * E.wasmOut.best);
+  have(E.wasmHeap, E.bezierjs) && `${(E.bezierjs.best / E.wasmHeap.best).toFixed(1)}x faster (copying: ${have(E.wasmOut) ? (E.bezierjs.best / E.wasmOut.best).toFixed(1) : '?'}x)`,
+  have(E.wasmHeap, E.bezierjs) && E.bezierjs.best >= 10 * E.wasmHeap.best);
 target('2a length() time vs bezier-js length()', 'no slower',
   have(Lr.wasm, Lr.bezierjs) && `${(Lr.wasm.best / Lr.bezierjs.best).toFixed(2)}x the time`,
   have(Lr.wasm, Lr.bezierjs) && Lr.wasm.best <= Lr.bezierjs.best);

@@ -10,6 +10,10 @@
 
 #include "check.hpp"
 
+#if defined(__wasm_simd128__)
+#include <wasm_simd128.h>
+#endif
+
 namespace inbetween {
 
 using glm::dvec3;
@@ -166,6 +170,9 @@ typedef double Lane2 __attribute__((vector_size(16)));
 #endif
 
 // Returns n, or the index of the first u outside [-slack, segs + slack] (NaN included).
+// Branch-free body: the range test only accumulates a flag (the first bad index is found
+// afterwards), and the clamps are compare-selects rather than std::min/max, whose NaN rules
+// cost V8 a branchy sequence each (3.7 -> 3.1 ms per 1M points in WASM; native 2.1).
 template <int DIM>
 std::size_t cubicUnitPoints(const dvec3* coeffs, int segs, double slack, const double* us, std::size_t n,
                             double* out) {
@@ -176,11 +183,48 @@ std::size_t cubicUnitPoints(const dvec3* coeffs, int segs, double slack, const d
     for (int s = 0; s < segs; ++s)
         for (int k = 0; k < 4; ++k) xy[4 * s + k] = Lane2{coeffs[4 * s + k].x, coeffs[4 * s + k].y};
 #endif
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!(us[i] >= -slack && us[i] <= hi + slack)) return i;
-        const double u = std::min(std::max(us[i], 0.0), hi);
+    bool bad = false;
+    std::size_t i = 0;
+#if defined(__wasm_simd128__)
+    // Two u per step for the index arithmetic: the range test, the clamps, the truncation
+    // (i32x4.trunc_sat_f64x2_zero, one instruction where scalar code has a guarded one per u)
+    // and t as f64x2 operations; then one Horner per point as below (3.1 -> 2.5 ms per 1M).
+    {
+        const v128_t lo = wasm_f64x2_splat(-slack), top = wasm_f64x2_splat(hi + slack), zero = wasm_f64x2_splat(0.0),
+                     hiv = wasm_f64x2_splat(hi), last = wasm_i32x4_splat(segs - 1);
+        v128_t badv = wasm_i64x2_splat(0);
+        for (; i + 2 <= n; i += 2) {
+            const v128_t u0 = wasm_v128_load(us + i);
+            badv = wasm_v128_or(badv, wasm_v128_not(wasm_v128_and(wasm_f64x2_ge(u0, lo), wasm_f64x2_le(u0, top))));
+            v128_t u = wasm_v128_bitselect(u0, zero, wasm_f64x2_ge(u0, zero));  // a NaN becomes 0
+            u = wasm_f64x2_pmin(u, hiv);
+            const v128_t sv = wasm_i32x4_min(wasm_i32x4_trunc_sat_f64x2_zero(u), last);
+            const v128_t tv = wasm_f64x2_sub(u, wasm_f64x2_convert_low_i32x4(sv));
+            const int s0 = wasm_i32x4_extract_lane(sv, 0), s1 = wasm_i32x4_extract_lane(sv, 1);
+            const double t0 = wasm_f64x2_extract_lane(tv, 0), t1 = wasm_f64x2_extract_lane(tv, 1);
+            const Lane2* v0 = &xy[4 * static_cast<std::size_t>(s0)];
+            const Lane2* v1 = &xy[4 * static_cast<std::size_t>(s1)];
+            const Lane2 p0 = ((v0[3] * t0 + v0[2]) * t0 + v0[1]) * t0 + v0[0];
+            const Lane2 p1 = ((v1[3] * t1 + v1[2]) * t1 + v1[1]) * t1 + v1[0];
+            std::memcpy(out + i * DIM, &p0, sizeof p0);
+            std::memcpy(out + (i + 1) * DIM, &p1, sizeof p1);  // DIM 2: the next point; DIM 3: z below
+            if (DIM == 3) {
+                const dvec3* c0 = coeffs + 4 * s0;
+                const dvec3* c1 = coeffs + 4 * s1;
+                out[i * 3 + 2] = ((c0[3].z * t0 + c0[2].z) * t0 + c0[1].z) * t0 + c0[0].z;
+                out[i * 3 + 5] = ((c1[3].z * t1 + c1[2].z) * t1 + c1[1].z) * t1 + c1[0].z;
+            }
+        }
+        bad = (wasm_i64x2_extract_lane(badv, 0) | wasm_i64x2_extract_lane(badv, 1)) != 0;
+    }
+#endif
+    for (; i < n; ++i) {
+        const double u0 = us[i];
+        bad |= !(u0 >= -slack && u0 <= hi + slack);
+        double u = u0 >= 0.0 ? u0 : 0.0;  // a NaN becomes 0 here (and is reported through `bad`)
+        u = u > hi ? hi : u;
         int s = static_cast<int>(u);
-        s -= (s == segs);
+        s = s < segs ? s : segs - 1;
         const double t = u - s;
         const dvec3* c = coeffs + 4 * s;
 #ifdef INBETWEEN_LANES
@@ -193,7 +237,10 @@ std::size_t cubicUnitPoints(const dvec3* coeffs, int segs, double slack, const d
 #endif
         if (DIM == 3) out[i * DIM + 2] = ((c[3].z * t + c[2].z) * t + c[1].z) * t + c[0].z;
     }
-    return n;
+    if (!bad) return n;
+    std::size_t first = 0;
+    while (us[first] >= -slack && us[first] <= hi + slack) ++first;
+    return first;
 }
 
 }  // namespace

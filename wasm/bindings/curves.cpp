@@ -3,6 +3,8 @@
 // The JS layer (wasm/js/curves.js) has already checked types and shapes and hands over flat
 // Float64Arrays plus dim; the core checks the values. Factories return an Owned<Curve> that
 // the JS wrapper disposes.
+#include <cstdint>
+
 #include "common.hpp"
 
 #include "inbetween/curves.hpp"
@@ -143,6 +145,19 @@ val derivatives(const JsCurve& c, val us, int order, val out) {
     });
 }
 
+// The zero-copy path (Float64Buffer, wasm/js/heap.js): us and out are heap addresses that the
+// JS layer has checked (live buffers, long enough, not overlapping).
+const double* heapIn(double address) { return reinterpret_cast<const double*>(static_cast<std::uintptr_t>(address)); }
+double* heapOut(double address) { return reinterpret_cast<double*>(static_cast<std::uintptr_t>(address)); }
+
+void pointsHeap(const JsCurve& c, double us, double n, double out) {
+    guard([&] { c.value.points(heapIn(us), static_cast<std::size_t>(n), heapOut(out)); });
+}
+
+void derivativesHeap(const JsCurve& c, double us, double n, int order, double out) {
+    guard([&] { c.value.derivatives(heapIn(us), static_cast<std::size_t>(n), order, heapOut(out)); });
+}
+
 val bezierControlPoints(const JsCurve& c, int segment) {
     return guard([&] { return copyOut(c.value.bezierControlPoints(segment), c.value.dim()); });
 }
@@ -192,8 +207,10 @@ EMSCRIPTEN_BINDINGS(inbetween_curves) {
         .function("breakpoints", &breakpoints)
         .function("point", &point)
         .function("points", &points)
+        .function("pointsHeap", &pointsHeap)
         .function("derivative", &derivative)
         .function("derivatives", &derivatives)
+        .function("derivativesHeap", &derivativesHeap)
         .function("curvature", &curvature)
         .function("bezierControlPoints", &bezierControlPoints)
         .function("powerCoefficients", &powerCoefficients)

@@ -4,6 +4,7 @@
 import { Owned, handleOf } from './owned.js';
 import { boolean, finite, integer, numbers, options, output, toPointArrays, toPoints } from './points.js';
 import { ArcLengthTable, tableOptions } from './arclength.js';
+import { batchWithBuffers } from './heap.js';
 
 export class Curve extends Owned {
   #m;  // the Emscripten module: the length and table functions are free functions there
@@ -33,8 +34,12 @@ export class Curve extends Owned {
   points(us, out) {
     const fn = 'Curve.points';
     const h = handleOf(this, fn);
-    const u = numbers(fn, 'us', us);
-    return h.points(u, output(fn, out, u.length * this.dim));
+    return batchWithBuffers(this.#m, fn, 'us', us, out, (n) => n * this.dim,
+      (a, n, b) => h.pointsHeap(a, n, b),
+      (u, o) => {
+        const v = numbers(fn, 'us', u);
+        return h.points(v, output(fn, o, v.length * this.dim));
+      });
   }
 
   derivative(u, order = 1) {
@@ -45,8 +50,13 @@ export class Curve extends Owned {
   derivatives(us, order = 1, out = undefined) {
     const fn = 'Curve.derivatives';
     const h = handleOf(this, fn);
-    const u = numbers(fn, 'us', us);
-    return h.derivatives(u, integer(fn, 'order', order, 0), output(fn, out, u.length * this.dim));
+    const k = integer(fn, 'order', order, 0);
+    return batchWithBuffers(this.#m, fn, 'us', us, out, (n) => n * this.dim,
+      (a, n, b) => h.derivativesHeap(a, n, k, b),
+      (u, o) => {
+        const v = numbers(fn, 'us', u);
+        return h.derivatives(v, k, output(fn, o, v.length * this.dim));
+      });
   }
 
   curvature(u) {

@@ -18,6 +18,7 @@ import type { DeformApi } from './deform.js';
 import type { FfdApi } from './ffd.js';
 import type { MorphApi } from './morph.js';
 import type { Shape3dApi } from './shape3d.js';
+import type { HeapApi } from './heap.js';
 
 export type * from './points.js';
 export type * from './curves.js';
@@ -35,6 +36,7 @@ export type * from './deform.js';
 export type * from './ffd.js';
 export type * from './morph.js';
 export type * from './shape3d.js';
+export type * from './heap.js';
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
 export { Ease } from './easing.js';
@@ -46,6 +48,7 @@ export { Mesh } from './mesh.js';
 export { Lattice, LatticeKeys } from './ffd.js';
 export { ImageMorph, FeatureMorph, MeshMorph, SequenceMorph } from './morph.js';
 export { StarInterpolator, AxialInterpolator, SphereMapInterpolator } from './shape3d.js';
+export { Float64Buffer } from './heap.js';
 
 /** Options for `load()`; only the first call's options take effect. */
 export interface LoadOptions {
@@ -57,7 +60,7 @@ export interface LoadOptions {
 
 /** The API object `load()` resolves to. Names mirror the C++ ones. */
 export interface Inbetween extends CurvesApi, EasingApi, FitApi, MotionApi, QuaternionApi, FramesApi,
-  SmoothingApi, MeshApi, SurfaceApi, ShapesApi, DeformApi, FfdApi, MorphApi, Shape3dApi {
+  SmoothingApi, MeshApi, SurfaceApi, ShapesApi, DeformApi, FfdApi, MorphApi, Shape3dApi, HeapApi {
   /** C++ objects (curves, tables, eases, motions, quaternion curves) not yet freed; tests use it to find leaks. */
   liveInstances(): number;
 }

@@ -16,6 +16,7 @@ import { deformApi, deformBindings } from './deform.js';
 import { ffdApi, ffdBindings } from './ffd.js';
 import { morphApi, morphBindings } from './morph.js';
 import { shape3dApi, shape3dBindings } from './shape3d.js';
+import { heapApi, heapBindings } from './heap.js';
 
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
@@ -28,6 +29,7 @@ export { Mesh } from './mesh.js';
 export { Lattice, LatticeKeys } from './ffd.js';
 export { ImageMorph, FeatureMorph, MeshMorph, SequenceMorph } from './morph.js';
 export { StarInterpolator, AxialInterpolator, SphereMapInterpolator } from './shape3d.js';
+export { Float64Buffer } from './heap.js';
 
 let ready;  // the one instantiation, shared by every load() call
 
@@ -69,6 +71,7 @@ async function instantiate(options) {
     ...ffdApi(m),
     ...morphApi(m),
     ...shape3dApi(m),
+    ...heapApi(m),
     liveInstances: () => m.liveInstances(),
   });
 }
@@ -87,7 +90,7 @@ const BOUND_FUNCTIONS = ['hermite', 'cardinal', 'catmullRom', 'kochanekBartels',
   'quatCloser', 'quatExp', 'quatLog', 'quatPow', 'quaternionCurve', 'frames'];
 const BOUND_CLASSES = ['Curve', 'ArcLengthTable', 'Ease', 'Motion', 'QuaternionCurve'];
 // Later topics list their own names next to their code (wasm/js/<topic>.js).
-const TOPIC_BINDINGS = [smoothingBindings, meshBindings, surfaceBindings, shapesBindings, deformBindings, ffdBindings, morphBindings, shape3dBindings];
+const TOPIC_BINDINGS = [heapBindings, smoothingBindings, meshBindings, surfaceBindings, shapesBindings, deformBindings, ffdBindings, morphBindings, shape3dBindings];
 for (const t of TOPIC_BINDINGS) {
   BOUND_FUNCTIONS.push(...t.functions);
   BOUND_CLASSES.push(...t.classes);

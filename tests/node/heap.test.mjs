@@ -1,0 +1,115 @@
+// Float64Buffer: arrays in the WASM heap, the zero-copy path of the batch calls. Results must be
+// exactly those of the copying path; misuse gets errors naming the call and the rule.
+import assert from 'node:assert/strict';
+import { describe, test } from 'node:test';
+import { Float64Buffer } from '../../wasm/js/index.js';
+import { ib, checkNoLeaks, disposing, range } from './helpers.mjs';
+
+checkNoLeaks();
+
+const P2 = [[0, 0], [1, 2], [3, 3], [4, 1], [6, 2]];
+const P3 = [[0, 0, 0], [1, 2, 1], [3, 3, -1], [4, 1, 0.5], [6, 2, 2]];
+
+function withBuffer(arg, f) {
+  const b = ib.float64Buffer(arg);
+  try {
+    return f(b);
+  } finally {
+    b.dispose();
+  }
+}
+
+describe('float64Buffer', () => {
+  test('zeros of a length, or a copy of values', () => {
+    withBuffer(5, (b) => {
+      assert.ok(b instanceof Float64Buffer);
+      assert.equal(b.length, 5);
+      assert.deepEqual(Array.from(b.array), [0, 0, 0, 0, 0]);
+      b.set([1, 2], 3);
+      assert.deepEqual(Array.from(b.slice()), [0, 0, 0, 1, 2]);
+    });
+    withBuffer(new Float32Array([0.5, 1.5]), (b) => assert.deepEqual(Array.from(b.array), [0.5, 1.5]));
+    withBuffer([3, 4, 5], (b) => assert.deepEqual(Array.from(b.array), [3, 4, 5]));
+  });
+
+  test('bad arguments', () => {
+    assert.throws(() => ib.float64Buffer(0), /float64Buffer: length must be an integer >= 1 \(got 0\)/);
+    assert.throws(() => ib.float64Buffer(2.5), RangeError);
+    assert.throws(() => ib.float64Buffer(-3), RangeError);
+    assert.throws(() => ib.float64Buffer([]), /at least 1 number/);
+    assert.throws(() => ib.float64Buffer('12'), TypeError);
+    assert.throws(() => ib.float64Buffer([1, 'a']), /values\[1\] must be a number/);
+    assert.throws(() => ib.float64Buffer(new BigInt64Array(2)), TypeError);
+  });
+
+  test('the view follows memory growth; dispose frees and is idempotent', () => {
+    const b = ib.float64Buffer([1, 2, 3]);
+    const before = b.array;
+    // 64 MB more than the heap holds now makes WASM memory grow, which detaches old views
+    const big = ib.float64Buffer(8 << 20);
+    assert.equal(before.length, 0, 'the old view is detached by the growth');
+    assert.deepEqual(Array.from(b.array), [1, 2, 3]);
+    big.dispose();
+    b.dispose();
+    b.dispose();
+    assert.equal(b.disposed, true);
+    assert.throws(() => b.array, /Float64Buffer.array: this Float64Buffer has been disposed/);
+  });
+});
+
+describe('Curve.points / derivatives with buffers', () => {
+  for (const [pts, dim] of [[P2, 2], [P3, 3]]) {
+    for (const make of [(p) => ib.catmullRom(p), (p) => ib.catmullRom(p, { closed: true }), (p) => ib.bspline(p, { degree: 3 })]) {
+      test(`${dim}D ${make.toString().slice(7, 60)}: exactly the copying path, odd and even counts`, () => {
+        disposing(make(pts), (c) => {
+          for (const n of [1, 2, 7, 64]) {
+            const us = new Float64Array((n === 1 ? [0.3 * c.domain[1]] : range(n, ...c.domain)).map((u, i) => (i % 3 === 1 ? c.domain[1] - u + c.domain[0] : u)));
+            const ref = c.points(us), ref2 = c.derivatives(us, 2);
+            withBuffer(us, (ub) => withBuffer(n * dim, (ob) => {
+              assert.equal(c.points(ub, ob), ob, 'returns out');
+              assert.deepEqual(Array.from(ob.array), Array.from(ref));
+              c.derivatives(ub, 2, ob);
+              assert.deepEqual(Array.from(ob.array), Array.from(ref2));
+              // one side a buffer: copied through, same numbers
+              assert.deepEqual(Array.from(c.points(ub)), Array.from(ref));
+              const plain = new Float64Array(n * dim);
+              assert.equal(c.points(ub, plain), plain);
+              assert.deepEqual(Array.from(plain), Array.from(ref));
+              ob.array.fill(0);
+              c.points(us, ob);
+              assert.deepEqual(Array.from(ob.array), Array.from(ref));
+            }));
+          }
+        });
+      });
+    }
+  }
+
+  test('out must not be the input buffer (a 1D curve, where the lengths match)', () => {
+    const fit = ib.fitPositionTime([0, 0.5, 1, 1.5].map((t) => ({ t, position: t * t })), { degree: 2, controlPoints: 3 });
+    disposing(fit.curve, (c) => {
+      assert.equal(c.dim, 1);
+      withBuffer([0.25, 0.5, 1], (ub) => {
+        const ref = c.points(ub.slice());
+        assert.throws(() => c.points(ub, ub), /Curve.points: out must not overlap us/);
+        withBuffer(3, (ob) => assert.deepEqual(Array.from(c.points(ub, ob).array), Array.from(ref)));
+      });
+    });
+  });
+
+  test('misuse: short out, overlap, disposed, u outside the domain', () => {
+    disposing(ib.catmullRom(P2), (c) => {
+      withBuffer([0, 1, 2], (ub) => {
+        withBuffer(5, (ob) => assert.throws(() => c.points(ub, ob), /Curve.points: out holds 5 numbers, needs 6/));
+        assert.throws(() => c.points(ub, ub), /Curve.points: out holds 3 numbers, needs 6/);
+        const ob = ib.float64Buffer(6);
+        ob.dispose();
+        assert.throws(() => c.points(ub, ob), /Curve.points: out is a disposed Float64Buffer/);
+      });
+      withBuffer([0, 1, NaN, 2], (ub) => withBuffer(8, (ob) =>
+        assert.throws(() => c.points(ub, ob), (e) => e instanceof RangeError && /us\[2\]/.test(e.message))));
+      withBuffer([0, 1, 2, 99], (ub) => withBuffer(8, (ob) =>
+        assert.throws(() => c.points(ub, ob), (e) => e instanceof RangeError && /us\[3\]/.test(e.message))));
+    });
+  });
+});
