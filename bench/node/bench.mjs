@@ -315,6 +315,15 @@ const SPEED_CASES = [
       }, { budget: EASE_BUDGET });
       r.wasm = per(tf, EASE_SAMPLES * 1e-9);
       r.wasmOutMatchesFresh = maxDiff(out, ours) === 0;
+      // Zero copy: ts and out in the WASM heap (Float64Buffers), as native's arrays.
+      const tsBuf = ib.float64Buffer(ts), outBuf = ib.float64Buffer(EASE_SAMPLES);
+      const th = settle(() => {
+        ease.sample(tsBuf, outBuf);
+        sink += outBuf.array[EASE_SAMPLES >> 1];
+      }, { budget: EASE_BUDGET });
+      r.wasmHeap = { ...per(th, EASE_SAMPLES * 1e-9), maxDiff: maxDiff(outBuf.array, ours) };
+      tsBuf.dispose();
+      outBuf.dispose();
       ease.dispose();
     }
     // One loop per peer, compiled from its own source text, so that each call site sees one
@@ -483,6 +492,15 @@ const absSum = (q) => { let s = 0; for (let k = 0; k < q.length; k++) s += Math.
     }, { budget: ORIENT_BUDGET });
     r.wasm = per(tf, N * 1e-9);
     r.wasmOutMatchesFresh = maxDiff(out, ours) === 0;
+    // Zero copy: the three inputs and out in the WASM heap (Float64Buffers), as native's arrays.
+    const aBuf = ib.float64Buffer(q1s), bBuf = ib.float64Buffer(q2s), uBuf = ib.float64Buffer(us);
+    const oBuf = ib.float64Buffer(4 * N);
+    const th = settle(() => {
+      ib.slerpBatch(aBuf, bBuf, uBuf, oBuf);
+      sink += oBuf.array[2 * N];
+    }, { budget: ORIENT_BUDGET });
+    r.wasmHeap = { ...per(th, N * 1e-9), maxDiff: maxDiff(oBuf.array, ours) };
+    for (const b of [aBuf, bBuf, uBuf, oBuf]) b.dispose();
   }
   const ref = nat ?? ours; // peers are compared with native's output (wasm's if native is missing)
   r.diffAgainst = nat ? 'native' : ours ? 'wasm' : '';
@@ -646,12 +664,13 @@ for (const c of SPEED_CASES) {
   const r = results.ease[c.key], n = native[`ease:${c.key}`];
   say(`  ${c.label}`);
   row('  native DistanceTime::sample', n);
-  row('  wasm ease.sample(ts, out)', r.wasmOut, n, 'native', [' output reused' +
+  row('  wasm ease.sample(tsBuf, outBuf)', r.wasmHeap, n, 'native', [` Float64Buffers: zero copy, as native's arrays; max |diff| vs copying path ${fmtE(r.wasmHeap?.maxDiff)}`]);
+  row('  wasm ease.sample(ts, out)', r.wasmOut, n, 'native', [' output reused: copy in, copy out' +
     (r.wasmOut && n ? `; checksum ${Math.abs(r.wasmOut.checksum - n.checksum) <= 1e-9 * Math.abs(n.checksum) ? 'agrees with' : 'DIFFERS from'} native` : '')]);
   row('  wasm ease.sample(ts)', r.wasm, n, 'native', [' a fresh 8 MB Float64Array per call']);
-  row(`  ${c.peer}`, r.peer, r.wasmOut, 'wasm', [` max |diff| ${fmtE(r.peer.maxDiff)}`]);
+  row(`  ${c.peer}`, r.peer, r.wasmHeap ?? r.wasmOut, 'wasm', [` max |diff| ${fmtE(r.peer.maxDiff)}`]);
 }
-say('   ratio of a peer row = peer time / wasm ease.sample(ts, out) time: 10x means the peer takes 10 times as long');
+say('   ratio of a peer row = peer time / wasm ease.sample(tsBuf, outBuf) time: 10x means the peer takes 10 times as long');
 say('   d3 easeElasticOut is not Penner\'s formula exactly: d3 rescales 2^(-10t) to reach 0 at t = 1 (max |diff| ~1e-3)');
 say();
 const nAcc = (k) => native[`easeAccuracy:${k}`];
@@ -693,11 +712,12 @@ say(`   data: uniform on S^3 (rejection in the 4-ball), independent pairs (half 
 head('ns/pair');
 const qd = (r) => [` max |diff| vs ${S.diffAgainst || '-'} ${fmtE(r?.maxDiff)}`];
 row('native slerpBatch', nS, undefined, '', nS ? [` max | |q| - 1 | ${fmtE(nS.normErr)}`] : []);
+row('wasm slerpBatch(bufs..., outBuf)', S.wasmHeap, nS, 'native', [` Float64Buffers: zero copy, as native's arrays; max |diff| vs copying path ${fmtE(S.wasmHeap?.maxDiff)}`]);
 row('wasm slerpBatch(q1s, q2s, us, out)', S.wasmOut, nS, 'native', [' output reused' + (S.wasmOut && nS ? `; checksum ${Math.abs(S.wasmOut.checksum - nS.checksum) <= 1e-9 * nS.checksum ? 'agrees with' : 'DIFFERS from'} native` : '') + `; max |diff| vs native ${fmtE(S.wasmOut?.maxDiff)}`]);
 row('wasm slerpBatch(q1s, q2s, us)', S.wasm, nS, 'native', [' a fresh 32 MB Float64Array per call']);
-row('gl-matrix quat.slerp per pair', S.glMatrix, S.wasmOut, 'wasm', qd(S.glMatrix));
-row('three slerpQuaternions per pair', S.three, S.wasmOut, 'wasm', [`${qd(S.three)[0]} (${fmtE(S.three.maxDiffFar)} without the ${S.nearPairs} pairs with |q1.q2| >= 0.9995)`]);
-say('   ratio of a peer row = peer time / wasm slerpBatch(..., out) time; max |diff| = largest component difference, modulo the sign of each quaternion');
+row('gl-matrix quat.slerp per pair', S.glMatrix, S.wasmHeap ?? S.wasmOut, 'wasm', qd(S.glMatrix));
+row('three slerpQuaternions per pair', S.three, S.wasmHeap ?? S.wasmOut, 'wasm', [`${qd(S.three)[0]} (${fmtE(S.three.maxDiffFar)} without the ${S.nearPairs} pairs with |q1.q2| >= 0.9995)`]);
+say('   ratio of a peer row = peer time / wasm slerpBatch(bufs..., outBuf) time; max |diff| = largest component difference, modulo the sign of each quaternion');
 say('   three r187 slerp() is a normalized lerp, not a slerp, for |q1.q2| >= 0.9995 (rotations within ~3.6 deg): hence its ~1e-7');
 say();
 const F = results.frames, nFf = native['frames:frenet'], nFr = native['frames:rmf'];
@@ -742,13 +762,14 @@ target('3b parameters() error vs three', '>= 1000x smaller',
   have(P.wasm, P.three) && `max ${fmtE(P.three.errMax / P.wasm.errMax)}x, median ${fmtE(P.three.errMedian / P.wasm.errMedian)}x smaller`,
   have(P.wasm, P.three) && P.three.errMax >= 1000 * P.wasm.errMax);
 {
-  // 4: the call shape native uses (output reused), on both cubic-bezier curves.
+  // 4: the call shape native uses (arrays read and written in place: Float64Buffers), on both
+  // cubic-bezier curves; the copying call (out reused) beside it.
   const ins = results.ease.cbInOut, hos = results.ease.cbHostile;
-  const ok = have(ins.wasmOut, ins.peer, hos.wasmOut, hos.peer);
-  const x = (r) => (r.peer.best / r.wasmOut.best).toFixed(1);
+  const ok = have(ins.wasmHeap, ins.peer, hos.wasmHeap, hos.peer);
+  const x = (r, w = r.wasmHeap) => (have(w) ? (r.peer.best / w.best).toFixed(1) : '?');
   target('4  WASM batch easing vs bezier-easing', '>= 5x faster/sample',
-    ok && `${x(ins)}x faster (0.42, 0, 0.58, 1), ${x(hos)}x (1, 0, 0, 1)`,
-    ok && ins.peer.best >= 5 * ins.wasmOut.best && hos.peer.best >= 5 * hos.wasmOut.best);
+    ok && `${x(ins)}x faster (0.42, 0, 0.58, 1), ${x(hos)}x (1, 0, 0, 1); copying: ${x(ins, ins.wasmOut)}x, ${x(hos, hos.wasmOut)}x`,
+    ok && ins.peer.best >= 5 * ins.wasmHeap.best && hos.peer.best >= 5 * hos.wasmHeap.best);
   const wasmMax = Math.max(...ACCURACY_CURVES.map(({ key }) => A[key].wasm?.errMax ?? NaN));
   const nativeMax = Math.max(...ACCURACY_CURVES.map(({ key }) => nAcc(key)?.errMax ?? NaN));
   const beMax = Math.max(...ACCURACY_CURVES.map(({ key }) => A[key].bezierEasing.errMax));
@@ -757,12 +778,14 @@ target('3b parameters() error vs three', '>= 1000x smaller',
     Number.isFinite(wasmMax) && wasmMax <= 1e-7);
 }
 {
-  // 7: the call shape native uses (output reused); 8: the like-for-like frame (RMF), Frenet beside.
-  const w = S.wasmOut;
+  // 7: the call shape native uses (Float64Buffers, zero copy; the copying call beside it);
+  // 8: the like-for-like frame (RMF), Frenet beside.
+  const w = S.wasmHeap, c = S.wasmOut;
+  const vs = (peer) => `${(peer.best / w.best).toFixed(2)}x faster (copying: ${have(c) ? (peer.best / c.best).toFixed(2) : '?'}x)`;
   target('7a WASM slerpBatch vs gl-matrix quat.slerp', '>= 3x faster/pair',
-    have(w, S.glMatrix) && `${(S.glMatrix.best / w.best).toFixed(2)}x faster`, have(w, S.glMatrix) && S.glMatrix.best >= 3 * w.best);
+    have(w, S.glMatrix) && vs(S.glMatrix), have(w, S.glMatrix) && S.glMatrix.best >= 3 * w.best);
   target('7b WASM slerpBatch vs three.js slerp', '>= 3x faster/pair',
-    have(w, S.three) && `${(S.three.best / w.best).toFixed(2)}x faster`, have(w, S.three) && S.three.best >= 3 * w.best);
+    have(w, S.three) && vs(S.three), have(w, S.three) && S.three.best >= 3 * w.best);
   target('8  WASM frames vs three FrenetFrames', '>= 3x faster/frame',
     have(F.rmf, F.three) && `${(F.three.best / F.rmf.best).toFixed(2)}x faster (RMF)` +
       (have(F.frenet) ? `, Frenet ${(F.three.best / F.frenet.best).toFixed(2)}x` : ''),

@@ -113,3 +113,82 @@ describe('Curve.points / derivatives with buffers', () => {
     });
   });
 });
+
+describe('other batch calls with buffers', () => {
+  test('Ease.sample: exactly the copying path; a t outside [0, 1] still throws naming it', () => {
+    for (const ease of [ib.cubicBezierEase(0.42, 0, 0.58, 1), ib.penner('easeOutBounce'), ib.easeSine()]) {
+      disposing(ease, (e) => {
+        const ts = new Float64Array(range(101, 0, 1).map((t) => t ** 1.7));
+        const ref = e.sample(ts);
+        withBuffer(ts, (tb) => withBuffer(101, (ob) => {
+          assert.equal(e.sample(tb, ob), ob);
+          assert.deepEqual(Array.from(ob.array), Array.from(ref));
+          assert.deepEqual(Array.from(e.sample(tb)), Array.from(ref));
+        }));
+        withBuffer([0, 0.5, 1.5], (tb) => withBuffer(3, (ob) =>
+          assert.throws(() => e.sample(tb, ob), (err) => err instanceof RangeError && /ts\[2\]/.test(err.message))));
+      });
+    }
+  });
+
+  test('ArcLengthTable.parameters: exactly the copying path', () => {
+    disposing(ib.catmullRom(P2), (c) => {
+      const table = c.arcLength();
+      try {
+        const ss = new Float64Array(range(57, 0, table.length));
+        const ref = table.parameters(ss);
+        withBuffer(ss, (sb) => withBuffer(57, (ob) => {
+          table.parameters(sb, ob);
+          assert.deepEqual(Array.from(ob.array), Array.from(ref));
+        }));
+      } finally {
+        table.dispose();
+      }
+    });
+  });
+
+  test('slerpBatch: exactly the copying path; lengths and unit norms checked', () => {
+    const n = 33;
+    const q1s = new Float64Array(4 * n), q2s = new Float64Array(4 * n), us = new Float64Array(n);
+    for (let i = 0; i < n; i++) {
+      const a = 0.1 * i, b = 2 - 0.07 * i;
+      q1s.set([Math.sin(a), 0, 0, Math.cos(a)], 4 * i);
+      q2s.set([0, Math.sin(b) * 0.6, Math.sin(b) * 0.8, Math.cos(b)], 4 * i);
+      us[i] = i / (n - 1);
+    }
+    const ref = ib.slerpBatch(q1s, q2s, us);
+    withBuffer(q1s, (a) => withBuffer(q2s, (b) => withBuffer(us, (u) => withBuffer(4 * n, (o) => {
+      assert.equal(ib.slerpBatch(a, b, u, o), o);
+      assert.deepEqual(Array.from(o.array), Array.from(ref));
+      assert.deepEqual(Array.from(ib.slerpBatch(a, q2s, u)), Array.from(ref), 'mixed: copied through');
+      withBuffer(4 * n - 1, (short) =>
+        assert.throws(() => ib.slerpBatch(a, b, u, short), /slerpBatch: out holds 131 numbers, needs 132/));
+      withBuffer(n - 1, (u2) =>
+        assert.throws(() => ib.slerpBatch(a, b, u2, o), /slerpBatch: q1s has 132 numbers, expected 4 \* us.length = 128/));
+      const bad = a.slice();
+      bad[4 * 5] = 2;  // q1s[5] no longer a unit quaternion
+      withBuffer(bad, (a2) => assert.throws(() => ib.slerpBatch(a2, b, u, o), /slerpBatch: q1s\[5\] must be a unit quaternion/));
+    }))));
+  });
+});
+
+describe('Lattice.deform with buffers', () => {
+  test('exactly the copying path; a transform or a short out handled', () => {
+    const lattice = ib.lattice({ origin: [0, 0, 0], s: [2, 0, 0], t: [0, 2, 0], u: [0, 0, 2], divisions: 3, degree: 3 });
+    try {
+      lattice.setControlPoint(1, 2, 1, [0.9, 1.6, 0.5]);
+      const v = new Float64Array(3 * 40).map((_, i) => (Math.sin(i * 1.3) + 1) * 0.95);
+      const ref = lattice.deform(v);
+      withBuffer(v, (vb) => withBuffer(v.length, (ob) => {
+        assert.equal(lattice.deform(vb, { out: ob }), ob);
+        assert.deepEqual(Array.from(ob.array), Array.from(ref));
+        const m = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.1, 0, 0, 1];
+        assert.deepEqual(Array.from(lattice.deform(vb, { out: ob, transform: m }).array), Array.from(lattice.deform(v, { transform: m })));
+        withBuffer(v.length - 3, (short) => assert.throws(() => lattice.deform(vb, { out: short }), /Lattice.deform: out holds 117 numbers, needs 120/));
+      }));
+      withBuffer(7, (odd) => withBuffer(7, (ob) => assert.throws(() => lattice.deform(odd, { out: ob }), /not a multiple of 3/)));
+    } finally {
+      lattice.dispose();
+    }
+  });
+});

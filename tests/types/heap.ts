@@ -15,3 +15,17 @@ const fromValues: Float64Buffer = ib.float64Buffer([0, 0.5, 1]).set([0.25], 1);
 const n: number = view.length + copied.length + intoPlain.length + d2.length + fromValues.slice(0, 2).length;
 export const summary: [number, boolean] = [n, out.disposed];
 curve.dispose();
+
+const ease = ib.cubicBezierEase(0.42, 0, 0.58, 1);
+using ts = ib.float64Buffer([0, 0.5, 1]);
+using ys = ib.float64Buffer(3);
+const easedBuf: Float64Buffer = ease.sample(ts, ys);
+const easedArr: Float64Array = ease.sample(ts);
+using q = ib.float64Buffer([0, 0, 0, 1]);
+using qo = ib.float64Buffer(4);
+using u1 = ib.float64Buffer([0.5]);
+const slerped: Float64Buffer = ib.slerpBatch(q, q, u1, qo);
+const table = ib.catmullRom([[0, 0], [1, 1], [2, 0]]).arcLength();
+const params: Float64Buffer = table.parameters(ts, ys);
+export const more: number = easedBuf.length + easedArr.length + slerped.length + params.length;
+ease.dispose();

@@ -78,6 +78,10 @@ val parameters(const JsTable& t, val ss, val out) {
     });
 }
 
+void parametersHeap(const JsTable& t, double ss, double n, double out) {
+    guard([&] { t.value.parameters(heapIn(ss), static_cast<std::size_t>(n), heapOut(out)); });
+}
+
 val pointAt(const JsTable& t, double s) {
     return guard([&] { return toArray(t.value.pointAt(s), t.value.curve().dim()); });
 }
@@ -122,6 +126,7 @@ EMSCRIPTEN_BINDINGS(inbetween_arclength) {
         .function("interpolate", &interpolate)
         .function("parameter", &parameter)
         .function("parameters", &parameters)
+        .function("parametersHeap", &parametersHeap)
         .function("parameterAtFraction", &parameterAtFraction)
         .function("pointAt", &pointAt)
         .function("pointAtFraction", &pointAtFraction)

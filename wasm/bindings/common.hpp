@@ -16,6 +16,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <exception>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,14 @@
 namespace inbetween::wasm {
 
 using emscripten::val;
+
+// ---- Float64Buffer addresses ---------------------------------------------------------------
+// The zero-copy batch calls (wasm/js/heap.js) pass heap addresses as numbers; the JS layer has
+// checked them (live buffers, long enough, out not overlapping an input).
+inline const double* heapIn(double address) {
+    return reinterpret_cast<const double*>(static_cast<std::uintptr_t>(address));
+}
+inline double* heapOut(double address) { return reinterpret_cast<double*>(static_cast<std::uintptr_t>(address)); }
 
 // ---- errors --------------------------------------------------------------------------------
 

@@ -3,8 +3,6 @@
 // The JS layer (wasm/js/curves.js) has already checked types and shapes and hands over flat
 // Float64Arrays plus dim; the core checks the values. Factories return an Owned<Curve> that
 // the JS wrapper disposes.
-#include <cstdint>
-
 #include "common.hpp"
 
 #include "inbetween/curves.hpp"
@@ -145,11 +143,7 @@ val derivatives(const JsCurve& c, val us, int order, val out) {
     });
 }
 
-// The zero-copy path (Float64Buffer, wasm/js/heap.js): us and out are heap addresses that the
-// JS layer has checked (live buffers, long enough, not overlapping).
-const double* heapIn(double address) { return reinterpret_cast<const double*>(static_cast<std::uintptr_t>(address)); }
-double* heapOut(double address) { return reinterpret_cast<double*>(static_cast<std::uintptr_t>(address)); }
-
+// The zero-copy path (Float64Buffer): us and out are heap addresses (common.hpp, heapIn).
 void pointsHeap(const JsCurve& c, double us, double n, double out) {
     guard([&] { c.value.points(heapIn(us), static_cast<std::size_t>(n), heapOut(out)); });
 }

@@ -115,6 +115,10 @@ val sample(const JsEase& e, val ts, val out) {
     });
 }
 
+void sampleHeap(const JsEase& e, double ts, double n, double out) {
+    guard([&] { e.value->sample(heapIn(ts), static_cast<std::size_t>(n), heapOut(out)); });
+}
+
 val discontinuities(const JsEase& e) {
     return guard([&] { return copyOut(e.value->discontinuities()); });
 }
@@ -160,6 +164,7 @@ EMSCRIPTEN_BINDINGS(inbetween_easing) {
         .function("velocity", &velocity)
         .function("acceleration", &acceleration)
         .function("sample", &sample)
+        .function("sampleHeap", &sampleHeap)
         .function("discontinuities", &discontinuities)
         .function("toCssLinear", &cssLinear)
         .function("toCssCubicBezier", &cssCubicBezier);

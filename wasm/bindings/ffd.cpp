@@ -82,6 +82,11 @@ val deform(const JsLattice& L, val flat, val out) {
     });
 }
 
+// The zero-copy path (Float64Buffers; n points, lengths checked in JS).
+void deformHeap(const JsLattice& L, double in, double n, double out) {
+    guard([&] { L.value.deform(heapIn(in), heapOut(out), static_cast<std::size_t>(n)); });
+}
+
 val jacobian(const JsLattice& L, double x, double y, double z) {
     return guard([&] {
         const glm::dmat3 J = L.value.jacobian({x, y, z});
@@ -180,6 +185,7 @@ EMSCRIPTEN_BINDINGS(inbetween_ffd) {
         .function("localCoordinates", &localCoordinates)
         .function("contains", &contains)
         .function("deform", &deform)
+        .function("deformHeap", &deformHeap)
         .function("jacobian", &jacobian)
         .function("transformed", &transformed)
         .function("deformedBy", &deformedBy);

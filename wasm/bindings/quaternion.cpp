@@ -70,6 +70,11 @@ val jsSlerpBatch(val q1s, val q2s, val us, val out) {
     });
 }
 
+// The zero-copy path (Float64Buffers; lengths checked in JS).
+void jsSlerpBatchHeap(double q1s, double q2s, double us, double n, double out) {
+    guard([&] { slerpBatch(heapIn(q1s), heapIn(q2s), heapIn(us), static_cast<std::size_t>(n), heapOut(out)); });
+}
+
 Quat jsFromAxisAngle(const glm::dvec3& axis, double angle) {
     return guard([&] { return fromAxisAngle(axis, angle); });
 }
@@ -205,6 +210,7 @@ EMSCRIPTEN_BINDINGS(inbetween_quaternion) {
     function("slerp", &jsSlerp);
     function("nlerp", &jsNlerp);
     function("slerpBatch", &jsSlerpBatch);
+    function("slerpBatchHeap", &jsSlerpBatchHeap);
     function("quatFromAxisAngle", &jsFromAxisAngle);
     function("quatToAxisAngle", &jsToAxisAngle);
     function("quatFromEuler", &jsFromEuler);

@@ -1,5 +1,6 @@
 /// <reference lib="esnext.disposable" />
 // Arc length (C++ inbetween/arclength.hpp): the parameter <-> distance table of a curve.
+import type { Float64Buffer } from './heap.js';
 
 /** How the table's entries are made. */
 export type ArcLengthMethod =
@@ -49,7 +50,9 @@ export declare class ArcLengthTable implements Disposable {
   /** u(s) with |distance(u) - s| <= tolerance; s in [0, length]. */
   parameter(s: number): number;
   /** The fast path: u(s) for every s, in a new array or written into `out` (at least `ss.length` numbers; returned). */
-  parameters(ss: Float64Array | readonly number[], out?: Float64Array): Float64Array;
+  parameters(ss: Float64Array | readonly number[] | Float64Buffer, out?: Float64Array): Float64Array;
+  /** Zero copy when `ss` is a Float64Buffer too (see Float64Buffer); returns `out`. */
+  parameters(ss: Float64Array | readonly number[] | Float64Buffer, out: Float64Buffer): Float64Buffer;
   /** u at `fraction` (in [0, 1]) of the length. */
   parameterAtFraction(fraction: number): number;
   /** The point at arc length s. */

@@ -1,6 +1,7 @@
 // Arc length (inbetween/arclength.hpp): the ArcLengthTable wrapper. Curve.length(),
 // Curve.measure() and Curve.arcLength() (in curves.js) are the ways in.
 import { Owned, handleOf } from './owned.js';
+import { batchWithBuffers } from './heap.js';
 import { finite, integer, numbers, options, output } from './points.js';
 
 const METHODS = ['adaptive', 'forward'];  // index = the binding's TableMethod code
@@ -49,8 +50,12 @@ export class ArcLengthTable extends Owned {
   parameters(ss, out) {
     const fn = 'ArcLengthTable.parameters';
     const h = handleOf(this, fn);
-    const s = numbers(fn, 'ss', ss);
-    return h.parameters(s, output(fn, out, s.length));
+    return batchWithBuffers(fn, [['ss', ss]], out, ([n]) => n,
+      ([a], [n], b) => h.parametersHeap(a, n, b),
+      ([s0], o) => {
+        const s = numbers(fn, 'ss', s0);
+        return h.parameters(s, output(fn, o, s.length));
+      });
   }
 
   parameterAtFraction(fraction) {

@@ -34,9 +34,9 @@ export class Curve extends Owned {
   points(us, out) {
     const fn = 'Curve.points';
     const h = handleOf(this, fn);
-    return batchWithBuffers(this.#m, fn, 'us', us, out, (n) => n * this.dim,
-      (a, n, b) => h.pointsHeap(a, n, b),
-      (u, o) => {
+    return batchWithBuffers(fn, [['us', us]], out, ([n]) => n * this.dim,
+      ([a], [n], b) => h.pointsHeap(a, n, b),
+      ([u], o) => {
         const v = numbers(fn, 'us', u);
         return h.points(v, output(fn, o, v.length * this.dim));
       });
@@ -51,9 +51,9 @@ export class Curve extends Owned {
     const fn = 'Curve.derivatives';
     const h = handleOf(this, fn);
     const k = integer(fn, 'order', order, 0);
-    return batchWithBuffers(this.#m, fn, 'us', us, out, (n) => n * this.dim,
-      (a, n, b) => h.derivativesHeap(a, n, k, b),
-      (u, o) => {
+    return batchWithBuffers(fn, [['us', us]], out, ([n]) => n * this.dim,
+      ([a], [n], b) => h.derivativesHeap(a, n, k, b),
+      ([u], o) => {
         const v = numbers(fn, 'us', u);
         return h.derivatives(v, k, output(fn, o, v.length * this.dim));
       });

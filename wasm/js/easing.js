@@ -3,6 +3,7 @@
 // converted here; the value rules (0 <= k1 <= k2 <= 1, t in [0, 1], keys increasing) are the
 // core's, whose errors arrive as RangeErrors naming the argument.
 import { Owned, handleOf } from './owned.js';
+import { batchWithBuffers } from './heap.js';
 import { boolean, describe, finite, integer, numbers, options, output } from './points.js';
 
 const JUMPS = ['start', 'end', 'none', 'both'];  // index = the binding's StepJump code
@@ -45,8 +46,12 @@ export class Ease extends Owned {
   sample(ts, out) {
     const fn = 'Ease.sample';
     const h = handleOf(this, fn);
-    const t = numbers(fn, 'ts', ts);
-    return h.sample(t, output(fn, out, t.length));
+    return batchWithBuffers(fn, [['ts', ts]], out, ([n]) => n,
+      ([a], [n], b) => h.sampleHeap(a, n, b),
+      ([t0], o) => {
+        const t = numbers(fn, 'ts', t0);
+        return h.sample(t, output(fn, o, t.length));
+      });
   }
 
   discontinuities() {

@@ -8,6 +8,7 @@ import { Owned, handleOf } from './owned.js';
 import { boolean, describe, finite, integer, numbers, options, output, toPoints } from './points.js';
 import { choice } from './easing.js';
 import { vector } from './quaternion.js';
+import { Float64Buffer, batchWithBuffers } from './heap.js';
 
 export const ffdBindings = {
   functions: ['lattice', 'joinLattices', 'latticeContinuity', 'deformHierarchical', 'latticeKeys'],
@@ -156,9 +157,19 @@ export class Lattice extends Owned {
     const fn = 'Lattice.deform';
     const h = handleOf(this, fn);
     const o = options(fn, opts, { out: undefined, transform: undefined });
-    let v = vertices(fn, verts);
-    if (o.transform !== undefined) v = apply(matrix(fn, 'options.transform', o.transform), v);
-    return h.deform(v, output(fn, o.out, v.length));
+    // Float64Buffers for the vertices and options.out: zero copy (not with a transform, which
+    // makes new coordinates anyway)
+    const input = o.transform !== undefined && verts instanceof Float64Buffer ? verts.slice() : verts;
+    return batchWithBuffers(fn, [['vertices', input]], o.out, ([n]) => n,
+      ([a], [n], b) => {
+        if (n % 3 !== 0) throw new RangeError(`${fn}: vertices has ${n} numbers, not a multiple of 3`);
+        h.deformHeap(a, n / 3, b);
+      },
+      ([v0], out) => {
+        let v = vertices(fn, v0);
+        if (o.transform !== undefined) v = apply(matrix(fn, 'options.transform', o.transform), v);
+        return h.deform(v, output(fn, out, v.length));
+      });
   }
 
   jacobian(p) {

@@ -72,46 +72,54 @@ export class Float64Buffer {
     this.dispose();
   }
 
-  /** @internal The heap address for a batch call of module `m`, or an Error naming the call. */
-  static addressOf(buffer, m, fn, name) {
+  /**
+   * @internal The heap address for a batch call, or an Error naming the call. One copy of the
+   * package holds one module (load() is a singleton), so a buffer of this class belongs to the
+   * module the call runs in; another copy's buffers are another class and are rejected as
+   * "not a Float64Array" by the copying path.
+   */
+  static addressOf(buffer, fn, name) {
     if (buffer.#address === 0) throw new Error(`${fn}: ${name} is a disposed Float64Buffer`);
-    if (buffer.#m !== m) throw new Error(`${fn}: ${name} is a Float64Buffer of another inbetween instance`);
     return buffer.#address;
   }
 }
 
 /**
- * A batch call with `input` (n doubles) -> `out` (outLength doubles):
- * - both Float64Buffers: zero copy, heapCall(inAddress, n, outAddress); returns `out`;
- * - otherwise the copying path, copyCall(inputArray, outArray | undefined), which returns the
- *   result array; a Float64Buffer on one side is copied through (correct, not faster).
- * `out` must hold outLength(n) doubles and, as a buffer, must not overlap `input`.
+ * A batch call with inputs [[name, value], ...] -> `out` (outLength doubles, from the inputs'
+ * lengths):
+ * - every input and `out` Float64Buffers: zero copy, heapCall(addresses, lengths, outAddress);
+ *   returns `out`;
+ * - otherwise the copying path, copyCall(values, outArray | undefined), which returns the
+ *   result array; a Float64Buffer on some sides only is copied through (correct, not faster).
+ * `out` must hold outLength(lengths) doubles and, as a buffer, must not overlap an input.
  */
-export function batchWithBuffers(m, fn, inName, input, out, outLength, heapCall, copyCall) {
-  const inBuf = input instanceof Float64Buffer, outBuf = out instanceof Float64Buffer;
-  if (!inBuf && !outBuf) return copyCall(input, out);
-  const n = input.length;
-  if (outBuf) {
-    const need = outLength(n);
+export function batchWithBuffers(fn, inputs, out, outLength, heapCall, copyCall) {
+  const isBuf = inputs.map(([, v]) => v instanceof Float64Buffer);
+  const outBuf = out instanceof Float64Buffer;
+  if (!outBuf && !isBuf.includes(true)) return copyCall(inputs.map(([, v]) => v), out);
+  const addresses = inputs.map(([name, v], k) => (isBuf[k] ? Float64Buffer.addressOf(v, fn, name) : 0));
+  const outAddress = outBuf ? Float64Buffer.addressOf(out, fn, 'out') : 0;
+  if (outBuf && !isBuf.includes(false)) {
+    const lengths = inputs.map(([, v]) => v.length);
+    const need = outLength(lengths);
     if (out.length < need) throw new RangeError(`${fn}: out holds ${out.length} numbers, needs ${need}`);
-  }
-  if (inBuf && outBuf) {
-    const a = Float64Buffer.addressOf(input, m, fn, inName), b = Float64Buffer.addressOf(out, m, fn, 'out');
-    if (a < b + 8 * out.length && b < a + 8 * n)
-      throw new RangeError(`${fn}: out must not overlap ${inName} (the results would overwrite the input)`);
-    heapCall(a, n, b);
+    inputs.forEach(([name, v], k) => {
+      const a = addresses[k];
+      if (a < outAddress + 8 * out.length && outAddress < a + 8 * v.length)
+        throw new RangeError(`${fn}: out must not overlap ${name} (the results would overwrite the input)`);
+    });
+    heapCall(addresses, lengths, outAddress);
     return out;
   }
-  // One side only: copy the input out of the heap first (a heap view dies if a call grows the
-  // memory), and write a buffer `out` through a fresh view after the call.
-  if (inBuf) Float64Buffer.addressOf(input, m, fn, inName);
-  else Float64Buffer.addressOf(out, m, fn, 'out');
-  const result = copyCall(inBuf ? input.slice() : input, undefined);
+  // Some sides only: copy buffer inputs out of the heap first (a heap view dies if the call
+  // grows the memory), and write a buffer `out` through a fresh view after the call.
+  const result = copyCall(inputs.map(([, v], k) => (isBuf[k] ? v.slice() : v)), undefined);
   if (!outBuf) {
     if (out === undefined) return result;
     out.set(result);
     return out;
   }
+  if (out.length < result.length) throw new RangeError(`${fn}: out holds ${out.length} numbers, needs ${result.length}`);
   out.array.set(result);
   return out;
 }

@@ -85,7 +85,7 @@ const BOUND_FUNCTIONS = ['hermite', 'cardinal', 'catmullRom', 'kochanekBartels',
   'bezier', 'bspline', 'bsplineBasis', 'uniformKnots', 'arcLengthTable', 'curveLength', 'measure',
   'easeSine', 'easeSineConstant', 'easeConstantAcceleration', 'cubicBezierEase', 'steps', 'penner',
   'pennerNames', 'distanceTimeFromKeys', 'distanceTimeFromVelocity', 'fitPositionTime', 'motion',
-  'impliedDistanceTime', 'svgPath', 'slerp', 'nlerp', 'slerpBatch', 'quatFromAxisAngle',
+  'impliedDistanceTime', 'svgPath', 'slerp', 'nlerp', 'slerpBatch', 'slerpBatchHeap', 'quatFromAxisAngle',
   'quatToAxisAngle', 'quatFromEuler', 'quatToEuler', 'quatFromMatrix', 'quatToMatrix', 'quatDot',
   'quatCloser', 'quatExp', 'quatLog', 'quatPow', 'quaternionCurve', 'frames'];
 const BOUND_CLASSES = ['Curve', 'ArcLengthTable', 'Ease', 'Motion', 'QuaternionCurve'];

@@ -2,6 +2,7 @@
 // Orientation (C++ inbetween/quaternion.hpp): unit quaternions [x, y, z, w], slerp (EQ 54),
 // conversions, and curves through key orientations (Bezier Figs. 52-56, squad, Catmull-Rom).
 import type { NumbersInput } from './points.js';
+import type { Float64Buffer } from './heap.js';
 
 /** A quaternion out: `[x, y, z, w]` (the three.js / gl-matrix order; w is the scalar part). */
 export type Quat = [number, number, number, number];
@@ -128,7 +129,9 @@ export interface QuaternionApi {
    * `us.length` quadruples `[x, y, z, w]` each (unit: checked by the core). One result
    * quadruple per u, new or written into `out` (>= 4 * us.length numbers).
    */
-  slerpBatch(q1s: NumbersInput, q2s: NumbersInput, us: NumbersInput, out?: Float64Array): Float64Array;
+  slerpBatch(q1s: NumbersInput | Float64Buffer, q2s: NumbersInput | Float64Buffer, us: NumbersInput | Float64Buffer, out?: Float64Array): Float64Array;
+  /** Zero copy when q1s, q2s and us are Float64Buffers too (see Float64Buffer); returns `out`. */
+  slerpBatch(q1s: NumbersInput | Float64Buffer, q2s: NumbersInput | Float64Buffer, us: NumbersInput | Float64Buffer, out: Float64Buffer): Float64Buffer;
   /** A curve through >= 2 unit keys (>= 3 closed): an array of `[x, y, z, w]` or flat quadruples. */
   quaternionCurve(keys: readonly QuatInput[] | Float64Array | readonly number[], options?: QuaternionCurveOptions): QuaternionCurve;
 }

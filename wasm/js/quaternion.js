@@ -4,6 +4,7 @@
 // finiteness and unit length are checked here (messages name the argument); the maths and
 // the remaining value rules are the core's, whose errors arrive as RangeErrors.
 import { Owned, handleOf } from './owned.js';
+import { batchWithBuffers } from './heap.js';
 import { choice } from './easing.js';
 import { boolean, describe, finite, integer, numbers, options, output } from './points.js';
 
@@ -250,13 +251,23 @@ export function quaternionApi(m) {
     // The fast path: only lengths and types are checked here (O(1)); the values are the core's.
     slerpBatch(q1s, q2s, us, out) {
       const fn = 'slerpBatch';
-      const a = numbers(fn, 'q1s', q1s);
-      const b = numbers(fn, 'q2s', q2s);
-      const u = numbers(fn, 'us', us);
-      const n = u.length;
-      if (a.length !== 4 * n) throw new RangeError(`${fn}: q1s has ${a.length} numbers, expected 4 * us.length = ${4 * n}`);
-      if (b.length !== 4 * n) throw new RangeError(`${fn}: q2s has ${b.length} numbers, expected 4 * us.length = ${4 * n}`);
-      return m.slerpBatch(a, b, u, output(fn, out, 4 * n));
+      const lengths = (na, nb, n) => {
+        if (na !== 4 * n) throw new RangeError(`${fn}: q1s has ${na} numbers, expected 4 * us.length = ${4 * n}`);
+        if (nb !== 4 * n) throw new RangeError(`${fn}: q2s has ${nb} numbers, expected 4 * us.length = ${4 * n}`);
+      };
+      return batchWithBuffers(fn, [['q1s', q1s], ['q2s', q2s], ['us', us]], out,
+        ([na, nb, n]) => {
+          lengths(na, nb, n);
+          return 4 * n;
+        },
+        ([a, b, u], [, , n], o) => m.slerpBatchHeap(a, b, u, n, o),
+        ([q1, q2, u0], o) => {
+          const a = numbers(fn, 'q1s', q1);
+          const b = numbers(fn, 'q2s', q2);
+          const u = numbers(fn, 'us', u0);
+          lengths(a.length, b.length, u.length);
+          return m.slerpBatch(a, b, u, output(fn, o, 4 * u.length));
+        });
     },
 
     quaternionCurve(keys, opts) {

@@ -82,6 +82,12 @@ for (const [key, opts] of cases) {
   if (key === 'bernstein3') {
     let fresh;
     results.fresh = per(settle(() => { fresh = L.deform(vertices); sink += fresh[5]; }), unit);
+    // Zero copy: vertices and out as Float64Buffers in the WASM heap, as native's arrays.
+    const vBuf = ib.float64Buffer(vertices), oBuf = ib.float64Buffer(3 * VERTICES);
+    results.heap = per(settle(() => { L.deform(vBuf, { out: oBuf }); sink += oBuf.array[5]; }), unit);
+    results.heap.checksum = sum(oBuf.array);
+    vBuf.dispose();
+    oBuf.dispose();
     const P = L.controlPoints();
     const buf = new Float64Array(3 * VERTICES);
     results.js = per(settle(() => { plainFfd(P, vertices, buf); sink += buf[5]; }), unit);
@@ -95,7 +101,8 @@ const { lines, say, head, row, target, printTargets } = createTable();
 say(`FFD: ${VERTICES / 1e6}M vertices inside the lattice; Node ${process.version}${quick ? ' (quick)' : ''}`);
 head('ms/1M vertices');
 row('degree 3, 4x4x4: native (C++)', n('bernstein3'));
-row('degree 3, 4x4x4: WASM deform(v, {out})', results.bernstein3, n('bernstein3'), 'native');
+row('degree 3, 4x4x4: WASM deform(vBuf, {out: oBuf})', results.heap, n('bernstein3'), 'native', [' Float64Buffers: zero copy']);
+row('degree 3, 4x4x4: WASM deform(v, {out})', results.bernstein3, n('bernstein3'), 'native', [' copy in, copy out']);
 row('degree 3, 4x4x4: WASM deform(v) (new)', results.fresh, n('bernstein3'), 'native');
 row('degree 3, 4x4x4: plain JS Bernstein', results.js, results.bernstein3, 'WASM');
 row('B-spline 3, 8x8x8: native', n('bspline8'));
@@ -105,7 +112,7 @@ row('cylinder 3x8x4: WASM', results.cylinder, n('cylinder'), 'native');
 const agree = (a, b) => a !== undefined && b !== undefined && Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(b));
 const nb = n('bernstein3');
 target('FFD 1M vertices, native', '<= 30 ms', nb ? `${nb.best.toFixed(1)} ms` : '', nb && nb.best <= 30);
-target('FFD 1M vertices, WASM vs native', '<= 1.5x', nb ? `${(results.bernstein3.best / nb.best).toFixed(2)}x` : '', nb && results.bernstein3.best <= 1.5 * nb.best);
+target('FFD 1M vertices, WASM vs native', '<= 1.5x', nb ? `${(results.heap.best / nb.best).toFixed(2)}x zero copy (copying: ${(results.bernstein3.best / nb.best).toFixed(2)}x)` : '', nb && results.heap.best <= 1.5 * nb.best);
 target('WASM result = native (checksum)', 'rel 1e-9', nb ? `${results.bernstein3.checksum} vs ${nb.checksum}` : '', agree(results.bernstein3.checksum, nb?.checksum));
 target('plain JS result = WASM (checksum)', 'rel 1e-9', `${results.js.checksum} vs ${results.bernstein3.checksum}`, agree(results.js.checksum, results.bernstein3.checksum));
 printTargets();
