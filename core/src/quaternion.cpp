@@ -283,17 +283,21 @@ Quat nlerp(const Quat& q1, const Quat& q2, double u, bool shortest) {
 }
 
 // ---- slerpBatch kernel -----------------------------------------------------------------
-// theta/2 = atan(dn / sn) with dn = |q1 - q2|, sn = |q1 + q2| (after the shortest-arc flip,
-// so dn <= sn and theta/2 in [0, pi/4]); above tan(pi/8) the argument is reflected,
-// atan(t) = pi/4 - atan((1 - t) / (1 + t)), so the polynomial only sees r in [0, tan(pi/8)].
-// The weights are x sinc(x theta) / sinc(theta) as in slerpRaw, so the combination has norm
-// 1 + e with |e| <~ 1e-5 for valid input (norms within 1e-6 of 1) and the normalization is the
-// series of 1 / sqrt(1 + e) to e^3 (no sqrt, no division). dd and ss are formed before the flip and
-// swapped by it, off the dot product's path. Polynomials: Chebyshev fits (40-digit mpmath), evaluated
-// by Estrin's scheme; relative error of the rounded coefficients 4e-18 (atan) and 2e-17
-// (sinc, dominated by the rounding of -1/6). Two pairs per step where the compiler has
-// vector extensions (SSE2 natively, SIMD128 in WASM), the same arithmetic in scalar code
-// for the last odd pair (and without vector extensions).
+// The angle is scalar slerp's, 2 atan2(|q1 - q2|, |q1 + q2|), written without sqrt, division
+// or atan: its cosine is c = 2 (q1 . q2) / (|q1|^2 + |q2|^2) (the same angle for off-unit
+// inputs too), 2 / (|q1|^2 + |q2|^2) = 1 / (1 + h) the series 1 - h + h^2 - h^3 (|h| <= 2e-6
+// for valid input, next term < 2e-23), and |c| after the shortest-arc flip. theta^2 =
+// acos(|c|)^2 = 2 y g(y), y = 1 - |c| in [0, 1], is analytic in y up to its branch point at
+// y = 2 (c = -1), so one polynomial covers theta in [0, pi/2] (Chebyshev interpolant of degree
+// 19, 40-digit mpmath; relative error of the rounded coefficients 1.1e-17). y = 1 - |c| carries
+// c's absolute rounding (~1e-16), so theta^2 is good to ~1e-15 absolute, not relative near 0;
+// the weights below depend on theta^2 with slope <= 0.2, which keeps them to ~2e-16.
+// Weights x sinc(x theta) as in slerpRaw, without the common 1 / sinc(theta) (the
+// normalization r / |r| removes it; one sqrt, one division); the flip is the sign of the
+// second weight. sinc: Chebyshev fit (40-digit mpmath) evaluated by Estrin's scheme, relative
+// error 2e-17 (dominated by the rounding of -1/6). Two pairs per step where the compiler has
+// vector extensions (SSE2 natively, SIMD128 in WASM), the same arithmetic in scalar code for
+// the last odd pair (and without vector extensions).
 namespace {
 
 #if defined(__GNUC__) || defined(__clang__)
@@ -309,28 +313,37 @@ inline SLane2 vsqrt(SLane2 x) {
     return SLane2{std::sqrt(x[0]), std::sqrt(x[1])};
 #endif
 }
-inline SLane2 vsel(SMask2 m, SLane2 a, SLane2 b) { return (SLane2)((m & (SMask2)a) | (~m & (SMask2)b)); }
 inline SLane2 vabs(SLane2 x) { return (SLane2)((SMask2)x & SMask2{0x7fffffffffffffffLL, 0x7fffffffffffffffLL}); }
+// -x where neg, x elsewhere (the sign bit flipped)
+inline SLane2 vflip(SLane2 x, SMask2 neg) {
+    const long long sign = static_cast<long long>(0x8000000000000000ULL);
+    return (SLane2)((SMask2)x ^ (neg & SMask2{sign, sign}));
+}
 #endif
 inline double vsqrt(double x) { return std::sqrt(x); }
-inline double vsel(bool m, double a, double b) { return m ? a : b; }
 inline double vabs(double x) { return std::fabs(x); }
+inline double vflip(double x, bool neg) { return neg ? -x : x; }
 inline bool vand(bool a, bool b) { return static_cast<bool>(static_cast<int>(a) & static_cast<int>(b)); }
 #ifdef INBETWEEN_SLERP_LANES
 inline SMask2 vand(SMask2 a, SMask2 b) { return a & b; }
 #endif
 
-// atan(r) / r as a polynomial in x = r^2, 0 <= r <= tan(pi/8).
+// g(y) = acos(1 - y)^2 / (2 y), 0 <= y <= 1 (g(0) = 1).
 template <class V>
-inline V atanOverR(V x, V x2, V x4, V x8) {
-    const V p01 = x * -0.3333333333333312 + 1.0;
-    const V p23 = x * -0.14285714279250245 + 0.19999999999940893;
-    const V p45 = x * -0.09090896809064027 + 0.11111110744919658;
-    const V p67 = x * -0.06662951813629191 + 0.07692045330902225;
-    const V p89 = x * -0.05035102456601552 + 0.05846878297330872;
-    const V pab = x * -0.017805397205419446 + 0.03796525745386593;
-    const V q0 = x2 * p23 + p01, q1 = x2 * p67 + p45, q2 = x2 * pab + p89;
-    return x8 * q2 + (x4 * q1 + q0);
+inline V acosSqOver2y(V y) {
+    const V y2 = y * y, y4 = y2 * y2, y8 = y4 * y4, y16 = y8 * y8;
+    const V p0 = y * 0.16666666666667118 + 1.0;
+    const V p1 = y * 0.014285714317189516 + 0.04444444444384508;
+    const V p2 = y * 0.0019240166483923326 + 0.005079364207298261;
+    const V p3 = y * 0.00031209820687006873 + 0.0007609785797710362;
+    const V p4 = y * 8.725744308426975e-05 + 0.00012257297092874034;
+    const V p5 = y * 0.00026976388379197554 + -7.964156659771115e-05;
+    const V p6 = y * 0.0007469551119780557 + -0.0004958874215013867;
+    const V p7 = y * 0.0007246816524476875 + -0.0008463692879191783;
+    const V p8 = y * 0.0001941172780239896 + -0.0004510030446361221;
+    const V p9 = y * 6.5633406427736165e-06 + -5.1743294110754355e-05;
+    const V q0 = y2 * p1 + p0, q1 = y2 * p3 + p2, q2 = y2 * p5 + p4, q3 = y2 * p7 + p6, q4 = y2 * p9 + p8;
+    return y16 * q4 + (y8 * (y4 * q3 + q2) + (y4 * q1 + q0));
 }
 // sin(t) / t as a polynomial in x = t^2, 0 <= t <= pi/2.
 template <class V>
@@ -347,38 +360,23 @@ inline V sincOfSq(V x) {
 // One step: V = double (one pair) or SLane2 (pairs p, p + 1; M the matching mask type).
 // Returns the "all in range" flag (norms near 1, u in [0, 1]) for the second pass.
 template <class V, class M>
-inline M slerpStep(const V& ax, const V& ay, const V& az, const V& aw, const V& b0x, const V& b0y,
-                   const V& b0z, const V& b0w, const V& u, V& ox, V& oy, V& oz, V& ow) {
+inline M slerpStep(const V& ax, const V& ay, const V& az, const V& aw, const V& bx, const V& by,
+                   const V& bz, const V& bw, const V& u, V& ox, V& oy, V& oz, V& ow) {
     const V n1 = ax * ax + ay * ay + az * az + aw * aw;
-    // same summation order as dot4, so the sign choice at dot ~ 0 matches slerp's
-    const V d0 = aw * b0w + ax * b0x + ay * b0y + az * b0z;
-    const M neg = d0 < 0.0;
-    const V bx = vsel(neg, -b0x, b0x), by = vsel(neg, -b0y, b0y), bz = vsel(neg, -b0z, b0z),
-            bw = vsel(neg, -b0w, b0w);
     const V n2 = bx * bx + by * by + bz * bz + bw * bw;
-    // |n - 1| <= 1e-6 on the norm <=> about 2e-6 on the squared norm
-    const M ok = vand(vand(vabs(n1 - 1.0) <= 2e-6, vabs(n2 - 1.0) <= 2e-6), vand(u >= 0.0, u <= 1.0));
-    // |q1 -+ q2|^2 before the flip (a - (-b) is a + b exactly), swapped by it: off the dot's path
-    const V dx = ax - b0x, dy = ay - b0y, dz = az - b0z, dw = aw - b0w;
-    const V sx = ax + b0x, sy = ay + b0y, sz = az + b0z, sw = aw + b0w;
-    const V dd0 = dx * dx + dy * dy + dz * dz + dw * dw;
-    const V ss0 = sx * sx + sy * sy + sz * sz + sw * sw;
-    const V dd = vsel(neg, ss0, dd0), ss = vsel(neg, dd0, ss0);
-    const V dn = vsqrt(dd), sn = vsqrt(ss);
-    const M refl = dn > sn * 0.41421356237309503;  // tan(pi/8)
-    const V r = vsel(refl, sn - dn, dn) / vsel(refl, sn + dn, sn);
-    const V x = r * r, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
-    const V w = (r + r) * atanOverR(x, x2, x4, x8);
-    const V theta = vsel(refl, kPi / 2 - w, w);
-    const V uc = vsel(u > 0.0, vsel(u < 1.0, u, V{} + 1.0), V{}), v = 1.0 - uc;
-    const V tu = uc * theta, tv = v * theta;
-    const V is = 1.0 / sincOfSq(theta * theta);
-    const V ca = v * sincOfSq(tv * tv) * is, cb = uc * sincOfSq(tu * tu) * is;
-    const V rx = ca * ax + cb * bx, ry = ca * ay + cb * by, rz = ca * az + cb * bz, rw = ca * aw + cb * bw;
-    // |r|^2 = 1 + e with |e| <~ 1e-5 for valid input (the weights are those of unit inputs):
-    // 1 / sqrt(1 + e) by its series to e^3 (next term 35/128 e^4 < 3e-21)
-    const V e = (rx * rx + ry * ry + rz * rz + rw * rw) - 1.0;
-    const V inv = e * (e * (0.375 - 0.3125 * e) - 0.5) + 1.0;
+    // same summation order as dot4, so the sign choice at dot ~ 0 matches slerp's
+    const V d0 = aw * bw + ax * bx + ay * by + az * bz;
+    const M neg = d0 < 0.0;
+    const V e1 = n1 - 1.0, e2 = n2 - 1.0, v = 1.0 - u;
+    // |n^2 - 1| <= 1.9999e-6 lies inside (1 -+ 1e-6)^2 - 1, so every pair the second pass
+    // rejects is flagged; u (1 - u) >= 0 <=> u in [0, 1] (NaN fails)
+    const M ok = vand(vand(vabs(e1) <= 1.9999e-6, vabs(e2) <= 1.9999e-6), u * v >= 0.0);
+    const V h = (e1 + e2) * 0.5;
+    const V y = 1.0 - vabs(d0) * (h * (h * (1.0 - h) - 1.0) + 1.0);
+    const V t2 = (y + y) * acosSqOver2y(y);  // theta^2
+    const V wa = v * sincOfSq(v * v * t2), wb = vflip(u * sincOfSq(u * u * t2), neg);
+    const V rx = wa * ax + wb * bx, ry = wa * ay + wb * by, rz = wa * az + wb * bz, rw = wa * aw + wb * bw;
+    const V inv = 1.0 / vsqrt(rx * rx + ry * ry + rz * rz + rw * rw);
     ox = rx * inv; oy = ry * inv; oz = rz * inv; ow = rw * inv;
     return ok;
 }

@@ -288,6 +288,48 @@ TEST_CASE("slerpBatch against slerp: near-equal, dot ~ 0, off-unit inputs, every
     }
 }
 
+// The batch kernel takes theta^2 from a polynomial in y = 1 - |q1 . q2| (no atan): a dense
+// grid of angles checks it where that is hardest: theta -> 0 (y carries the dot's absolute
+// rounding), the middle, and theta -> pi/2 from both sides of dot = 0 (the flip). Bound:
+// the same 2e-15 as above, ~4x the measured worst (5e-16); scalar slerp's own rounding is
+// ~2e-16 and the kernel's theta^2 error (<~1e-15 absolute) moves the weights by <= 0.2 of it.
+TEST_CASE("slerpBatch against slerp over a dense grid of angles from 0 to pi/2", "[quaternion]") {
+    th::Rng r(17);
+    std::vector<double> thetas;  // angle on S^3 (half the rotation angle)
+    for (int i = 0; i <= 4000; ++i) thetas.push_back(0.5 * kPi * i / 4000.0);
+    for (int k = 0; k <= 240; ++k) thetas.push_back(std::pow(10.0, -12.0 + k / 20.0));  // 1e-12 .. 1
+    for (int k = 1; k <= 15; ++k) {
+        thetas.push_back(0.5 * kPi - std::pow(10.0, -k));
+        thetas.push_back(0.5 * kPi + std::pow(10.0, -k));  // dot < 0: flipped to pi/2 - 10^-k
+    }
+    const double fixedU[] = {0.0, 1e-9, 1e-3, 0.25, 0.5, 0.75, 1.0 - 1e-3, 1.0};
+    const std::size_t n = thetas.size() * 10;
+    std::vector<double> a(4 * n), b(4 * n), us(n), out(4 * n);
+    std::vector<Quat> qa(n), qb(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double theta = thetas[i / 10];
+        qa[i] = randomQuat(r);
+        qb[i] = qa[i] * glm::angleAxis(2.0 * theta, randomAxis(r));
+        if (i % 2) qb[i] = -qb[i];  // both signs of the dot
+        us[i] = (i % 10 < 8) ? fixedU[i % 10] : r.uniform();
+        const Quat* qs[2] = {&qa[i], &qb[i]};
+        double* dst[2] = {&a[4 * i], &b[4 * i]};
+        for (int k = 0; k < 2; ++k) {
+            dst[k][0] = qs[k]->x; dst[k][1] = qs[k]->y; dst[k][2] = qs[k]->z; dst[k][3] = qs[k]->w;
+        }
+    }
+    slerpBatch(a.data(), b.data(), us.data(), n, out.data());
+    double worst = 0.0, worstNorm = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Quat ref = slerp(qa[i], qb[i], us[i]);
+        const Quat got(out[4 * i + 3], out[4 * i], out[4 * i + 1], out[4 * i + 2]);
+        worst = std::max(worst, qdist(ref, got));
+        worstNorm = std::max(worstNorm, std::fabs(qnorm(got) - 1.0));
+    }
+    CHECK(worst <= 2e-15);
+    CHECK(worstNorm <= 1e-15);
+}
+
 // ---- exp, log, pow -----------------------------------------------------------------------
 
 TEST_CASE("exp, log and pow against the axis-angle closed forms", "[quaternion]") {

@@ -7,8 +7,10 @@
 // copy out, through reused scratch buffers.
 #include "common.hpp"
 
+#include "inbetween/errors.hpp"
 #include "inbetween/quaternion.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace inbetween::wasm {
@@ -47,7 +49,11 @@ Quat jsNlerp(const Quat& a, const Quat& b, double u, bool shortest) {
     return guard([&] { return nlerp(a, b, u, shortest); });
 }
 
-// Scratch buffers of the batch call: they keep the largest size seen.
+// The fast path. Lengths were checked in JS (4n, 4n, n; out >= 4n numbers). The pairs go
+// through the heap in rounds of kSlerpChunk (13 doubles each: ~0.8 MiB of scratch, which
+// stays in cache from copy-in through the kernel to copy-out; one pass over 1M pairs would
+// stream 104 MiB of scratch through memory twice). The scratch buffers are reused.
+constexpr std::size_t kSlerpChunk = 8192;
 struct BatchScratch {
     std::vector<double> q1, q2, u, out;
 };
@@ -56,17 +62,29 @@ BatchScratch& batchScratch() {
     return s;
 }
 
-// The fast path. Lengths were checked in JS (4n, 4n, n; out >= 4n numbers).
 val jsSlerpBatch(val q1s, val q2s, val us, val out) {
     return guard([&] {
         BatchScratch& s = batchScratch();
         const std::size_t n = lengthOf(us);
-        if (s.out.size() < 4 * n) s.out.resize(4 * n);
-        copyIn(q1s, s.q1);  // each view is made after its own resize
-        copyIn(q2s, s.q2);
-        copyIn(us, s.u);
-        slerpBatch(s.q1.data(), s.q2.data(), s.u.data(), n, s.out.data());
-        return copyOut(s.out.data(), 4 * n, out);
+        val dst = out.isUndefined() ? val::global("Float64Array").new_(4 * n) : out;
+        if (s.out.size() < 4 * kSlerpChunk) s.out.resize(4 * kSlerpChunk);
+        try {
+            for (std::size_t p = 0; p < n; p += kSlerpChunk) {
+                const std::size_t m = std::min(kSlerpChunk, n - p);
+                copyIn(q1s.call<val>("subarray", 4 * p, 4 * (p + m)), s.q1);  // each view is made
+                copyIn(q2s.call<val>("subarray", 4 * p, 4 * (p + m)), s.q2);  // after its own resize
+                copyIn(us.call<val>("subarray", p, p + m), s.u);
+                slerpBatch(s.q1.data(), s.q2.data(), s.u.data(), m, s.out.data());
+                dst.call<void>("set", val(emscripten::typed_memory_view(4 * m, s.out.data())), 4 * p);
+            }
+        } catch (const InvalidArgument&) {
+            // Bad input: once more in one piece, so the message names the index in the whole batch.
+            const std::vector<double> a = toVector(q1s), b = toVector(q2s), u = toVector(us);
+            std::vector<double> o(4 * n);
+            slerpBatch(a.data(), b.data(), u.data(), n, o.data());
+            throw;
+        }
+        return dst;
     });
 }
 
