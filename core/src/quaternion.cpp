@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "check.hpp"
@@ -285,13 +286,14 @@ Quat nlerp(const Quat& q1, const Quat& q2, double u, bool shortest) {
 // ---- slerpBatch kernel -----------------------------------------------------------------
 // The angle is scalar slerp's, 2 atan2(|q1 - q2|, |q1 + q2|), written without sqrt, division
 // or atan: its cosine is c = 2 (q1 . q2) / (|q1|^2 + |q2|^2) (the same angle for off-unit
-// inputs too), 2 / (|q1|^2 + |q2|^2) = 1 / (1 + h) the series 1 - h + h^2 - h^3 (|h| <= 2e-6
-// for valid input, next term < 2e-23), and |c| after the shortest-arc flip. theta^2 =
-// acos(|c|)^2 = 2 y g(y), y = 1 - |c| in [0, 1], is analytic in y up to its branch point at
-// y = 2 (c = -1), so one polynomial covers theta in [0, pi/2] (Chebyshev interpolant of degree
-// 19, 40-digit mpmath; relative error of the rounded coefficients 1.1e-17). y = 1 - |c| carries
-// c's absolute rounding (~1e-16), so theta^2 is good to ~1e-15 absolute, not relative near 0;
-// the weights below depend on theta^2 with slope <= 0.2, which keeps them to ~2e-16.
+// inputs too), with 2 / (|q1|^2 + |q2|^2) = 1 / (1 + h) ~ 1 - h + h^2 (|h| <= 2e-6 for valid
+// input), and |c| after the shortest-arc flip. theta^2 = acos(|c|)^2 = 2 y g(y), y = 1 - |c|
+// in [0, 1], is analytic in y up to its branch point at y = 2 (c = -1), so one polynomial
+// covers theta in [0, pi/2]: Chebyshev interpolant of g of degree 17 (40-digit mpmath),
+// relative error of the rounded coefficients 3.5e-16, theta^2 to 1.5e-15 absolute as
+// evaluated. y carries c's absolute rounding (~1e-16), so near theta = 0 theta^2 is good to
+// ~1e-15 absolute, not relative; that is enough: the output's angle moves by at most 0.033
+// times an error of theta^2 (max over theta in [0, pi/2], u in [0, 1]), i.e. < 1e-16.
 // Weights x sinc(x theta) as in slerpRaw, without the common 1 / sinc(theta) (the
 // normalization r / |r| removes it; one sqrt, one division); the flip is the sign of the
 // second weight. sinc: Chebyshev fit (40-digit mpmath) evaluated by Estrin's scheme, relative
@@ -314,36 +316,51 @@ inline SLane2 vsqrt(SLane2 x) {
 #endif
 }
 inline SLane2 vabs(SLane2 x) { return (SLane2)((SMask2)x & SMask2{0x7fffffffffffffffLL, 0x7fffffffffffffffLL}); }
-// -x where neg, x elsewhere (the sign bit flipped)
-inline SLane2 vflip(SLane2 x, SMask2 neg) {
+// -x where d < 0, x elsewhere: the sign bit of d + 0 (+0 for d = -0, as d < 0 is false
+// there) xor-ed into x (a mask from d < 0 would become a 3-instruction bitselect in WASM)
+inline SLane2 flipWhereNegative(SLane2 x, SLane2 d) {
     const long long sign = static_cast<long long>(0x8000000000000000ULL);
-    return (SLane2)((SMask2)x ^ (neg & SMask2{sign, sign}));
+    return (SLane2)((SMask2)x ^ ((SMask2)(d + 0.0) & SMask2{sign, sign}));
 }
+// Two pairs' [x y z w] quadruples to lanes and back: 128-bit loads and stores, 64-bit
+// interleaves (unpcklpd / unpckhpd natively, i64x2 shuffles in WASM).
+inline SLane2 load2(const double* p) {
+    SLane2 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+inline void store2(double* p, SLane2 v) { std::memcpy(p, &v, sizeof v); }
+#if defined(__clang__)
+inline SLane2 lows(SLane2 a, SLane2 b) { return __builtin_shufflevector(a, b, 0, 2); }
+inline SLane2 highs(SLane2 a, SLane2 b) { return __builtin_shufflevector(a, b, 1, 3); }
+#else
+inline SLane2 lows(SLane2 a, SLane2 b) { return __builtin_shuffle(a, b, SMask2{0, 2}); }
+inline SLane2 highs(SLane2 a, SLane2 b) { return __builtin_shuffle(a, b, SMask2{1, 3}); }
+#endif
 #endif
 inline double vsqrt(double x) { return std::sqrt(x); }
 inline double vabs(double x) { return std::fabs(x); }
-inline double vflip(double x, bool neg) { return neg ? -x : x; }
+inline double flipWhereNegative(double x, double d) { return d < 0.0 ? -x : x; }
 inline bool vand(bool a, bool b) { return static_cast<bool>(static_cast<int>(a) & static_cast<int>(b)); }
 #ifdef INBETWEEN_SLERP_LANES
 inline SMask2 vand(SMask2 a, SMask2 b) { return a & b; }
 #endif
 
-// g(y) = acos(1 - y)^2 / (2 y), 0 <= y <= 1 (g(0) = 1).
+// 2 g(y) = acos(1 - y)^2 / y, 0 <= y <= 1 (the coefficients of g doubled, exactly).
 template <class V>
-inline V acosSqOver2y(V y) {
+inline V acosSqOverY(V y) {
     const V y2 = y * y, y4 = y2 * y2, y8 = y4 * y4, y16 = y8 * y8;
-    const V p0 = y * 0.16666666666667118 + 1.0;
-    const V p1 = y * 0.014285714317189516 + 0.04444444444384508;
-    const V p2 = y * 0.0019240166483923326 + 0.005079364207298261;
-    const V p3 = y * 0.00031209820687006873 + 0.0007609785797710362;
-    const V p4 = y * 8.725744308426975e-05 + 0.00012257297092874034;
-    const V p5 = y * 0.00026976388379197554 + -7.964156659771115e-05;
-    const V p6 = y * 0.0007469551119780557 + -0.0004958874215013867;
-    const V p7 = y * 0.0007246816524476875 + -0.0008463692879191783;
-    const V p8 = y * 0.0001941172780239896 + -0.0004510030446361221;
-    const V p9 = y * 6.5633406427736165e-06 + -5.1743294110754355e-05;
-    const V q0 = y2 * p1 + p0, q1 = y2 * p3 + p2, q2 = y2 * p5 + p4, q3 = y2 * p7 + p6, q4 = y2 * p9 + p8;
-    return y16 * q4 + (y8 * (y4 * q3 + q2) + (y4 * q1 + q0));
+    const V p0 = y * 0.3333333333336239 + 1.9999999999999996;
+    const V p1 = y * 0.028571429892690216 + 0.08888888885771423;
+    const V p2 = y * 0.0038484014402954602 + 0.010158700722740374;
+    const V p3 = y * 0.0006435290163823803 + 0.001518746546455009;
+    const V p4 = y * 0.00043231604421005654 + 0.0001621991187772483;
+    const V p5 = y * 0.0014727050312996627 + -0.0007406925707234721;
+    const V p6 = y * 0.0020335817845567494 + -0.0019887061600475688;
+    const V p7 = y * 0.0007373475173037154 + -0.001478354195700397;
+    const V p8 = y * 3.276753615926729e-05 + -0.00022509364339762017;
+    const V q0 = y2 * p1 + p0, q1 = y2 * p3 + p2, q2 = y2 * p5 + p4, q3 = y2 * p7 + p6;
+    return y16 * p8 + (y8 * (y4 * q3 + q2) + (y4 * q1 + q0));
 }
 // sin(t) / t as a polynomial in x = t^2, 0 <= t <= pi/2.
 template <class V>
@@ -366,15 +383,14 @@ inline M slerpStep(const V& ax, const V& ay, const V& az, const V& aw, const V& 
     const V n2 = bx * bx + by * by + bz * bz + bw * bw;
     // same summation order as dot4, so the sign choice at dot ~ 0 matches slerp's
     const V d0 = aw * bw + ax * bx + ay * by + az * bz;
-    const M neg = d0 < 0.0;
     const V e1 = n1 - 1.0, e2 = n2 - 1.0, v = 1.0 - u;
-    // |n^2 - 1| <= 1.9999e-6 lies inside (1 -+ 1e-6)^2 - 1, so every pair the second pass
-    // rejects is flagged; u (1 - u) >= 0 <=> u in [0, 1] (NaN fails)
-    const M ok = vand(vand(vabs(e1) <= 1.9999e-6, vabs(e2) <= 1.9999e-6), u * v >= 0.0);
+    // e1^2 + e2^2 <= 1.9999e-6^2 implies |n^2 - 1| inside (1 -+ 1e-6)^2 - 1 for both, so every
+    // pair the second pass rejects is flagged; u (1 - u) >= 0 <=> u in [0, 1]; NaN fails both
+    const M ok = vand(e1 * e1 + e2 * e2 <= 1.9999e-6 * 1.9999e-6, u * v >= 0.0);
     const V h = (e1 + e2) * 0.5;
-    const V y = 1.0 - vabs(d0) * (h * (h * (1.0 - h) - 1.0) + 1.0);
-    const V t2 = (y + y) * acosSqOver2y(y);  // theta^2
-    const V wa = v * sincOfSq(v * v * t2), wb = vflip(u * sincOfSq(u * u * t2), neg);
+    const V y = 1.0 - vabs(d0) * (h * (h - 1.0) + 1.0);  // 1 / (1 + h) to h^2 (h^3 < 1e-17)
+    const V t2 = y * acosSqOverY(y);                       // theta^2
+    const V wa = v * sincOfSq(v * v * t2), wb = flipWhereNegative(u * sincOfSq(u * u * t2), d0);
     const V rx = wa * ax + wb * bx, ry = wa * ay + wb * by, rz = wa * az + wb * bz, rw = wa * aw + wb * bw;
     const V inv = 1.0 / vsqrt(rx * rx + ry * ry + rz * rz + rw * rw);
     ox = rx * inv; oy = ry * inv; oz = rz * inv; ow = rw * inv;
@@ -400,14 +416,17 @@ void slerpBatch(const double* q1s, const double* q2s, const double* us, std::siz
     for (; i + 2 <= n; i += 2) {
         const double* a = q1s + 4 * i;
         const double* b = q2s + 4 * i;
+        const SLane2 a01 = load2(a), a23 = load2(a + 2), a45 = load2(a + 4), a67 = load2(a + 6);
+        const SLane2 b01 = load2(b), b23 = load2(b + 2), b45 = load2(b + 4), b67 = load2(b + 6);
         SLane2 ox, oy, oz, ow;
-        okv &= slerpStep<SLane2, SMask2>(SLane2{a[0], a[4]}, SLane2{a[1], a[5]}, SLane2{a[2], a[6]},
-                                         SLane2{a[3], a[7]}, SLane2{b[0], b[4]}, SLane2{b[1], b[5]},
-                                         SLane2{b[2], b[6]}, SLane2{b[3], b[7]}, SLane2{us[i], us[i + 1]},
-                                         ox, oy, oz, ow);
+        okv &= slerpStep<SLane2, SMask2>(lows(a01, a45), highs(a01, a45), lows(a23, a67), highs(a23, a67),
+                                         lows(b01, b45), highs(b01, b45), lows(b23, b67), highs(b23, b67),
+                                         load2(us + i), ox, oy, oz, ow);
         double* o = out + 4 * i;
-        o[0] = ox[0]; o[1] = oy[0]; o[2] = oz[0]; o[3] = ow[0];
-        o[4] = ox[1]; o[5] = oy[1]; o[6] = oz[1]; o[7] = ow[1];
+        store2(o, lows(ox, oy));
+        store2(o + 2, lows(oz, ow));
+        store2(o + 4, highs(ox, oy));
+        store2(o + 6, highs(oz, ow));
     }
     allOk = okv[0] != 0 && okv[1] != 0;
 #endif
