@@ -145,6 +145,30 @@ describe('slerp', () => {
     assert.equal(ib.slerpBatch([], [], []).length, 0);
     close(ib.slerpBatch([...A], [...B], [0.5]), ib.slerp(A, B, 0.5), 1e-15, 'number[] input');
   });
+
+  // The binding copies in rounds of 8192 pairs: results across round boundaries, the
+  // extrapolation pass in a later round, and error indices counted over the whole batch.
+  test('slerpBatch over several copy rounds', () => {
+    const n = 20000;
+    const q1s = new Float64Array(4 * n), q2s = new Float64Array(4 * n), us = new Float64Array(n);
+    for (let i = 0; i < n; i++) {
+      q1s.set(randomQuat(), 4 * i);
+      q2s.set(randomQuat(), 4 * i);
+      us[i] = i === 17000 ? 1.5 : rnd();
+    }
+    const out = new Float64Array(4 * n);
+    ib.slerpBatch(q1s, q2s, us, out);
+    close(ib.slerpBatch(q1s, q2s, us), out, 0, 'fresh = into out');
+    for (const i of [0, 8191, 8192, 16383, 16384, 17000, n - 1]) {
+      const one = ib.slerp(Array.from(q1s.subarray(4 * i, 4 * i + 4)), Array.from(q2s.subarray(4 * i, 4 * i + 4)), us[i]);
+      close(out.subarray(4 * i, 4 * i + 4), one, 1e-15, `pair ${i}`);
+    }
+    const bad = q1s.slice();
+    bad[4 * 15000 + 1] += 0.5;
+    throwsExactly(() => ib.slerpBatch(bad, q2s, us, out), RangeError, /^slerpBatch: q1s\[15000\] must be a unit quaternion/);
+    us[9000] = NaN;
+    throwsExactly(() => ib.slerpBatch(q1s, q2s, us), RangeError, /^slerpBatch: us\[9000\] must be finite/);
+  });
 });
 
 describe('conversions', () => {
