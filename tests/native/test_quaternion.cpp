@@ -291,8 +291,9 @@ TEST_CASE("slerpBatch against slerp: near-equal, dot ~ 0, off-unit inputs, every
 // The batch kernel takes theta^2 from a polynomial in y = 1 - |q1 . q2| (no atan): a dense
 // grid of angles checks it where that is hardest: theta -> 0 (y carries the dot's absolute
 // rounding), the middle, and theta -> pi/2 from both sides of dot = 0 (the flip). Bound:
-// the same 2e-15 as above, ~4x the measured worst (5e-16); scalar slerp's own rounding is
-// ~2e-16 and the kernel's theta^2 error (<~1e-15 absolute) moves the weights by <= 0.2 of it.
+// the same 2e-15 as above, ~4x the measured worst (4.7e-16): both sides round to a few
+// 1e-16, and the kernel's theta^2 error (<~2e-15 absolute) moves the output's angle by at
+// most 0.033 of it.
 TEST_CASE("slerpBatch against slerp over a dense grid of angles from 0 to pi/2", "[quaternion]") {
     th::Rng r(17);
     std::vector<double> thetas;  // angle on S^3 (half the rotation angle)
