@@ -234,6 +234,11 @@ TEST_CASE("slerpBatch agrees with slerp ([x, y, z, w] layout)", "[quaternion]") 
     a[4 * 17 + 1] = 1.5;
     REQUIRE_THROWS_WITH(slerpBatch(a.data(), b.data(), us.data(), n, out.data()), has("q1s[17]"));
     a[4 * 17 + 1] = qa[17].y;
+    // just outside the tolerance (|q| = 1 - 1.0000001e-6: |q|^2 - 1 = -1.9999992e-6, inside a
+    // test of |q|^2 - 1 against 2e-6, so the kernel's flag must be tighter than that)
+    for (int k = 0; k < 4; ++k) a[4 * 31 + k] *= 1.0 - 1.0000001e-6;
+    REQUIRE_THROWS_WITH(slerpBatch(a.data(), b.data(), us.data(), n, out.data()), has("q1s[31]"));
+    for (int k = 0; k < 4; ++k) a[4 * 31 + k] = k == 0 ? qa[31].x : k == 1 ? qa[31].y : k == 2 ? qa[31].z : qa[31].w;
     us[23] = kNaN;
     REQUIRE_THROWS_WITH(slerpBatch(a.data(), b.data(), us.data(), n, out.data()), has("us[23]"));
     REQUIRE_THROWS_WITH(slerpBatch(nullptr, b.data(), us.data(), 1, out.data()), has("q1s"));
