@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "check.hpp"
@@ -283,17 +284,22 @@ Quat nlerp(const Quat& q1, const Quat& q2, double u, bool shortest) {
 }
 
 // ---- slerpBatch kernel -----------------------------------------------------------------
-// theta/2 = atan(dn / sn) with dn = |q1 - q2|, sn = |q1 + q2| (after the shortest-arc flip,
-// so dn <= sn and theta/2 in [0, pi/4]); above tan(pi/8) the argument is reflected,
-// atan(t) = pi/4 - atan((1 - t) / (1 + t)), so the polynomial only sees r in [0, tan(pi/8)].
-// The weights are x sinc(x theta) / sinc(theta) as in slerpRaw, so the combination has norm
-// 1 + e with |e| <~ 1e-5 for valid input (norms within 1e-6 of 1) and the normalization is the
-// series of 1 / sqrt(1 + e) to e^3 (no sqrt, no division). dd and ss are formed before the flip and
-// swapped by it, off the dot product's path. Polynomials: Chebyshev fits (40-digit mpmath), evaluated
-// by Estrin's scheme; relative error of the rounded coefficients 4e-18 (atan) and 2e-17
-// (sinc, dominated by the rounding of -1/6). Two pairs per step where the compiler has
-// vector extensions (SSE2 natively, SIMD128 in WASM), the same arithmetic in scalar code
-// for the last odd pair (and without vector extensions).
+// The angle is scalar slerp's, 2 atan2(|q1 - q2|, |q1 + q2|), written without sqrt, division
+// or atan: its cosine is c = 2 (q1 . q2) / (|q1|^2 + |q2|^2) (the same angle for off-unit
+// inputs too), with 2 / (|q1|^2 + |q2|^2) = 1 / (1 + h) ~ 1 - h + h^2 (|h| <= 2e-6 for valid
+// input), and |c| after the shortest-arc flip. theta^2 = acos(|c|)^2 = 2 y g(y), y = 1 - |c|
+// in [0, 1], is analytic in y up to its branch point at y = 2 (c = -1), so one polynomial
+// covers theta in [0, pi/2]: Chebyshev interpolant of g of degree 17 (40-digit mpmath),
+// relative error of the rounded coefficients 3.5e-16, theta^2 to 1.5e-15 absolute as
+// evaluated. y carries c's absolute rounding (~1e-16), so near theta = 0 theta^2 is good to
+// ~1e-15 absolute, not relative; that is enough: the output's angle moves by at most 0.033
+// times an error of theta^2 (max over theta in [0, pi/2], u in [0, 1]), i.e. < 1e-16.
+// Weights x sinc(x theta) as in slerpRaw, without the common 1 / sinc(theta) (the
+// normalization r / |r| removes it; one sqrt, one division); the flip is the sign of the
+// second weight. sinc: Chebyshev fit (40-digit mpmath) evaluated by Estrin's scheme, relative
+// error 2e-17 (dominated by the rounding of -1/6). Two pairs per step where the compiler has
+// vector extensions (SSE2 natively, SIMD128 in WASM), the same arithmetic in scalar code for
+// the last odd pair (and without vector extensions).
 namespace {
 
 #if defined(__GNUC__) || defined(__clang__)
@@ -309,28 +315,52 @@ inline SLane2 vsqrt(SLane2 x) {
     return SLane2{std::sqrt(x[0]), std::sqrt(x[1])};
 #endif
 }
-inline SLane2 vsel(SMask2 m, SLane2 a, SLane2 b) { return (SLane2)((m & (SMask2)a) | (~m & (SMask2)b)); }
 inline SLane2 vabs(SLane2 x) { return (SLane2)((SMask2)x & SMask2{0x7fffffffffffffffLL, 0x7fffffffffffffffLL}); }
+// -x where d < 0, x elsewhere: the sign bit of d + 0 (+0 for d = -0, as d < 0 is false
+// there) xor-ed into x (a mask from d < 0 would become a 3-instruction bitselect in WASM)
+inline SLane2 flipWhereNegative(SLane2 x, SLane2 d) {
+    const long long sign = static_cast<long long>(0x8000000000000000ULL);
+    return (SLane2)((SMask2)x ^ ((SMask2)(d + 0.0) & SMask2{sign, sign}));
+}
+// Two pairs' [x y z w] quadruples to lanes and back: 128-bit loads and stores, 64-bit
+// interleaves (unpcklpd / unpckhpd natively, i64x2 shuffles in WASM).
+inline SLane2 load2(const double* p) {
+    SLane2 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+inline void store2(double* p, SLane2 v) { std::memcpy(p, &v, sizeof v); }
+#if defined(__clang__)
+inline SLane2 lows(SLane2 a, SLane2 b) { return __builtin_shufflevector(a, b, 0, 2); }
+inline SLane2 highs(SLane2 a, SLane2 b) { return __builtin_shufflevector(a, b, 1, 3); }
+#else
+inline SLane2 lows(SLane2 a, SLane2 b) { return __builtin_shuffle(a, b, SMask2{0, 2}); }
+inline SLane2 highs(SLane2 a, SLane2 b) { return __builtin_shuffle(a, b, SMask2{1, 3}); }
+#endif
 #endif
 inline double vsqrt(double x) { return std::sqrt(x); }
-inline double vsel(bool m, double a, double b) { return m ? a : b; }
 inline double vabs(double x) { return std::fabs(x); }
+inline double flipWhereNegative(double x, double d) { return d < 0.0 ? -x : x; }
 inline bool vand(bool a, bool b) { return static_cast<bool>(static_cast<int>(a) & static_cast<int>(b)); }
 #ifdef INBETWEEN_SLERP_LANES
 inline SMask2 vand(SMask2 a, SMask2 b) { return a & b; }
 #endif
 
-// atan(r) / r as a polynomial in x = r^2, 0 <= r <= tan(pi/8).
+// 2 g(y) = acos(1 - y)^2 / y, 0 <= y <= 1 (the coefficients of g doubled, exactly).
 template <class V>
-inline V atanOverR(V x, V x2, V x4, V x8) {
-    const V p01 = x * -0.3333333333333312 + 1.0;
-    const V p23 = x * -0.14285714279250245 + 0.19999999999940893;
-    const V p45 = x * -0.09090896809064027 + 0.11111110744919658;
-    const V p67 = x * -0.06662951813629191 + 0.07692045330902225;
-    const V p89 = x * -0.05035102456601552 + 0.05846878297330872;
-    const V pab = x * -0.017805397205419446 + 0.03796525745386593;
-    const V q0 = x2 * p23 + p01, q1 = x2 * p67 + p45, q2 = x2 * pab + p89;
-    return x8 * q2 + (x4 * q1 + q0);
+inline V acosSqOverY(V y) {
+    const V y2 = y * y, y4 = y2 * y2, y8 = y4 * y4, y16 = y8 * y8;
+    const V p0 = y * 0.3333333333336239 + 1.9999999999999996;
+    const V p1 = y * 0.028571429892690216 + 0.08888888885771423;
+    const V p2 = y * 0.0038484014402954602 + 0.010158700722740374;
+    const V p3 = y * 0.0006435290163823803 + 0.001518746546455009;
+    const V p4 = y * 0.00043231604421005654 + 0.0001621991187772483;
+    const V p5 = y * 0.0014727050312996627 + -0.0007406925707234721;
+    const V p6 = y * 0.0020335817845567494 + -0.0019887061600475688;
+    const V p7 = y * 0.0007373475173037154 + -0.001478354195700397;
+    const V p8 = y * 3.276753615926729e-05 + -0.00022509364339762017;
+    const V q0 = y2 * p1 + p0, q1 = y2 * p3 + p2, q2 = y2 * p5 + p4, q3 = y2 * p7 + p6;
+    return y16 * p8 + (y8 * (y4 * q3 + q2) + (y4 * q1 + q0));
 }
 // sin(t) / t as a polynomial in x = t^2, 0 <= t <= pi/2.
 template <class V>
@@ -347,38 +377,22 @@ inline V sincOfSq(V x) {
 // One step: V = double (one pair) or SLane2 (pairs p, p + 1; M the matching mask type).
 // Returns the "all in range" flag (norms near 1, u in [0, 1]) for the second pass.
 template <class V, class M>
-inline M slerpStep(const V& ax, const V& ay, const V& az, const V& aw, const V& b0x, const V& b0y,
-                   const V& b0z, const V& b0w, const V& u, V& ox, V& oy, V& oz, V& ow) {
+inline M slerpStep(const V& ax, const V& ay, const V& az, const V& aw, const V& bx, const V& by,
+                   const V& bz, const V& bw, const V& u, V& ox, V& oy, V& oz, V& ow) {
     const V n1 = ax * ax + ay * ay + az * az + aw * aw;
-    // same summation order as dot4, so the sign choice at dot ~ 0 matches slerp's
-    const V d0 = aw * b0w + ax * b0x + ay * b0y + az * b0z;
-    const M neg = d0 < 0.0;
-    const V bx = vsel(neg, -b0x, b0x), by = vsel(neg, -b0y, b0y), bz = vsel(neg, -b0z, b0z),
-            bw = vsel(neg, -b0w, b0w);
     const V n2 = bx * bx + by * by + bz * bz + bw * bw;
-    // |n - 1| <= 1e-6 on the norm <=> about 2e-6 on the squared norm
-    const M ok = vand(vand(vabs(n1 - 1.0) <= 2e-6, vabs(n2 - 1.0) <= 2e-6), vand(u >= 0.0, u <= 1.0));
-    // |q1 -+ q2|^2 before the flip (a - (-b) is a + b exactly), swapped by it: off the dot's path
-    const V dx = ax - b0x, dy = ay - b0y, dz = az - b0z, dw = aw - b0w;
-    const V sx = ax + b0x, sy = ay + b0y, sz = az + b0z, sw = aw + b0w;
-    const V dd0 = dx * dx + dy * dy + dz * dz + dw * dw;
-    const V ss0 = sx * sx + sy * sy + sz * sz + sw * sw;
-    const V dd = vsel(neg, ss0, dd0), ss = vsel(neg, dd0, ss0);
-    const V dn = vsqrt(dd), sn = vsqrt(ss);
-    const M refl = dn > sn * 0.41421356237309503;  // tan(pi/8)
-    const V r = vsel(refl, sn - dn, dn) / vsel(refl, sn + dn, sn);
-    const V x = r * r, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
-    const V w = (r + r) * atanOverR(x, x2, x4, x8);
-    const V theta = vsel(refl, kPi / 2 - w, w);
-    const V uc = vsel(u > 0.0, vsel(u < 1.0, u, V{} + 1.0), V{}), v = 1.0 - uc;
-    const V tu = uc * theta, tv = v * theta;
-    const V is = 1.0 / sincOfSq(theta * theta);
-    const V ca = v * sincOfSq(tv * tv) * is, cb = uc * sincOfSq(tu * tu) * is;
-    const V rx = ca * ax + cb * bx, ry = ca * ay + cb * by, rz = ca * az + cb * bz, rw = ca * aw + cb * bw;
-    // |r|^2 = 1 + e with |e| <~ 1e-5 for valid input (the weights are those of unit inputs):
-    // 1 / sqrt(1 + e) by its series to e^3 (next term 35/128 e^4 < 3e-21)
-    const V e = (rx * rx + ry * ry + rz * rz + rw * rw) - 1.0;
-    const V inv = e * (e * (0.375 - 0.3125 * e) - 0.5) + 1.0;
+    // same summation order as dot4, so the sign choice at dot ~ 0 matches slerp's
+    const V d0 = aw * bw + ax * bx + ay * by + az * bz;
+    const V e1 = n1 - 1.0, e2 = n2 - 1.0, v = 1.0 - u;
+    // e1^2 + e2^2 <= 1.9999e-6^2 implies |n^2 - 1| inside (1 -+ 1e-6)^2 - 1 for both, so every
+    // pair the second pass rejects is flagged; u (1 - u) >= 0 <=> u in [0, 1]; NaN fails both
+    const M ok = vand(e1 * e1 + e2 * e2 <= 1.9999e-6 * 1.9999e-6, u * v >= 0.0);
+    const V h = (e1 + e2) * 0.5;
+    const V y = 1.0 - vabs(d0) * (h * (h - 1.0) + 1.0);  // 1 / (1 + h) to h^2 (h^3 < 1e-17)
+    const V t2 = y * acosSqOverY(y);                       // theta^2
+    const V wa = v * sincOfSq(v * v * t2), wb = flipWhereNegative(u * sincOfSq(u * u * t2), d0);
+    const V rx = wa * ax + wb * bx, ry = wa * ay + wb * by, rz = wa * az + wb * bz, rw = wa * aw + wb * bw;
+    const V inv = 1.0 / vsqrt(rx * rx + ry * ry + rz * rz + rw * rw);
     ox = rx * inv; oy = ry * inv; oz = rz * inv; ow = rw * inv;
     return ok;
 }
@@ -402,14 +416,17 @@ void slerpBatch(const double* q1s, const double* q2s, const double* us, std::siz
     for (; i + 2 <= n; i += 2) {
         const double* a = q1s + 4 * i;
         const double* b = q2s + 4 * i;
+        const SLane2 a01 = load2(a), a23 = load2(a + 2), a45 = load2(a + 4), a67 = load2(a + 6);
+        const SLane2 b01 = load2(b), b23 = load2(b + 2), b45 = load2(b + 4), b67 = load2(b + 6);
         SLane2 ox, oy, oz, ow;
-        okv &= slerpStep<SLane2, SMask2>(SLane2{a[0], a[4]}, SLane2{a[1], a[5]}, SLane2{a[2], a[6]},
-                                         SLane2{a[3], a[7]}, SLane2{b[0], b[4]}, SLane2{b[1], b[5]},
-                                         SLane2{b[2], b[6]}, SLane2{b[3], b[7]}, SLane2{us[i], us[i + 1]},
-                                         ox, oy, oz, ow);
+        okv &= slerpStep<SLane2, SMask2>(lows(a01, a45), highs(a01, a45), lows(a23, a67), highs(a23, a67),
+                                         lows(b01, b45), highs(b01, b45), lows(b23, b67), highs(b23, b67),
+                                         load2(us + i), ox, oy, oz, ow);
         double* o = out + 4 * i;
-        o[0] = ox[0]; o[1] = oy[0]; o[2] = oz[0]; o[3] = ow[0];
-        o[4] = ox[1]; o[5] = oy[1]; o[6] = oz[1]; o[7] = ow[1];
+        store2(o, lows(ox, oy));
+        store2(o + 2, lows(oz, ow));
+        store2(o + 4, highs(ox, oy));
+        store2(o + 6, highs(oz, ow));
     }
     allOk = okv[0] != 0 && okv[1] != 0;
 #endif
