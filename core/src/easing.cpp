@@ -7,8 +7,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <sstream>
+#include <vector>
+
+#if defined(__wasm_simd128__)
+#include <wasm_simd128.h>
+#endif
 
 #include "check.hpp"
 
@@ -37,6 +44,48 @@ std::string num(double v) {
     return os.str();
 }
 
+// Two lanes where the compiler has vector extensions (SSE2 natively, SIMD128 in WASM), used by
+// the cubic-bezier kernel; scalar overloads for the same code without them.
+#if defined(__GNUC__) || defined(__clang__)
+typedef double ELane2 __attribute__((vector_size(16)));
+typedef long long EBits2 __attribute__((vector_size(16)));
+typedef unsigned long long EUBits2 __attribute__((vector_size(16)));
+#define INBETWEEN_EASE_LANES 1
+inline EUBits2 bitsOf(ELane2 v) { return (EUBits2)v; }
+inline ELane2 fromBits(EUBits2 b) { return (ELane2)b; }
+inline ELane2 vmax(ELane2 a, double lo) {  // a < lo ? lo : a, a not NaN
+#if defined(__wasm_simd128__)
+    return (ELane2)wasm_f64x2_pmax((v128_t)a, (v128_t)ELane2{lo, lo});
+#elif defined(__SSE2__)
+    return __builtin_ia32_maxpd(a, ELane2{lo, lo});
+#else
+    const EBits2 m = a < lo;
+    return (ELane2)((m & (EBits2)(ELane2{lo, lo})) | (~m & (EBits2)a));
+#endif
+}
+inline ELane2 vmin(ELane2 a, double hi) {  // hi < a ? hi : a, a not NaN
+#if defined(__wasm_simd128__)
+    return (ELane2)wasm_f64x2_pmin((v128_t)a, (v128_t)ELane2{hi, hi});
+#elif defined(__SSE2__)
+    return __builtin_ia32_minpd(a, ELane2{hi, hi});
+#else
+    const EBits2 m = hi < a;
+    return (ELane2)((m & (EBits2)(ELane2{hi, hi})) | (~m & (EBits2)a));
+#endif
+}
+#endif
+inline std::uint64_t bitsOf(double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+}
+inline double fromBits(std::uint64_t b) {
+    double v;
+    std::memcpy(&v, &b, sizeof v);
+    return v;
+}
+inline double vmax(double a, double lo) { return a < lo ? lo : a; }
+
 // Checks t and clamps it into [0, 1].
 double checkT(double t, const char* fn) {
     if (!(t >= -kTSlack && t <= 1.0 + kTSlack))  // also catches NaN
@@ -54,24 +103,44 @@ double DistanceTime::acceleration(double t) const {
     return curvature(checkT(t, "DistanceTime::acceleration"));
 }
 
+// Blocks of kBlock: each is checked, clamped into a buffer that stays in L1 and handed to
+// values() (one pass over memory, and ts may be out). A bad t throws naming its index; the
+// blocks before it have been written to out.
 void DistanceTime::sample(const double* ts, std::size_t n, double* out) const {
     if (n == 0) return;
     if (ts == nullptr) fail("DistanceTime::sample: ts must not be null");
     if (out == nullptr) fail("DistanceTime::sample: out must not be null");
-    bool needsClamp = false;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double t = ts[i];
-        if (!(t >= -kTSlack && t <= 1.0 + kTSlack))
-            fail("DistanceTime::sample: ts[", i, "] must be a finite number in [0, 1] (got ", num(t), ")");
-        if (t < 0.0 || t > 1.0) needsClamp = true;
+    constexpr std::size_t kBlock = 512;
+    double buf[kBlock];
+    for (std::size_t b = 0; b < n; b += kBlock) {
+        const std::size_t m = std::min(kBlock, n - b);
+        bool ok = true;
+        std::size_t i = 0;
+#ifdef INBETWEEN_EASE_LANES
+        EBits2 okv = {-1, -1};
+        for (; i + 2 <= m; i += 2) {
+            const ELane2 t = {ts[b + i], ts[b + i + 1]};
+            okv &= (t >= -kTSlack) & (t <= 1.0 + kTSlack);  // false for NaN
+            const ELane2 c = vmin(vmax(t, 0.0), 1.0);
+            buf[i] = c[0];
+            buf[i + 1] = c[1];
+        }
+        ok = (okv[0] & okv[1]) != 0;
+#endif
+        for (; i < m; ++i) {
+            const double t = ts[b + i];
+            ok &= (t >= -kTSlack) & (t <= 1.0 + kTSlack);
+            buf[i] = std::min(1.0, std::max(0.0, t));
+        }
+        if (!ok)
+            for (i = 0; i < m; ++i) {
+                const double t = ts[b + i];
+                if (!(t >= -kTSlack && t <= 1.0 + kTSlack))
+                    fail("DistanceTime::sample: ts[", b + i, "] must be a finite number in [0, 1] (got ", num(t),
+                         ")");
+            }
+        values(buf, m, out + b);
     }
-    if (!needsClamp) {
-        values(ts, n, out);
-        return;
-    }
-    std::vector<double> c(ts, ts + n);
-    for (double& t : c) t = std::min(1.0, std::max(0.0, t));
-    values(c.data(), n, out);
 }
 
 void DistanceTime::values(const double* ts, std::size_t n, double* out) const {
@@ -217,7 +286,7 @@ public:
         xt_[0] = 0.0;
         xt_[kTable] = 1.0;
         initShifted();
-        buildFastTable();
+        buildGradedTable();
     }
     std::string name() const override {
         return "cubicBezier(" + num(x1_) + ", " + num(y1_) + ", " + num(x2_) + ", " + num(y2_) + ")";
@@ -228,71 +297,231 @@ public:
     }
 
 protected:
-    double value(double t) const override { return y(solveU(t)); }
+    double value(double t) const override {
+        const Kernel k = kernel();
+#ifdef INBETWEEN_EASE_LANES
+        const ELane2 u = k.u(ELane2{t, t});
+        if (u[0] - u[0] == 0.0) return k.y(u)[0];
+#else
+        const double u = k.u(t);
+        if (u - u == 0.0) return k.y(u);
+#endif
+        return y(robustSolve(t));
+    }
     double slope(double t) const override { return slopeAtU(solveU(t)); }
     double curvature(double t) const override { return curvatureAtU(solveU(t)); }
-    // Same arithmetic as value(), so sample() and at() agree bit for bit.
+    // Two samples per step through the same kernel value() uses (at(t) runs it on {t, t}), and
+    // the same robust fallback, so sample() and at() agree bit for bit.
     void values(const double* ts, std::size_t n, double* out) const override {
-        for (std::size_t i = 0; i < n; ++i) out[i] = y(solveU(ts[i]));
+        std::size_t i = 0;
+        bool redo = false;
+#ifdef INBETWEEN_EASE_LANES
+        const Kernel k = kernel();
+        EBits2 flagged = {0, 0};
+        // Two passes per chunk (the table's start into out, then Newton and y): each pass has
+        // half the dependency chain, so the out-of-order core overlaps more samples.
+        for (; i + 2 <= n;) {
+            const std::size_t end = i + std::min<std::size_t>(256, (n - i) & ~std::size_t{1});
+            for (std::size_t j = i; j < end; j += 2) {
+                const ELane2 w0 = k.guess(ELane2{ts[j], ts[j + 1]});
+                out[j] = w0[0];
+                out[j + 1] = w0[1];
+            }
+            for (std::size_t j = i; j < end; j += 2) {
+                const ELane2 u = k.newton(ELane2{ts[j], ts[j + 1]}, ELane2{out[j], out[j + 1]});
+                flagged |= (EBits2)((u - u) != 0.0);  // NaN or infinite: a marked entry
+                const ELane2 s = k.y(u);
+                out[j] = s[0];
+                out[j + 1] = s[1];
+            }
+            i = end;
+        }
+        redo = (flagged[0] | flagged[1]) != 0;
+#endif
+        const std::size_t vecEnd = i;
+        for (; i < n; ++i) out[i] = value(ts[i]);
+        if (redo)
+            for (std::size_t j = 0; j < vecEnd; ++j)
+                if (out[j] - out[j] != 0.0) out[j] = y(robustSolve(ts[j]));
     }
 
 private:
     static constexpr int kTable = 64;
-    static constexpr int kFast = 128;  // uniform intervals in t of the inverse table
 
-    // ---- fast path ----------------------------------------------------------------------
-    // On [k/N, (k+1)/N] the inverse u(t) is the cubic Hermite interpolant of the nodes
-    // u_k = u(k/N), solved by the robust solver, with slopes du/dt = 1/x'(u_k), stored in
-    // powers of s = t N - k: u ~ c0 + c1 s + c2 s^2 + c3 s^3 (error ~ h^4 |u''''| / 384).
-    // One Newton step on x(u) - t squares that error (~1e-20 and below), leaving the
-    // round-off of x (~1e-16 / x'). An interval where this is not within 1e-13 |y| of the
+    // ---- fast path: a graded table of the inverse -----------------------------------------
+    // x is expanded about a centre u0 (the point of least x' among u = 0, u = 1 and the
+    // inflection -b/(3a)): x(u0 + w) = D + C w + B w^2 + A w^3, D in double-double. With
+    // r = t - D the inverse w(r) is tabulated on intervals of |r| that are uniform within each
+    // octave (kSub per octave, 2^-20 <= |r| < 1, each sign of r): the index is the exponent and
+    // top mantissa bits of |r|, and the position s in [0, 1) the remaining mantissa bits, so
+    // no division or conversion. A cube-root (x' = 0 at an inflection, x1 = 1, x2 = 0) or
+    // square-root (x1 = 0, x2 = 1) singularity of w(r) at r = 0 is then smooth on every
+    // interval at that interval's scale. On each interval w ~ c0 + c1 s + c2 s^2 + c3 s^3,
+    // the cubic Hermite interpolant of nodes solved by the robust solver with slopes
+    // dw/ds = +-h / x'; Hermite error ~ h^4 |w''''| / 384 (relative ~3e-3 / kSub^4 ~ 4e-8 for
+    // a cube root). One Newton step on the expansion, w -= (x - t) / x', squares that
+    // (relative error (e/w)^2 near a cube root), leaving the round-off of x (~1e-16 / x').
+    // The expansion keeps r and A w^3 + C w accurate where x' is tiny (the power form pins u
+    // only to cbrt(ulp / a) there). An interval whose result is not within 1e-13 |y| of the
     // robust answer at s = 1/4, 1/2, 3/4 (the Hermite error is a smooth bump ~ s^2 (1 - s)^2),
-    // or where x' <= 1e-6 at a node or the slope is not
-    // finite (next to a zero of x': u = 0 with x1 = 0, u = 1 with x2 = 1, u = 1/2 with
-    // x1 = 1, x2 = 0), is marked and its samples go to the robust solver.
-    struct FastInterval {
+    // or with x' <= 1e-6 at a node or non-finite coefficients, holds NaN, and so do the
+    // intervals outside the table (|r| < 2^-20, |r| >= 1: only t = 0, 1 and t within 2^-20
+    // of D): its samples come out NaN and go to the robust solver.
+    static constexpr int kSubBits = 4, kSub = 1 << kSubBits;
+    static constexpr int kOct = 22;                   // octave 0: |r| < 2^-20, 21: [1, 2)
+    static constexpr int kSide = kOct * kSub;         // entries per sign of r
+    static constexpr std::uint64_t kBase = static_cast<std::uint64_t>(1023 - (kOct - 1)) << kSubBits;
+    static constexpr int kShift = 52 - kSubBits;
+    static constexpr std::uint64_t kAbs = 0x7fffffffffffffffULL, kLow = (1ULL << kShift) - 1,
+                                   kOneBits = 0x3ff0000000000000ULL;
+    struct GradedEntry {
         double c[4];
     };
-    double fastU(double t, int k) const {
-        const double s = t * kFast - k;
-        const double* c = fast_[k].c;
-        double u = c[0] + s * (c[1] + s * (c[2] + s * c[3]));
-        u -= (x(u) - t) / dx(u);
-        return u;
+    static constexpr double kTiny = 0x1p-21;  // 2^-(kOct - 1): the start of octave 0
+    static_assert(kOct == 22, "kTiny is 2^-(kOct - 1)");
+
+    static void coefficients(const GradedEntry* tab, std::uint64_t i, double (&k)[4]) {
+        for (int j = 0; j < 4; ++j) k[j] = tab[i].c[j];
     }
-    static int fastIndex(double t) {
-        const int k = static_cast<int>(t * kFast);  // t in [0, 1]
-        return k < kFast - 1 ? k : kFast - 1;
+#ifdef INBETWEEN_EASE_LANES
+    static void coefficients(const GradedEntry* tab, EUBits2 i, ELane2 (&k)[4]) {
+        const double* p = tab[i[0]].c;
+        const double* q = tab[i[1]].c;
+        for (int j = 0; j < 4; ++j) k[j] = ELane2{p[j], q[j]};
     }
+#endif
+    // The kernel's constants, copied into a local by values() so that the compiler keeps them
+    // in registers (stores to out could otherwise alias the members).
+    struct Kernel {
+        double Dhi, Dlo, u0, A, B, C, A3, B2, ay, by, cy;
+        const GradedEntry* tab;
+        // The table's start w0 for t (NaN where the table is marked).
+        template <class V>
+        V guess(V t) const {
+            using U = decltype(bitsOf(t));
+            const V r = (t - Dhi) - Dlo;
+            const U rb = bitsOf(r);
+            const U ab = bitsOf(vmax(fromBits(rb & kAbs), kTiny));
+            const U idx = ((ab >> kShift) - kBase) + ((U{} - (rb >> 63)) & static_cast<std::uint64_t>(kSide));
+            const V s = (fromBits((ab & kLow) | kOneBits) - 1.0) * static_cast<double>(kSub);
+            V k[4];
+            coefficients(tab, idx, k);
+            // Estrin's scheme here and below: short dependency chains, so that more samples
+            // are in flight at once (the chain, not the arithmetic, bounds the speed).
+            return (k[0] + s * k[1]) + (s * s) * (k[2] + s * k[3]);
+        }
+        // u = u0 + w after one Newton step from w0 (NaN or +-Infinity where w0 is NaN).
+        template <class V>
+        V newton(V t, V w) const {
+            const V r = (t - Dhi) - Dlo;
+            const V w2 = w * w;
+            const V g = (C * w - r) + w2 * (B + A * w);
+            const V gp = (C + B2 * w) + A3 * w2;
+            return u0 + (w - g / gp);
+        }
+        template <class V>
+        V u(V t) const { return newton(t, guess(t)); }
+        template <class V>
+        V y(V u) const { return cy * u + (u * u) * (by + ay * u); }
+    };
+    Kernel kernel() const { return {gDhi_, gDlo_, gu0_, gA_, gB_, gC_, gA3_, gB2_, ay_, by_, cy_, table_.data()}; }
+    template <class V>
+    V fastU(V t) const { return kernel().u(t); }
     double solveU(double t) const {
-        const int k = fastIndex(t);
-        return robust_[k] ? robustSolve(t) : fastU(t, k);
+#ifdef INBETWEEN_EASE_LANES
+        const double u = fastU(ELane2{t, t})[0];
+#else
+        const double u = fastU(t);
+#endif
+        return u - u == 0.0 ? u : robustSolve(t);
     }
-    void buildFastTable() {
-        constexpr double h = 1.0 / kFast;
-        double un[kFast + 1], mn[kFast + 1], dn[kFast + 1];
-        for (int i = 0; i <= kFast; ++i) {
-            un[i] = robustSolve(i * h);
-            dn[i] = dx(un[i]);
-            mn[i] = h / dn[i];  // du/ds; inf where x' = 0 (interval marked below)
+
+    // Taylor coefficients of x about u0, from the power form formed in double-double from x1,
+    // x2 (exact for (1, y1, 0, y2) about 1/2: D = 1/2, C = B = 0, A = 4; and about 0 and 1).
+    void expandAt(double u0) {
+        const DD c = twoProd(3.0, x1_);
+        const DD b = ddAdd(twoProd(3.0, x2_), twoProd(-6.0, x1_));
+        const DD a = ddAdd(ddAdd(DD{1.0, 0.0}, twoProd(3.0, x1_)), twoProd(-3.0, x2_));
+        const DD a3 = ddMul(a, 3.0), b2 = ddMul(b, 2.0);
+        const DD B = ddAdd(ddMul(a3, u0), b);                                 // x''(u0) / 2
+        const DD C = ddAdd(ddMul(ddAdd(ddMul(a3, u0), b2), u0), c);           // x'(u0)
+        const DD D = ddMul(ddAdd(ddMul(ddAdd(ddMul(a, u0), b), u0), c), u0);  // x(u0)
+        gu0_ = u0;
+        gA_ = a.hi + a.lo;
+        gB_ = B.hi + B.lo;
+        gC_ = std::max(0.0, C.hi + C.lo);
+        gA3_ = 3.0 * gA_;
+        gB2_ = 2.0 * gB_;
+        gDhi_ = D.hi;
+        gDlo_ = D.lo;
+    }
+    void buildGradedTable() {
+        double u0 = 0.0, least = dx(0.0);
+        if (dx(1.0) < least) { u0 = 1.0; least = dx(1.0); }
+        if (ax_ > 0.0) {
+            const double ui = -bx_ / (3.0 * ax_);
+            if (ui > 0.0 && ui < 1.0 && dx(ui) < least) u0 = ui;
         }
+        expandAt(u0);
+        constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+        table_.assign(2 * kSide, GradedEntry{{kNaN, kNaN, kNaN, kNaN}});
         const double tol = 1e-13 * std::max({1.0, std::fabs(y1_), std::fabs(y2_)});
-        for (int k = 0; k < kFast; ++k) {
-            double* c = fast_[k].c;
-            c[0] = un[k];
-            c[1] = mn[k];
-            c[2] = 3.0 * (un[k + 1] - un[k]) - 2.0 * mn[k] - mn[k + 1];
-            c[3] = 2.0 * (un[k] - un[k + 1]) + mn[k] + mn[k + 1];
-            bool bad = !(dn[k] > 1e-6 && dn[k + 1] > 1e-6);
-            for (double ci : fast_[k].c) bad = bad || !std::isfinite(ci);
-            for (int j = 1; j <= 3 && !bad; ++j) {
-                const double t = (k + 0.25 * j) * h;
-                const double e = std::fabs(y(fastU(t, k)) - y(robustSolve(t)));
-                bad = !(e <= tol);
-            }
-            robust_[k] = bad;
-            if (bad) c[0] = c[1] = c[2] = c[3] = 0.0;
+        const double D = gDhi_ + gDlo_;
+        bool built[2 * kSide] = {};
+        for (int side = 0; side < 2; ++side) {
+            const double sg = side == 0 ? 1.0 : -1.0;
+            const double rEnd = side == 0 ? 1.0 - D : D;  // |r| at t = 1 (side 0), t = 0 (side 1)
+            // w and dw/ds (s = (|r| - lo) / h) at |r| = rho, or at the end of [0, 1] if atEnd
+            auto node = [&](double rho, bool atEnd, double h, double& w, double& m) {
+                const double t = atEnd ? (side == 0 ? 1.0 : 0.0) : gDhi_ + sg * rho;
+                w = robustSolve(std::min(1.0, std::max(0.0, t))) - u0;
+                const double d = (gA3_ * w + gB2_) * w + gC_;
+                m = sg * h / d;
+                return d > 1e-6;
+            };
+            for (int o = 1; o < kOct - 1; ++o)
+                for (int j = 0; j < kSub; ++j) {
+                    const double h = std::ldexp(1.0, o - kOct + 1 - kSubBits);
+                    const double lo = std::ldexp(1.0 + static_cast<double>(j) / kSub, o - kOct + 1);
+                    if (!(lo < rEnd)) continue;
+                    const double L = std::min(1.0, (rEnd - lo) / h);  // < 1: [0, 1] ends inside
+                    double w0, m0, wL, mL;
+                    bool ok = node(lo, false, h, w0, m0);
+                    ok = node(lo + h, L < 1.0, h, wL, mL) && ok;
+                    GradedEntry& e = table_[side * kSide + o * kSub + j];
+                    double* c = e.c;
+                    c[0] = w0;
+                    c[1] = m0;
+                    c[2] = (3.0 * (wL - w0) / L - 2.0 * m0 - mL) / L;
+                    c[3] = (2.0 * (w0 - wL) / L + m0 + mL) / (L * L);
+                    for (double ci : e.c) ok = ok && std::isfinite(ci);
+                    if (ok) built[side * kSide + o * kSub + j] = true;
+                    else c[0] = c[1] = c[2] = c[3] = kNaN;
+                }
         }
+        // Checked once all entries are in: a check point reads only its own entry.
+        for (int side = 0; side < 2; ++side)
+            for (int o = 1; o < kOct - 1; ++o)
+                for (int j = 0; j < kSub; ++j) {
+                    const int k = side * kSide + o * kSub + j;
+                    if (!built[k]) continue;
+                    const double h = std::ldexp(1.0, o - kOct + 1 - kSubBits);
+                    const double lo = std::ldexp(1.0 + static_cast<double>(j) / kSub, o - kOct + 1);
+                    const double rEnd = side == 0 ? 1.0 - D : D;
+                    const double L = std::min(1.0, (rEnd - lo) / h);
+                    bool ok = true;
+                    for (int q = 1; q <= 3 && ok; ++q) {
+                        const double t = gDhi_ + (side == 0 ? 1.0 : -1.0) * (lo + 0.25 * q * L * h);
+                        if (!(t > 0.0 && t < 1.0)) continue;
+#ifdef INBETWEEN_EASE_LANES
+                        const double uf = fastU(ELane2{t, t})[0];
+#else
+                        const double uf = fastU(t);
+#endif
+                        ok = std::fabs(y(uf) - y(robustSolve(t))) <= tol;
+                    }
+                    if (!ok) table_[k].c[0] = table_[k].c[1] = table_[k].c[2] = table_[k].c[3] = kNaN;
+                }
     }
 
     // ---- inflection form (x1 near 1, x2 near 0) -------------------------------------------
@@ -499,8 +728,8 @@ private:
     double xt_[kTable + 1], dxt_[kTable + 1];
     bool shifted_ = false;
     double su0_ = 0.5, sA_ = 0.0, sB_ = 0.0, sC_ = 0.0, sDhi_ = 0.0, sDlo_ = 0.0;
-    FastInterval fast_[kFast];
-    bool robust_[kFast];
+    double gu0_ = 0.0, gA_ = 0.0, gB_ = 0.0, gC_ = 0.0, gA3_ = 0.0, gB2_ = 0.0, gDhi_ = 0.0, gDlo_ = 0.0;
+    std::vector<GradedEntry> table_;
 };
 
 // ---- CSS steps() --------------------------------------------------------------------

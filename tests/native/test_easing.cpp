@@ -7,6 +7,7 @@
 #include "helpers.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -432,6 +433,71 @@ TEST_CASE("cubic-bezier(1, 0, 0, 1) is exact next to its vertical tangent at t =
         INFO("t = " << t);
         CHECK(std::fabs(f->at(t) - bernY(c, 0.5 + std::cbrt((t - 0.5) / 4.0))) <= 1e-12);
     }
+}
+
+TEST_CASE("cubic-bezier fast path: random t, octave edges and the table's ends against bisection",
+          "[easing]") {
+    // The batch path tabulates u(t) on octaves of |t - D| about a centre (0, 1 or the
+    // inflection): t at and next to octave and sub-interval edges (2^-k (1 + j/16)) about 0, 1/2
+    // and 1, at the table's inner end (|t - D| ~ 2^-20) and random t, for every test curve plus
+    // near-hostile and asymmetric ones (an inflection with D != 1/2: intervals cut by t = 0 or 1).
+    std::vector<Bez> curves = kBeziers;
+    for (const Bez& b : std::vector<Bez>{{0.85, 0.0, 0.15, 1.0}, {0.99, 0.2, 0.01, 0.8}, {0.7, 0.0, 0.1, 1.0},
+                                         {0.95, -0.3, 0.3, 1.2}, {0.0, 0.2, 0.6, 1.0}, {0.3, 0.0, 1.0, 0.7}})
+        curves.push_back(b);
+    std::vector<double> ts{0.0, 1.0, 0.5};
+    for (int k = 1; k <= 24; ++k)
+        for (int j : {0, 1, 8, 15}) {
+            const double d = std::ldexp(1.0 + j / 16.0, -k);
+            for (double t : {d, 1.0 - d, 0.5 - d, 0.5 + d})
+                if (t >= 0.0 && t <= 1.0)
+                    for (double e : {std::nextafter(t, 0.0), t, std::nextafter(t, 1.0)}) ts.push_back(e);
+        }
+    std::uint32_t seed = 12345;
+    for (int i = 0; i < 3000; ++i) {
+        seed = seed * 1664525u + 1013904223u;
+        ts.push_back(seed / 4294967296.0);
+    }
+    for (const Bez& b : curves) {
+        const auto e = cubicBezierEase(b.x1, b.y1, b.x2, b.y2);
+        std::vector<double> batch(ts.size()), inPlace = ts;
+        e->sample(ts.data(), ts.size(), batch.data());
+        e->sample(inPlace.data(), inPlace.size(), inPlace.data());  // ts == out is allowed
+        int bad = 0;
+        for (std::size_t i = 0; i < ts.size(); ++i) {
+            const double t = ts[i];
+            // u with x(u) within the round-off of x of t (see the bisection test above)
+            const double ua = bisectX(b, t - 1e-15), ub = bisectX(b, t + 1e-15);
+            const double ym = bernY(b, 0.5 * (ua + ub));
+            const double lo = std::min({bernY(b, ua), bernY(b, ub), ym});
+            const double hi = std::max({bernY(b, ua), bernY(b, ub), ym});
+            const double s = e->at(t);
+            if (!(s >= lo - 1e-12 && s <= hi + 1e-12 && batch[i] == s && inPlace[i] == s)) {
+                if (++bad <= 5) {
+                    INFO(e->name() << " t = " << t << " s = " << s << " batch " << batch[i] << " ref [" << lo
+                                   << ", " << hi << "]");
+                    CHECK(false);
+                }
+            }
+        }
+        INFO(e->name());
+        CHECK(bad == 0);
+    }
+}
+
+TEST_CASE("sample() checks every block and names the first bad index", "[easing][errors]") {
+    const auto e = cubicBezierEase(0.42, 0.0, 0.58, 1.0);
+    std::vector<double> ts(3000, 0.25), out(3000);
+    ts[2049] = kNaN;
+    ts[2500] = 2.0;
+    REQUIRE_THROWS_WITH(e->sample(ts.data(), ts.size(), out.data()), has("ts[2049]") && has("NaN"));
+    ts[2049] = 1 + 1e-13;  // clamped
+    REQUIRE_THROWS_WITH(e->sample(ts.data(), ts.size(), out.data()), has("ts[2500]") && has("got 2"));
+    ts[2500] = -1e-13;
+    e->sample(ts.data(), ts.size(), out.data());
+    CHECK(out[2049] == e->at(1.0));
+    CHECK(out[2500] == e->at(0.0));
+    CHECK(out[2999] == e->at(0.25));
 }
 
 TEST_CASE("cubic-bezier identities, one-sided limits where x' = 0, round trip", "[easing]") {

@@ -106,12 +106,12 @@ double acceleration(const JsEase& e, double t) {
 
 val sample(const JsEase& e, val ts, val out) {
     return guard([&] {
+        // In place (DistanceTime::sample allows ts == out): one heap buffer, less memory traffic.
         Scratch& s = scratch();
-        const std::size_t n = lengthOf(ts);
-        if (s.out.size() < n) s.out.resize(n);
-        copyIn(ts, s.in);  // after the resize: the view must see the current memory
-        e.value->sample(s.in.data(), n, s.out.data());
-        return copyOut(s.out.data(), n, out);
+        copyIn(ts, s.in);
+        const std::size_t n = s.in.size();
+        e.value->sample(s.in.data(), n, s.in.data());
+        return copyOut(s.in.data(), n, out);
     });
 }
 

@@ -30,7 +30,8 @@ public:
     double at(double t) const;            // s(t)
     double velocity(double t) const;      // ds/dt
     double acceleration(double t) const;  // d2s/dt2 (0 at a kink, where it is a Dirac)
-    // Batch s(t): out receives n values.
+    // Batch s(t): out receives n values (ts == out is allowed). A bad t throws naming its index;
+    // out may then be partly written.
     void sample(const double* ts, std::size_t n, double* out) const;
 
     // Times in (0, 1) where s jumps (steps()); a CSS linear() export puts a double stop there.
