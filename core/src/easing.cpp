@@ -317,9 +317,10 @@ protected:
         bool redo = false;
 #ifdef INBETWEEN_EASE_LANES
         const Kernel k = kernel();
-        EBits2 flagged = {0, 0};
+        EUBits2 flagged = {0, 0};
         // Two passes per chunk (the table's start into out, then Newton and y): each pass has
-        // half the dependency chain, so the out-of-order core overlaps more samples.
+        // half the dependency chain, so the out-of-order core overlaps more samples (one pass
+        // is bound by the chain, not by the arithmetic).
         for (; i + 2 <= n;) {
             const std::size_t end = i + std::min<std::size_t>(256, (n - i) & ~std::size_t{1});
             for (std::size_t j = i; j < end; j += 2) {
@@ -329,7 +330,7 @@ protected:
             }
             for (std::size_t j = i; j < end; j += 2) {
                 const ELane2 u = k.newton(ELane2{ts[j], ts[j + 1]}, ELane2{out[j], out[j + 1]});
-                flagged |= (EBits2)((u - u) != 0.0);  // NaN or infinite: a marked entry
+                flagged |= bitsOf(u - u);  // +0 unless u is NaN or infinite (a marked entry)
                 const ELane2 s = k.y(u);
                 out[j] = s[0];
                 out[j + 1] = s[1];
@@ -406,23 +407,20 @@ private:
             const V s = (fromBits((ab & kLow) | kOneBits) - 1.0) * static_cast<double>(kSub);
             V k[4];
             coefficients(tab, idx, k);
-            // Estrin's scheme here and below: short dependency chains, so that more samples
-            // are in flight at once (the chain, not the arithmetic, bounds the speed).
-            return (k[0] + s * k[1]) + (s * s) * (k[2] + s * k[3]);
+            return k[0] + s * (k[1] + s * (k[2] + s * k[3]));
         }
         // u = u0 + w after one Newton step from w0 (NaN or +-Infinity where w0 is NaN).
         template <class V>
         V newton(V t, V w) const {
             const V r = (t - Dhi) - Dlo;
-            const V w2 = w * w;
-            const V g = (C * w - r) + w2 * (B + A * w);
-            const V gp = (C + B2 * w) + A3 * w2;
+            const V g = ((A * w + B) * w + C) * w - r;
+            const V gp = (A3 * w + B2) * w + C;
             return u0 + (w - g / gp);
         }
         template <class V>
         V u(V t) const { return newton(t, guess(t)); }
         template <class V>
-        V y(V u) const { return cy * u + (u * u) * (by + ay * u); }
+        V y(V u) const { return ((ay * u + by) * u + cy) * u; }
     };
     Kernel kernel() const { return {gDhi_, gDlo_, gu0_, gA_, gB_, gC_, gA3_, gB2_, ay_, by_, cy_, table_.data()}; }
     template <class V>
