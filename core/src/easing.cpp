@@ -85,6 +85,12 @@ inline double fromBits(std::uint64_t b) {
     return v;
 }
 inline double vmax(double a, double lo) { return a < lo ? lo : a; }
+inline double stepAt(double t, double at) { return t >= at ? 1.0 : 0.0; }
+#ifdef INBETWEEN_EASE_LANES
+inline ELane2 stepAt(ELane2 t, double at) {  // 1 where t >= at, else 0
+    return fromBits(static_cast<EUBits2>(t >= at) & 0x3ff0000000000000ULL);
+}
+#endif
 
 // Checks t and clamps it into [0, 1].
 double checkT(double t, const char* fn) {
@@ -297,8 +303,20 @@ public:
     }
 
 protected:
-    double value(double t) const override {
-        const Kernel k = kernel();
+    double value(double t) const override { return twoEnds_ ? valueWith<true>(t) : valueWith<false>(t); }
+    double slope(double t) const override { return slopeAtU(solveU(t)); }
+    double curvature(double t) const override { return curvatureAtU(solveU(t)); }
+    // Two samples per step through the same kernel value() uses (at(t) runs it on {t, t}), and
+    // the same robust fallback, so sample() and at() agree bit for bit.
+    void values(const double* ts, std::size_t n, double* out) const override {
+        if (twoEnds_) valuesWith<true>(ts, n, out);
+        else valuesWith<false>(ts, n, out);
+    }
+
+private:
+    template <bool TwoEnds>
+    double valueWith(double t) const {
+        const Kernel<TwoEnds> k = kernel<TwoEnds>();
 #ifdef INBETWEEN_EASE_LANES
         const ELane2 u = k.u(ELane2{t, t});
         if (u[0] - u[0] == 0.0) return k.y(u)[0];
@@ -308,15 +326,12 @@ protected:
 #endif
         return y(robustSolve(t));
     }
-    double slope(double t) const override { return slopeAtU(solveU(t)); }
-    double curvature(double t) const override { return curvatureAtU(solveU(t)); }
-    // Two samples per step through the same kernel value() uses (at(t) runs it on {t, t}), and
-    // the same robust fallback, so sample() and at() agree bit for bit.
-    void values(const double* ts, std::size_t n, double* out) const override {
+    template <bool TwoEnds>
+    void valuesWith(const double* ts, std::size_t n, double* out) const {
         std::size_t i = 0;
         bool redo = false;
 #ifdef INBETWEEN_EASE_LANES
-        const Kernel k = kernel();
+        const Kernel<TwoEnds> k = kernel<TwoEnds>();
         EUBits2 flagged = {0, 0};
         // Two passes per chunk (the table's start into out, then Newton and y): each pass has
         // half the dependency chain, so the out-of-order core overlaps more samples (one pass
@@ -340,13 +355,12 @@ protected:
         redo = (flagged[0] | flagged[1]) != 0;
 #endif
         const std::size_t vecEnd = i;
-        for (; i < n; ++i) out[i] = value(ts[i]);
+        for (; i < n; ++i) out[i] = valueWith<TwoEnds>(ts[i]);
         if (redo)
             for (std::size_t j = 0; j < vecEnd; ++j)
                 if (out[j] - out[j] != 0.0) out[j] = y(robustSolve(ts[j]));
     }
 
-private:
     static constexpr int kTable = 64;
 
     // ---- fast path: a graded table of the inverse -----------------------------------------
@@ -393,6 +407,7 @@ private:
 #endif
     // The kernel's constants, copied into a local by values() so that the compiler keeps them
     // in registers (stores to out could otherwise alias the members).
+    template <bool TwoEnds>
     struct Kernel {
         double Dhi, Dlo, u0, A, B, C, A3, B2, ay, by, cy;
         const GradedEntry* tab;
@@ -400,7 +415,8 @@ private:
         template <class V>
         V guess(V t) const {
             using U = decltype(bitsOf(t));
-            const V r = (t - Dhi) - Dlo;
+            V r = (t - Dhi) - Dlo;
+            if constexpr (TwoEnds) r = r - stepAt(t, 0.5);  // t - 1 for t >= 1/2
             const U rb = bitsOf(r);
             const U ab = bitsOf(vmax(fromBits(rb & kAbs), kTiny));
             const U idx = ((ab >> kShift) - kBase) + ((U{} - (rb >> 63)) & static_cast<std::uint64_t>(kSide));
@@ -422,9 +438,12 @@ private:
         template <class V>
         V y(V u) const { return ((ay * u + by) * u + cy) * u; }
     };
-    Kernel kernel() const { return {gDhi_, gDlo_, gu0_, gA_, gB_, gC_, gA3_, gB2_, ay_, by_, cy_, table_.data()}; }
+    template <bool TwoEnds>
+    Kernel<TwoEnds> kernel() const {
+        return {gDhi_, gDlo_, gu0_, gA_, gB_, gC_, gA3_, gB2_, ay_, by_, cy_, table_.data()};
+    }
     template <class V>
-    V fastU(V t) const { return kernel().u(t); }
+    V fastU(V t) const { return twoEnds_ ? kernel<true>().u(t) : kernel<false>().u(t); }
     double solveU(double t) const {
 #ifdef INBETWEEN_EASE_LANES
         const double u = fastU(ELane2{t, t})[0];
@@ -460,29 +479,42 @@ private:
             const double ui = -bx_ / (3.0 * ax_);
             if (ui > 0.0 && ui < 1.0 && dx(ui) < least) u0 = ui;
         }
-        expandAt(u0);
+        // Both ends steep in u (x'(0), x'(1) < 1/2, e.g. x1 = 0 and x2 = 1): t < 1/2 is indexed
+        // by r = t, t >= 1/2 by r = t - 1, so that each end is at r = 0 of its half; Newton runs
+        // on the power form (the expansion about 0).
+        const bool twoEnds = dx(0.0) < 0.5 && dx(1.0) < 0.5;
+        expandAt(twoEnds ? 0.0 : u0);
+        twoEnds_ = twoEnds;
         constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
         table_.assign(2 * kSide, GradedEntry{{kNaN, kNaN, kNaN, kNaN}});
         const double tol = 1e-13 * std::max({1.0, std::fabs(y1_), std::fabs(y2_)});
         const double D = gDhi_ + gDlo_;
+        // Per half of the table (sign of r): its centre in t, and |r| where its part of [0, 1]
+        // ends (t = 1 or 0, or t = 1/2 with two ends).
+        const double centre[2] = {gDhi_, twoEnds ? 1.0 : gDhi_};
+        const double tEnd[2] = {twoEnds ? 0.5 : 1.0, twoEnds ? 0.5 : 0.0};
+        const double rEnd[2] = {twoEnds ? 0.5 : 1.0 - D, twoEnds ? 0.5 : D};
+        auto interval = [&](int side, int o, int j, double& lo, double& h, double& L) {
+            h = std::ldexp(1.0, o - kOct + 1 - kSubBits);
+            lo = std::ldexp(1.0 + static_cast<double>(j) / kSub, o - kOct + 1);
+            L = std::min(1.0, (rEnd[side] - lo) / h);  // < 1: the half's part of [0, 1] ends inside
+            return lo < rEnd[side];
+        };
         bool built[2 * kSide] = {};
         for (int side = 0; side < 2; ++side) {
             const double sg = side == 0 ? 1.0 : -1.0;
-            const double rEnd = side == 0 ? 1.0 - D : D;  // |r| at t = 1 (side 0), t = 0 (side 1)
-            // w and dw/ds (s = (|r| - lo) / h) at |r| = rho, or at the end of [0, 1] if atEnd
+            // w and dw/ds (s = (|r| - lo) / h) at |r| = rho, or at the half's end if atEnd
             auto node = [&](double rho, bool atEnd, double h, double& w, double& m) {
-                const double t = atEnd ? (side == 0 ? 1.0 : 0.0) : gDhi_ + sg * rho;
-                w = robustSolve(std::min(1.0, std::max(0.0, t))) - u0;
+                const double t = atEnd ? tEnd[side] : centre[side] + sg * rho;
+                w = robustSolve(std::min(1.0, std::max(0.0, t))) - gu0_;
                 const double d = (gA3_ * w + gB2_) * w + gC_;
                 m = sg * h / d;
                 return d > 1e-6;
             };
             for (int o = 1; o < kOct - 1; ++o)
                 for (int j = 0; j < kSub; ++j) {
-                    const double h = std::ldexp(1.0, o - kOct + 1 - kSubBits);
-                    const double lo = std::ldexp(1.0 + static_cast<double>(j) / kSub, o - kOct + 1);
-                    if (!(lo < rEnd)) continue;
-                    const double L = std::min(1.0, (rEnd - lo) / h);  // < 1: [0, 1] ends inside
+                    double lo, h, L;
+                    if (!interval(side, o, j, lo, h, L)) continue;
                     double w0, m0, wL, mL;
                     bool ok = node(lo, false, h, w0, m0);
                     ok = node(lo + h, L < 1.0, h, wL, mL) && ok;
@@ -502,14 +534,11 @@ private:
             for (int o = 1; o < kOct - 1; ++o)
                 for (int j = 0; j < kSub; ++j) {
                     const int k = side * kSide + o * kSub + j;
-                    if (!built[k]) continue;
-                    const double h = std::ldexp(1.0, o - kOct + 1 - kSubBits);
-                    const double lo = std::ldexp(1.0 + static_cast<double>(j) / kSub, o - kOct + 1);
-                    const double rEnd = side == 0 ? 1.0 - D : D;
-                    const double L = std::min(1.0, (rEnd - lo) / h);
+                    double lo, h, L;
+                    if (!built[k] || !interval(side, o, j, lo, h, L)) continue;
                     bool ok = true;
                     for (int q = 1; q <= 3 && ok; ++q) {
-                        const double t = gDhi_ + (side == 0 ? 1.0 : -1.0) * (lo + 0.25 * q * L * h);
+                        const double t = centre[side] + (side == 0 ? 1.0 : -1.0) * (lo + 0.25 * q * L * h);
                         if (!(t > 0.0 && t < 1.0)) continue;
 #ifdef INBETWEEN_EASE_LANES
                         const double uf = fastU(ELane2{t, t})[0];
@@ -727,6 +756,7 @@ private:
     bool shifted_ = false;
     double su0_ = 0.5, sA_ = 0.0, sB_ = 0.0, sC_ = 0.0, sDhi_ = 0.0, sDlo_ = 0.0;
     double gu0_ = 0.0, gA_ = 0.0, gB_ = 0.0, gC_ = 0.0, gA3_ = 0.0, gB2_ = 0.0, gDhi_ = 0.0, gDlo_ = 0.0;
+    bool twoEnds_ = false;
     std::vector<GradedEntry> table_;
 };
 
