@@ -371,7 +371,8 @@ private:
     // top mantissa bits of |r|, and the position s in [0, 1) the remaining mantissa bits, so
     // no division or conversion. A cube-root (x' = 0 at an inflection, x1 = 1, x2 = 0) or
     // square-root (x1 = 0, x2 = 1) singularity of w(r) at r = 0 is then smooth on every
-    // interval at that interval's scale. On each interval w ~ c0 + c1 s + c2 s^2 + c3 s^3,
+    // interval at that interval's scale. A curve steep at both ends (buildGradedTable) takes
+    // r = t below 1/2 and r = t - 1 above, about u0 = 0. On each interval w ~ c0 + c1 s + c2 s^2 + c3 s^3,
     // the cubic Hermite interpolant of nodes solved by the robust solver with slopes
     // dw/ds = +-h / x'; Hermite error ~ h^4 |w''''| / 384 (relative ~3e-3 / kSub^4 ~ 4e-8 for
     // a cube root). One Newton step on the expansion, w -= (x - t) / x', squares that
@@ -381,7 +382,10 @@ private:
     // robust answer at s = 1/4, 1/2, 3/4 (the Hermite error is a smooth bump ~ s^2 (1 - s)^2),
     // or with x' <= 1e-6 at a node or non-finite coefficients, holds NaN, and so do the
     // intervals outside the table (|r| < 2^-20, |r| >= 1: only t = 0, 1 and t within 2^-20
-    // of D): its samples come out NaN and go to the robust solver.
+    // of D; t = 1/2 cuts the last interval of each half with two ends, Hermite on the part):
+    // its samples come out NaN and go to the robust solver (values() redoes them after its
+    // vector loop). Intervals cut by t = 0 or 1 (D != 1/2) interpolate on their part in [0, 1].
+    // Build cost: ~5 robust solves per interval, ~0.1-0.3 ms per curve.
     static constexpr int kSubBits = 4, kSub = 1 << kSubBits;
     static constexpr int kOct = 22;                   // octave 0: |r| < 2^-20, 21: [1, 2)
     static constexpr int kSide = kOct * kSub;         // entries per sign of r
