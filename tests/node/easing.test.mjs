@@ -241,6 +241,41 @@ function evalLinear(stops, t) {
   return b.t === a.t ? b.s : a.s + ((b.s - a.s) * (t - a.t)) / (b.t - a.t);
 }
 
+describe('cubic-bezier batch path', () => {
+  // sample() runs a table of the inverse graded in octaves about the curve's point of least
+  // slope (t = 1/2 for these, or each end); t at octave edges next to it and random t.
+  const ts = [0, 1, 0.5];
+  for (let k = 1; k <= 24; k++)
+    for (const j of [0, 1, 15]) {
+      const d = 2 ** -k * (1 + j / 16);
+      for (const t of [d, 1 - d, 0.5 - d, 0.5 + d]) if (t >= 0 && t <= 1) ts.push(t);
+    }
+  let seed = 7;
+  for (let i = 0; i < 2000; i++) { seed = (seed * 1103515245 + 12345) % 2147483648; ts.push(seed / 2147483648); }
+  const t64 = Float64Array.from(ts);
+  for (const c of [[1, 0, 0, 1], [1, 0.3, 0, 0.7], [0.85, 0, 0.15, 1], [0, 0, 1, 1], [0, 1, 1, 0], [0.42, 0, 1, 1]]) {
+    test(`cubic-bezier(${c.join(', ')}): sample() is at() bit for bit and within 1e-12 of bisection`, () => {
+      disposing(ib.cubicBezierEase(...c), (e) => {
+        const s = e.sample(t64);
+        for (let i = 0; i < ts.length; i++) {
+          assert.equal(s[i], e.at(ts[i]), `t = ${ts[i]}`);
+          const [lo, hi] = bezierReference(...c, ts[i]);
+          assert.ok(s[i] >= lo - 1e-12 && s[i] <= hi + 1e-12, `t = ${ts[i]}: ${s[i]} vs [${lo}, ${hi}]`);
+        }
+      });
+    });
+  }
+  test('cubic-bezier(1, 0, 0, 1) matches its closed form u = 1/2 + cbrt((t - 1/2) / 4)', () => {
+    disposing(ib.cubicBezierEase(1, 0, 0, 1), (e) => {
+      const s = e.sample(t64);
+      for (let i = 0; i < ts.length; i++) {
+        const u = 0.5 + Math.cbrt((ts[i] - 0.5) / 4);
+        assert.ok(Math.abs(s[i] - (3 * u * u - 2 * u * u * u)) <= 1e-12, `t = ${ts[i]}`);
+      }
+    });
+  });
+});
+
 describe('toCssLinear', () => {
   for (const [what, make] of families().filter((_, i) => i % 3 === 0).concat([
     ['easeOutElastic', () => ib.penner('easeOutElastic')], ['easeOutBounce', () => ib.penner('easeOutBounce')]])) {
