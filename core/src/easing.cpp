@@ -385,7 +385,7 @@ private:
     // of D; t = 1/2 cuts the last interval of each half with two ends, Hermite on the part):
     // its samples come out NaN and go to the robust solver (values() redoes them after its
     // vector loop). Intervals cut by t = 0 or 1 (D != 1/2) interpolate on their part in [0, 1].
-    // Build cost: ~5 robust solves per interval, ~0.1-0.3 ms per curve.
+    // Build cost: ~4 robust solves per interval, ~0.1 ms per curve (0.02 ms before the table).
     static constexpr int kSubBits = 4, kSub = 1 << kSubBits;
     static constexpr int kOct = 22;                   // octave 0: |r| < 2^-20, 21: [1, 2)
     static constexpr int kSide = kOct * kSub;         // entries per sign of r
@@ -507,11 +507,20 @@ private:
         bool built[2 * kSide] = {};
         for (int side = 0; side < 2; ++side) {
             const double sg = side == 0 ? 1.0 : -1.0;
-            // w and dw/ds (s = (|r| - lo) / h) at |r| = rho, or at the half's end if atEnd
+            // w and dw/ds (s = (|r| - lo) / h) at |r| = rho, or at the half's end if atEnd; an
+            // interval's upper node is the next one's lower node (kept, not solved again)
+            double lastRho = -1.0, lastW = 0.0, lastD = 0.0;
             auto node = [&](double rho, bool atEnd, double h, double& w, double& m) {
-                const double t = atEnd ? tEnd[side] : centre[side] + sg * rho;
-                w = robustSolve(std::min(1.0, std::max(0.0, t))) - gu0_;
-                const double d = (gA3_ * w + gB2_) * w + gC_;
+                double d;
+                if (!atEnd && rho == lastRho) {
+                    w = lastW;
+                    d = lastD;
+                } else {
+                    const double t = atEnd ? tEnd[side] : centre[side] + sg * rho;
+                    w = robustSolve(std::min(1.0, std::max(0.0, t))) - gu0_;
+                    d = (gA3_ * w + gB2_) * w + gC_;
+                    if (!atEnd) { lastRho = rho; lastW = w; lastD = d; }
+                }
                 m = sg * h / d;
                 return d > 1e-6;
             };
