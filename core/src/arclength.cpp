@@ -8,6 +8,12 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__wasm_simd128__)
+#include <wasm_simd128.h>
+#elif defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "check.hpp"
 
 namespace inbetween {
@@ -16,6 +22,20 @@ using glm::dvec3;
 using detail::fail;
 
 namespace {
+
+// Two doubles in one SIMD register where the target has them (GCC/Clang vector extension;
+// only the square root needs the platform's intrinsic).
+#if defined(__wasm_simd128__) || (defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__)))
+#define INBETWEEN_F64X2 1
+typedef double F64x2 __attribute__((vector_size(16)));
+inline F64x2 sqrt2(F64x2 v) {
+#if defined(__wasm_simd128__)
+    return (F64x2)wasm_f64x2_sqrt((v128_t)v);
+#else
+    return _mm_sqrt_pd(v);
+#endif
+}
+#endif
 
 // 10-point Gauss-Legendre nodes and weights on [-1, 1] (EQ 40), as symmetric pairs.
 // Fig. 36 prints the first weight as .2966242247; the correct value is 0.2955242247...
@@ -74,10 +94,29 @@ struct Speed {
     }
     // |dP/du| at local t of segment s.
     double perU(int s, double t) const { return local(s, t) / (breaks[s + 1] - breaks[s]); }
-    // Integral of |dP/dt| over local [a, b] of segment s: 10-point rule (EQ 41-43).
+    // Integral of |dP/dt| over local [a, b] of segment s: 10-point rule (EQ 41-43). The
+    // planar case evaluates the symmetric node pairs mid -+ dx two at a time (SIMD lanes:
+    // WASM simd128, x86-64 SSE2), Horner on both and one two-lane square root.
     double gauss(int s, double a, double b) const {
         const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
         double sum = 0.0;
+#ifdef INBETWEEN_F64X2
+        if (planar) {
+            const dvec3* c = coeffs + static_cast<std::size_t>(s) * (degree + 1);
+            F64x2 acc = {0.0, 0.0};
+            for (int i = 0; i < 5; ++i) {
+                const double dx = half * kNode[i];
+                const F64x2 t = {mid - dx, mid + dx};
+                F64x2 x = {c[degree].x, c[degree].x}, y = {c[degree].y, c[degree].y};
+                for (int k = degree - 1; k >= 0; --k) {
+                    x = x * t + c[k].x;
+                    y = y * t + c[k].y;
+                }
+                acc += kWeight[i] * sqrt2(x * x + y * y);
+            }
+            return (acc[0] + acc[1]) * half;
+        }
+#endif
         for (int i = 0; i < 5; ++i) {
             const double dx = half * kNode[i];
             sum += kWeight[i] * (local(s, mid + dx) + local(s, mid - dx));
@@ -88,20 +127,48 @@ struct Speed {
 
 }  // namespace
 
-namespace detail {
-// Power coefficients of dP/dt for every segment (degree - 1 each, at least one).
-std::vector<dvec3> derivativeCoefficients(const Curve& c, int& degree) {
-    degree = std::max(c.degree() - 1, 0);
-    std::vector<dvec3> out;
-    out.reserve(static_cast<std::size_t>(c.segments()) * (degree + 1));
-    for (int s = 0; s < c.segments(); ++s) {
-        const auto a = c.powerCoefficients(s);
-        for (int k = 0; k <= degree; ++k)
-            out.push_back(k + 1 < static_cast<int>(a.size()) ? double(k + 1) * a[k + 1] : dvec3(0.0));
+// A vector whose first N elements live inside it: length() of a curve with a few low-degree
+// segments makes no heap allocation (in WASM a malloc/free pair costs as much as several
+// speed evaluations).
+template <class T, std::size_t N>
+class SmallVec {
+public:
+    std::size_t size() const { return n_; }
+    T* data() { return heap_.empty() ? inline_ : heap_.data(); }
+    const T* data() const { return heap_.empty() ? inline_ : heap_.data(); }
+    T& operator[](std::size_t i) { return data()[i]; }
+    const T& operator[](std::size_t i) const { return data()[i]; }
+    void resize(std::size_t n) {
+        if (n > N || !heap_.empty()) {
+            if (heap_.empty()) heap_.assign(inline_, inline_ + n_);
+            heap_.resize(n);
+        }
+        n_ = n;
     }
-    return out;
+    void push_back(const T& v) {
+        resize(n_ + 1);
+        data()[n_ - 1] = v;
+    }
+
+private:
+    T inline_[N];
+    std::vector<T> heap_;
+    std::size_t n_ = 0;
+};
+
+// Power coefficients of dP/dt for every segment (degree - 1 each, at least one), into out
+// (a std::vector or a SmallVec).
+template <class Out>
+void derivativeCoefficients(const Curve& c, int& degree, Out& out) {
+    degree = std::max(c.degree() - 1, 0);
+    const int n = c.degree() + 1;  // coefficients per segment of P
+    const dvec3* a = c.coefficients().data();
+    out.resize(static_cast<std::size_t>(c.segments()) * (degree + 1));
+    for (int s = 0; s < c.segments(); ++s)
+        for (int k = 0; k <= degree; ++k)
+            out[static_cast<std::size_t>(s) * (degree + 1) + k] =
+                k + 1 < n ? double(k + 1) * a[static_cast<std::size_t>(s) * n + k + 1] : dvec3(0.0);
 }
-}  // namespace detail
 
 namespace {
 
@@ -163,15 +230,89 @@ struct Piece {
     double width;    // in u
 };
 
-// Local t in (a, b) where the speed of segment s has a local extremum: the sign changes
-// of P'(t) . P''(t). A near-cusp is a sharp speed minimum, and a Gauss panel straddling one
-// can agree with its halves by chance (Fig. 35c); a panel that ends there cannot.
-std::vector<double> speedExtrema(const Speed& sp, int s, double a, double b) {
+// Shrinks a sign change of the polynomial `eval` in [lo, hi] to width `width` by the Illinois
+// variant of regula falsi, which keeps the bracket and converges fast.
+template <class Eval>
+void refineRoot(const Eval& eval, double& lo, double& hi, double& glo, double& ghi, double width) {
+    int side = 0;
+    for (int it = 0; it < 100 && hi - lo > width; ++it) {
+        const double m = (lo * ghi - hi * glo) / (ghi - glo), gm = eval(m);
+        if (!(m > lo && m < hi) || gm == 0.0) { lo = hi = m > lo && m < hi ? m : 0.5 * (lo + hi); break; }
+        if ((gm < 0.0) == (glo < 0.0)) {
+            lo = m; glo = gm;
+            if (side == -1) ghi *= 0.5;
+            side = -1;
+        } else {
+            hi = m; ghi = gm;
+            if (side == 1) glo *= 0.5;
+            side = 1;
+        }
+    }
+}
+
+// Roots of w(t) = W2 t^2 + W1 t + W0, Wk = d[k].x + i d[k].y, into (re, im); returns how
+// many (0 to 2). The stable form q = -(W1 + sqrt(W1^2 - 4 W2 W0)) / 2 with the root's sign
+// that makes |q| large, then q / W2 and W0 / q.
+int complexQuadraticRoots(const dvec3* d, double re[2], double im[2]) {
+    auto div = [](double ar, double ai, double br, double bi, double& r, double& i) {
+        const double den = br * br + bi * bi;
+        r = (ar * br + ai * bi) / den;
+        i = (ai * br - ar * bi) / den;
+    };
+    const double w2r = d[2].x, w2i = d[2].y, w1r = d[1].x, w1i = d[1].y, w0r = d[0].x, w0i = d[0].y;
+    if (w2r == 0.0 && w2i == 0.0) {
+        if (w1r == 0.0 && w1i == 0.0) return 0;
+        div(-w0r, -w0i, w1r, w1i, re[0], im[0]);
+        return 1;
+    }
+    // W1^2 - 4 W2 W0
+    const double dr = w1r * w1r - w1i * w1i - 4.0 * (w2r * w0r - w2i * w0i);
+    const double di = 2.0 * w1r * w1i - 4.0 * (w2r * w0i + w2i * w0r);
+    // Principal square root of dr + i di.
+    const double mod = std::fabs(dr) < 1e150 && std::fabs(di) < 1e150 ? std::sqrt(dr * dr + di * di) : std::hypot(dr, di);
+    double sr = std::sqrt(0.5 * (mod + std::fabs(dr))), si = sr > 0.0 ? di / (2.0 * sr) : 0.0;
+    if (dr < 0.0) {
+        const double t = sr;
+        sr = std::fabs(si);
+        si = di >= 0.0 ? t : -t;
+    }
+    if (w1r * sr + w1i * si < 0.0) { sr = -sr; si = -si; }  // Re(conj(W1) sqrt) >= 0
+    const double qr = -0.5 * (w1r + sr), qi = -0.5 * (w1i + si);
+    div(qr, qi, w2r, w2i, re[0], im[0]);
+    if (qr == 0.0 && qi == 0.0) return 1;
+    div(w0r, w0i, qr, qi, re[1], im[1]);
+    return 2;
+}
+
+// Calls cut(t) for each local t in (a, b), in increasing order, where the speed of segment
+// s has a sharp minimum: a sign change of g = P'(t) . P''(t) from - to + (a local minimum
+// of |P'|) whose boundary layer (Speed::layer) is under 5% of the segment. A near-cusp is
+// such a minimum, and a Gauss panel straddling one can agree with its halves by chance
+// (Fig. 35c); a panel that ends there cannot. Elsewhere the speed is smooth and the
+// adaptive rule handles it without extra pieces.
+template <class Cut>
+void sharpMinima(const Speed& sp, int s, double a, double b, Cut&& cut) {
     const int n = sp.degree;  // P' has degree n
-    std::vector<double> out;
-    if (n < 1) return out;
+    if (n < 1) return;
     const dvec3* d = sp.coeffs + static_cast<std::size_t>(s) * (n + 1);
-    std::vector<double> g(static_cast<std::size_t>(2 * n), 0.0);  // P'.P'' has degree 2n - 1
+    if (n == 2 && sp.planar) {
+        // |P'|^2 = |w|^2 for the complex quadratic w = x' + i y': the singularities of |P'|
+        // are w's two roots and their conjugates, in closed form. A sharp minimum is a root
+        // z near the real axis, at t = Re z (within O(Im z^2) of the minimum; its layer is
+        // about |Im z|), so one complex square root replaces the search on P'.P''.
+        double re[2], im[2];
+        const int m = complexQuadraticRoots(d, re, im);
+        int order[2] = {0, 1};
+        if (m == 2 && re[1] < re[0]) std::swap(order[0], order[1]);
+        for (int i = 0; i < m; ++i) {
+            const double t = re[order[i]];
+            if (std::fabs(im[order[i]]) < 0.1 && t > a && t < b && sp.layer(s, t) < 0.05) cut(t);
+        }
+        return;
+    }
+    SmallVec<double, 16> g;  // P'.P'' has degree 2n - 1
+    g.resize(static_cast<std::size_t>(2 * n));
+    for (int k = 0; k < 2 * n; ++k) g[k] = 0.0;
     for (int i = 0; i <= n; ++i)
         for (int j = 1; j <= n; ++j) g[i + j - 1] += j * glm::dot(d[i], d[j]);
     auto eval = [&](double t) {
@@ -179,44 +320,61 @@ std::vector<double> speedExtrema(const Speed& sp, int s, double a, double b) {
         for (std::size_t k = g.size(); k-- > 0;) r = r * t + g[k];
         return r;
     };
-    // Sign changes on a grid (8 samples per root the polynomial can have), each refined by
-    // the Illinois variant of regula falsi, which keeps the bracket and converges fast.
+    auto bracket = [&](double t0, double g0, double t1, double g1) {
+        if (!(g0 < 0.0 && g1 > 0.0)) return;  // a maximum, no change, or an exact zero at an end
+        // Next to the minimum t* the layer grows like sqrt(layer(t*)^2 + (t - t*)^2), so a
+        // bracket of width w whose middle has a layer over 0.05 + w holds no sharp minimum:
+        // most minima are ruled out after a few steps, without the full refinement.
+        refineRoot(eval, t0, t1, g0, g1, 1e-3);
+        if (sp.layer(s, 0.5 * (t0 + t1)) > 0.05 + (t1 - t0)) return;
+        refineRoot(eval, t0, t1, g0, g1, 1e-15);
+        const double root = 0.5 * (t0 + t1);
+        if (root > a && root < b && sp.layer(s, root) < 0.05) cut(root);
+    };
+    if (n == 2) {
+        // A cubic's g is a cubic: between the real roots of g' it is monotone, so those
+        // turning points give every sign change exactly, with 2-4 evaluations.
+        double turn[2];
+        int m = 0;
+        const double A = 3.0 * g[3], B = 2.0 * g[2], C = g[1];
+        if (A == 0.0) {
+            if (B != 0.0) turn[m++] = -C / B;
+        } else {
+            const double disc = B * B - 4.0 * A * C;
+            if (disc > 0.0) {
+                const double q = -0.5 * (B + (B >= 0.0 ? std::sqrt(disc) : -std::sqrt(disc)));
+                turn[m++] = q / A;
+                if (q != 0.0) turn[m++] = C / q;
+            }
+        }
+        if (m == 2 && turn[1] < turn[0]) std::swap(turn[0], turn[1]);
+        double t0 = a, g0 = eval(a);
+        for (int i = 0; i <= m; ++i) {
+            const double t1 = i < m ? turn[i] : b;
+            if (!(t1 > t0 && t1 <= b)) continue;
+            const double g1 = eval(t1);
+            bracket(t0, g0, t1, g1);
+            t0 = t1;
+            g0 = g1;
+        }
+        return;
+    }
+    // Any other degree: sign changes on a grid (8 samples per root the polynomial can have).
     const int samples = 8 * (2 * n - 1);
     double t0 = a, g0 = eval(a);
     for (int i = 1; i <= samples; ++i) {
         const double t1 = a + (b - a) * i / samples, g1 = eval(t1);
-        if ((g0 < 0.0) != (g1 < 0.0) && g0 != 0.0 && g1 != 0.0) {
-            double lo = t0, hi = t1, glo = g0, ghi = g1;
-            int side = 0;
-            for (int it = 0; it < 100 && hi - lo > 1e-15; ++it) {
-                const double m = (lo * ghi - hi * glo) / (ghi - glo), gm = eval(m);
-                if (!(m > lo && m < hi) || gm == 0.0) { lo = hi = m > lo && m < hi ? m : 0.5 * (lo + hi); break; }
-                if ((gm < 0.0) == (glo < 0.0)) {
-                    lo = m; glo = gm;
-                    if (side == -1) ghi *= 0.5;
-                    side = -1;
-                } else {
-                    hi = m; ghi = gm;
-                    if (side == 1) glo *= 0.5;
-                    side = 1;
-                }
-            }
-            const double root = 0.5 * (lo + hi);
-            // Only sharp minima need a cut (g goes from - to +, and the speed's boundary
-            // layer there is under 5% of the segment): elsewhere the speed is smooth and the
-            // adaptive rule handles it without the extra pieces.
-            if (root > a && root < b && g0 < 0.0 && sp.layer(s, root) < 0.05) out.push_back(root);
-        }
+        bracket(t0, g0, t1, g1);
         t0 = t1;
         g0 = g1;
     }
-    return out;
 }
 
 // [u1, u2] cut at the breakpoints (the speed is only smooth inside a segment) and at the
 // speed's extrema, in local t.
-std::vector<Piece> piecesOf(const Curve& c, const Speed& sp, double u1, double u2) {
-    std::vector<Piece> out;
+using Pieces = SmallVec<Piece, 8>;
+Pieces piecesOf(const Curve& c, const Speed& sp, double u1, double u2) {
+    Pieces out;
     const auto& br = c.breakpoints();
     const int s1 = c.segmentAt(u1), s2 = c.segmentAt(u2);
     for (int s = s1; s <= s2; ++s) {
@@ -225,14 +383,14 @@ std::vector<Piece> piecesOf(const Curve& c, const Speed& sp, double u1, double u
         const double h = br[s + 1] - br[s];
         double a = (lo - br[s]) / h;
         const double end = hi == br[s + 1] ? 1.0 : (hi - br[s]) / h;
-        for (double cut : speedExtrema(sp, s, a, end)) {
+        sharpMinima(sp, s, a, end, [&](double cut) {
             // A cut within 1e-9 (local t) of a piece end (seen: round-off
             // "extrema" of a degenerate segment whose coefficients are ~1e-24) made pieces
             // of zero width in u: repeated table entries at uMax and 0/0 = NaN in distance().
-            if (!(cut - a > 1e-9 && end - cut > 1e-9)) continue;
+            if (!(cut - a > 1e-9 && end - cut > 1e-9)) return;
             out.push_back({s, a, cut, (cut - a) * h});
             a = cut;
-        }
+        });
         out.push_back({s, a, end, (end - a) * h});
     }
     return out;
@@ -240,10 +398,11 @@ std::vector<Piece> piecesOf(const Curve& c, const Speed& sp, double u1, double u
 
 // Integrates every piece adaptively to relative `tol`; returns the length.
 template <class Accept>
-double integrate(const Speed& speed, const std::vector<Piece>& pieces, const IntegrationOptions& o,
+double integrate(const Speed& speed, const Pieces& pieces, const IntegrationOptions& o,
                  Adaptive& ad, double& absTol, Accept& accept) {
     double coarse = 0.0, width = 0.0;
-    std::vector<double> first(pieces.size());
+    SmallVec<double, 8> first;
+    first.resize(pieces.size());
     for (std::size_t i = 0; i < pieces.size(); ++i) {
         first[i] = speed.gauss(pieces[i].segment, pieces[i].a, pieces[i].b);
         coarse += first[i];
@@ -270,12 +429,14 @@ LengthResult arcLength(const Curve& curve, double u1, double u2, const Integrati
     LengthResult r;
     if (u1 == u2) return r;
     int degree = 0;
-    const auto coeffs = detail::derivativeCoefficients(curve, degree);
+    SmallVec<dvec3, 16> coeffs;
+    derivativeCoefficients(curve, degree, coeffs);
     const Speed speed{coeffs.data(), degree, curve.breakpoints().data(), curve.dim() <= 2};
     Adaptive ad{speed, options.minDepth, options.maxDepth};
+    const Pieces pieces = piecesOf(curve, speed, u1, u2);
     double absTol = 0.0;
     auto ignore = [](int, double, double, double, double, double) {};
-    r.length = sign * integrate(speed, piecesOf(curve, speed, u1, u2), options, ad, absTol, ignore);
+    r.length = sign * integrate(speed, pieces, options, ad, absTol, ignore);
     r.errorEstimate = ad.errorSum;
     r.panels = ad.panels;
     return r;
@@ -409,7 +570,7 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
         fail(fn, ": samples must lie in [1, 10000000] (got ", options.samples, ")");
 
     // 1. Adaptive integration over the whole domain; its accepted half panels (Fig. 36).
-    speedCoeffs_ = detail::derivativeCoefficients(curve_, speedDegree_);
+    derivativeCoefficients(curve_, speedDegree_, speedCoeffs_);
     const auto& br = curve_.breakpoints();
     const Speed speed{speedCoeffs_.data(), speedDegree_, br.data(), curve_.dim() <= 2};
     IntegrationOptions io;

@@ -461,3 +461,78 @@ TEST_CASE("minDepth: every segment is split at least minDepth times", "[arclengt
         CHECK(q.length == Approx(std::sqrt(45.0)).epsilon(1e-14));
     }
 }
+
+namespace {
+
+// Local minima of a speed on [0, 1], found without the library: sign changes of the slope on
+// a 4000-sample grid, each refined by golden section.
+std::vector<double> speedMinima(const std::function<double(double)>& sp) {
+    const int n = 4000;
+    std::vector<double> out;
+    for (int i = 1; i < n; ++i) {
+        const double a = double(i - 1) / n, m = double(i) / n, b = double(i + 1) / n;
+        if (sp(m) <= sp(a) && sp(m) <= sp(b)) out.push_back(th::argminGolden(sp, a, b));
+    }
+    return out;
+}
+
+// A cubic Bezier near the exact cusp (0,0) (1,1) (0,1) (1,0): P2 moved by `delta` in a random
+// direction, optionally reparameterized to [a, b] (so the near-cusp is not at t = 1/2), then
+// scaled, rotated (about a random axis when `spatial`) and moved.
+std::vector<dvec3> nearCusp(th::Rng& r, double delta, bool spatial) {
+    const double phi = r.uniform(0, 2 * M_PI);
+    std::vector<dvec3> B{{0, 0, 0}, {1, 1, 0}, {delta * std::cos(phi), 1 + delta * std::sin(phi), 0}, {1, 0, 0}};
+    const double a = r.uniform(0, 0.4), b = r.uniform(0.6, 1.0);
+    auto blossom = [&](double t1, double t2, double t3) {
+        auto lerp = [](std::vector<dvec3> p, double t) {
+            for (std::size_t i = 0; i + 1 < p.size(); ++i) p[i] = (1 - t) * p[i] + t * p[i + 1];
+            p.pop_back();
+            return p;
+        };
+        return lerp(lerp(lerp(B, t1), t2), t3)[0];
+    };
+    std::vector<dvec3> Q{blossom(a, a, a), blossom(a, a, b), blossom(a, b, b), blossom(b, b, b)};
+    const double s = r.uniform(10, 100), th0 = r.uniform(0, 2 * M_PI), tilt = spatial ? r.uniform(0.3, 1.2) : 0.0;
+    const dvec3 shift(r.uniform(0, 100), r.uniform(0, 100), spatial ? r.uniform(0, 100) : 0.0);
+    for (auto& p : Q) {
+        const double x = std::cos(th0) * p.x - std::sin(th0) * p.y, y = std::sin(th0) * p.x + std::cos(th0) * p.y;
+        p = s * dvec3(x, std::cos(tilt) * y, std::sin(tilt) * y) + shift;
+    }
+    return Q;
+}
+
+}  // namespace
+
+TEST_CASE("error estimate is honest on random and near-cusp cubics", "[arclength][estimate]") {
+    // The bench's kind of set: random control points in [0, 100]^2 (and ^3), and near-cusps
+    // with delta in [1e-8, 1e-2] wherever the cusp sits. Each length must be within 1e-10 of
+    // an independent reference (split at the speed's minima, graded towards them) and within
+    // its own errorEstimate (checkLength).
+    th::Rng r(20261214);
+    double worst = 0.0;
+    for (int i = 0; i < 120; ++i) {
+        const bool spatial = i % 2 == 1, cusp = i % 3 == 2;
+        std::vector<dvec3> B(4);
+        if (cusp) {
+            B = nearCusp(r, std::pow(10.0, r.uniform(-8, -2)), spatial);
+        } else {
+            for (auto& p : B) p = dvec3(r.uniform(0, 100), r.uniform(0, 100), spatial ? r.uniform(0, 100) : 0.0);
+        }
+        auto sp = [&](double t) { return bezierSpeed(B, t); };
+        const double ref = th::referenceIntegral(sp, 0, 1, speedMinima(sp));
+        const Curve c = spatial ? bezier(B) : bezier(std::vector<dvec2>{dvec2(B[0]), dvec2(B[1]), dvec2(B[2]), dvec2(B[3])});
+        const LengthResult m = arcLength(c, 0, 1);
+        const double err = std::fabs(m.length - ref);
+        INFO("curve " << i << (spatial ? " 3D" : " 2D") << (cusp ? " near-cusp" : " random") << ": error "
+                      << err / ref << " estimate " << m.errorEstimate / ref << " (relative)");
+        CHECK(err <= 1e-10 * ref);
+        CHECK(m.errorEstimate <= 1e-10 * ref);
+        // Honest up to 1e-12 of the length: on a few near-cusps (4 of these 40) the sum of
+        // whole-vs-halves differences is ~1e-13 relative while the error is ~1e-12 (the
+        // same before and after the 2026-12 speed-up; both far below the tolerance).
+        CHECK(err <= m.errorEstimate + 1e-12 * ref);
+        CHECK(std::fabs(length(c) - m.length) == 0.0);
+        worst = std::max(worst, err / ref);
+    }
+    CHECK(worst > 0.0);  // the reference is independent: it does not reproduce the library's sums
+}

@@ -84,6 +84,9 @@ export class Curve extends Owned {
   length(u1, u2, opts) {
     const fn = 'Curve.length';
     const h = handleOf(this, fn);
+    // The common call, length(): no argument or option parsing on the way in.
+    if (u1 === undefined && u2 === undefined && opts === undefined)
+      return this.#m.curveLength(h, this.domain[0], this.domain[1], 1e-10);
     const [a, b, o] = this.#range(fn, u1, u2, opts);
     return this.#m.curveLength(h, a, b, o.tolerance);
   }

@@ -89,6 +89,8 @@ public:
     // {d, c, b, a} with P(t) = a t^3 + b t^2 + c t + d (EQ 29-30).
     std::vector<glm::dvec3> bezierControlPoints(int segment) const;
     std::vector<glm::dvec3> powerCoefficients(int segment) const;
+    // All of them, segment after segment (degree + 1 each): no copy.
+    const std::vector<glm::dvec3>& coefficients() const { return coeffs_; }
 
     // Index of the segment holding u (after clamping), and the local t in [0, 1].
     int segmentAt(double u) const;
