@@ -75,14 +75,24 @@ struct Speed {
     // |P'| / |P''|, the width of the speed's boundary layer; elsewhere it is larger.
     double layer(int s, double t) const {
         const dvec3* c = coeffs + static_cast<std::size_t>(s) * (degree + 1);
-        dvec3 v = c[degree], d(0.0), e(0.0);  // P', P'' and half the third derivative
-        for (int k = degree - 1; k >= 0; --k) {
-            e = e * t + d;
-            d = d * t + v;
-            v = v * t + c[k];
+        double C, B, A;  // q(t + x) ~ C + B x + A x^2
+        if (planar && degree == 2) {  // cubic curves in the plane: P' = c0 + c1 t + c2 t^2
+            const double vx = (c[2].x * t + c[1].x) * t + c[0].x, vy = (c[2].y * t + c[1].y) * t + c[0].y;
+            const double dx = 2.0 * c[2].x * t + c[1].x, dy = 2.0 * c[2].y * t + c[1].y;
+            C = vx * vx + vy * vy;
+            B = 2.0 * (vx * dx + vy * dy);
+            A = dx * dx + dy * dy + 2.0 * (vx * c[2].x + vy * c[2].y);
+        } else {
+            dvec3 v = c[degree], d(0.0), e(0.0);  // P', P'' and half the third derivative
+            for (int k = degree - 1; k >= 0; --k) {
+                e = e * t + d;
+                d = d * t + v;
+                v = v * t + c[k];
+            }
+            C = glm::dot(v, v);
+            B = 2.0 * glm::dot(v, d);
+            A = glm::dot(d, d) + 2.0 * glm::dot(v, e);
         }
-        // q(t + x) ~ C + B x + A x^2
-        const double C = glm::dot(v, v), B = 2.0 * glm::dot(v, d), A = glm::dot(d, d) + 2.0 * glm::dot(v, e);
         const double inf = std::numeric_limits<double>::infinity();
         if (C == 0.0) return 0.0;
         if (A == 0.0) return B != 0.0 ? std::fabs(C / B) : inf;
@@ -104,6 +114,15 @@ struct Speed {
         if (planar) {
             const dvec3* c = coeffs + static_cast<std::size_t>(s) * (degree + 1);
             F64x2 acc = {0.0, 0.0};
+            if (degree == 2) {  // cubic curves, the common case: Horner unrolled
+                for (int i = 0; i < 5; ++i) {
+                    const double dx = half * kNode[i];
+                    const F64x2 t = {mid - dx, mid + dx};
+                    const F64x2 x = (c[2].x * t + c[1].x) * t + c[0].x, y = (c[2].y * t + c[1].y) * t + c[0].y;
+                    acc += kWeight[i] * sqrt2(x * x + y * y);
+                }
+                return (acc[0] + acc[1]) * half;
+            }
             for (int i = 0; i < 5; ++i) {
                 const double dx = half * kNode[i];
                 const F64x2 t = {mid - dx, mid + dx};
@@ -371,7 +390,7 @@ void sharpMinima(const Speed& sp, int s, double a, double b, Cut&& cut) {
 }
 
 // [u1, u2] cut at the breakpoints (the speed is only smooth inside a segment) and at the
-// speed's extrema, in local t.
+// speed's sharp minima (sharpMinima), in local t.
 using Pieces = SmallVec<Piece, 8>;
 Pieces piecesOf(const Curve& c, const Speed& sp, double u1, double u2) {
     Pieces out;
