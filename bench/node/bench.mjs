@@ -240,6 +240,15 @@ function maxDiff(a, b) {
       for (const c of chunks) sink += table.parameters(c)[0];
     });
     results.parameter.wasmChunked = per(tc, QUERIES * 1e-9);
+    // Zero copy: ss and out as Float64Buffers in the WASM heap, as native's arrays.
+    const ssBuf = ib.float64Buffer(ss), outBuf = ib.float64Buffer(QUERIES);
+    const th = settle(() => {
+      table.parameters(ssBuf, outBuf);
+      sink += outBuf.array[0];
+    });
+    results.parameter.wasmHeap = { ...per(th, QUERIES * 1e-9), ...queryErrors(outBuf.slice(), ss) };
+    ssBuf.dispose();
+    outBuf.dispose();
     results.parameter.wasm = {
       ...per(tw, QUERIES * 1e-9), ...queryErrors(us, ss), length: L, refLength: Lref,
       tableBuildUs: buildUs, refSelfCheck: Math.abs(sref(1) - Lref),
@@ -650,10 +659,11 @@ say(`3. ${QUERIES.toLocaleString('en')} parameter(s) queries, s uniform in [0, L
 const pCols = (r) => r ? [` abs err max ${fmtE(r.errMax)} med ${fmtE(r.errMedian)}`] : [];
 head('ns/query');
 row('native table.parameters (batch)', nP, undefined, '', pCols(nP));
+row('wasm table.parameters(ssBuf, outBuf)', P.wasmHeap, nP, 'native', pCols(P.wasmHeap));
 row('wasm table.parameters(ss) (batch)', P.wasm, nP, 'native', pCols(P.wasm));
 row('  (wasm, as 100 calls of 10k)', P.wasmChunked, nP, 'native');
 row('wasm table.parameter(s) (100k, 1 by 1)', P.wasmOneOff, P.wasm, 'batch', pCols(P.wasmOneOff));
-row('three getUtoTmapping(0, s) (200 div)', P.three, P.wasm, 'wasm', pCols(P.three));
+row('three getUtoTmapping(0, s) (200 div)', P.three, P.wasmHeap ?? P.wasm, 'wasm', pCols(P.three));
 say(`   table build: wasm ${fmt(P.wasm?.tableBuildUs)} us${nP ? `, native ${fmt(nP.tableBuildUs)} us (${nP.entries} entries)` : ''}; ` +
   `three chord-sum length ${fmt(P.three.length, 10)} vs reference ${fmt(P.reference.length, 10)}`);
 say();
@@ -755,9 +765,10 @@ target('2a length() time vs bezier-js length()', 'no slower',
 target('2b length() error on near-cusp', '<= 1e-10 rel',
   have(Lr.wasm) && `max ${fmtE(Lr.wasm.cuspErrMax)} (native ${fmtE(nL?.cuspErrMax)})`,
   have(Lr.wasm) && Lr.wasm.cuspErrMax <= 1e-10);
+// 3a: the call shape native uses (Float64Buffers, zero copy), the copying call beside it.
 target('3a parameters() vs three getUtoTmapping', '>= 5x faster/query',
-  have(P.wasm, P.three) && `${(P.three.best / P.wasm.best).toFixed(2)}x faster`,
-  have(P.wasm, P.three) && P.three.best >= 5 * P.wasm.best);
+  have(P.wasmHeap, P.three) && `${(P.three.best / P.wasmHeap.best).toFixed(2)}x faster (copying: ${have(P.wasm) ? (P.three.best / P.wasm.best).toFixed(2) : '?'}x)`,
+  have(P.wasmHeap, P.three) && P.three.best >= 5 * P.wasmHeap.best);
 target('3b parameters() error vs three', '>= 1000x smaller',
   have(P.wasm, P.three) && `max ${fmtE(P.three.errMax / P.wasm.errMax)}x, median ${fmtE(P.three.errMedian / P.wasm.errMedian)}x smaller`,
   have(P.wasm, P.three) && P.three.errMax >= 1000 * P.wasm.errMax);
