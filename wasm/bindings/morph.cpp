@@ -109,6 +109,16 @@ val render(M& m, int width, int height, const val& out, F&& f) {
     return bytesOut(buf.data(), n, out);
 }
 
+// which: 0 warpA, 1 warpB, 2 frame (the two-image morphs, FeatureMorph and MeshMorph).
+template <class M>
+val renderWhich(M& m, int which, double t, const val& out) {
+    return render(m, m.width(), m.height(), out, [&](M& mm, std::uint8_t* buf) {
+        if (which == 0) mm.warpA(t, buf);
+        else if (which == 1) mm.warpB(t, buf);
+        else mm.frame(t, buf);
+    });
+}
+
 // frameAndWarps: three buffers, three copies out ({ frame, warpA, warpB }).
 template <class M>
 val renderAll(M& m, double t, const val& outF, const val& outA, const val& outB) {
@@ -133,16 +143,8 @@ JsFeatureMorph jsFeatureMorph(int width, int height, val dataA, val dataB, val l
     });
 }
 
-// which: 0 warpA, 1 warpB, 2 frame.
 val featureRender(JsFeatureMorph& self, int which, double t, val out) {
-    return guard([&] {
-        FeatureMorph& m = self.value;
-        return render(m, m.width(), m.height(), out, [&](FeatureMorph& mm, std::uint8_t* buf) {
-            if (which == 0) mm.warpA(t, buf);
-            else if (which == 1) mm.warpB(t, buf);
-            else mm.frame(t, buf);
-        });
-    });
+    return guard([&] { return renderWhich(self.value, which, t, out); });
 }
 val featureRenderAll(JsFeatureMorph& self, double t, val outF, val outA, val outB) {
     return guard([&] { return renderAll(self.value, t, outF, outA, outB); });
@@ -178,14 +180,7 @@ JsMeshMorph jsMeshMorph(int width, int height, val dataA, val dataB, int colsA, 
     });
 }
 val meshRender(JsMeshMorph& self, int which, double t, val out) {
-    return guard([&] {
-        MeshMorph& m = self.value;
-        return render(m, m.width(), m.height(), out, [&](MeshMorph& mm, std::uint8_t* buf) {
-            if (which == 0) mm.warpA(t, buf);
-            else if (which == 1) mm.warpB(t, buf);
-            else mm.frame(t, buf);
-        });
-    });
+    return guard([&] { return renderWhich(self.value, which, t, out); });
 }
 val meshRenderAll(JsMeshMorph& self, double t, val outF, val outA, val outB) {
     return guard([&] { return renderAll(self.value, t, outF, outA, outB); });
