@@ -62,6 +62,39 @@ Quat randomQuat(th::Rng& r) {
         if (n > 0.2 && n < 1.0) return q / n;
     }
 }
+
+// [x, y, z, w] quadruples, the layout slerpBatch takes.
+std::vector<double> flatXyzw(const std::vector<Quat>& qs) {
+    std::vector<double> f(4 * qs.size());
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+        f[4 * i] = qs[i].x; f[4 * i + 1] = qs[i].y; f[4 * i + 2] = qs[i].z; f[4 * i + 3] = qs[i].w;
+    }
+    return f;
+}
+
+// slerpBatch over the flat pairs a, b (of qa, qb) against scalar slerp pair by pair: the
+// output, the worst distance to slerp's result, the worst | |q| - 1 | and whether all is finite.
+struct BatchRun {
+    std::vector<double> out;
+    double worst = 0.0, worstNorm = 0.0;
+    bool finite = true;
+};
+BatchRun runBatch(const std::vector<Quat>& qa, const std::vector<Quat>& qb, const std::vector<double>& us,
+                  const std::vector<double>& a, const std::vector<double>& b) {
+    BatchRun run;
+    run.out.resize(4 * us.size());
+    slerpBatch(a.data(), b.data(), us.data(), us.size(), run.out.data());
+    for (std::size_t i = 0; i < us.size(); ++i) {
+        const Quat ref = slerp(qa[i], qb[i], us[i]);
+        const double* o = &run.out[4 * i];
+        const Quat got(o[3], o[0], o[1], o[2]);
+        run.finite = run.finite && std::isfinite(got.w) && std::isfinite(got.x) && std::isfinite(got.y) &&
+                     std::isfinite(got.z);
+        run.worst = std::max(run.worst, qdist(ref, got));
+        run.worstNorm = std::max(run.worstNorm, std::fabs(qnorm(got) - 1.0));
+    }
+    return run;
+}
 dvec3 randomAxis(th::Rng& r) {
     for (;;) {
         dvec3 v(r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1));
@@ -200,7 +233,7 @@ TEST_CASE("nlerp is the normalized linear blend", "[quaternion]") {
 TEST_CASE("slerpBatch agrees with slerp ([x, y, z, w] layout)", "[quaternion]") {
     th::Rng r(15);
     const std::size_t n = 2000;
-    std::vector<double> a(4 * n), b(4 * n), us(n), out(4 * n);
+    std::vector<double> a, b, us(n);
     std::vector<Quat> qa(n), qb(n);
     for (std::size_t i = 0; i < n; ++i) {
         qa[i] = randomQuat(r);
@@ -214,22 +247,13 @@ TEST_CASE("slerpBatch agrees with slerp ([x, y, z, w] layout)", "[quaternion]") 
         us[i] = (i % 50 == 7) ? r.uniform(-1.0, 2.0) : r.uniform();
         if (i % 97 == 0) us[i] = 0.0;
         if (i % 89 == 0) us[i] = 1.0;
-        const Quat* qs[2] = {&qa[i], &qb[i]};
-        double* dst[2] = {&a[4 * i], &b[4 * i]};
-        for (int k = 0; k < 2; ++k) {
-            dst[k][0] = qs[k]->x; dst[k][1] = qs[k]->y; dst[k][2] = qs[k]->z; dst[k][3] = qs[k]->w;
-        }
     }
-    slerpBatch(a.data(), b.data(), us.data(), n, out.data());
-    double worst = 0.0, worstNorm = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const Quat ref = slerp(qa[i], qb[i], us[i]);
-        const Quat got(out[4 * i + 3], out[4 * i], out[4 * i + 1], out[4 * i + 2]);
-        worst = std::max(worst, qdist(ref, got));
-        worstNorm = std::max(worstNorm, std::fabs(qnorm(got) - 1.0));
-    }
-    CHECK(worst <= 2e-15);
-    CHECK(worstNorm <= 1e-15);
+    a = flatXyzw(qa);
+    b = flatXyzw(qb);
+    BatchRun run = runBatch(qa, qb, us, a, b);
+    std::vector<double>& out = run.out;
+    CHECK(run.worst <= 2e-15);
+    CHECK(run.worstNorm <= 1e-15);
 
     a[4 * 17 + 1] = 1.5;
     REQUIRE_THROWS_WITH(slerpBatch(a.data(), b.data(), us.data(), n, out.data()), has("q1s[17]"));
@@ -248,7 +272,7 @@ TEST_CASE("slerpBatch agrees with slerp ([x, y, z, w] layout)", "[quaternion]") 
 TEST_CASE("slerpBatch against slerp: near-equal, dot ~ 0, off-unit inputs, every lane position", "[quaternion]") {
     th::Rng r(16);
     const std::size_t n = 4001;  // odd: the vector loop and the scalar tail both run
-    std::vector<double> a(4 * n), b(4 * n), us(n), out(4 * n);
+    std::vector<double> a, b, us(n);
     std::vector<Quat> qa(n), qb(n);
     for (std::size_t i = 0; i < n; ++i) {
         qa[i] = randomQuat(r);
@@ -266,25 +290,14 @@ TEST_CASE("slerpBatch against slerp: near-equal, dot ~ 0, off-unit inputs, every
             qa[i] = qa[i] * (1.0 + r.uniform(-9e-7, 9e-7));
             qb[i] = qb[i] * (1.0 + r.uniform(-9e-7, 9e-7));
         }
-        const Quat* qs[2] = {&qa[i], &qb[i]};
-        double* dst[2] = {&a[4 * i], &b[4 * i]};
-        for (int k = 0; k < 2; ++k) {
-            dst[k][0] = qs[k]->x; dst[k][1] = qs[k]->y; dst[k][2] = qs[k]->z; dst[k][3] = qs[k]->w;
-        }
     }
-    slerpBatch(a.data(), b.data(), us.data(), n, out.data());
-    double worst = 0.0, worstNorm = 0.0;
-    bool finite = true;
-    for (std::size_t i = 0; i < n; ++i) {
-        const Quat ref = slerp(qa[i], qb[i], us[i]);
-        const Quat got(out[4 * i + 3], out[4 * i], out[4 * i + 1], out[4 * i + 2]);
-        finite = finite && std::isfinite(got.w) && std::isfinite(got.x) && std::isfinite(got.y) && std::isfinite(got.z);
-        worst = std::max(worst, qdist(ref, got));
-        worstNorm = std::max(worstNorm, std::fabs(qnorm(got) - 1.0));
-    }
-    CHECK(finite);
-    CHECK(worst <= 2e-15);
-    CHECK(worstNorm <= 1e-15);
+    a = flatXyzw(qa);
+    b = flatXyzw(qb);
+    BatchRun run = runBatch(qa, qb, us, a, b);
+    const std::vector<double>& out = run.out;
+    CHECK(run.finite);
+    CHECK(run.worst <= 2e-15);
+    CHECK(run.worstNorm <= 1e-15);
     // A pair gives the same result wherever it sits (vector lane or scalar tail).
     for (std::size_t i = 0; i < 12; ++i) {
         double one[4];
@@ -310,7 +323,7 @@ TEST_CASE("slerpBatch against slerp over a dense grid of angles from 0 to pi/2",
     }
     const double fixedU[] = {0.0, 1e-9, 1e-3, 0.25, 0.5, 0.75, 1.0 - 1e-3, 1.0};
     const std::size_t n = thetas.size() * 10;
-    std::vector<double> a(4 * n), b(4 * n), us(n), out(4 * n);
+    std::vector<double> a, b, us(n);
     std::vector<Quat> qa(n), qb(n);
     for (std::size_t i = 0; i < n; ++i) {
         const double theta = thetas[i / 10];
@@ -318,22 +331,12 @@ TEST_CASE("slerpBatch against slerp over a dense grid of angles from 0 to pi/2",
         qb[i] = qa[i] * glm::angleAxis(2.0 * theta, randomAxis(r));
         if (i % 2) qb[i] = -qb[i];  // both signs of the dot
         us[i] = (i % 10 < 8) ? fixedU[i % 10] : r.uniform();
-        const Quat* qs[2] = {&qa[i], &qb[i]};
-        double* dst[2] = {&a[4 * i], &b[4 * i]};
-        for (int k = 0; k < 2; ++k) {
-            dst[k][0] = qs[k]->x; dst[k][1] = qs[k]->y; dst[k][2] = qs[k]->z; dst[k][3] = qs[k]->w;
-        }
     }
-    slerpBatch(a.data(), b.data(), us.data(), n, out.data());
-    double worst = 0.0, worstNorm = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const Quat ref = slerp(qa[i], qb[i], us[i]);
-        const Quat got(out[4 * i + 3], out[4 * i], out[4 * i + 1], out[4 * i + 2]);
-        worst = std::max(worst, qdist(ref, got));
-        worstNorm = std::max(worstNorm, std::fabs(qnorm(got) - 1.0));
-    }
-    CHECK(worst <= 2e-15);
-    CHECK(worstNorm <= 1e-15);
+    a = flatXyzw(qa);
+    b = flatXyzw(qb);
+    const BatchRun run = runBatch(qa, qb, us, a, b);
+    CHECK(run.worst <= 2e-15);
+    CHECK(run.worstNorm <= 1e-15);
 }
 
 // ---- exp, log, pow -----------------------------------------------------------------------
