@@ -113,12 +113,9 @@ export function batchWithBuffers(fn, inputs, out, outLength, heapCall, copyCall)
   }
   // Some sides only: copy buffer inputs out of the heap first (a heap view dies if the call
   // grows the memory), and write a buffer `out` through a fresh view after the call.
-  const result = copyCall(inputs.map(([, v], k) => (isBuf[k] ? v.slice() : v)), undefined);
-  if (!outBuf) {
-    if (out === undefined) return result;
-    out.set(result);
-    return out;
-  }
+  const values = inputs.map(([, v], k) => (isBuf[k] ? v.slice() : v));
+  if (!outBuf) return copyCall(values, out);
+  const result = copyCall(values, undefined);
   if (out.length < result.length) throw new RangeError(`${fn}: out holds ${out.length} numbers, needs ${result.length}`);
   out.array.set(result);
   return out;
