@@ -554,9 +554,16 @@ int main(int argc, char** argv) {
     // ---- 3. parameter(s) queries ------------------------------------------------------------
     {
         const ib::Curve curve = cubicCurve(kParamCubic);
-        const double b0 = now();
+        // Build time: the median of 21 builds (the first one pays for cold caches).
+        std::vector<double> builds;
+        for (int i = 0; i < 21; ++i) {
+            const double b0 = now();
+            const ib::ArcLengthTable once(curve);
+            builds.push_back(now() - b0);
+            sink = sink + once.length();
+        }
+        const double buildTime = stats(builds).median;
         const ib::ArcLengthTable table(curve);
-        const double buildTime = now() - b0;
         const double L = table.length();
         Mulberry32 r(kQuerySeed);
         std::vector<double> ss(kQueries), us(kQueries);

@@ -221,9 +221,16 @@ function maxDiff(a, b) {
   let table, curve, buildUs, L = Lref;
   if (ib) {
     curve = ib.bezier(PARAM_CUBIC);
-    const b0 = performance.now();
+    // Build time: the median of 21 builds (the first ones also pay for compiling the WASM).
+    const builds = [];
+    for (let i = 0; i < 21; i++) {
+      const b0 = performance.now();
+      const once = curve.arcLength();
+      builds.push((performance.now() - b0) * 1e3);
+      once.dispose();
+    }
+    buildUs = stats(builds).median;
     table = curve.arcLength();
-    buildUs = (performance.now() - b0) * 1e3;
     L = table.length;
   }
   results.parameter.reference = { length: Lref, selfCheck: Math.abs(sref(1) - Lref) };
@@ -667,7 +674,7 @@ row('wasm table.parameters(ss) (batch)', P.wasm, nP, 'native', pCols(P.wasm));
 row('  (wasm, as 100 calls of 10k)', P.wasmChunked, nP, 'native');
 row('wasm table.parameter(s) (100k, 1 by 1)', P.wasmOneOff, P.wasm, 'batch', pCols(P.wasmOneOff));
 row('three getUtoTmapping(0, s) (200 div)', P.three, P.wasmHeap ?? P.wasm, 'wasm', pCols(P.three));
-say(`   table build: wasm ${fmt(P.wasm?.tableBuildUs)} us${nP ? `, native ${fmt(nP.tableBuildUs)} us (${nP.entries} entries)` : ''}; ` +
+say(`   table build (median of 21): wasm ${fmt(P.wasm?.tableBuildUs)} us${nP ? `, native ${fmt(nP.tableBuildUs)} us (${nP.entries} entries)` : ''}; ` +
   `three chord-sum length ${fmt(P.three.length, 10)} vs reference ${fmt(P.reference.length, 10)}`);
 say();
 

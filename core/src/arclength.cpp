@@ -637,9 +637,10 @@ double horner(const double* q, double y) {
     return r;
 }
 
-// Value and derivative together (one pass).
-void horner2(const double* q, double y, double& value, double& slope) {
-    double v = q[kQ - 1], d = 0.0;
+// Value and derivative together (one pass). T: double, or two SIMD lanes of them.
+template <class T>
+void horner2(const double* q, T y, T& value, T& slope) {
+    T d = 0.0 * y, v = d + q[kQ - 1];
     for (int k = kQ - 2; k >= 0; --k) {
         d = d * y + v;
         v = v * y + q[k];
@@ -658,18 +659,61 @@ inline double estrin(const double* c, double z) {
     return (q0 + q1 * z4) + q2 * z8;
 }
 
-// Monomial coefficients of a Chebyshev series on [-1, 1] (T_m+1 = 2 z T_m - T_m-1).
+// Monomial coefficients of a Chebyshev series of N terms on [-1, 1] (T_m+1 = 2 z T_m - T_m-1).
+template <int N>
 void chebyshevToMonomial(const double* c, double* out) {
-    double T[kQ][kQ] = {};
+    double T[N][N] = {};
     T[0][0] = 1.0;
     T[1][1] = 1.0;
-    for (int m = 1; m + 1 < kQ; ++m)
-        for (int k = 0; k < kQ; ++k) T[m + 1][k] = (k > 0 ? 2.0 * T[m][k - 1] : 0.0) - T[m - 1][k];
-    for (int k = 0; k < kQ; ++k) {
+    for (int m = 1; m + 1 < N; ++m)
+        for (int k = 0; k < N; ++k) T[m + 1][k] = (k > 0 ? 2.0 * T[m][k - 1] : 0.0) - T[m - 1][k];
+    for (int k = 0; k < N; ++k) {
         out[k] = 0.0;
-        for (int m = 0; m < kQ; ++m) out[k] += c[m] * T[m][k];
+        for (int m = 0; m < N; ++m) out[k] += c[m] * T[m][k];
     }
 }
+
+// Pieces of u(s) (see buildPieces): degree 7, by Estrin's scheme (a chain of 3 steps).
+// T: double, or two SIMD lanes of them.
+constexpr int kPieceDegree = 7;
+constexpr int kPieceCoeffs = kPieceDegree + 1;
+template <class T>
+inline T estrin7(const double* c, T x) {
+    const T x2 = x * x, x4 = x2 * x2;
+    return ((c[0] + c[1] * x) + (c[2] + c[3] * x) * x2) + ((c[4] + c[5] * x) + (c[6] + c[7] * x) * x2) * x4;
+}
+
+// Values at N Chebyshev points -> monomial coefficients of their interpolant on [-1, 1]: the
+// discrete Chebyshev transform, then monomials; linear in the values, so one N x N matrix.
+// Points of the first kind, z_i = cos(pi (i + 1/2) / N), or Lobatto points with both ends,
+// z_i = cos(pi i / (N - 1)).
+template <int N>
+struct ChebyshevFit {
+    double z[N];
+    double matrix[N][N];  // coefficient k = sum_i matrix[k][i] value_i
+    explicit ChebyshevFit(bool lobatto) {
+        const double pi = 3.14159265358979323846;
+        const int d = N - 1;
+        for (int i = 0; i < N; ++i) {
+            const double angle = lobatto ? pi * i / d : pi * (i + 0.5) / N;
+            z[i] = std::cos(angle);
+            double cheb[N], mono[N];
+            for (int m = 0; m < N; ++m) {
+                const double w = lobatto ? (m == 0 || m == d ? 1.0 : 2.0) * (i == 0 || i == d ? 0.5 : 1.0) / d
+                                         : (m == 0 ? 1.0 : 2.0) / N;
+                cheb[m] = w * std::cos(m * angle);
+            }
+            chebyshevToMonomial<N>(cheb, mono);
+            for (int k = 0; k < N; ++k) matrix[k][i] = mono[k];
+        }
+    }
+    void apply(const double* values, double* out) const {
+        for (int k = 0; k < N; ++k) {
+            out[k] = 0.0;
+            for (int i = 0; i < N; ++i) out[k] += matrix[k][i] * values[i];
+        }
+    }
+};
 
 // Safeguarded Newton on F(y) = q(y) - target, q a node interval's length polynomial, from
 // the first guess y: the bracket [lo, hi] shrinks at every evaluation and a step that would
@@ -724,6 +768,10 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     };
     integrate(speed, piecesOf(curve_, speed, curve_.uMin(), curve_.uMax()), io, ad, absTol_, record);
     error_ = ad.errorSum;
+    // As for arcLength(): a tolerance below 64 ulps of the length acts as 64 ulps (below it the
+    // checks below would only compare round-off, and split without end).
+    const double eps = std::numeric_limits<double>::epsilon();
+    absTol_ = std::max(absTol_, 64.0 * eps * cumulative);
 
     // 2. Node intervals, each with its length polynomial (checked against the 10-point rule
     // over partial intervals to a quarter of the tolerance) and, where it can be had, its
@@ -733,7 +781,6 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     // a stop u(s) has a square-root shape), and those intervals start Newton from a Hermite
     // guess instead.
     const double width = curve_.uMax() - curve_.uMin();
-    const double pi = 3.14159265358979323846;
     nodeU_.push_back(curve_.uMin());
     nodeS_.push_back(0.0);
     double s0 = 0.0;
@@ -757,7 +804,11 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
         }
         double q[kQ];
         integratedSeries(f, half, q);  // in local t; |dP/dt| dt = |dP/du| du
-        const double budget = 0.25 * absTol_ * std::max(half * 2 * h / width, 1e-3);
+        // Its share of a quarter of the tolerance, but not below the round-off of the values
+        // compared (~eps of the interval's length for either).
+        double size = 0.0;
+        for (double c : q) size += std::fabs(c);
+        const double budget = std::max(0.25 * absTol_ * std::max(half * 2 * h / width, 1e-3), 64.0 * eps * size);
         bool ok = true;
         for (double y : {-0.75, -0.4, -0.1, 0.2, 0.55, 0.85}) {
             const double exact = speed.gauss(iv.s, iv.a, mid + half * y);
@@ -769,17 +820,11 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
         double inverse[kQ] = {};
         bool invertible = ds > 0.0;
         if (invertible) {
-            double ys[kQ], cheb[kQ];
-            for (int j = 0; j < kQ; ++j) {
-                const double z = std::cos(pi * (j + 0.5) / kQ);
-                ys[j] = solveLength(q, ds * 0.5 * (z + 1.0), z, 1e-4 * absTol_);  // data: tight
-            }
-            for (int m = 0; m < kQ; ++m) {
-                double sum = 0.0;
-                for (int j = 0; j < kQ; ++j) sum += ys[j] * std::cos(m * pi * (j + 0.5) / kQ);
-                cheb[m] = (m == 0 ? 1.0 : 2.0) * sum / kQ;
-            }
-            chebyshevToMonomial(cheb, inverse);
+            static const ChebyshevFit<kQ> fit(false);
+            double ys[kQ];
+            for (int j = 0; j < kQ; ++j)
+                ys[j] = solveLength(q, ds * 0.5 * (fit.z[j] + 1.0), fit.z[j], 1e-4 * absTol_);  // data: tight
+            fit.apply(ys, inverse);
             for (double z : {-0.999, -0.95, -0.8, -0.6, -0.35, -0.1, 0.1, 0.35, 0.6, 0.8, 0.95, 0.999}) {
                 const double y = std::min(std::max(estrin(inverse, z), -1.0), 1.0);
                 if (!(std::fabs(estrin(q, y) - ds * 0.5 * (z + 1.0)) <= 0.25 * absTol_)) { invertible = false; break; }
@@ -805,16 +850,7 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
         const double ds = nodeS_[k + 1] - nodeS_[k];
         nodeInvDs_[k] = ds > 0.0 ? 1.0 / ds : 0.0;
     }
-    // Buckets of equal length for an O(1) start of the search in parameter(s).
-    const std::size_t buckets = 8 * (nodeU_.size() - 1);  // the walk below is then ~0 steps
-    bucketScale_ = total_ > 0.0 ? buckets / total_ : 0.0;
-    bucketStart_.resize(buckets + 1);
-    std::size_t k = 0;
-    for (std::size_t b = 0; b <= buckets; ++b) {
-        const double s = b / bucketScale_;
-        while (k + 2 < nodeS_.size() && nodeS_[k + 1] <= s) ++k;
-        bucketStart_[b] = static_cast<int>(k);
-    }
+    buildPieces();
 
     // 3. The entries the user sees.
     if (method_ == TableMethod::Adaptive) {
@@ -834,6 +870,191 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
             prev = p;
             entries_.push_back({u, s});
         }
+    }
+}
+
+// ---- Pieces of equal length: u(s) in O(1) -------------------------------------------------
+//
+// parameter(s) through the node intervals needs a search (bucket, then a walk), the
+// interval's inverse polynomial and a check of it against the length polynomial. The pieces
+// take all three out of the common path: the length is cut into `count` pieces of equal
+// length, so s * count / L gives the piece, and on each piece u(s) is one degree-7
+// polynomial, the interpolant at the 8 Chebyshev-Lobatto points (the piece's ends included,
+// so neighbours meet) of the exact inverse. A piece is used only where it is certified:
+//
+//   e(x) = distance(p(x)) - s(x)   on the part of the piece inside node interval n
+//
+// is there a polynomial of degree 10 * 7 = 70 (the length polynomial of degree 10 after the
+// piece's degree 7), so it equals its interpolant at 71 Chebyshev points of the first kind,
+// and |e| <= Lambda_71 * max |e(x_i)| with the Lebesgue constant Lambda_n <= 1 + (2/pi) ln n
+// (Rivlin), 3.72 here. Round-off, of the samples and of any later evaluation, is bounded
+// alongside. The clamp of u to the domain at query time only moves u towards the end where
+// the length polynomial is increasing, so it does not add to |e|. Pieces that fail (a kink of
+// the speed at a breakpoint, a stop, a tolerance near round-off) keep the node path.
+
+namespace {
+
+constexpr int kCertifyPoints = 10 * kPieceDegree + 1;
+constexpr double kPi = 3.14159265358979323846;
+
+// The 71 points of the first kind, in a scattered order (stride 23, coprime to 71) so that a
+// piece that fails usually fails within the first few; padded to an even count by repeating
+// the first.
+struct CertifyPoints {
+    static constexpr int kPadded = kCertifyPoints + 1;
+    double z[kPadded];
+    CertifyPoints() {
+        for (int i = 0, at = 0; i < kCertifyPoints; ++i, at = (at + 23) % kCertifyPoints)
+            z[i] = std::cos(kPi * (at + 0.5) / kCertifyPoints);
+        z[kCertifyPoints] = z[0];
+    }
+};
+
+// Two points at a time where the target has two-lane SIMD.
+#ifdef INBETWEEN_F64X2
+using Lanes = F64x2;
+constexpr int kLanes = 2;
+inline Lanes lanes(const double* p) { return Lanes{p[0], p[1]}; }
+#else
+using Lanes = double;
+constexpr int kLanes = 1;
+inline Lanes lanes(const double* p) { return p[0]; }
+#endif
+inline double lane(const Lanes& v, int i) {
+#ifdef INBETWEEN_F64X2
+    return v[i];
+#else
+    (void)i;
+    return v;
+#endif
+}
+
+// The largest |e| = |s0 + q(y(p(x))) - s| over the certification points of s in [lo, hi], and
+// the round-off of such an evaluation, for the piece polynomial c (x = 2 (s scale - j) - 1)
+// inside the node interval with length polynomial q from (u0, s0), width du. False as soon as
+// one sample exceeds `limit`.
+bool sampleComposition(const double* c, double coeffSum, int j, double scale, const double* q, double u0,
+                       double du, double s0, double lo, double hi, double limit, double& maxError,
+                       double& roundOff) {
+    static const CertifyPoints points;
+    const double eps = std::numeric_limits<double>::epsilon();
+    const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo), toY = 2.0 / du;
+    for (int i = 0; i < CertifyPoints::kPadded; i += kLanes) {
+        const Lanes s = mid + half * lanes(points.z + i);
+        const Lanes x = 2.0 * (s * scale - j) - 1.0;  // as a query maps s
+        Lanes v, slope;
+        horner2<Lanes>(q, (estrin7<Lanes>(c, x) - u0) * toY - 1.0, v, slope);
+        for (int l = 0; l < kLanes; ++l) {
+            const double e = std::fabs(s0 + lane(v, l) - lane(s, l));
+            if (!(e <= limit)) return false;  // also for a NaN
+            maxError = std::max(maxError, e);
+            // p(x) to ~16 eps of its coefficients' size in u, through ds/du; the sums and the
+            // map s -> x to ~16 eps of their terms.
+            roundOff = std::max(roundOff, 16.0 * eps * (2.0 * std::fabs(lane(s, l)) + std::fabs(lane(v, l)) +
+                                                        std::fabs(lane(slope, l)) * toY * coeffSum));
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+// u with |distance(u) - s| <= stop (or as close as round-off allows), s in [0, length]: the
+// node interval by binary search, then Newton from the Hermite guess. For building pieces.
+double ArcLengthTable::solvedParameter(double s, double stop) const {
+    const int last = static_cast<int>(nodeU_.size()) - 1;
+    if (!(s > 0.0)) return nodeU_.front();
+    if (!(s < total_)) return nodeU_[last];
+    int k = static_cast<int>(std::upper_bound(nodeS_.begin(), nodeS_.end(), s) - nodeS_.begin()) - 1;
+    k = std::min(std::max(k, 0), last - 1);
+    const double s0 = nodeS_[k], ds = nodeS_[k + 1] - s0;
+    if (!(ds > 0.0)) return nodeU_[k];
+    const double x = (s - s0) / ds;
+    double y = hermiteGuess(k, x);
+    if (nodeHasInverse_[static_cast<std::size_t>(k)])  // within a quarter of the tolerance
+        y = std::min(std::max(estrin(&nodeInverse_[static_cast<std::size_t>(k) * kQ], 2.0 * x - 1.0), -1.0), 1.0);
+    y = solveLength(&nodePoly_[static_cast<std::size_t>(k) * kQ], s - s0, y, stop);
+    return nodeU_[k] + 0.5 * (y + 1.0) * (nodeU_[k + 1] - nodeU_[k]);
+}
+
+// Fits `count` pieces (coefficients and certificates); returns how many are certified.
+int ArcLengthTable::fitPieces(int count, std::vector<double>& coeffs, std::vector<char>& certified) const {
+    static const ChebyshevFit<kPieceCoeffs> fit(true);
+    constexpr int d = kPieceDegree;
+    const double lebesgue = 1.0 + 2.0 / kPi * std::log(static_cast<double>(kCertifyPoints));
+    const double scale = count / total_, limit = 0.5 * absTol_;
+    coeffs.assign(static_cast<std::size_t>(count) * kPieceCoeffs, 0.0);
+    certified.assign(static_cast<std::size_t>(count), 0);
+    int good = 0;
+    double us[d + 1];      // u at the Lobatto points, from x = 1 down to x = -1
+    std::size_t node = 0;  // the first node interval reaching into piece j
+    for (int j = 0; j < count; ++j) {
+        // Piece j is s in [a, b]; a query maps s to x = 2 (s * scale - j) - 1 in [-1, 1].
+        const double a = j / scale, b = j + 1 == count ? total_ : (j + 1) / scale;
+        us[d] = j == 0 ? solvedParameter(a, 1e-4 * absTol_) : us[0];  // the previous piece's end
+        for (int i = 0; i < d; ++i)
+            us[i] = solvedParameter(i == 0 ? b : (j + 0.5 * (fit.z[i] + 1.0)) / scale, 1e-4 * absTol_);
+        double* c = &coeffs[static_cast<std::size_t>(j) * kPieceCoeffs];
+        fit.apply(us, c);
+        double coeffSum = 0.0;
+        for (int k = 0; k <= d; ++k) coeffSum += std::fabs(c[k]);
+
+        while (node + 2 < nodeS_.size() && nodeS_[node + 1] <= a) ++node;
+        bool ok = true;
+        for (std::size_t n = node; ok && n + 1 < nodeS_.size() && nodeS_[n] < b; ++n) {
+            const double lo = std::max(a, nodeS_[n]), hi = std::min(b, nodeS_[n + 1]);
+            if (!(hi > lo)) continue;  // a stationary stretch: nothing to certify on it
+            double maxError = 0.0, roundOff = 0.0;
+            ok = sampleComposition(c, coeffSum, j, scale, &nodePoly_[n * kQ], nodeU_[n], nodeU_[n + 1] - nodeU_[n],
+                                   nodeS_[n], lo, hi, limit / lebesgue, maxError, roundOff) &&
+                 lebesgue * (maxError + roundOff) + roundOff <= limit;
+        }
+        certified[static_cast<std::size_t>(j)] = ok;
+        good += ok;
+    }
+    return good;
+}
+
+// Chooses the number of pieces: a power of two from 4 per node interval (at least 16),
+// doubled while more than 1 in 16 fails and doubling at least halves the failing share (it
+// does not where the failures are kinks, stops or round-off), at most 64 per node interval
+// and 2^16.
+void ArcLengthTable::buildPieces() {
+    const int intervals = static_cast<int>(nodeU_.size()) - 1;
+    int count = 16;
+    while (count < 4 * intervals && count < (1 << 16)) count *= 2;
+    std::vector<double> coeffs;
+    std::vector<char> certified;
+    if (total_ > 0.0) {
+        const int cap = std::max(count, std::min(1 << 16, 64 * intervals));
+        double share = fitPieces(count, coeffs, certified) / static_cast<double>(count);
+        while ((1.0 - share) * 16.0 > 1.0 && count < cap) {
+            std::vector<double> c2;
+            std::vector<char> ok2;
+            const double share2 = fitPieces(2 * count, c2, ok2) / (2.0 * count);
+            if (1.0 - share2 > 0.5 * (1.0 - share)) {  // not halved: stop, with the better one
+                if (share2 > share) count *= 2, coeffs.swap(c2), certified.swap(ok2);
+                break;
+            }
+            count *= 2;
+            coeffs.swap(c2);
+            certified.swap(ok2);
+            share = share2;
+        }
+    } else {
+        count = 1;  // zero length: parameter(s) answers at the ends, before any piece
+        coeffs.assign(kPieceCoeffs, 0.0);
+        certified.assign(1, 0);
+    }
+    pieceScale_ = total_ > 0.0 ? count / total_ : 0.0;
+    pieceCoeffs_ = std::move(coeffs);
+    pieceCertified_ = std::move(certified);
+    pieceNode_.resize(static_cast<std::size_t>(count));
+    std::size_t k = 0;
+    for (int j = 0; j < count; ++j) {
+        const double s = total_ > 0.0 ? j / pieceScale_ : 0.0;
+        while (k + 2 < nodeS_.size() && nodeS_[k + 1] <= s) ++k;
+        pieceNode_[static_cast<std::size_t>(j)] = static_cast<int>(k);
     }
 }
 
@@ -877,12 +1098,36 @@ void ArcLengthTable::checkDistance(double s, const char* what) const {
         fail("ArcLengthTable: ", what, " must lie in [0, length = ", total_, "] (got ", s, ")");
 }
 
-// parameter(s) in two steps. The guess: the node interval k holding s and the first estimate y
-// of u there in [-1, 1] (the interval's inverse polynomial, else a cubic Hermite
-// interpolation of the inverse), true with u set when that is already within the tolerance
-// (or s is at an end). Then refineParameter: safeguarded Newton on the exact length from y.
-// The batch runs the guesses of two queries before either refinement: two independent
-// chains for the processor to overlap.
+// The pieces as plain locals: a loop over queries keeps them in registers (its stores to
+// `out` could otherwise alias the members and force reloads).
+struct ArcLengthTable::PieceView {
+    const double* coeffs;
+    const char* certified;
+    double scale, length, uMin, uMax;
+    int last;
+    // u for 0 < s < length on a certified piece (true), clamped to the domain.
+    bool solve(double s, double& u) const {
+        if (!(s > 0.0 && s < length)) return false;
+        const double t = s * scale;
+        int piece = static_cast<int>(t);  // t > 0: truncation is the floor
+        piece = piece < last ? piece : last;
+        if (!certified[piece]) return false;
+        u = estrin7(coeffs + static_cast<std::size_t>(piece) * kPieceCoeffs, 2.0 * (t - piece) - 1.0);
+        u = u < uMin ? uMin : u > uMax ? uMax : u;  // compare-selects, not std::min / max
+        return true;
+    }
+};
+
+inline ArcLengthTable::PieceView ArcLengthTable::pieceView() const {
+    return {pieceCoeffs_.data(), pieceCertified_.data(), pieceScale_, total_, nodeU_.front(), nodeU_.back(),
+            static_cast<int>(pieceNode_.size()) - 1};
+}
+
+// parameter(s) in two steps. The guess: at an end, or on a certified piece, u itself (true).
+// Else the node interval k holding s and the first estimate y of u there in [-1, 1] (the
+// interval's inverse polynomial, else a cubic Hermite interpolation of the inverse), true
+// with u set when that is already within the tolerance. Then refineParameter: safeguarded
+// Newton on the exact length from y.
 inline bool ArcLengthTable::guessParameter(double s, int& k, double& y, double& u) const {
     const int last = static_cast<int>(nodeU_.size()) - 1;
     if (!(s > 0.0)) {
@@ -893,8 +1138,11 @@ inline bool ArcLengthTable::guessParameter(double s, int& k, double& y, double& 
         u = nodeU_[last];
         return true;
     }
-    // Node interval k with nodeS_[k] <= s < nodeS_[k + 1]: start from the bucket, walk up.
-    k = bucketStart_[std::min(static_cast<std::size_t>(s * bucketScale_), bucketStart_.size() - 1)];
+    // The piece holding s: its polynomial where it is certified, with no search or check.
+    if (pieceView().solve(s, u)) return true;
+    // Else the node interval k with nodeS_[k] <= s < nodeS_[k + 1]: from the piece's, walk.
+    const int piece = std::min(static_cast<int>(s * pieceScale_), static_cast<int>(pieceNode_.size()) - 1);
+    k = pieceNode_[static_cast<std::size_t>(piece)];
     while (k + 1 < last && nodeS_[k + 1] <= s) ++k;
     while (k > 0 && nodeS_[k] > s) --k;
     const double s0 = nodeS_[k], ds = nodeS_[k + 1] - s0;
@@ -947,15 +1195,23 @@ void ArcLengthTable::parameters(const double* s, std::size_t n, double* out) con
     const double slack = 1e-12 * std::max(total_, curve_.sizeScale()), lo = -slack, hi = total_ + slack;
     for (std::size_t i = 0; i < n; ++i)
         if (!(s[i] >= lo && s[i] <= hi)) checkDistance(s[i], ("s[" + std::to_string(i) + "]").c_str());
-    std::size_t i = 0;
-    for (; i + 1 < n; i += 2) {  // two guesses, then what they leave (the same bits as parameter(s))
-        int k0 = 0, k1 = 0;
-        double y0 = 0.0, y1 = 0.0, u0 = 0.0, u1 = 0.0;
-        const bool done0 = guessParameter(s[i], k0, y0, u0), done1 = guessParameter(s[i + 1], k1, y1, u1);
-        out[i] = done0 ? u0 : refineParameter(s[i], k0, y0);
-        out[i + 1] = done1 ? u1 : refineParameter(s[i + 1], k1, y1);
+    // Certified pieces first, in a loop with no call in it (NaN marks the rest); then the rest
+    // as parameter(s) does it, which takes the same piece path first: the same bits either way.
+    const PieceView pieces = pieceView();
+    if (out == s) {  // in place: no room for the marks
+        for (std::size_t i = 0; i < n; ++i) {
+            double u;
+            out[i] = pieces.solve(s[i], u) ? u : parameterInRange(s[i]);
+        }
+        return;
     }
-    for (; i < n; ++i) out[i] = parameterInRange(s[i]);
+    const double unsolved = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t i = 0; i < n; ++i) {
+        double u;
+        out[i] = pieces.solve(s[i], u) ? u : unsolved;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (out[i] != out[i]) out[i] = parameterInRange(s[i]);
 }
 
 namespace {

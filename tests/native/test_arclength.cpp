@@ -412,6 +412,90 @@ TEST_CASE("ArcLengthTable spaced points are equally spaced in arc length", "[arc
     }
 }
 
+// parameter(s) mostly answers from pieces of equal length, each a degree-7 polynomial
+// certified at build time (a Lebesgue-constant bound, arclength.cpp) to within half the
+// tolerance; the rest takes the node search + Newton, which stops at half the tolerance too.
+// Checked densely, across every piece boundary a grid of 2^17 + 1 points can see, against the
+// table's own distance(u) and, at a subset, against the independent composite Gauss rule.
+TEST_CASE("ArcLengthTable parameter(s) is within half the tolerance everywhere", "[arclength][table][pieces]") {
+    auto curves = tableCurves();
+    curves.push_back({"bench cubic", bezier(std::vector<dvec2>{{0, 0}, {2, 20}, {40, 25}, {50, 0}}), {}});
+    curves.push_back({"uniform Catmull-Rom, 30 points (C1 joins: kinks of u'')",
+                      catmullRom(th::randomPoints2(30, 4471), {0.0, false}), {}});
+    curves.push_back({"quintic B-spline 3D", bspline(std::vector<dvec3>{{0, 0, 0}, {1, 3, 1}, {2, -1, 0}, {3, 2, 2}, {5, 0, 1}, {6, 1, 0}, {7, 3, 1}}, {5}), {}});
+    for (auto& nc : curves) {
+        for (double rel : {1e-6, 1e-10, 1e-13}) {
+            DYNAMIC_SECTION(nc.name << " tolerance " << rel) {
+                const Curve& c = nc.curve;
+                ArcLengthTableOptions o;
+                o.tolerance = rel;
+                const ArcLengthTable t(c, o);
+                const double L = t.length(), tol = t.tolerance();
+                const double slack = 8 * std::numeric_limits<double>::epsilon() * L;  // this test's own sums
+                const int n = (1 << 17) + 1;
+                std::vector<double> ss(n), us(n);
+                for (int i = 0; i < n; ++i) ss[i] = L * i / (n - 1);
+                t.parameters(ss.data(), ss.size(), us.data());
+                double worst = 0.0, prevU = c.uMin(), drop = 0.0;
+                int outside = 0;  // not finite or outside the domain
+                for (int i = 0; i < n; ++i) {
+                    if (!(us[i] >= c.uMin() && us[i] <= c.uMax())) {
+                        ++outside;
+                        continue;
+                    }
+                    worst = std::max(worst, std::fabs(t.distance(us[i]) - ss[i]));
+                    drop = std::max(drop, prevU - us[i]);
+                    prevU = us[i];
+                }
+                INFO("worst |distance(u) - s| / tolerance " << worst / tol);
+                REQUIRE(outside == 0);
+                CHECK(worst <= 0.5 * tol + slack);
+                // pieces meet at their ends (Lobatto points): no visible step back
+                CHECK(drop <= 1e-12 * (c.uMax() - c.uMin()));
+                for (int i = 0; i < n; i += 4099)
+                    CHECK(std::fabs(th::referenceLength(c, c.uMin(), us[i], nc.extra) - ss[i]) <= 0.5 * tol + 1e-13 * L);
+                // random queries, batch = one by one (same bits), and in place
+                th::Rng rng(77);
+                std::vector<double> rs(5000), ru(rs.size());
+                for (double& r : rs) r = rng.uniform(0.0, L);
+                t.parameters(rs.data(), rs.size(), ru.data());
+                std::vector<double> inPlace = rs;
+                t.parameters(inPlace.data(), inPlace.size(), inPlace.data());
+                int far = 0, differ = 0;
+                for (std::size_t i = 0; i < rs.size(); ++i) {
+                    far += !(std::fabs(t.distance(ru[i]) - rs[i]) <= 0.5 * tol + slack);
+                    differ += !(ru[i] == t.parameter(rs[i]) && inPlace[i] == ru[i]);
+                }
+                CHECK(far == 0);
+                CHECK(differ == 0);
+            }
+        }
+    }
+}
+
+// Below 64 ulps of the length a tolerance acts as 64 ulps: the build stays quick (it used
+// to split node intervals over round-off without end) and the answers honest.
+TEST_CASE("ArcLengthTable at tolerances below round-off", "[arclength][table][pieces]") {
+    for (auto& nc : tableCurves()) {
+        for (double rel : {1e-14, 1e-15, 1e-20, 1e-300}) {
+            DYNAMIC_SECTION(nc.name << " tolerance " << rel) {
+                ArcLengthTableOptions o;
+                o.tolerance = rel;
+                const ArcLengthTable t(nc.curve, o);
+                const double L = t.length();
+                CHECK(t.tolerance() >= 64 * std::numeric_limits<double>::epsilon() * L * (1 - 1e-12));
+                CHECK(t.tolerance() <= std::max(rel, 64 * std::numeric_limits<double>::epsilon()) * L * 1.01);
+                CHECK(std::fabs(L - th::referenceLength(nc.curve, nc.curve.uMin(), nc.curve.uMax(), nc.extra)) <= 1e-13 * L);
+                CHECK(t.entries().size() < 2000);
+                for (int k = 0; k <= 200; ++k) {
+                    const double s = L * k / 200.0;
+                    CHECK(std::fabs(t.distance(t.parameter(s)) - s) <= t.tolerance() * (1 + 1e-9));
+                }
+            }
+        }
+    }
+}
+
 TEST_CASE("centripetal Catmull-Rom with repeated points stays finite", "[arclength][catmullrom]") {
     std::vector<dvec3> p{{0, 0, 0}, {0, 0, 0}, {1, 2, 0}, {1, 2, 0}, {1, 2, 0}, {3, 1, 1}, {3, 1, 1}};
     for (double alpha : {0.5, 1.0}) {

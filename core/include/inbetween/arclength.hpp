@@ -85,9 +85,13 @@ public:
     // s(u), exact integral to within tolerance(). u in the curve's domain (clamped within
     // round-off, else InvalidArgument).
     double distance(double u) const;
-    // u(s): binary search + interpolation for the first guess, then safeguarded Newton on
-    // the exact integral until |distance(u) - s| <= tolerance(). s in [0, length()]
-    // (clamped within round-off, else InvalidArgument).
+    // u(s) with |distance(u) - s| <= tolerance(); s in [0, length()] (clamped within
+    // round-off, else InvalidArgument). Mostly O(1): the length is cut into pieces of equal
+    // length, each with u(s) as a polynomial certified at build time to within half the
+    // tolerance; elsewhere (kinks, stops, tolerances near round-off) a search of the node
+    // intervals and safeguarded Newton on the exact integral (see arclength.cpp). The batch
+    // gives the same bits as parameter(s) one by one; out may be s itself (in place), no
+    // other overlap.
     double parameter(double s) const;
     void parameters(const double* s, std::size_t n, double* out) const;
     double parameterAtFraction(double fraction) const;  // fraction in [0, 1]
@@ -106,6 +110,11 @@ private:
     double refineParameter(double s, int k, double y) const;            // then Newton from it
     double hermiteGuess(int k, double x) const;
     double exactFromNode(int node, double u) const;
+    double solvedParameter(double s, double stop) const;  // build time: search + Newton
+    struct PieceView;                                     // the pieces, for the query loops
+    PieceView pieceView() const;
+    void buildPieces();
+    int fitPieces(int count, std::vector<double>& coeffs, std::vector<char>& certified) const;
 
     Curve curve_;
     TableMethod method_;
@@ -125,9 +134,14 @@ private:
     // [-1, 1] (11 each), where it was verified; see arclength.cpp.
     std::vector<double> nodeInverse_;
     std::vector<char> nodeHasInverse_;
-    // Equal-length buckets: the node interval where a search for s in bucket b starts.
-    std::vector<int> bucketStart_;
-    double bucketScale_ = 0.0;
+    // Pieces of equal length (pieceScale_ per unit length) for parameter(s) in O(1): per
+    // piece, u(s) as a degree-7 polynomial (8 monomial coefficients in x in [-1, 1]) where it
+    // is certified to within half the tolerance, and the node interval where a search for s
+    // in the piece starts (the path of pieces that are not certified).
+    std::vector<double> pieceCoeffs_;
+    std::vector<char> pieceCertified_;
+    std::vector<int> pieceNode_;
+    double pieceScale_ = 0.0;
     // Power coefficients of dP/dt per segment (the integrand), and their degree.
     std::vector<glm::dvec3> speedCoeffs_;
     int speedDegree_ = 0;
