@@ -750,7 +750,10 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     const auto& br = curve_.breakpoints();
     const Speed speed{speedCoeffs_.data(), speedDegree_, br.data(), curve_.dim() <= 2};
     IntegrationOptions io;
-    io.tolerance = options.tolerance;
+    // As for arcLength(): a tolerance below 64 ulps acts as 64 ulps (below it the checks of
+    // step 2 would only compare round-off, and split without end).
+    const double eps = std::numeric_limits<double>::epsilon();
+    io.tolerance = std::max(options.tolerance, 64.0 * eps);
     Adaptive ad{speed, io.minDepth, io.maxDepth};
     struct Half { int s; double a, b; };
     std::vector<Half> halves;
@@ -768,10 +771,10 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     };
     integrate(speed, piecesOf(curve_, speed, curve_.uMin(), curve_.uMax()), io, ad, absTol_, record);
     error_ = ad.errorSum;
-    // As for arcLength(): a tolerance below 64 ulps of the length acts as 64 ulps (below it the
-    // checks below would only compare round-off, and split without end).
-    const double eps = std::numeric_limits<double>::epsilon();
-    absTol_ = std::max(absTol_, 64.0 * eps * cumulative);
+    absTol_ = std::max(absTol_, 64.0 * eps * cumulative);  // the sum, not the coarse estimate
+    // Newton off the pieces stops this close, as close as the pieces' own data: so where a
+    // certified piece meets one that is not, u(s) does not step back by up to tol / speed.
+    refineStop_ = std::max(1e-4 * absTol_, 16.0 * eps * cumulative);
 
     // 2. Node intervals, each with its length polynomial (checked against the 10-point rule
     // over partial intervals to a quarter of the tolerance) and, where it can be had, its
@@ -888,9 +891,14 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
 // piece's degree 7), so it equals its interpolant at 71 Chebyshev points of the first kind,
 // and |e| <= Lambda_71 * max |e(x_i)| with the Lebesgue constant Lambda_n <= 1 + (2/pi) ln n
 // (Rivlin), 3.72 here. Round-off, of the samples and of any later evaluation, is bounded
-// alongside. The clamp of u to the domain at query time only moves u towards the end where
-// the length polynomial is increasing, so it does not add to |e|. Pieces that fail (a kink of
-// the speed at a breakpoint, a stop, a tolerance near round-off) keep the node path.
+// alongside. Two more steps, for p increasing where it matters. distance(u) picks the node
+// interval by u, the split here is by s: they differ only for s between s*, where p crosses
+// the node's u_n, and the node's s_n. There the answer's error lies between |s_n - s|, at most
+// |s_n - s*| = |e(s*)| <= bound, and that plus the error at s_n: at most twice the bound, so a
+// piece across a node boundary is held to a quarter of the tolerance. The clamp of u to the
+// domain acts only where p leaves it, near s = 0 (or L), where the clamped answer's error is
+// s (or L - s), at most the certified error where p crosses the end. Pieces that fail (a kink
+// of the speed at a breakpoint, a stop, a tolerance near round-off) keep the node path.
 
 namespace {
 
@@ -982,7 +990,7 @@ int ArcLengthTable::fitPieces(int count, std::vector<double>& coeffs, std::vecto
     static const ChebyshevFit<kPieceCoeffs> fit(true);
     constexpr int d = kPieceDegree;
     const double lebesgue = 1.0 + 2.0 / kPi * std::log(static_cast<double>(kCertifyPoints));
-    const double scale = count / total_, limit = 0.5 * absTol_;
+    const double scale = count / total_;
     coeffs.assign(static_cast<std::size_t>(count) * kPieceCoeffs, 0.0);
     certified.assign(static_cast<std::size_t>(count), 0);
     int good = 0;
@@ -991,15 +999,17 @@ int ArcLengthTable::fitPieces(int count, std::vector<double>& coeffs, std::vecto
     for (int j = 0; j < count; ++j) {
         // Piece j is s in [a, b]; a query maps s to x = 2 (s * scale - j) - 1 in [-1, 1].
         const double a = j / scale, b = j + 1 == count ? total_ : (j + 1) / scale;
-        us[d] = j == 0 ? solvedParameter(a, 1e-4 * absTol_) : us[0];  // the previous piece's end
+        us[d] = j == 0 ? solvedParameter(a, refineStop_) : us[0];  // the previous piece's end
         for (int i = 0; i < d; ++i)
-            us[i] = solvedParameter(i == 0 ? b : (j + 0.5 * (fit.z[i] + 1.0)) / scale, 1e-4 * absTol_);
+            us[i] = solvedParameter(i == 0 ? b : (j + 0.5 * (fit.z[i] + 1.0)) / scale, refineStop_);
         double* c = &coeffs[static_cast<std::size_t>(j) * kPieceCoeffs];
         fit.apply(us, c);
         double coeffSum = 0.0;
         for (int k = 0; k <= d; ++k) coeffSum += std::fabs(c[k]);
 
         while (node + 2 < nodeS_.size() && nodeS_[node + 1] <= a) ++node;
+        const bool acrossNodes = node + 2 < nodeS_.size() && nodeS_[node + 1] < b;
+        const double limit = (acrossNodes ? 0.25 : 0.5) * absTol_;
         bool ok = true;
         for (std::size_t n = node; ok && n + 1 < nodeS_.size() && nodeS_[n] < b; ++n) {
             const double lo = std::max(a, nodeS_[n]), hi = std::min(b, nodeS_[n + 1]);
@@ -1026,7 +1036,7 @@ void ArcLengthTable::buildPieces() {
     std::vector<double> coeffs;
     std::vector<char> certified;
     if (total_ > 0.0) {
-        const int cap = std::max(count, std::min(1 << 16, 64 * intervals));
+        const int cap = static_cast<int>(std::max<long long>(count, std::min(1LL << 16, 64LL * intervals)));
         double share = fitPieces(count, coeffs, certified) / static_cast<double>(count);
         while ((1.0 - share) * 16.0 > 1.0 && count < cap) {
             std::vector<double> c2;
@@ -1056,6 +1066,13 @@ void ArcLengthTable::buildPieces() {
         while (k + 2 < nodeS_.size() && nodeS_[k + 1] <= s) ++k;
         pieceNode_[static_cast<std::size_t>(j)] = static_cast<int>(k);
     }
+}
+
+double ArcLengthTable::certifiedShare() const {
+    if (!(total_ > 0.0)) return 0.0;
+    std::size_t good = 0;
+    for (char c : pieceCertified_) good += c != 0;
+    return static_cast<double>(good) / static_cast<double>(pieceCertified_.size());
 }
 
 double ArcLengthTable::interpolate(double u) const {
@@ -1157,7 +1174,7 @@ inline bool ArcLengthTable::guessParameter(double s, int& k, double& y, double& 
         y = estrin(&nodeInverse_[static_cast<std::size_t>(k) * kQ], 2.0 * x - 1.0);
         y = y < -1.0 ? -1.0 : y > 1.0 ? 1.0 : y;  // compare-selects, not std::min / max
         u = nodeU_[k] + 0.5 * (y + 1.0) * (nodeU_[k + 1] - nodeU_[k]);
-        return std::fabs(estrin(&nodePoly_[static_cast<std::size_t>(k) * kQ], y) - target) <= 0.5 * absTol_;
+        return std::fabs(estrin(&nodePoly_[static_cast<std::size_t>(k) * kQ], y) - target) <= refineStop_;
     }
     y = hermiteGuess(k, x);
     return false;
@@ -1179,7 +1196,7 @@ double ArcLengthTable::hermiteGuess(int k, double x) const {
 }
 
 double ArcLengthTable::refineParameter(double s, int k, double y) const {
-    y = solveLength(&nodePoly_[static_cast<std::size_t>(k) * kQ], s - nodeS_[k], y, 0.5 * absTol_);
+    y = solveLength(&nodePoly_[static_cast<std::size_t>(k) * kQ], s - nodeS_[k], y, refineStop_);
     return nodeU_[k] + 0.5 * (y + 1.0) * (nodeU_[k + 1] - nodeU_[k]);
 }
 

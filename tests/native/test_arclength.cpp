@@ -420,16 +420,23 @@ TEST_CASE("ArcLengthTable spaced points are equally spaced in arc length", "[arc
 TEST_CASE("ArcLengthTable parameter(s) is within half the tolerance everywhere", "[arclength][table][pieces]") {
     auto curves = tableCurves();
     curves.push_back({"bench cubic", bezier(std::vector<dvec2>{{0, 0}, {2, 20}, {40, 25}, {50, 0}}), {}});
-    curves.push_back({"uniform Catmull-Rom, 30 points (C1 joins: kinks of u'')",
+    curves.push_back({"uniform Catmull-Rom, 30 points (C1 joins: u'' jumps)",
                       catmullRom(th::randomPoints2(30, 4471), {0.0, false}), {}});
+    curves.push_back({"C0 corners, speed x40 across them",
+                      bezier(std::vector<dvec2>{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 40}, {3, 80}, {3, 120}, {2, 120}, {1, 120}, {0, 120}}), {}});
+    curves.push_back({"closed centripetal Catmull-Rom", catmullRom(th::randomPoints2(9, 2718), {0.5, true}), {}});
     curves.push_back({"quintic B-spline 3D", bspline(std::vector<dvec3>{{0, 0, 0}, {1, 3, 1}, {2, -1, 0}, {3, 2, 2}, {5, 0, 1}, {6, 1, 0}, {7, 3, 1}}, {5}), {}});
     for (auto& nc : curves) {
-        for (double rel : {1e-6, 1e-10, 1e-13}) {
+        for (double rel : {1e-3, 1e-6, 1e-10, 1e-13}) {
             DYNAMIC_SECTION(nc.name << " tolerance " << rel) {
                 const Curve& c = nc.curve;
                 ArcLengthTableOptions o;
                 o.tolerance = rel;
                 const ArcLengthTable t(c, o);
+                // the pieces are in use (near round-off, at 1e-13, doubling stops where it no
+                // longer halves the failures: 27-71% certified on these curves)
+                if (rel >= 1e-10) CHECK(t.certifiedShare() >= 0.9);
+                else CHECK(t.certifiedShare() > 0.1);
                 const double L = t.length(), tol = t.tolerance();
                 const double slack = 8 * std::numeric_limits<double>::epsilon() * L;  // this test's own sums
                 const int n = (1 << 17) + 1;

@@ -35,7 +35,7 @@ export declare class ArcLengthTable implements Disposable {
   readonly dim: 2 | 3;
   /** Total arc length. */
   readonly length: number;
-  /** Absolute tolerance in curve units of `distance()` and `parameter()`. */
+  /** Absolute tolerance in curve units of `distance()` and `parameter()` (a relative tolerance below 64 ulps of the length acts as 64 ulps). */
   readonly tolerance: number;
   /** Error estimate of the exact lengths stored in the table. */
   readonly errorEstimate: number;
@@ -47,7 +47,10 @@ export declare class ArcLengthTable implements Disposable {
   distance(u: number): number;
   /** The table's own estimate of s(u): binary search and linear interpolation of the entries. */
   interpolate(u: number): number;
-  /** u(s) with |distance(u) - s| <= tolerance; s in [0, length]. */
+  /**
+   * u(s) with |distance(u) - s| <= tolerance / 2; s in [0, length]. Mostly O(1): pieces of
+   * equal length, each a polynomial certified at build time; a search and Newton elsewhere.
+   */
   parameter(s: number): number;
   /** The fast path: u(s) for every s, in a new array or written into `out` (at least `ss.length` numbers; returned). */
   parameters(ss: Float64Array | readonly number[] | Float64Buffer, out?: Float64Array): Float64Array;

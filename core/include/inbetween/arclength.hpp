@@ -95,6 +95,8 @@ public:
     double parameter(double s) const;
     void parameters(const double* s, std::size_t n, double* out) const;
     double parameterAtFraction(double fraction) const;  // fraction in [0, 1]
+    // The share of [0, length()] where parameter(s) takes a certified piece (0 to 1).
+    double certifiedShare() const;
 
     glm::dvec3 pointAt(double s) const;
     glm::dvec3 pointAtFraction(double fraction) const;
@@ -119,6 +121,7 @@ private:
     Curve curve_;
     TableMethod method_;
     double absTol_ = 0.0;
+    double refineStop_ = 0.0;  // where Newton stops off the pieces (and the pieces' data)
     double total_ = 0.0;
     double error_ = 0.0;
     std::vector<ArcLengthEntry> entries_;
