@@ -279,6 +279,7 @@ function build() {
     model = {
       pts, samples, joints, jointPts, uPts, uDer, sPts, sDer, entries, exact, breaks,
       domain: [u0, u1], length: table.length, errorEstimate: table.errorEstimate,
+      certifiedShare: table.certifiedShare,
       tolerance: table.tolerance, segments: curve.segments, degree: curve.degree,
     };
   } catch (err) {
@@ -534,7 +535,9 @@ function renderPanel() {
       (forward ? `<dt>chord sum (last entry)</dt><dd>${fmt(last, 3)}</dd>` : '') +
       `<dt>segments</dt><dd>${model.segments} (degree ${model.degree})</dd>` +
       `<dt>table entries</dt><dd>${e.u.length}</dd>` +
-      `<dt>error estimate</dt><dd>${model.errorEstimate.toExponential(1)}</dd>`;
+      `<dt>error estimate</dt><dd>${model.errorEstimate.toExponential(1)}</dd>` +
+      `<dt title="share of the length where u(s) comes from a certified polynomial piece">u(s) in O(1)</dt>` +
+      `<dd>${(100 * model.certifiedShare).toFixed(0)}% of s</dd>`;
     const breaks = new Set(model.breaks.map((b) => b.toFixed(9)));
     const limit = 400;
     const rows = [];

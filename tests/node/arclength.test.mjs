@@ -57,6 +57,8 @@ describe('ArcLengthTable', () => {
             assert.ok(Math.abs(t.distance(u) - s) <= t.tolerance, `s = ${s}: ${t.distance(u)}`);
             close(t.distance(u), c.length(0, u), 1e-8, 'distance is the exact length');
           }
+          // the O(1) pieces cover most of a smooth curve; every answer above met the tolerance
+          assert.ok(t.certifiedShare >= 0.9 && t.certifiedShare <= 1, `certifiedShare ${t.certifiedShare}`);
           close(t.parameter(0), 0, 1e-12, 'start');
           close(t.parameter(t.length), c.domain[1], 1e-9, 'end');
           close(t.parameterAtFraction(0.5), t.parameter(t.length / 2), 1e-12, 'fraction');

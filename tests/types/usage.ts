@@ -50,7 +50,7 @@ const panels: number = m.panels + m.errorEstimate + m.length;
 
 // Tables.
 const table: ArcLengthTable = c.arcLength({ method: 'forward', samples: 64, tolerance: 1e-9 });
-const s: number = table.length + table.tolerance + table.errorEstimate;
+const s: number = table.length + table.tolerance + table.errorEstimate + table.certifiedShare;
 const method: 'adaptive' | 'forward' = table.method;
 const u: number = table.parameter(s / 2) + table.distance(0.5) + table.interpolate(0.5) + table.parameterAtFraction(0.5);
 const us: Float64Array = table.parameters(new Float64Array([0, 1]));

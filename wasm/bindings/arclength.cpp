@@ -49,6 +49,7 @@ int dim(const JsTable& t) { return t.value.curve().dim(); }
 double length(const JsTable& t) { return t.value.length(); }
 double tolerance(const JsTable& t) { return t.value.tolerance(); }
 double errorEstimate(const JsTable& t) { return t.value.errorEstimate(); }
+double certifiedShare(const JsTable& t) { return t.value.certifiedShare(); }
 int method(const JsTable& t) {
     return t.value.method() == TableMethod::ForwardDifference ? 1 : 0;
 }
@@ -121,6 +122,7 @@ EMSCRIPTEN_BINDINGS(inbetween_arclength) {
         .function("length", &length)
         .function("tolerance", &tolerance)
         .function("errorEstimate", &errorEstimate)
+        .function("certifiedShare", &certifiedShare)
         .function("method", &method)
         .function("distance", &distance)
         .function("interpolate", &interpolate)

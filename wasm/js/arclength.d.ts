@@ -39,6 +39,8 @@ export declare class ArcLengthTable implements Disposable {
   readonly tolerance: number;
   /** Error estimate of the exact lengths stored in the table. */
   readonly errorEstimate: number;
+  /** The share of [0, length] (0 to 1) where `parameter(s)` answers from a certified polynomial piece in O(1). */
+  readonly certifiedShare: number;
   readonly method: ArcLengthMethod;
   /** Whether `dispose()` has been called. */
   readonly disposed: boolean;

@@ -28,6 +28,7 @@ export class ArcLengthTable extends Owned {
     this.length = handle.length();
     this.tolerance = handle.tolerance();
     this.errorEstimate = handle.errorEstimate();
+    this.certifiedShare = handle.certifiedShare();
     this.method = METHODS[handle.method()];
     Object.freeze(this);
   }
