@@ -38,6 +38,9 @@ inline F64x2 sqrt2(F64x2 v) {
 }
 #endif
 
+// The smallest relative tolerance honoured: 64 ulps (below it the sums' round-off rules).
+constexpr double kMinTolerance = 64.0 * std::numeric_limits<double>::epsilon();
+
 // 10-point Gauss-Legendre nodes and weights on [-1, 1] (EQ 40), as symmetric pairs
 // (speed_bound.hpp holds them with the other orders).
 constexpr const double* kNode = speedbound::kRules[speedbound::kRule10].node;
@@ -491,7 +494,7 @@ dvec3 positionAt(const Curve& c, int s, double t) {
 // the bound never needs the length it is measuring.
 double certifiedLength(const Curve& curve, const Speed& speed, const Pieces& pieces, const IntegrationOptions& o,
                        Adaptive& ad) {
-    const double rel = std::max(o.tolerance, 64.0 * std::numeric_limits<double>::epsilon());
+    const double rel = std::max(o.tolerance, kMinTolerance);
     double low = 0.0, width = 0.0;
     dvec3 A(0.0);
     for (std::size_t i = 0; i < pieces.size(); ++i) {
@@ -753,7 +756,7 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     // As for arcLength(): a tolerance below 64 ulps acts as 64 ulps (below it the checks of
     // step 2 would only compare round-off, and split without end).
     const double eps = std::numeric_limits<double>::epsilon();
-    io.tolerance = std::max(options.tolerance, 64.0 * eps);
+    io.tolerance = std::max(options.tolerance, kMinTolerance);
     Adaptive ad{speed, io.minDepth, io.maxDepth};
     struct Half { int s; double a, b; };
     std::vector<Half> halves;
@@ -771,7 +774,7 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     };
     integrate(speed, piecesOf(curve_, speed, curve_.uMin(), curve_.uMax()), io, ad, absTol_, record);
     error_ = ad.errorSum;
-    absTol_ = std::max(absTol_, 64.0 * eps * cumulative);  // the sum, not the coarse estimate
+    absTol_ = std::max(absTol_, kMinTolerance * cumulative);  // the sum, not the coarse estimate
     // Newton off the pieces stops this close, as close as the pieces' own data: so where a
     // certified piece meets one that is not, u(s) does not step back by up to tol / speed.
     refineStop_ = std::max(1e-4 * absTol_, 16.0 * eps * cumulative);
@@ -847,11 +850,6 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     for (std::size_t k = 0; k < nodeU_.size(); ++k) {
         const int s = k < nodeSegment_.size() ? nodeSegment_[k] : nodeSegment_.back();
         nodeSpeed_[k] = speed.perU(s, (nodeU_[k] - br[s]) / (br[s + 1] - br[s]));
-    }
-    nodeInvDs_.resize(nodeU_.size());
-    for (std::size_t k = 0; k + 1 < nodeU_.size(); ++k) {
-        const double ds = nodeS_[k + 1] - nodeS_[k];
-        nodeInvDs_[k] = ds > 0.0 ? 1.0 / ds : 0.0;
     }
     buildPieces();
 
@@ -967,22 +965,10 @@ bool sampleComposition(const double* c, double coeffSum, int j, double scale, co
 
 }  // namespace
 
-// u with |distance(u) - s| <= stop (or as close as round-off allows), s in [0, length]: the
-// node interval by binary search, then Newton from the Hermite guess. For building pieces.
-double ArcLengthTable::solvedParameter(double s, double stop) const {
-    const int last = static_cast<int>(nodeU_.size()) - 1;
-    if (!(s > 0.0)) return nodeU_.front();
-    if (!(s < total_)) return nodeU_[last];
-    int k = static_cast<int>(std::upper_bound(nodeS_.begin(), nodeS_.end(), s) - nodeS_.begin()) - 1;
-    k = std::min(std::max(k, 0), last - 1);
-    const double s0 = nodeS_[k], ds = nodeS_[k + 1] - s0;
-    if (!(ds > 0.0)) return nodeU_[k];
-    const double x = (s - s0) / ds;
-    double y = hermiteGuess(k, x);
-    if (nodeHasInverse_[static_cast<std::size_t>(k)])  // within a quarter of the tolerance
-        y = std::min(std::max(estrin(&nodeInverse_[static_cast<std::size_t>(k) * kQ], 2.0 * x - 1.0), -1.0), 1.0);
-    y = solveLength(&nodePoly_[static_cast<std::size_t>(k) * kQ], s - s0, y, stop);
-    return nodeU_[k] + 0.5 * (y + 1.0) * (nodeU_[k + 1] - nodeU_[k]);
+// The node interval k with nodeS_[k] <= s < nodeS_[k + 1] (the last one for s at the end).
+int ArcLengthTable::nodeBelowS(double s) const {
+    const int k = static_cast<int>(std::upper_bound(nodeS_.begin(), nodeS_.end(), s) - nodeS_.begin()) - 1;
+    return std::min(std::max(k, 0), static_cast<int>(nodeS_.size()) - 2);
 }
 
 // Fits `count` pieces (coefficients and certificates); returns how many are certified.
@@ -999,9 +985,11 @@ int ArcLengthTable::fitPieces(int count, std::vector<double>& coeffs, std::vecto
     for (int j = 0; j < count; ++j) {
         // Piece j is s in [a, b]; a query maps s to x = 2 (s * scale - j) - 1 in [-1, 1].
         const double a = j / scale, b = j + 1 == count ? total_ : (j + 1) / scale;
-        us[d] = j == 0 ? solvedParameter(a, refineStop_) : us[0];  // the previous piece's end
-        for (int i = 0; i < d; ++i)
-            us[i] = solvedParameter(i == 0 ? b : (j + 0.5 * (fit.z[i] + 1.0)) / scale, refineStop_);
+        // u at the Lobatto points by the node path (exact to refineStop_, as the queries off
+        // the pieces); the start is the previous piece's end
+        auto exact = [&](double s) { return s < total_ ? nodeParameter(s, nodeBelowS(s)) : nodeU_.back(); };
+        us[d] = j == 0 ? nodeU_.front() : us[0];
+        for (int i = 0; i < d; ++i) us[i] = exact(i == 0 ? b : (j + 0.5 * (fit.z[i] + 1.0)) / scale);
         double* c = &coeffs[static_cast<std::size_t>(j) * kPieceCoeffs];
         fit.apply(us, c);
         double coeffSum = 0.0;
@@ -1140,49 +1128,39 @@ inline ArcLengthTable::PieceView ArcLengthTable::pieceView() const {
             static_cast<int>(pieceNode_.size()) - 1};
 }
 
-// parameter(s) in two steps. The guess: at an end, or on a certified piece, u itself (true).
-// Else the node interval k holding s and the first estimate y of u there in [-1, 1] (the
-// interval's inverse polynomial, else a cubic Hermite interpolation of the inverse), true
-// with u set when that is already within the tolerance. Then refineParameter: safeguarded
-// Newton on the exact length from y.
-inline bool ArcLengthTable::guessParameter(double s, int& k, double& y, double& u) const {
+// u(s) for s in [0, length]: a certified piece, else the ends, else the node interval holding
+// s (from the piece's first one, a short walk) and the node path.
+double ArcLengthTable::parameterInRange(double s) const {
+    double u;
+    if (pieceView().solve(s, u)) return u;
     const int last = static_cast<int>(nodeU_.size()) - 1;
-    if (!(s > 0.0)) {
-        u = nodeU_.front();
-        return true;
-    }
-    if (!(s < total_)) {
-        u = nodeU_[last];
-        return true;
-    }
-    // The piece holding s: its polynomial where it is certified, with no search or check.
-    if (pieceView().solve(s, u)) return true;
-    // Else the node interval k with nodeS_[k] <= s < nodeS_[k + 1]: from the piece's, walk.
+    if (!(s > 0.0)) return nodeU_.front();
+    if (!(s < total_)) return nodeU_[last];
     const int piece = std::min(static_cast<int>(s * pieceScale_), static_cast<int>(pieceNode_.size()) - 1);
-    k = pieceNode_[static_cast<std::size_t>(piece)];
+    int k = pieceNode_[static_cast<std::size_t>(piece)];
     while (k + 1 < last && nodeS_[k + 1] <= s) ++k;
     while (k > 0 && nodeS_[k] > s) --k;
+    return nodeParameter(s, k);
+}
+
+// u(s) for s in node interval k (0 <= s - s_k <= its length): safeguarded Newton on the
+// interval's length polynomial until |s(u) - s| <= refineStop_, from the interval's inverse
+// polynomial (checked at build time to a quarter of the tolerance: Newton usually stops at
+// its first test) or else a cubic Hermite guess.
+double ArcLengthTable::nodeParameter(double s, int k) const {
     const double s0 = nodeS_[k], ds = nodeS_[k + 1] - s0;
-    if (!(ds > 0.0)) {
-        u = nodeU_[k];
-        return true;
-    }
-    const double target = s - s0, x = target * nodeInvDs_[k];
-    if (nodeHasInverse_[k]) {
-        // The interval's inverse polynomial, checked at build time to within a quarter of
-        // the tolerance: usually within it here, with no Newton step.
-        y = estrin(&nodeInverse_[static_cast<std::size_t>(k) * kQ], 2.0 * x - 1.0);
-        y = y < -1.0 ? -1.0 : y > 1.0 ? 1.0 : y;  // compare-selects, not std::min / max
-        u = nodeU_[k] + 0.5 * (y + 1.0) * (nodeU_[k + 1] - nodeU_[k]);
-        return std::fabs(estrin(&nodePoly_[static_cast<std::size_t>(k) * kQ], y) - target) <= refineStop_;
-    }
-    y = hermiteGuess(k, x);
-    return false;
+    if (!(ds > 0.0)) return nodeU_[k];
+    const double target = s - s0, x = target / ds;
+    double y = nodeHasInverse_[static_cast<std::size_t>(k)]
+                   ? std::min(std::max(estrin(&nodeInverse_[static_cast<std::size_t>(k) * kQ], 2.0 * x - 1.0), -1.0), 1.0)
+                   : hermiteGuess(k, x);
+    y = solveLength(&nodePoly_[static_cast<std::size_t>(k) * kQ], target, y, refineStop_);
+    return nodeU_[k] + 0.5 * (y + 1.0) * (nodeU_[k + 1] - nodeU_[k]);
 }
 
 // Cubic Hermite interpolation of the inverse on node interval k, with du/ds = 1/speed at the
 // nodes, at x = (s - s_k) / (s_k+1 - s_k); EQ 39's linear interpolation when a speed vanishes.
-// As y in [-1, 1]. (Apart from guessParameter, whose common path it would only lengthen.)
+// As y in [-1, 1].
 double ArcLengthTable::hermiteGuess(int k, double x) const {
     const double ds = nodeS_[k + 1] - nodeS_[k], du = nodeU_[k + 1] - nodeU_[k];
     const double v0 = nodeSpeed_[k], v1 = nodeSpeed_[k + 1];
@@ -1195,17 +1173,6 @@ double ArcLengthTable::hermiteGuess(int k, double x) const {
     return 2.0 * x - 1.0;
 }
 
-double ArcLengthTable::refineParameter(double s, int k, double y) const {
-    y = solveLength(&nodePoly_[static_cast<std::size_t>(k) * kQ], s - nodeS_[k], y, refineStop_);
-    return nodeU_[k] + 0.5 * (y + 1.0) * (nodeU_[k + 1] - nodeU_[k]);
-}
-
-double ArcLengthTable::parameterInRange(double s) const {
-    int k = 0;
-    double y = 0.0, u = 0.0;
-    return guessParameter(s, k, y, u) ? u : refineParameter(s, k, y);
-}
-
 void ArcLengthTable::parameters(const double* s, std::size_t n, double* out) const {
     if (n > 0 && (s == nullptr || out == nullptr)) fail("ArcLengthTable: s and out must not be null");
     // Validate the whole batch first (a NaN fails both comparisons), then solve unchecked.
@@ -1214,14 +1181,11 @@ void ArcLengthTable::parameters(const double* s, std::size_t n, double* out) con
         if (!(s[i] >= lo && s[i] <= hi)) checkDistance(s[i], ("s[" + std::to_string(i) + "]").c_str());
     // Certified pieces first, in a loop with no call in it (NaN marks the rest); then the rest
     // as parameter(s) does it, which takes the same piece path first: the same bits either way.
-    const PieceView pieces = pieceView();
     if (out == s) {  // in place: no room for the marks
-        for (std::size_t i = 0; i < n; ++i) {
-            double u;
-            out[i] = pieces.solve(s[i], u) ? u : parameterInRange(s[i]);
-        }
+        for (std::size_t i = 0; i < n; ++i) out[i] = parameterInRange(s[i]);
         return;
     }
+    const PieceView pieces = pieceView();
     const double unsolved = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t i = 0; i < n; ++i) {
         double u;

@@ -377,7 +377,7 @@ TEST_CASE("ArcLengthTable distance and parameter", "[arclength][table]") {
                 std::vector<double> ss{0.0, 0.1 * L, 0.5 * L, 0.77 * L, L}, us(ss.size());
                 t.parameters(ss.data(), ss.size(), us.data());
                 for (std::size_t i = 0; i < ss.size(); ++i) {
-                    CHECK(us[i] == t.parameter(ss[i]));  // the batch's pairs give the same bits
+                    CHECK(us[i] == t.parameter(ss[i]));  // the batch gives the same bits
                     CHECK(t.parameterAtFraction(ss[i] / L) == Approx(us[i]).margin(1e-9));
                     CHECK_VEC_NEAR(t.pointAt(ss[i]), c.point(us[i]), 1e-9 * L);
                     CHECK_VEC_NEAR(t.pointAtFraction(ss[i] / L), c.point(us[i]), 1e-9 * L);

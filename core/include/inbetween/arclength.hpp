@@ -107,12 +107,11 @@ public:
 private:
     int nodeBelowU(double u) const;
     void checkDistance(double s, const char* what) const;  // throws unless s in [0, length]
-    double parameterInRange(double s) const;                // parameter() after the check:
-    bool guessParameter(double s, int& k, double& y, double& u) const;  // its first estimate,
-    double refineParameter(double s, int k, double y) const;            // then Newton from it
+    double parameterInRange(double s) const;                // parameter() after the check
+    int nodeBelowS(double s) const;                         // by binary search (build time)
+    double nodeParameter(double s, int node) const;         // u(s) inside node interval `node`
     double hermiteGuess(int k, double x) const;
     double exactFromNode(int node, double u) const;
-    double solvedParameter(double s, double stop) const;  // build time: search + Newton
     struct PieceView;                                     // the pieces, for the query loops
     PieceView pieceView() const;
     void buildPieces();
@@ -128,7 +127,7 @@ private:
     // The exact structure behind distance() and parameter(), whatever the method: the
     // adaptive integration's subdivision points with their exact cumulative length and
     // speed |P'(u)|, and the segment each node interval lies in.
-    std::vector<double> nodeU_, nodeS_, nodeSpeed_, nodeInvDs_;  // nodeInvDs_: 1 / (s_k+1 - s_k)
+    std::vector<double> nodeU_, nodeS_, nodeSpeed_;
     std::vector<int> nodeSegment_;
     // Per node interval: the exact length from its start as a degree-10 polynomial in
     // y in [-1, 1] (11 coefficients each; see arclength.cpp).
