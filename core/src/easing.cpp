@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -36,7 +37,8 @@ std::string num(double v) {
     std::ostringstream os;
     os.precision(15);
     os << v;
-    if (std::stod(os.str()) != v) {
+    // strtod, not stod: stod throws out_of_range on denormals, which read back fine.
+    if (std::strtod(os.str().c_str(), nullptr) != v) {
         os.str("");
         os.precision(17);
         os << v;

@@ -20,29 +20,25 @@ IntegrationOptions integration(double tolerance) {
 
 // { length, errorEstimate, panels }
 val measure(const JsCurve& c, double u1, double u2, double tolerance) {
-    return guard([&] {
-        const LengthResult r = arcLength(c.value, u1, u2, integration(tolerance));
-        val out = val::object();
-        out.set("length", r.length);
-        out.set("errorEstimate", r.errorEstimate);
-        out.set("panels", r.panels);
-        return out;
-    });
+    const LengthResult r = arcLength(c.value, u1, u2, integration(tolerance));
+    val out = val::object();
+    out.set("length", r.length);
+    out.set("errorEstimate", r.errorEstimate);
+    out.set("panels", r.panels);
+    return out;
 }
 
 double curveLength(const JsCurve& c, double u1, double u2, double tolerance) {
-    return guard([&] { return arcLength(c.value, u1, u2, integration(tolerance)).length; });
+    return arcLength(c.value, u1, u2, integration(tolerance)).length;
 }
 
 // method: 0 adaptive, 1 forward differencing (the JS layer maps the names).
 JsTable makeTable(const JsCurve& c, int method, int samples, double tolerance) {
-    return guard([&] {
-        ArcLengthTableOptions o;
-        o.method = method == 1 ? TableMethod::ForwardDifference : TableMethod::Adaptive;
-        o.samples = samples;
-        o.tolerance = tolerance;
-        return JsTable(ArcLengthTable(c.value, o));
-    });
+    ArcLengthTableOptions o;
+    o.method = method == 1 ? TableMethod::ForwardDifference : TableMethod::Adaptive;
+    o.samples = samples;
+    o.tolerance = tolerance;
+    return JsTable(ArcLengthTable(c.value, o));
 }
 
 int dim(const JsTable& t) { return t.value.curve().dim(); }
@@ -55,45 +51,43 @@ int method(const JsTable& t) {
 }
 
 double distance(const JsTable& t, double u) {
-    return guard([&] { return t.value.distance(u); });
+    return t.value.distance(u);
 }
 double interpolate(const JsTable& t, double u) {
-    return guard([&] { return t.value.interpolate(u); });
+    return t.value.interpolate(u);
 }
 double parameter(const JsTable& t, double s) {
-    return guard([&] { return t.value.parameter(s); });
+    return t.value.parameter(s);
 }
 double parameterAtFraction(const JsTable& t, double f) {
-    return guard([&] { return t.value.parameterAtFraction(f); });
+    return t.value.parameterAtFraction(f);
 }
 
 // The batch path, as Curve.points: one copy in, one copy out.
 val parameters(const JsTable& t, val ss, val out) {
-    return guard([&] {
-        Scratch& s = scratch();
-        const std::size_t n = lengthOf(ss);
-        if (s.out.size() < n) s.out.resize(n);
-        copyIn(ss, s.in);
-        t.value.parameters(s.in.data(), n, s.out.data());
-        return copyOut(s.out.data(), n, out);
-    });
+    Scratch& s = scratch();
+    const std::size_t n = lengthOf(ss);
+    if (s.out.size() < n) s.out.resize(n);
+    copyIn(ss, s.in);
+    t.value.parameters(s.in.data(), n, s.out.data());
+    return copyOut(s.out.data(), n, out);
 }
 
 void parametersHeap(const JsTable& t, double ss, double n, double out) {
-    guard([&] { t.value.parameters(heapIn(ss), static_cast<std::size_t>(n), heapOut(out)); });
+    t.value.parameters(heapIn(ss), static_cast<std::size_t>(n), heapOut(out));
 }
 
 val pointAt(const JsTable& t, double s) {
-    return guard([&] { return toArray(t.value.pointAt(s), t.value.curve().dim()); });
+    return toArray(t.value.pointAt(s), t.value.curve().dim());
 }
 val pointAtFraction(const JsTable& t, double f) {
-    return guard([&] { return toArray(t.value.pointAtFraction(f), t.value.curve().dim()); });
+    return toArray(t.value.pointAtFraction(f), t.value.curve().dim());
 }
 val spacedParameters(const JsTable& t, int n) {
-    return guard([&] { return copyOut(t.value.spacedParameters(n)); });
+    return copyOut(t.value.spacedParameters(n));
 }
 val spacedPoints(const JsTable& t, int n) {
-    return guard([&] { return copyOut(t.value.spacedPoints(n), t.value.curve().dim()); });
+    return copyOut(t.value.spacedPoints(n), t.value.curve().dim());
 }
 
 // { u: Float64Array, s: Float64Array }
@@ -117,26 +111,26 @@ EMSCRIPTEN_BINDINGS(inbetween_arclength) {
     using namespace emscripten;
     using namespace inbetween::wasm;
 
-    class_<JsTable>("ArcLengthTable")
-        .function("dim", &dim)
-        .function("length", &length)
-        .function("tolerance", &tolerance)
-        .function("errorEstimate", &errorEstimate)
-        .function("certifiedShare", &certifiedShare)
-        .function("method", &method)
-        .function("distance", &distance)
-        .function("interpolate", &interpolate)
-        .function("parameter", &parameter)
-        .function("parameters", &parameters)
-        .function("parametersHeap", &parametersHeap)
-        .function("parameterAtFraction", &parameterAtFraction)
-        .function("pointAt", &pointAt)
-        .function("pointAtFraction", &pointAtFraction)
-        .function("spacedParameters", &spacedParameters)
-        .function("spacedPoints", &spacedPoints)
-        .function("entries", &entries);
+    IB_CLASS(JsTable, "ArcLengthTable")
+        .method<&dim>("dim")
+        .method<&length>("length")
+        .method<&tolerance>("tolerance")
+        .method<&errorEstimate>("errorEstimate")
+        .method<&certifiedShare>("certifiedShare")
+        .method<&method>("method")
+        .method<&distance>("distance")
+        .method<&interpolate>("interpolate")
+        .method<&parameter>("parameter")
+        .method<&parameters>("parameters")
+        .method<&parametersHeap>("parametersHeap")
+        .method<&parameterAtFraction>("parameterAtFraction")
+        .method<&pointAt>("pointAt")
+        .method<&pointAtFraction>("pointAtFraction")
+        .method<&spacedParameters>("spacedParameters")
+        .method<&spacedPoints>("spacedPoints")
+        .method<&entries>("entries");
 
-    function("arcLengthTable", &makeTable);
-    function("curveLength", &curveLength);
-    function("measure", &measure);
+    IB_FUNCTION_AS("arcLengthTable", makeTable, "Curve.arcLength");
+    IB_FUNCTION_AS("curveLength", curveLength, "Curve.length");
+    IB_FUNCTION_AS("measure", measure, "Curve.measure");
 }

@@ -1,8 +1,9 @@
 // wasm/bindings/common.hpp: what every Embind topic file shares.
 //
-// - guard(): runs a call into the core and turns its C++ exceptions into JS errors with the
-//   same message (InvalidArgument and other logic errors -> RangeError, anything else ->
-//   Error), so JS callers never see an opaque WASM exception pointer.
+// - guard(): runs a call into the core and turns every C++ exception into a JS RangeError
+//   (the core's message, with the JS name of the call), so JS callers never see an opaque
+//   WASM exception.
+// - IB_FUNCTION / IB_CLASS: the one way to register a binding (guarded, name recorded).
 // - Owned<T>: the C++ objects the JS layer holds, counted so ib.liveInstances() is exact.
 // - Copy helpers: arrays in through a typed-array copy into the heap, results out as fresh
 //   Float64Arrays (slice of a memory view; a live view would die when memory grows).
@@ -18,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -42,25 +44,94 @@ inline double* heapOut(double address) { return reinterpret_cast<double*>(static
     __builtin_unreachable();
 }
 
-// Calls f(); a C++ exception leaves as a JS error. Throwing from inside WASM skips the C-stack
-// pops of the frames it unwinds: wasm/js/index.js resets the stack pointer after a failed
-// call, for the names listed there (BOUND_FUNCTIONS / BOUND_CLASSES): add new bindings there.
+// Calls f(); a C++ exception leaves as a JS RangeError or TypeError, never as an opaque
+// WebAssembly.Exception. `who` is the name the JS caller sees (the binding's registered name):
+// it replaces C++ names (`DistanceTime::at:`, `vector`) the core's message may start with.
+//   InvalidArgument and other std::logic_error   -> RangeError (the core's message)
+//   std::bad_alloc, std::length_error             -> RangeError: the request was too big
+//   any other exception                           -> RangeError naming the C++ type's what()
+// Throwing from inside WASM skips the C-stack pops of the frames it unwinds: wasm/js/index.js
+// saves the stack pointer before every call of a registered binding and puts it back after a
+// failed one (bindings register through IB_FUNCTION / IB_CLASS below, which records them).
 // The message is copied out of the catch block first so the C++ exception is fully released
 // before the JS throw.
+std::string jsMessage(const char* who, const std::string& what);
+
+// The message for the exception being handled (call it inside a catch block only), with
+// `who` put in front by jsMessage().
+std::string currentExceptionMessage(const char* who);
+
 template <class F>
-auto guard(F&& f) -> decltype(f()) {
+auto guard(F&& f, const char* who) -> decltype(f()) {
     std::string message;
-    const char* errorClass = "Error";
     try {
         return f();
-    } catch (const std::logic_error& e) {  // InvalidArgument is a std::invalid_argument
-        message = e.what();
-        errorClass = "RangeError";
-    } catch (const std::exception& e) {
-        message = std::string("inbetween: ") + e.what();
+    } catch (...) {
+        message = currentExceptionMessage(who);
     }
-    throwJs(errorClass, message);
+    throwJs("RangeError", message);
 }
+
+// ---- registration --------------------------------------------------------------------------
+// Every binding goes through IB_FUNCTION(jsName, f) or IB_CLASS(T, jsName).method<&f>(name):
+// they wrap f in guard() (so no binding can forget it) and record the name in registered(),
+// which the JS layer reads (registeredBindings) to wrap exactly these with the stack restore.
+
+struct Registered {
+    std::vector<std::string> functions;
+    std::vector<std::string> methods;  // "Class.method"
+};
+inline Registered& registered() {
+    static Registered r;
+    return r;
+}
+
+template <auto F, class Sig = decltype(F)>
+struct Guarded;
+template <auto F, class R, class... A>
+struct Guarded<F, R (*)(A...)> {
+    static inline const char* who = nullptr;  // set once at registration
+    static R call(A... a) {
+        return guard([&]() -> R { return F(std::forward<A>(a)...); }, who);
+    }
+};
+
+// `who` is the name JS users call it by when the binding's name is internal
+// (meshTerrain is ib.terrain); nullptr for a binding behind several JS functions (the core's
+// message then keeps its own function name).
+template <auto F, class... Policies>
+void bindFunction(const char* name, const char* who, Policies... policies) {
+    Guarded<F>::who = who;
+    emscripten::function(name, &Guarded<F>::call, policies...);
+    registered().functions.emplace_back(name);
+}
+
+template <class T>
+class BoundClass {
+public:
+    // `who` is the JS class users see (MeshHandle is wrapped by Mesh).
+    BoundClass(const char* name, const char* who) : class_(name), name_(name), who_(who) {}
+    // `jsMethod`: the JS method's name when it differs (Motion's positions is Motion.sample).
+    template <auto F>
+    BoundClass& method(const char* name, const char* jsMethod = nullptr) {
+        // One name per instantiation: the same function bound as two methods would share it.
+        static std::string who;
+        who = who_ + "." + (jsMethod ? jsMethod : name);
+        Guarded<F>::who = who.c_str();
+        class_.function(name, &Guarded<F>::call);
+        registered().methods.push_back(name_ + "." + name);
+        return *this;
+    }
+
+private:
+    emscripten::class_<T> class_;
+    std::string name_, who_;
+};
+
+#define IB_FUNCTION(name, f) ::inbetween::wasm::bindFunction<&f>(name, name)
+#define IB_FUNCTION_AS(name, f, who) ::inbetween::wasm::bindFunction<&f>(name, who)
+#define IB_CLASS(T, name) ::inbetween::wasm::BoundClass<T>(name, name)
+#define IB_CLASS_AS(T, name, who) ::inbetween::wasm::BoundClass<T>(name, who)
 
 // ---- lifetime ------------------------------------------------------------------------------
 

@@ -22,77 +22,63 @@ PointList pointList(const val& flat, int dim) {
 // ---- factories -----------------------------------------------------------------------------
 
 JsCurve makeHermite(val points, val tangents, int dim, bool closed) {
-    return guard([&] {
-        HermiteOptions o;
-        o.closed = closed;
-        return JsCurve(hermite(pointList(points, dim), pointList(tangents, dim), o));
-    });
+    HermiteOptions o;
+    o.closed = closed;
+    return JsCurve(hermite(pointList(points, dim), pointList(tangents, dim), o));
 }
 
 JsCurve makeCardinal(val points, int dim, double tension, bool closed) {
-    return guard([&] {
-        CardinalOptions o;
-        o.tension = tension;
-        o.closed = closed;
-        return JsCurve(cardinal(pointList(points, dim), o));
-    });
+    CardinalOptions o;
+    o.tension = tension;
+    o.closed = closed;
+    return JsCurve(cardinal(pointList(points, dim), o));
 }
 
 JsCurve makeCatmullRom(val points, int dim, double alpha, bool closed) {
-    return guard([&] {
-        CatmullRomOptions o;
-        o.alpha = alpha;
-        o.closed = closed;
-        return JsCurve(catmullRom(pointList(points, dim), o));
-    });
+    CatmullRomOptions o;
+    o.alpha = alpha;
+    o.closed = closed;
+    return JsCurve(catmullRom(pointList(points, dim), o));
 }
 
 JsCurve makeKochanekBartels(val points, int dim, double tension, double continuity,
                             double bias, bool closed) {
-    return guard([&] {
-        KochanekBartelsOptions o;
-        o.tension = tension;
-        o.continuity = continuity;
-        o.bias = bias;
-        o.closed = closed;
-        return JsCurve(kochanekBartels(pointList(points, dim), o));
-    });
+    KochanekBartelsOptions o;
+    o.tension = tension;
+    o.continuity = continuity;
+    o.bias = bias;
+    o.closed = closed;
+    return JsCurve(kochanekBartels(pointList(points, dim), o));
 }
 
 JsCurve makeNaturalCubic(val points, int dim, bool closed) {
-    return guard([&] {
-        NaturalCubicOptions o;
-        o.closed = closed;
-        return JsCurve(naturalCubic(pointList(points, dim), o));
-    });
+    NaturalCubicOptions o;
+    o.closed = closed;
+    return JsCurve(naturalCubic(pointList(points, dim), o));
 }
 
 JsCurve makeBezier(val points, int dim, bool closed) {
-    return guard([&] {
-        BezierOptions o;
-        o.closed = closed;
-        return JsCurve(bezier(pointList(points, dim), o));
-    });
+    BezierOptions o;
+    o.closed = closed;
+    return JsCurve(bezier(pointList(points, dim), o));
 }
 
 // knots: an empty Float64Array means "generate" (see BSplineOptions).
 JsCurve makeBSpline(val points, int dim, int degree, val knots, bool clamped, bool closed) {
-    return guard([&] {
-        BSplineOptions o;
-        o.degree = degree;
-        o.knots = toVector(knots);
-        o.clamped = clamped;
-        o.closed = closed;
-        return JsCurve(bspline(pointList(points, dim), o));
-    });
+    BSplineOptions o;
+    o.degree = degree;
+    o.knots = toVector(knots);
+    o.clamped = clamped;
+    o.closed = closed;
+    return JsCurve(bspline(pointList(points, dim), o));
 }
 
 double basis(val knots, int degree, int i, double t) {
-    return guard([&] { return bsplineBasis(toVector(knots), degree, i, t); });
+    return bsplineBasis(toVector(knots), degree, i, t);
 }
 
 val knotsFor(int count, int degree, bool clamped) {
-    return guard([&] { return copyOut(uniformKnots(count, degree, clamped)); });
+    return copyOut(uniformKnots(count, degree, clamped));
 }
 
 // ---- Curve members -------------------------------------------------------------------------
@@ -107,80 +93,74 @@ double sizeScale(const JsCurve& c) { return c.value.sizeScale(); }
 val breakpoints(const JsCurve& c) { return copyOut(c.value.breakpoints()); }
 
 val point(const JsCurve& c, double u) {
-    return guard([&] { return toArray(c.value.point(u), c.value.dim()); });
+    return toArray(c.value.point(u), c.value.dim());
 }
 
 val derivative(const JsCurve& c, double u, int order) {
-    return guard([&] { return toArray(c.value.derivative(u, order), c.value.dim()); });
+    return toArray(c.value.derivative(u, order), c.value.dim());
 }
 
 double curvature(const JsCurve& c, double u) {
-    return guard([&] { return c.value.curvature(u); });
+    return c.value.curvature(u);
 }
 
 // The fast path: one copy in, one loop in C++, one copy out (into `out` when given).
 val points(const JsCurve& c, val us, val out) {
-    return guard([&] {
-        Scratch& s = scratch();
-        const std::size_t n = lengthOf(us);
-        const std::size_t m = n * static_cast<std::size_t>(c.value.dim());
-        if (s.out.size() < m) s.out.resize(m);
-        copyIn(us, s.in);  // after the resize: the view must see the current memory
-        c.value.points(s.in.data(), n, s.out.data());
-        return copyOut(s.out.data(), m, out);
-    });
+    Scratch& s = scratch();
+    const std::size_t n = lengthOf(us);
+    const std::size_t m = n * static_cast<std::size_t>(c.value.dim());
+    if (s.out.size() < m) s.out.resize(m);
+    copyIn(us, s.in);  // after the resize: the view must see the current memory
+    c.value.points(s.in.data(), n, s.out.data());
+    return copyOut(s.out.data(), m, out);
 }
 
 val derivatives(const JsCurve& c, val us, int order, val out) {
-    return guard([&] {
-        Scratch& s = scratch();
-        const std::size_t n = lengthOf(us);
-        const std::size_t m = n * static_cast<std::size_t>(c.value.dim());
-        if (s.out.size() < m) s.out.resize(m);
-        copyIn(us, s.in);
-        c.value.derivatives(s.in.data(), n, order, s.out.data());
-        return copyOut(s.out.data(), m, out);
-    });
+    Scratch& s = scratch();
+    const std::size_t n = lengthOf(us);
+    const std::size_t m = n * static_cast<std::size_t>(c.value.dim());
+    if (s.out.size() < m) s.out.resize(m);
+    copyIn(us, s.in);
+    c.value.derivatives(s.in.data(), n, order, s.out.data());
+    return copyOut(s.out.data(), m, out);
 }
 
 // The zero-copy path (Float64Buffer): us and out are heap addresses (common.hpp, heapIn).
 void pointsHeap(const JsCurve& c, double us, double n, double out) {
-    guard([&] { c.value.points(heapIn(us), static_cast<std::size_t>(n), heapOut(out)); });
+    c.value.points(heapIn(us), static_cast<std::size_t>(n), heapOut(out));
 }
 
 void derivativesHeap(const JsCurve& c, double us, double n, int order, double out) {
-    guard([&] { c.value.derivatives(heapIn(us), static_cast<std::size_t>(n), order, heapOut(out)); });
+    c.value.derivatives(heapIn(us), static_cast<std::size_t>(n), order, heapOut(out));
 }
 
 val bezierControlPoints(const JsCurve& c, int segment) {
-    return guard([&] { return copyOut(c.value.bezierControlPoints(segment), c.value.dim()); });
+    return copyOut(c.value.bezierControlPoints(segment), c.value.dim());
 }
 
 val powerCoefficients(const JsCurve& c, int segment) {
-    return guard([&] { return copyOut(c.value.powerCoefficients(segment), c.value.dim()); });
+    return copyOut(c.value.powerCoefficients(segment), c.value.dim());
 }
 
 int segmentAt(const JsCurve& c, double u) {
-    return guard([&] { return c.value.segmentAt(u); });
+    return c.value.segmentAt(u);
 }
 
 double localParameter(const JsCurve& c, double u, int segment) {
-    return guard([&] { return c.value.localParameter(u, segment); });
+    return c.value.localParameter(u, segment);
 }
 
 // [{ u, continuity: 'none' | 'C0' | 'G1' | 'C1' | 'C2' }]
 val continuity(const JsCurve& c, double relTolerance) {
-    return guard([&] {
-        val list = val::array();
-        int i = 0;
-        for (const KnotContinuity& k : c.value.continuity(relTolerance)) {
-            val entry = val::object();
-            entry.set("u", k.u);
-            entry.set("continuity", std::string(toString(k.continuity)));
-            list.set(i++, entry);
-        }
-        return list;
-    });
+    val list = val::array();
+    int i = 0;
+    for (const KnotContinuity& k : c.value.continuity(relTolerance)) {
+        val entry = val::object();
+        entry.set("u", k.u);
+        entry.set("continuity", std::string(toString(k.continuity)));
+        list.set(i++, entry);
+    }
+    return list;
 }
 
 }  // namespace
@@ -190,36 +170,35 @@ EMSCRIPTEN_BINDINGS(inbetween_curves) {
     using namespace emscripten;
     using namespace inbetween::wasm;
 
-    class_<JsCurve>("Curve")
-        .function("dim", &dim)
-        .function("degree", &degree)
-        .function("segments", &segments)
-        .function("closed", &closed)
-        .function("uMin", &uMin)
-        .function("uMax", &uMax)
-        .function("sizeScale", &sizeScale)
-        .function("breakpoints", &breakpoints)
-        .function("point", &point)
-        .function("points", &points)
-        .function("pointsHeap", &pointsHeap)
-        .function("derivative", &derivative)
-        .function("derivatives", &derivatives)
-        .function("derivativesHeap", &derivativesHeap)
-        .function("curvature", &curvature)
-        .function("bezierControlPoints", &bezierControlPoints)
-        .function("powerCoefficients", &powerCoefficients)
-        .function("segmentAt", &segmentAt)
-        .function("localParameter", &localParameter)
-        .function("continuity", &continuity);
+    IB_CLASS(JsCurve, "Curve")
+        .method<&dim>("dim")
+        .method<&degree>("degree")
+        .method<&segments>("segments")
+        .method<&closed>("closed")
+        .method<&uMin>("uMin")
+        .method<&uMax>("uMax")
+        .method<&sizeScale>("sizeScale")
+        .method<&breakpoints>("breakpoints")
+        .method<&point>("point")
+        .method<&points>("points")
+        .method<&pointsHeap>("pointsHeap")
+        .method<&derivative>("derivative")
+        .method<&derivatives>("derivatives")
+        .method<&derivativesHeap>("derivativesHeap")
+        .method<&curvature>("curvature")
+        .method<&bezierControlPoints>("bezierControlPoints")
+        .method<&powerCoefficients>("powerCoefficients")
+        .method<&segmentAt>("segmentAt")
+        .method<&localParameter>("localParameter")
+        .method<&continuity>("continuity");
 
-    function("hermite", &makeHermite);
-    function("cardinal", &makeCardinal);
-    function("catmullRom", &makeCatmullRom);
-    function("kochanekBartels", &makeKochanekBartels);
-    function("naturalCubic", &makeNaturalCubic);
-    function("bezier", &makeBezier);
-    function("bspline", &makeBSpline);
-    function("bsplineBasis", &basis);
-    function("uniformKnots", &knotsFor);
-    function("liveInstances", optional_override([] { return liveCount; }));
+    IB_FUNCTION("hermite", makeHermite);
+    IB_FUNCTION("cardinal", makeCardinal);
+    IB_FUNCTION("catmullRom", makeCatmullRom);
+    IB_FUNCTION("kochanekBartels", makeKochanekBartels);
+    IB_FUNCTION("naturalCubic", makeNaturalCubic);
+    IB_FUNCTION("bezier", makeBezier);
+    IB_FUNCTION("bspline", makeBSpline);
+    IB_FUNCTION("bsplineBasis", basis);
+    IB_FUNCTION("uniformKnots", knotsFor);
 }

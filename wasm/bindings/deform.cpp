@@ -83,25 +83,23 @@ std::vector<double> weights(const val& positions, const val& triangles, int seed
 
 val jsWarp(val positions, val triangles, int seed, val displacement, int metric, int hops, double radius,
            double k) {
-    return guard([&] {
-        const dvec3 d = vec3(displacement);
-        if (!(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z)))
-            throw InvalidArgument("warp: displacement must be finite");
-        const std::vector<double> w = weights(positions, triangles, seed, metric, hops, radius, k);
-        std::vector<double> p;
-        copyIn(positions, p);
-        for (std::size_t i = 0; i < w.size(); ++i)
-            for (int c = 0; c < 3; ++c) p[3 * i + c] += w[i] * d[c];
-        return copyOut(p);
-    });
+    const dvec3 d = vec3(displacement);
+    if (!(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z)))
+        throw InvalidArgument("warp: displacement must be finite");
+    const std::vector<double> w = weights(positions, triangles, seed, metric, hops, radius, k);
+    std::vector<double> p;
+    copyIn(positions, p);
+    for (std::size_t i = 0; i < w.size(); ++i)
+        for (int c = 0; c < 3; ++c) p[3 * i + c] += w[i] * d[c];
+    return copyOut(p);
 }
 
 val jsWarpWeights(val positions, val triangles, int seed, int metric, int hops, double radius, double k) {
-    return guard([&] { return copyOut(weights(positions, triangles, seed, metric, hops, radius, k)); });
+    return copyOut(weights(positions, triangles, seed, metric, hops, radius, k));
 }
 
 double jsWarpAttenuation(double x, double k) {
-    return guard([&] { return warpAttenuation(x, k); });
+    return warpAttenuation(x, k);
 }
 
 // ---- global deformations -------------------------------------------------------------------
@@ -139,28 +137,24 @@ GlobalDeformation::Step step(const val& s) {
 
 // single: one step through taper / twist / bend (their names in messages); else a chain.
 val jsDeformChain(val vertices, val steps, bool single) {
-    return guard([&] {
-        const std::vector<dvec3> v = points3(vertices);
-        const std::size_t n = lengthOf(steps);
-        if (single && n == 1) {
-            const GlobalDeformation::Step s = step(steps[0]);
-            if (const auto* t = std::get_if<Taper>(&s)) return out3(taper(v, *t));
-            if (const auto* w = std::get_if<Twist>(&s)) return out3(twist(v, *w));
-            return out3(bend(v, std::get<Bend>(s)));
-        }
-        std::vector<GlobalDeformation::Step> list;
-        for (std::size_t i = 0; i < n; ++i) list.push_back(step(steps[i]));
-        return out3(GlobalDeformation(std::move(list)).apply(v));
-    });
+    const std::vector<dvec3> v = points3(vertices);
+    const std::size_t n = lengthOf(steps);
+    if (single && n == 1) {
+        const GlobalDeformation::Step s = step(steps[0]);
+        if (const auto* t = std::get_if<Taper>(&s)) return out3(taper(v, *t));
+        if (const auto* w = std::get_if<Twist>(&s)) return out3(twist(v, *w));
+        return out3(bend(v, std::get<Bend>(s)));
+    }
+    std::vector<GlobalDeformation::Step> list;
+    for (std::size_t i = 0; i < n; ++i) list.push_back(step(steps[i]));
+    return out3(GlobalDeformation(std::move(list)).apply(v));
 }
 
 // ---- grid ----------------------------------------------------------------------------------
 
 JsGrid makeGridDeformer(double ox, double oy, double w, double h, int nx, int ny, bool extrapolate) {
-    return guard([&] {
-        return JsGrid(GridDeformer(dvec2(ox, oy), dvec2(w, h), nx, ny,
-                                   extrapolate ? GridOutside::Extrapolate : GridOutside::Keep));
-    });
+    return JsGrid(GridDeformer(dvec2(ox, oy), dvec2(w, h), nx, ny,
+                               extrapolate ? GridOutside::Extrapolate : GridOutside::Keep));
 }
 
 int gridCellsX(const JsGrid& g) { return g.value.cellsX(); }
@@ -169,69 +163,63 @@ val gridOrigin(const JsGrid& g) { return pair(g.value.origin()); }
 val gridSize(const JsGrid& g) { return pair(g.value.size()); }
 bool gridExtrapolates(const JsGrid& g) { return g.value.outside() == GridOutside::Extrapolate; }
 val gridVertex(const JsGrid& g, int i, int j) {
-    return guard([&] { return pair(g.value.vertex(i, j)); });
+    return pair(g.value.vertex(i, j));
 }
 val gridRestVertex(const JsGrid& g, int i, int j) {
-    return guard([&] { return pair(g.value.restVertex(i, j)); });
+    return pair(g.value.restVertex(i, j));
 }
 val gridVertices(const JsGrid& g) { return out2(g.value.vertices()); }
 void gridSetVertex(JsGrid& g, int i, int j, double x, double y) {
-    guard([&] { g.value.setVertex(i, j, dvec2(x, y)); });
+    g.value.setVertex(i, j, dvec2(x, y));
 }
 void gridSetVertices(JsGrid& g, val flat) {
-    guard([&] { g.value.setVertices(points2(flat)); });
+    g.value.setVertices(points2(flat));
 }
 void gridReset(JsGrid& g) { g.value.reset(); }
 val gridDeform(const JsGrid& g, val flat) {
-    return guard([&] { return out2(g.value.deform(points2(flat))); });
+    return out2(g.value.deform(points2(flat)));
 }
 int gridEmbed(JsGrid& g, val flat) {
-    return guard([&] {
-        g.value.embed(points2(flat));
-        return static_cast<int>(g.value.embeddedCount());
-    });
+    g.value.embed(points2(flat));
+    return static_cast<int>(g.value.embeddedCount());
 }
 val gridDeformed(const JsGrid& g) { return out2(g.value.deformed()); }
 
 // ---- polyline ------------------------------------------------------------------------------
 
 JsPolyline makePolylineDeformer(val flat) {
-    return guard([&] { return JsPolyline(PolylineDeformer(points2(flat))); });
+    return JsPolyline(PolylineDeformer(points2(flat)));
 }
 
 int polyVertexCount(const JsPolyline& p) { return static_cast<int>(p.value.vertexCount()); }
 val polyPolyline(const JsPolyline& p) { return out2(p.value.polyline()); }
 val polyBoundaries(const JsPolyline& p) {
-    return guard([&] { return out2(p.value.boundaries()); });
+    return out2(p.value.boundaries());
 }
 val polyRegions(const JsPolyline& p, val flat) {
-    return guard([&] {
-        const std::vector<PolylineCoord> c = p.value.locate(points2(flat));
-        std::vector<std::int32_t> seg(c.size());
-        std::vector<double> along(c.size()), offset(c.size());
-        for (std::size_t i = 0; i < c.size(); ++i) {
-            seg[i] = c[i].segment;
-            along[i] = c[i].along;
-            offset[i] = c[i].offset;
-        }
-        val r = val::object();
-        r.set("segment", val(emscripten::typed_memory_view(seg.size(), seg.data())).call<val>("slice"));
-        r.set("along", copyOut(along));
-        r.set("offset", copyOut(offset));
-        return r;
-    });
+    const std::vector<PolylineCoord> c = p.value.locate(points2(flat));
+    std::vector<std::int32_t> seg(c.size());
+    std::vector<double> along(c.size()), offset(c.size());
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        seg[i] = c[i].segment;
+        along[i] = c[i].along;
+        offset[i] = c[i].offset;
+    }
+    val r = val::object();
+    r.set("segment", val(emscripten::typed_memory_view(seg.size(), seg.data())).call<val>("slice"));
+    r.set("along", copyOut(along));
+    r.set("offset", copyOut(offset));
+    return r;
 }
 val polyDeform(const JsPolyline& p, val points, val polyline) {
-    return guard([&] { return out2(p.value.deform(points2(points), points2(polyline))); });
+    return out2(p.value.deform(points2(points), points2(polyline)));
 }
 int polyEmbed(JsPolyline& p, val flat) {
-    return guard([&] {
-        p.value.embed(points2(flat));
-        return static_cast<int>(p.value.embeddedCount());
-    });
+    p.value.embed(points2(flat));
+    return static_cast<int>(p.value.embeddedCount());
 }
 val polyDeformed(const JsPolyline& p, val polyline) {
-    return guard([&] { return out2(p.value.deformed(points2(polyline))); });
+    return out2(p.value.deformed(points2(polyline)));
 }
 
 }  // namespace
@@ -241,35 +229,35 @@ EMSCRIPTEN_BINDINGS(inbetween_deform) {
     using namespace emscripten;
     using namespace inbetween::wasm;
 
-    function("deformWarp", &jsWarp);
-    function("deformWarpWeights", &jsWarpWeights);
-    function("deformWarpAttenuation", &jsWarpAttenuation);
-    function("deformChain", &jsDeformChain);
+    IB_FUNCTION_AS("deformWarp", jsWarp, "warp");
+    IB_FUNCTION_AS("deformWarpWeights", jsWarpWeights, "warpWeights");
+    IB_FUNCTION_AS("deformWarpAttenuation", jsWarpAttenuation, "warpAttenuation");
+    bindFunction<&jsDeformChain>("deformChain", nullptr);  // taper, twist, bend, deformChain
 
-    class_<JsGrid>("GridDeformer")
-        .function("cellsX", &gridCellsX)
-        .function("cellsY", &gridCellsY)
-        .function("origin", &gridOrigin)
-        .function("size", &gridSize)
-        .function("extrapolates", &gridExtrapolates)
-        .function("vertex", &gridVertex)
-        .function("restVertex", &gridRestVertex)
-        .function("vertices", &gridVertices)
-        .function("setVertex", &gridSetVertex)
-        .function("setVertices", &gridSetVertices)
-        .function("reset", &gridReset)
-        .function("deform", &gridDeform)
-        .function("embed", &gridEmbed)
-        .function("deformed", &gridDeformed);
-    function("makeGridDeformer", &makeGridDeformer);
+    IB_CLASS(JsGrid, "GridDeformer")
+        .method<&gridCellsX>("cellsX")
+        .method<&gridCellsY>("cellsY")
+        .method<&gridOrigin>("origin")
+        .method<&gridSize>("size")
+        .method<&gridExtrapolates>("extrapolates")
+        .method<&gridVertex>("vertex")
+        .method<&gridRestVertex>("restVertex")
+        .method<&gridVertices>("vertices")
+        .method<&gridSetVertex>("setVertex")
+        .method<&gridSetVertices>("setVertices")
+        .method<&gridReset>("reset")
+        .method<&gridDeform>("deform")
+        .method<&gridEmbed>("embed")
+        .method<&gridDeformed>("deformed");
+    IB_FUNCTION_AS("makeGridDeformer", makeGridDeformer, "gridDeformer");
 
-    class_<JsPolyline>("PolylineDeformer")
-        .function("vertexCount", &polyVertexCount)
-        .function("polyline", &polyPolyline)
-        .function("boundaries", &polyBoundaries)
-        .function("regions", &polyRegions)
-        .function("deform", &polyDeform)
-        .function("embed", &polyEmbed)
-        .function("deformed", &polyDeformed);
-    function("makePolylineDeformer", &makePolylineDeformer);
+    IB_CLASS(JsPolyline, "PolylineDeformer")
+        .method<&polyVertexCount>("vertexCount")
+        .method<&polyPolyline>("polyline")
+        .method<&polyBoundaries>("boundaries")
+        .method<&polyRegions>("regions")
+        .method<&polyDeform>("deform")
+        .method<&polyEmbed>("embed")
+        .method<&polyDeformed>("deformed");
+    IB_FUNCTION_AS("makePolylineDeformer", makePolylineDeformer, "polylineDeformer");
 }

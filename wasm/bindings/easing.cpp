@@ -17,77 +17,69 @@ using JsEase = Owned<Ease>;
 // ---- factories -----------------------------------------------------------------------------
 
 JsEase makeEaseSine() {
-    return guard([&] { return JsEase(easeSine()); });
+    return JsEase(easeSine());
 }
 
 JsEase makeEaseSineConstant(double k1, double k2) {
-    return guard([&] { return JsEase(easeSineConstant(k1, k2)); });
+    return JsEase(easeSineConstant(k1, k2));
 }
 
 JsEase makeEaseConstantAcceleration(double t1, double t2) {
-    return guard([&] { return JsEase(easeConstantAcceleration(t1, t2)); });
+    return JsEase(easeConstantAcceleration(t1, t2));
 }
 
 JsEase makeCubicBezierEase(double x1, double y1, double x2, double y2) {
-    return guard([&] { return JsEase(cubicBezierEase(x1, y1, x2, y2)); });
+    return JsEase(cubicBezierEase(x1, y1, x2, y2));
 }
 
 // jump: 0 start, 1 end, 2 none, 3 both (the JS layer maps the names).
 JsEase makeSteps(int n, int jump) {
-    return guard([&] {
-        static constexpr StepJump jumps[] = {StepJump::Start, StepJump::End, StepJump::None,
-                                             StepJump::Both};
-        return JsEase(steps(n, jumps[jump >= 0 && jump < 4 ? jump : 1]));
-    });
+    static constexpr StepJump jumps[] = {StepJump::Start, StepJump::End, StepJump::None,
+                                         StepJump::Both};
+    return JsEase(steps(n, jumps[jump >= 0 && jump < 4 ? jump : 1]));
 }
 
 JsEase makePenner(std::string name) {
-    return guard([&] { return JsEase(penner(name)); });
+    return JsEase(penner(name));
 }
 
 val names() {
-    return guard([&] {
-        val list = val::array();
-        int i = 0;
-        for (const std::string& n : pennerNames()) list.set(i++, n);
-        return list;
-    });
+    val list = val::array();
+    int i = 0;
+    for (const std::string& n : pennerNames()) list.set(i++, n);
+    return list;
 }
 
 // keys as two Float64Arrays of the same length (checked in JS).
 JsEase makeFromKeys(val ts, val ss, bool monotone) {
-    return guard([&] {
-        const std::vector<double> t = toVector(ts), s = toVector(ss);
-        std::vector<DistanceKey> keys(t.size());
-        for (std::size_t i = 0; i < t.size(); ++i) keys[i] = {t[i], i < s.size() ? s[i] : 0.0};
-        DistanceKeysOptions o;
-        o.monotone = monotone;
-        return JsEase(distanceTimeFromKeys(keys, o));
-    });
+    const std::vector<double> t = toVector(ts), s = toVector(ss);
+    std::vector<DistanceKey> keys(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) keys[i] = {t[i], i < s.size() ? s[i] : 0.0};
+    DistanceKeysOptions o;
+    o.monotone = monotone;
+    return JsEase(distanceTimeFromKeys(keys, o));
 }
 
 // interpolation: 0 linear, 1 spline; normalize: 0 none, 1 scale, 2 adjustEnd. `fixed` holds
 // 0/1 per key. The normalization report is written into the JS object `report`.
 JsEase makeFromVelocity(val ts, val vs, val fixed, int interpolation, int normalize,
                         val report) {
-    return guard([&] {
-        const std::vector<double> t = toVector(ts), v = toVector(vs), f = toVector(fixed);
-        std::vector<VelocityKey> keys(t.size());
-        for (std::size_t i = 0; i < t.size(); ++i)
-            keys[i] = {t[i], i < v.size() ? v[i] : 0.0, i < f.size() && f[i] != 0.0};
-        VelocityOptions o;
-        o.interpolation =
-            interpolation == 1 ? VelocityInterpolation::Spline : VelocityInterpolation::Linear;
-        o.normalize = normalize == 0   ? Normalize::None
-                      : normalize == 2 ? Normalize::AdjustEnd
-                                       : Normalize::Scale;
-        VelocityEase r = distanceTimeFromVelocity(keys, o);
-        report.set("originalDistance", r.report.originalDistance);
-        report.set("factor", r.report.factor);
-        report.set("firstAdjusted", r.report.firstAdjusted);
-        report.set("velocities", copyOut(r.report.velocities));
-        return JsEase(std::move(r.ease));
-    });
+    const std::vector<double> t = toVector(ts), v = toVector(vs), f = toVector(fixed);
+    std::vector<VelocityKey> keys(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i)
+        keys[i] = {t[i], i < v.size() ? v[i] : 0.0, i < f.size() && f[i] != 0.0};
+    VelocityOptions o;
+    o.interpolation =
+        interpolation == 1 ? VelocityInterpolation::Spline : VelocityInterpolation::Linear;
+    o.normalize = normalize == 0   ? Normalize::None
+                  : normalize == 2 ? Normalize::AdjustEnd
+                                   : Normalize::Scale;
+    VelocityEase r = distanceTimeFromVelocity(keys, o);
+    report.set("originalDistance", r.report.originalDistance);
+    report.set("factor", r.report.factor);
+    report.set("firstAdjusted", r.report.firstAdjusted);
+    report.set("velocities", copyOut(r.report.velocities));
+    return JsEase(std::move(r.ease));
 }
 
 // ---- Ease members --------------------------------------------------------------------------
@@ -95,60 +87,54 @@ JsEase makeFromVelocity(val ts, val vs, val fixed, int interpolation, int normal
 std::string name(const JsEase& e) { return e.value->name(); }
 
 double at(const JsEase& e, double t) {
-    return guard([&] { return e.value->at(t); });
+    return e.value->at(t);
 }
 double velocity(const JsEase& e, double t) {
-    return guard([&] { return e.value->velocity(t); });
+    return e.value->velocity(t);
 }
 double acceleration(const JsEase& e, double t) {
-    return guard([&] { return e.value->acceleration(t); });
+    return e.value->acceleration(t);
 }
 
 val sample(const JsEase& e, val ts, val out) {
-    return guard([&] {
-        // In place (DistanceTime::sample allows ts == out): one heap buffer, less memory traffic.
-        Scratch& s = scratch();
-        copyIn(ts, s.in);
-        const std::size_t n = s.in.size();
-        e.value->sample(s.in.data(), n, s.in.data());
-        return copyOut(s.in.data(), n, out);
-    });
+    // In place (DistanceTime::sample allows ts == out): one heap buffer, less memory traffic.
+    Scratch& s = scratch();
+    copyIn(ts, s.in);
+    const std::size_t n = s.in.size();
+    e.value->sample(s.in.data(), n, s.in.data());
+    return copyOut(s.in.data(), n, out);
 }
 
 void sampleHeap(const JsEase& e, double ts, double n, double out) {
-    guard([&] { e.value->sample(heapIn(ts), static_cast<std::size_t>(n), heapOut(out)); });
+    e.value->sample(heapIn(ts), static_cast<std::size_t>(n), heapOut(out));
 }
 
 val discontinuities(const JsEase& e) {
-    return guard([&] { return copyOut(e.value->discontinuities()); });
+    return copyOut(e.value->discontinuities());
 }
 
 // { css, stops: [{ t, s }], maxError }
 val cssLinear(const JsEase& e, double tolerance) {
-    return guard([&] {
-        const CssLinear r = toCssLinear(*e.value, tolerance);
-        val stops = val::array();
-        int i = 0;
-        for (const auto& [t, s] : r.stops) {
-            val stop = val::object();
-            stop.set("t", t);
-            stop.set("s", s);
-            stops.set(i++, stop);
-        }
-        val out = val::object();
-        out.set("css", r.css);
-        out.set("stops", stops);
-        out.set("maxError", r.maxError);
-        return out;
-    });
+    const CssLinear r = toCssLinear(*e.value, tolerance);
+    val stops = val::array();
+    int i = 0;
+    for (const auto& [t, s] : r.stops) {
+        val stop = val::object();
+        stop.set("t", t);
+        stop.set("s", s);
+        stops.set(i++, stop);
+    }
+    val out = val::object();
+    out.set("css", r.css);
+    out.set("stops", stops);
+    out.set("maxError", r.maxError);
+    return out;
 }
 
 // The string, or null when the ease is not exactly a cubic-bezier().
 val cssCubicBezier(const JsEase& e) {
-    return guard([&] {
-        const std::optional<std::string> css = toCssCubicBezier(*e.value);
-        return css ? val(*css) : val::null();
-    });
+    const std::optional<std::string> css = toCssCubicBezier(*e.value);
+    return css ? val(*css) : val::null();
 }
 
 }  // namespace
@@ -158,24 +144,24 @@ EMSCRIPTEN_BINDINGS(inbetween_easing) {
     using namespace emscripten;
     using namespace inbetween::wasm;
 
-    class_<JsEase>("Ease")
-        .function("name", &name)
-        .function("at", &at)
-        .function("velocity", &velocity)
-        .function("acceleration", &acceleration)
-        .function("sample", &sample)
-        .function("sampleHeap", &sampleHeap)
-        .function("discontinuities", &discontinuities)
-        .function("toCssLinear", &cssLinear)
-        .function("toCssCubicBezier", &cssCubicBezier);
+    IB_CLASS(JsEase, "Ease")
+        .method<&name>("name")
+        .method<&at>("at")
+        .method<&velocity>("velocity")
+        .method<&acceleration>("acceleration")
+        .method<&sample>("sample")
+        .method<&sampleHeap>("sampleHeap")
+        .method<&discontinuities>("discontinuities")
+        .method<&cssLinear>("toCssLinear")
+        .method<&cssCubicBezier>("toCssCubicBezier");
 
-    function("easeSine", &makeEaseSine);
-    function("easeSineConstant", &makeEaseSineConstant);
-    function("easeConstantAcceleration", &makeEaseConstantAcceleration);
-    function("cubicBezierEase", &makeCubicBezierEase);
-    function("steps", &makeSteps);
-    function("penner", &makePenner);
-    function("pennerNames", &names);
-    function("distanceTimeFromKeys", &makeFromKeys);
-    function("distanceTimeFromVelocity", &makeFromVelocity);
+    IB_FUNCTION("easeSine", makeEaseSine);
+    IB_FUNCTION("easeSineConstant", makeEaseSineConstant);
+    IB_FUNCTION("easeConstantAcceleration", makeEaseConstantAcceleration);
+    IB_FUNCTION("cubicBezierEase", makeCubicBezierEase);
+    IB_FUNCTION("steps", makeSteps);
+    IB_FUNCTION("penner", makePenner);
+    IB_FUNCTION("pennerNames", names);
+    IB_FUNCTION("distanceTimeFromKeys", makeFromKeys);
+    IB_FUNCTION("distanceTimeFromVelocity", makeFromVelocity);
 }

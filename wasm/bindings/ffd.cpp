@@ -36,18 +36,16 @@ val flatOut(const std::vector<glm::dvec3>& p) {
 // kind: 0 box, 1 cylinder; outside: 0 keep, 1 extrapolate (the enum orders).
 JsLattice makeLattice(int kind, val origin, val s, val t, val u, int l, int m, int n, int dl, int dm, int dn,
                       int outside) {
-    return guard([&] {
-        LatticeOptions o;
-        o.kind = static_cast<LatticeKind>(kind);
-        o.origin = vec3(origin);
-        o.s = vec3(s);
-        o.t = vec3(t);
-        o.u = vec3(u);
-        o.divisions = {l, m, n};
-        o.degree = {dl, dm, dn};
-        o.outside = static_cast<OutsidePoints>(outside);
-        return JsLattice(Lattice(o));
-    });
+    LatticeOptions o;
+    o.kind = static_cast<LatticeKind>(kind);
+    o.origin = vec3(origin);
+    o.s = vec3(s);
+    o.t = vec3(t);
+    o.u = vec3(u);
+    o.divisions = {l, m, n};
+    o.degree = {dl, dm, dn};
+    o.outside = static_cast<OutsidePoints>(outside);
+    return JsLattice(Lattice(o));
 }
 
 val counts(const JsLattice& L) {
@@ -59,10 +57,10 @@ val counts(const JsLattice& L) {
 val controlPoints(const JsLattice& L) { return flatOut(L.value.controlPoints()); }
 val restPoints(const JsLattice& L) { return flatOut(L.value.restPoints()); }
 void setControlPoint(JsLattice& L, int i, int j, int k, double x, double y, double z) {
-    guard([&] { L.value.setControlPoint(i, j, k, {x, y, z}); });
+    L.value.setControlPoint(i, j, k, {x, y, z});
 }
 void setControlPoints(JsLattice& L, val flat) {
-    guard([&] { L.value.setControlPoints(points3(flat)); });
+    L.value.setControlPoints(points3(flat));
 }
 void reset(JsLattice& L) { L.value.reset(); }
 val localCoordinates(const JsLattice& L, double x, double y, double z) {
@@ -71,47 +69,41 @@ val localCoordinates(const JsLattice& L, double x, double y, double z) {
 bool contains(const JsLattice& L, double x, double y, double z) { return L.value.contains({x, y, z}); }
 
 val deform(const JsLattice& L, val flat, val out) {
-    return guard([&] {
-        // In place in the scratch buffer: one heap buffer touched instead of two. The core
-        // checks finiteness in the same pass.
-        Scratch& sc = scratch();
-        copyIn(flat, sc.in);
-        const std::size_t n = sc.in.size() / 3;
-        if (n) L.value.deform(sc.in.data(), sc.in.data(), n);
-        return copyOut(sc.in.data(), 3 * n, out);
-    });
+    // In place in the scratch buffer: one heap buffer touched instead of two. The core
+    // checks finiteness in the same pass.
+    Scratch& sc = scratch();
+    copyIn(flat, sc.in);
+    const std::size_t n = sc.in.size() / 3;
+    if (n) L.value.deform(sc.in.data(), sc.in.data(), n);
+    return copyOut(sc.in.data(), 3 * n, out);
 }
 
 // The zero-copy path (Float64Buffers; n points, lengths checked in JS).
 void deformHeap(const JsLattice& L, double in, double n, double out) {
-    guard([&] { L.value.deform(heapIn(in), heapOut(out), static_cast<std::size_t>(n)); });
+    L.value.deform(heapIn(in), heapOut(out), static_cast<std::size_t>(n));
 }
 
 val jacobian(const JsLattice& L, double x, double y, double z) {
-    return guard([&] {
-        const glm::dmat3 J = L.value.jacobian({x, y, z});
-        val a = val::array();
-        for (int r = 0; r < 3; ++r) {
-            val row = val::array();
-            for (int c = 0; c < 3; ++c) row.set(c, J[c][r]);
-            a.set(r, row);
-        }
-        return a;
-    });
+    const glm::dmat3 J = L.value.jacobian({x, y, z});
+    val a = val::array();
+    for (int r = 0; r < 3; ++r) {
+        val row = val::array();
+        for (int c = 0; c < 3; ++c) row.set(c, J[c][r]);
+        a.set(r, row);
+    }
+    return a;
 }
 
 JsLattice transformed(const JsLattice& L, val matrix) {
-    return guard([&] {
-        const std::vector<double> m = toVector(matrix);
-        glm::dmat4 M(1.0);
-        for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) M[c][r] = m.size() == 16 ? m[4 * c + r] : 0.0;
-        return JsLattice(L.value.transformed(M));
-    });
+    const std::vector<double> m = toVector(matrix);
+    glm::dmat4 M(1.0);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) M[c][r] = m.size() == 16 ? m[4 * c + r] : 0.0;
+    return JsLattice(L.value.transformed(M));
 }
 
 JsLattice deformedBy(const JsLattice& L, const JsLattice& parent) {
-    return guard([&] { return JsLattice(L.value.deformedBy(parent.value)); });
+    return JsLattice(L.value.deformedBy(parent.value));
 }
 
 std::vector<const Lattice*> latticeList(const val& arr) {
@@ -132,38 +124,32 @@ val report(const ContinuityReport& r) {
 }
 
 val join(JsLattice& a, JsLattice& b, int face, bool keepA, int samples) {
-    return guard([&] {
-        JoinOptions o;
-        o.face = static_cast<LatticeFace>(face);
-        o.keepA = keepA;
-        o.samples = samples;
-        return report(joinLattices(a.value, b.value, o));
-    });
+    JoinOptions o;
+    o.face = static_cast<LatticeFace>(face);
+    o.keepA = keepA;
+    o.samples = samples;
+    return report(joinLattices(a.value, b.value, o));
 }
 
 val continuity(const JsLattice& a, const JsLattice& b, int face, int samples) {
-    return guard([&] {
-        JoinOptions o;
-        o.face = static_cast<LatticeFace>(face);
-        o.samples = samples;
-        return report(latticeContinuity(a.value, b.value, o));
-    });
+    JoinOptions o;
+    o.face = static_cast<LatticeFace>(face);
+    o.samples = samples;
+    return report(latticeContinuity(a.value, b.value, o));
 }
 
 val hierarchical(const JsLattice& parent, val children, val flat) {
-    return guard([&] { return flatOut(deformHierarchical(parent.value, latticeList(children), points3(flat))); });
+    return flatOut(deformHierarchical(parent.value, latticeList(children), points3(flat)));
 }
 
 JsKeys makeKeys(val times, val lattices) {
-    return guard([&] {
-        std::vector<Lattice> keys;
-        for (const Lattice* l : latticeList(lattices)) keys.push_back(*l);
-        return JsKeys(LatticeKeys(toVector(times), std::move(keys)));
-    });
+    std::vector<Lattice> keys;
+    for (const Lattice* l : latticeList(lattices)) keys.push_back(*l);
+    return JsKeys(LatticeKeys(toVector(times), std::move(keys)));
 }
 
 JsLattice keysAt(const JsKeys& k, double t) {
-    return guard([&] { return JsLattice(k.value.at(t)); });
+    return JsLattice(k.value.at(t));
 }
 
 val keysTimes(const JsKeys& k) { return copyOut(k.value.times()); }
@@ -175,28 +161,28 @@ EMSCRIPTEN_BINDINGS(inbetween_ffd) {
     using namespace emscripten;
     using namespace inbetween::wasm;
 
-    class_<JsLattice>("Lattice")
-        .function("counts", &counts)
-        .function("controlPoints", &controlPoints)
-        .function("restPoints", &restPoints)
-        .function("setControlPoint", &setControlPoint)
-        .function("setControlPoints", &setControlPoints)
-        .function("reset", &reset)
-        .function("localCoordinates", &localCoordinates)
-        .function("contains", &contains)
-        .function("deform", &deform)
-        .function("deformHeap", &deformHeap)
-        .function("jacobian", &jacobian)
-        .function("transformed", &transformed)
-        .function("deformedBy", &deformedBy);
+    IB_CLASS(JsLattice, "Lattice")
+        .method<&counts>("counts")
+        .method<&controlPoints>("controlPoints")
+        .method<&restPoints>("restPoints")
+        .method<&setControlPoint>("setControlPoint")
+        .method<&setControlPoints>("setControlPoints")
+        .method<&reset>("reset")
+        .method<&localCoordinates>("localCoordinates")
+        .method<&contains>("contains")
+        .method<&deform>("deform")
+        .method<&deformHeap>("deformHeap")
+        .method<&jacobian>("jacobian")
+        .method<&transformed>("transformed")
+        .method<&deformedBy>("deformedBy");
 
-    class_<JsKeys>("LatticeKeys")
-        .function("at", &keysAt)
-        .function("times", &keysTimes);
+    IB_CLASS(JsKeys, "LatticeKeys")
+        .method<&keysAt>("at")
+        .method<&keysTimes>("times");
 
-    function("lattice", &makeLattice);
-    function("joinLattices", &join);
-    function("latticeContinuity", &continuity);
-    function("deformHierarchical", &hierarchical);
-    function("latticeKeys", &makeKeys);
+    IB_FUNCTION("lattice", makeLattice);
+    IB_FUNCTION("joinLattices", join);
+    IB_FUNCTION("latticeContinuity", continuity);
+    IB_FUNCTION("deformHierarchical", hierarchical);
+    IB_FUNCTION("latticeKeys", makeKeys);
 }

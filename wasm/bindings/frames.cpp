@@ -21,50 +21,48 @@ glm::dvec3 vec3(const val& flat) {
 // method: 0 Frenet, 1 RotationMinimizing, 2 CenterOfInterest (the FrameMethod order).
 val jsFrames(const JsCurve& curve, val us, int method, val center, const JsCurve* centerPath,
              val up, const JsCurve* upPath, val initialNormal, bool closeTwist, double bank) {
-    return guard([&] {
-        FrameOptions o;
-        o.method = static_cast<FrameMethod>(method);
-        o.center = vec3(center);
-        o.centerPath = centerPath ? &centerPath->value : nullptr;
-        o.up = vec3(up);
-        o.upPath = upPath ? &upPath->value : nullptr;
-        if (lengthOf(initialNormal) >= 3) o.initialNormal = vec3(initialNormal);
-        o.closeTwist = closeTwist;
-        o.bank = bank;
-        const FramesResult r = frames(curve.value, toVector(us), o);
+    FrameOptions o;
+    o.method = static_cast<FrameMethod>(method);
+    o.center = vec3(center);
+    o.centerPath = centerPath ? &centerPath->value : nullptr;
+    o.up = vec3(up);
+    o.upPath = upPath ? &upPath->value : nullptr;
+    if (lengthOf(initialNormal) >= 3) o.initialNormal = vec3(initialNormal);
+    o.closeTwist = closeTwist;
+    o.bank = bank;
+    const FramesResult r = frames(curve.value, toVector(us), o);
 
-        const std::size_t n = r.frames.size();
-        std::vector<double> flat(12 * n);  // position, tangent, normal, binormal blocks
-        double* p = flat.data();
-        double* t = p + 3 * n;
-        double* nn = p + 6 * n;
-        double* b = p + 9 * n;
-        for (std::size_t i = 0; i < n; ++i) {
-            const Frame& f = r.frames[i];
-            for (int k = 0; k < 3; ++k) {
-                p[3 * i + k] = f.position[k];
-                t[3 * i + k] = f.tangent[k];
-                nn[3 * i + k] = f.normal[k];
-                b[3 * i + k] = f.binormal[k];
-            }
+    const std::size_t n = r.frames.size();
+    std::vector<double> flat(12 * n);  // position, tangent, normal, binormal blocks
+    double* p = flat.data();
+    double* t = p + 3 * n;
+    double* nn = p + 6 * n;
+    double* b = p + 9 * n;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Frame& f = r.frames[i];
+        for (int k = 0; k < 3; ++k) {
+            p[3 * i + k] = f.position[k];
+            t[3 * i + k] = f.tangent[k];
+            nn[3 * i + k] = f.normal[k];
+            b[3 * i + k] = f.binormal[k];
         }
-        val result = val::object();
-        result.set("position", copyOut(p, 3 * n));
-        result.set("tangent", copyOut(t, 3 * n));
-        result.set("normal", copyOut(nn, 3 * n));
-        result.set("binormal", copyOut(b, 3 * n));
-        val filled = val::array();
-        int i = 0;
-        for (const auto& span : r.filled) {
-            val s = val::array();
-            s.set(0, span.first);
-            s.set(1, span.second);
-            filled.set(i++, s);
-        }
-        result.set("filled", filled);
-        result.set("closingTwist", r.closingTwist);
-        return result;
-    });
+    }
+    val result = val::object();
+    result.set("position", copyOut(p, 3 * n));
+    result.set("tangent", copyOut(t, 3 * n));
+    result.set("normal", copyOut(nn, 3 * n));
+    result.set("binormal", copyOut(b, 3 * n));
+    val filled = val::array();
+    int i = 0;
+    for (const auto& span : r.filled) {
+        val s = val::array();
+        s.set(0, span.first);
+        s.set(1, span.second);
+        filled.set(i++, s);
+    }
+    result.set("filled", filled);
+    result.set("closingTwist", r.closingTwist);
+    return result;
 }
 
 }  // namespace
@@ -74,5 +72,5 @@ EMSCRIPTEN_BINDINGS(inbetween_frames) {
     using namespace emscripten;
     using namespace inbetween::wasm;
 
-    function("frames", &jsFrames, allow_raw_pointers());
+    bindFunction<&jsFrames>("frames", "frames", allow_raw_pointers());
 }

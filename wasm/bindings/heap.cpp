@@ -24,8 +24,8 @@ void heapFree(double address) { std::free(reinterpret_cast<void*>(static_cast<st
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(inbetween_heap) {
-    emscripten::function("heapAlloc", &heapAlloc);
-    emscripten::function("heapFree", &heapFree);
+    IB_FUNCTION_AS("heapAlloc", heapAlloc, "float64Buffer");
+    IB_FUNCTION_AS("heapFree", heapFree, "Float64Buffer.dispose");
 }
 
 }  // namespace inbetween::wasm

@@ -137,35 +137,31 @@ val renderAll(M& m, double t, const val& outF, const val& outA, const val& outB)
 
 JsFeatureMorph jsFeatureMorph(int width, int height, val dataA, val dataB, val lines, double a, double b, double p,
                                int mode, int interpolation, bool simd) {
-    return guard([&] {
-        return JsFeatureMorph(FeatureMorph(toImage(width, height, dataA), toImage(width, height, dataB), toLines(lines),
-                                               toOptions(a, b, p, mode, interpolation, simd)));
-    });
+    return JsFeatureMorph(FeatureMorph(toImage(width, height, dataA), toImage(width, height, dataB), toLines(lines),
+                                           toOptions(a, b, p, mode, interpolation, simd)));
 }
 
 val featureRender(JsFeatureMorph& self, int which, double t, val out) {
-    return guard([&] { return renderWhich(self.value, which, t, out); });
+    return renderWhich(self.value, which, t, out);
 }
 val featureRenderAll(JsFeatureMorph& self, double t, val outF, val outA, val outB) {
-    return guard([&] { return renderAll(self.value, t, outF, outA, outB); });
+    return renderAll(self.value, t, outF, outA, outB);
 }
 val featureRenderRows(JsFeatureMorph& self, double t, int y0, int y1, val out) {
-    return guard([&] {
-        FeatureMorph& m = self.value;
-        const int rows = std::max(y1 - y0, 0);
-        const std::size_t n = 4u * static_cast<std::size_t>(m.width()) * static_cast<std::size_t>(rows);
-        std::vector<std::uint8_t>& buf = frameBuffer(n);
-        m.frameRows(t, y0, y1, buf.data());
-        return bytesOut(buf.data(), n, out);
-    });
+    FeatureMorph& m = self.value;
+    const int rows = std::max(y1 - y0, 0);
+    const std::size_t n = 4u * static_cast<std::size_t>(m.width()) * static_cast<std::size_t>(rows);
+    std::vector<std::uint8_t>& buf = frameBuffer(n);
+    m.frameRows(t, y0, y1, buf.data());
+    return bytesOut(buf.data(), n, out);
 }
-void featureSetLines(JsFeatureMorph& self, val lines) { guard([&] { self.value.setLines(toLines(lines)); }); }
+void featureSetLines(JsFeatureMorph& self, val lines) { self.value.setLines(toLines(lines)); }
 void featureSetOptions(JsFeatureMorph& self, double a, double b, double p, int mode, int interpolation, bool simd) {
-    guard([&] { self.value.setOptions(toOptions(a, b, p, mode, interpolation, simd)); });
+    self.value.setOptions(toOptions(a, b, p, mode, interpolation, simd));
 }
-val featureLines(const JsFeatureMorph& self) { return guard([&] { return fromLines(self.value.lines()); }); }
+val featureLines(const JsFeatureMorph& self) { return fromLines(self.value.lines()); }
 val featureLinesAt(const JsFeatureMorph& self, double t) {
-    return guard([&] { return fromSegments(self.value.linesAt(t)); });
+    return fromSegments(self.value.linesAt(t));
 }
 int featureWidth(const JsFeatureMorph& self) { return self.value.width(); }
 int featureHeight(const JsFeatureMorph& self) { return self.value.height(); }
@@ -174,21 +170,19 @@ int featureHeight(const JsFeatureMorph& self) { return self.value.height(); }
 
 JsMeshMorph jsMeshMorph(int width, int height, val dataA, val dataB, int colsA, int rowsA, val pointsA, int colsB,
                         int rowsB, val pointsB, bool simd) {
-    return guard([&] {
-        return JsMeshMorph(MeshMorph(toImage(width, height, dataA), toImage(width, height, dataB),
-                                     toGrid(colsA, rowsA, pointsA), toGrid(colsB, rowsB, pointsB), simd));
-    });
+    return JsMeshMorph(MeshMorph(toImage(width, height, dataA), toImage(width, height, dataB),
+                                 toGrid(colsA, rowsA, pointsA), toGrid(colsB, rowsB, pointsB), simd));
 }
 val meshRender(JsMeshMorph& self, int which, double t, val out) {
-    return guard([&] { return renderWhich(self.value, which, t, out); });
+    return renderWhich(self.value, which, t, out);
 }
 val meshRenderAll(JsMeshMorph& self, double t, val outF, val outA, val outB) {
-    return guard([&] { return renderAll(self.value, t, outF, outA, outB); });
+    return renderAll(self.value, t, outF, outA, outB);
 }
 void meshSetGrids(JsMeshMorph& self, int colsA, int rowsA, val pointsA, int colsB, int rowsB, val pointsB) {
-    guard([&] { self.value.setGrids(toGrid(colsA, rowsA, pointsA), toGrid(colsB, rowsB, pointsB)); });
+    self.value.setGrids(toGrid(colsA, rowsA, pointsA), toGrid(colsB, rowsB, pointsB));
 }
-val meshGridAt(const JsMeshMorph& self, double t) { return guard([&] { return fromGrid(self.value.gridAt(t)); }); }
+val meshGridAt(const JsMeshMorph& self, double t) { return fromGrid(self.value.gridAt(t)); }
 int meshWidth(const JsMeshMorph& self) { return self.value.width(); }
 int meshHeight(const JsMeshMorph& self) { return self.value.height(); }
 int meshCols(const JsMeshMorph& self) { return self.value.gridA().cols; }
@@ -200,34 +194,30 @@ int meshRows(const JsMeshMorph& self) { return self.value.gridA().rows; }
 // Float64Array of frame indices; keyLines: 8 numbers per pair, pairsPerKey pairs per key.
 JsSequenceMorph jsSequenceMorph(int width, int height, val framesA, val framesB, val keyFrames, val keyLines,
                                  int pairsPerKey, double a, double b, double p, int mode, int interpolation, bool simd) {
-    return guard([&] {
-        std::vector<Image> fa, fb;
-        for (std::size_t i = 0; i < lengthOf(framesA); ++i) fa.push_back(toImage(width, height, framesA[i]));
-        for (std::size_t i = 0; i < lengthOf(framesB); ++i) fb.push_back(toImage(width, height, framesB[i]));
-        const std::vector<double> frames = toVector(keyFrames);
-        const std::vector<LinePair> all = toLines(keyLines);
-        std::vector<LineKey> keys(frames.size());
-        const std::size_t per = static_cast<std::size_t>(std::max(pairsPerKey, 0));
-        for (std::size_t k = 0; k < keys.size(); ++k) {
-            keys[k].frame = frames[k];
-            if ((k + 1) * per <= all.size())
-                keys[k].lines.assign(all.begin() + static_cast<std::ptrdiff_t>(k * per),
-                                     all.begin() + static_cast<std::ptrdiff_t>((k + 1) * per));
-        }
-        return JsSequenceMorph(
-            SequenceMorph(std::move(fa), std::move(fb), std::move(keys), toOptions(a, b, p, mode, interpolation, simd)));
-    });
+    std::vector<Image> fa, fb;
+    for (std::size_t i = 0; i < lengthOf(framesA); ++i) fa.push_back(toImage(width, height, framesA[i]));
+    for (std::size_t i = 0; i < lengthOf(framesB); ++i) fb.push_back(toImage(width, height, framesB[i]));
+    const std::vector<double> frames = toVector(keyFrames);
+    const std::vector<LinePair> all = toLines(keyLines);
+    std::vector<LineKey> keys(frames.size());
+    const std::size_t per = static_cast<std::size_t>(std::max(pairsPerKey, 0));
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        keys[k].frame = frames[k];
+        if ((k + 1) * per <= all.size())
+            keys[k].lines.assign(all.begin() + static_cast<std::ptrdiff_t>(k * per),
+                                 all.begin() + static_cast<std::ptrdiff_t>((k + 1) * per));
+    }
+    return JsSequenceMorph(
+        SequenceMorph(std::move(fa), std::move(fb), std::move(keys), toOptions(a, b, p, mode, interpolation, simd)));
 }
 val sequenceRender(JsSequenceMorph& self, int i, double t, bool defaultT, val out) {
-    return guard([&] {
-        SequenceMorph& m = self.value;
-        return render(m, m.width(), m.height(), out, [&](SequenceMorph& mm, std::uint8_t* buf) {
-            const double tt = defaultT ? (mm.frames() > 1 ? static_cast<double>(i) / (mm.frames() - 1) : 0.0) : t;
-            mm.frame(i, tt, buf);
-        });
+    SequenceMorph& m = self.value;
+    return render(m, m.width(), m.height(), out, [&](SequenceMorph& mm, std::uint8_t* buf) {
+        const double tt = defaultT ? (mm.frames() > 1 ? static_cast<double>(i) / (mm.frames() - 1) : 0.0) : t;
+        mm.frame(i, tt, buf);
     });
 }
-val sequenceLinesAt(const JsSequenceMorph& self, int i) { return guard([&] { return fromLines(self.value.linesAt(i)); }); }
+val sequenceLinesAt(const JsSequenceMorph& self, int i) { return fromLines(self.value.linesAt(i)); }
 int sequenceFrames(const JsSequenceMorph& self) { return self.value.frames(); }
 int sequenceWidth(const JsSequenceMorph& self) { return self.value.width(); }
 int sequenceHeight(const JsSequenceMorph& self) { return self.value.height(); }
@@ -235,39 +225,33 @@ int sequenceHeight(const JsSequenceMorph& self) { return self.value.height(); }
 // ---- free functions ------------------------------------------------------------------------
 
 val jsMorphGrid(int width, int height, int cols, int rows) {
-    return guard([&] { return fromGrid(regularGrid(width, height, cols, rows)); });
+    return fromGrid(regularGrid(width, height, cols, rows));
 }
 val jsCrossDissolve(int width, int height, val dataA, val dataB, int widthB, int heightB, double t) {
-    return guard([&] {
-        const Image r = crossDissolve(toImage(width, height, dataA), toImage(widthB, heightB, dataB), t);
-        return val(emscripten::typed_memory_view(r.data.size(), r.data.data())).call<val>("slice");
-    });
+    const Image r = crossDissolve(toImage(width, height, dataA), toImage(widthB, heightB, dataB), t);
+    return val(emscripten::typed_memory_view(r.data.size(), r.data.data())).call<val>("slice");
 }
 val jsSampleBilinear(int width, int height, val data, double x, double y) {
-    return guard([&] {
-        const glm::vec4 c = sampleBilinear(toImage(width, height, data), x, y);
-        val a = val::array();
-        for (int k = 0; k < 4; ++k) a.set(k, static_cast<double>(c[k]));
-        return a;
-    });
+    const glm::vec4 c = sampleBilinear(toImage(width, height, data), x, y);
+    val a = val::array();
+    for (int k = 0; k < 4; ++k) a.set(k, static_cast<double>(c[k]));
+    return a;
 }
 val jsInterpolateLines(val lines, double t, int interpolation) {
-    return guard([&] { return fromSegments(interpolateLines(toLines(lines), t, static_cast<LineInterpolation>(interpolation))); });
+    return fromSegments(interpolateLines(toLines(lines), t, static_cast<LineInterpolation>(interpolation)));
 }
 val jsLinesAtFrame(val keyFrames, val keyLines, int pairsPerKey, double f) {
-    return guard([&] {
-        const std::vector<double> frames = toVector(keyFrames);
-        const std::vector<LinePair> all = toLines(keyLines);
-        std::vector<LineKey> keys(frames.size());
-        const std::size_t per = static_cast<std::size_t>(std::max(pairsPerKey, 0));
-        for (std::size_t k = 0; k < keys.size(); ++k) {
-            keys[k].frame = frames[k];
-            if ((k + 1) * per <= all.size())
-                keys[k].lines.assign(all.begin() + static_cast<std::ptrdiff_t>(k * per),
-                                     all.begin() + static_cast<std::ptrdiff_t>((k + 1) * per));
-        }
-        return fromLines(linesAtFrame(keys, f));
-    });
+    const std::vector<double> frames = toVector(keyFrames);
+    const std::vector<LinePair> all = toLines(keyLines);
+    std::vector<LineKey> keys(frames.size());
+    const std::size_t per = static_cast<std::size_t>(std::max(pairsPerKey, 0));
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        keys[k].frame = frames[k];
+        if ((k + 1) * per <= all.size())
+            keys[k].lines.assign(all.begin() + static_cast<std::ptrdiff_t>(k * per),
+                                 all.begin() + static_cast<std::ptrdiff_t>((k + 1) * per));
+    }
+    return fromLines(linesAtFrame(keys, f));
 }
 
 }  // namespace
@@ -277,38 +261,38 @@ EMSCRIPTEN_BINDINGS(inbetween_morph) {
     using namespace emscripten;
     using namespace inbetween::wasm;
 
-    class_<JsFeatureMorph>("FeatureMorph")
-        .function("render", &featureRender)
-        .function("renderRows", &featureRenderRows)
-        .function("renderAll", &featureRenderAll)
-        .function("setLines", &featureSetLines)
-        .function("setOptions", &featureSetOptions)
-        .function("lines", &featureLines)
-        .function("linesAt", &featureLinesAt)
-        .function("width", &featureWidth)
-        .function("height", &featureHeight);
-    class_<JsMeshMorph>("MeshMorph")
-        .function("render", &meshRender)
-        .function("renderAll", &meshRenderAll)
-        .function("setGrids", &meshSetGrids)
-        .function("gridAt", &meshGridAt)
-        .function("width", &meshWidth)
-        .function("height", &meshHeight)
-        .function("cols", &meshCols)
-        .function("rows", &meshRows);
-    class_<JsSequenceMorph>("SequenceMorph")
-        .function("render", &sequenceRender)
-        .function("linesAt", &sequenceLinesAt)
-        .function("frames", &sequenceFrames)
-        .function("width", &sequenceWidth)
-        .function("height", &sequenceHeight);
+    IB_CLASS(JsFeatureMorph, "FeatureMorph")
+        .method<&featureRender>("render")
+        .method<&featureRenderRows>("renderRows")
+        .method<&featureRenderAll>("renderAll")
+        .method<&featureSetLines>("setLines")
+        .method<&featureSetOptions>("setOptions")
+        .method<&featureLines>("lines")
+        .method<&featureLinesAt>("linesAt")
+        .method<&featureWidth>("width")
+        .method<&featureHeight>("height");
+    IB_CLASS(JsMeshMorph, "MeshMorph")
+        .method<&meshRender>("render")
+        .method<&meshRenderAll>("renderAll")
+        .method<&meshSetGrids>("setGrids")
+        .method<&meshGridAt>("gridAt")
+        .method<&meshWidth>("width")
+        .method<&meshHeight>("height")
+        .method<&meshCols>("cols")
+        .method<&meshRows>("rows");
+    IB_CLASS(JsSequenceMorph, "SequenceMorph")
+        .method<&sequenceRender>("render")
+        .method<&sequenceLinesAt>("linesAt")
+        .method<&sequenceFrames>("frames")
+        .method<&sequenceWidth>("width")
+        .method<&sequenceHeight>("height");
 
-    function("featureMorph", &jsFeatureMorph);
-    function("meshMorph", &jsMeshMorph);
-    function("sequenceMorph", &jsSequenceMorph);
-    function("morphGrid", &jsMorphGrid);
-    function("morphCrossDissolve", &jsCrossDissolve);
-    function("morphSampleBilinear", &jsSampleBilinear);
-    function("morphInterpolateLines", &jsInterpolateLines);
-    function("morphLinesAtFrame", &jsLinesAtFrame);
+    IB_FUNCTION("featureMorph", jsFeatureMorph);
+    IB_FUNCTION("meshMorph", jsMeshMorph);
+    IB_FUNCTION("sequenceMorph", jsSequenceMorph);
+    IB_FUNCTION("morphGrid", jsMorphGrid);
+    IB_FUNCTION_AS("morphCrossDissolve", jsCrossDissolve, "crossDissolve");
+    IB_FUNCTION_AS("morphSampleBilinear", jsSampleBilinear, "sampleBilinear");
+    IB_FUNCTION_AS("morphInterpolateLines", jsInterpolateLines, "interpolateLines");
+    IB_FUNCTION_AS("morphLinesAtFrame", jsLinesAtFrame, "linesAtFrame");
 }

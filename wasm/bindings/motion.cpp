@@ -17,19 +17,17 @@ using JsEase = Owned<Ease>;
 using JsMotion = Owned<Motion>;
 
 JsMotion makeMotion(const JsCurve& curve, const JsEase& ease, double tolerance) {
-    return guard([&] {
-        ArcLengthTableOptions o;
-        o.tolerance = tolerance;
-        return JsMotion(Motion(curve.value, *ease.value, o));
-    });
+    ArcLengthTableOptions o;
+    o.tolerance = tolerance;
+    return JsMotion(Motion(curve.value, *ease.value, o));
 }
 
 JsEase makeImplied(const JsCurve& curve) {
-    return guard([&] { return JsEase(impliedDistanceTime(curve.value)); });
+    return JsEase(impliedDistanceTime(curve.value));
 }
 
 std::string curvePath(const JsCurve& curve, int digits) {
-    return guard([&] { return svgPath(curve.value, digits); });
+    return svgPath(curve.value, digits);
 }
 
 // ---- Motion members ------------------------------------------------------------------------
@@ -40,50 +38,46 @@ double length(const JsMotion& m) { return m.value.length(); }
 std::string easeName(const JsMotion& m) { return m.value.ease().name(); }
 
 val position(const JsMotion& m, double t) {
-    return guard([&] { return toArray(m.value.position(t), dim(m)); });
+    return toArray(m.value.position(t), dim(m));
 }
 val velocity(const JsMotion& m, double t) {
-    return guard([&] { return toArray(m.value.velocity(t), dim(m)); });
+    return toArray(m.value.velocity(t), dim(m));
 }
 val acceleration(const JsMotion& m, double t) {
-    return guard([&] { return toArray(m.value.acceleration(t), dim(m)); });
+    return toArray(m.value.acceleration(t), dim(m));
 }
 double speed(const JsMotion& m, double t) {
-    return guard([&] { return m.value.speed(t); });
+    return m.value.speed(t);
 }
 double distance(const JsMotion& m, double t) {
-    return guard([&] { return m.value.distance(t); });
+    return m.value.distance(t);
 }
 double parameter(const JsMotion& m, double t) {
-    return guard([&] { return m.value.parameter(t); });
+    return m.value.parameter(t);
 }
 
 val positions(const JsMotion& m, val ts, val out) {
-    return guard([&] {
-        Scratch& s = scratch();
-        const std::size_t n = lengthOf(ts);
-        const std::size_t k = n * static_cast<std::size_t>(dim(m));
-        if (s.out.size() < k) s.out.resize(k);
-        copyIn(ts, s.in);  // after the resize: the view must see the current memory
-        m.value.positions(s.in.data(), n, s.out.data());
-        return copyOut(s.out.data(), k, out);
-    });
+    Scratch& s = scratch();
+    const std::size_t n = lengthOf(ts);
+    const std::size_t k = n * static_cast<std::size_t>(dim(m));
+    if (s.out.size() < k) s.out.resize(k);
+    copyIn(ts, s.in);  // after the resize: the view must see the current memory
+    m.value.positions(s.in.data(), n, s.out.data());
+    return copyOut(s.out.data(), k, out);
 }
 
 // The path() string of the motion's own curve copy (2D, degree <= 3; the core throws else).
 std::string path(const JsMotion& m, int digits) {
-    return guard([&] { return svgPath(m.value.table().curve(), digits); });
+    return svgPath(m.value.table().curve(), digits);
 }
 
 // The ease's CSS linear() string and the error reached: { css, maxError }.
 val easing(const JsMotion& m, double tolerance) {
-    return guard([&] {
-        const CssLinear r = toCssLinear(m.value.ease(), tolerance);
-        val out = val::object();
-        out.set("css", r.css);
-        out.set("maxError", r.maxError);
-        return out;
-    });
+    const CssLinear r = toCssLinear(m.value.ease(), tolerance);
+    val out = val::object();
+    out.set("css", r.css);
+    out.set("maxError", r.maxError);
+    return out;
 }
 
 }  // namespace
@@ -93,22 +87,22 @@ EMSCRIPTEN_BINDINGS(inbetween_motion) {
     using namespace emscripten;
     using namespace inbetween::wasm;
 
-    class_<JsMotion>("Motion")
-        .function("dim", &dim)
-        .function("degree", &degree)
-        .function("length", &length)
-        .function("easeName", &easeName)
-        .function("position", &position)
-        .function("velocity", &velocity)
-        .function("acceleration", &acceleration)
-        .function("speed", &speed)
-        .function("distance", &distance)
-        .function("parameter", &parameter)
-        .function("positions", &positions)
-        .function("path", &path)
-        .function("easing", &easing);
+    IB_CLASS(JsMotion, "Motion")
+        .method<&dim>("dim")
+        .method<&degree>("degree")
+        .method<&length>("length")
+        .method<&easeName>("easeName")
+        .method<&position>("position")
+        .method<&velocity>("velocity")
+        .method<&acceleration>("acceleration")
+        .method<&speed>("speed")
+        .method<&distance>("distance")
+        .method<&parameter>("parameter")
+        .method<&positions>("positions")
+        .method<&path>("path")
+        .method<&easing>("easing");
 
-    function("motion", &makeMotion);
-    function("impliedDistanceTime", &makeImplied);
-    function("svgPath", &curvePath);
+    IB_FUNCTION("motion", makeMotion);
+    IB_FUNCTION("impliedDistanceTime", makeImplied);
+    IB_FUNCTION("svgPath", curvePath);
 }

@@ -43,10 +43,10 @@ val flatQuats(const std::vector<Quat>& qs) {
 // ---- one-off functions ---------------------------------------------------------------------
 
 Quat jsSlerp(const Quat& a, const Quat& b, double u, bool shortest) {
-    return guard([&] { return slerp(a, b, u, shortest); });
+    return slerp(a, b, u, shortest);
 }
 Quat jsNlerp(const Quat& a, const Quat& b, double u, bool shortest) {
-    return guard([&] { return nlerp(a, b, u, shortest); });
+    return nlerp(a, b, u, shortest);
 }
 
 // The fast path. Lengths were checked in JS (4n, 4n, n; out >= 4n numbers). The pairs go
@@ -63,138 +63,126 @@ BatchScratch& batchScratch() {
 }
 
 val jsSlerpBatch(val q1s, val q2s, val us, val out) {
-    return guard([&] {
-        BatchScratch& s = batchScratch();
-        const std::size_t n = lengthOf(us);
-        val dst = out.isUndefined() ? val::global("Float64Array").new_(4 * n) : out;
-        if (s.out.size() < 4 * kSlerpChunk) s.out.resize(4 * kSlerpChunk);
-        try {
-            for (std::size_t p = 0; p < n; p += kSlerpChunk) {
-                const std::size_t m = std::min(kSlerpChunk, n - p);
-                copyIn(q1s.call<val>("subarray", 4 * p, 4 * (p + m)), s.q1);  // each view is made
-                copyIn(q2s.call<val>("subarray", 4 * p, 4 * (p + m)), s.q2);  // after its own resize
-                copyIn(us.call<val>("subarray", p, p + m), s.u);
-                slerpBatch(s.q1.data(), s.q2.data(), s.u.data(), m, s.out.data());
-                dst.call<void>("set", val(emscripten::typed_memory_view(4 * m, s.out.data())), 4 * p);
-            }
-        } catch (const InvalidArgument&) {
-            // Bad input: once more in one piece, so the message names the index in the whole batch.
-            const std::vector<double> a = toVector(q1s), b = toVector(q2s), u = toVector(us);
-            std::vector<double> o(4 * n);
-            slerpBatch(a.data(), b.data(), u.data(), n, o.data());
-            throw;
+    BatchScratch& s = batchScratch();
+    const std::size_t n = lengthOf(us);
+    val dst = out.isUndefined() ? val::global("Float64Array").new_(4 * n) : out;
+    if (s.out.size() < 4 * kSlerpChunk) s.out.resize(4 * kSlerpChunk);
+    try {
+        for (std::size_t p = 0; p < n; p += kSlerpChunk) {
+            const std::size_t m = std::min(kSlerpChunk, n - p);
+            copyIn(q1s.call<val>("subarray", 4 * p, 4 * (p + m)), s.q1);  // each view is made
+            copyIn(q2s.call<val>("subarray", 4 * p, 4 * (p + m)), s.q2);  // after its own resize
+            copyIn(us.call<val>("subarray", p, p + m), s.u);
+            slerpBatch(s.q1.data(), s.q2.data(), s.u.data(), m, s.out.data());
+            dst.call<void>("set", val(emscripten::typed_memory_view(4 * m, s.out.data())), 4 * p);
         }
-        return dst;
-    });
+    } catch (const InvalidArgument&) {
+        // Bad input: once more in one piece, so the message names the index in the whole batch.
+        const std::vector<double> a = toVector(q1s), b = toVector(q2s), u = toVector(us);
+        std::vector<double> o(4 * n);
+        slerpBatch(a.data(), b.data(), u.data(), n, o.data());
+        throw;
+    }
+    return dst;
 }
 
 // The zero-copy path (Float64Buffers; lengths checked in JS).
 void jsSlerpBatchHeap(double q1s, double q2s, double us, double n, double out) {
-    guard([&] { slerpBatch(heapIn(q1s), heapIn(q2s), heapIn(us), static_cast<std::size_t>(n), heapOut(out)); });
+    slerpBatch(heapIn(q1s), heapIn(q2s), heapIn(us), static_cast<std::size_t>(n), heapOut(out));
 }
 
 Quat jsFromAxisAngle(const glm::dvec3& axis, double angle) {
-    return guard([&] { return fromAxisAngle(axis, angle); });
+    return fromAxisAngle(axis, angle);
 }
 
 val jsToAxisAngle(const Quat& q) {
-    return guard([&] {
-        const AxisAngle r = toAxisAngle(q);
-        val o = val::object();
-        o.set("axis", toArray(r.axis, 3));
-        o.set("angle", r.angle);
-        return o;
-    });
+    const AxisAngle r = toAxisAngle(q);
+    val o = val::object();
+    o.set("axis", toArray(r.axis, 3));
+    o.set("angle", r.angle);
+    return o;
 }
 
 // order: the index of the EulerOrder enumerator (XYZ, XZY, YXZ, YZX, ZXY, ZYX), checked in JS.
 Quat jsFromEuler(const glm::dvec3& angles, int order) {
-    return guard([&] { return fromEuler(angles, static_cast<EulerOrder>(order)); });
+    return fromEuler(angles, static_cast<EulerOrder>(order));
 }
 glm::dvec3 jsToEuler(const Quat& q, int order) {
-    return guard([&] { return toEuler(q, static_cast<EulerOrder>(order)); });
+    return toEuler(q, static_cast<EulerOrder>(order));
 }
 
 // Matrices cross as 9 numbers, row-major (r[3 i + j] = M(i, j)); glm is column-major m[j][i].
 Quat jsFromMatrix(val rowMajor) {
-    return guard([&] {
-        const std::vector<double> r = toVector(rowMajor);
-        glm::dmat3 m(1.0);
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) m[j][i] = r[static_cast<std::size_t>(3 * i + j)];
-        return fromMatrix(m);
-    });
+    const std::vector<double> r = toVector(rowMajor);
+    glm::dmat3 m(1.0);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) m[j][i] = r[static_cast<std::size_t>(3 * i + j)];
+    return fromMatrix(m);
 }
 val jsToMatrix(const Quat& q) {
-    return guard([&] {
-        const glm::dmat3 m = toMatrix(q);
-        val a = val::array();
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) a.set(3 * i + j, m[j][i]);
-        return a;
-    });
+    const glm::dmat3 m = toMatrix(q);
+    val a = val::array();
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) a.set(3 * i + j, m[j][i]);
+    return a;
 }
 
 double jsDot(const Quat& a, const Quat& b) {
-    return guard([&] { return dot(a, b); });
+    return dot(a, b);
 }
 Quat jsCloser(const Quat& reference, const Quat& q) {
-    return guard([&] { return closer(reference, q); });
+    return closer(reference, q);
 }
 Quat jsExp(const Quat& q) {
-    return guard([&] { return inbetween::exp(q); });
+    return inbetween::exp(q);
 }
 Quat jsLog(const Quat& q) {
-    return guard([&] { return inbetween::log(q); });
+    return inbetween::log(q);
 }
 Quat jsPow(const Quat& q, double t) {
-    return guard([&] { return inbetween::pow(q, t); });
+    return inbetween::pow(q, t);
 }
 
 // ---- QuaternionCurve -----------------------------------------------------------------------
 
 // method: 0 Bezier, 1 Squad, 2 CatmullRom (the QuaternionMethod order), checked in JS.
 JsQuaternionCurve makeQuaternionCurve(val keys, int method, double k, bool closed) {
-    return guard([&] {
-        QuaternionCurveOptions o;
-        o.method = static_cast<QuaternionMethod>(method);
-        o.k = k;
-        o.closed = closed;
-        return JsQuaternionCurve(QuaternionCurve(quatList(keys), o));
-    });
+    QuaternionCurveOptions o;
+    o.method = static_cast<QuaternionMethod>(method);
+    o.k = k;
+    o.closed = closed;
+    return JsQuaternionCurve(QuaternionCurve(quatList(keys), o));
 }
 
 int segments(const JsQuaternionCurve& c) { return c.value.segments(); }
 val keysOf(const JsQuaternionCurve& c) { return flatQuats(c.value.keys()); }
 double totalAngle(const JsQuaternionCurve& c) {
-    return guard([&] { return c.value.totalAngle(); });
+    return c.value.totalAngle();
 }
 
 val controlPoints(const JsQuaternionCurve& c, int segment) {
-    return guard([&] { return flatQuats(c.value.controlPoints(segment)); });
+    return flatQuats(c.value.controlPoints(segment));
 }
 
 Quat at(const JsQuaternionCurve& c, double u) {
-    return guard([&] { return c.value.at(u); });
+    return c.value.at(u);
 }
 
 val sample(const JsQuaternionCurve& c, val us, val out) {
-    return guard([&] {
-        Scratch& s = scratch();
-        const std::size_t n = lengthOf(us);
-        if (s.out.size() < 4 * n) s.out.resize(4 * n);
-        copyIn(us, s.in);  // after the resize: the view must see the current memory
-        c.value.sample(s.in.data(), n, s.out.data());
-        return copyOut(s.out.data(), 4 * n, out);
-    });
+    Scratch& s = scratch();
+    const std::size_t n = lengthOf(us);
+    if (s.out.size() < 4 * n) s.out.resize(4 * n);
+    copyIn(us, s.in);  // after the resize: the view must see the current memory
+    c.value.sample(s.in.data(), n, s.out.data());
+    return copyOut(s.out.data(), 4 * n, out);
 }
 
 glm::dvec3 angularVelocity(const JsQuaternionCurve& c, double u) {
-    return guard([&] { return c.value.angularVelocity(u); });
+    return c.value.angularVelocity(u);
 }
 
 double parameterAtFraction(const JsQuaternionCurve& c, double f) {
-    return guard([&] { return c.value.parameterAtFraction(f); });
+    return c.value.parameterAtFraction(f);
 }
 
 }  // namespace
@@ -215,30 +203,30 @@ EMSCRIPTEN_BINDINGS(inbetween_quaternion) {
         .element(&glm::dvec3::y)
         .element(&glm::dvec3::z);
 
-    class_<JsQuaternionCurve>("QuaternionCurve")
-        .function("segments", &segments)
-        .function("keys", &keysOf)
-        .function("totalAngle", &totalAngle)
-        .function("controlPoints", &controlPoints)
-        .function("at", &at)
-        .function("sample", &sample)
-        .function("angularVelocity", &angularVelocity)
-        .function("parameterAtFraction", &parameterAtFraction);
+    IB_CLASS(JsQuaternionCurve, "QuaternionCurve")
+        .method<&segments>("segments")
+        .method<&keysOf>("keys")
+        .method<&totalAngle>("totalAngle")
+        .method<&controlPoints>("controlPoints")
+        .method<&at>("at")
+        .method<&sample>("sample")
+        .method<&angularVelocity>("angularVelocity")
+        .method<&parameterAtFraction>("parameterAtFraction");
 
-    function("slerp", &jsSlerp);
-    function("nlerp", &jsNlerp);
-    function("slerpBatch", &jsSlerpBatch);
-    function("slerpBatchHeap", &jsSlerpBatchHeap);
-    function("quatFromAxisAngle", &jsFromAxisAngle);
-    function("quatToAxisAngle", &jsToAxisAngle);
-    function("quatFromEuler", &jsFromEuler);
-    function("quatToEuler", &jsToEuler);
-    function("quatFromMatrix", &jsFromMatrix);
-    function("quatToMatrix", &jsToMatrix);
-    function("quatDot", &jsDot);
-    function("quatCloser", &jsCloser);
-    function("quatExp", &jsExp);
-    function("quatLog", &jsLog);
-    function("quatPow", &jsPow);
-    function("quaternionCurve", &makeQuaternionCurve);
+    IB_FUNCTION("slerp", jsSlerp);
+    IB_FUNCTION("nlerp", jsNlerp);
+    IB_FUNCTION("slerpBatch", jsSlerpBatch);
+    IB_FUNCTION_AS("slerpBatchHeap", jsSlerpBatchHeap, "slerpBatch");
+    IB_FUNCTION_AS("quatFromAxisAngle", jsFromAxisAngle, "quaternion.fromAxisAngle");
+    IB_FUNCTION_AS("quatToAxisAngle", jsToAxisAngle, "quaternion.toAxisAngle");
+    IB_FUNCTION_AS("quatFromEuler", jsFromEuler, "quaternion.fromEuler");
+    IB_FUNCTION_AS("quatToEuler", jsToEuler, "quaternion.toEuler");
+    IB_FUNCTION_AS("quatFromMatrix", jsFromMatrix, "quaternion.fromMatrix");
+    IB_FUNCTION_AS("quatToMatrix", jsToMatrix, "quaternion.toMatrix");
+    IB_FUNCTION_AS("quatDot", jsDot, "quaternion.dot");
+    IB_FUNCTION_AS("quatCloser", jsCloser, "quaternion.closer");
+    IB_FUNCTION_AS("quatExp", jsExp, "quaternion.exp");
+    IB_FUNCTION_AS("quatLog", jsLog, "quaternion.log");
+    IB_FUNCTION_AS("quatPow", jsPow, "quaternion.pow");
+    IB_FUNCTION("quaternionCurve", makeQuaternionCurve);
 }

@@ -45,23 +45,23 @@ std::vector<glm::dvec3> points3(const val& flat) {
 // ---- free functions ------------------------------------------------------------------------
 
 val kernel(val p, val t) {
-    return guard([&] { return kernelOut(starKernel(meshIn(p, t, "starKernel: mesh"))); });
+    return kernelOut(starKernel(meshIn(p, t, "starKernel: mesh")));
 }
 
 val directions(int n) {
-    return guard([&] { return meshOut(sphereDirections(n)); });
+    return meshOut(sphereDirections(n));
 }
 
 val makeStarShape(double radius, int spikes, double spike, int directions) {
-    return guard([&] { return meshOut(starShape(radius, spikes, spike, directions)); });
+    return meshOut(starShape(radius, spikes, spike, directions));
 }
 
 val makeVase(double height, int segments, int stacks) {
-    return guard([&] { return meshOut(vase(height, segments, stacks)); });
+    return meshOut(vase(height, segments, stacks));
 }
 
 val makeCharacter(double height, int directions) {
-    return guard([&] { return meshOut(character(height, directions)); });
+    return meshOut(character(height, directions));
 }
 
 // mapping: 0 auto, 1 central, 2 relaxation, 3 split (the JS layer checks the names).
@@ -81,70 +81,60 @@ const char* mappingName(SphereMapping m) {
 }
 
 val mapSphere(val p, val t, int mapping) {
-    return guard([&] {
-        const SphereMap s = sphereMap(meshIn(p, t, "sphereMap: mesh"), mapOptions(mapping));
-        val o = val::object();
-        o.set("positions", positionsOut(s.positions));
-        o.set("center", vec(s.center));
-        o.set("method", s.method);
-        o.set("mapping", std::string(mappingName(s.mapping)));
-        return o;
-    });
+    const SphereMap s = sphereMap(meshIn(p, t, "sphereMap: mesh"), mapOptions(mapping));
+    val o = val::object();
+    o.set("positions", positionsOut(s.positions));
+    o.set("center", vec(s.center));
+    o.set("method", s.method);
+    o.set("mapping", std::string(mappingName(s.mapping)));
+    return o;
 }
 
 val splitSphere(val p, val t) {
-    return guard([&] {
-        const SphereSplit s = sphereSplit(meshIn(p, t, "sphereSplit: mesh"));
-        val o = val::object();
-        o.set("loop", val(emscripten::typed_memory_view(s.loop.size(), s.loop.data())).call<val>("slice"));
-        o.set("loopFractions", copyOut(s.loopFractions));
-        o.set("back", val(emscripten::typed_memory_view(s.back.size(), s.back.data())).call<val>("slice"));
-        std::vector<double> plane(2 * s.plane.size());
-        for (std::size_t i = 0; i < s.plane.size(); ++i) {
-            plane[2 * i] = s.plane[i].x;
-            plane[2 * i + 1] = s.plane[i].y;
-        }
-        o.set("plane", copyOut(plane));
-        o.set("latitude", s.latitude);
-        o.set("attempt", s.attempt);
-        o.set("solverIterations", static_cast<double>(s.solverIterations));
-        return o;
-    });
+    const SphereSplit s = sphereSplit(meshIn(p, t, "sphereSplit: mesh"));
+    val o = val::object();
+    o.set("loop", val(emscripten::typed_memory_view(s.loop.size(), s.loop.data())).call<val>("slice"));
+    o.set("loopFractions", copyOut(s.loopFractions));
+    o.set("back", val(emscripten::typed_memory_view(s.back.size(), s.back.data())).call<val>("slice"));
+    std::vector<double> plane(2 * s.plane.size());
+    for (std::size_t i = 0; i < s.plane.size(); ++i) {
+        plane[2 * i] = s.plane[i].x;
+        plane[2 * i + 1] = s.plane[i].y;
+    }
+    o.set("plane", copyOut(plane));
+    o.set("latitude", s.latitude);
+    o.set("attempt", s.attempt);
+    o.set("solverIterations", static_cast<double>(s.solverIterations));
+    return o;
 }
 
 val associate(val a, val b, bool closed) {
-    return guard([&] {
-        const Association as = associateByDistance(points3(a), points3(b), closed);
-        val o = val::object();
-        o.set("a", positionsOut(as.a));
-        o.set("b", positionsOut(as.b));
-        o.set("fractions", copyOut(as.fractions));
-        return o;
-    });
+    const Association as = associateByDistance(points3(a), points3(b), closed);
+    val o = val::object();
+    o.set("a", positionsOut(as.a));
+    o.set("b", positionsOut(as.b));
+    o.set("fractions", copyOut(as.fractions));
+    return o;
 }
 
 // ---- interpolators -------------------------------------------------------------------------
 
 JsStar makeStar(val pa, val ta, val pb, val tb, int directions) {
-    return guard([&] {
-        StarOptions o;
-        o.directions = directions;
-        return JsStar(StarInterpolator(meshIn(pa, ta, "starInterpolator: meshA"),
-                                       meshIn(pb, tb, "starInterpolator: meshB"), o));
-    });
+    StarOptions o;
+    o.directions = directions;
+    return JsStar(StarInterpolator(meshIn(pa, ta, "starInterpolator: meshA"),
+                                   meshIn(pb, tb, "starInterpolator: meshB"), o));
 }
 
 template <class T>
 val positionsAt(const T& h, double t, val out) {
-    return guard([&] {
-        const Mesh m = h.value.at(t);
-        return copyOut(reinterpret_cast<const double*>(m.positions.data()), 3 * m.positions.size(), out);
-    });
+    const Mesh m = h.value.at(t);
+    return copyOut(reinterpret_cast<const double*>(m.positions.data()), 3 * m.positions.size(), out);
 }
 
 template <class T>
 val at(const T& h, double t) {
-    return guard([&] { return meshOut(h.value.at(t)); });
+    return meshOut(h.value.at(t));
 }
 
 template <class T>
@@ -164,16 +154,14 @@ val starInfo(const JsStar& h) {
 }
 
 JsAxial makeAxial(val pa, val ta, val pb, val tb, int slices, int rays, bool contours, val axisA, val axisB) {
-    return guard([&] {
-        AxialOptions o;
-        o.slices = slices;
-        o.rays = rays;
-        o.sampling = contours ? SliceSampling::Contours : SliceSampling::Rays;
-        if (!axisA.isUndefined()) o.axisA = points3(axisA).at(0);
-        if (!axisB.isUndefined()) o.axisB = points3(axisB).at(0);
-        return JsAxial(AxialInterpolator(meshIn(pa, ta, "axialInterpolator: meshA"),
-                                         meshIn(pb, tb, "axialInterpolator: meshB"), o));
-    });
+    AxialOptions o;
+    o.slices = slices;
+    o.rays = rays;
+    o.sampling = contours ? SliceSampling::Contours : SliceSampling::Rays;
+    if (!axisA.isUndefined()) o.axisA = points3(axisA).at(0);
+    if (!axisB.isUndefined()) o.axisB = points3(axisB).at(0);
+    return JsAxial(AxialInterpolator(meshIn(pa, ta, "axialInterpolator: meshA"),
+                                     meshIn(pb, tb, "axialInterpolator: meshB"), o));
 }
 
 val axialInfo(const JsAxial& h) {
@@ -186,10 +174,8 @@ val axialInfo(const JsAxial& h) {
 }
 
 JsSphere makeSphere(val pa, val ta, val pb, val tb, int mapping) {
-    return guard([&] {
-        return JsSphere(SphereMapInterpolator(meshIn(pa, ta, "sphereMapInterpolator: meshA"),
-                                              meshIn(pb, tb, "sphereMapInterpolator: meshB"), mapOptions(mapping)));
-    });
+    return JsSphere(SphereMapInterpolator(meshIn(pa, ta, "sphereMapInterpolator: meshA"),
+                                          meshIn(pb, tb, "sphereMapInterpolator: meshB"), mapOptions(mapping)));
 }
 
 val sphereTriangles(const JsSphere& h) { return trianglesOut(h.value.merged().triangles); }
@@ -220,31 +206,31 @@ EMSCRIPTEN_BINDINGS(inbetween_shape3d) {
     using namespace emscripten;
     using namespace inbetween::wasm;
 
-    function("shape3dStarKernel", &kernel);
-    function("shape3dSphereDirections", &directions);
-    function("shape3dStarShape", &makeStarShape);
-    function("shape3dVase", &makeVase);
-    function("shape3dCharacter", &makeCharacter);
-    function("shape3dSphereMap", &mapSphere);
-    function("shape3dSphereSplit", &splitSphere);
-    function("shape3dAssociate", &associate);
-    function("shape3dMakeStar", &makeStar);
-    function("shape3dMakeAxial", &makeAxial);
-    function("shape3dMakeSphere", &makeSphere);
+    IB_FUNCTION_AS("shape3dStarKernel", kernel, "starKernel");
+    IB_FUNCTION_AS("shape3dSphereDirections", directions, "sphereDirections");
+    IB_FUNCTION_AS("shape3dStarShape", makeStarShape, "starShape");
+    IB_FUNCTION_AS("shape3dVase", makeVase, "vase");
+    IB_FUNCTION_AS("shape3dCharacter", makeCharacter, "character");
+    IB_FUNCTION_AS("shape3dSphereMap", mapSphere, "sphereMap");
+    IB_FUNCTION_AS("shape3dSphereSplit", splitSphere, "sphereSplit");
+    IB_FUNCTION_AS("shape3dAssociate", associate, "associateByDistance");
+    IB_FUNCTION_AS("shape3dMakeStar", makeStar, "starInterpolator");
+    IB_FUNCTION_AS("shape3dMakeAxial", makeAxial, "axialInterpolator");
+    IB_FUNCTION_AS("shape3dMakeSphere", makeSphere, "sphereMapInterpolator");
 
-    class_<JsStar>("StarInterpolatorHandle")
-        .function("at", &at<JsStar>)
-        .function("positionsAt", &positionsAt<JsStar>)
-        .function("triangles", &triangles<JsStar>)
-        .function("info", &starInfo);
-    class_<JsAxial>("AxialInterpolatorHandle")
-        .function("at", &at<JsAxial>)
-        .function("positionsAt", &positionsAt<JsAxial>)
-        .function("triangles", &triangles<JsAxial>)
-        .function("info", &axialInfo);
-    class_<JsSphere>("SphereMapInterpolatorHandle")
-        .function("at", &at<JsSphere>)
-        .function("positionsAt", &positionsAt<JsSphere>)
-        .function("triangles", &sphereTriangles)
-        .function("info", &sphereInfo);
+    IB_CLASS_AS(JsStar, "StarInterpolatorHandle", "StarInterpolator")
+        .method<&at<JsStar>>("at")
+        .method<&positionsAt<JsStar>>("positionsAt")
+        .method<&triangles<JsStar>>("triangles")
+        .method<&starInfo>("info");
+    IB_CLASS_AS(JsAxial, "AxialInterpolatorHandle", "AxialInterpolator")
+        .method<&at<JsAxial>>("at")
+        .method<&positionsAt<JsAxial>>("positionsAt")
+        .method<&triangles<JsAxial>>("triangles")
+        .method<&axialInfo>("info");
+    IB_CLASS_AS(JsSphere, "SphereMapInterpolatorHandle", "SphereMapInterpolator")
+        .method<&at<JsSphere>>("at")
+        .method<&positionsAt<JsSphere>>("positionsAt")
+        .method<&sphereTriangles>("triangles")
+        .method<&sphereInfo>("info");
 }

@@ -73,21 +73,17 @@ val association(const ShapeAssociation& a) {
 }
 
 val jsAssociate(val shapes, val closed, int mode, bool rotate, bool reverse, int samples) {
-    return guard([&] {
-        return association(associateShapes(keyShapes(shapes, closed), associationOptions(mode, rotate, reverse, samples)));
-    });
+    return association(associateShapes(keyShapes(shapes, closed), associationOptions(mode, rotate, reverse, samples)));
 }
 
 JsInterpolator makeInterpolator(val shapes, val closed, val times, int spline, int mode, bool rotate, bool reverse,
                                  int samples, double pinRadius) {
-    return guard([&] {
-        ShapeInterpolatorOptions o;
-        o.times = toVector(times);
-        o.spline = static_cast<ShapeSpline>(spline);  // 0 Linear, 1 CatmullRom, 2 Natural
-        o.association = associationOptions(mode, rotate, reverse, samples);
-        o.pinRadius = pinRadius;
-        return JsInterpolator(ShapeInterpolator(keyShapes(shapes, closed), o));
-    });
+    ShapeInterpolatorOptions o;
+    o.times = toVector(times);
+    o.spline = static_cast<ShapeSpline>(spline);  // 0 Linear, 1 CatmullRom, 2 Natural
+    o.association = associationOptions(mode, rotate, reverse, samples);
+    o.pinRadius = pinRadius;
+    return JsInterpolator(ShapeInterpolator(keyShapes(shapes, closed), o));
 }
 
 double vertexCount(const JsInterpolator& s) { return static_cast<double>(s.value.vertexCount()); }
@@ -97,37 +93,30 @@ double pinRadius(const JsInterpolator& s) { return s.value.pinRadius(); }
 val times(const JsInterpolator& s) { return copyOut(s.value.times()); }
 
 val at(JsInterpolator& s, double t, val out) {
-    return guard([&] {
-        s.buffer.resize(s.value.vertexCount());
-        s.value.at(t, s.buffer.data());
-        return copyOut(reinterpret_cast<const double*>(s.buffer.data()), 2 * s.buffer.size(), out);
-    });
+    s.buffer.resize(s.value.vertexCount());
+    s.value.at(t, s.buffer.data());
+    return copyOut(reinterpret_cast<const double*>(s.buffer.data()), 2 * s.buffer.size(), out);
 }
 
-val correspondence(const JsInterpolator& s) { return guard([&] { return association(s.value.association()); }); }
+val correspondence(const JsInterpolator& s) { return association(s.value.association()); }
 
 void setPins(JsInterpolator& s, val indices, val counts, val data) {
-    guard([&] {
-        const std::vector<double> idx = toVector(indices), cnt = toVector(counts), d = toVector(data);
-        std::vector<MovingPoint> pins(idx.size());
-        std::size_t at = 0;
-        for (std::size_t p = 0; p < pins.size(); ++p) {
-            pins[p].index = static_cast<std::size_t>(idx[p]);  // integer >= 0, checked in JS
-            const std::size_t n = static_cast<std::size_t>(cnt[p]);
-            for (std::size_t j = 0; j < n && 3 * (at + 1) <= d.size(); ++j, ++at) {
-                pins[p].times.push_back(d[3 * at]);
-                pins[p].positions.emplace_back(d[3 * at + 1], d[3 * at + 2]);
-            }
+    const std::vector<double> idx = toVector(indices), cnt = toVector(counts), d = toVector(data);
+    std::vector<MovingPoint> pins(idx.size());
+    std::size_t at = 0;
+    for (std::size_t p = 0; p < pins.size(); ++p) {
+        pins[p].index = static_cast<std::size_t>(idx[p]);  // integer >= 0, checked in JS
+        const std::size_t n = static_cast<std::size_t>(cnt[p]);
+        for (std::size_t j = 0; j < n && 3 * (at + 1) <= d.size(); ++j, ++at) {
+            pins[p].times.push_back(d[3 * at]);
+            pins[p].positions.emplace_back(d[3 * at + 1], d[3 * at + 2]);
         }
-        s.value.setPins(pins);
-        return 0;
-    });
+    }
+    s.value.setPins(pins);
 }
 
 double commonIndex(const JsInterpolator& s, double shape, double vertex) {
-    return guard([&] {
-        return static_cast<double>(s.value.commonIndex(static_cast<std::size_t>(shape), static_cast<std::size_t>(vertex)));
-    });
+    return static_cast<double>(s.value.commonIndex(static_cast<std::size_t>(shape), static_cast<std::size_t>(vertex)));
 }
 
 }  // namespace
@@ -137,17 +126,17 @@ EMSCRIPTEN_BINDINGS(inbetween_shapes) {
     using namespace emscripten;
     using namespace inbetween::wasm;
 
-    class_<JsInterpolator>("ShapeInterpolator")
-        .function("vertexCount", &vertexCount)
-        .function("keyCount", &keyCount)
-        .function("closed", &closedOf)
-        .function("pinRadius", &pinRadius)
-        .function("times", &times)
-        .function("at", &at)
-        .function("correspondence", &correspondence)
-        .function("setPins", &setPins)
-        .function("commonIndex", &commonIndex);
+    IB_CLASS(JsInterpolator, "ShapeInterpolator")
+        .method<&vertexCount>("vertexCount")
+        .method<&keyCount>("keyCount")
+        .method<&closedOf>("closed")
+        .method<&pinRadius>("pinRadius")
+        .method<&times>("times")
+        .method<&at>("at")
+        .method<&correspondence>("correspondence")
+        .method<&setPins>("setPins")
+        .method<&commonIndex>("commonIndex");
 
-    function("associateShapes", &jsAssociate);
-    function("shapeInterpolator", &makeInterpolator);
+    IB_FUNCTION("associateShapes", jsAssociate);
+    IB_FUNCTION("shapeInterpolator", makeInterpolator);
 }

@@ -29,35 +29,31 @@ std::size_t pointCount(const std::vector<double>& flat, int dim) {
 }
 
 val jsSmoothLinear(val points, int dim, int iterations, bool closed, val out) {
-    return guard([&] {
-        Buffers& b = buffers();
-        copyIn(points, b.in);
-        const std::size_t n = pointCount(b.in, dim);
-        b.out.resize(b.in.size());
-        LinearSmoothing o;
-        o.iterations = iterations;
-        o.closed = closed;
-        smoothLinear(b.in.data(), n, dim, b.out.data(), o);
-        return copyOut(b.out.data(), b.in.size(), out);
-    });
+    Buffers& b = buffers();
+    copyIn(points, b.in);
+    const std::size_t n = pointCount(b.in, dim);
+    b.out.resize(b.in.size());
+    LinearSmoothing o;
+    o.iterations = iterations;
+    o.closed = closed;
+    smoothLinear(b.in.data(), n, dim, b.out.data(), o);
+    return copyOut(b.out.data(), b.in.size(), out);
 }
 
 // ends: 0 parabolic, 1 fixed (SmoothingEnds order).
 val jsSmoothCubic(val points, int dim, int ends, int iterations, bool closed, val times, double period, val out) {
-    return guard([&] {
-        Buffers& b = buffers();
-        copyIn(points, b.in);
-        const std::size_t n = pointCount(b.in, dim);
-        b.out.resize(b.in.size());
-        CubicSmoothing o;
-        o.ends = static_cast<SmoothingEnds>(ends);
-        o.iterations = iterations;
-        o.closed = closed;
-        o.times = toVector(times);
-        o.period = period;
-        smoothCubic(b.in.data(), n, dim, b.out.data(), o);
-        return copyOut(b.out.data(), b.in.size(), out);
-    });
+    Buffers& b = buffers();
+    copyIn(points, b.in);
+    const std::size_t n = pointCount(b.in, dim);
+    b.out.resize(b.in.size());
+    CubicSmoothing o;
+    o.ends = static_cast<SmoothingEnds>(ends);
+    o.iterations = iterations;
+    o.closed = closed;
+    o.times = toVector(times);
+    o.period = period;
+    smoothCubic(b.in.data(), n, dim, b.out.data(), o);
+    return copyOut(b.out.data(), b.in.size(), out);
 }
 
 ConvolutionSmoothing convOptions(int kernel, double width, const val& times, int edges, bool closed, double period) {
@@ -74,45 +70,39 @@ ConvolutionSmoothing convOptions(int kernel, double width, const val& times, int
 // kernel: 0 box, 1 tent, 2 gaussian; edges: 0 clamp, 1 reflect, 2 shrink.
 val jsSmoothConvolve(val points, int dim, int kernel, double width, val times, int edges, bool closed, double period,
                      val out) {
-    return guard([&] {
-        Buffers& b = buffers();
-        copyIn(points, b.in);
-        const std::size_t n = pointCount(b.in, dim);
-        b.out.resize(b.in.size());
-        const ConvolutionSmoothing o = convOptions(kernel, width, times, edges, closed, period);
-        smoothConvolve(b.in.data(), n, dim, b.out.data(), o);
-        return copyOut(b.out.data(), b.in.size(), out);
-    });
+    Buffers& b = buffers();
+    copyIn(points, b.in);
+    const std::size_t n = pointCount(b.in, dim);
+    b.out.resize(b.in.size());
+    const ConvolutionSmoothing o = convOptions(kernel, width, times, edges, closed, period);
+    smoothConvolve(b.in.data(), n, dim, b.out.data(), o);
+    return copyOut(b.out.data(), b.in.size(), out);
 }
 
 // g(u) (integral = false) or G(u) (integral = true) at every u.
 val jsSmoothingKernel(int kernel, double width, val us, bool integral) {
-    return guard([&] {
-        const std::vector<double> u = toVector(us);
-        std::vector<double> v(u.size());
-        const auto k = static_cast<SmoothingKernel>(kernel);
-        for (std::size_t i = 0; i < u.size(); ++i)
-            v[i] = integral ? kernelIntegral(k, width, u[i]) : kernelValue(k, width, u[i]);
-        if (u.empty()) (void)kernelValue(k, width, 0.0);  // still check the kernel and width
-        return copyOut(v);
-    });
+    const std::vector<double> u = toVector(us);
+    std::vector<double> v(u.size());
+    const auto k = static_cast<SmoothingKernel>(kernel);
+    for (std::size_t i = 0; i < u.size(); ++i)
+        v[i] = integral ? kernelIntegral(k, width, u[i]) : kernelValue(k, width, u[i]);
+    if (u.empty()) (void)kernelValue(k, width, 0.0);  // still check the kernel and width
+    return copyOut(v);
 }
 
 val jsSmoothingWeights(double count, double index, int kernel, double width, val times, int edges, bool closed,
                        double period) {
-    return guard([&] {
-        const ConvolutionSmoothing o = convOptions(kernel, width, times, edges, closed, period);
-        const StepWeights w = convolutionWeights(static_cast<std::size_t>(count), static_cast<std::size_t>(index), o);
-        std::vector<int> idx(w.indices.begin(), w.indices.end());
-        val result = val::object();
-        result.set("indices", val(emscripten::typed_memory_view(idx.size(), idx.data())).call<val>("slice"));
-        result.set("weights", copyOut(w.weights));
-        return result;
-    });
+    const ConvolutionSmoothing o = convOptions(kernel, width, times, edges, closed, period);
+    const StepWeights w = convolutionWeights(static_cast<std::size_t>(count), static_cast<std::size_t>(index), o);
+    std::vector<int> idx(w.indices.begin(), w.indices.end());
+    val result = val::object();
+    result.set("indices", val(emscripten::typed_memory_view(idx.size(), idx.data())).call<val>("slice"));
+    result.set("weights", copyOut(w.weights));
+    return result;
 }
 
 val jsSmoothingSteps(double count, val times, bool closed, double period) {
-    return guard([&] { return copyOut(stepEdges(static_cast<std::size_t>(count), toVector(times), closed, period)); });
+    return copyOut(stepEdges(static_cast<std::size_t>(count), toVector(times), closed, period));
 }
 
 }  // namespace
@@ -122,10 +112,10 @@ EMSCRIPTEN_BINDINGS(inbetween_smoothing) {
     using namespace emscripten;
     using namespace inbetween::wasm;
 
-    function("smoothLinear", &jsSmoothLinear);
-    function("smoothCubic", &jsSmoothCubic);
-    function("smoothConvolve", &jsSmoothConvolve);
-    function("smoothingKernel", &jsSmoothingKernel);
-    function("smoothingWeights", &jsSmoothingWeights);
-    function("smoothingSteps", &jsSmoothingSteps);
+    IB_FUNCTION("smoothLinear", jsSmoothLinear);
+    IB_FUNCTION("smoothCubic", jsSmoothCubic);
+    IB_FUNCTION("smoothConvolve", jsSmoothConvolve);
+    IB_FUNCTION("smoothingKernel", jsSmoothingKernel);
+    IB_FUNCTION("smoothingWeights", jsSmoothingWeights);
+    IB_FUNCTION("smoothingSteps", jsSmoothingSteps);
 }

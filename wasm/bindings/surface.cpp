@@ -28,49 +28,43 @@ val pathOut(const SurfacePath& p) {
 
 // normal: an empty array when not given; maxSteps 0: the default.
 val jsSurfacePath(const JsMesh& m, val from, val to, val normal, double tolerance, double maxSteps) {
-    return guard([&] {
-        SurfacePathOptions o;
-        if (lengthOf(normal) >= 3) o.normal = vec3(normal);
-        o.tolerance = tolerance;
-        o.maxSteps = static_cast<std::size_t>(maxSteps);
-        return pathOut(surfacePath(m.value.surf("surfacePath"), vec3(from), vec3(to), o));
-    });
+    SurfacePathOptions o;
+    if (lengthOf(normal) >= 3) o.normal = vec3(normal);
+    o.tolerance = tolerance;
+    o.maxSteps = static_cast<std::size_t>(maxSteps);
+    return pathOut(surfacePath(m.value.surf("surfacePath"), vec3(from), vec3(to), o));
 }
 
 val jsDownhillPath(const JsMesh& m, val from, val gravity, double tolerance, double maxSteps) {
-    return guard([&] {
-        DownhillOptions o;
-        o.gravity = vec3(gravity);
-        o.tolerance = tolerance;
-        o.maxSteps = static_cast<std::size_t>(maxSteps);
-        return pathOut(downhillPath(m.value.surf("downhillPath"), vec3(from), o));
-    });
+    DownhillOptions o;
+    o.gravity = vec3(gravity);
+    o.tolerance = tolerance;
+    o.maxSteps = static_cast<std::size_t>(maxSteps);
+    return pathOut(downhillPath(m.value.surf("downhillPath"), vec3(from), o));
 }
 
 val jsClosestPoint(const JsMesh& m, val p) {
-    return guard([&] {
-        const SurfaceHit h = m.value.surf("Mesh.closestPoint").closestPoint(vec3(p));
-        val o = val::object();
-        o.set("point", toArray(h.point, 3));
-        o.set("triangle", h.triangle);
-        o.set("barycentric", toArray(h.barycentric, 3));
-        o.set("distance", h.distance);
-        return o;
-    });
+    const SurfaceHit h = m.value.surf("Mesh.closestPoint").closestPoint(vec3(p));
+    val o = val::object();
+    o.set("point", toArray(h.point, 3));
+    o.set("triangle", h.triangle);
+    o.set("barycentric", toArray(h.barycentric, 3));
+    o.set("distance", h.distance);
+    return o;
 }
 
 void jsPrepare(const JsMesh& m) {
-    guard([&] { m.value.surf("Mesh.prepare"); });
+    m.value.surf("Mesh.prepare");
 }
 
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(inbetween_surface) {
     using namespace emscripten;
-    function("surfacePath", &jsSurfacePath);
-    function("surfaceDownhillPath", &jsDownhillPath);
-    function("surfaceClosestPoint", &jsClosestPoint);
-    function("surfacePrepare", &jsPrepare);
+    IB_FUNCTION("surfacePath", jsSurfacePath);
+    IB_FUNCTION_AS("surfaceDownhillPath", jsDownhillPath, "downhillPath");
+    IB_FUNCTION_AS("surfaceClosestPoint", jsClosestPoint, "Mesh.closestPoint");
+    IB_FUNCTION_AS("surfacePrepare", jsPrepare, "Mesh.prepare");
 }
 
 }  // namespace inbetween::wasm

@@ -3,19 +3,12 @@
 // axis, alone or chained. Shapes, types and option names are checked here (an unknown or
 // misplaced option is a TypeError); the value rules (seed in range, profile order, bend
 // region, degenerate polylines and grids) are the core's, arriving as RangeErrors.
-// Every Embind function and class this module calls is listed in deformBindings, so index.js
-// can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { Owned, handleOf } from './owned.js';
 import { choice } from './easing.js';
 import { meshArrays } from './meshdata.js';
 import { describe, finite, integer, options, toPoints } from './points.js';
 import { vector } from './quaternion.js';
 
-export const deformBindings = {
-  functions: ['deformWarp', 'deformWarpWeights', 'deformWarpAttenuation', 'deformChain',
-    'makeGridDeformer', 'makePolylineDeformer'],
-  classes: ['GridDeformer', 'PolylineDeformer'],
-};
 
 const AXES = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
 const METRICS = ['hops', 'euclidean', 'edges'];  // index = WarpMetric

@@ -2,18 +2,12 @@
 // lattices of any degree per axis, C1 joins, sequential / hierarchical / animated FFDs.
 // Types, shapes and option names are checked here; the value rules (volume, degree limits,
 // index ranges, matching lattices) are the core's, arriving as RangeErrors.
-// Every Embind function and class this module calls is listed in ffdBindings, so index.js
-// can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { Owned, handleOf } from './owned.js';
 import { boolean, describe, finite, integer, numbers, options, output, toPoints } from './points.js';
 import { choice } from './easing.js';
 import { vector } from './quaternion.js';
 import { Float64Buffer, batchWithBuffers } from './heap.js';
 
-export const ffdBindings = {
-  functions: ['lattice', 'joinLattices', 'latticeContinuity', 'deformHierarchical', 'latticeKeys'],
-  classes: ['Lattice', 'LatticeKeys'],
-};
 
 const KINDS = ['box', 'cylinder'];         // index = LatticeKind
 const OUTSIDE = ['keep', 'extrapolate'];   // index = OutsidePoints

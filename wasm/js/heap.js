@@ -151,4 +151,3 @@ export function heapApi(m) {
   };
 }
 
-export const heapBindings = { functions: ['heapAlloc', 'heapFree'], classes: [] };

@@ -8,15 +8,15 @@ import { fitApi } from './fit.js';
 import { framesApi } from './frames.js';
 import { motionApi } from './motion.js';
 import { quaternionApi } from './quaternion.js';
-import { smoothingApi, smoothingBindings } from './smoothing.js';
-import { meshApi, meshBindings } from './mesh.js';
-import { surfaceApi, surfaceBindings } from './surface.js';
-import { shapesApi, shapesBindings } from './shapes.js';
-import { deformApi, deformBindings } from './deform.js';
-import { ffdApi, ffdBindings } from './ffd.js';
-import { morphApi, morphBindings } from './morph.js';
-import { shape3dApi, shape3dBindings } from './shape3d.js';
-import { heapApi, heapBindings } from './heap.js';
+import { smoothingApi } from './smoothing.js';
+import { meshApi } from './mesh.js';
+import { surfaceApi } from './surface.js';
+import { shapesApi } from './shapes.js';
+import { deformApi } from './deform.js';
+import { ffdApi } from './ffd.js';
+import { morphApi } from './morph.js';
+import { shape3dApi } from './shape3d.js';
+import { heapApi } from './heap.js';
 
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
@@ -76,44 +76,31 @@ async function instantiate(options) {
   });
 }
 
-// A C++ error reaches JS as an exception thrown from inside WASM (common.hpp); the WASM frames
-// it unwinds never pop their share of the C stack (emcc 3.1.6 with -fwasm-exceptions: 32-48
-// bytes per error, so the 5 MB stack overflows after ~160k caught errors and the module then
-// fails). Every call from JS starts at the same stack pointer, so a failed call puts it back.
-// Wrapping the bound functions once keeps the JS layer's call sites plain.
-const BOUND_FUNCTIONS = ['hermite', 'cardinal', 'catmullRom', 'kochanekBartels', 'naturalCubic',
-  'bezier', 'bspline', 'bsplineBasis', 'uniformKnots', 'arcLengthTable', 'curveLength', 'measure',
-  'easeSine', 'easeSineConstant', 'easeConstantAcceleration', 'cubicBezierEase', 'steps', 'penner',
-  'pennerNames', 'distanceTimeFromKeys', 'distanceTimeFromVelocity', 'fitPositionTime', 'motion',
-  'impliedDistanceTime', 'svgPath', 'slerp', 'nlerp', 'slerpBatch', 'slerpBatchHeap', 'quatFromAxisAngle',
-  'quatToAxisAngle', 'quatFromEuler', 'quatToEuler', 'quatFromMatrix', 'quatToMatrix', 'quatDot',
-  'quatCloser', 'quatExp', 'quatLog', 'quatPow', 'quaternionCurve', 'frames'];
-const BOUND_CLASSES = ['Curve', 'ArcLengthTable', 'Ease', 'Motion', 'QuaternionCurve'];
-// Later topics list their own names next to their code (wasm/js/<topic>.js).
-const TOPIC_BINDINGS = [heapBindings, smoothingBindings, meshBindings, surfaceBindings, shapesBindings, deformBindings, ffdBindings, morphBindings, shape3dBindings];
-for (const t of TOPIC_BINDINGS) {
-  BOUND_FUNCTIONS.push(...t.functions);
-  BOUND_CLASSES.push(...t.classes);
-}
-
+// A C++ error reaches JS as an exception thrown from inside WASM (wasm/bindings/common.hpp);
+// the WASM frames it unwinds never pop their share of the C stack (emcc 3.1.6 with
+// -fwasm-exceptions: 32-48 bytes per error, so the 5 MB stack would overflow after ~160k
+// caught errors). Each call of a binding saves the stack pointer and a failed one puts it back.
+// The bindings register through one macro that records each name (registeredBindings()), so
+// exactly what the module exports is wrapped, with no list kept here.
 function restoreStackOnThrow(m) {
-  const top = m.stackSave();
   const wrap = (f) => function (...args) {
+    const sp = m.stackSave();
     try {
       return f.apply(this, args);
     } catch (e) {
-      m.stackRestore(top);
+      m.stackRestore(sp);
       throw e;
     }
   };
-  for (const name of BOUND_FUNCTIONS) {
+  const { functions, methods } = m.registeredBindings();
+  for (const name of functions) {
     if (typeof m[name] !== 'function') throw new Error(`inbetween: binding '${name}' is missing`);
     m[name] = wrap(m[name]);
   }
-  for (const cls of BOUND_CLASSES) {
+  for (const qualified of methods) {
+    const [cls, name] = qualified.split('.');
     const proto = m[cls]?.prototype;
-    if (!proto) throw new Error(`inbetween: bound class '${cls}' is missing`);
-    for (const name of Object.getOwnPropertyNames(proto))
-      if (name !== 'constructor' && typeof proto[name] === 'function') proto[name] = wrap(proto[name]);
+    if (typeof proto?.[name] !== 'function') throw new Error(`inbetween: bound method '${qualified}' is missing`);
+    proto[name] = wrap(proto[name]);
   }
 }

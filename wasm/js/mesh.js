@@ -3,17 +3,10 @@
 // on first use and kept, so repeated surface paths on a big terrain do not rebuild them) and
 // read-only copies of its positions / triangles on the JS side, so any function that takes
 // plain { positions, triangles } (meshArrays in meshdata.js) takes a Mesh too.
-// Every Embind function and class this module calls is listed in meshBindings, so index.js
-// can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { Owned, handleOf } from './owned.js';
 import { boolean, describe, finite, integer, options } from './points.js';
 import { meshArrays } from './meshdata.js';
 
-export const meshBindings = {
-  functions: ['meshMake', 'meshTerrain', 'meshTerrainHeight', 'meshPlaneGrid', 'meshCube', 'meshUvSphere',
-    'meshTorus', 'meshCylinder', 'surfaceClosestPoint', 'surfacePrepare'],
-  classes: ['MeshHandle'],
-};
 
 let moduleRef = null;  // the Emscripten module, for the free functions Mesh methods call
 

@@ -6,16 +6,9 @@
 // usable with `new ImageData(f.data, f.width, f.height)`; pass `out` (a Uint8ClampedArray of
 // 4 * width * height) to reuse one buffer per frame. Types are checked here; the rules
 // (same sizes, non-zero lines, grid topology, ...) are the core's and arrive as RangeErrors.
-// Every Embind function and class this module calls is listed in morphBindings, so index.js
-// can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { Owned, handleOf } from './owned.js';
 import { boolean, describe, finite, integer, options, toPointArrays } from './points.js';
 
-export const morphBindings = {
-  functions: ['featureMorph', 'meshMorph', 'sequenceMorph', 'morphGrid', 'morphCrossDissolve',
-    'morphSampleBilinear', 'morphInterpolateLines', 'morphLinesAtFrame'],
-  classes: ['FeatureMorph', 'MeshMorph', 'SequenceMorph'],
-};
 
 const MODES = ['absolute', 'relative'];
 const INTERPOLATIONS = ['endpoints', 'centerAngleLength'];

@@ -3,17 +3,10 @@
 // merged topology, and the demo shapes. Arguments are checked and converted here (meshes by
 // meshArrays: a Mesh or plain { positions, triangles }); the core checks the values (closed,
 // star-shaped, genus 0) and its errors arrive as RangeErrors.
-// Every Embind function and class this module calls is listed in shape3dBindings, so index.js
-// can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { Owned, handleOf } from './owned.js';
 import { boolean, describe, finite, integer, options, output, toPoints } from './points.js';
 import { meshArrays } from './meshdata.js';
 
-export const shape3dBindings = {
-  functions: ['shape3dStarKernel', 'shape3dSphereDirections', 'shape3dStarShape', 'shape3dVase', 'shape3dCharacter',
-    'shape3dSphereMap', 'shape3dSphereSplit', 'shape3dAssociate', 'shape3dMakeStar', 'shape3dMakeAxial', 'shape3dMakeSphere'],
-  classes: ['StarInterpolatorHandle', 'AxialInterpolatorHandle', 'SphereMapInterpolatorHandle'],
-};
 
 const deepFreeze = (o) => {
   for (const v of Object.values(o)) if (v && typeof v === 'object' && !ArrayBuffer.isView(v)) deepFreeze(v);

@@ -7,12 +7,6 @@
 import { Owned, handleOf } from './owned.js';
 import { boolean, describe, finite, integer, numbers, options, output, toPoints } from './points.js';
 
-// Every Embind function and class this module calls is listed in shapesBindings, so index.js
-// can reset the C stack after a failed call (see restoreStackOnThrow there).
-export const shapesBindings = {
-  functions: ['associateShapes', 'shapeInterpolator'],
-  classes: ['ShapeInterpolator'],
-};
 
 const SPLINES = ['linear', 'catmullRom', 'natural'];
 const MODES = ['auto', 'arcLength', 'index'];

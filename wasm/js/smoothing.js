@@ -67,10 +67,6 @@ function convolution(fn, o) {
 
 const CONV_DEFAULTS = { kernel: 'gaussian', width: 3, times: undefined, edges: 'clamp', closed: false, period: undefined };
 
-export const smoothingBindings = {
-  functions: ['smoothLinear', 'smoothCubic', 'smoothConvolve', 'smoothingKernel', 'smoothingWeights', 'smoothingSteps'],
-  classes: [],
-};
 
 export function smoothingApi(m) {
   return {

@@ -3,12 +3,9 @@
 // faces (Fig. 75). Both take a Mesh (fast: its spatial index is built once and kept) or plain
 // { positions, triangles } (indexed per call), and return the points, the face of each point
 // and why the walk stopped.
-// Every Embind function and class this module calls is listed in surfaceBindings, so index.js
-// can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { finite, integer, options } from './points.js';
 import { meshHandle, point3 } from './mesh.js';
 
-export const surfaceBindings = { functions: ['surfacePath', 'surfaceDownhillPath'], classes: [] };
 
 // maxSteps: undefined -> 0 (the core's default), else an integer >= 1.
 function steps(fn, v) {
