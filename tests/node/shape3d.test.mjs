@@ -153,7 +153,7 @@ test('axialInterpolator: slices at even heights on both objects, rays and contou
     assert.equal(top.closed, true);
     assert.equal(top.euler, 2);
   }
-  assert.throws(() => ib.axialInterpolator(cyl, vase, { sampling: 'slices' }), { name: 'RangeError', message: /sampling must be 'rays' or 'contours'/ });
+  assert.throws(() => ib.axialInterpolator(cyl, vase, { sampling: 'slices' }), { name: 'RangeError', message: /^axialInterpolator: options.sampling must be one of 'rays', 'contours' \(got 'slices'\)$/ });
   assert.throws(() => ib.axialInterpolator(cyl, vase, { slice: 4 }), { name: 'TypeError', message: /unknown option 'slice'/ });
   assert.throws(() => ib.axialInterpolator(cyl, vase, { axisA: [0, 0, 0] }), { name: 'RangeError', message: /axis must be a finite non-zero vector/ });
 });
@@ -212,7 +212,8 @@ test('sphereMap: no flipped triangles; bad inputs say why', (t) => {
   assert.ok(topology(bs.at(0)).minArea > 0);
   assert.ok(Math.abs(volume(bs.at(0)) - volume(bentMesh)) < 1e-9 * volume(bentMesh));
   assert.ok(Math.abs(volume(bs.at(1)) - volume(star)) < 1e-9 * volume(star));
-  assert.throws(() => ib.sphereMap(star, { mapping: 'tutte' }), { name: 'RangeError', message: /sphereMap: options.mapping must be 'auto', 'central', 'relaxation' or 'split' \(got string "tutte"\)/ });
+  assert.throws(() => ib.sphereMap(star, { mapping: 'tutte' }), { name: 'RangeError', message: /^sphereMap: options.mapping must be one of 'auto', 'central', 'relaxation', 'split' \(got 'tutte'\)$/ });
+  assert.throws(() => ib.sphereMap(star, { mapping: 2 }), { name: 'TypeError', message: /^sphereMap: options.mapping must be one of .* \(got number "2"\)$/ });
   assert.throws(() => ib.sphereMapInterpolator(star, star, { mappings: 'split' }), { name: 'TypeError', message: /unknown option 'mappings'/ });
   // The vase is not star-shaped either, but relaxation maps it.
   const vase = ib.vase({ segments: 24, stacks: 24 });

@@ -2,7 +2,7 @@
 // Curve.measure() and Curve.arcLength() (in curves.js) are the ways in.
 import { Owned, handleOf } from './owned.js';
 import { batchWithBuffers } from './heap.js';
-import { finite, integer, numbers, options, output } from './points.js';
+import { finite, integer, numbers, options, output } from './args.js';
 
 const METHODS = ['adaptive', 'forward'];  // index = the binding's TableMethod code
 

@@ -1,7 +1,7 @@
 /// <reference lib="esnext.disposable" />
 // Curves (C++ inbetween/curves.hpp): seven families built into one piecewise polynomial type.
 import type { ArcLengthTable, ArcLengthTableOptions } from './arclength.js';
-import type { DimOption, NumbersInput, PointsInput } from './points.js';
+import type { DimOption, NumbersInput, PointsInput } from './args.js';
 import type { Float64Buffer } from './heap.js';
 
 /** Continuity at a joint, weakest to strongest: a gap, positions meet, tangent directions agree, first derivatives equal, first and second derivatives equal. */

@@ -2,7 +2,7 @@
 // handle. Arguments are checked and converted here; the maths and the value rules (how many
 // points, u inside the domain) are the core's, whose errors arrive as RangeErrors.
 import { Owned, handleOf } from './owned.js';
-import { boolean, finite, integer, numbers, options, output, toPointArrays, toPoints } from './points.js';
+import { boolean, finite, integer, numbers, options, output, toPointArrays, toPoints } from './args.js';
 import { ArcLengthTable, tableOptions } from './arclength.js';
 import { batchWithBuffers } from './heap.js';
 

@@ -5,7 +5,7 @@
 // Vertices in: an array of points or a flat Float64Array / number[] interleaved (x, y, z for
 // the 3D functions, x, y for the grid and polyline deformers; the dimension is implied).
 // Vertices out: a fresh interleaved Float64Array. Inputs are never modified.
-import type { PointsInput } from './points.js';
+import type { PointsInput } from './args.js';
 import type { Vec3Input } from './quaternion.js';
 
 /** An axis: a coordinate axis by name or a direction [x, y, z] (normalized; not zero). */

@@ -6,10 +6,8 @@
 // Every Embind function and class this module calls is listed in deformBindings, so index.js
 // can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { Owned, handleOf } from './owned.js';
-import { choice } from './easing.js';
 import { meshArrays } from './meshdata.js';
-import { describe, finite, integer, options, toPoints } from './points.js';
-import { vector } from './quaternion.js';
+import { choice, describe, finite, integer, isTypedArray, options, pointsOfDim, vector } from './args.js';
 
 export const deformBindings = {
   functions: ['deformWarp', 'deformWarpWeights', 'deformWarpAttenuation', 'deformChain',
@@ -23,24 +21,13 @@ const OUTSIDE = ['keep', 'extrapolate'];
 const INTERPOLATION = ['linear', 'smooth'];
 const STEP_TYPES = ['taper', 'twist', 'bend'];
 
-const isTyped = (v) => ArrayBuffer.isView(v) && !(v instanceof DataView);
-const isFlat = (v) => isTyped(v) || (Array.isArray(v) && v.length > 0 && typeof v[0] === 'number');
-
-/** Points of exactly `dim` coordinates as a Float64Array (a flat input has that dim implied). */
-function pointsOf(fn, name, v, dim) {
-  const p = toPoints(fn, name, v, isFlat(v) ? dim : undefined);
-  if (p.count > 0 && p.dim !== dim)
-    throw new RangeError(`${fn}: ${name} must be ${dim}D points (got ${p.dim} coordinates)`);
-  return p.flat;
-}
-
 /** 'x' | 'y' | 'z' or a non-zero [x, y, z] direction. */
 function axisOf(fn, name, v) {
   if (typeof v === 'string') {
     if (!(v in AXES)) throw new RangeError(`${fn}: ${name} must be 'x', 'y', 'z' or an [x, y, z] direction (got '${v}')`);
     return new Float64Array(AXES[v]);
   }
-  if (!Array.isArray(v) && !isTyped(v))
+  if (!Array.isArray(v) && !isTypedArray(v))
     throw new TypeError(`${fn}: ${name} must be 'x', 'y', 'z' or an [x, y, z] direction (got ${describe(v)})`);
   const a = vector(fn, name, v, 3);
   if (a[0] === 0 && a[1] === 0 && a[2] === 0) throw new RangeError(`${fn}: ${name} must be a non-zero direction (got [0, 0, 0])`);
@@ -53,7 +40,7 @@ function profileOf(fn, name, keys) {
   if (!Array.isArray(keys)) throw new TypeError(`${fn}: ${name} must be an array of [axisCoordinate, scale] keys (got ${describe(keys)})`);
   const out = new Float64Array(2 * keys.length);
   keys.forEach((k, i) => {
-    if (!Array.isArray(k) && !isTyped(k)) throw new TypeError(`${fn}: ${name}[${i}] must be an [axisCoordinate, scale] pair (got ${describe(k)})`);
+    if (!Array.isArray(k) && !isTypedArray(k)) throw new TypeError(`${fn}: ${name}[${i}] must be an [axisCoordinate, scale] pair (got ${describe(k)})`);
     const [a, s] = vector(fn, `${name}[${i}]`, k, 2, '[axisCoordinate, scale]');
     out[2 * i] = a;
     out[2 * i + 1] = s;
@@ -127,7 +114,7 @@ export class GridDeformer extends Owned {
 
   setVertices(vertices) {
     const fn = 'GridDeformer.setVertices';
-    handleOf(this, fn).setVertices(pointsOf(fn, 'vertices', vertices, 2));
+    handleOf(this, fn).setVertices(pointsOfDim(fn, 'vertices', vertices, 2));
   }
 
   reset() {
@@ -136,12 +123,12 @@ export class GridDeformer extends Owned {
 
   deform(points) {
     const fn = 'GridDeformer.deform';
-    return handleOf(this, fn).deform(pointsOf(fn, 'points', points, 2));
+    return handleOf(this, fn).deform(pointsOfDim(fn, 'points', points, 2));
   }
 
   embed(points) {
     const fn = 'GridDeformer.embed';
-    return handleOf(this, fn).embed(pointsOf(fn, 'points', points, 2));
+    return handleOf(this, fn).embed(pointsOfDim(fn, 'points', points, 2));
   }
 
   deformed() {
@@ -167,23 +154,23 @@ export class PolylineDeformer extends Owned {
 
   regions(points) {
     const fn = 'PolylineDeformer.regions';
-    return Object.freeze(handleOf(this, fn).regions(pointsOf(fn, 'points', points, 2)));
+    return Object.freeze(handleOf(this, fn).regions(pointsOfDim(fn, 'points', points, 2)));
   }
 
   deform(points, newPolyline) {
     const fn = 'PolylineDeformer.deform';
     const h = handleOf(this, fn);
-    return h.deform(pointsOf(fn, 'points', points, 2), pointsOf(fn, 'newPolyline', newPolyline, 2));
+    return h.deform(pointsOfDim(fn, 'points', points, 2), pointsOfDim(fn, 'newPolyline', newPolyline, 2));
   }
 
   embed(points) {
     const fn = 'PolylineDeformer.embed';
-    return handleOf(this, fn).embed(pointsOf(fn, 'points', points, 2));
+    return handleOf(this, fn).embed(pointsOfDim(fn, 'points', points, 2));
   }
 
   deformed(newPolyline) {
     const fn = 'PolylineDeformer.deformed';
-    return handleOf(this, fn).deformed(pointsOf(fn, 'newPolyline', newPolyline, 2));
+    return handleOf(this, fn).deformed(pointsOfDim(fn, 'newPolyline', newPolyline, 2));
   }
 }
 
@@ -202,21 +189,21 @@ export function deformApi(m) {
     const radius = o.radius === undefined ? 1 : finite(fn, 'options.radius', o.radius);
     const k = finite(fn, 'options.k', o.k);
     let positions, triangles = null;
-    const isMesh = mesh !== null && typeof mesh === 'object' && !Array.isArray(mesh) && !isTyped(mesh);
+    const isMesh = mesh !== null && typeof mesh === 'object' && !Array.isArray(mesh) && !isTypedArray(mesh);
     if (isMesh) {
       ({ positions, triangles } = meshArrays(fn, 'mesh', mesh));
     } else {
-      if (!Array.isArray(mesh) && !isTyped(mesh))
+      if (!Array.isArray(mesh) && !isTypedArray(mesh))
         throw new TypeError(`${fn}: mesh must be a mesh ({ positions, triangles }) or, with options.radius, points (got ${describe(mesh)})`);
       if (metric !== 1)
         throw new TypeError(`${fn}: bare points need options.radius with metric 'euclidean'; pass a mesh ({ positions, triangles }) for ${metric === 0 ? 'hops' : "metric 'edges'"}`);
-      positions = pointsOf(fn, 'mesh', mesh, 3);
+      positions = pointsOfDim(fn, 'mesh', mesh, 3);
     }
     return [positions, triangles, integer(fn, 'seed', seed, 0), metric, hops, radius, k];
   }
 
   function chain(fn, vertices, steps, single) {
-    return m.deformChain(pointsOf(fn, 'vertices', vertices, 3), steps, single);
+    return m.deformChain(pointsOfDim(fn, 'vertices', vertices, 3), steps, single);
   }
 
   return {
@@ -274,7 +261,7 @@ export function deformApi(m) {
 
     polylineDeformer(polyline) {
       const fn = 'polylineDeformer';
-      return new PolylineDeformer(m.makePolylineDeformer(pointsOf(fn, 'polyline', polyline, 2)));
+      return new PolylineDeformer(m.makePolylineDeformer(pointsOfDim(fn, 'polyline', polyline, 2)));
     },
   };
 }

@@ -1,6 +1,6 @@
 /// <reference lib="esnext.disposable" />
 // Speed control (C++ inbetween/easing.hpp, css.hpp): distance-time functions ("eases").
-import type { NumbersInput } from './points.js';
+import type { NumbersInput } from './args.js';
 import type { Float64Buffer } from './heap.js';
 
 /** One stop of a CSS `linear()` easing: output `s` at input `t`. */

@@ -4,20 +4,11 @@
 // core's, whose errors arrive as RangeErrors naming the argument.
 import { Owned, handleOf } from './owned.js';
 import { batchWithBuffers } from './heap.js';
-import { boolean, describe, finite, integer, numbers, options, output } from './points.js';
+import { boolean, choice, describe, finite, instanceHandle, integer, numbers, options, output } from './args.js';
 
 const JUMPS = ['start', 'end', 'none', 'both'];  // index = the binding's StepJump code
 const INTERPOLATIONS = ['linear', 'spline'];
 const NORMALIZE = ['none', 'scale', 'adjustEnd'];
-
-/** A string option among `choices`: TypeError for a non-string, RangeError for another one. */
-export function choice(fn, name, v, choices) {
-  const list = choices.map((c) => `'${c}'`).join(', ');
-  if (typeof v !== 'string') throw new TypeError(`${fn}: ${name} must be one of ${list} (got ${describe(v)})`);
-  const i = choices.indexOf(v);
-  if (i < 0) throw new RangeError(`${fn}: ${name} must be one of ${list} (got '${v}')`);
-  return i;
-}
 
 export class Ease extends Owned {
   /** @internal Eases come from the factories (ib.easeSine(), ib.penner(name), ...). */
@@ -72,8 +63,7 @@ export class Ease extends Owned {
 
 /** @internal The Embind handle of an Ease argument (TypeError if it is not one). */
 export function easeHandle(fn, name, ease) {
-  if (!(ease instanceof Ease)) throw new TypeError(`${fn}: ${name} must be an Ease (got ${describe(ease)})`);
-  return handleOf(ease, fn);
+  return instanceHandle(fn, name, ease, Ease);
 }
 
 // Keys as [{ t, <field> }] or [[t, <field>]]: columns of numbers (types checked here, values

@@ -5,9 +5,7 @@
 // Every Embind function and class this module calls is listed in ffdBindings, so index.js
 // can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { Owned, handleOf } from './owned.js';
-import { boolean, describe, finite, integer, numbers, options, output, toPoints } from './points.js';
-import { choice } from './easing.js';
-import { vector } from './quaternion.js';
+import { boolean, choice, describe, finite, instanceHandle, integer, isTypedArray, numbers, options, output, pointsOfDim, vector } from './args.js';
 import { Float64Buffer, batchWithBuffers } from './heap.js';
 
 export const ffdBindings = {
@@ -29,10 +27,7 @@ function vertices(fn, v) {
     if (v.length % 3 !== 0) throw new RangeError(`${fn}: vertices has ${v.length} numbers, not a multiple of 3`);
     return v;
   }
-  const flat = ArrayBuffer.isView(v) || (Array.isArray(v) && (v.length === 0 || typeof v[0] === 'number'));
-  const p = toPoints(fn, 'vertices', v, flat ? 3 : undefined);
-  if (p.count > 0 && p.dim !== 3) throw new RangeError(`${fn}: vertices must be 3D points (got ${p.dim} coordinates)`);
-  return p.flat;
+  return pointsOfDim(fn, 'vertices', v, 3);
 }
 
 // A number (every axis) or three integers.
@@ -44,7 +39,7 @@ function triple(fn, name, v) {
 
 // 16 numbers, column-major (three.js Matrix4.elements order), must be affine.
 function matrix(fn, name, v) {
-  if (!Array.isArray(v) && !(ArrayBuffer.isView(v) && !(v instanceof DataView)))
+  if (!Array.isArray(v) && !isTypedArray(v))
     throw new TypeError(`${fn}: ${name} must be 16 numbers, column-major (got ${describe(v)})`);
   return new Float64Array(vector(fn, name, v, 16, '(a 4 x 4 matrix, column-major)'));
 }
@@ -60,10 +55,7 @@ function apply(m, flat) {  // the affine matrix m (column-major) applied to poin
   return out;
 }
 
-function latticeHandle(fn, name, v) {
-  if (!(v instanceof Lattice)) throw new TypeError(`${fn}: ${name} must be a Lattice (got ${describe(v)})`);
-  return handleOf(v, fn);
-}
+const latticeHandle = (fn, name, v) => instanceHandle(fn, name, v, Lattice);
 
 function latticeList(fn, name, list) {
   if (!Array.isArray(list)) throw new TypeError(`${fn}: ${name} must be an array of Lattices (got ${describe(list)})`);
@@ -131,8 +123,7 @@ export class Lattice extends Owned {
   setControlPoints(points) {
     const fn = 'Lattice.setControlPoints';
     const h = handleOf(this, fn);
-    const flat = ArrayBuffer.isView(points) || (Array.isArray(points) && (points.length === 0 || typeof points[0] === 'number'));
-    h.setControlPoints(toPoints(fn, 'points', points, flat ? 3 : undefined).flat);
+    h.setControlPoints(pointsOfDim(fn, 'points', points, 3));
   }
 
   reset() {

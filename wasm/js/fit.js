@@ -3,12 +3,12 @@
 // residuals beside it. Types and shapes are checked here; the value rules (enough distinct
 // times, a solvable system) are the core's.
 import { Curve } from './curves.js';
-import { describe, finite, integer, options } from './points.js';
+import { describe, finite, integer, isTypedArray, options } from './args.js';
 
 // One position: a number (1D) or an [x, y] / [x, y, z] array. Returns its dim.
 function positionDim(fn, i, p) {
   if (typeof p === 'number') return 1;
-  if (Array.isArray(p) || (ArrayBuffer.isView(p) && !(p instanceof DataView))) {
+  if (Array.isArray(p) || isTypedArray(p)) {
     if (p.length !== 2 && p.length !== 3)
       throw new RangeError(`${fn}: constraints[${i}].position has ${p.length} coordinates, expected 2 or 3 (or a number for 1D)`);
     return p.length;

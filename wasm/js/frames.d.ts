@@ -1,7 +1,7 @@
 // Frames along a path (C++ inbetween/frames.hpp): Frenet (EQ 56), center of interest
 // (EQ 57-58) and rotation-minimizing frames.
 import type { Curve } from './curves.js';
-import type { NumbersInput } from './points.js';
+import type { NumbersInput } from './args.js';
 import type { Vec3Input } from './quaternion.js';
 
 export type FrameMethod = 'frenet' | 'rotationMinimizing' | 'centerOfInterest';

@@ -3,11 +3,8 @@
 // Options are checked here (an option that belongs to another method is a TypeError, so it
 // is never silently ignored); the value rules (us in the domain, non-decreasing for the
 // rotation-minimizing frame, degenerate set-ups) are the core's, arriving as RangeErrors.
-import { handleOf } from './owned.js';
 import { Curve } from './curves.js';
-import { choice } from './easing.js';
-import { boolean, describe, finite, numbers, options } from './points.js';
-import { vector } from './quaternion.js';
+import { boolean, choice, describe, finite, instanceHandle, isTypedArray, numbers, options, vector } from './args.js';
 
 const METHODS = ['frenet', 'rotationMinimizing', 'centerOfInterest'];  // index = FrameMethod
 const ONLY = {  // options that apply to one method only
@@ -16,14 +13,11 @@ const ONLY = {  // options that apply to one method only
 };
 const NONE = new Float64Array(0);
 
-function curveHandle(fn, name, curve) {
-  if (!(curve instanceof Curve)) throw new TypeError(`${fn}: ${name} must be a Curve (got ${describe(curve)})`);
-  return handleOf(curve, fn);
-}
+const curveHandle = (fn, name, curve) => instanceHandle(fn, name, curve, Curve);
 
 // A point or direction of 3 numbers (2 allowed: z = 0, for 2D scenes).
 function vec3(fn, name, v) {
-  const n = Array.isArray(v) || ArrayBuffer.isView(v) ? (v.length === 2 ? 2 : 3) : 3;
+  const n = Array.isArray(v) || isTypedArray(v) ? (v.length === 2 ? 2 : 3) : 3;
   const a = vector(fn, name, v, n, '[x, y, z]');
   return new Float64Array(n === 2 ? [a[0], a[1], 0] : a);
 }
@@ -32,7 +26,7 @@ function vec3(fn, name, v) {
 function pointOrPath(fn, name, v, fallback) {
   if (v === undefined) return [new Float64Array(fallback), null];
   if (v instanceof Curve) return [new Float64Array(3), curveHandle(fn, name, v)];
-  if (!Array.isArray(v) && !ArrayBuffer.isView(v))
+  if (!Array.isArray(v) && !isTypedArray(v))
     throw new TypeError(`${fn}: ${name} must be an [x, y, z] array or a Curve (got ${describe(v)})`);
   return [vec3(fn, name, v), null];
 }

@@ -7,16 +7,12 @@
 // leaves earlier views empty, so `buffer.array` makes a new view whenever the memory has moved.
 // Read `buffer.array` after each call instead of keeping the Float64Array it returned.
 import { disposeSymbol } from './owned.js';
+import { describe, isTypedArray } from './args.js';
 
 const registry = typeof FinalizationRegistry === 'function'
   ? new FinalizationRegistry(({ m, address }) => m.heapFree(address))
   : null;
 
-function describe(v) {
-  if (v === null) return 'null';
-  if (Array.isArray(v)) return 'an array';
-  return typeof v === 'object' ? (v.constructor?.name ?? 'an object') : `${typeof v} ${String(v)}`;
-}
 
 export class Float64Buffer {
   #m;
@@ -137,7 +133,7 @@ export function heapApi(m) {
         return b;
       }
       const v = lengthOrValues;
-      const ok = Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView));
+      const ok = Array.isArray(v) || isTypedArray(v);
       if (v instanceof BigInt64Array || v instanceof BigUint64Array) throw new TypeError(`${fn}: values must hold numbers, not BigInts`);
       if (!ok) throw new TypeError(`${fn}: expected a length or an array of numbers (got ${describe(v)})`);
       if (v.length < 1) throw new RangeError(`${fn}: values must hold at least 1 number (got 0)`);

@@ -20,7 +20,7 @@ import type { MorphApi } from './morph.js';
 import type { Shape3dApi } from './shape3d.js';
 import type { HeapApi } from './heap.js';
 
-export type * from './points.js';
+export type * from './args.js';
 export type * from './curves.js';
 export type * from './arclength.js';
 export type * from './easing.js';

@@ -6,7 +6,7 @@
 // Every Embind function and class this module calls is listed in meshBindings, so index.js
 // can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { Owned, handleOf } from './owned.js';
-import { boolean, describe, finite, integer, options } from './points.js';
+import { boolean, describe, finite, integer, isTypedArray, options } from './args.js';
 import { meshArrays } from './meshdata.js';
 
 export const meshBindings = {
@@ -72,7 +72,7 @@ export class Mesh extends Owned {
 
 /** A finite [x, y, z] (array or typed array of 3) as a Float64Array. */
 export function point3(fn, name, p) {
-  if ((!Array.isArray(p) && !(ArrayBuffer.isView(p) && !(p instanceof DataView))) || p.length !== 3)
+  if ((!Array.isArray(p) && !isTypedArray(p)) || p.length !== 3)
     throw new TypeError(`${fn}: ${name} must be an [x, y, z] point (got ${describe(p)}${Array.isArray(p) ? ` of length ${p.length}` : ''})`);
   const out = new Float64Array(3);
   for (let k = 0; k < 3; k++) out[k] = finite(fn, `${name}[${k}]`, p[k]);

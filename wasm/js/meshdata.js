@@ -6,9 +6,7 @@
 // types and lengths and returns { positions: Float64Array, triangles: Uint32Array } ready for
 // the bindings (wasm/bindings/mesh_io.hpp); the index ranges and finiteness are the core's
 // checks (makeMesh), arriving as RangeErrors. Inputs are never modified.
-import { describe, toPoints } from './points.js';
-
-const isTyped = (v) => ArrayBuffer.isView(v) && !(v instanceof DataView);
+import { describe, isTypedArray, pointsOfDim } from './args.js';
 
 function indices(fn, name, triangles) {
   if (triangles instanceof Uint32Array) {
@@ -17,7 +15,7 @@ function indices(fn, name, triangles) {
     return triangles;
   }
   const nested = Array.isArray(triangles) && triangles.length > 0 && typeof triangles[0] !== 'number';
-  if (!nested && !Array.isArray(triangles) && !isTyped(triangles))
+  if (!nested && !Array.isArray(triangles) && !isTypedArray(triangles))
     throw new TypeError(`${fn}: ${name} must be a Uint32Array, an array of indices or an array of [a, b, c] (got ${describe(triangles)})`);
   const n = nested ? triangles.length * 3 : triangles.length;
   if (n % 3 !== 0) throw new RangeError(`${fn}: ${name} has ${n} indices, not a multiple of 3`);
@@ -26,7 +24,7 @@ function indices(fn, name, triangles) {
     let v;
     if (nested) {
       const t = triangles[(i / 3) | 0];
-      if ((!Array.isArray(t) && !isTyped(t)) || t.length !== 3)
+      if ((!Array.isArray(t) && !isTypedArray(t)) || t.length !== 3)
         throw new TypeError(`${fn}: ${name}[${(i / 3) | 0}] must be an [a, b, c] array of 3 indices (got ${describe(t)})`);
       v = t[i % 3];
     } else {
@@ -43,10 +41,6 @@ function indices(fn, name, triangles) {
 export function meshArrays(fn, name, mesh) {
   if (mesh === null || typeof mesh !== 'object' || !('positions' in mesh) || !('triangles' in mesh))
     throw new TypeError(`${fn}: ${name} must be a mesh: an object with positions and triangles (got ${describe(mesh)})`);
-  const p = mesh.positions;
-  const flat = p instanceof Float64Array || (Array.isArray(p) && (p.length === 0 || typeof p[0] === 'number')) || isTyped(p);
-  const positions = toPoints(fn, `${name}.positions`, p, flat ? 3 : undefined);
-  if (positions.count > 0 && positions.dim !== 3)
-    throw new RangeError(`${fn}: ${name}.positions must be 3D points (got ${positions.dim} coordinates)`);
-  return { positions: positions.flat, triangles: indices(fn, `${name}.triangles`, mesh.triangles) };
+  const positions = pointsOfDim(fn, `${name}.positions`, mesh.positions, 3);
+  return { positions, triangles: indices(fn, `${name}.triangles`, mesh.triangles) };
 }

@@ -9,7 +9,7 @@
 // Every Embind function and class this module calls is listed in morphBindings, so index.js
 // can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { Owned, handleOf } from './owned.js';
-import { boolean, describe, finite, integer, options, toPointArrays } from './points.js';
+import { boolean, choice, describe, finite, integer, isFlatNumbers, isTypedArray, options, toPointArrays } from './args.js';
 
 export const morphBindings = {
   functions: ['featureMorph', 'meshMorph', 'sequenceMorph', 'morphGrid', 'morphCrossDissolve',
@@ -20,13 +20,6 @@ export const morphBindings = {
 const MODES = ['absolute', 'relative'];
 const INTERPOLATIONS = ['endpoints', 'centerAngleLength'];
 const FEATURE_DEFAULTS = { a: 1, b: 2, p: 0.5, mode: 'absolute', interpolation: 'endpoints', simd: true };
-
-function choice(fn, name, v, values) {
-  if (typeof v !== 'string') throw new TypeError(`${fn}: ${name} must be one of ${values.map((x) => `'${x}'`).join(', ')} (got ${describe(v)})`);
-  const i = values.indexOf(v);
-  if (i < 0) throw new RangeError(`${fn}: ${name} must be one of ${values.map((x) => `'${x}'`).join(', ')} (got '${v}')`);
-  return i;
-}
 
 /** { width, height, data } -> the same, checked for types (sizes are the core's rule). */
 function image(fn, name, im) {
@@ -51,7 +44,7 @@ function segmentInto(fn, name, seg, out, at) {
     throw new TypeError(`${fn}: ${name} must be a segment [[x1, y1], [x2, y2]] (got ${describe(seg)}${Array.isArray(seg) ? ` of ${seg.length}` : ''})`);
   for (let e = 0; e < 2; e++) {
     const p = seg[e];
-    if (!(Array.isArray(p) || ArrayBuffer.isView(p)) || p.length !== 2)
+    if (!(Array.isArray(p) || isTypedArray(p)) || p.length !== 2)
       throw new TypeError(`${fn}: ${name}[${e}] must be a point [x, y] (got ${describe(p)})`);
     out[at + 2 * e] = coord(fn, `${name}[${e}][0]`, p[0]);
     out[at + 2 * e + 1] = coord(fn, `${name}[${e}][1]`, p[1]);
@@ -103,12 +96,12 @@ function toGrid(fn, name, g) {
   const pts = g.points;
   let flat;
   if (pts instanceof Float64Array) flat = pts;
-  else if (ArrayBuffer.isView(pts) || (Array.isArray(pts) && pts.length > 0 && typeof pts[0] === 'number')) {
+  else if (isFlatNumbers(pts)) {
     flat = Float64Array.from(pts);
   } else if (Array.isArray(pts)) {
     flat = new Float64Array(2 * pts.length);
     pts.forEach((p, i) => {
-      if (!(Array.isArray(p) || ArrayBuffer.isView(p)) || p.length !== 2)
+      if (!(Array.isArray(p) || isTypedArray(p)) || p.length !== 2)
         throw new TypeError(`${fn}: ${name}.points[${i}] must be a point [x, y] (got ${describe(p)})`);
       flat[2 * i] = coord(fn, `${name}.points[${i}][0]`, p[0]);
       flat[2 * i + 1] = coord(fn, `${name}.points[${i}][1]`, p[1]);

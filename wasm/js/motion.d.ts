@@ -3,7 +3,7 @@
 // Web Animations keyframes.
 import type { Curve } from './curves.js';
 import type { Ease } from './easing.js';
-import type { NumbersInput } from './points.js';
+import type { NumbersInput } from './args.js';
 
 export interface MotionOptions {
   /** Tolerance of the arc-length table, relative to the length, > 0. Default 1e-10. */

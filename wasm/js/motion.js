@@ -3,15 +3,12 @@
 // curve and the ease it was made from: both may be disposed afterwards.
 import { Owned, handleOf } from './owned.js';
 import { Curve } from './curves.js';
-import { Ease, choice, easeHandle } from './easing.js';
-import { describe, finite, integer, numbers, options, output } from './points.js';
+import { Ease, easeHandle } from './easing.js';
+import { choice, finite, instanceHandle, integer, numbers, options, output } from './args.js';
 
 const MODES = ['offset-path', 'transform'];
 
-function curveHandle(fn, name, curve) {
-  if (!(curve instanceof Curve)) throw new TypeError(`${fn}: ${name} must be a Curve (got ${describe(curve)})`);
-  return handleOf(curve, fn);
-}
+const curveHandle = (fn, name, curve) => instanceHandle(fn, name, curve, Curve);
 
 // Pixels for a transform: 4 decimals, no "-0", no exponent for ordinary sizes.
 function px(v) {

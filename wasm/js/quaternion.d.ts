@@ -1,7 +1,7 @@
 /// <reference lib="esnext.disposable" />
 // Orientation (C++ inbetween/quaternion.hpp): unit quaternions [x, y, z, w], slerp (EQ 54),
 // conversions, and curves through key orientations (Bezier Figs. 52-56, squad, Catmull-Rom).
-import type { NumbersInput } from './points.js';
+import type { NumbersInput } from './args.js';
 import type { Float64Buffer } from './heap.js';
 
 /** A quaternion out: `[x, y, z, w]` (the three.js / gl-matrix order; w is the scalar part). */

@@ -5,31 +5,13 @@
 // the remaining value rules are the core's, whose errors arrive as RangeErrors.
 import { Owned, handleOf } from './owned.js';
 import { batchWithBuffers } from './heap.js';
-import { choice } from './easing.js';
-import { boolean, describe, finite, integer, numbers, options, output } from './points.js';
+import { boolean, choice, describe, finite, integer, isFlatNumbers, numbers, options, output, vector } from './args.js';
 
 /** How far |q| may be from 1 (the core's rule too). */
 export const UNIT_TOLERANCE = 1e-6;
 
 export const EULER_ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];  // index = EulerOrder
 const METHODS = ['bezier', 'squad', 'catmullRom'];  // index = QuaternionMethod
-
-const isNumberArray = (v) => ArrayBuffer.isView(v) && !(v instanceof DataView);
-
-/** A fixed-length vector of finite numbers as a plain array (TypeError / RangeError). */
-export function vector(fn, name, v, n, what = `[${'xyzw'.slice(0, n).split('').join(', ')}]`) {
-  if (!Array.isArray(v) && !isNumberArray(v))
-    throw new TypeError(`${fn}: ${name} must be an array ${what} (got ${describe(v)})`);
-  if (v.length !== n) throw new RangeError(`${fn}: ${name} must have ${n} numbers ${what} (got ${v.length})`);
-  const out = new Array(n);
-  for (let k = 0; k < n; k++) {
-    const x = v[k];
-    if (typeof x !== 'number') throw new TypeError(`${fn}: ${name}[${k}] must be a number (got ${describe(x)})`);
-    if (!Number.isFinite(x)) throw new RangeError(`${fn}: ${name}[${k}] must be finite (got ${x})`);
-    out[k] = x;
-  }
-  return out;
-}
 
 /** A unit quaternion [x, y, z, w] as a plain array; |q| more than 1e-6 from 1 is a RangeError. */
 export function unitQuat(fn, name, q) {
@@ -60,9 +42,8 @@ function matrix(fn, name, m) {
 
 // Keys: an array of [x, y, z, w], or a flat Float64Array / number[] of quadruples.
 function quatKeys(fn, name, keys) {
-  const flatInput = isNumberArray(keys) || (Array.isArray(keys) && keys.length > 0 && typeof keys[0] === 'number');
   let flat;
-  if (flatInput) {
+  if (isFlatNumbers(keys)) {
     flat = numbers(fn, name, keys);
     if (flat.length % 4 !== 0)
       throw new RangeError(`${fn}: ${name} has ${flat.length} numbers, not a multiple of 4 ([x, y, z, w] quadruples)`);

@@ -6,7 +6,7 @@
 // Every Embind function and class this module calls is listed in shape3dBindings, so index.js
 // can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { Owned, handleOf } from './owned.js';
-import { boolean, describe, finite, integer, options, output, toPoints } from './points.js';
+import { boolean, choice, describe, finite, integer, isTypedArray, options, output, toPoints } from './args.js';
 import { meshArrays } from './meshdata.js';
 
 export const shape3dBindings = {
@@ -123,15 +123,10 @@ export class SphereMapInterpolator extends MeshInterpolator {
 const mesh = (fn, name, m) => meshArrays(fn, name, m);
 
 const MAPPINGS = ['auto', 'central', 'relaxation', 'split'];
-function mapping(fn, value) {
-  const i = MAPPINGS.indexOf(value);
-  if (i < 0)
-    throw new RangeError(`${fn}: options.mapping must be 'auto', 'central', 'relaxation' or 'split' (got ${describe(value)})`);
-  return i;
-}
+const SAMPLINGS = ['rays', 'contours'];
 
 function vector3(fn, name, v) {
-  if ((!Array.isArray(v) && !(ArrayBuffer.isView(v) && !(v instanceof DataView))) || v.length !== 3)
+  if ((!Array.isArray(v) && !isTypedArray(v)) || v.length !== 3)
     throw new TypeError(`${fn}: ${name} must be an [x, y, z] vector (got ${describe(v)})`);
   const out = new Float64Array(3);
   for (let k = 0; k < 3; k++) out[k] = finite(fn, `${name}[${k}]`, v[k]);
@@ -173,7 +168,7 @@ export function shape3dApi(m) {
       const fn = 'sphereMap';
       const o = options(fn, opts, { mapping: 'auto' });
       const a = mesh(fn, 'mesh', meshIn);
-      const r = m.shape3dSphereMap(a.positions, a.triangles, mapping(fn, o.mapping));
+      const r = m.shape3dSphereMap(a.positions, a.triangles, choice(fn, 'options.mapping', o.mapping, MAPPINGS));
       return { positions: r.positions, center: Object.freeze(r.center), method: r.method, mapping: r.mapping };
     },
 
@@ -200,20 +195,19 @@ export function shape3dApi(m) {
     axialInterpolator(meshA, meshB, opts) {
       const fn = 'axialInterpolator';
       const o = options(fn, opts, { slices: 32, rays: 48, sampling: 'rays', axisA: undefined, axisB: undefined });
-      if (o.sampling !== 'rays' && o.sampling !== 'contours')
-        throw new RangeError(`${fn}: options.sampling must be 'rays' or 'contours' (got ${describe(o.sampling)})`);
+      const contours = choice(fn, 'options.sampling', o.sampling, SAMPLINGS) === 1;
       const a = mesh(fn, 'meshA', meshA), b = mesh(fn, 'meshB', meshB);
       const axisA = o.axisA === undefined ? undefined : vector3(fn, 'options.axisA', o.axisA);
       const axisB = o.axisB === undefined ? undefined : vector3(fn, 'options.axisB', o.axisB);
       return new AxialInterpolator(m.shape3dMakeAxial(a.positions, a.triangles, b.positions, b.triangles,
-        integer(fn, 'options.slices', o.slices), integer(fn, 'options.rays', o.rays), o.sampling === 'contours',
+        integer(fn, 'options.slices', o.slices), integer(fn, 'options.rays', o.rays), contours,
         axisA, axisB));
     },
 
     sphereMapInterpolator(meshA, meshB, opts) {
       const fn = 'sphereMapInterpolator';
       const o = options(fn, opts, { mapping: 'auto' });
-      const mp = mapping(fn, o.mapping);
+      const mp = choice(fn, 'options.mapping', o.mapping, MAPPINGS);
       const a = mesh(fn, 'meshA', meshA), b = mesh(fn, 'meshB', meshB);
       return new SphereMapInterpolator(m.shape3dMakeSphere(a.positions, a.triangles, b.positions, b.triangles, mp));
     },

@@ -1,6 +1,6 @@
 /// <reference lib="esnext.disposable" />
 // Key-frame shape interpolation (C++ inbetween/shapes.hpp, Figs. 76-80 and 124).
-import type { NumbersInput, Point } from './points.js';
+import type { NumbersInput, Point } from './args.js';
 
 /**
  * One key shape: an array of `[x, y]` points, a flat `Float64Array` / `number[]`

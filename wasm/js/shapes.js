@@ -5,7 +5,7 @@
 // Types and option keys are checked here; the value rules (counts, NaN, mixing open and
 // closed, times increasing) are the core's, whose errors arrive as RangeErrors.
 import { Owned, handleOf } from './owned.js';
-import { boolean, describe, finite, integer, numbers, options, output, toPoints } from './points.js';
+import { boolean, choice, describe, finite, integer, isTypedArray, numbers, options, output, toPoints } from './args.js';
 
 // Every Embind function and class this module calls is listed in shapesBindings, so index.js
 // can reset the C stack after a failed call (see restoreStackOnThrow there).
@@ -17,13 +17,6 @@ export const shapesBindings = {
 const SPLINES = ['linear', 'catmullRom', 'natural'];
 const MODES = ['auto', 'arcLength', 'index'];
 
-function choice(fn, name, v, list) {
-  if (typeof v !== 'string') throw new TypeError(`${fn}: ${name} must be one of ${list.map((s) => `'${s}'`).join(', ')} (got ${describe(v)})`);
-  const i = list.indexOf(v);
-  if (i < 0) throw new RangeError(`${fn}: ${name} must be one of ${list.map((s) => `'${s}'`).join(', ')} (got '${v}')`);
-  return i;
-}
-
 // Key shapes -> { flats: Float64Array[], closed: boolean[] }. A shape is an array of [x, y],
 // a flat Float64Array / number[] (x0, y0, x1, ...), or { points, closed } (its own flag).
 function keyShapes(fn, shapes, closedDefault) {
@@ -32,7 +25,7 @@ function keyShapes(fn, shapes, closedDefault) {
   const flats = [], closed = [];
   shapes.forEach((s, k) => {
     let pts = s, c = closedDefault;
-    if (s !== null && typeof s === 'object' && !Array.isArray(s) && !ArrayBuffer.isView(s)) {
+    if (s !== null && typeof s === 'object' && !Array.isArray(s) && !isTypedArray(s)) {
       for (const key of Object.keys(s))
         if (key !== 'points' && key !== 'closed')
           throw new TypeError(`${fn}: shapes[${k}] has an unknown key '${key}' (known: points, closed)`);
@@ -90,7 +83,7 @@ function pinArrays(fn, pins, resolve) {
     const path = p.path.map((key, j) => {
       const kn = `${name}.path[${j}]`;
       let t, x, y;
-      if (Array.isArray(key) || ArrayBuffer.isView(key)) {
+      if (Array.isArray(key) || isTypedArray(key)) {
         if (key.length !== 3) throw new RangeError(`${fn}: ${kn} must be [t, x, y] (got ${key.length} numbers)`);
         [t, x, y] = key;
       } else if (key !== null && typeof key === 'object') {

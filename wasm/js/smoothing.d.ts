@@ -1,7 +1,7 @@
 // Smoothing sampled data (C++ inbetween/smoothing.hpp): linear averaging (EQ 59), cubic
 // estimates with parabolic ends (EQ 60-62, Figs. 64-68), convolution of the data's step
 // function with a box, tent or Gaussian kernel (EQ 63, Figs. 69-72).
-import type { NumbersInput, PointsInput } from './points.js';
+import type { NumbersInput, PointsInput } from './args.js';
 
 /**
  * Data to smooth: 2D / 3D points as everywhere (`[[x, y], ...]`, or flat with `dim: 2 | 3`),

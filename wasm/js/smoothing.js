@@ -1,33 +1,29 @@
 // Smoothing sampled data (inbetween/smoothing.hpp): linear averaging (EQ 59), cubic estimates
 // with parabolic ends (EQ 60-62, Figs. 64-68) and convolution of the data's step function with
 // a box, tent or Gaussian kernel (EQ 63, Figs. 69-72), plus the kernels, the per-sample step
-// weights and the step edges for plots. Data in: 2D / 3D points like every module (points.js),
+// weights and the step edges for plots. Data in: 2D / 3D points like every module (args.js),
 // or a 1D signal as a flat number array / Float64Array with { dim: 1 }. Data out: an
 // interleaved Float64Array of the same layout, a fresh copy or written into `options.out`.
 // Types, shapes and option names are checked here; value rules (counts, width > 0, times
 // increasing) are the core's and arrive as RangeErrors with its messages.
-import { choice } from './easing.js';
-import { boolean, describe, finite, integer, numbers, options, output, toPoints } from './points.js';
+import { boolean, choice, describe, finite, integer, isFlatNumbers, numbers, options, output, toPoints } from './args.js';
 
 const ENDS = ['parabolic', 'fixed'];             // index = SmoothingEnds
 const KERNELS = ['box', 'tent', 'gaussian'];     // index = SmoothingKernel
 const EDGES = ['clamp', 'reflect', 'shrink'];    // index = SmoothingEdges
 const NONE = new Float64Array(0);
 
-const isFlat = (p) => (ArrayBuffer.isView(p) && !(p instanceof DataView)) ||
-  (Array.isArray(p) && p.length > 0 && typeof p[0] === 'number');
-
 /** { flat, dim, count } for 1D signals (dim: 1, flat numbers) and 2D / 3D points. */
 function data(fn, points, dim) {
   if (dim === 1) {
-    if (!isFlat(points) && !(Array.isArray(points) && points.length === 0))
+    if (!isFlatNumbers(points) && !(Array.isArray(points) && points.length === 0))
       throw new TypeError(`${fn}: a 1D signal (dim: 1) must be a flat array of numbers or a Float64Array (got ${describe(points)})`);
     const flat = numbers(fn, 'points', points);
     for (let i = 0; i < flat.length; i++)
       if (!Number.isFinite(flat[i])) throw new RangeError(`${fn}: points[${i}] must be finite (got ${flat[i]})`);
     return { flat, dim: 1, count: flat.length };
   }
-  if (dim === undefined && isFlat(points))
+  if (dim === undefined && isFlatNumbers(points))
     throw new TypeError(`${fn}: points is a flat array of numbers: pass options.dim (1 for a signal, 2 or 3 for points)`);
   if (dim !== undefined && typeof dim !== 'number')
     throw new TypeError(`${fn}: options.dim must be 1, 2 or 3 (got ${describe(dim)})`);

@@ -5,7 +5,7 @@
 // and why the walk stopped.
 // Every Embind function and class this module calls is listed in surfaceBindings, so index.js
 // can reset the C stack after a failed call (see restoreStackOnThrow there).
-import { finite, integer, options } from './points.js';
+import { finite, integer, options } from './args.js';
 import { meshHandle, point3 } from './mesh.js';
 
 export const surfaceBindings = { functions: ['surfacePath', 'surfaceDownhillPath'], classes: [] };

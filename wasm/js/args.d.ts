@@ -1,4 +1,4 @@
-// Types shared by every topic: how points go in and come out.
+// Types shared by every topic: how points and numbers go in (checked by args.js).
 
 /** One point: `[x, y]` or `[x, y, z]`. */
 export type Point = readonly number[];

@@ -1,8 +1,10 @@
-// Argument checking and conversion for every topic module: points to flat Float64Arrays,
-// numbers, options. Wrong types throw TypeError, bad values RangeError; messages name the
-// function and the argument ("catmullRom: points[3] has 3 coordinates, expected 2").
-// Inputs are read, never modified. Rules that depend on the maths (how many points a family
-// needs, u inside the domain) are checked once, by the core.
+// Argument checking and conversion for every topic module (the one place for them): points
+// to flat Float64Arrays, numbers, vectors, string choices, options, wrapped C++ objects.
+// Wrong types throw TypeError, bad values RangeError; messages name the function and the
+// argument ("catmullRom: points[3] has 3 coordinates, expected 2"). Inputs are read, never
+// modified. Rules that depend on the maths (how many points a family needs, u inside the
+// domain) are checked once, by the core.
+import { handleOf } from './owned.js';
 
 /** How a bad argument is shown in a message: `string "1"`, `an array`, `null`, ... */
 export function describe(v) {
@@ -12,7 +14,11 @@ export function describe(v) {
   return typeof v === 'object' ? 'an object' : `${typeof v} ${JSON.stringify(String(v))}`;
 }
 
-const isNumberArray = (v) => ArrayBuffer.isView(v) && !(v instanceof DataView);
+/** A typed array (Float64Array, Uint8Array, ...): an ArrayBuffer view other than a DataView. */
+export const isTypedArray = (v) => ArrayBuffer.isView(v) && !(v instanceof DataView);
+
+/** Numbers given flat: a typed array, or an array whose first entry is a number. */
+export const isFlatNumbers = (v) => isTypedArray(v) || (Array.isArray(v) && v.length > 0 && typeof v[0] === 'number');
 
 /** A finite number, else TypeError (not a number) / RangeError (NaN, Infinity). */
 export function finite(fn, name, v) {
@@ -58,7 +64,7 @@ export function options(fn, opts, defaults) {
  */
 export function numbers(fn, name, values) {
   if (values instanceof Float64Array) return values;
-  if (isNumberArray(values)) return Float64Array.from(values);
+  if (isTypedArray(values)) return Float64Array.from(values);
   if (!Array.isArray(values))
     throw new TypeError(`${fn}: ${name} must be an array of numbers or a Float64Array (got ${describe(values)})`);
   const out = new Float64Array(values.length);
@@ -79,6 +85,39 @@ export function output(fn, out, n) {
   return out;
 }
 
+/** A string option among `choices`, as its index: TypeError for a non-string, RangeError for another one. */
+export function choice(fn, name, v, choices) {
+  const list = choices.map((c) => `'${c}'`).join(', ');
+  if (typeof v !== 'string') throw new TypeError(`${fn}: ${name} must be one of ${list} (got ${describe(v)})`);
+  const i = choices.indexOf(v);
+  if (i < 0) throw new RangeError(`${fn}: ${name} must be one of ${list} (got '${v}')`);
+  return i;
+}
+
+/** A fixed-length vector of finite numbers as a plain array (TypeError / RangeError). */
+export function vector(fn, name, v, n, what = `[${'xyzw'.slice(0, n).split('').join(', ')}]`) {
+  if (!Array.isArray(v) && !isTypedArray(v))
+    throw new TypeError(`${fn}: ${name} must be an array ${what} (got ${describe(v)})`);
+  if (v.length !== n) throw new RangeError(`${fn}: ${name} must have ${n} numbers ${what} (got ${v.length})`);
+  const out = new Array(n);
+  for (let k = 0; k < n; k++) {
+    const x = v[k];
+    if (typeof x !== 'number') throw new TypeError(`${fn}: ${name}[${k}] must be a number (got ${describe(x)})`);
+    if (!Number.isFinite(x)) throw new RangeError(`${fn}: ${name}[${k}] must be finite (got ${x})`);
+    out[k] = x;
+  }
+  return out;
+}
+
+/** The live Embind handle of `v`, an instance of the wrapper class `Class` (TypeError otherwise). */
+export function instanceHandle(fn, name, v, Class) {
+  if (!(v instanceof Class)) {
+    const article = /^[AEIOU]/.test(Class.name) ? 'an' : 'a';
+    throw new TypeError(`${fn}: ${name} must be ${article} ${Class.name} (got ${describe(v)})`);
+  }
+  return handleOf(v, fn);
+}
+
 function checkDim(fn, dim) {
   if (typeof dim !== 'number') throw new TypeError(`${fn}: options.dim must be 2 or 3 (got ${describe(dim)})`);
   if (dim !== 2 && dim !== 3) throw new RangeError(`${fn}: options.dim must be 2 or 3 (got ${dim})`);
@@ -92,9 +131,7 @@ function checkDim(fn, dim) {
  */
 export function toPoints(fn, name, points, dim) {
   if (dim !== undefined) checkDim(fn, dim);
-  const flatInput = isNumberArray(points) ||
-    (Array.isArray(points) && points.length > 0 && typeof points[0] === 'number');
-  if (flatInput) {
+  if (isFlatNumbers(points)) {
     if (dim === undefined)
       throw new TypeError(`${fn}: ${name} is a flat array of numbers: pass options.dim (2 or 3)`);
     const flat = numbers(fn, name, points);
@@ -113,7 +150,7 @@ export function toPoints(fn, name, points, dim) {
   const out = new Float64Array(n * (d === 2 || d === 3 ? d : 0));
   for (let i = 0; i < n; i++) {
     const p = points[i];
-    if (!Array.isArray(p) && !isNumberArray(p))
+    if (!Array.isArray(p) && !isTypedArray(p))
       throw new TypeError(`${fn}: ${name}[${i}] must be an [x, y] or [x, y, z] array (got ${describe(p)})`);
     if (i === 0 && dim === undefined && p.length !== 2 && p.length !== 3)
       throw new RangeError(`${fn}: ${name}[0] has ${p.length} coordinates, expected 2 or 3`);
@@ -127,6 +164,17 @@ export function toPoints(fn, name, points, dim) {
     }
   }
   return { flat: out, dim: d, count: n };
+}
+
+/**
+ * Points of exactly `dim` coordinates as a flat Float64Array: flat input has that dim implied,
+ * an array of points must have it (RangeError naming the dimension otherwise).
+ */
+export function pointsOfDim(fn, name, v, dim) {
+  const p = toPoints(fn, name, v, isFlatNumbers(v) ? dim : undefined);
+  if (p.count > 0 && p.dim !== dim)
+    throw new RangeError(`${fn}: ${name} must be ${dim}D points (got ${p.dim} coordinates)`);
+  return p.flat;
 }
 
 /** Interleaved numbers back to an array of points (small results: segment()). */
