@@ -4,7 +4,7 @@
 // read-only copies of its positions / triangles on the JS side, so any function that takes
 // plain { positions, triangles } (meshArrays in meshdata.js) takes a Mesh too.
 import { Owned, handleOf } from './owned.js';
-import { boolean, describe, finite, integer, options } from './points.js';
+import { boolean, describe, finite, integer, isTypedArray, options } from './args.js';
 import { meshArrays } from './meshdata.js';
 
 
@@ -65,7 +65,7 @@ export class Mesh extends Owned {
 
 /** A finite [x, y, z] (array or typed array of 3) as a Float64Array. */
 export function point3(fn, name, p) {
-  if ((!Array.isArray(p) && !(ArrayBuffer.isView(p) && !(p instanceof DataView))) || p.length !== 3)
+  if ((!Array.isArray(p) && !isTypedArray(p)) || p.length !== 3)
     throw new TypeError(`${fn}: ${name} must be an [x, y, z] point (got ${describe(p)}${Array.isArray(p) ? ` of length ${p.length}` : ''})`);
   const out = new Float64Array(3);
   for (let k = 0; k < 3; k++) out[k] = finite(fn, `${name}[${k}]`, p[k]);

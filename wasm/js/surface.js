@@ -3,9 +3,8 @@
 // faces (Fig. 75). Both take a Mesh (fast: its spatial index is built once and kept) or plain
 // { positions, triangles } (indexed per call), and return the points, the face of each point
 // and why the walk stopped.
-import { finite, integer, options } from './points.js';
+import { finite, integer, options } from './args.js';
 import { meshHandle, point3 } from './mesh.js';
-
 
 // maxSteps: undefined -> 0 (the core's default), else an integer >= 1.
 function steps(fn, v) {
