@@ -642,11 +642,15 @@ void checkStep(const GlobalDeformation::Step& s, std::size_t i) {
 }  // namespace
 
 GlobalDeformation::GlobalDeformation(std::vector<Step> steps) {
+    if (steps.size() > kMaxDeformSteps)
+        fail("deformChain: steps must number <= ", kMaxDeformSteps, " (got ", steps.size(), ")");
     for (std::size_t i = 0; i < steps.size(); ++i) checkStep(steps[i], i);
     steps_ = std::move(steps);
 }
 
 GlobalDeformation& GlobalDeformation::then(Step step) {
+    if (steps_.size() >= kMaxDeformSteps)
+        fail("deformChain: steps must number <= ", kMaxDeformSteps, " (got ", steps_.size() + 1, ")");
     checkStep(step, steps_.size());
     steps_.push_back(std::move(step));
     return *this;

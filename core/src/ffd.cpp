@@ -826,6 +826,7 @@ std::vector<glm::dvec3> deformHierarchical(const Lattice& parent, const std::vec
 LatticeKeys::LatticeKeys(std::vector<double> times, std::vector<Lattice> keys)
     : times_(std::move(times)), keys_(std::move(keys)) {
     const char* fn = "latticeKeys";
+    if (keys_.size() > kMaxLatticeKeys) fail(fn, ": lattices must number <= ", kMaxLatticeKeys, " (got ", keys_.size(), ")");
     if (keys_.size() < 2) fail(fn, ": lattices needs at least 2 keys (got ", keys_.size(), ")");
     if (times_.size() != keys_.size())
         fail(fn, ": times must hold one time per key (got ", times_.size(), " for ", keys_.size(), " keys)");

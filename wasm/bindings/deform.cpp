@@ -139,6 +139,9 @@ GlobalDeformation::Step step(const val& s) {
 val jsDeformChain(val vertices, val steps, bool single) {
     const std::vector<dvec3> v = points3(vertices);
     const std::size_t n = lengthOf(steps);
+    if (n > kMaxDeformSteps)  // before reading them
+        throw InvalidArgument("deformChain: steps must number <= " + std::to_string(kMaxDeformSteps) + " (got " +
+                              std::to_string(n) + ")");
     if (single && n == 1) {
         const GlobalDeformation::Step s = step(steps[0]);
         if (const auto* t = std::get_if<Taper>(&s)) return out3(taper(v, *t));

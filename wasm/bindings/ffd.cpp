@@ -143,6 +143,9 @@ val hierarchical(const JsLattice& parent, val children, val flat) {
 }
 
 JsKeys makeKeys(val times, val lattices) {
+    if (lengthOf(lattices) > kMaxLatticeKeys)  // before copying them
+        throw InvalidArgument("latticeKeys: lattices must number <= " + std::to_string(kMaxLatticeKeys) +
+                              " (got " + std::to_string(lengthOf(lattices)) + ")");
     std::vector<Lattice> keys;
     for (const Lattice* l : latticeList(lattices)) keys.push_back(*l);
     return JsKeys(LatticeKeys(toVector(times), std::move(keys)));

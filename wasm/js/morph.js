@@ -195,6 +195,8 @@ export class FeatureMorph extends ImageMorph {
     finite(fn, 't', t);
     integer(fn, 'y0', y0);
     integer(fn, 'y1', y1);
+    if (!(y0 >= 0 && y0 <= y1 && y1 <= this.height))
+      throw new RangeError(`${fn}: rows must satisfy 0 <= y0 <= y1 <= height = ${this.height} (got y0 = ${y0}, y1 = ${y1})`);
     const o = outArray(fn, out, 4 * this.width * Math.max(y1 - y0, 0));
     const f = frameOf(this.width, y1 - y0, h.renderRows(t, y0, y1, o));
     return { ...f, y0 };

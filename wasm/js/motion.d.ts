@@ -18,7 +18,7 @@ export interface KeyframesOptions {
    * curve (1D: translateX, 3D: translate3d). Default 'offset-path'.
    */
   mode?: 'offset-path' | 'transform';
-  /** 'transform': number of keyframes, >= 2. Default 61. */
+  /** 'transform': number of keyframes, in [2, 100000]. Default 61. */
   samples?: number;
   /** 'offset-path': tolerance of the linear() easing (distance fraction), > 0. Default 1e-3. */
   tolerance?: number;

@@ -22,6 +22,9 @@ function translate(p, dim) {
   return `translate3d(${px(p[0])}, ${px(p[1])}, ${px(p[2])})`;
 }
 
+// One keyframe object per sample: beyond this the keyframes list is the cost, not the curve.
+const MAX_KEYFRAME_SAMPLES = 100000;
+
 export class Motion extends Owned {
   /** @internal Motions come from ib.motion(curve, ease). */
   constructor(handle) {
@@ -87,6 +90,8 @@ export class Motion extends Owned {
       };
     }
     const n = integer(fn, 'options.samples', o.samples, 2);
+    if (n > MAX_KEYFRAME_SAMPLES)
+      throw new RangeError(`${fn}: options.samples must be <= ${MAX_KEYFRAME_SAMPLES} (got ${n})`);
     const ts = new Float64Array(n);
     for (let i = 0; i < n; i++) ts[i] = i / (n - 1);
     ts[n - 1] = 1;

@@ -237,6 +237,9 @@ std::vector<glm::dvec3> bend(const std::vector<glm::dvec3>& vertices, const Bend
 double taperProfile(const Taper& t, double a);
 
 // Global deformations applied in sequence, each to the previous one's output.
+// The most steps a GlobalDeformation holds (the cost is steps x vertices).
+inline constexpr std::size_t kMaxDeformSteps = 1000;
+
 class GlobalDeformation {
 public:
     using Step = std::variant<Taper, Twist, Bend>;

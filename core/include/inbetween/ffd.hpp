@@ -174,6 +174,9 @@ std::vector<glm::dvec3> deformHierarchical(const Lattice& parent, const std::vec
 // counts: per control point a C1 piecewise cubic Hermite in time with Catmull-Rom tangents
 // (P(k+1) - P(k-1)) / (t(k+1) - t(k-1)), one-sided differences at the ends (linear for two
 // keys). Times strictly increasing; t outside [first, last] is clamped.
+// The most keys a LatticeKeys holds (each is a whole lattice).
+inline constexpr std::size_t kMaxLatticeKeys = 10000;
+
 class LatticeKeys {
 public:
     LatticeKeys(std::vector<double> times, std::vector<Lattice> keys);
