@@ -24,6 +24,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <sstream>
 
 #include "check.hpp"
@@ -122,56 +123,186 @@ Worst chordError(const std::function<double(double)>& f, double a, double fa, do
 
 double parse(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
 
-// A linear() number: `digits` significant digits, and 0 below 10^-(digits + 2) (the values are
-// fractions of order 1; the measure checks that this, too, keeps the bound).
+// A linear() output: `digits` significant digits, and 0 below 10^-(digits + 2) (the values
+// are fractions of order 1; the measure checks that this, too, keeps the bound).
 std::string cssNumber(double v, int digits) {
     return std::fabs(v) < 0.5 * std::pow(10.0, -(digits + 2)) ? "0" : formatNumber(v, digits);
 }
+
+// A linear() input, in percent: `digits` significant digits, never flushed to 0 (a stop at
+// 1e-9 % is not a stop at 0 %).
+std::string cssPercent(double t, int digits) { return formatNumber(100.0 * t, digits); }
+
+// The percentage text whose value, read back as CSS reads it (parse, divide by 100), is t
+// itself, shortest first; where no decimal text gives t exactly (1/3: none does), the closest
+// found, within a few ulps. For the inputs of jumps: a jump printed off its place leaves a
+// window where linear() is a whole step away from the ease.
+std::string exactPercent(double t) {
+    std::string best = formatNumber(100.0 * t, 17);
+    double bestGap = std::fabs(std::strtod(best.c_str(), nullptr) / 100.0 - t);
+    // 100 t is rounded once before printing: its neighbours can read back closer.
+    std::vector<double> around{100.0 * t};
+    for (double down = 100.0 * t, up = 100.0 * t, k = 0; k < 4; ++k) {
+        down = std::nextafter(down, -1.0);
+        up = std::nextafter(up, 200.0);
+        around.push_back(down);
+        around.push_back(up);
+    }
+    for (int d = 1; d <= 17 && bestGap > 0.0; ++d)
+        for (double p : around) {
+            const std::string s = formatNumber(p, d);
+            const double gap = std::fabs(std::strtod(s.c_str(), nullptr) / 100.0 - t);
+            if (gap < bestGap || (gap == bestGap && s.size() < best.size())) {
+                best = s;
+                bestGap = gap;
+            }
+        }
+    return best;
+}
+
+// A parsed linear() function, evaluated as CSS Easing Level 2 specifies: the points' inputs
+// completed (first 0, last 1, each at least the largest before it, missing ones spread evenly
+// between their neighbours), then the output at x from the last point whose input is <= x
+// and the next one (equal inputs: the next one's output).
+class CssLinearFunction {
+public:
+    explicit CssLinearFunction(const std::string& css) {
+        const std::size_t open = css.find('('), close = css.rfind(')');
+        std::string body = css.substr(open + 1, close - open - 1);
+        std::vector<std::pair<double, std::vector<double>>> entries;  // output, inputs (0..2)
+        std::size_t pos = 0;
+        while (pos <= body.size()) {
+            const std::size_t comma = std::min(body.find(',', pos), body.size());
+            std::istringstream item(body.substr(pos, comma - pos));
+            std::string word;
+            std::pair<double, std::vector<double>> e;
+            bool first = true;
+            while (item >> word) {
+                if (first) e.first = std::strtod(word.c_str(), nullptr);
+                else e.second.push_back(std::strtod(word.c_str(), nullptr) / 100.0);  // "x%"
+                first = false;
+            }
+            entries.push_back(e);
+            pos = comma + 1;
+        }
+        std::vector<double> in;
+        std::vector<bool> given;
+        for (const auto& [out, ins] : entries) {
+            if (ins.empty()) {
+                out_.push_back(out);
+                in.push_back(0.0);
+                given.push_back(false);
+            }
+            for (double x : ins) {
+                out_.push_back(out);
+                in.push_back(x);
+                given.push_back(true);
+            }
+        }
+        const std::size_t n = in.size();
+        if (!given[0]) in[0] = 0.0, given[0] = true;
+        if (!given[n - 1]) in[n - 1] = 1.0, given[n - 1] = true;
+        double largest = in[0];
+        for (std::size_t i = 0; i < n; ++i)
+            if (given[i]) largest = in[i] = std::max(in[i], largest);
+        for (std::size_t i = 1; i < n; ++i) {
+            if (given[i]) continue;
+            std::size_t j = i;
+            while (!given[j]) ++j;
+            for (std::size_t k = i; k < j; ++k)
+                in[k] = in[i - 1] + (in[j] - in[i - 1]) * static_cast<double>(k - i + 1) / static_cast<double>(j - i + 1);
+            i = j;
+        }
+        in_ = in;
+    }
+    double operator()(double x) const {
+        const auto it = std::upper_bound(in_.begin(), in_.end(), x);
+        std::size_t a = it == in_.begin() ? 0 : static_cast<std::size_t>(it - in_.begin()) - 1;
+        if (a + 1 >= in_.size()) a = in_.size() - 2;
+        const std::size_t b = a + 1;
+        if (in_[a] == in_[b]) return out_[b];
+        return out_[a] + (out_[b] - out_[a]) * ((x - in_[a]) / (in_[b] - in_[a]));
+    }
+    const std::vector<double>& inputs() const { return in_; }
+    const std::vector<double>& outputs() const { return out_; }
+
+private:
+    std::vector<double> in_, out_;
+};
 
 }  // namespace
 
 CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
     const char* fn = "toCssLinear";
     detail::requirePositive(tolerance, fn, "tolerance");
+    if (tolerance < kCssMinTolerance || tolerance > kCssMaxTolerance)
+        fail(fn, ": tolerance must lie in [", kCssMinTolerance, ", ", kCssMaxTolerance, "] (got ", tolerance,
+             "); below ", kCssMinTolerance, " an export needs more stops than a style sheet should carry");
     auto at = [&](double t) { return ease.at(std::min(std::max(t, 0.0), 1.0)); };
+    auto tooMany = [&](std::size_t stops) {
+        fail(fn, ": the export needs more than ", kCssMaxStops, " stops at tolerance ", tolerance, " (got ",
+             stops, " so far); raise options.tolerance");
+    };
 
     // 1. Breakpoints and jumps.
     std::vector<double> breaks{0.0};
     {
         std::vector<double> d = ease.discontinuities();
+        if (2 * d.size() + 2 > kCssMaxStops) tooMany(2 * d.size() + 2);
         std::sort(d.begin(), d.end());
         for (double x : d)
             if (std::isfinite(x) && x > breaks.back() && x < 1.0) breaks.push_back(x);
         breaks.push_back(1.0);
     }
+    // linear() carries numbers of order 1: an ease whose values run far outside [0, 1] (a
+    // cubic-bezier() with y1 = 1e300) cannot be exported within a distance tolerance.
+    for (int i = 0; i <= 1024; ++i) {
+        const double v = at(i / 1024.0);
+        if (!(std::fabs(v) <= kCssMaxValue))
+            fail(fn, ": the ease reaches s = ", v, " at t = ", i / 1024.0, "; linear() exports values within [-",
+                 kCssMaxValue, ", ", kCssMaxValue, "]");
+    }
     const std::size_t nb = breaks.size();
     auto inset = [&](std::size_t i, std::size_t j) {  // 1e-11 inside piece [breaks[i], breaks[j]]
         return std::min(1e-11, 0.25 * (breaks[j] - breaks[i]));
     };
-    std::vector<double> jumps;  // where the measure looks away
+    // A jump at an end that discontinuities() does not list (steps() jump at 1): the one-sided
+    // limit differs from the end value by about the same at 1e-11 and 1e-13 inside. A steep but
+    // continuous end (a vertical tangent, s ~ sqrt(t)) differs ten times less at 1e-13.
+    auto endJump = [&](double end, double dir, double limit) {
+        const double d11 = at(end + dir * 1e-11) - at(end), d13 = at(end + dir * 1e-13) - at(end);
+        return std::fabs(d11) > 0.25 * tolerance && std::fabs(d13) > 0.5 * std::fabs(d11) &&
+               std::fabs(limit - at(end)) > 0.25 * tolerance;
+    };
+    std::vector<double> jumps;  // inputs where linear() has a double stop
     std::vector<Stop> raw{{0.0, at(0.0)}};
-    const double start = at(inset(0, 1));
-    if (std::fabs(start - raw[0].s) > 0.25 * tolerance) {
-        raw.push_back({0.0, start});
-        jumps.push_back(0.0);
+    {
+        const double start = at(inset(0, 1));
+        if (endJump(0.0, 1.0, start)) {
+            raw.push_back({0.0, start});
+            jumps.push_back(0.0);
+        }
     }
     const double greedyTol = 0.99 * tolerance;
     for (std::size_t i = 0; i + 1 < nb; ++i) {
         const double a = breaks[i], b = breaks[i + 1];
         double fb = at(b - inset(i, i + 1));
         const bool last = i + 2 == nb;
-        if (last && std::fabs(at(1.0) - fb) <= 0.25 * tolerance) fb = at(1.0);
+        if (last && !endJump(1.0, -1.0, fb)) fb = at(1.0);
         // f on the piece: the limits at its ends, s(t) inside.
         const double fa = raw.back().s;
         auto f = [&](double t) { return t <= a ? fa : (t >= b ? fb : at(t)); };
         double ta = a, sa = fa;
-        for (int guard = 0; guard < 1000000; ++guard) {
+        while (true) {
+            if (raw.size() > kCssMaxStops) tooMany(raw.size());
             if (chordError(f, ta, sa, b, fb).err <= greedyTol) {
                 raw.push_back({b, fb});
                 break;
             }
+            // Binary search down to a few ulps of t: a steep end (s ~ sqrt(t)) needs its first
+            // stop within 1e-11 of it at tolerance 1e-6.
             double lo = ta, hi = b;
-            while (hi - lo > 1e-7 * (b - a)) {
+            while (hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(hi))) {
                 const double mid = 0.5 * (lo + hi);
                 if (chordError(f, ta, sa, mid, f(mid)).err <= greedyTol) lo = mid;
                 else hi = mid;
@@ -199,14 +330,10 @@ CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
             if (u.empty() || s.t != u.back().t || s.s != u.back().s) u.push_back(s);
         raw.swap(u);
     }
+    auto isJump = [&](double t) { return std::find(jumps.begin(), jumps.end(), t) != jumps.end(); };
 
-    auto excluded = [&](double t) {
-        for (double d : jumps)
-            if (std::fabs(t - d) < 1e-12) return true;
-        return false;
-    };
-
-    // 3. Round, measure, and refine until the printed stops keep the bound.
+    // 3. Print, parse the printed text back as CSS does, measure, and refine until it keeps
+    // the bound. Only the exact input of a jump is not measured (its value is a convention).
     struct Bad {
         std::size_t interval;
         Worst w;
@@ -218,52 +345,61 @@ CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
     auto attempt = [&](int digits) {
         Attempt A;
         const std::size_t n = raw.size();
-        std::vector<Stop> R(n);
-        std::vector<std::string> sText(n), tText(n);
-        for (std::size_t k = 0; k < n; ++k) {
-            sText[k] = cssNumber(raw[k].s, digits);
-            tText[k] = cssNumber(100.0 * raw[k].t, digits);
-            R[k] = {parse(tText[k]) / 100.0, parse(sText[k])};
-        }
-        R.front().t = 0.0;  // printed without an input: 0% and 100%
-        R.back().t = 1.0;
-        // The CSS function: on [T_k, T_k+1) the chord; equal inputs: the later stop wins.
-        auto css = [&](double t) {
-            const auto it = std::upper_bound(R.begin(), R.end(), t, [](double v, const Stop& q) { return v < q.t; });
-            if (it == R.begin()) return R.front().s;
-            const std::size_t k = static_cast<std::size_t>(it - R.begin()) - 1;
-            if (k + 1 >= n) return R.back().s;
-            return R[k].s + (R[k + 1].s - R[k].s) * (t - R[k].t) / (R[k + 1].t - R[k].t);
-        };
-        double maxErr = 0.0;
-        auto probe = [&](double t) {
-            if (t < 0.0 || t > 1.0 || excluded(t)) return;
-            maxErr = std::max(maxErr, std::fabs(at(t) - css(t)));
-        };
-        for (std::size_t k = 0; k + 1 < n; ++k) {
-            if (!(R[k + 1].t > R[k].t)) continue;
-            const Worst w = chordError(at, R[k].t, R[k].s, R[k + 1].t, R[k + 1].s);
-            if (!excluded(w.t)) {
-                maxErr = std::max(maxErr, w.err);
-                if (w.err > tolerance) A.bad.push_back({k, w});
-            }
-            probe(0.5 * (R[k].t + R[k + 1].t));
-        }
-        for (std::size_t k = 0; k < n; ++k) {
-            probe(R[k].t);
-            if (R[k].t != raw[k].t) probe(0.5 * (R[k].t + raw[k].t));
-        }
-        for (int i = 0; i <= 4096; ++i) probe(i / 4096.0);
         std::ostringstream os;
         os << "linear(";
         for (std::size_t k = 0; k < n; ++k) {
             if (k) os << ", ";
-            os << sText[k];
-            if (k != 0 && k + 1 != n) os << " " << tText[k] << "%";
+            os << cssNumber(raw[k].s, digits);
+            if (k != 0 && k + 1 != n)
+                os << " " << (isJump(raw[k].t) ? exactPercent(raw[k].t) : cssPercent(raw[k].t, digits)) << "%";
         }
         os << ")";
         A.result.css = os.str();
-        for (const Stop& q : R) A.result.stops.emplace_back(q.t, q.s);
+        const CssLinearFunction css(A.result.css);
+        const std::vector<double>& T = css.inputs();
+        const std::vector<double>& S = css.outputs();
+        // Not measured: a jump's input, and where no text reads back as it exactly, the ulps
+        // between it and its printed input (the value there is the same convention).
+        std::vector<std::pair<double, double>> windows;
+        for (std::size_t k = 0; k < n; ++k)
+            if (isJump(raw[k].t)) windows.emplace_back(std::min(raw[k].t, T[k]), std::max(raw[k].t, T[k]));
+        auto measured = [&](double t) {
+            if (!(t >= 0.0 && t <= 1.0)) return false;
+            for (const auto& [lo, hi] : windows)
+                if (t >= lo && t <= hi) return false;
+            return true;
+        };
+        auto err = [&](double t) { return std::fabs(at(t) - css(t)); };
+        double maxErr = 0.0;
+        auto probe = [&](double t) {
+            if (measured(t)) maxErr = std::max(maxErr, err(t));
+        };
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+            if (!(T[k + 1] > T[k])) continue;
+            // The ease against the printed chord, strictly inside the printed interval.
+            const double lo = std::nextafter(T[k], 2.0), hi = std::nextafter(T[k + 1], -1.0);
+            if (hi > lo) {
+                auto f = [&](double t) { return at(t); };
+                const Worst w = chordError(f, lo, css(lo), hi, css(hi));
+                if (measured(w.t)) {
+                    maxErr = std::max(maxErr, w.err);
+                    if (w.err > tolerance) A.bad.push_back({k, w});
+                }
+                probe(lo);
+                probe(hi);
+            }
+            probe(0.5 * (T[k] + T[k + 1]));
+        }
+        for (std::size_t k = 0; k < n; ++k) {
+            probe(T[k]);
+            // Between a stop's printed and its computed input (a jump printed off its place).
+            if (T[k] != raw[k].t) {
+                probe(0.5 * (T[k] + raw[k].t));
+                probe(std::nextafter(raw[k].t, T[k]));
+            }
+        }
+        for (int i = 0; i <= 4096; ++i) probe(i / 4096.0);
+        for (std::size_t k = 0; k < n; ++k) A.result.stops.emplace_back(T[k], S[k]);
         A.result.maxError = maxErr;
         return A;
     };
@@ -286,11 +422,13 @@ CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
             }
         }
         if (next.size() == raw.size()) break;  // nothing left to split
+        if (next.size() > kCssMaxStops) tooMany(next.size());
         raw.swap(next);
     }
-    // Not reached in practice (an ease that is not continuous between its reported
-    // discontinuities): the error reached is reported as it is, above the tolerance.
-    return best.result;
+    // An ease that is not continuous between its reported discontinuities: no export keeps
+    // the promise, so none is returned.
+    fail(fn, ": no linear() within tolerance ", tolerance, " found (error ", best.result.maxError,
+         " remains); the ease may jump where discontinuities() does not say");
 }
 
 std::optional<std::string> toCssCubicBezier(const DistanceTime& ease) {

@@ -15,12 +15,20 @@ export interface CssLinear {
   css: string;
   /** Every stop, in order (a jump gives two stops at the same t). */
   stops: CssStop[];
-  /** Max |s(t) - linear(t)| found on a dense check: <= tolerance. */
+  /**
+   * Max |s(t) - linear(t)| found on a dense check of `css` parsed back and evaluated as CSS
+   * Easing Level 2 does (only a jump's own input, and the ulps to its printed input where no
+   * decimal reads back exactly, are not measured): always <= tolerance.
+   */
   maxError: number;
 }
 
 export interface CssLinearOptions {
-  /** Max allowed |s(t) - linear(t)| in distance-fraction units, > 0. Default 1e-3. */
+  /**
+   * Max allowed |s(t) - linear(t)| in distance-fraction units, in [1e-7, 0.5]. Default 1e-3.
+   * An export needing more than 20000 stops (steps(n) with n > 9999, or a tolerance too tight
+   * for the ease), or an ease with |s| beyond 1e6, throws a RangeError.
+   */
   tolerance?: number;
 }
 

@@ -9,6 +9,7 @@
 //   for offset-path; together with the motion's ease as linear() it plays the motion.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <utility>
@@ -25,11 +26,21 @@ struct CssLinear {
     double maxError = 0.0;                         // max |s(t) - linear(t)| found on a dense check
 };
 
-// tolerance > 0 (distance-fraction units). Numbers are printed with 6 significant digits,
-// more where the rounding itself would break the bound (the printed stops are parsed back
-// and measured); `stops` holds the printed values. maxError <= tolerance, measured away from
-// the jumps themselves (within 1e-12 of a discontinuity the value is a convention); only an
-// ease that jumps where discontinuities() does not say could end above it.
+// Limits of toCssLinear (bounded cost: an export at tolerance e needs about 1/sqrt(e) stops
+// for a smooth ease, and more for steep ends).
+inline constexpr double kCssMinTolerance = 1e-7;
+inline constexpr double kCssMaxTolerance = 0.5;
+inline constexpr std::size_t kCssMaxStops = 20000;
+inline constexpr double kCssMaxValue = 1e6;  // |s(t)| the export accepts
+
+// tolerance in [kCssMinTolerance, kCssMaxTolerance] (distance-fraction units). Outputs are
+// printed with 6 significant digits, more where the rounding itself would break the bound;
+// inputs likewise (never rounded to 0 %), and the inputs of jumps as the shortest text that
+// reads back exactly as the jump's t. maxError is measured on the printed text parsed back
+// and evaluated as CSS Easing Level 2 does (dense samples, every interval refined, both sides
+// of every stop); only the input of a jump itself is not measured (its value is a convention).
+// maxError <= tolerance always: an ease that needs more than kCssMaxStops stops, has values
+// beyond kCssMaxValue, or jumps where discontinuities() does not say, throws.
 CssLinear toCssLinear(const DistanceTime& ease, double tolerance = 1e-3);
 std::optional<std::string> toCssCubicBezier(const DistanceTime& ease);
 
