@@ -2,12 +2,18 @@ cmake_minimum_required(VERSION 3.16)
 project(inbetween VERSION 0.1.0 LANGUAGES CXX)
 
 # The core is portable C++17: no Emscripten, no I/O, no globals. The same sources build
-# natively (this file) and to WASM (scripts/build-wasm.sh).
+# natively (this file) and to WASM (wasm/CMakeLists.txt, under `emcmake cmake -B build-wasm`).
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Under Emscripten's toolchain this tree builds the WASM module only.
+if(EMSCRIPTEN)
+  add_subdirectory(wasm)
+  return()
 endif()
 
 option(INBETWEEN_BUILD_TESTS "Build the Catch2 suite" ON)

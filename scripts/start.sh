@@ -6,9 +6,5 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$INBETWEEN_ROOT"
 
 bash scripts/setup.sh
-if wasm_is_fresh; then
-  say "start: dist/inbetween.mjs is up to date"
-else
-  bash scripts/build-wasm.sh
-fi
+bash scripts/build-wasm.sh  # CMake rebuilds only what changed
 exec node scripts/serve.mjs

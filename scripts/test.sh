@@ -4,7 +4,7 @@
 #   native    Release build in build/, Catch2 suite through ctest
 #   asan      ASan + UBSan (+ LeakSanitizer) Debug -O1 build in build-asan/, same suite
 #   consumer  cmake --install build, then tests/consumer built against the install prefix
-#   wasm      scripts/build-wasm.sh -> dist/inbetween.mjs
+#   wasm      scripts/build-wasm.sh (CMake, wasm/CMakeLists.txt) -> dist/inbetween.mjs
 #   types     tsc --noEmit --strict over the hand-written .d.ts and tests/types
 #   node      node --test tests/node/
 #   browser   node --test tests/browser/ (playwright-core + /usr/bin/chromium)

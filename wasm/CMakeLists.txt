@@ -1,0 +1,79 @@
+# The WASM build: core/src/*.cpp + wasm/bindings/*.cpp -> dist/inbetween.mjs, the Emscripten
+# ES module the JS layer (wasm/js/) loads. Reached from the top-level CMakeLists.txt under
+# Emscripten's toolchain:
+#
+#   emcmake cmake -B build-wasm && cmake --build build-wasm -j2     (scripts/build-wasm.sh)
+#
+# Every flag and every workaround for Debian's emcc 3.1.6 lives in this file, each with its
+# reason. Builds are incremental (CMake tracks sources, headers and flags); a sources glob with
+# CONFIGURE_DEPENDS picks up new files in core/src/ and wasm/bindings/ on the next build.
+
+# compile_commands.json in build-wasm/ lets clangd read the bindings with emcc's flags.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Include folders spelled out in it (the toolchain would hide them in a response file).
+set(CMAKE_CXX_USE_RESPONSE_FILE_FOR_INCLUDES OFF)
+
+# The flags below are the whole story: no build-type flags (-DNDEBUG etc.) from the toolchain.
+set(CMAKE_CXX_FLAGS_RELEASE "")
+set(CMAKE_CXX_FLAGS_DEBUG "")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "")
+set(CMAKE_CXX_FLAGS_MINSIZEREL "")
+set(CMAKE_EXE_LINKER_FLAGS_RELEASE "")
+
+# GLM is header-only and lives in /usr/include. Never -I/usr/include (its glibc headers break
+# emcc's own libc): a folder holding only a link to glm/. NO_CMAKE_FIND_ROOT_PATH: the
+# toolchain would otherwise look inside emcc's sysroot only.
+find_path(INBETWEEN_GLM_PARENT glm/glm.hpp PATHS /usr/include /usr/local/include NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+set(glm_only ${CMAKE_CURRENT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${glm_only})
+file(CREATE_LINK ${INBETWEEN_GLM_PARENT}/glm ${glm_only}/glm SYMBOLIC)
+
+file(GLOB wasm_sources CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/core/src/*.cpp
+  ${PROJECT_SOURCE_DIR}/wasm/bindings/*.cpp)
+
+add_executable(inbetween_wasm ${wasm_sources})
+set_target_properties(inbetween_wasm PROPERTIES OUTPUT_NAME inbetween SUFFIX .mjs)
+target_include_directories(inbetween_wasm PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
+target_include_directories(inbetween_wasm SYSTEM PRIVATE ${glm_only})
+
+# Shared by compile and link: the two must agree.
+#   -O3          the kernels are the product; link-time -O3 also runs binaryen's optimizer.
+#   -msimd128    the kernels use SIMD128 (relaxed SIMD is out of reach on 3.1.6, DESIGN.md 3).
+#   -fwasm-exceptions  C++ errors become JS exceptions (InvalidArgument -> RangeError); needed
+#                at compile AND link time, or the link falls back to JS-based exceptions.
+set(wasm_common_flags -O3 -msimd128 -fwasm-exceptions)
+target_compile_options(inbetween_wasm PRIVATE ${wasm_common_flags} -Wall -Wextra)
+
+target_link_options(inbetween_wasm PRIVATE ${wasm_common_flags}
+  # Embind: the bindings are EMSCRIPTEN_BINDINGS blocks.
+  --bind
+  # Batch calls and meshes grow the heap as needed.
+  -sALLOW_MEMORY_GROWTH=1
+  # A factory function, createInbetween(), exported as an ES module (wasm/js/index.js imports it).
+  -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createInbetween
+  # SINGLE_FILE + ENVIRONMENT=web: the wasm inlined, no fetch or fs, so the same file loads in
+  # Node and browsers; emcc 3.1.6's node environment emits __dirname/require code that breaks
+  # an ES module in Node.
+  -sSINGLE_FILE=1 -sENVIRONMENT=web
+  # The core does no I/O.
+  -sFILESYSTEM=0
+  # wasm/js/index.js resets the C stack after a failed call (a JS exception unwinding WASM
+  # frames does not pop them).
+  -sEXPORTED_RUNTIME_METHODS=stackSave,stackRestore)
+
+# Debian's emcc runs its JS optimizer (at link time) with the machine's Node, which finds
+# Debian's acorn only through NODE_PATH.
+set_target_properties(inbetween_wasm PROPERTIES
+  CXX_LINKER_LAUNCHER "${CMAKE_COMMAND};-E;env;NODE_PATH=/usr/share/nodejs")
+
+# dist/ holds what the package ships. Copied there by rename, so a reader (a test running
+# meanwhile) never sees half a file.
+set(dist ${PROJECT_SOURCE_DIR}/dist)
+add_custom_command(OUTPUT ${dist}/inbetween.mjs
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${dist}
+  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:inbetween_wasm> ${dist}/inbetween.mjs.tmp
+  COMMAND ${CMAKE_COMMAND} -E rename ${dist}/inbetween.mjs.tmp ${dist}/inbetween.mjs
+  DEPENDS inbetween_wasm
+  COMMENT "dist/inbetween.mjs")
+add_custom_target(inbetween_dist ALL DEPENDS ${dist}/inbetween.mjs)
