@@ -59,8 +59,12 @@ struct Speed {
     // once per call (speed_bound.hpp); null otherwise.
     const speedbound::PlanarSpeed* zeros = nullptr;
     int zerosFirst = 0;
+    // A curve held in the Bezier basis (high-degree B-splines): P' and the higher
+    // derivatives come from the curve (de Casteljau), `coeffs` is not used.
+    const Curve* bezier = nullptr;
 
     double local(int s, double t) const {
+        if (bezier) return glm::length(bezier->localDerivative(s, t, 1));
         const dvec3* c = coeffs + static_cast<std::size_t>(s) * (degree + 1);
         if (planar) {
             double x = c[degree].x, y = c[degree].y;
@@ -80,7 +84,13 @@ struct Speed {
     double layer(int s, double t) const {
         const dvec3* c = coeffs + static_cast<std::size_t>(s) * (degree + 1);
         double C, B, A;  // q(t + x) ~ C + B x + A x^2
-        if (planar && degree == 2) {  // cubic curves in the plane: P' = c0 + c1 t + c2 t^2
+        if (bezier) {
+            const dvec3 v = bezier->localDerivative(s, t, 1), d = bezier->localDerivative(s, t, 2),
+                        e = 0.5 * bezier->localDerivative(s, t, 3);
+            C = glm::dot(v, v);
+            B = 2.0 * glm::dot(v, d);
+            A = glm::dot(d, d) + 2.0 * glm::dot(v, e);
+        } else if (planar && degree == 2) {  // cubic curves in the plane: P' = c0 + c1 t + c2 t^2
             const double vx = (c[2].x * t + c[1].x) * t + c[0].x, vy = (c[2].y * t + c[1].y) * t + c[0].y;
             const double dx = 2.0 * c[2].x * t + c[1].x, dy = 2.0 * c[2].y * t + c[1].y;
             C = vx * vx + vy * vy;
@@ -117,7 +127,7 @@ struct Speed {
         const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
         double sum = 0.0;
 #ifdef INBETWEEN_F64X2
-        if (planar) {
+        if (planar && !bezier) {
             const dvec3* c = coeffs + static_cast<std::size_t>(s) * (degree + 1);
             F64x2 acc = {0.0, 0.0};
             if (degree == 2) {  // cubic curves, the common case: Horner unrolled
@@ -208,6 +218,10 @@ void derivativeCoefficients(const Curve& c, int& degree, Out& out) {
     const int n = c.degree() + 1;  // coefficients per segment of P
     const dvec3* a = c.coefficients().data();
     out.resize(static_cast<std::size_t>(c.segments()) * (degree + 1));
+    if (c.basis() == Curve::Basis::Bezier) {  // Speed evaluates such a curve itself
+        for (std::size_t i = 0; i < out.size(); ++i) out[i] = dvec3(0.0);
+        return;
+    }
     for (int s = 0; s < c.segments(); ++s)
         for (int k = 0; k <= degree; ++k)
             out[static_cast<std::size_t>(s) * (degree + 1) + k] =
@@ -262,6 +276,7 @@ struct Adaptive {
 
 void checkOptions(const IntegrationOptions& o, const char* fn) {
     detail::requirePositive(o.tolerance, fn, "tolerance");
+    if (o.tolerance > 1.0) fail(fn, ": tolerance (relative) must be <= 1 (got ", o.tolerance, ")");
     if (o.minDepth < 0 || o.minDepth > 20) fail(fn, ": minDepth must lie in [0, 20] (got ", o.minDepth, ")");
     if (o.maxDepth < o.minDepth || o.maxDepth > 60)
         fail(fn, ": maxDepth must lie in [minDepth, 60] (got ", o.maxDepth, ")");
@@ -304,6 +319,30 @@ template <class Cut>
 void sharpMinima(const Speed& sp, int s, double a, double b, Cut&& cut) {
     const int n = sp.degree;  // P' has degree n
     if (n < 1) return;
+    if (sp.bezier) {
+        // The same search on P'.P'' from the curve's own derivatives.
+        auto eval = [&](double t) {
+            return glm::dot(sp.bezier->localDerivative(s, t, 1), sp.bezier->localDerivative(s, t, 2));
+        };
+        const int samples = 8 * (2 * n - 1);
+        double t0 = a, g0 = eval(a);
+        for (int i = 1; i <= samples; ++i) {
+            const double t1 = a + (b - a) * i / samples, g1 = eval(t1);
+            if (g0 < 0.0 && g1 > 0.0) {
+                double lo = t0, hi = t1, glo = g0;
+                for (int it = 0; it < 60 && hi - lo > 1e-15; ++it) {
+                    const double mid = 0.5 * (lo + hi), gm = eval(mid);
+                    if ((gm < 0.0) == (glo < 0.0)) lo = mid, glo = gm;
+                    else hi = mid;
+                }
+                const double root = 0.5 * (lo + hi);
+                if (root > a && root < b && sp.layer(s, root) < 0.05) cut(root);
+            }
+            t0 = t1;
+            g0 = g1;
+        }
+        return;
+    }
     const dvec3* d = sp.coeffs + static_cast<std::size_t>(s) * (n + 1);
     if (n == 2 && sp.planar) {
         // |P'|^2 = |w|^2 for the complex quadratic w = x' + i y': the singularities of |P'|
@@ -481,6 +520,7 @@ struct Certified {
 
 // P at local t of segment s (Horner on the power coefficients).
 dvec3 positionAt(const Curve& c, int s, double t) {
+    if (c.basis() == Curve::Basis::Bezier) return c.localDerivative(s, t, 0);
     const int n = c.degree() + 1;
     const dvec3* a = c.coefficients().data() + static_cast<std::size_t>(s) * n;
     dvec3 p = a[n - 1];
@@ -553,6 +593,7 @@ LengthResult arcLength(const Curve& curve, double u1, double u2, const Integrati
     SmallVec<dvec3, 16> coeffs;
     derivativeCoefficients(curve, degree, coeffs);
     Speed speed{coeffs.data(), degree, curve.breakpoints().data(), curve.dim() <= 2};
+    if (curve.basis() == Curve::Basis::Bezier) speed.bezier = &curve;
     const bool certified = speed.planar && degree <= 2;
     SmallVec<speedbound::PlanarSpeed, 4> zeros;
     if (certified) {
@@ -743,6 +784,7 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     : curve_(curve), method_(options.method) {
     const char* fn = "ArcLengthTable";
     detail::requirePositive(options.tolerance, fn, "tolerance");
+    if (options.tolerance > 1.0) fail(fn, ": tolerance (relative) must be <= 1 (got ", options.tolerance, ")");
     if (method_ != TableMethod::Adaptive && method_ != TableMethod::ForwardDifference)
         fail(fn, ": method must be Adaptive or ForwardDifference");
     if (method_ == TableMethod::ForwardDifference && (options.samples < 1 || options.samples > 10000000))
@@ -751,7 +793,8 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, const ArcLengthTableOptions& 
     // 1. Adaptive integration over the whole domain; its accepted half panels (Fig. 36).
     derivativeCoefficients(curve_, speedDegree_, speedCoeffs_);
     const auto& br = curve_.breakpoints();
-    const Speed speed{speedCoeffs_.data(), speedDegree_, br.data(), curve_.dim() <= 2};
+    Speed speed{speedCoeffs_.data(), speedDegree_, br.data(), curve_.dim() <= 2};
+    if (curve_.basis() == Curve::Basis::Bezier) speed.bezier = &curve_;
     IntegrationOptions io;
     // As for arcLength(): a tolerance below 64 ulps acts as 64 ulps (below it the checks of
     // step 2 would only compare round-off, and split without end).

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "inbetween/errors.hpp"
+#include "inbetween/limits.hpp"
 
 namespace inbetween {
 namespace detail {
@@ -36,6 +37,23 @@ inline bool finite(const glm::dvec3& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
 
+// |v| without overflow or underflow in the squares: scaled by the largest component first,
+// so [1e-300, 0, 0] has length 1e-300 and [1e308, 1e308, 1e308] length 1.7e308 (not 0 or
+// Infinity). NaN for a NaN component.
+inline double robustLength(const glm::dvec3& v) {
+    const double m = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
+    if (!(m > 0.0) || !std::isfinite(m)) return std::isnan(v.x + v.y + v.z) ? NAN : m;
+    const glm::dvec3 u = v / m;
+    return m * std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+}
+
+// v / |v| for any finite non-zero v (tiny or huge): the scaled vector is normalized.
+inline glm::dvec3 robustNormalize(const glm::dvec3& v) {
+    const double m = std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
+    const glm::dvec3 u = v / m;
+    return u / std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+}
+
 inline void requireFinite(double v, const char* fn, const char* arg) {
     if (!std::isfinite(v)) fail(fn, ": ", arg, " must be finite (got ", v, ")");
 }
@@ -47,6 +65,25 @@ inline void requirePositive(double v, const char* fn, const char* arg) {
 inline void requireFinitePoints(const std::vector<glm::dvec3>& pts, const char* fn, const char* arg) {
     for (std::size_t i = 0; i < pts.size(); ++i)
         if (!finite(pts[i])) fail(fn, ": ", arg, "[", i, "] has a NaN or infinite coordinate");
+}
+
+// Every coordinate within +-kMaxCoordinate (inbetween/limits.hpp); NaN and Infinity fail too.
+inline void requireCoordinate(double v, const char* fn, const char* arg) {
+    if (!(std::fabs(v) <= kMaxCoordinate))
+        fail(fn, ": ", arg, " must be finite and within +-", kMaxCoordinateText, " (got ", v, ")");
+}
+inline void requireCoordinates(const glm::dvec3& p, const char* fn, const char* arg) {
+    for (int k = 0; k < 3; ++k)
+        if (!(std::fabs(p[k]) <= kMaxCoordinate))
+            fail(fn, ": ", arg, " must have finite coordinates within +-", kMaxCoordinateText, " (got ", p[k], ")");
+}
+inline void requireCoordinates(const std::vector<glm::dvec3>& pts, const char* fn, const char* arg) {
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+            if (!(std::fabs(pts[i][k]) <= kMaxCoordinate)) {
+                if (!std::isfinite(pts[i][k])) fail(fn, ": ", arg, "[", i, "] has a NaN or infinite coordinate");
+                fail(fn, ": ", arg, "[", i, "][", k, "] must lie within +-", kMaxCoordinateText, " (got ", pts[i][k], ")");
+            }
 }
 
 inline void requireCount(std::size_t n, std::size_t min, const char* fn, const char* arg) {

@@ -121,7 +121,6 @@ Worst chordError(const std::function<double(double)>& f, double a, double fa, do
     return w;
 }
 
-double parse(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
 
 // A linear() output: `digits` significant digits, and 0 below 10^-(digits + 2) (the values
 // are fractions of order 1; the measure checks that this, too, keeps the bound).
@@ -236,11 +235,11 @@ CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
     const char* fn = "toCssLinear";
     detail::requirePositive(tolerance, fn, "tolerance");
     if (tolerance < kCssMinTolerance || tolerance > kCssMaxTolerance)
-        fail(fn, ": tolerance must lie in [", kCssMinTolerance, ", ", kCssMaxTolerance, "] (got ", tolerance,
-             "); below ", kCssMinTolerance, " an export needs more stops than a style sheet should carry");
+        fail(fn, ": tolerance must lie in [", exactNumber(kCssMinTolerance), ", ", exactNumber(kCssMaxTolerance), "] (got ",
+             exactNumber(tolerance), "); below it an export needs more stops than a style sheet should carry");
     auto at = [&](double t) { return ease.at(std::min(std::max(t, 0.0), 1.0)); };
     auto tooMany = [&](std::size_t stops) {
-        fail(fn, ": the export needs more than ", kCssMaxStops, " stops at tolerance ", tolerance, " (got ",
+        fail(fn, ": the export needs more than ", kCssMaxStops, " stops at tolerance ", exactNumber(tolerance), " (got ",
              stops, " so far); raise options.tolerance");
     };
 
@@ -427,7 +426,7 @@ CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
     }
     // An ease that is not continuous between its reported discontinuities: no export keeps
     // the promise, so none is returned.
-    fail(fn, ": no linear() within tolerance ", tolerance, " found (error ", best.result.maxError,
+    fail(fn, ": no linear() within tolerance ", exactNumber(tolerance), " found (error ", best.result.maxError,
          " remains); the ease may jump where discontinuities() does not say");
 }
 

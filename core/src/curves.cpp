@@ -66,11 +66,21 @@ std::vector<dvec3> powerToBezier(const dvec3* a, int n) {
     return b;
 }
 
+// Bezier control points -> power basis (ascending): a_i = C(n,i) sum_{k<=i} (-1)^(i-k) C(i,k) b_k.
+std::vector<dvec3> bezierToPower(const dvec3* b, int n) {
+    std::vector<dvec3> a(n + 1, dvec3(0.0));
+    for (int i = 0; i <= n; ++i) {
+        for (int k = 0; k <= i; ++k) a[i] += (((i - k) % 2 ? -1.0 : 1.0) * binomial(i, k)) * b[k];
+        a[i] *= binomial(n, i);
+    }
+    return a;
+}
+
 }  // namespace
 
 Curve::Curve(int dim, int degree, std::vector<double> breakpoints, std::vector<dvec3> coefficients,
-             bool closed)
-    : dim_(dim), degree_(degree), closed_(closed), scale_(0.0), breaks_(std::move(breakpoints)),
+             bool closed, Basis basis)
+    : dim_(dim), degree_(degree), closed_(closed), basis_(basis), scale_(0.0), breaks_(std::move(breakpoints)),
       coeffs_(std::move(coefficients)) {
     if (dim_ < 1 || dim_ > 3) fail("Curve: dim must be 1, 2 or 3 (got ", dim_, ")");
     if (degree_ < 0) fail("Curve: degree must be >= 0 (got ", degree_, ")");
@@ -126,10 +136,33 @@ double Curve::localParameter(double u, int segment) const {
     return (checkParameter(u) - a) / (b - a);
 }
 
-// d^order/dt^order of segment `s` at local t (Horner on the differentiated coefficients).
+// d^order/dt^order of segment `s` at local t: Horner on the differentiated coefficients, or
+// for the Bezier basis de Casteljau on the differenced control points
+// (d/dt of sum b_k B_k,n is n sum (b_k+1 - b_k) B_k,n-1).
 dvec3 Curve::evalLocal(int s, double t, int order) const {
     const dvec3* c = &coeffs_[static_cast<std::size_t>(s) * (degree_ + 1)];
     if (order > degree_) return dvec3(0.0);
+    if (basis_ == Basis::Bezier) {
+        // On the stack up to the B-spline degree limit (the hot path of arc length).
+        dvec3 local[kMaxBSplineDegree + 1];
+        std::vector<dvec3> heap;
+        dvec3* b = local;
+        if (degree_ > kMaxBSplineDegree) {
+            heap.resize(static_cast<std::size_t>(degree_ + 1));
+            b = heap.data();
+        }
+        std::copy(c, c + degree_ + 1, b);
+        double factor = 1.0;
+        for (int k = 0; k < order; ++k) {
+            const int n = degree_ - k;
+            factor *= n;
+            for (int i = 0; i < n; ++i) b[i] = b[i + 1] - b[i];
+        }
+        const int n = degree_ - order;
+        for (int r = 1; r <= n; ++r)
+            for (int i = 0; i + r <= n; ++i) b[i] = (1.0 - t) * b[i] + t * b[i + 1];
+        return factor * b[0];
+    }
     dvec3 r(0.0);
     for (int k = degree_; k >= order; --k) {
         double f = 1.0;  // k! / (k - order)!
@@ -254,7 +287,7 @@ void Curve::derivatives(const double* us, std::size_t n, int order, double* out)
     auto reject = [&](std::size_t i) { checkParameter(us[i], ("us[" + std::to_string(i) + "]").c_str()); };
     const bool unit = lo == 0.0 && hi == static_cast<double>(segs) &&
                       std::all_of(breaks_.begin(), breaks_.end(), [](double b) { return b == std::floor(b); });
-    if (unit && order == 0 && degree_ == 3 && dim_ >= 2) {
+    if (unit && order == 0 && degree_ == 3 && dim_ >= 2 && basis_ == Basis::Power) {
         const std::size_t done = dim_ == 2 ? cubicUnitPoints<2>(coeffs_.data(), segs, slack, us, n, out)
                                            : cubicUnitPoints<3>(coeffs_.data(), segs, slack, us, n, out);
         if (done < n) reject(done);
@@ -278,13 +311,16 @@ void Curve::derivatives(const double* us, std::size_t n, int order, double* out)
 std::vector<glm::dvec3> Curve::bezierControlPoints(int segment) const {
     if (segment < 0 || segment >= segments())
         fail("Curve: segment must lie in [0, ", segments() - 1, "] (got ", segment, ")");
-    return powerToBezier(&coeffs_[static_cast<std::size_t>(segment) * (degree_ + 1)], degree_);
+    const auto first = coeffs_.begin() + static_cast<std::ptrdiff_t>(segment) * (degree_ + 1);
+    if (basis_ == Basis::Bezier) return std::vector<dvec3>(first, first + degree_ + 1);
+    return powerToBezier(&*first, degree_);
 }
 
 std::vector<glm::dvec3> Curve::powerCoefficients(int segment) const {
     if (segment < 0 || segment >= segments())
         fail("Curve: segment must lie in [0, ", segments() - 1, "] (got ", segment, ")");
     const auto first = coeffs_.begin() + static_cast<std::ptrdiff_t>(segment) * (degree_ + 1);
+    if (basis_ == Basis::Bezier) return bezierToPower(&*first, degree_);
     return std::vector<dvec3>(first, first + degree_ + 1);
 }
 
@@ -328,7 +364,7 @@ namespace {
 void checkPointList(const PointList& p, const char* fn, const char* arg, std::size_t min) {
     if (p.dim < 1 || p.dim > 3) fail(fn, ": ", arg, " must be 1D, 2D or 3D (got dim ", p.dim, ")");
     detail::requireCount(p.size(), min, fn, arg);
-    detail::requireFinitePoints(p.points, fn, arg);
+    detail::requireCoordinates(p.points, fn, arg);
 }
 
 void checkFinite(double v, const char* fn, const char* arg) { detail::requireFinite(v, fn, arg); }
@@ -384,7 +420,7 @@ Curve hermite(const PointList& points, const PointList& tangents, const HermiteO
              points.size(), " points)");
     if (tangents.dim != points.dim)
         fail("hermite: tangents must have the dimension of points (", tangents.dim, " vs ", points.dim, ")");
-    detail::requireFinitePoints(tangents.points, "hermite", "tangents");
+    detail::requireCoordinates(tangents.points, "hermite", "tangents");
     const auto& m = tangents.points;
     return hermiteFrom(points, opt.closed, [&](std::size_t i) { return m[i]; },
                        [&](std::size_t j, std::size_t) { return m[j]; });
@@ -564,6 +600,10 @@ std::vector<double> uniformKnots(int count, int degree, bool clamped) {
 
 namespace {
 
+// The highest degree bspline() keeps in the power basis: a cubic's conversion loses at most a
+// few ulps; beyond that the Bezier basis is kept.
+constexpr int kMaxPowerDegree = 3;
+
 void checkKnots(const std::vector<double>& knots, int degree, const char* fn) {
     for (std::size_t i = 0; i < knots.size(); ++i) {
         detail::requireFinite(knots[i], fn, "knots");
@@ -603,6 +643,7 @@ Curve bspline(const PointList& cp, const BSplineOptions& opt) {
     if (p < 1) fail(fn, ": degree must be >= 1 (got ", p, ")");
     if (p > count - 1)
         fail(fn, ": degree must be <= controlPoints - 1 = ", count - 1, " (got ", p, ")");
+    if (p > kMaxBSplineDegree) fail(fn, ": degree must be <= ", kMaxBSplineDegree, " (got ", p, ")");
     std::vector<dvec3> pts = cp.points;
     std::vector<double> knots;
     if (opt.closed) {
@@ -623,6 +664,33 @@ Curve bspline(const PointList& cp, const BSplineOptions& opt) {
     const int n = static_cast<int>(pts.size());
     std::vector<double> breaks;
     std::vector<dvec3> coeffs;
+    if (p > kMaxPowerDegree) {
+        // Each non-empty span [t_j, t_j+1) becomes one segment held by its Bezier control
+        // points: b_k is the blossom of the span's p + 1 control points at (t_j x (p - k),
+        // t_j+1 x k), by de Boor's algorithm. Every step is a convex combination (the blossom's
+        // arguments lie in the span), so no precision is lost at any degree.
+        std::vector<dvec3> d(static_cast<std::size_t>(p + 1));
+        for (int j = p; j < n; ++j) {
+            const double tj = knots[j], tj1 = knots[j + 1];
+            if (!(tj1 > tj)) continue;
+            for (int k = 0; k <= p; ++k) {
+                for (int r = 0; r <= p; ++r) d[r] = pts[j - p + r];
+                for (int level = 1; level <= p; ++level) {
+                    const double u = level <= p - k ? tj : tj1;  // the level-th blossom argument
+                    for (int r = p; r >= level; --r) {
+                        const int i = j - p + r;
+                        const double lo = knots[i], hi = knots[i + p + 1 - level];
+                        const double alpha = (u - lo) / (hi - lo);
+                        d[r] = (1.0 - alpha) * d[r - 1] + alpha * d[r];
+                    }
+                }
+                coeffs.push_back(d[p]);
+            }
+            breaks.push_back(tj);
+        }
+        breaks.push_back(knots[static_cast<std::size_t>(n)]);
+        return Curve(cp.dim, p, std::move(breaks), std::move(coeffs), opt.closed, Curve::Basis::Bezier);
+    }
     // Each non-empty span [t_j, t_j+1) of the domain becomes one segment. On it the p + 1
     // basis functions N_{j-p..j, p} are polynomials in the local t: build them with the
     // Cox-de Boor recursion (EQ 48) on coefficient vectors, where t = t_j + h * local.

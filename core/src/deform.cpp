@@ -161,10 +161,11 @@ struct AxisFrame {
 AxisFrame checkAxis(const DeformAxis& ax, const char* fn) {
     requireFinite3(ax.axis, fn, "axis");
     requireFinite3(ax.origin, fn, "origin");
-    const double l = glm::length(ax.axis);
+    // Any non-zero length, however small or large: only the direction counts.
+    const double l = detail::robustLength(ax.axis);
     if (!(l > 0.0) || !std::isfinite(l)) fail(fn, ": axis must be a non-zero direction (got (", ax.axis.x, ", ",
                                               ax.axis.y, ", ", ax.axis.z, "))");
-    return {ax.axis / l, ax.origin};
+    return {detail::robustNormalize(ax.axis), ax.origin};
 }
 
 // A taper profile with its slopes for the smooth (monotone cubic) interpolation.
@@ -244,9 +245,13 @@ BendFrame checkBend(const Bend& b, const char* fn) {
     if (std::isnan(b.regionMin) || std::isnan(b.regionMax) || !(b.regionMin <= b.regionMax) ||
         b.regionMin == std::numeric_limits<double>::infinity() || b.regionMax == -std::numeric_limits<double>::infinity())
         fail(fn, ": region must be [min, max] with min <= max (got [", b.regionMin, ", ", b.regionMax, "])");
-    const dvec3 d = b.direction - glm::dot(b.direction, af.a) * af.a;
+    if (!(detail::robustLength(b.direction) > 0.0))
+        fail(fn, ": direction must be a non-zero vector (got (", b.direction.x, ", ", b.direction.y, ", ",
+             b.direction.z, "))");
+    const dvec3 dir = detail::robustNormalize(b.direction);  // only its direction counts
+    const dvec3 d = dir - glm::dot(dir, af.a) * af.a;
     const double l = glm::length(d);
-    if (!(l > 1e-9 * glm::length(b.direction)))
+    if (!(l > 1e-9))
         fail(fn, ": direction must not be parallel to the axis (got (", b.direction.x, ", ", b.direction.y, ", ",
              b.direction.z, "))");
     BendFrame f;
@@ -398,6 +403,8 @@ GridDeformer::GridDeformer(dvec2 origin, dvec2 size, int cellsX, int cellsY, Gri
     requireFinite2(origin, fn, "origin");
     if (!(std::isfinite(size.x) && std::isfinite(size.y) && size.x > 0.0 && size.y > 0.0))
         fail(fn, ": size must be finite and > 0 in both coordinates (got (", size.x, ", ", size.y, "))");
+    detail::requireCoordinates(dvec3(origin, 0.0), fn, "origin");
+    detail::requireCoordinates(dvec3(size, 0.0), fn, "size");
     checkCells(cellsX, cellsY, fn);
     reset();
 }

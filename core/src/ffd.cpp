@@ -202,8 +202,7 @@ Lattice::Lattice(const LatticeOptions& o) : o_(o) {
         fail(fn, ": outside must be keep or extrapolate (got ", static_cast<int>(o.outside), ")");
     const dvec3* vs[4] = {&o.origin, &o.s, &o.t, &o.u};
     const char* names[4] = {"origin", "s", "t", "u"};
-    for (int i = 0; i < 4; ++i)
-        if (!detail::finite(*vs[i])) fail(fn, ": ", names[i], " must have finite coordinates");
+    for (int i = 0; i < 4; ++i) detail::requireCoordinates(*vs[i], fn, names[i]);
     const bool cyl = o.kind == LatticeKind::Cylinder;
     for (int a = 0; a < 3; ++a) {
         const int div = o.divisions[a], deg = o.degree[a];

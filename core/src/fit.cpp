@@ -99,7 +99,7 @@ FitResult fitPositionTime(const std::vector<double>& times, const PointList& pos
     if (times.size() < 2) fail(kFn, ": times needs at least 2 constraints (got ", times.size(), ")");
     for (std::size_t j = 0; j < times.size(); ++j)
         if (!std::isfinite(times[j])) fail(kFn, ": times[", j, "] must be finite (got ", times[j], ")");
-    detail::requireFinitePoints(positions.points, kFn, "positions");
+    detail::requireCoordinates(positions.points, kFn, "positions");
     const int p = options.degree;
     if (p < 1) fail(kFn, ": degree must be >= 1 (got ", p, ")");
     if (options.controlPoints < 0)

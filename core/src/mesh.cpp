@@ -44,6 +44,26 @@ dvec3 rawNormal(const Mesh& m, const Triangle& t) {
     return glm::cross(m.positions[t[1]] - a, m.positions[t[2]] - a);
 }
 
+// The cross product of the edges divided by `scale` each: twice the area / scale^2 times the
+// unit normal. A scale of the mesh's size keeps a 1e-200-sized triangle's normal from
+// underflowing to 0 (and a huge one's from overflowing) while keeping the area weights.
+dvec3 scaledNormal(const Mesh& m, const Triangle& t, double scale) {
+    const dvec3& a = m.positions[t[0]];
+    return glm::cross((m.positions[t[1]] - a) / scale, (m.positions[t[2]] - a) / scale);
+}
+
+// The largest coordinate difference within the mesh's bounding box (1 for a point mesh).
+double extentOf(const Mesh& m) {
+    dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+    for (const dvec3& p : m.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const dvec3 d = (hi - lo);
+    const double e = std::fmax(d.x, std::fmax(d.y, d.z));
+    return e > 0.0 && std::isfinite(e) ? e : 1.0;
+}
+
 }  // namespace
 
 // ---- checks ------------------------------------------------------------------------------
@@ -78,23 +98,31 @@ Mesh makeMesh(std::vector<glm::dvec3> positions, std::vector<Triangle> triangles
 std::vector<glm::dvec3> faceNormals(const Mesh& mesh) {
     std::vector<dvec3> out(mesh.triangles.size(), dvec3(0.0));
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-        const dvec3 n = rawNormal(mesh, mesh.triangles[i]);
-        const double l = glm::length(n);
-        if (l > 0.0 && std::isfinite(l)) out[i] = n / l;
+        // Each triangle in its own scale (its longest edge coordinate): any size has a normal.
+        const Triangle& t = mesh.triangles[i];
+        const dvec3 e1 = mesh.positions[t[1]] - mesh.positions[t[0]], e2 = mesh.positions[t[2]] - mesh.positions[t[0]];
+        const double s = std::fmax(std::fmax(std::fabs(e1.x), std::fabs(e1.y)),
+                                   std::fmax(std::fmax(std::fabs(e1.z), std::fabs(e2.x)), std::fmax(std::fabs(e2.y), std::fabs(e2.z))));
+        if (!(s > 0.0) || !std::isfinite(s)) continue;
+        const dvec3 n = scaledNormal(mesh, t, s);
+        const double l = detail::robustLength(n);
+        if (l > 0.0 && std::isfinite(l)) out[i] = detail::robustNormalize(n);
     }
     return out;
 }
 
 std::vector<glm::dvec3> vertexNormals(const Mesh& mesh) {
     // The raw cross product is twice the area times the unit normal: area weighting for free.
+    // In the mesh's scale, so the weights neither underflow (a 1e-200-sized mesh) nor overflow.
+    const double scale = extentOf(mesh);
     std::vector<dvec3> out(mesh.positions.size(), dvec3(0.0));
     for (const Triangle& t : mesh.triangles) {
-        const dvec3 n = rawNormal(mesh, t);
+        const dvec3 n = scaledNormal(mesh, t, scale);
         for (int k = 0; k < 3; ++k) out[t[k]] += n;
     }
     for (dvec3& n : out) {
-        const double l = glm::length(n);
-        n = (l > 0.0 && std::isfinite(l)) ? n / l : dvec3(0.0);
+        const double l = detail::robustLength(n);
+        n = (l > 0.0 && std::isfinite(l)) ? detail::robustNormalize(n) : dvec3(0.0);
     }
     return out;
 }
@@ -307,6 +335,9 @@ double valueNoise(std::uint32_t seed, int octave, double x, double z) {
 
 void checkTerrain(const TerrainOptions& o, const char* fn) {
     detail::requirePositive(o.size, fn, "size");
+    // 3 * 2^11 / size is the finest noise frequency: it must stay finite.
+    if (o.size < kMinTerrainSize || o.size > kMaxTerrainSize)
+        fail(fn, ": size must lie in [", kMinTerrainSize, ", ", kMaxTerrainSize, "] (got ", o.size, ")");
     requireRange(o.resolution, 1, 2048, fn, "resolution");
     if (!std::isfinite(o.height) || o.height < 0.0)
         fail(fn, ": height must be a finite number >= 0 (got ", o.height, ")");
@@ -346,6 +377,11 @@ double terrainHeight(const TerrainOptions& options, double x, double z) {
     checkTerrain(options, "terrainHeight");
     detail::requireFinite(x, "terrainHeight", "x");
     detail::requireFinite(z, "terrainHeight", "z");
+    // The noise lattice's integer coordinates stay exact (far below 2^53) within this range.
+    const double reach = kTerrainReach * options.size;
+    if (std::fabs(x) > reach || std::fabs(z) > reach)
+        fail("terrainHeight: x and z must lie within +-", kTerrainReach, " sizes = +-", reach, " (got x = ", x,
+             ", z = ", z, ")");
     return heightAt(options, x, z);
 }
 

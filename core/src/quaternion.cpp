@@ -109,7 +109,14 @@ inline Quat bisect(const Quat& p, const Quat& q) {
 }
 
 Quat expRaw(const dvec3& v) {
-    const double t = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    // |v| scaled (no overflow of the squares near the double range); sin(t) / t as sinc(t)
+    // where t is small, as sin(t) times the unit direction where it is large.
+    const double t = detail::robustLength(v);
+    if (t > 1.0) {
+        const dvec3 d = detail::robustNormalize(v);
+        const double s = std::sin(t);
+        return Quat(std::cos(t), d.x * s, d.y * s, d.z * s);
+    }
     const double s = sinc(t);
     return Quat(std::cos(t), v.x * s, v.y * s, v.z * s);
 }
@@ -154,10 +161,11 @@ Quat axisQuat(int axis, double angle) {
 Quat fromAxisAngle(const dvec3& axis, double angle) {
     if (!detail::finite(axis)) fail("fromAxisAngle: axis has a NaN or infinite coordinate");
     detail::requireFinite(angle, "fromAxisAngle", "angle");
-    const double n = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
-    if (!(n > 0.0)) fail("fromAxisAngle: axis must be non-zero");
-    const double s = std::sin(0.5 * angle) / n;
-    return Quat(std::cos(0.5 * angle), axis.x * s, axis.y * s, axis.z * s);
+    // Any non-zero length, tiny or near the double range: only the direction counts.
+    if (!(detail::robustLength(axis) > 0.0)) fail("fromAxisAngle: axis must be non-zero");
+    const dvec3 a = detail::robustNormalize(axis);
+    const double s = std::sin(0.5 * angle);
+    return Quat(std::cos(0.5 * angle), a.x * s, a.y * s, a.z * s);
 }
 
 AxisAngle toAxisAngle(const Quat& q0) {
@@ -471,7 +479,11 @@ Quat log(const Quat& unit) {
 Quat pow(const Quat& unit, double t) {
     requireQuat(unit, "pow", "unit");
     detail::requireFinite(t, "pow", "t");
-    return expRaw(t * logRaw(normalized(unit)));
+    const dvec3 l = logRaw(normalized(unit));
+    const double half = detail::robustLength(l);  // half the rotation angle
+    if (!std::isfinite(t * half))
+        fail("pow: t times the half angle of unit (", half, ") must be finite (got t = ", t, ")");
+    return expRaw(t * l);
 }
 
 // ---- QuaternionCurve -----------------------------------------------------------------

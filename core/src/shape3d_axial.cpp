@@ -271,7 +271,7 @@ namespace {
 
 std::vector<double> fractionsOf(const std::vector<glm::dvec3>& p, bool closed, const char* fn, const char* arg) {
     if (p.size() < 2) fail(fn, ": ", arg, " needs at least 2 points (got ", p.size(), ")");
-    detail::requireFinitePoints(p, fn, arg);
+    detail::requireCoordinates(p, fn, arg);  // lengths of differences stay finite
     const std::size_t edges = closed ? p.size() : p.size() - 1;
     std::vector<double> cum(edges + 1, 0.0);
     for (std::size_t i = 0; i < edges; ++i) cum[i + 1] = cum[i] + glm::length(p[(i + 1) % p.size()] - p[i]);

@@ -141,6 +141,9 @@ Kernel makeKernel(const char* fn, SmoothingKernel type, double width) {
     if (type != SmoothingKernel::Box && type != SmoothingKernel::Tent && type != SmoothingKernel::Gaussian)
         fail(fn, ": kernel must be box, tent or gaussian (got ", static_cast<int>(type), ")");
     detail::requirePositive(width, fn, "width");
+    // The kernel's height is about 1 / width: it must stay finite, with room for the sums.
+    if (width < kMinKernelWidth || width > kMaxKernelWidth)
+        fail(fn, ": width must lie in [", kMinKernelWidth, ", ", kMaxKernelWidth, "] (got ", width, ")");
     return Kernel{type, width};
 }
 

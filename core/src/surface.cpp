@@ -108,6 +108,7 @@ dvec3 closestOnTriangle(const dvec3& p, const dvec3& a, const dvec3& b, const dv
 
 void requireFiniteVec(const dvec3& p, const char* fn, const char* arg) {
     if (!detail::finite(p)) fail(fn, ": ", arg, " must be a finite 3D point (got (", p.x, ", ", p.y, ", ", p.z, "))");
+    detail::requireCoordinates(p, fn, arg);  // distances to it are squared
 }
 
 void requireTolerance(double t, const char* fn) {

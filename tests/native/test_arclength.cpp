@@ -716,7 +716,7 @@ TEST_CASE("certified path: degenerate speeds stay cheap and exact", "[arclength]
         {"double zero at t = 1/2", {{0, 0}, {1, 1}, {0, 0}, {1, 1}}},
         {"exact cusp", {{0, 0}, {1, 1}, {0, 1}, {1, 0}}},
         {"tiny", {{0, 0}, {1e-150, 2e-150}, {3e-150, -1e-150}, {4e-150, 1e-150}}},
-        {"huge", {{0, 0}, {1e150, 2e150}, {3e150, -1e150}, {4e150, 1e150}}},
+        {"huge", {{0, 0}, {1e149, 2e149}, {3e149, -1e149}, {4e149, 1e149}}},  // within kMaxCoordinate
         {"far from the origin", {{1e8, 1e8}, {1e8 + 1, 1e8 + 2}, {1e8 + 3, 1e8 - 1}, {1e8 + 4, 1e8 + 1}}},
     };
     for (const Case& k : cases) {

@@ -348,3 +348,40 @@ TEST_CASE("bezierControlPoints and powerCoefficients round trip and reproduce po
         CHECK_VEC_NEAR(c.derivative(0.6, 2), th::evalPower(co, 0.3, 2) / 4.0, 1e-13);
     }
 }
+
+TEST_CASE("high degrees: de Boor blossoms agree with the Cox-de Boor sum and stay in the hull") {
+    // 120 points in [0, 119] x [0, 12]; degrees above 3 are held in the Bezier basis (found by
+    // de Boor's algorithm, convex combinations), up to the limit kMaxBSplineDegree.
+    std::vector<dvec2> pts;
+    for (int i = 0; i < 120; ++i) pts.push_back({double(i), double((i * 7919) % 13)});
+    for (int degree : {4, 10, 30, kMaxBSplineDegree}) {
+        INFO("degree " << degree);
+        BSplineOptions o;
+        o.degree = degree;
+        const Curve c = bspline(pts, o);
+        CHECK(c.basis() == Curve::Basis::Bezier);
+        const std::vector<double> knots = uniformKnots(120, degree, true);
+        for (int k = 0; k <= 400; ++k) {
+            const double u = c.uMax() * k / 400.0;
+            const dvec3 p = c.point(u);
+            double x = 0.0, y = 0.0;
+            for (int i = 0; i < 120; ++i) {
+                const double N = bsplineBasis(knots, degree, i, u);
+                x += N * pts[i].x;
+                y += N * pts[i].y;
+            }
+            CHECK(std::hypot(p.x - x, p.y - y) <= 1e-10);
+            CHECK(p.x >= -1e-12);
+            CHECK(p.x <= 119.0 + 1e-12);
+            CHECK(p.y >= -1e-12);
+            CHECK(p.y <= 12.0 + 1e-12);
+        }
+        // The first derivative against a central difference of the points.
+        const double u = 0.37 * c.uMax(), h = 1e-5 * c.uMax();
+        const dvec3 d = c.derivative(u, 1), fd = (c.point(u + h) - c.point(u - h)) / (2.0 * h);
+        CHECK(std::hypot(d.x - fd.x, d.y - fd.y) <= 1e-5 * (1.0 + std::hypot(d.x, d.y)));
+    }
+    BSplineOptions o;
+    o.degree = kMaxBSplineDegree + 1;
+    CHECK_THROWS_WITH(bspline(pts, o), "bspline: degree must be <= 64 (got 65)");
+}

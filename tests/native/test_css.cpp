@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -185,11 +186,40 @@ TEST_CASE("toCssLinear: steps become double stops") {
     // (including the one at t = 1).
     CHECK(r.css == "linear(0, 0 25%, 0.25 25%, 0.25 50%, 0.5 50%, 0.5 75%, 0.75 75%, 0.75 100%, 1)");
     CHECK(r.maxError == 0.0);
-    // steps(3, start): 1/3 needs more than 6 digits at the jumps to keep the bound 1e-9.
-    const CssLinear s = toCssLinear(*steps(3, StepJump::Start), 1e-9);
+    // steps(3, start): 1/3 needs more than 6 digits at the jumps to keep the bound.
+    const CssLinear s = toCssLinear(*steps(3, StepJump::Start), 1e-7);
     const auto st = parseLinear(s.css);
-    CHECK(measure(*steps(3, StepJump::Start), st) <= 1e-9);
-    CHECK(std::fabs(st[1].first - 1.0 / 3.0) <= 1e-12);
+    CHECK(measure(*steps(3, StepJump::Start), st) <= 1e-7);
+    // No decimal reads back as 1/3 exactly (divided by 100): the closest, within 2 ulps.
+    CHECK(std::fabs(st[1].first - 1.0 / 3.0) <= 2.0 * std::numeric_limits<double>::epsilon() / 3.0);
+    // steps(7): every jump k/7 printed within 2 ulps of it, so no window before a jump is a
+    // whole step off.
+    const CssLinear s7 = toCssLinear(*steps(7, StepJump::End), 1e-3);
+    const auto p7 = parseLinear(s7.css);
+    for (int k = 1; k < 7; ++k) {
+        bool found = false;
+        for (const auto& q : p7) found = found || std::fabs(q.first - k / 7.0) <= 2.0 * std::numeric_limits<double>::epsilon() * (k / 7.0);
+        CHECK(found);
+    }
+}
+
+TEST_CASE("toCssLinear: limits") {
+    for (double tol : {1e-8, 1e-12, 5e-324, 0.6}) {
+        try {
+            toCssLinear(*easeSine(), tol);
+            FAIL("no throw");
+        } catch (const InvalidArgument& x) {
+            CHECK(std::string(x.what()).rfind("toCssLinear: tolerance must lie in [0.0000001, 0.5]", 0) == 0);
+        }
+    }
+    CHECK_THROWS_WITH(toCssLinear(*steps(1000000, StepJump::End), 1e-3), Catch::Matchers::Contains("more than 20000 stops"));
+    CHECK_THROWS_WITH(toCssLinear(*cubicBezierEase(0.25, 1e300, 0.25, 1.0), 1e-3), Catch::Matchers::Contains("linear() exports values within"));
+    // A vertical tangent at t = 0 (x1 = 0): steep, not a jump. No second stop at 0 %.
+    const auto r = parseLinear(toCssLinear(*cubicBezierEase(0.0, 2.0, 1.0, -1.0), 1e-5).css);
+    REQUIRE(r.size() >= 3);
+    CHECK(r[0].first == 0.0);
+    CHECK(r[0].second == 0.0);
+    CHECK(r[1].first > 0.0);
 }
 
 TEST_CASE("toCssLinear: bad tolerance") {

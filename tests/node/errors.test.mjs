@@ -81,7 +81,7 @@ describe('bad options', () => {
     disposing(ib.catmullRom(P), (c) => {
       throwsExactly(() => c.length({ tolerance: 0 }), RangeError, /tolerance must be a finite number > 0 \(got 0\)/);
       throwsExactly(() => c.measure(0, 1, { tolerance: -1 }), RangeError, /tolerance must be a finite number > 0/);
-      throwsExactly(() => c.arcLength({ tolerance: 0 }), RangeError, /^ArcLengthTable: tolerance must be a finite number > 0/);
+      throwsExactly(() => c.arcLength({ tolerance: 0 }), RangeError, /^Curve\.arcLength: tolerance must be a finite number > 0/);
       throwsExactly(() => c.arcLength({ method: 'forward', samples: 0 }), RangeError, /samples must lie in \[1, /);
       throwsExactly(() => c.arcLength({ method: 'simpson' }), RangeError, /^Curve.arcLength: options.method must be 'adaptive' or 'forward' \(got 'simpson'\)/);
       throwsExactly(() => c.arcLength({ method: 1 }), TypeError, /^Curve.arcLength: options.method must be/);
@@ -115,12 +115,12 @@ describe('bad parameters', () => {
 
   test('table arguments', () => {
     disposing(ib.catmullRom(P), (c) => disposing(c.arcLength(), (t) => {
-      throwsExactly(() => t.parameter(-1), RangeError, /^ArcLengthTable: s must lie in \[0, length = /);
+      throwsExactly(() => t.parameter(-1), RangeError, /^ArcLengthTable\.parameter: s must lie in \[0, length = /);
       throwsExactly(() => t.parameter(t.length * 1.01), RangeError, /s must lie in/);
-      throwsExactly(() => t.parameters([0, t.length * 2]), RangeError, /^ArcLengthTable: s\[1\] must lie in \[0, length = /);  // the batch names the index
+      throwsExactly(() => t.parameters([0, t.length * 2]), RangeError, /^ArcLengthTable\.parameters: s\[1\] must lie in \[0, length = /);  // the batch names the index
       throwsExactly(() => t.parameterAtFraction(1.5), RangeError, /fraction must lie in \[0, 1\]/);
       throwsExactly(() => t.distance(5), RangeError, /u must lie in \[0, 3\]/);
-      throwsExactly(() => t.spacedPoints(1), RangeError, /^ArcLengthTable: n must lie in \[2, /);
+      throwsExactly(() => t.spacedPoints(1), RangeError, /^ArcLengthTable\.spacedPoints: n must lie in \[2, /);
       throwsExactly(() => t.pointAt('1'), TypeError, /^ArcLengthTable.pointAt: s must be a number/);
     }));
   });

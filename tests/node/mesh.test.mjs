@@ -105,7 +105,7 @@ test('bad meshes and options throw with messages', () => {
   assert.throws(() => ib.mesh('x', [[0, 1, 2]]), { name: 'TypeError' });
   assert.throws(() => ib.terrain({ resolution: 0 }), { name: 'RangeError', message: /terrain: resolution must be an integer in 1\.\.2048 \(got 0\)/ });
   assert.throws(() => ib.terrain({ resolutoin: 8 }), { name: 'TypeError', message: /terrain: unknown option 'resolutoin'/ });
-  assert.throws(() => ib.terrain({ seed: -1 }), { name: 'RangeError', message: /options\.seed must be >= 0/ });
+  assert.throws(() => ib.terrain({ seed: -1 }), { name: 'RangeError', message: /options\.seed must be an integer in \[0, 2\^32\) \(got -1\)/ });
   assert.throws(() => ib.terrainHeight({}, 'a', 0), { name: 'TypeError', message: /terrainHeight: x must be a number/ });
   assert.throws(() => ib.uvSphere({ segments: 2 }), /uvSphere: segments must be an integer in 3\.\.4096 \(got 2\)/);
   assert.throws(() => ib.torus({ majorRadius: 0.2 }), /torus: majorRadius must be finite and > minorRadius/);

@@ -186,8 +186,8 @@ EMSCRIPTEN_BINDINGS(inbetween_curves) {
         .method<&derivatives>("derivatives")
         .method<&derivativesHeap>("derivativesHeap")
         .method<&curvature>("curvature")
-        .method<&bezierControlPoints>("bezierControlPoints")
-        .method<&powerCoefficients>("powerCoefficients")
+        .method<&bezierControlPoints>("bezierControlPoints", "segment")
+        .method<&powerCoefficients>("powerCoefficients", "segment")
         .method<&segmentAt>("segmentAt")
         .method<&localParameter>("localParameter")
         .method<&continuity>("continuity");

@@ -136,7 +136,9 @@ GlobalDeformation::Step step(const val& s) {
 }
 
 // single: one step through taper / twist / bend (their names in messages); else a chain.
-val jsDeformChain(val vertices, val steps, bool single) {
+// The chain's steps and vertices; `fn` is the JS function called (taper, twist, bend or
+// deformChain), which the core's messages are given in place of its own names.
+val applyChain(val vertices, val steps, bool single) {
     const std::vector<dvec3> v = points3(vertices);
     const std::size_t n = lengthOf(steps);
     if (n > kMaxDeformSteps)  // before reading them
@@ -151,6 +153,14 @@ val jsDeformChain(val vertices, val steps, bool single) {
     std::vector<GlobalDeformation::Step> list;
     for (std::size_t i = 0; i < n; ++i) list.push_back(step(steps[i]));
     return out3(GlobalDeformation(std::move(list)).apply(v));
+}
+
+val jsDeformChain(val vertices, val steps, bool single, std::string fn) {
+    try {
+        return applyChain(vertices, steps, single);
+    } catch (const InvalidArgument& e) {
+        throw InvalidArgument(jsMessage(fn.c_str(), e.what()));
+    }
 }
 
 // ---- grid ----------------------------------------------------------------------------------
@@ -235,7 +245,7 @@ EMSCRIPTEN_BINDINGS(inbetween_deform) {
     IB_FUNCTION_AS("deformWarp", jsWarp, "warp");
     IB_FUNCTION_AS("deformWarpWeights", jsWarpWeights, "warpWeights");
     IB_FUNCTION_AS("deformWarpAttenuation", jsWarpAttenuation, "warpAttenuation");
-    bindFunction<&jsDeformChain>("deformChain", nullptr);  // taper, twist, bend, deformChain
+    bindFunction<&jsDeformChain>("deformChain", nullptr);  // fn names the JS function
 
     IB_CLASS(JsGrid, "GridDeformer")
         .method<&gridCellsX>("cellsX")

@@ -281,7 +281,7 @@ EMSCRIPTEN_BINDINGS(inbetween_morph) {
         .method<&meshCols>("cols")
         .method<&meshRows>("rows");
     IB_CLASS(JsSequenceMorph, "SequenceMorph")
-        .method<&sequenceRender>("render")
+        .method<&sequenceRender>("render", "frame")
         .method<&sequenceLinesAt>("linesAt")
         .method<&sequenceFrames>("frames")
         .method<&sequenceWidth>("width")

@@ -98,7 +98,7 @@ EMSCRIPTEN_BINDINGS(inbetween_motion) {
         .method<&speed>("speed")
         .method<&distance>("distance")
         .method<&parameter>("parameter")
-        .method<&positions>("positions")
+        .method<&positions>("positions", "sample")
         .method<&path>("path")
         .method<&easing>("easing");
 

@@ -11,11 +11,25 @@ export function describe(v) {
   if (v === null) return 'null';
   if (Array.isArray(v)) return 'an array';
   if (ArrayBuffer.isView(v)) return `a ${v.constructor.name}`;
+  // This copy's Float64Buffers never get here: a buffer here belongs to another copy of the
+  // package, i.e. another module instance and heap.
+  if (typeof v === 'object' && v.constructor?.name === 'Float64Buffer') return 'a Float64Buffer of another inbetween module instance';
   return typeof v === 'object' ? 'an object' : `${typeof v} ${JSON.stringify(String(v))}`;
 }
 
-/** A typed array (Float64Array, Uint8Array, ...): an ArrayBuffer view other than a DataView. */
-export const isTypedArray = (v) => ArrayBuffer.isView(v) && !(v instanceof DataView);
+/**
+ * A typed array of numbers (Float64Array, Uint8Array, ...): an ArrayBuffer view other than a
+ * DataView and the BigInt arrays (their entries are BigInts, not numbers: a TypeError names the
+ * argument, as for any other non-number input).
+ */
+export const isTypedArray = (v) => ArrayBuffer.isView(v) && !(v instanceof DataView) &&
+  !(v instanceof BigInt64Array) && !(v instanceof BigUint64Array);
+
+/**
+ * `v` is a `Type` (Float64Array, Uint8Array, ...) itself: `instanceof` alone also accepts a
+ * Proxy of one, whose length and contents the typed-array methods cannot read.
+ */
+export const isArrayOf = (v, Type) => ArrayBuffer.isView(v) && v instanceof Type;
 
 /** Numbers given flat: a typed array, or an array whose first entry is a number. */
 export const isFlatNumbers = (v) => isTypedArray(v) || (Array.isArray(v) && v.length > 0 && typeof v[0] === 'number');
@@ -63,7 +77,7 @@ export function options(fn, opts, defaults) {
  * and other typed arrays are copied; array entries must be numbers.
  */
 export function numbers(fn, name, values) {
-  if (values instanceof Float64Array) return values;
+  if (isArrayOf(values, Float64Array)) return values;
   if (isTypedArray(values)) return Float64Array.from(values);
   if (!Array.isArray(values))
     throw new TypeError(`${fn}: ${name} must be an array of numbers or a Float64Array (got ${describe(values)})`);
@@ -79,7 +93,7 @@ export function numbers(fn, name, values) {
 /** An optional output Float64Array holding at least `n` numbers; undefined passes through. */
 export function output(fn, out, n) {
   if (out === undefined) return undefined;
-  if (!(out instanceof Float64Array))
+  if (!(isArrayOf(out, Float64Array)))
     throw new TypeError(`${fn}: out must be a Float64Array (got ${describe(out)})`);
   if (out.length < n) throw new RangeError(`${fn}: out holds ${out.length} numbers, needs ${n}`);
   return out;
@@ -146,7 +160,10 @@ export function toPoints(fn, name, points, dim) {
     throw new TypeError(`${fn}: ${name} must be an array of [x, y] / [x, y, z] points or a Float64Array (got ${describe(points)})`);
   const n = points.length;
   if (n === 0) return { flat: new Float64Array(0), dim: dim ?? 2, count: 0 };  // the core says how many it needs
-  const d = dim ?? points[0]?.length;
+  // The first point's type before its length (a Proxy of a typed array has no readable length).
+  if (!Array.isArray(points[0]) && !isTypedArray(points[0]))
+    throw new TypeError(`${fn}: ${name}[0] must be an [x, y] or [x, y, z] array (got ${describe(points[0])})`);
+  const d = dim ?? points[0].length;
   const out = new Float64Array(n * (d === 2 || d === 3 ? d : 0));
   for (let i = 0; i < n; i++) {
     const p = points[i];

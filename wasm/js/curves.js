@@ -34,7 +34,7 @@ export class Curve extends Owned {
   points(us, out) {
     const fn = 'Curve.points';
     const h = handleOf(this, fn);
-    return batchWithBuffers(fn, [['us', us]], out, ([n]) => n * this.dim,
+    return batchWithBuffers(fn, h, [['us', us]], out, ([n]) => n * this.dim,
       ([a], [n], b) => h.pointsHeap(a, n, b),
       ([u], o) => {
         const v = numbers(fn, 'us', u);
@@ -51,7 +51,7 @@ export class Curve extends Owned {
     const fn = 'Curve.derivatives';
     const h = handleOf(this, fn);
     const k = integer(fn, 'order', order, 0);
-    return batchWithBuffers(fn, [['us', us]], out, ([n]) => n * this.dim,
+    return batchWithBuffers(fn, h, [['us', us]], out, ([n]) => n * this.dim,
       ([a], [n], b) => h.derivativesHeap(a, n, k, b),
       ([u], o) => {
         const v = numbers(fn, 'us', u);

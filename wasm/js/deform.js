@@ -169,6 +169,9 @@ export class PolylineDeformer extends Owned {
 
 // ---- the API -------------------------------------------------------------------------------
 
+// kMaxDeformSteps of inbetween/deform.hpp.
+const MAX_DEFORM_STEPS = 1000;
+
 export function deformApi(m) {
   // The mesh or points argument and the options of warp / warpWeights, ready for the binding.
   function warpArgs(fn, mesh, seed, opts) {
@@ -195,8 +198,9 @@ export function deformApi(m) {
     return [positions, triangles, integer(fn, 'seed', seed, 0), metric, hops, radius, k];
   }
 
+  // fn: the JS name the core's messages are given (one binding serves four functions).
   function chain(fn, vertices, steps, single) {
-    return m.deformChain(pointsOfDim(fn, 'vertices', vertices, 3), steps, single);
+    return m.deformChain(pointsOfDim(fn, 'vertices', vertices, 3), steps, single, fn);
   }
 
   return {
@@ -231,6 +235,8 @@ export function deformApi(m) {
     deformChain(vertices, steps) {
       const fn = 'deformChain';
       if (!Array.isArray(steps)) throw new TypeError(`${fn}: steps must be an array of { type, ...options } (got ${describe(steps)})`);
+      if (steps.length > MAX_DEFORM_STEPS)  // before reading them
+        throw new RangeError(`${fn}: steps must number <= ${MAX_DEFORM_STEPS} (got ${steps.length})`);
       const list = steps.map((step, i) => {
         if (step === null || typeof step !== 'object' || Array.isArray(step))
           throw new TypeError(`${fn}: steps[${i}] must be an object { type, ...options } (got ${describe(step)})`);

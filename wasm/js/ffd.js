@@ -3,7 +3,7 @@
 // Types, shapes and option names are checked here; the value rules (volume, degree limits,
 // index ranges, matching lattices) are the core's, arriving as RangeErrors.
 import { Owned, handleOf } from './owned.js';
-import { boolean, choice, describe, finite, instanceHandle, integer, isTypedArray, numbers, options, output, pointsOfDim, vector } from './args.js';
+import { boolean, choice, describe, finite, instanceHandle, integer, isArrayOf, isTypedArray, numbers, options, output, pointsOfDim, vector } from './args.js';
 import { Float64Buffer, batchWithBuffers } from './heap.js';
 
 
@@ -17,7 +17,7 @@ const vec3 = (fn, name, v) => vector(fn, name, v, 3, '[x, y, z]');
 // Vertices as a flat Float64Array of 3n numbers: a Float64Array passes through (the binding
 // checks finiteness), arrays of numbers or of [x, y, z] are converted and checked.
 function vertices(fn, v) {
-  if (v instanceof Float64Array) {
+  if (isArrayOf(v, Float64Array)) {
     if (v.length % 3 !== 0) throw new RangeError(`${fn}: vertices has ${v.length} numbers, not a multiple of 3`);
     return v;
   }
@@ -36,6 +36,15 @@ function matrix(fn, name, v) {
   if (!Array.isArray(v) && !isTypedArray(v))
     throw new TypeError(`${fn}: ${name} must be 16 numbers, column-major (got ${describe(v)})`);
   return new Float64Array(vector(fn, name, v, 16, '(a 4 x 4 matrix, column-major)'));
+}
+
+// An affine matrix (last row 0 0 0 1, as for transformed() in the core): a projective one
+// would need the division by w that apply() does not do.
+function affine(fn, name, v) {
+  const M = matrix(fn, name, v);
+  if (M[3] !== 0 || M[7] !== 0 || M[11] !== 0 || M[15] !== 1)
+    throw new RangeError(`${fn}: ${name} must be affine (last row 0 0 0 1, got ${M[3]} ${M[7]} ${M[11]} ${M[15]})`);
+  return M;
 }
 
 function apply(m, flat) {  // the affine matrix m (column-major) applied to points, new array
@@ -84,7 +93,10 @@ export class Lattice extends Owned {
   }
 
   index(i, j, k) {
-    const fn = 'Lattice.index';
+    return this.#index('Lattice.index', i, j, k);
+  }
+
+  #index(fn, i, j, k) {
     handleOf(this, fn);
     const c = [integer(fn, 'i', i), integer(fn, 'j', j), integer(fn, 'k', k)];
     for (let a = 0; a < 3; a++)
@@ -102,8 +114,7 @@ export class Lattice extends Owned {
   }
 
   controlPoint(i, j, k) {
-    handleOf(this, 'Lattice.controlPoint');
-    const n = this.index(i, j, k);
+    const n = this.#index('Lattice.controlPoint', i, j, k);
     return Array.from(this.controlPoints().subarray(3 * n, 3 * n + 3));
   }
 
@@ -145,14 +156,14 @@ export class Lattice extends Owned {
     // Float64Buffers for the vertices and options.out: zero copy (not with a transform, which
     // makes new coordinates anyway)
     const input = o.transform !== undefined && verts instanceof Float64Buffer ? verts.slice() : verts;
-    return batchWithBuffers(fn, [['vertices', input]], o.out, ([n]) => n,
+    return batchWithBuffers(fn, h, [['vertices', input]], o.out, ([n]) => n,
       ([a], [n], b) => {
         if (n % 3 !== 0) throw new RangeError(`${fn}: vertices has ${n} numbers, not a multiple of 3`);
         h.deformHeap(a, n / 3, b);
       },
       ([v0], out) => {
         let v = vertices(fn, v0);
-        if (o.transform !== undefined) v = apply(matrix(fn, 'options.transform', o.transform), v);
+        if (o.transform !== undefined) v = apply(affine(fn, 'options.transform', o.transform), v);
         return h.deform(v, output(fn, out, v.length));
       });
   }
@@ -166,8 +177,11 @@ export class Lattice extends Owned {
 
   transformed(m) {
     const fn = 'Lattice.transformed';
+    return this.#transformed(fn, matrix(fn, 'matrix', m));
+  }
+
+  #transformed(fn, M) {
     const h = handleOf(this, fn);
-    const M = matrix(fn, 'matrix', m);
     const handle = h.transformed(M);
     const lin = (v) => [0, 1, 2].map((r) => M[r] * v[0] + M[4 + r] * v[1] + M[8 + r] * v[2]);
     const o = lin(this.origin).map((x, r) => x + M[12 + r]);
@@ -175,8 +189,10 @@ export class Lattice extends Owned {
   }
 
   translated(offset) {
-    const d = vec3('Lattice.translated', 'offset', offset);
-    return this.transformed([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, d[0], d[1], d[2], 1]);
+    const fn = 'Lattice.translated';
+    handleOf(this, fn);
+    const d = vec3(fn, 'offset', offset);
+    return this.#transformed(fn, [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, d[0], d[1], d[2], 1]);
   }
 
   deformedBy(parent) {

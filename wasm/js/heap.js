@@ -7,7 +7,7 @@
 // leaves earlier views empty, so `buffer.array` makes a new view whenever the memory has moved.
 // Read `buffer.array` after each call instead of keeping the Float64Array it returned.
 import { disposeSymbol } from './owned.js';
-import { describe, isTypedArray } from './args.js';
+import { describe, integer, isTypedArray, numbers } from './args.js';
 
 const registry = typeof FinalizationRegistry === 'function'
   ? new FinalizationRegistry(({ m, address }) => m.heapFree(address))
@@ -34,7 +34,11 @@ export class Float64Buffer {
 
   /** A Float64Array view of the buffer (a new view after the WASM memory has grown). */
   get array() {
-    if (this.#address === 0) throw new Error('Float64Buffer.array: this Float64Buffer has been disposed');
+    return this.#arrayFor('Float64Buffer.array');
+  }
+
+  #arrayFor(fn) {
+    if (this.#address === 0) throw new Error(`${fn}: this Float64Buffer has been disposed`);
     const heap = this.#m.HEAPF64.buffer;
     if (this.#view === null || this.#view.buffer !== heap) this.#view = new Float64Array(heap, this.#address, this.length);
     return this.#view;
@@ -42,13 +46,23 @@ export class Float64Buffer {
 
   /** Copies `values` in at `offset` (default 0), like `Float64Array.prototype.set`. */
   set(values, offset = 0) {
-    this.array.set(values, offset);
+    const fn = 'Float64Buffer.set';
+    const view = this.#arrayFor(fn);
+    const v = numbers(fn, 'values', values);
+    integer(fn, 'offset', offset, 0);
+    if (offset + v.length > this.length)
+      throw new RangeError(`${fn}: values (${v.length} numbers) at offset ${offset} run past the buffer's length ${this.length}`);
+    view.set(v, offset);
     return this;
   }
 
   /** A plain Float64Array copy of the contents (it stays valid after dispose()). */
   slice(begin, end) {
-    return this.array.slice(begin, end);
+    const fn = 'Float64Buffer.slice';
+    const view = this.#arrayFor(fn);
+    if (begin !== undefined) integer(fn, 'begin', begin);
+    if (end !== undefined) integer(fn, 'end', end);
+    return view.slice(begin, end);
   }
 
   /** Frees the heap memory now; the buffer is unusable afterwards. Calling it again does nothing. */
@@ -74,27 +88,32 @@ export class Float64Buffer {
    * module the call runs in; another copy's buffers are another class and are rejected as
    * "not a Float64Array" by the copying path.
    */
-  static addressOf(buffer, fn, name) {
+  static addressOf(buffer, fn, name, m) {
     if (buffer.#address === 0) throw new Error(`${fn}: ${name} is a disposed Float64Buffer`);
+    // Read at its address in the calling module's heap, a buffer of another module instance
+    // would be some other memory.
+    if (buffer.#m !== m)
+      throw new RangeError(`${fn}: ${name} is a Float64Buffer of another inbetween module instance (make it with this module's float64Buffer())`);
     return buffer.#address;
   }
 }
 
 /**
- * A batch call with inputs [[name, value], ...] -> `out` (outLength doubles, from the inputs'
- * lengths):
+ * A batch call, made by `owner` (the module, or an Embind handle of it), with inputs
+ * [[name, value], ...] -> `out` (outLength doubles, from the inputs' lengths):
  * - every input and `out` Float64Buffers: zero copy, heapCall(addresses, lengths, outAddress);
  *   returns `out`;
  * - otherwise the copying path, copyCall(values, outArray | undefined), which returns the
  *   result array; a Float64Buffer on some sides only is copied through (correct, not faster).
  * `out` must hold outLength(lengths) doubles and, as a buffer, must not overlap an input.
  */
-export function batchWithBuffers(fn, inputs, out, outLength, heapCall, copyCall) {
+export function batchWithBuffers(fn, owner, inputs, out, outLength, heapCall, copyCall) {
   const isBuf = inputs.map(([, v]) => v instanceof Float64Buffer);
   const outBuf = out instanceof Float64Buffer;
   if (!outBuf && !isBuf.includes(true)) return copyCall(inputs.map(([, v]) => v), out);
-  const addresses = inputs.map(([name, v], k) => (isBuf[k] ? Float64Buffer.addressOf(v, fn, name) : 0));
-  const outAddress = outBuf ? Float64Buffer.addressOf(out, fn, 'out') : 0;
+  const m = moduleOf(owner);
+  const addresses = inputs.map(([name, v], k) => (isBuf[k] ? Float64Buffer.addressOf(v, fn, name, m) : 0));
+  const outAddress = outBuf ? Float64Buffer.addressOf(out, fn, 'out', m) : 0;
   if (outBuf && !isBuf.includes(false)) {
     const lengths = inputs.map(([, v]) => v.length);
     const need = outLength(lengths);
@@ -117,7 +136,19 @@ export function batchWithBuffers(fn, inputs, out, outLength, heapCall, copyCall)
   return out;
 }
 
+// The module of every bound class's prototype, for batchWithBuffers' `owner` (an Embind
+// handle): the package's modules may be loaded more than once (two copies of index.js).
+const moduleOfPrototype = new WeakMap();
+
+function moduleOf(owner) {
+  return moduleOfPrototype.get(Object.getPrototypeOf(owner)) ?? owner;
+}
+
 export function heapApi(m) {
+  for (const qualified of m.registeredBindings().methods) {
+    const proto = m[qualified.split('.')[0]]?.prototype;
+    if (proto) moduleOfPrototype.set(proto, m);
+  }
   return {
     /**
      * A Float64Buffer of `length` zeros, or holding a copy of `values` (an array of numbers or

@@ -86,8 +86,10 @@ const TERRAIN = { size: 10, resolution: 64, seed: 1, height: 1.5, octaves: 4 };
 
 function terrainArgs(fn, opts) {
   const o = options(fn, opts, TERRAIN);
-  const seed = integer(fn, 'options.seed', o.seed, 0);
-  if (seed > 0xffffffff) throw new RangeError(`${fn}: options.seed must be in [0, 2^32) (got ${seed})`);
+  // Not integer(): that one stops at 2^31 - 1, and seeds run to 2^32 - 1.
+  const seed = finite(fn, 'options.seed', o.seed);
+  if (!Number.isInteger(seed) || seed < 0 || seed > 0xffffffff)
+    throw new RangeError(`${fn}: options.seed must be an integer in [0, 2^32) (got ${seed})`);
   return [finite(fn, 'options.size', o.size), integer(fn, 'options.resolution', o.resolution),
     seed, finite(fn, 'options.height', o.height), integer(fn, 'options.octaves', o.octaves)];
 }

@@ -6,10 +6,10 @@
 // types and lengths and returns { positions: Float64Array, triangles: Uint32Array } ready for
 // the bindings (wasm/bindings/mesh_io.hpp); the index ranges and finiteness are the core's
 // checks (makeMesh), arriving as RangeErrors. Inputs are never modified.
-import { describe, isTypedArray, pointsOfDim } from './args.js';
+import { describe, isArrayOf, isTypedArray, pointsOfDim } from './args.js';
 
 function indices(fn, name, triangles) {
-  if (triangles instanceof Uint32Array) {
+  if (isArrayOf(triangles, Uint32Array)) {
     if (triangles.length % 3 !== 0)
       throw new RangeError(`${fn}: ${name} has ${triangles.length} indices, not a multiple of 3`);
     return triangles;

@@ -7,7 +7,7 @@
 // 4 * width * height) to reuse one buffer per frame. Types are checked here; the rules
 // (same sizes, non-zero lines, grid topology, ...) are the core's and arrive as RangeErrors.
 import { Owned, handleOf } from './owned.js';
-import { boolean, choice, describe, finite, integer, isFlatNumbers, isTypedArray, options, toPointArrays } from './args.js';
+import { boolean, choice, describe, finite, integer, isArrayOf, isFlatNumbers, isTypedArray, options, toPointArrays } from './args.js';
 
 
 const MODES = ['absolute', 'relative'];
@@ -21,7 +21,7 @@ function image(fn, name, im) {
   integer(fn, `${name}.width`, im.width, 0);
   integer(fn, `${name}.height`, im.height, 0);
   const d = im.data;
-  if (!(d instanceof Uint8ClampedArray || d instanceof Uint8Array))
+  if (!(isArrayOf(d, Uint8ClampedArray) || isArrayOf(d, Uint8Array)))
     throw new TypeError(`${fn}: ${name}.data must be a Uint8ClampedArray or Uint8Array of RGBA bytes (got ${describe(d)})`);
   return im;
 }
@@ -50,7 +50,7 @@ function segmentInto(fn, name, seg, out, at) {
  * of 8 numbers per pair passes through.
  */
 export function toLinePairs(fn, name, lines) {
-  if (lines instanceof Float64Array) {
+  if (isArrayOf(lines, Float64Array)) {
     if (lines.length % 8 !== 0) throw new RangeError(`${fn}: ${name} has ${lines.length} numbers, not 8 per line pair`);
     return lines;
   }
@@ -88,7 +88,7 @@ function toGrid(fn, name, g) {
   integer(fn, `${name}.rows`, g.rows, 0);
   const pts = g.points;
   let flat;
-  if (pts instanceof Float64Array) flat = pts;
+  if (isArrayOf(pts, Float64Array)) flat = pts;
   else if (isFlatNumbers(pts)) {
     flat = Float64Array.from(pts);
   } else if (Array.isArray(pts)) {
@@ -119,13 +119,13 @@ function featureOptions(fn, opts) {
 
 function outArray(fn, out, n) {
   if (out === undefined) return undefined;
-  if (!(out instanceof Uint8ClampedArray)) throw new TypeError(`${fn}: out must be a Uint8ClampedArray (got ${describe(out)})`);
+  if (!(isArrayOf(out, Uint8ClampedArray))) throw new TypeError(`${fn}: out must be a Uint8ClampedArray (got ${describe(out)})`);
   if (out.length !== n) throw new RangeError(`${fn}: out holds ${out.length} bytes, needs 4 * width * height = ${n}`);
   return out;
 }
 
 function frameOf(width, height, result) {
-  const data = result instanceof Uint8ClampedArray ? result : new Uint8ClampedArray(result.buffer, result.byteOffset, result.length);
+  const data = isArrayOf(result, Uint8ClampedArray) ? result : new Uint8ClampedArray(result.buffer, result.byteOffset, result.length);
   return { width, height, data };
 }
 
@@ -195,8 +195,9 @@ export class FeatureMorph extends ImageMorph {
     finite(fn, 't', t);
     integer(fn, 'y0', y0);
     integer(fn, 'y1', y1);
-    if (!(y0 >= 0 && y0 <= y1 && y1 <= this.height))
-      throw new RangeError(`${fn}: rows must satisfy 0 <= y0 <= y1 <= height = ${this.height} (got y0 = ${y0}, y1 = ${y1})`);
+    // Checked here too, before the output buffer is sized from them.
+    if (!(y0 >= 0 && y0 < y1 && y1 <= this.height))
+      throw new RangeError(`${fn}: rows must satisfy 0 <= y0 < y1 <= height = ${this.height} (got ${y0}, ${y1})`);
     const o = outArray(fn, out, 4 * this.width * Math.max(y1 - y0, 0));
     const f = frameOf(this.width, y1 - y0, h.renderRows(t, y0, y1, o));
     return { ...f, y0 };

@@ -236,7 +236,7 @@ export function quaternionApi(m) {
         if (na !== 4 * n) throw new RangeError(`${fn}: q1s has ${na} numbers, expected 4 * us.length = ${4 * n}`);
         if (nb !== 4 * n) throw new RangeError(`${fn}: q2s has ${nb} numbers, expected 4 * us.length = ${4 * n}`);
       };
-      return batchWithBuffers(fn, [['q1s', q1s], ['q2s', q2s], ['us', us]], out,
+      return batchWithBuffers(fn, m, [['q1s', q1s], ['q2s', q2s], ['us', us]], out,
         ([na, nb, n]) => {
           lengths(na, nb, n);
           return 4 * n;

@@ -13,6 +13,13 @@ const deepFreeze = (o) => {
   return Object.freeze(o);
 };
 
+// t in [0, 1], checked here as both methods share one binding.
+function unitTime(fn, t) {
+  finite(fn, 't', t);
+  if (!(t >= 0 && t <= 1)) throw new RangeError(`${fn}: t must be a finite number in [0, 1] (got ${t})`);
+  return t;
+}
+
 // What the three interpolators share: at(t), positionsAt(t, out?), triangles().
 class MeshInterpolator extends Owned {
   #name;
@@ -29,14 +36,14 @@ class MeshInterpolator extends Owned {
   at(t) {
     const fn = `${this.#name}.at`;
     const h = handleOf(this, fn);
-    return { positions: h.positionsAt(finite(fn, 't', t), undefined), triangles: this.#triangles.slice() };
+    return { positions: h.positionsAt(unitTime(fn, t), undefined), triangles: this.#triangles.slice() };
   }
 
   /** Only the positions at t (the triangles never change): into `out` when given. */
   positionsAt(t, out) {
     const fn = `${this.#name}.positionsAt`;
     const h = handleOf(this, fn);
-    return h.positionsAt(finite(fn, 't', t), output(fn, out, this.vertexCount * 3));
+    return h.positionsAt(unitTime(fn, t), output(fn, out, this.vertexCount * 3));
   }
 
   /** A copy of the in-between mesh's triangles (the same for every t). */

@@ -30,7 +30,7 @@
 namespace inbetween {
 
 struct IntegrationOptions {
-    double tolerance = 1e-10;  // relative to the length being measured; > 0 (below 64 ulps,
+    double tolerance = 1e-10;  // relative to the length being measured; in (0, 1] (below 64 ulps,
                                // about 1.4e-14, it acts as 64 ulps: round-off rules there)
     int minDepth = 1;          // Fig. 36 comparison: every piece is split at least this often
                                // (Fig. 35c guard); the certified path needs no guard
@@ -59,7 +59,7 @@ enum class TableMethod {
 struct ArcLengthTableOptions {
     TableMethod method = TableMethod::Adaptive;
     int samples = 256;         // ForwardDifference: number of steps of u, >= 1
-    double tolerance = 1e-10;  // relative to the total length; > 0
+    double tolerance = 1e-10;  // relative to the total length; in (0, 1]
 };
 
 struct ArcLengthEntry {

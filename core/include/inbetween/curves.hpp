@@ -58,8 +58,12 @@ public:
     // parameter t in [0, 1]; segment i has coefficients[i*(degree+1) + k] for t^k) and the
     // breakpoints (segments + 1 strictly increasing values). Used by the factories; public
     // so that C++ users can wrap their own segments.
+    // The basis of `coefficients`: Power as above; Bezier: per segment the degree + 1 Bezier
+    // control points (Bernstein basis in t), kept for high degrees, where the power basis
+    // loses all precision (its coefficients grow like 4^degree); evaluated by de Casteljau.
+    enum class Basis { Power, Bezier };
     Curve(int dim, int degree, std::vector<double> breakpoints,
-          std::vector<glm::dvec3> coefficients, bool closed);
+          std::vector<glm::dvec3> coefficients, bool closed, Basis basis = Basis::Power);
 
     int dim() const { return dim_; }
     int degree() const { return degree_; }
@@ -89,8 +93,11 @@ public:
     // {d, c, b, a} with P(t) = a t^3 + b t^2 + c t + d (EQ 29-30).
     std::vector<glm::dvec3> bezierControlPoints(int segment) const;
     std::vector<glm::dvec3> powerCoefficients(int segment) const;
-    // All of them, segment after segment (degree + 1 each): no copy.
+    // All of them, segment after segment (degree + 1 each), in basis(): no copy.
     const std::vector<glm::dvec3>& coefficients() const { return coeffs_; }
+    Basis basis() const { return basis_; }
+    // d^order/dt^order of segment s at its local t in [0, 1] (either basis).
+    glm::dvec3 localDerivative(int segment, double t, int order) const { return evalLocal(segment, t, order); }
 
     // Index of the segment holding u (after clamping), and the local t in [0, 1].
     int segmentAt(double u) const;
@@ -111,6 +118,7 @@ private:
     int dim_;
     int degree_;
     bool closed_;
+    Basis basis_;
     double scale_;
     std::vector<double> breaks_;
     std::vector<glm::dvec3> coeffs_;
@@ -164,8 +172,11 @@ struct BezierOptions {
 // Piecewise cubic Bezier: 3n + 1 control points make n segments (open).
 Curve bezier(const PointList& controlPoints, const BezierOptions& = {});
 
+// The highest B-spline degree accepted (work per evaluation grows as degree^2).
+inline constexpr int kMaxBSplineDegree = 64;
+
 struct BSplineOptions {
-    int degree = 3;             // >= 1 and <= controlPoints - 1
+    int degree = 3;             // >= 1, <= controlPoints - 1 and <= kMaxBSplineDegree
     std::vector<double> knots;  // empty: generated (see clamped/closed); else n + degree + 1
                                 // non-decreasing values for n control points
     bool clamped = true;        // generated knots: open uniform (end points interpolated)
@@ -173,7 +184,10 @@ struct BSplineOptions {
     bool closed = false;        // periodic uniform B-spline (ignores clamped; knots must be
                                 // empty)
 };
-// B-spline curve sum B_i N_{i,k}(t) (EQ 48, Cox-de Boor). Generated knot vectors make the
+// B-spline curve sum B_i N_{i,k}(t) (EQ 48, Cox-de Boor). Degrees <= 3 are kept in the power
+// basis; higher degrees as the Bezier control points of each span, found by de Boor's
+// algorithm (blossoms: convex combinations of the control points, so the curve stays in their
+// convex hull at every degree). Generated knot vectors make the
 // parameter run over [0, segments]; user knots keep their own values (domain
 // [knots[degree], knots[n]]). Zero-length knot spans make no segment.
 Curve bspline(const PointList& controlPoints, const BSplineOptions& = {});

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "inbetween/errors.hpp"
+#include "inbetween/limits.hpp"
 #include "inbetween/curves.hpp"
 #include "inbetween/arclength.hpp"
 #include "inbetween/easing.hpp"

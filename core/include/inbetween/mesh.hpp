@@ -89,6 +89,12 @@ struct TerrainOptions {
     double height = 1.5;       // peak-to-peak amplitude scale
     int octaves = 4;           // fractal noise octaves, 1..12
 };
+// size lies in [kMinTerrainSize, kMaxTerrainSize]; terrainHeight takes |x|, |z| up to
+// kTerrainReach sizes (the noise's lattice coordinates stay exact integers there).
+inline constexpr double kMinTerrainSize = 1e-100;
+inline constexpr double kMaxTerrainSize = 1e100;
+inline constexpr double kTerrainReach = 1e9;
+
 // A height field y = h(x, z): smooth fractal value noise, deterministic for a seed.
 Mesh terrain(const TerrainOptions& options = {});
 // The same height function terrain() samples, for tests and for placing points on it.

@@ -57,6 +57,10 @@
 namespace inbetween {
 
 enum class SmoothingEnds { Parabolic, Fixed };
+// Kernel half-widths accepted (a kernel's height is about 1 / width).
+inline constexpr double kMinKernelWidth = 1e-100;
+inline constexpr double kMaxKernelWidth = 1e100;
+
 enum class SmoothingKernel { Box, Tent, Gaussian };
 enum class SmoothingEdges { Clamp, Reflect, Shrink };
 

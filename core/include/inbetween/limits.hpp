@@ -1,0 +1,15 @@
+// inbetween/limits.hpp: the coordinate range every topic accepts.
+//
+// Positions, offsets and sizes lie within +-kMaxCoordinate (1e150). The algorithms square and
+// multiply coordinates (lengths, cross products, Gauss-Legendre speeds); within this range
+// those stay finite with room to spare, where coordinates near the double range (1e308)
+// would overflow to Infinity / NaN. Beyond it a call throws InvalidArgument (RangeError in
+// JS) stating the range.
+#pragma once
+
+namespace inbetween {
+
+inline constexpr double kMaxCoordinate = 1e150;
+inline constexpr const char* kMaxCoordinateText = "1e150";  // as messages print it
+
+}  // namespace inbetween
