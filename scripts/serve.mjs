@@ -7,7 +7,8 @@
 //                 import map, "inbetween": "/wasm/js/index.js", so the playground runs
 //                 exactly the package's code)
 //   /dist/...     the compiled module (dist/inbetween.mjs)
-//   /README.md, /docs/js-api.md   (as plain text, linked from the landing page)
+//   /README.md, /docs/...   (as plain text; the landing page and the figure index link to
+//                 them)
 //   /node_modules/three/build/...  three.js (a devDependency) for the 3D pages, imported
 //                 through the import map "three": "/node_modules/three/build/three.module.js";
 //                 nothing else under node_modules/ is served
@@ -23,8 +24,8 @@ import { resolve, join, extname, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const REPO = resolve(fileURLToPath(new URL('..', import.meta.url)));
-const PREFIXES = ['web', 'wasm/js', 'dist', 'node_modules/three/build'];
-const FILES = ['README.md', 'docs/js-api.md']; // single files the landing page links to
+const PREFIXES = ['web', 'wasm/js', 'dist', 'docs', 'node_modules/three/build'];
+const FILES = ['README.md']; // single files the landing page links to
 
 const MIME = {
   '.html': 'text/html; charset=utf-8',

@@ -83,6 +83,7 @@ const COLORS = {
   pointStroke: '#1d2430',
   selected: '#2b6f75',
   tangent: '#b8612c',
+  compare: '#c2413b',
   dotU: '#8a63c9',
   dotS: '#2b8a8f',
   grid: '#e9e7e0',
@@ -116,6 +117,12 @@ const SCHEMA = {
   ds: field.boolean(true),
   method: field.choice('adaptive', ['adaptive', 'forward']),
   samples: field.number(20, { min: 1, max: 256, integer: true }),
+  // A second curve drawn dashed for comparison (Figs. 28, 30): another family through the
+  // same points (vs), and/or the curve before the last move of one point (was: i, x, y).
+  vs: field.choice('none', ['none', ...FAMILIES.map((f) => f.value)]),
+  was: field.tuples([], { arity: 3, minCount: 0, maxCount: 1, digits: 2,
+    ranges: [[0, MAX_POINTS - 1], [WORLD[0], WORLD[2]], [WORLD[1], WORLD[3]]],
+    check: (rows) => rows.every((r) => Number.isInteger(r[0])) }),
 };
 
 // ---- state --------------------------------------------------------------------------
@@ -210,9 +217,9 @@ function usablePoints() {
   return { pts, note: '' };
 }
 
-function makeCurve(pts) {
+function makeCurve(pts, family = state.f) {
   const closed = state.closed;
-  switch (state.f) {
+  switch (family) {
     case 'hermite':
       ensureTangents();
       return ib.hermite(pts, state.t, { closed });
@@ -229,7 +236,29 @@ function makeCurve(pts) {
     case 'bspline':
       return ib.bspline(pts, { degree: state.degree, clamped: state.clamped, closed });
     default:
-      throw new RangeError(`unknown family ${state.f}`);
+      throw new RangeError(`unknown family ${family}`);
+  }
+}
+
+// The dashed comparison curve's samples, or null when there is none or it cannot be built
+// (too few points for that family: the comparison is an aside, it shows no message).
+function comparisonSamples(pts) {
+  const moved = state.was.length === 1 && state.was[0][0] < pts.length ? state.was[0] : null;
+  if (state.vs === 'none' && !moved) return null;
+  const family = state.vs === 'none' ? state.f : state.vs;
+  const use = moved ? pts.map((p, i) => (i === moved[0] ? [moved[1], moved[2]] : p)) : pts;
+  if (family === 'bezier' && (use.length - (state.closed ? 0 : 1)) % 3 !== 0) return null;
+  if (family === 'bspline' && use.length < state.degree + 1) return null;
+  let other = null;
+  try {
+    other = makeCurve(use, family);
+    const [u0, u1] = other.domain;
+    const n = 48 * other.segments;
+    return other.points(linspace(u0, u1, n + 1));
+  } catch {
+    return null;
+  } finally {
+    other?.dispose();
   }
 }
 
@@ -277,7 +306,7 @@ function build() {
       for (let i = 0; i < entries.u.length; i++) exact[i] = table.distance(entries.u[i]);
     }
     model = {
-      pts, samples, joints, jointPts, uPts, uDer, sPts, sDer, entries, exact, breaks,
+      pts, samples, compare: comparisonSamples(pts), joints, jointPts, uPts, uDer, sPts, sDer, entries, exact, breaks,
       domain: [u0, u1], length: table.length, errorEstimate: table.errorEstimate,
       certifiedShare: table.certifiedShare,
       tolerance: table.tolerance, segments: curve.segments, degree: curve.degree,
@@ -392,6 +421,29 @@ function drawStage(ctx, { width, height }) {
       ctx.globalAlpha = 1;
     }
     ctx.setLineDash([]);
+  }
+
+  if (model?.compare) {
+    const c = model.compare;
+    ctx.strokeStyle = COLORS.compare;
+    ctx.lineWidth = 1.8;
+    ctx.setLineDash([7, 5]);
+    ctx.beginPath();
+    for (let i = 0; i < c.length / 2; i++) {
+      const [x, y] = view.toScreen([c[2 * i], c[2 * i + 1]]);
+      if (i === 0) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    }
+    ctx.stroke();
+    ctx.setLineDash([]);
+    if (state.was.length === 1 && state.was[0][0] < pts.length) {
+      const [x, y] = view.toScreen([state.was[0][1], state.was[0][2]]);
+      ctx.strokeStyle = COLORS.compare;
+      ctx.lineWidth = 1.5;
+      ctx.beginPath();
+      ctx.arc(x, y, 5 * k, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
   }
 
   if (model) {
@@ -563,6 +615,7 @@ function renderPanel() {
       : 'Adaptive Gauss-Legendre integration (Fig. 36): entries at the subdivision points, each s exact to the tolerance; steep parts of s(u) are where the curve moves fast. Shaded rows are segment joints.';
   }
   document.getElementById('live').textContent = ib ? `live C++ objects: ${ib.liveInstances()}` : '';
+  document.getElementById('compare-legend').style.display = model?.compare ? '' : 'none';
 }
 
 function renderLegend() {
@@ -572,7 +625,8 @@ function renderLegend() {
     CONTINUITY.map((c) => `<span class="item" style="color:${c.color}"><span class="swatch ring"></span><span style="color:var(--muted)">${c.label}</span></span>`).join('') +
     '</span><span class="group"><span class="group-title">Dots</span>' +
     `<span class="item"><span class="swatch" style="background:${COLORS.dotU}"></span>equal steps of u</span>` +
-    `<span class="item"><span class="swatch" style="background:${COLORS.dotS}"></span>equal arc length</span></span>`;
+    `<span class="item"><span class="swatch" style="background:${COLORS.dotS}"></span>equal arc length</span></span>` +
+    `<span class="group" id="compare-legend"><span class="item"><span class="swatch" style="background:${COLORS.compare}"></span>dashed: comparison curve</span></span>`;
 }
 
 // ---- wiring ------------------------------------------------------------------------
@@ -650,6 +704,16 @@ function buildControls() {
   fam.append(tg);
   make(tg, toggle(state, 'closed', { label: 'Closed', onChange }));
   make(tg, toggle(state, 'clamped', { label: 'Clamped knots', onChange, title: 'Open uniform knots: the curve starts and ends at the end control points' }));
+  make(fam, select(state, 'vs', {
+    label: 'Compare with (dashed)',
+    options: [{ value: 'none', label: 'none' }, ...FAMILIES.filter((f) => f.value !== 'hermite')],
+    onChange,
+  }));
+  make(fam, toggle(ghost, 'on', {
+    label: 'Dashed: before the last move',
+    title: 'Keep the curve as it was before the last point you moved (local or global control, Fig. 30)',
+    onChange: () => { if (!ghost.on) state.was = []; changed(); },
+  }));
 
   make(spacing, slider(state, 'n', { label: 'Dots n', min: 2, max: 60, step: 1, onChange }));
   const tg2 = document.createElement('div');
@@ -690,15 +754,25 @@ function addPoint(x, y) {
   const at = insertionIndex(scr, [x, y], state.closed);
   const hadTangents = state.t.length === pts.length && pts.length > 0;
   pts.splice(at, 0, w);
+  state.was = []; // its index would name another point
   if (hadTangents) state.t.splice(at, 0, derivedTangent(pts, at, state.closed));
   else if (state.f === 'hermite') ensureTangents();
   changed();
   return `p${at}`;
 }
 
+// With the "before the last move" toggle on, the first move of a drag keeps the point's
+// old place in state.was.
+const ghost = { on: state.was.length > 0 };
+let ghostDrag = null;
+
 function movePoint(id, x, y) {
   const { kind, i } = pointIndex(id);
   if (kind === 'p' && i < state.p.length) {
+    if (ghost.on && ghostDrag !== id) {
+      ghostDrag = id;
+      state.was = [[i, ...state.p[i]]];
+    }
     state.p[i] = clampWorld(view.toWorld(x, y));
   } else if (kind === 't' && i < state.t.length) {
     const [wx, wy] = view.toWorld(x, y);
@@ -732,6 +806,7 @@ function removePoint(id) {
     if (i < state.t.length) state.t[i] = derivedTangent(state.p, i, state.closed);
   } else if (i < state.p.length) {
     state.p.splice(i, 1);
+    state.was = [];
     if (state.t.length === state.p.length + 1) state.t.splice(i, 1);
   } else {
     return;
@@ -741,6 +816,7 @@ function removePoint(id) {
 
 function reset() {
   Object.assign(state, defaults(SCHEMA));
+  ghost.on = false;
   for (const c of controls) c.refresh();
   updateControlVisibility();
   handles?.select(null);
@@ -767,7 +843,7 @@ async function main() {
     onDelete: removePoint,
     onSelect: () => loop.request(),
     onHover: () => loop.request(),
-    onDragEnd: () => url.flush(urlState()),
+    onDragEnd: () => { ghostDrag = null; url.flush(urlState()); },
   });
   window.__curves = {
     get state() { return JSON.parse(JSON.stringify(state)); },

@@ -5,6 +5,14 @@
 // malformed or out-of-range value falls back to the field's default. writeState(state,
 // schema) replaces the current history entry with a URL holding only the non-default
 // values (so the defaults give a clean URL); it is debounced, flush() writes at once.
+//
+// The kit's own key `figure` (kit/figure.js) is not part of any schema: a page opened from
+// the figure index shows "Fig. N: caption" until its state first differs from the one it
+// was opened with; that write drops the key. readState(schema) on the page's own URL also
+// records what it could not use, for the tests: window.__urlReport = { unknown: keys no
+// schema field nor the kit knows, rejected: keys whose value was malformed or out of range
+// and so fell back to the default }.
+import { FIGURE_KEY, parseFigure, showFigureNote, clearFigureNote } from './figure.js';
 
 const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
 const clone = (v) => (v === null || typeof v !== 'object' ? v : JSON.parse(JSON.stringify(v)));
@@ -90,6 +98,9 @@ export function defaults(schema) {
   return out;
 }
 
+// The figure the page was opened for ({ n, base: the state's search without the key }).
+let figure = null;
+
 export function readState(schema, search = typeof location !== 'undefined' ? location.search : '') {
   const out = defaults(schema);
   let params;
@@ -98,13 +109,27 @@ export function readState(schema, search = typeof location !== 'undefined' ? loc
   } catch {
     return out;
   }
+  const rejected = [];
   for (const [k, f] of Object.entries(schema)) {
     if (!params.has(k)) continue;
+    let v;
     try {
-      const v = f.parse(params.get(k));
-      if (v !== undefined) out[k] = v;
+      v = f.parse(params.get(k));
     } catch {
-      /* garbage: keep the default */
+      v = undefined; /* garbage: keep the default */
+    }
+    if (v !== undefined) out[k] = v;
+    else rejected.push(k);
+  }
+  const ownUrl = typeof location !== 'undefined' && search === location.search;
+  if (ownUrl) {
+    const unknown = [...new Set(params.keys())].filter((k) => !(k in schema) && k !== FIGURE_KEY);
+    const n = params.has(FIGURE_KEY) ? parseFigure(params.get(FIGURE_KEY)) : undefined;
+    if (params.has(FIGURE_KEY) && n === undefined) rejected.push(FIGURE_KEY);
+    if (typeof window !== 'undefined') window.__urlReport = { unknown, rejected };
+    if (n !== undefined && !figure) {
+      figure = { n, base: stateToSearch(out, schema) };
+      showFigureNote(n);
     }
   }
   return out;
@@ -130,6 +155,11 @@ export function urlWriter(schema, delay = 200) {
     if (!latest) return;
     const search = stateToSearch(latest, schema);
     latest = null;
+    if (figure) {
+      if (search === figure.base) return; // still the figure's state: keep its note and key
+      figure = null;
+      clearFigureNote();
+    }
     if (search !== location.search) {
       try {
         history.replaceState(history.state, '', location.pathname + search + location.hash);
