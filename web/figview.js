@@ -12,8 +12,17 @@
 //              against ib.smoothCubic.
 //   parabolic  Fig. 67: the parabolic estimate next to an open end, P2 + (P0 - P3) / 3,
 //              against ib.smoothCubic.
+//   warp       Fig. 82: ib.warp on a flat grid mesh (ib.planeGrid) seen obliquely: the seed
+//              vertex displaced, its neighbours up to `hops` edges away by EQ 64's S.
 //   power      Fig. 83: EQ 64's attenuation ib.warpAttenuation(x, k) for k = -3 .. 3.
-// State in the query string: v (view), step (1-3), k, n, a0, a1, u, p (4 points of the
+//   ffdjoin, ffdseq, ffdtree  Figs. 95, 97, 98: FFD lattices on a flat grid seen from the
+//              front (every control point moves in x, y only): two lattices made C1 across
+//              their shared face by ib.joinLattices, two lattices applied one after the
+//              other (ib.deformSequential), a child lattice carried by its parent
+//              (ib.deformHierarchical).
+// State in the query string: v (view), step (1-3), k, n, a0, a1, u, hops and wk (the warp's
+// neighbourhood and EQ 64's k), amt (the FFD views'
+// edit, as a multiple of the default), p (4 points of the
 // bezier view), c (4 control points of the casteljau view), d (5 data points of the
 // smoothing views). Test hooks: window.__figviewReady,
 // window.__figview (state, model, liveInstances(), flushUrl()).
@@ -38,7 +47,11 @@ const VIEWS = [
   { value: 'casteljau', label: 'De Casteljau construction', refs: 'Fig. 56' },
   { value: 'cubic', label: 'Cubic estimate of a data point', refs: 'Fig. 65' },
   { value: 'parabolic', label: 'Parabolic estimate next to an end', refs: 'Fig. 67' },
+  { value: 'warp', label: 'Warping of object vertices', refs: 'Fig. 82' },
   { value: 'power', label: 'Warp attenuation (power functions)', refs: 'Fig. 83' },
+  { value: 'ffdjoin', label: 'FFD: C1 between adjacent lattices', refs: 'Fig. 95' },
+  { value: 'ffdseq', label: 'FFD: sequential lattices', refs: 'Fig. 97' },
+  { value: 'ffdtree', label: 'FFD: hierarchical lattices', refs: 'Fig. 98' },
 ];
 const STEPS = [
   { value: '1', label: '1. the control point after p_n (Fig. 52)' },
@@ -51,6 +64,10 @@ const ABOUT = {
   casteljau: 'Interpolate between consecutive control points at u (level 1), between those (level 2) and once more (level 3): the last point is on the curve. The library evaluates Bezier quaternion curves this way, with slerp in place of the linear interpolation.',
   cubic: 'Smoothing a data point P2 by cubic interpolation (EQ 60-61): the cubic through its two neighbours on each side, P0, P1, P3, P4 (at u = 0, 1/4, 3/4, 1), evaluated at P2\'s place u = 1/2 gives the estimate E = (-P0 + 4 P1 + 4 P3 - P4) / 6; the smoothed point is the average of P2 and E. The panel compares it with ib.smoothCubic on the five points.',
   parabolic: 'Next to an open end P1 has only one neighbour before it: the parabola through P0, P2 and P3 evaluated at P1\'s place gives E = P2 + (P0 - P3) / 3 (one third of the vector from P3 to P0, added to P2); the smoothed point is the average of P1 and E. The panel compares it with ib.smoothCubic.',
+  ffdjoin: 'Two 3 x 3 lattices side by side share a face. Lattice A alone has a control point next to the face moved, so the grid kinks where it crosses into B (C0 only). ib.joinLattices(A, B) moves the shared plane of control points (dashed: before) so that the three planes around the face are collinear with the right spacing: the deformation is C1 across it. The panel reports ib.latticeContinuity before and after.',
+  ffdseq: 'Sequential FFD: lattice A bulges the middle of the grid, then lattice B, on the same box, shears its top; ib.deformSequential([A, B], points) applies A first and B to its result. The order matters: B then A gives another shape.',
+  ffdtree: 'Hierarchical FFD: the parent lattice bends the whole grid; a small child lattice inside it bulges one region. The child lives in the parent\'s undeformed space and is carried by it (child.deformedBy(parent), drawn solid): points inside the child follow the carried child, all others the parent (ib.deformHierarchical).',
+  warp: 'ib.warp(mesh, seed, displacement, { hops, k }) on a flat 12 x 12 grid mesh: the seed vertex (orange) is moved up by the displacement; every vertex up to hops mesh edges away moves by S times it, S from EQ 64 with x = hops away / (hops + 1). Grey: the mesh at rest.',
   power: 'EQ 64 as the library implements it: S = 1 - x^(k+1) for k >= 0 (a rounded bulge), S = (1 - x)^(1-k) for k < 0 (a spike), x the distance from the seed vertex over the radius. The two branches mirror each other about the anti-diagonal.',
 };
 
@@ -69,6 +86,9 @@ const SCHEMA = {
   a0: field.number(20, { min: -180, max: 180, digits: 1 }),
   a1: field.number(160, { min: -180, max: 180, digits: 1 }),
   u: field.number(1 / 3, { min: 0, max: 1, digits: 3 }),
+  amt: field.number(1, { min: 0, max: 2, digits: 2 }),
+  hops: field.number(4, { min: 1, max: 8, integer: true }),
+  wk: field.number(1, { min: -3, max: 3, digits: 2 }),
   p: pointsField(DEFAULT_P),
   c: pointsField(DEFAULT_C),
   d: pointsField(DEFAULT_D),
@@ -175,10 +195,106 @@ function build() {
     const library = [lib[2 * i], lib[2 * i + 1]];
     const curve = Array.from({ length: 101 }, (_, k) => at(k / 100));
     model = { view: state.v, i, estimate, averaged, library, curve, gap: Math.hypot(averaged[0] - library[0], averaged[1] - library[1]) };
+  } else if (state.v === 'warp') {
+    const mesh = ib.planeGrid({ width: 2, depth: 2, nx: 12, nz: 12 });
+    try {
+      const seed = 84; // the middle vertex of the 13 x 13
+      const moved = ib.warp(mesh, seed, [0, 0.55, 0], { hops: state.hops, k: state.wk });
+      const weights = ib.warpWeights(mesh, seed, { hops: state.hops, k: state.wk });
+      const edges = new Set();
+      const t = mesh.triangles;
+      for (let q = 0; q < t.length; q += 3) {
+        for (const [a, b] of [[t[q], t[q + 1]], [t[q + 1], t[q + 2]], [t[q + 2], t[q]]]) edges.add(a < b ? `${a},${b}` : `${b},${a}`);
+      }
+      model = { view: 'warp', rest: mesh.positions, moved, weights, seed, edges: [...edges].map((e) => e.split(',').map(Number)) };
+    } finally {
+      mesh.dispose();
+    }
+  } else if (state.v.startsWith('ffd')) {
+    model = buildFfd();
   } else {
     const ks = [-3, -2, -1, 0, 1, 2, 3];
     const xs = Array.from({ length: 101 }, (_, i) => i / 100);
     model = { view: 'power', ks, xs, ys: ks.map((k) => xs.map((x) => ib.warpAttenuation(x, k))) };
+  }
+}
+
+// A grid of lines over the world's middle, as points with z = 0, and the lines' lengths.
+function gridLines() {
+  const lines = [];
+  for (let y = 14; y <= 86; y += 8) lines.push(Array.from({ length: 121 }, (_, i) => [20 + i, y, 0]));
+  for (let x = 20; x <= 140; x += 8) lines.push(Array.from({ length: 73 }, (_, i) => [x, 14 + i, 0]));
+  return lines;
+}
+// A flat box lattice over [x0, x1] x [y0, y1] (z from -1 to 1), 3 x 3 divisions in the plane.
+const flatLattice = ([x0, y0, x1, y1], div = 3) =>
+  ib.lattice({ origin: [x0, y0, -1], s: [x1 - x0, 0, 0], t: [0, y1 - y0, 0], u: [0, 0, 2], divisions: [div, div, 1] });
+// Control point (i, j) of the k = 0 layer and k = 1 layer moved together by d (x, y).
+function moveControl(lat, i, j, [dx, dy]) {
+  for (const k of [0, 1]) {
+    const p = lat.controlPoint(i, j, k);
+    lat.setControlPoint(i, j, k, [p[0] + dx * state.amt, p[1] + dy * state.amt, p[2]]);
+  }
+}
+// The k = 0 layer of control points as rows and columns of the net, for drawing.
+function net(lat, points = lat.controlPoints()) {
+  const [ci, cj, ck] = lat.counts;
+  const at = (i, j) => { const q = 3 * ((i * cj + j) * ck); return [points[q], points[q + 1]]; };
+  const rows = [];
+  for (let j = 0; j < cj; j++) rows.push(Array.from({ length: ci }, (_, i) => at(i, j)));
+  for (let i = 0; i < ci; i++) rows.push(Array.from({ length: cj }, (_, j) => at(i, j)));
+  return rows;
+}
+function splitLines(lines, flatOut) {
+  const out = [];
+  let q = 0;
+  for (const l of lines) {
+    out.push(l.map(() => { const p = [flatOut[q], flatOut[q + 1]]; q += 3; return p; }));
+  }
+  return out;
+}
+
+function buildFfd() {
+  const lines = gridLines();
+  const flatIn = Float64Array.from(lines.flat(2));
+  const owned = [];
+  const own = (l) => { owned.push(l); return l; };
+  try {
+    if (state.v === 'ffdjoin') {
+      const a = own(flatLattice([20, 20, 80, 80]));
+      const b = own(flatLattice([80, 20, 140, 80]));
+      moveControl(a, 2, 1, [0, -14]);
+      moveControl(a, 2, 2, [0, -14]);
+      const before = ib.latticeContinuity(a, b, { face: 's' });
+      const sharedBefore = net(a).slice(4).at(-1); // column i = 3 of a, before the join
+      const after = ib.joinLattices(a, b, { face: 's' });
+      const da = a.deform(flatIn);
+      const db = b.deform(flatIn);
+      const out = new Float64Array(flatIn.length);
+      for (let q = 0; q < flatIn.length; q += 3) {
+        const src = flatIn[q] <= 80 ? da : db;
+        out[q] = src[q]; out[q + 1] = src[q + 1]; out[q + 2] = src[q + 2];
+      }
+      return { view: 'ffd', lines, deformed: splitLines(lines, out), nets: [net(a), net(b)], dashed: [sharedBefore], before, after };
+    }
+    if (state.v === 'ffdseq') {
+      const a = own(flatLattice([28, 18, 132, 82]));
+      const b = own(flatLattice([28, 18, 132, 82]));
+      moveControl(a, 1, 1, [-10, 0]); moveControl(a, 1, 2, [-10, 0]); moveControl(a, 2, 1, [10, 0]); moveControl(a, 2, 2, [10, 0]);
+      for (let i = 0; i <= 3; i++) { moveControl(b, i, 3, [18, 0]); moveControl(b, i, 2, [8, 0]); }
+      const out = ib.deformSequential([a, b], flatIn);
+      return { view: 'ffd', lines, deformed: splitLines(lines, out), nets: [net(a), net(b)], dashed: [] };
+    }
+    const parent = own(flatLattice([16, 10, 144, 90], 2));
+    const child = own(flatLattice([58, 20, 102, 52]));
+    moveControl(parent, 0, 2, [16, 0]); moveControl(parent, 1, 2, [16, 0]); moveControl(parent, 2, 2, [16, 0]);
+    moveControl(parent, 1, 1, [0, 8]);
+    moveControl(child, 1, 1, [-10, -7]); moveControl(child, 2, 1, [10, -7]); moveControl(child, 1, 2, [-10, 7]); moveControl(child, 2, 2, [10, 7]);
+    const carried = own(child.deformedBy(parent));
+    const out = ib.deformHierarchical(parent, [child], flatIn);
+    return { view: 'ffd', lines, deformed: splitLines(lines, out), nets: [net(parent), net(carried)], dashed: [] };
+  } finally {
+    for (const l of owned) l.dispose();
   }
 }
 
@@ -298,6 +414,33 @@ function drawPoints(ctx, pts, name) {
   });
 }
 
+function drawFfd(ctx) {
+  const m = model;
+  for (const l of m.lines) line(ctx, l, { color: COLORS.grid, width: 1 });
+  for (const l of m.deformed) line(ctx, l, { color: COLORS.curve, width: 1.3 });
+  const colours = [COLORS.a, COLORS.b];
+  m.nets.forEach((rows, n) => {
+    for (const r of rows) line(ctx, r, { color: colours[n], width: 1.6, dash: n === 1 && state.v === 'ffdseq' ? [6, 4] : [] });
+    for (const r of rows.slice(0, rows.length / 2)) for (const q of r) dot(ctx, q, { color: colours[n], r: 3.5 });
+  });
+  for (const r of m.dashed) line(ctx, r, { color: COLORS.a, width: 1.2, dash: [3, 4] });
+}
+
+// Oblique view of the grid mesh: x to the right, z back and up a little, y up.
+const oblique = (p, q) => [80 + 42 * p[q] + 20 * p[q + 2], 66 - 42 * p[q + 1] - 14 * p[q + 2]];
+
+function drawWarp(ctx) {
+  const m = model;
+  for (const [a, b] of m.edges) line(ctx, [oblique(m.rest, 3 * a), oblique(m.rest, 3 * b)], { color: COLORS.grid, width: 1 });
+  for (const [a, b] of m.edges) {
+    const moving = m.weights[a] > 0 || m.weights[b] > 0;
+    line(ctx, [oblique(m.moved, 3 * a), oblique(m.moved, 3 * b)], { color: moving ? COLORS.lerp : COLORS.faint, width: moving ? 1.4 : 1 });
+  }
+  m.weights.forEach((w, i) => { if (w > 0 && i !== m.seed) dot(ctx, oblique(m.moved, 3 * i), { color: COLORS.slerp, r: 1.5 + 2.5 * w }); });
+  line(ctx, [oblique(m.rest, 3 * m.seed), oblique(m.moved, 3 * m.seed)], { color: COLORS.a, width: 1.6, dash: [4, 3] });
+  dot(ctx, oblique(m.moved, 3 * m.seed), { color: COLORS.a, r: 5, label: 'seed' });
+}
+
 function drawPower(ctx, { width, height }) {
   const palette = ['#c2413b', '#d97a26', '#a88a12', '#1d2430', '#2f8a57', '#3f6fc1', '#8a63c9'];
   const area = plot(ctx, { x: 8, y: 8, width: width - 16, height: height - 16 }, {
@@ -323,6 +466,8 @@ function drawStage(ctx, size) {
   else if (model.view === 'bezier') drawBezier(ctx);
   else if (model.view === 'casteljau') drawCasteljau(ctx);
   else if (model.view === 'cubic' || model.view === 'parabolic') drawEstimate(ctx);
+  else if (model.view === 'ffd') drawFfd(ctx);
+  else if (model.view === 'warp') drawWarp(ctx);
   else drawPower(ctx, size);
   markReady('__figviewReady');
 }
@@ -358,12 +503,25 @@ function renderPanel() {
     legend.innerHTML = item(COLORS.lerp, model.view === 'cubic' ? 'the cubic through P0, P1, P3, P4 and its estimate E' : 'the parabola through P0, P2, P3 and its estimate E') +
       item(COLORS.slerp, `the smoothed point: the average of P${model.i} and E`);
     hint.textContent = 'Drag the data points P0 .. P4.';
+  } else if (model?.view === 'warp') {
+    const moving = model.weights.filter((w) => w > 0).length;
+    stats.innerHTML = `<dt>vertices moved</dt><dd>${moving} of ${model.weights.length}</dd><dt>S one edge from the seed</dt><dd>${ib.warpAttenuation(1 / (state.hops + 1), state.wk).toFixed(3)}</dd>`;
+    legend.innerHTML = item(COLORS.a, 'the seed vertex and its displacement') + item(COLORS.slerp, 'moved vertices, sized by S') + item(COLORS.lerp, 'edges that moved');
+    hint.textContent = 'Change the neighbourhood and k in the panel.';
+  } else if (model?.view === 'ffd') {
+    const rep = (r) => `${r.continuity} (jump ${r.relativeJump.toExponential(1)})`;
+    stats.innerHTML = model.before
+      ? `<dt>before ib.joinLattices</dt><dd>${rep(model.before)}</dd><dt>after</dt><dd>${rep(model.after)}</dd>`
+      : `<dt>lattices</dt><dd>2</dd><dt>grid points</dt><dd>${model.lines.reduce((n, l) => n + l.length, 0)}</dd>`;
+    const names = { ffdjoin: ['lattice A', 'lattice B'], ffdseq: ['A (first)', 'B (then, dashed)'], ffdtree: ['parent', 'child, carried by the parent'] }[state.v];
+    legend.innerHTML = item(COLORS.a, names[0]) + item(COLORS.b, names[1]) + item(COLORS.curve, 'the grid, deformed');
+    hint.textContent = 'Change the size of the edits with the slider.';
   } else if (model) {
     stats.innerHTML = model.ks.map((k, i) => `<dt>S(0.5), k = ${k}</dt><dd>${model.ys[i][50].toFixed(4)}</dd>`).join('');
     legend.innerHTML = '';
     hint.textContent = 'ib.warpAttenuation(x, k), sampled at 101 values of x.';
   }
-  const vis = { step: state.v === 'bezier', k: state.v === 'bezier', n: state.v === 'lerp', a0: state.v === 'lerp', a1: state.v === 'lerp', u: state.v === 'casteljau' };
+  const vis = { step: state.v === 'bezier', k: state.v === 'bezier', n: state.v === 'lerp', a0: state.v === 'lerp', a1: state.v === 'lerp', u: state.v === 'casteljau', amt: state.v.startsWith('ffd'), hops: state.v === 'warp', wk: state.v === 'warp' };
   for (const c of controls) if (c.key in vis) c.show(vis[c.key]);
   document.getElementById('live').textContent = ib ? `live C++ objects: ${ib.liveInstances()}` : '';
 }
@@ -396,6 +554,9 @@ function buildControls() {
   make(slider(state, 'a0', { label: 'First angle', min: -180, max: 180, step: 1, format: deg, onChange: changed }));
   make(slider(state, 'a1', { label: 'Second angle', min: -180, max: 180, step: 1, format: deg, onChange: changed }));
   make(slider(state, 'u', { label: 'u', min: 0, max: 1, step: 0.001, format: (v) => v.toFixed(3), onChange: changed }));
+  make(slider(state, 'hops', { label: 'Neighbourhood (mesh edges)', min: 1, max: 8, step: 1, onChange: changed }));
+  make(slider(state, 'wk', { label: 'k (EQ 64)', min: -3, max: 3, step: 0.1, format: (v) => v.toFixed(1), onChange: changed }));
+  make(slider(state, 'amt', { label: 'Edit size', min: 0, max: 2, step: 0.05, format: (v) => `${v.toFixed(2)}×`, onChange: changed }));
 }
 
 function editable() {
@@ -414,7 +575,7 @@ async function main() {
     for (const c of controls) c.refresh();
     changed();
   });
-  const booted = await boot({ status, load, needs: ['slerp', 'bezier', 'smoothCubic', 'warpAttenuation'], api: 'figure view' });
+  const booted = await boot({ status, load, needs: ['slerp', 'bezier', 'smoothCubic', 'warpAttenuation', 'lattice', 'joinLattices', 'deformSequential', 'deformHierarchical', 'planeGrid', 'warp', 'warpWeights'], api: 'figure view' });
   if (!booted) return;
   ib = booted.ib;
   const move = (id, p) => {
