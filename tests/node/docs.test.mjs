@@ -11,10 +11,10 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFile } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
+import { dirname, join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { promisify } from 'node:util';
-import { ROOT, allBlocks, codeIdentifiers, docFiles, readDoc, slug, where } from './docblocks.mjs';
+import { ROOT, allBlocks, codeIdentifiers, docFiles, readDoc, rel, slug, where } from './docblocks.mjs';
 
 const run = promisify(execFile);
 const blocks = allBlocks();
@@ -42,6 +42,7 @@ for (const [i, b] of blocks.entries()) {
   if (b.kind !== 'node' && b.kind !== 'node24') continue;
   const node24 = b.kind === 'node24';
   test(`${where(b)}: the \`\`\`${b.info} block runs as written`, { skip: node24 && NODE_MAJOR < 24 && `needs Node 24 (this is ${process.versions.node})` }, async () => {
+    assert.match(b.code, /from\s+'inbetween'/, `${where(b)}: a doc program imports the package as a user does (import { load } from 'inbetween')`);
     if (!node24)
       assert.ok(!USING.test(b.code), `${where(b)}: \`using\` is a SyntaxError before Node 24: write the dispose() form, or mark the block \`\`\`js node24 and put the dispose() form in a \`\`\`js block right after it`);
     await runModule(b);
@@ -73,6 +74,30 @@ async function runModule(b) {
     Object.assign(console, saved);
   }
 }
+
+// ---- Links -------------------------------------------------------------------------------
+
+// GitHub's heading anchors: lower case, punctuation dropped, spaces to hyphens.
+const anchor = (heading) => heading.trim().toLowerCase().replace(/[^\p{L}\p{N} _-]/gu, '').replace(/ /g, '-');
+
+test('every relative link of the docs points at a file (and a heading) that exists', () => {
+  const broken = [];
+  for (const file of docFiles()) {
+    const text = readDoc(file).replace(/^\s*```[^\n]*\n[\s\S]*?^\s*```[^\n]*$/gm, '');
+    for (const m of text.matchAll(/\]\(([^)\s]+)\)/g)) {
+      const target = m[1];
+      if (/^[a-z]+:/i.test(target)) continue;  // http:, https:, mailto:
+      const [path, hash] = target.split('#');
+      const resolved = path ? join(dirname(join(ROOT, file)), path) : join(ROOT, file);
+      if (!existsSync(resolved)) { broken.push(`${file}: (${target}): no file ${rel(resolved)}`); continue; }
+      if (hash && resolved.endsWith('.md')) {
+        const headings = [...readFileSync(resolved, 'utf8').matchAll(/^#+\s+(.*)$/gm)].map((h) => anchor(h[1]));
+        if (!headings.includes(hash)) broken.push(`${file}: (${target}): no heading #${hash} in ${rel(resolved)}`);
+      }
+    }
+  }
+  assert.deepEqual(broken, [], `broken links:\n  ${broken.join('\n  ')}`);
+});
 
 // ---- C++ programs --------------------------------------------------------------------------
 
