@@ -66,7 +66,7 @@ function entryItem(f) {
   // The main link: the figure's state, or for code and diagrams the implementing docs.
   const main = f.kind === 'code' ? f.source[0].href : runs;
   const thumb = el('a', { class: 'thumb', href: main, tabindex: '-1', 'aria-hidden': 'true' }, [
-    el('img', { src: `thumbs/fig-${f.n}.png`, alt: '', loading: 'lazy', width: '176', height: '110' }),
+    el('img', { src: `thumbs/fig-${f.n}.png`, alt: '', loading: 'lazy', width: '240', height: '150' }),
   ]);
   const title = el('a', { href: main, class: 'open' }, [
     el('span', { class: 'num', text: `Fig. ${f.n}` }), ` ${f.title}`,

@@ -89,10 +89,14 @@ test('the index: one entry per figure, search, keyboard, landing-page link', asy
   assert.deepEqual(await page.evaluate(() => window.__figures.visible()), [51]);
   await search.fill('12');
   assert.deepEqual(await page.evaluate(() => window.__figures.visible()), figures.map((f) => f.n).filter((n) => String(n).startsWith('12')));
-  await search.fill('tent kernel');
-  const expectTent = figures.filter((f) => ['tent', 'kernel'].every((w) => `${f.title} ${f.caption} ${f.look}`.toLowerCase().includes(w))).map((f) => f.n);
-  assert.ok(expectTent.includes(72) && expectTent.includes(73), `tent kernel: ${expectTent}`);
-  assert.deepEqual(await page.evaluate(() => window.__figures.visible()), expectTent);
+  const withWords = (words) => figures.filter((f) => words.every((w) => `${f.title} ${f.caption} ${f.look}`.toLowerCase().includes(w))).map((f) => f.n);
+  await search.fill('tent');
+  assert.ok(withWords(['tent']).includes(72) && withWords(['tent']).includes(73), `tent: ${withWords(['tent'])}`);
+  assert.deepEqual(await page.evaluate(() => window.__figures.visible()), withWords(['tent']));
+  await search.fill('Sample data smoothed');
+  const sample = withWords(['sample', 'data', 'smoothed']);
+  assert.ok(sample.includes(63) && sample.includes(73) && !sample.includes(62), `sample data smoothed: ${sample}`);
+  assert.deepEqual(await page.evaluate(() => window.__figures.visible()), sample);
   await search.fill('no such figure words');
   assert.deepEqual(await page.evaluate(() => window.__figures.visible()), []);
   assert.equal(await page.locator('#empty').isVisible(), true);
