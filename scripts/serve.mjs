@@ -6,13 +6,16 @@
 //   /wasm/js/...  the npm package's hand-written ESM layer (pages import it through an
 //                 import map, "inbetween": "/wasm/js/index.js", so the playground runs
 //                 exactly the package's code)
-//   /dist/...     the compiled module (dist/inbetween.mjs)
+//   /dist/...     the compiled module (dist/inbetween.wasm and its glue dist/inbetween.mjs)
 //   /README.md, /docs/js-api.md   (as plain text, linked from the landing page)
 //   /node_modules/three/build/...  three.js (a devDependency) for the 3D pages, imported
 //                 through the import map "three": "/node_modules/three/build/three.module.js";
 //                 nothing else under node_modules/ is served
 // `/` and `/index.html` redirect to /web/index.html. Every response carries
-// Cache-Control: no-store so that edits show up on reload.
+// Cache-Control: no-store so that edits show up on reload, except .wasm files: those are
+// application/wasm with Cache-Control: no-cache and an ETag (size + mtime), so the browser
+// keeps them, revalidates each visit (304 while unchanged) and reuses its code cache, the
+// compiled machine code V8 stores beside a cached .wasm.
 //
 // As a script: `PORT=8080 node scripts/serve.mjs` (PORT=0 picks a free port) prints
 //   inbetween playground: http://127.0.0.1:PORT/
@@ -128,12 +131,21 @@ function handler(root) {
         send(res, 404, 'not found\n');
         return;
       }
+      const ext = extname(file).toLowerCase();
+      const type = MIME[ext] || 'application/octet-stream';
+      const caching = ext === '.wasm'
+        ? { 'Cache-Control': 'no-cache', ETag: `"${info.size.toString(16)}-${Math.floor(info.mtimeMs).toString(16)}"` }
+        : { 'Cache-Control': 'no-store' };
+      if (caching.ETag && req.headers['if-none-match'] === caching.ETag) {
+        res.writeHead(304, { ...caching, 'X-Content-Type-Options': 'nosniff' });
+        res.end();
+        return;
+      }
       const body = await readFile(file);
-      const type = MIME[extname(file).toLowerCase()] || 'application/octet-stream';
       res.writeHead(200, {
         'Content-Type': type,
         'Content-Length': body.length,
-        'Cache-Control': 'no-store',
+        ...caching,
         'X-Content-Type-Options': 'nosniff',
       });
       res.end(req.method === 'HEAD' ? undefined : body);

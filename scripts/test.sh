@@ -8,7 +8,8 @@
 #   types     tsc --noEmit --strict over the hand-written .d.ts and tests/types
 #   node      node --test tests/node/
 #   browser   node --test tests/browser/ (playwright-core + /usr/bin/chromium)
-#   pack      npm pack, install the tarball into an empty project, import it as a user
+#   pack      npm pack, install the tarball into an empty project, import it as a user;
+#             bundle it with esbuild and vite, run those, a worker and an import-map page in Chromium
 #
 # Local iteration: INBETWEEN_SKIP_<STAGE>=1 skips a stage (e.g. INBETWEEN_SKIP_ASAN=1,
 # INBETWEEN_SKIP_BROWSER=1). By default everything runs; skipped stages show in the summary.
@@ -154,15 +155,18 @@ pack() {
   say "packed $(basename "$tarball"):"
   sed 's/^/  /' "$dir/contents"
 
-  # Exactly what a user needs: the JS layer, its types, the single-file WASM module, docs.
+  # Exactly what a user needs: the JS layer, its types, the glue, the .wasm, docs.
   local f
   for f in package/package.json package/README.md package/dist/inbetween.mjs \
-           package/wasm/js/index.js package/wasm/js/index.d.ts; do
+           package/dist/inbetween.wasm package/wasm/js/index.js package/wasm/js/index.d.ts; do
     grep -qx "$f" "$dir/contents" || die "tarball lacks $f"
   done
   local extra
-  extra="$(grep -Ev '^package/(package\.json|README\.md|LICENSE[^/]*|dist/inbetween\.mjs|wasm/js/.+)$' "$dir/contents" || true)"
+  extra="$(grep -Ev '^package/(package\.json|README\.md|LICENSE[^/]*|dist/inbetween\.(mjs|wasm)|wasm/js/.+)$' "$dir/contents" || true)"
   [ -z "$extra" ] || die "tarball holds files a user does not need: $extra"
+  # What a user downloads (goals: wasm <= 600 KB raw, 200 KB gzip; glue + JS <= 40 KB gzip).
+  node scripts/sizes.mjs
+  say "tarball: $(( $(stat -c %s "$tarball") / 1000 )) KB"
 
   printf '{ "name": "inbetween-smoke", "version": "1.0.0", "private": true, "type": "module" }\n' \
     > "$app/package.json"
@@ -186,6 +190,9 @@ c.dispose();
 console.log('pack smoke: ok');
 JS
   (cd "$app" && node smoke.mjs)
+  # The same package bundled by esbuild and vite, loaded in a Web Worker, from a plain page
+  # with an import map, each run in Chromium (tests/pack/apps.mjs; budget ~2 min).
+  node tests/pack/apps.mjs "$app"
 }
 
 # ---- run -------------------------------------------------------------------------------

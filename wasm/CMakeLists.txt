@@ -1,5 +1,6 @@
-# The WASM build: core/src/*.cpp + wasm/bindings/*.cpp -> dist/inbetween.mjs, the Emscripten
-# ES module the JS layer (wasm/js/) loads. Reached from the top-level CMakeLists.txt under
+# The WASM build: core/src/*.cpp + wasm/bindings/*.cpp -> dist/inbetween.wasm and its
+# Emscripten glue dist/inbetween.mjs (an ES module exporting the factory createInbetween);
+# wasm/js/loader.js fetches or reads the .wasm and hands the compiled module to the factory. Reached from the top-level CMakeLists.txt under
 # Emscripten's toolchain:
 #
 #   emcmake cmake -B build-wasm && cmake --build build-wasm -j2     (scripts/build-wasm.sh)
@@ -52,10 +53,12 @@ target_link_options(inbetween_wasm PRIVATE ${wasm_common_flags}
   -sALLOW_MEMORY_GROWTH=1
   # A factory function, createInbetween(), exported as an ES module (wasm/js/index.js imports it).
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createInbetween
-  # SINGLE_FILE + ENVIRONMENT=web: the wasm inlined, no fetch or fs, so the same file loads in
-  # Node and browsers; emcc 3.1.6's node environment emits __dirname/require code that breaks
-  # an ES module in Node.
-  -sSINGLE_FILE=1 -sENVIRONMENT=web
+  # ENVIRONMENT=web: one glue file for Node and browsers. emcc 3.1.6's node environment emits
+  # __dirname/require code that breaks an ES module in Node, and its web loader cannot read a
+  # file path: wasm/js/loader.js compiles the .wasm itself and passes instantiateWasm.
+  -sENVIRONMENT=web
+  # Function names for scripts/sizes.mjs --breakdown (a file beside the output, not shipped).
+  --emit-symbol-map
   # The core does no I/O.
   -sFILESYSTEM=0
   # wasm/js/index.js resets the C stack after a failed call (a JS exception unwinding WASM
@@ -70,10 +73,13 @@ set_target_properties(inbetween_wasm PROPERTIES
 # dist/ holds what the package ships. Copied there by rename, so a reader (a test running
 # meanwhile) never sees half a file.
 set(dist ${PROJECT_SOURCE_DIR}/dist)
-add_custom_command(OUTPUT ${dist}/inbetween.mjs
+set(built $<TARGET_FILE_DIR:inbetween_wasm>)
+add_custom_command(OUTPUT ${dist}/inbetween.mjs ${dist}/inbetween.wasm
   COMMAND ${CMAKE_COMMAND} -E make_directory ${dist}
-  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:inbetween_wasm> ${dist}/inbetween.mjs.tmp
+  COMMAND ${CMAKE_COMMAND} -E copy ${built}/inbetween.wasm ${dist}/inbetween.wasm.tmp
+  COMMAND ${CMAKE_COMMAND} -E copy ${built}/inbetween.mjs ${dist}/inbetween.mjs.tmp
+  COMMAND ${CMAKE_COMMAND} -E rename ${dist}/inbetween.wasm.tmp ${dist}/inbetween.wasm
   COMMAND ${CMAKE_COMMAND} -E rename ${dist}/inbetween.mjs.tmp ${dist}/inbetween.mjs
   DEPENDS inbetween_wasm
-  COMMENT "dist/inbetween.mjs")
-add_custom_target(inbetween_dist ALL DEPENDS ${dist}/inbetween.mjs)
+  COMMENT "dist/inbetween.mjs + dist/inbetween.wasm")
+add_custom_target(inbetween_dist ALL DEPENDS ${dist}/inbetween.mjs ${dist}/inbetween.wasm)

@@ -56,6 +56,13 @@ export interface LoadOptions {
   print?: (text: string) => void;
   /** Receives the module's standard error. */
   printErr?: (text: string) => void;
+  /**
+   * Where the WebAssembly comes from (default: `dist/inbetween.wasm` next to the package's
+   * JS, fetched in browsers and workers, read from disk in Node). A URL (or URL string; a
+   * relative one resolves against `location`), a `Response` or a promise of one, the bytes,
+   * or an already compiled `WebAssembly.Module` (e.g. one posted to a worker).
+   */
+  wasm?: URL | string | Response | PromiseLike<Response> | ArrayBuffer | ArrayBufferView | WebAssembly.Module;
 }
 
 /** The API object `load()` resolves to. Names mirror the C++ ones. */

@@ -17,6 +17,8 @@ import { ffdApi, ffdBindings } from './ffd.js';
 import { morphApi, morphBindings } from './morph.js';
 import { shape3dApi, shape3dBindings } from './shape3d.js';
 import { heapApi, heapBindings } from './heap.js';
+import { compileWasm, instantiateModule } from './loader.js';
+import { options as checkedOptions, describe } from './args.js';
 
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
@@ -42,16 +44,17 @@ export async function load(options = {}) {
 }
 
 async function instantiate(options) {
-  const { print, printErr } = options ?? {};
-  // dist/inbetween.mjs is the Emscripten ES module with the WASM inlined (SINGLE_FILE), so the
-  // same file loads in Node and in browsers with no fetch or file path to configure.
-  let createInbetween;
-  try {
-    ({ default: createInbetween } = await import('../../dist/inbetween.mjs'));
-  } catch (e) {
-    throw new Error(`inbetween: cannot load dist/inbetween.mjs (build it with \`npm run build\`): ${e.message}`, { cause: e });
+  const { print, printErr, wasm } = checkedOptions('load', options, { print: undefined, printErr: undefined, wasm: undefined });
+  for (const [name, hook] of [['print', print], ['printErr', printErr]]) {
+    if (hook !== undefined && typeof hook !== 'function') throw new TypeError(`load: options.${name} must be a function (got ${describe(hook)})`);
   }
-  const m = await createInbetween({
+  // dist/inbetween.mjs is the Emscripten glue (one file for Node and browsers); loader.js
+  // compiles dist/inbetween.wasm (or options.wasm) alongside and hands it to the factory.
+  const glue = import('../../dist/inbetween.mjs').catch((e) => {
+    throw new Error(`inbetween: cannot load dist/inbetween.mjs (build it with \`npm run build\`): ${e.message}`, { cause: e });
+  });
+  const [{ default: createInbetween }, module] = await Promise.all([glue, compileWasm(wasm)]);
+  const m = await instantiateModule(createInbetween, module, {
     ...(print && { print }),
     ...(printErr && { printErr }),
   });

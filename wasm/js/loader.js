@@ -1,0 +1,100 @@
+// Finds and compiles the package's WebAssembly (dist/inbetween.wasm), then instantiates it
+// through the Emscripten factory (dist/inbetween.mjs). index.js's load() is the caller.
+//
+// The default location is written as `new URL('<literal>', import.meta.url)`: the form vite,
+// webpack 5 and rollup recognise, so a bundled app ships the .wasm as an asset. Browsers and
+// workers fetch it (streaming compilation, and Chromium keeps the compiled code in its code
+// cache between visits); Node, Deno and Bun read the file: URL from disk.
+
+import { describe } from './args.js';
+
+const DEFAULT_WASM_URL = new URL('../../dist/inbetween.wasm', import.meta.url);
+
+const WHAT = 'a URL, a Response (or a promise of one), bytes (ArrayBuffer or a typed array) '
+  + 'or a WebAssembly.Module';
+
+const isResponse = (v) => typeof Response === 'function' && v instanceof Response;
+const isThenable = (v) => v !== null && typeof v === 'object' && typeof v.then === 'function';
+
+// A string names a URL; relative ones resolve against the page or worker (location.href).
+function toUrl(s) {
+  try {
+    return new URL(s, globalThis.location?.href);
+  } catch {
+    throw new TypeError(`load: options.wasm ${describe(s)} is not a URL`
+      + (globalThis.location ? '' : ' (outside a browser, pass an absolute URL, e.g. pathToFileURL(path))'));
+  }
+}
+
+async function fromResponse(response) {
+  if (!response.ok) {
+    throw new Error(`load: fetching the WebAssembly ${response.url || ''} failed: HTTP ${response.status}`);
+  }
+  // compileStreaming insists on Content-Type application/wasm; a server that sends another
+  // type still works, only without streaming.
+  const type = response.headers.get('Content-Type') ?? '';
+  if (typeof WebAssembly.compileStreaming === 'function' && type.split(';')[0].trim() === 'application/wasm') {
+    return WebAssembly.compileStreaming(response);
+  }
+  return WebAssembly.compile(await response.arrayBuffer());
+}
+
+async function fromUrl(url) {
+  if (url.protocol === 'file:') {
+    // A computed specifier: bundlers for the browser leave it alone, and it only runs where
+    // file: URLs exist (Node, Deno, Bun).
+    const fsModule = 'node:fs/promises';
+    const { readFile } = await import(/* @vite-ignore */ fsModule);
+    let bytes;
+    try {
+      bytes = await readFile(url);
+    } catch (e) {
+      const hint = url.href === DEFAULT_WASM_URL.href ? ' (build it with `npm run build`)' : '';
+      throw new Error(`load: cannot read the WebAssembly at ${url.href}${hint}: ${e.message}`, { cause: e });
+    }
+    return WebAssembly.compile(bytes);
+  }
+  let response;
+  try {
+    response = await fetch(url);
+  } catch (e) {
+    throw new Error(`load: cannot fetch the WebAssembly at ${url.href}: ${e.message}`, { cause: e });
+  }
+  return fromResponse(response);
+}
+
+// options.wasm -> a compiled WebAssembly.Module. Argument errors are TypeErrors naming
+// load's options.wasm; a file that is missing or not WebAssembly rejects with the cause.
+export async function compileWasm(source = DEFAULT_WASM_URL) {
+  if (source instanceof WebAssembly.Module) return source;
+  if (source instanceof URL) return fromUrl(source);
+  if (typeof source === 'string') return fromUrl(toUrl(source));
+  if (isResponse(source)) return fromResponse(source);
+  if (source instanceof ArrayBuffer || ArrayBuffer.isView(source)
+      || (typeof SharedArrayBuffer === 'function' && source instanceof SharedArrayBuffer)) {
+    return WebAssembly.compile(source);
+  }
+  if (isThenable(source)) {
+    const settled = await source;
+    if (!isResponse(settled)) {
+      throw new TypeError(`load: options.wasm is a promise of ${describe(settled)}; expected a promise of a Response`);
+    }
+    return fromResponse(settled);
+  }
+  throw new TypeError(`load: options.wasm must be ${WHAT}; got ${describe(source)}`);
+}
+
+// Runs the Emscripten factory on a compiled module. The factory's own loader never runs
+// (instantiateWasm replaces it), and an instantiation failure rejects instead of leaving the
+// factory's promise pending forever.
+export async function instantiateModule(createModule, module, moduleOptions) {
+  let fail;
+  const failed = new Promise((_, reject) => { fail = reject; });
+  return Promise.race([failed, createModule({
+    ...moduleOptions,
+    instantiateWasm(imports, receive) {
+      WebAssembly.instantiate(module, imports).then((instance) => receive(instance, module), fail);
+      return {};  // the exports arrive later, through receive()
+    },
+  })]);
+}
