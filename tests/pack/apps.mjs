@@ -98,6 +98,10 @@ for (const [name, ms] of [['out-esbuild', esbuildMs], ['out-vite', viteMs]]) {
 const MIME = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.wasm': 'application/wasm', '.json': 'application/json' };
 const server = createServer((req, res) => {
   const path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+  if (path === '/favicon.ico') {  // asked by Chromium for the first page; none here
+    res.writeHead(204).end();
+    return;
+  }
   const file = resolve(APP, '.' + (path.endsWith('/') ? path + 'index.html' : path));
   let body;
   try {
