@@ -103,7 +103,7 @@ describe('bad parameters', () => {
       throwsExactly(() => c.points([0, 1, 7]), RangeError, /must lie in \[0, 3\] \(got 7\)/);
       throwsExactly(() => c.points(new Float64Array([0, NaN])), RangeError, /must be finite/);
       throwsExactly(() => c.points([0, '1']), TypeError, /^Curve.points: us\[1\] must be a number/);
-      throwsExactly(() => c.points('0 1'), TypeError, /^Curve.points: us must be an array of numbers or a Float64Array/);
+      throwsExactly(() => c.points('0 1'), TypeError, /^Curve.points: us must be an array of numbers, a Float64Array or a Float32Array/);
       throwsExactly(() => c.length(0, 9), RangeError, /must lie in \[0, 3\] \(got 9\)/);
       throwsExactly(() => c.derivative(1, -1), RangeError, /^Curve.derivative: order must be >= 0 \(got -1\)/);
       throwsExactly(() => c.segment(3), RangeError, /segment must lie in \[0, 2\] \(got 3\)/);

@@ -111,7 +111,7 @@ describe('ffd', () => {
       assert.equal(L.contains(at(1, 0.3, 0.3)), true);
       const out = new Float64Array(6);
       const inside = [...at(0.9, 0.9, 0.9), ...at(0.2, 0.3, 0.4)];
-      assert.equal(L.deform(inside, { out }), out);
+      assert.equal(L.deform(inside, undefined, out), out);
       close(out, L.deform(inside), 0, 'out');
       // An object passing through the space (Fig. 101): deform(M x) = deform(x, { transform: M })
       const T = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.1, 0.2, -0.1, 1];
@@ -247,7 +247,9 @@ describe('ffd', () => {
       throwsExactly(() => L.deform([1, 2]), RangeError, /^Lattice.deform: vertices has 2 numbers, not a multiple of (dim = )?3/);
       throwsExactly(() => L.deform(new Float64Array([0, 0, 0, 0, NaN, 0])), RangeError, /^Lattice.deform: vertices\[1\] must be finite/);
       throwsExactly(() => L.deform('abc'), TypeError, /^Lattice.deform: vertices must be/);
-      throwsExactly(() => L.deform([0, 0, 0], { out: new Float64Array(2) }), RangeError, /^Lattice.deform: out holds 2 numbers, needs 3/);
+      throwsExactly(() => L.deform([0, 0, 0], undefined, new Float64Array(2)), RangeError, /^Lattice.deform: out holds 2 numbers, needs 3/);
+      throwsExactly(() => L.deform([0, 0, 0], { out: new Float64Array(3) }), TypeError, /^Lattice.deform: out is not an option: pass it as the last argument$/);
+      throwsExactly(() => L.deform([0, 0, 0], new Float64Array(3)), TypeError, /^Lattice.deform: options must be an object \(got a Float64Array\); out is the last argument/);
       throwsExactly(() => L.setControlPoint(0, 4, 0, [0, 0, 0]), RangeError, /^Lattice.setControlPoint: j must be in \[0, 3\] \(got 4\)/);
       throwsExactly(() => L.index(0, 0, -1), RangeError, /^Lattice.index: k must be in \[0, 3\] \(got -1\)/);
       throwsExactly(() => L.setControlPoints([[0, 0, 0]]), RangeError, /^Lattice.setControlPoints: points must hold 64 control points \(got 1\)/);

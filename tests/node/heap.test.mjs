@@ -180,13 +180,13 @@ describe('Lattice.deform with buffers', () => {
       const v = new Float64Array(3 * 40).map((_, i) => (Math.sin(i * 1.3) + 1) * 0.95);
       const ref = lattice.deform(v);
       withBuffer(v, (vb) => withBuffer(v.length, (ob) => {
-        assert.equal(lattice.deform(vb, { out: ob }), ob);
+        assert.equal(lattice.deform(vb, undefined, ob), ob);
         assert.deepEqual(Array.from(ob.array), Array.from(ref));
         const m = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.1, 0, 0, 1];
-        assert.deepEqual(Array.from(lattice.deform(vb, { out: ob, transform: m }).array), Array.from(lattice.deform(v, { transform: m })));
-        withBuffer(v.length - 3, (short) => assert.throws(() => lattice.deform(vb, { out: short }), /Lattice.deform: out holds 117 numbers, needs 120/));
+        assert.deepEqual(Array.from(lattice.deform(vb, { transform: m }, ob).array), Array.from(lattice.deform(v, { transform: m })));
+        withBuffer(v.length - 3, (short) => assert.throws(() => lattice.deform(vb, undefined, short), /Lattice.deform: out holds 117 numbers, needs 120/));
       }));
-      withBuffer(7, (odd) => withBuffer(7, (ob) => assert.throws(() => lattice.deform(odd, { out: ob }), /not a multiple of 3/)));
+      withBuffer(7, (odd) => withBuffer(7, (ob) => assert.throws(() => lattice.deform(odd, undefined, ob), /not a multiple of 3/)));
     } finally {
       lattice.dispose();
     }

@@ -149,23 +149,28 @@ describe('smoothing', () => {
     }
   });
 
-  test('options.out: the result written into the caller\'s array (even the input itself)', () => {
+  test('out (the last argument): the result written into the caller\'s array (even the input itself)', () => {
     const sig = Float64Array.from({ length: 50 }, (_, i) => Math.sin(i / 3) + (i % 7) / 10);
     for (const [name, f] of [
-      ['linear', (o) => ib.smoothLinear(sig, { dim: 1, iterations: 2, ...o })],
-      ['cubic', (o) => ib.smoothCubic(sig, { dim: 1, ...o })],
-      ['convolve', (o) => ib.smoothConvolve(sig, { dim: 1, width: 2.5, ...o })],
+      ['linear', (o, out) => ib.smoothLinear(sig, { dim: 1, iterations: 2, ...o }, out)],
+      ['cubic', (o, out) => ib.smoothCubic(sig, { dim: 1, ...o }, out)],
+      ['convolve', (o, out) => ib.smoothConvolve(sig, { dim: 1, width: 2.5, ...o }, out)],
     ]) {
       const fresh = f({});
       const out = new Float64Array(60).fill(-1);
-      assert.equal(f({ out }), out, `${name} returns out`);
+      assert.equal(f({}, out), out, `${name} returns out`);
       close(out.subarray(0, 50), fresh, 0, `${name} same numbers`);
       assert.equal(out[55], -1, `${name} leaves the rest`);
-      throwsExactly(() => f({ out: new Float64Array(49) }), RangeError, /out holds 49 numbers, needs 50/);
-      throwsExactly(() => f({ out: [] }), TypeError, /out must be a Float64Array/);
+      // A Float32Array out: the same doubles rounded to float (TypedArray.set rounds to nearest).
+      const out32 = new Float32Array(50);
+      assert.equal(f({}, out32), out32);
+      assert.deepEqual(Array.from(out32), Array.from(fresh, Math.fround), `${name} into a Float32Array`);
+      throwsExactly(() => f({}, new Float64Array(49)), RangeError, /out holds 49 numbers, needs 50/);
+      throwsExactly(() => f({}, []), TypeError, /out must be a Float64Array or a Float32Array/);
+      throwsExactly(() => f({ out }), TypeError, /^smooth\w+: out is not an option: pass it as the last argument$/);
     }
     const inPlace = Float64Array.from(sig);
-    ib.smoothConvolve(inPlace, { dim: 1, width: 2.5, out: inPlace });
+    ib.smoothConvolve(inPlace, { dim: 1, width: 2.5 }, inPlace);
     close(inPlace, ib.smoothConvolve(sig, { dim: 1, width: 2.5 }), 0, 'in place');
   });
 

@@ -21,8 +21,11 @@ const stu: number[] = box.localCoordinates([0.5, 0.5, 0.5]);
 const inside: boolean = box.contains([0.5, 0.5, 0.5]);
 const d1: Float64Array = box.deform(new Float64Array([0.1, 0.2, 0.3]));
 const d2: Float64Array = box.deform([[0.1, 0.2, 0.3], [0.4, 0.5, 0.6]]);
-const dOpts: LatticeDeformOptions = { out: new Float64Array(3), transform: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.1, 0, 0, 1] };
-const d3: Float64Array = box.deform([0.1, 0.2, 0.3], dOpts);
+const dOpts: LatticeDeformOptions = { transform: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.1, 0, 0, 1] };
+const d3: Float64Array = box.deform([0.1, 0.2, 0.3], dOpts, new Float64Array(3));
+const f32: Float32Array = box.deform(new Float32Array([0.1, 0.2, 0.3]), undefined, new Float32Array(3));
+// @ts-expect-error: out is the last argument, not an option
+box.deform([0.1, 0.2, 0.3], { out: new Float64Array(3) });
 const J: number[][] = box.jacobian([0.5, 0.5, 0.5]);
 const moved: Lattice = box.translated([1, 0, 0]);
 const carried: Lattice = moved.deformedBy(box);
@@ -56,4 +59,4 @@ box.counts = [1, 1, 1];
 
 for (const l of [box, cyl, plain, moved, carried, t2, next, atT]) l.dispose();
 keys.dispose();
-void [n, rest, p, idx, stu, inside, d2, d3, J, rep, c, seq, hier, times, dk];
+void [n, rest, p, idx, stu, inside, d2, d3, f32, J, rep, c, seq, hier, times, dk];

@@ -1,5 +1,5 @@
 // Type usage of Float64Buffer and the zero-copy batch calls (checked by tsc --strict).
-import { load, Float64Buffer } from 'inbetween';
+import { load, Float64Buffer, Float32Buffer } from 'inbetween';
 
 const ib = await load();
 const curve = ib.catmullRom([[0, 0], [1, 2], [3, 1]]);
@@ -27,5 +27,11 @@ using u1 = ib.float64Buffer([0.5]);
 const slerped: Float64Buffer = ib.slerpBatch(q, q, u1, qo);
 const table = ib.catmullRom([[0, 0], [1, 1], [2, 0]]).arcLength();
 const params: Float64Buffer = table.parameters(ts, ys);
-export const more: number = easedBuf.length + easedArr.length + slerped.length + params.length;
+// Float32Buffer and Float32Array out: the same calls, the out type comes back.
+using f32in = ib.float32Buffer([0, 0.5, 1]);
+using f32out: Float32Buffer = ib.float32Buffer(6);
+const pts32: Float32Buffer = curve.points(f32in, f32out);
+const pts32a: Float32Array = curve.points(new Float32Array([0, 1]), new Float32Array(4));
+const geometry: Float32Array = ib.taper(new Float32Array(9), { profile: [[0, 1], [1, 2]] }, new Float32Array(9));
+export const more: number = easedBuf.length + easedArr.length + slerped.length + params.length + pts32.length + pts32a.length + geometry.length;
 ease.dispose();

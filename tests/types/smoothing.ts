@@ -22,8 +22,9 @@ const G: Float64Array = ib.smoothingKernel('tent', 1, { at: [-1, 0, 1], integral
 const w: SmoothingStepWeights = ib.smoothingWeights(9, 4, { kernel: 'tent', width: 1 });
 const idx: Int32Array = w.indices;
 const steps: Float64Array = ib.smoothingSteps(4, { times: [0, 1, 3, 4] });
-const reused: Float64Array = ib.smoothConvolve(signal, { dim: 1, out: new Float64Array(signal.length) });
-export const all = [a, b, c, d, e, f, g, k.x, G, idx, w.weights, steps, reused];
+const reused: Float64Array = ib.smoothConvolve(signal, { dim: 1 }, new Float64Array(signal.length));
+const reused32: Float32Array = ib.smoothLinear(new Float32Array([0, 1, 0, 1]), { dim: 1 }, new Float32Array(4));
+export const all = [a, b, c, d, e, f, g, k.x, G, idx, w.weights, steps, reused, reused32];
 
 // @ts-expect-error: unknown kernel name
 ib.smoothConvolve(path, { kernel: 'triangle' });

@@ -41,12 +41,14 @@ std::vector<dvec2> points2(const val& flat) {
     return p;
 }
 
-val out3(const std::vector<dvec3>& p) {
-    return copyOut(reinterpret_cast<const double*>(p.data()), 3 * p.size());
+// Points out as interleaved numbers: into `out` (a Float64Array or Float32Array the JS layer
+// has checked to be long enough) or, when it is undefined, a fresh Float64Array.
+val out3(const std::vector<dvec3>& p, const val& out = val::undefined()) {
+    return copyOut(reinterpret_cast<const double*>(p.data()), 3 * p.size(), out);
 }
 
-val out2(const std::vector<dvec2>& p) {
-    return copyOut(reinterpret_cast<const double*>(p.data()), 2 * p.size());
+val out2(const std::vector<dvec2>& p, const val& out = val::undefined()) {
+    return copyOut(reinterpret_cast<const double*>(p.data()), 2 * p.size(), out);
 }
 
 val pair(dvec2 p) {
@@ -82,7 +84,7 @@ std::vector<double> weights(const val& positions, const val& triangles, int seed
 }
 
 val jsWarp(val positions, val triangles, int seed, val displacement, int metric, int hops, double radius,
-           double k) {
+           double k, val out) {
     return guard([&] {
         const dvec3 d = vec3(displacement);
         if (!(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z)))
@@ -92,7 +94,7 @@ val jsWarp(val positions, val triangles, int seed, val displacement, int metric,
         copyIn(positions, p);
         for (std::size_t i = 0; i < w.size(); ++i)
             for (int c = 0; c < 3; ++c) p[3 * i + c] += w[i] * d[c];
-        return copyOut(p);
+        return copyOut(p.data(), p.size(), out);
     });
 }
 
@@ -138,19 +140,19 @@ GlobalDeformation::Step step(const val& s) {
 }
 
 // single: one step through taper / twist / bend (their names in messages); else a chain.
-val jsDeformChain(val vertices, val steps, bool single) {
+val jsDeformChain(val vertices, val steps, bool single, val out) {
     return guard([&] {
         const std::vector<dvec3> v = points3(vertices);
         const std::size_t n = lengthOf(steps);
         if (single && n == 1) {
             const GlobalDeformation::Step s = step(steps[0]);
-            if (const auto* t = std::get_if<Taper>(&s)) return out3(taper(v, *t));
-            if (const auto* w = std::get_if<Twist>(&s)) return out3(twist(v, *w));
-            return out3(bend(v, std::get<Bend>(s)));
+            if (const auto* t = std::get_if<Taper>(&s)) return out3(taper(v, *t), out);
+            if (const auto* w = std::get_if<Twist>(&s)) return out3(twist(v, *w), out);
+            return out3(bend(v, std::get<Bend>(s)), out);
         }
         std::vector<GlobalDeformation::Step> list;
         for (std::size_t i = 0; i < n; ++i) list.push_back(step(steps[i]));
-        return out3(GlobalDeformation(std::move(list)).apply(v));
+        return out3(GlobalDeformation(std::move(list)).apply(v), out);
     });
 }
 
@@ -182,8 +184,8 @@ void gridSetVertices(JsGrid& g, val flat) {
     guard([&] { g.value.setVertices(points2(flat)); });
 }
 void gridReset(JsGrid& g) { g.value.reset(); }
-val gridDeform(const JsGrid& g, val flat) {
-    return guard([&] { return out2(g.value.deform(points2(flat))); });
+val gridDeform(const JsGrid& g, val flat, val out) {
+    return guard([&] { return out2(g.value.deform(points2(flat)), out); });
 }
 int gridEmbed(JsGrid& g, val flat) {
     return guard([&] {
@@ -221,8 +223,8 @@ val polyRegions(const JsPolyline& p, val flat) {
         return r;
     });
 }
-val polyDeform(const JsPolyline& p, val points, val polyline) {
-    return guard([&] { return out2(p.value.deform(points2(points), points2(polyline))); });
+val polyDeform(const JsPolyline& p, val points, val polyline, val out) {
+    return guard([&] { return out2(p.value.deform(points2(points), points2(polyline)), out); });
 }
 int polyEmbed(JsPolyline& p, val flat) {
     return guard([&] {

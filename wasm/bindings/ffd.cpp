@@ -6,7 +6,10 @@
 // through the shared scratch buffers: no allocation per call after the first large one.
 #include "common.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "inbetween/errors.hpp"
 #include "inbetween/ffd.hpp"
@@ -85,6 +88,33 @@ val deform(const JsLattice& L, val flat, val out) {
 // The zero-copy path (Float64Buffers; n points, lengths checked in JS).
 void deformHeap(const JsLattice& L, double in, double n, double out) {
     guard([&] { L.value.deform(heapIn(in), heapOut(out), static_cast<std::size_t>(n)); });
+}
+
+// The zero-copy path for Float32Buffers (three.js geometry): floats in, floats out, through a
+// stack block of doubles, so the core computes as for doubles and each result is rounded to
+// float once (static_cast rounds to nearest, as TypedArray.set does on the copying path).
+// `in` and `out` may be the same buffer: a block is read before it is written.
+void deformHeapF32(const JsLattice& L, double in, double n, double out) {
+    guard([&] {
+        const float* src = reinterpret_cast<const float*>(static_cast<std::uintptr_t>(in));
+        float* dst = reinterpret_cast<float*>(static_cast<std::uintptr_t>(out));
+        const std::size_t count = static_cast<std::size_t>(n);
+        constexpr std::size_t kBlock = 512;  // points per block: 12 KB of doubles on the stack
+        double block[3 * kBlock];
+        for (std::size_t p = 0; p < count; p += kBlock) {
+            const std::size_t m = std::min(kBlock, count - p);
+            for (std::size_t i = 0; i < 3 * m; ++i) block[i] = src[3 * p + i];
+            try {
+                L.value.deform(block, block, m);
+            } catch (const InvalidArgument&) {
+                // Once more over the whole input, so the message names the index in the batch.
+                std::vector<double> all(src, src + 3 * count);
+                L.value.deform(all.data(), all.data(), count);
+                throw;
+            }
+            for (std::size_t i = 0; i < 3 * m; ++i) dst[3 * p + i] = static_cast<float>(block[i]);
+        }
+    });
 }
 
 val jacobian(const JsLattice& L, double x, double y, double z) {
@@ -186,6 +216,7 @@ EMSCRIPTEN_BINDINGS(inbetween_ffd) {
         .function("contains", &contains)
         .function("deform", &deform)
         .function("deformHeap", &deformHeap)
+        .function("deformHeapF32", &deformHeapF32)
         .function("jacobian", &jacobian)
         .function("transformed", &transformed)
         .function("deformedBy", &deformedBy);

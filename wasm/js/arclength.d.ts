@@ -1,6 +1,6 @@
 /// <reference lib="esnext.disposable" />
 // Arc length (C++ inbetween/arclength.hpp): the parameter <-> distance table of a curve.
-import type { Float64Buffer } from './heap.js';
+import type { BatchNumbers, BatchOut } from './args.js';
 
 /** How the table's entries are made. */
 export type ArcLengthMethod =
@@ -55,9 +55,9 @@ export declare class ArcLengthTable implements Disposable {
    */
   parameter(s: number): number;
   /** The fast path: u(s) for every s, in a new array or written into `out` (at least `ss.length` numbers; returned). */
-  parameters(ss: Float64Array | readonly number[] | Float64Buffer, out?: Float64Array): Float64Array;
-  /** Zero copy when `ss` is a Float64Buffer too (see Float64Buffer); returns `out`. */
-  parameters(ss: Float64Array | readonly number[] | Float64Buffer, out: Float64Buffer): Float64Buffer;
+  parameters(ss: BatchNumbers): Float64Array;
+  /** Into `out`; zero copy when `ss` and `out` are heap buffers (see Float64Buffer); returns `out`. */
+  parameters<O extends BatchOut>(ss: BatchNumbers, out: O): O;
   /** u at `fraction` (in [0, 1]) of the length. */
   parameterAtFraction(fraction: number): number;
   /** The point at arc length s. */

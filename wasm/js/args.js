@@ -17,6 +17,11 @@ export function describe(v) {
 /** A typed array (Float64Array, Uint8Array, ...): an ArrayBuffer view other than a DataView. */
 export const isTypedArray = (v) => ArrayBuffer.isView(v) && !(v instanceof DataView);
 
+// Set on Float64Buffer / Float32Buffer (heap.js), so an `out` buffer put where options go is
+// recognized here without importing heap.js.
+export const heapBufferBrand = Symbol('inbetween.heapBuffer');
+const isOutLike = (v) => isTypedArray(v) || (v !== null && typeof v === 'object' && v[heapBufferBrand] === true);
+
 /** Numbers given flat: a typed array, or an array whose first entry is a number. */
 export const isFlatNumbers = (v) => isTypedArray(v) || (Array.isArray(v) && v.length > 0 && typeof v[0] === 'number');
 
@@ -47,26 +52,32 @@ export function boolean(fn, name, v) {
  */
 export function options(fn, opts, defaults) {
   if (opts === undefined) return { ...defaults };
+  if (isOutLike(opts))
+    throw new TypeError(`${fn}: options must be an object (got ${describe(opts)}); out is the last argument, after the options (which may be undefined)`);
   if (opts === null || typeof opts !== 'object' || Array.isArray(opts))
     throw new TypeError(`${fn}: options must be an object (got ${describe(opts)})`);
-  for (const key of Object.keys(opts))
+  for (const key of Object.keys(opts)) {
+    if (key === 'out' && !('out' in defaults))
+      throw new TypeError(`${fn}: out is not an option: pass it as the last argument`);
     if (!(key in defaults))
       throw new TypeError(`${fn}: unknown option '${key}' (known: ${Object.keys(defaults).join(', ')})`);
+  }
   const out = { ...defaults };
   for (const key of Object.keys(opts)) if (opts[key] !== undefined) out[key] = opts[key];
   return out;
 }
 
 /**
- * Numbers (parameters, knots, distances) as a Float64Array. A Float64Array is passed through
- * untouched (the bindings copy it into the heap; its values are checked by the core). Arrays
- * and other typed arrays are copied; array entries must be numbers.
+ * Numbers (parameters, knots, distances) as a Float64Array or Float32Array. Those two are
+ * passed through untouched (the bindings copy them into the heap as doubles, TypedArray.set;
+ * their values are checked by the core). Arrays and other typed arrays are copied into a
+ * Float64Array; array entries must be numbers.
  */
 export function numbers(fn, name, values) {
-  if (values instanceof Float64Array) return values;
+  if (values instanceof Float64Array || values instanceof Float32Array) return values;
   if (isTypedArray(values)) return Float64Array.from(values);
   if (!Array.isArray(values))
-    throw new TypeError(`${fn}: ${name} must be an array of numbers or a Float64Array (got ${describe(values)})`);
+    throw new TypeError(`${fn}: ${name} must be an array of numbers, a Float64Array or a Float32Array (got ${describe(values)})`);
   const out = new Float64Array(values.length);
   for (let i = 0; i < values.length; i++) {
     const v = values[i];
@@ -76,11 +87,17 @@ export function numbers(fn, name, values) {
   return out;
 }
 
-/** An optional output Float64Array holding at least `n` numbers; undefined passes through. */
+/**
+ * An optional output Float64Array or Float32Array holding at least `n` numbers; undefined
+ * passes through. The bindings fill it with TypedArray.set, which rounds doubles to float for
+ * a Float32Array (round to nearest, as Math.fround).
+ */
 export function output(fn, out, n) {
   if (out === undefined) return undefined;
-  if (!(out instanceof Float64Array))
-    throw new TypeError(`${fn}: out must be a Float64Array (got ${describe(out)})`);
+  if (out !== null && typeof out === 'object' && !isTypedArray(out) && 'out' in out)
+    throw new TypeError(`${fn}: out is the array itself, as the last argument, not an { out } option`);
+  if (!(out instanceof Float64Array) && !(out instanceof Float32Array))
+    throw new TypeError(`${fn}: out must be a Float64Array or a Float32Array (got ${describe(out)})`);
   if (out.length < n) throw new RangeError(`${fn}: out holds ${out.length} numbers, needs ${n}`);
   return out;
 }
@@ -143,7 +160,7 @@ export function toPoints(fn, name, points, dim) {
     return { flat, dim, count: flat.length / dim };
   }
   if (!Array.isArray(points))
-    throw new TypeError(`${fn}: ${name} must be an array of [x, y] / [x, y, z] points or a Float64Array (got ${describe(points)})`);
+    throw new TypeError(`${fn}: ${name} must be an array of [x, y] / [x, y, z] points, or flat numbers (Float64Array, Float32Array) with dim (got ${describe(points)})`);
   const n = points.length;
   if (n === 0) return { flat: new Float64Array(0), dim: dim ?? 2, count: 0 };  // the core says how many it needs
   const d = dim ?? points[0]?.length;

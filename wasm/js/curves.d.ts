@@ -1,8 +1,7 @@
 /// <reference lib="esnext.disposable" />
 // Curves (C++ inbetween/curves.hpp): seven families built into one piecewise polynomial type.
 import type { ArcLengthTable, ArcLengthTableOptions } from './arclength.js';
-import type { DimOption, NumbersInput, PointsInput } from './args.js';
-import type { Float64Buffer } from './heap.js';
+import type { BatchNumbers, BatchOut, DimOption, NumbersInput, PointsInput } from './args.js';
 
 /** Continuity at a joint, weakest to strongest: a gap, positions meet, tangent directions agree, first derivatives equal, first and second derivatives equal. */
 export type ContinuityClass = 'none' | 'C0' | 'G1' | 'C1' | 'C2';
@@ -79,21 +78,19 @@ export declare class Curve<D extends 1 | 2 | 3 = 2 | 3> implements Disposable {
    * the WASM heap into a new array, or into `out` (at least `us.length * dim` numbers; the
    * first ones are written and `out` is returned). Reusing `out` across calls is fastest.
    */
-  points(us: NumbersInput, out?: Float64Array): Float64Array;
+  points(us: BatchNumbers): Float64Array;
   /**
-   * The zero-copy form: `us` and `out` (at least `us.length * dim` doubles, not overlapping
-   * `us`) in the WASM heap, read and written in place; returns `out`. See `Float64Buffer`.
+   * Into `out` (a Float64Array, Float32Array or heap buffer). The zero-copy form: `us` and
+   * `out` both heap buffers (`out` not overlapping `us`), read and written in place; returns
+   * `out`. One side a buffer: copied through (the same numbers, no faster). See `Float64Buffer`.
    */
-  points(us: Float64Buffer, out: Float64Buffer): Float64Buffer;
-  /** One side a Float64Buffer: copied through (the same numbers, no faster). */
-  points(us: NumbersInput | Float64Buffer, out: Float64Buffer): Float64Buffer;
-  points(us: Float64Buffer, out?: Float64Array): Float64Array;
+  points<O extends BatchOut>(us: BatchNumbers, out: O): O;
   /** d^order P / du^order at u (order >= 0; default 1; 0 above the degree). */
   derivative(u: number, order?: number): number[];
   /** Derivatives at every u (order default 1), interleaved and written like `points()`. */
-  derivatives(us: NumbersInput | Float64Buffer, order?: number, out?: Float64Array): Float64Array;
-  /** The zero-copy form (both Float64Buffers) or a buffer `out`: as `points()`; returns `out`. */
-  derivatives(us: NumbersInput | Float64Buffer, order: number, out: Float64Buffer): Float64Buffer;
+  derivatives(us: BatchNumbers, order?: number): Float64Array;
+  /** Into `out`, as `points()`; returns `out`. */
+  derivatives<O extends BatchOut>(us: BatchNumbers, order: number | undefined, out: O): O;
   /** |P' x P''| / |P'|^3 at u; 0 where P' vanishes. */
   curvature(u: number): number;
   /** Segment i (0 <= i < segments) as Bezier control points and power-basis coefficients. */

@@ -5,7 +5,7 @@
 // Vertices in: an array of points or a flat Float64Array / number[] interleaved (x, y, z for
 // the 3D functions, x, y for the grid and polyline deformers; the dimension is implied).
 // Vertices out: a fresh interleaved Float64Array. Inputs are never modified.
-import type { PointsInput } from './args.js';
+import type { BatchOut, BatchPoints, PointsInput } from './args.js';
 import type { Vec3Input } from './quaternion.js';
 
 /** An axis: a coordinate axis by name or a direction [x, y, z] (normalized; not zero). */
@@ -114,7 +114,9 @@ export declare class GridDeformer implements Disposable {
   /** Moves every vertex back to its rest position. */
   reset(): void;
   /** Maps rest-space points through the current grid (one shot). */
-  deform(points: PointsInput): Float64Array;
+  deform(points: BatchPoints): Float64Array;
+  /** Into `out` (any BatchOut, >= 2 numbers per point); returns `out`. */
+  deform<O extends BatchOut>(points: BatchPoints, out: O): O;
   /** Stores rest-space points (replacing any stored before); returns how many. */
   embed(points: PointsInput): number;
   /** The stored points mapped through the current grid. */
@@ -154,7 +156,9 @@ export declare class PolylineDeformer implements Disposable {
   boundaries(): Float64Array;
   regions(points: PointsInput): PolylineRegions;
   /** Maps points (given against the rest polyline) to their places against `newPolyline` (same vertex count). */
-  deform(points: PointsInput, newPolyline: PointsInput): Float64Array;
+  deform(points: BatchPoints, newPolyline: PointsInput): Float64Array;
+  /** Into `out` (any BatchOut, >= 2 numbers per point); returns `out`. */
+  deform<O extends BatchOut>(points: BatchPoints, newPolyline: PointsInput, out: O): O;
   /** Stores points (recording their regions once); returns how many. */
   embed(points: PointsInput): number;
   /** The stored points rebuilt against `newPolyline`. */
@@ -175,19 +179,26 @@ export interface DeformApi {
    * (a points array is accepted in place of the mesh).
    */
   warp(mesh: DeformMeshInput | PointsInput, seed: number, displacement: Vec3Input, options?: WarpOptions): Float64Array;
+  /** Into `out` (any BatchOut, 3 numbers per vertex); returns `out`. */
+  warp<O extends BatchOut>(mesh: DeformMeshInput | PointsInput, seed: number, displacement: Vec3Input, options: WarpOptions | undefined, out: O): O;
   /** The attenuation S of every vertex for warp() with the same arguments (1 at the seed, 0 outside the neighbourhood). */
   warpWeights(mesh: DeformMeshInput | PointsInput, seed: number, options?: WarpOptions): Float64Array;
   /** EQ 64's S(x) for x = i / (n + 1) or d / r in [0, 1] (clamped), shape k. */
   warpAttenuation(x: number, k: number): number;
 
   /** Barr's taper (Fig. 90): coordinates across the axis scaled by the profile at the axial coordinate. */
-  taper(vertices: PointsInput, options?: TaperOptions): Float64Array;
+  taper(vertices: BatchPoints, options?: TaperOptions): Float64Array;
+  /** Into `out` (any BatchOut, as long as the input); returns `out`. The same for twist, bend, deformChain. */
+  taper<O extends BatchOut>(vertices: BatchPoints, options: TaperOptions | undefined, out: O): O;
   /** Barr's twist (Fig. 91): rotation about the axis by rate * axial coordinate. */
-  twist(vertices: PointsInput, options?: TwistOptions): Float64Array;
+  twist(vertices: BatchPoints, options?: TwistOptions): Float64Array;
+  twist<O extends BatchOut>(vertices: BatchPoints, options: TwistOptions | undefined, out: O): O;
   /** Barr's bend (EQ 66, corrected): the axis bent on a circle of radius 1/rate over the region, straight tangent continuation outside. */
-  bend(vertices: PointsInput, options?: BendOptions): Float64Array;
+  bend(vertices: BatchPoints, options?: BendOptions): Float64Array;
+  bend<O extends BatchOut>(vertices: BatchPoints, options: BendOptions | undefined, out: O): O;
   /** The steps applied in order (each to the previous step's output), in one call. */
-  deformChain(vertices: PointsInput, steps: readonly DeformStep[]): Float64Array;
+  deformChain(vertices: BatchPoints, steps: readonly DeformStep[]): Float64Array;
+  deformChain<O extends BatchOut>(vertices: BatchPoints, steps: readonly DeformStep[], out: O): O;
 
   /** A 2D grid deformer (EQ 65). Dispose it when done. */
   gridDeformer(options?: GridDeformerOptions): GridDeformer;

@@ -7,7 +7,8 @@
 // can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { Owned, handleOf } from './owned.js';
 import { meshArrays } from './meshdata.js';
-import { choice, describe, finite, integer, isTypedArray, options, pointsOfDim, vector } from './args.js';
+import { choice, describe, finite, integer, isTypedArray, options, output, pointsOfDim, vector } from './args.js';
+import { batchWithBuffers } from './heap.js';
 
 export const deformBindings = {
   functions: ['deformWarp', 'deformWarpWeights', 'deformWarpAttenuation', 'deformChain',
@@ -121,9 +122,13 @@ export class GridDeformer extends Owned {
     handleOf(this, 'GridDeformer.reset').reset();
   }
 
-  deform(points) {
+  deform(points, out) {
     const fn = 'GridDeformer.deform';
-    return handleOf(this, fn).deform(pointsOfDim(fn, 'points', points, 2));
+    const h = handleOf(this, fn);
+    return batchWithBuffers(fn, [['points', points]], out, null, null, ([p0], o) => {
+      const p = pointsOfDim(fn, 'points', p0, 2);
+      return h.deform(p, output(fn, o, p.length));
+    });
   }
 
   embed(points) {
@@ -157,10 +162,13 @@ export class PolylineDeformer extends Owned {
     return Object.freeze(handleOf(this, fn).regions(pointsOfDim(fn, 'points', points, 2)));
   }
 
-  deform(points, newPolyline) {
+  deform(points, newPolyline, out) {
     const fn = 'PolylineDeformer.deform';
     const h = handleOf(this, fn);
-    return h.deform(pointsOfDim(fn, 'points', points, 2), pointsOfDim(fn, 'newPolyline', newPolyline, 2));
+    return batchWithBuffers(fn, [['points', points]], out, null, null, ([p0], o) => {
+      const p = pointsOfDim(fn, 'points', p0, 2);
+      return h.deform(p, pointsOfDim(fn, 'newPolyline', newPolyline, 2), output(fn, o, p.length));
+    });
   }
 
   embed(points) {
@@ -202,16 +210,22 @@ export function deformApi(m) {
     return [positions, triangles, integer(fn, 'seed', seed, 0), metric, hops, radius, k];
   }
 
-  function chain(fn, vertices, steps, single) {
-    return m.deformChain(pointsOfDim(fn, 'vertices', vertices, 3), steps, single);
+  // A copy of the input's coordinates for Barr's deformations, into `out` when given.
+  function chain(fn, vertices, steps, single, out) {
+    return batchWithBuffers(fn, [['vertices', vertices]], out, null, null, ([v0], o) => {
+      const v = pointsOfDim(fn, 'vertices', v0, 3);
+      return m.deformChain(v, steps, single, output(fn, o, v.length));
+    });
   }
 
   return {
-    warp(mesh, seed, displacement, opts) {
+    warp(mesh, seed, displacement, opts, out) {
       const fn = 'warp';
-      const [positions, triangles, s, metric, hops, radius, k] = warpArgs(fn, mesh, seed, opts);
-      const d = vec(fn, 'displacement', displacement, 3);
-      return m.deformWarp(positions, triangles, s, d, metric, hops, radius, k);
+      return batchWithBuffers(fn, [], out, null, null, (_, o) => {
+        const [positions, triangles, s, metric, hops, radius, k] = warpArgs(fn, mesh, seed, opts);
+        const d = vec(fn, 'displacement', displacement, 3);
+        return m.deformWarp(positions, triangles, s, d, metric, hops, radius, k, output(fn, o, positions.length));
+      });
     },
 
     warpWeights(mesh, seed, opts) {
@@ -223,19 +237,19 @@ export function deformApi(m) {
       return m.deformWarpAttenuation(finite(fn, 'x', x), finite(fn, 'k', k));
     },
 
-    taper(vertices, opts) {
-      return chain('taper', vertices, [stepOf('taper', 'options.', 'taper', opts)], true);
+    taper(vertices, opts, out) {
+      return chain('taper', vertices, [stepOf('taper', 'options.', 'taper', opts)], true, out);
     },
 
-    twist(vertices, opts) {
-      return chain('twist', vertices, [stepOf('twist', 'options.', 'twist', opts)], true);
+    twist(vertices, opts, out) {
+      return chain('twist', vertices, [stepOf('twist', 'options.', 'twist', opts)], true, out);
     },
 
-    bend(vertices, opts) {
-      return chain('bend', vertices, [stepOf('bend', 'options.', 'bend', opts)], true);
+    bend(vertices, opts, out) {
+      return chain('bend', vertices, [stepOf('bend', 'options.', 'bend', opts)], true, out);
     },
 
-    deformChain(vertices, steps) {
+    deformChain(vertices, steps, out) {
       const fn = 'deformChain';
       if (!Array.isArray(steps)) throw new TypeError(`${fn}: steps must be an array of { type, ...options } (got ${describe(steps)})`);
       const list = steps.map((step, i) => {
@@ -245,7 +259,7 @@ export function deformApi(m) {
         const t = STEP_TYPES[choice(fn, `steps[${i}].type`, type, STEP_TYPES)];
         return stepOf(fn, `steps[${i}].`, t, rest);
       });
-      return chain(fn, vertices, list, false);
+      return chain(fn, vertices, list, false, out);
     },
 
     gridDeformer(opts) {

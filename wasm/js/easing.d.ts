@@ -1,7 +1,6 @@
 /// <reference lib="esnext.disposable" />
 // Speed control (C++ inbetween/easing.hpp, css.hpp): distance-time functions ("eases").
-import type { NumbersInput } from './args.js';
-import type { Float64Buffer } from './heap.js';
+import type { BatchNumbers, BatchOut, NumbersInput } from './args.js';
 
 /** One stop of a CSS `linear()` easing: output `s` at input `t`. */
 export interface CssStop {
@@ -59,9 +58,9 @@ export declare class Ease implements Disposable {
   /** d2s/dt2 (0 at a kink, where it is a Dirac). */
   acceleration(t: number): number;
   /** The fast path: s(t) for every t, in a new array or written into `out` (at least `ts.length` numbers; returned). */
-  sample(ts: NumbersInput | Float64Buffer, out?: Float64Array): Float64Array;
-  /** Zero copy when `ts` is a Float64Buffer too (see Float64Buffer); returns `out`. */
-  sample(ts: NumbersInput | Float64Buffer, out: Float64Buffer): Float64Buffer;
+  sample(ts: BatchNumbers): Float64Array;
+  /** Into `out`; zero copy when `ts` and `out` are heap buffers (see Float64Buffer); returns `out`. */
+  sample<O extends BatchOut>(ts: BatchNumbers, out: O): O;
   /** Times in (0, 1) where s jumps (`steps()`); empty for continuous eases. */
   discontinuities(): Float64Array;
   /** A CSS `linear()` easing within `tolerance` of s(t), with few stops (jumps get a double stop). */

@@ -1,6 +1,6 @@
 /// <reference lib="esnext.disposable" />
 // Free-form deformation (C++ inbetween/ffd.hpp; EQ 67-72, Figs. 93-103).
-import type { Float64Buffer } from './heap.js';
+import type { BatchOut, BatchPoints } from './args.js';
 
 /** Three numbers. */
 export type LatticeVec3 = [number, number, number] | readonly number[] | Float64Array;
@@ -41,8 +41,6 @@ export interface LatticeOptions {
 }
 
 export interface LatticeDeformOptions {
-  /** Write the result here (a Float64Array of at least the input's length) instead of a new array. */
-  out?: Float64Array | Float64Buffer;
   /**
    * An affine matrix applied to the vertices before deforming (the object placed in the
    * lattice's space: an object passing through a fixed deformed space, Fig. 101).
@@ -86,12 +84,13 @@ export declare class Lattice implements Disposable {
   /** Inside the lattice (1e-12 margin). */
   contains(p: LatticeVec3): boolean;
   /** The deformed vertices (3 numbers each): EQ 72 (B-spline per axis when degree < divisions). */
-  deform(vertices: LatticeVertices | Float64Buffer, options?: LatticeDeformOptions): Float64Array;
+  deform(vertices: LatticeVertices | BatchPoints, options?: LatticeDeformOptions): Float64Array;
   /**
-   * With `options.out` a Float64Buffer: written there and returned; zero copy when `vertices`
-   * is a Float64Buffer too and there is no `transform` (see Float64Buffer).
+   * Into `out` (at least the input's length; a Float32Array for three.js geometry) and
+   * returned. Zero copy when `vertices` and `out` are both Float64Buffers or both
+   * Float32Buffers (not overlapping) and there is no `transform` (see Float64Buffer).
    */
-  deform(vertices: LatticeVertices | Float64Buffer, options: LatticeDeformOptions & { out: Float64Buffer }): Float64Buffer;
+  deform<O extends BatchOut>(vertices: LatticeVertices | BatchPoints, options: LatticeDeformOptions | undefined, out: O): O;
   /** dX'/dX at p as 3 rows of 3 (the identity outside with `'keep'`). */
   jacobian(p: LatticeVec3): number[][];
   /** A new lattice: frame, rest and control points carried by an affine matrix (the tool moved, Figs. 99-100). */

@@ -6,7 +6,7 @@
 // can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { Owned, handleOf } from './owned.js';
 import { boolean, choice, describe, finite, instanceHandle, integer, isTypedArray, numbers, options, output, pointsOfDim, vector } from './args.js';
-import { Float64Buffer, batchWithBuffers } from './heap.js';
+import { Float32Buffer, batchWithBuffers, isHeapBuffer } from './heap.js';
 
 export const ffdBindings = {
   functions: ['lattice', 'joinLattices', 'latticeContinuity', 'deformHierarchical', 'latticeKeys'],
@@ -20,10 +20,11 @@ const CONTINUITY = { 1: 'C1', 0: 'C0', [-1]: 'none' };
 
 const vec3 = (fn, name, v) => vector(fn, name, v, 3, '[x, y, z]');
 
-// Vertices as a flat Float64Array of 3n numbers: a Float64Array passes through (the binding
-// checks finiteness), arrays of numbers or of [x, y, z] are converted and checked.
+// Vertices as a flat array of 3n numbers: a Float64Array or Float32Array passes through (the
+// binding copies it in as doubles and the core checks finiteness), arrays of numbers or of
+// [x, y, z] are converted and checked.
 function vertices(fn, v) {
-  if (v instanceof Float64Array) {
+  if (v instanceof Float64Array || v instanceof Float32Array) {
     if (v.length % 3 !== 0) throw new RangeError(`${fn}: vertices has ${v.length} numbers, not a multiple of 3`);
     return v;
   }
@@ -60,6 +61,18 @@ const latticeHandle = (fn, name, v) => instanceHandle(fn, name, v, Lattice);
 function latticeList(fn, name, list) {
   if (!Array.isArray(list)) throw new TypeError(`${fn}: ${name} must be an array of Lattices (got ${describe(list)})`);
   return list.map((l, i) => latticeHandle(fn, `${name}[${i}]`, l));
+}
+
+// Float32Buffer to Float32Buffer: lengths and overlap checked like the Float64 heap path.
+function deformFloat32(fn, h, input, out) {
+  const n = input.length;
+  if (n % 3 !== 0) throw new RangeError(`${fn}: vertices has ${n} numbers, not a multiple of 3`);
+  if (out.length < n) throw new RangeError(`${fn}: out holds ${out.length} numbers, needs ${n}`);
+  const a = Float32Buffer.addressOf(input, fn, 'vertices'), b = Float32Buffer.addressOf(out, fn, 'out');
+  if (a < b + 4 * out.length && b < a + 4 * n)
+    throw new RangeError(`${fn}: out must not overlap vertices (the results would overwrite the input)`);
+  h.deformHeapF32(a, n / 3, b);
+  return out;
 }
 
 function report(r) {
@@ -144,14 +157,16 @@ export class Lattice extends Owned {
     return h.contains(q[0], q[1], q[2]);
   }
 
-  deform(verts, opts) {
+  deform(verts, opts, out) {
     const fn = 'Lattice.deform';
     const h = handleOf(this, fn);
-    const o = options(fn, opts, { out: undefined, transform: undefined });
-    // Float64Buffers for the vertices and options.out: zero copy (not with a transform, which
-    // makes new coordinates anyway)
-    const input = o.transform !== undefined && verts instanceof Float64Buffer ? verts.slice() : verts;
-    return batchWithBuffers(fn, [['vertices', input]], o.out, ([n]) => n,
+    const o = options(fn, opts, { transform: undefined });
+    // Heap buffers for the vertices and out: zero copy (not with a transform, which makes new
+    // coordinates anyway); two Float32Buffers go through the float kernel of the binding.
+    const input = o.transform !== undefined && isHeapBuffer(verts) ? verts.slice() : verts;
+    if (input instanceof Float32Buffer && out instanceof Float32Buffer)
+      return deformFloat32(fn, h, input, out);
+    return batchWithBuffers(fn, [['vertices', input]], out, ([n]) => n,
       ([a], [n], b) => {
         if (n % 3 !== 0) throw new RangeError(`${fn}: vertices has ${n} numbers, not a multiple of 3`);
         h.deformHeap(a, n / 3, b);

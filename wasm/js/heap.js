@@ -1,30 +1,32 @@
-// Float64Buffer: a Float64Array that lives in the WASM heap, the zero-copy path of the batch
-// calls. The usual batch call copies its input into the heap and its result out of it (three
-// passes over memory besides the work); with a buffer for the input and one for `out`, the
-// core reads and writes the buffers in place, as a native caller's arrays.
+// Float64Buffer and Float32Buffer: typed arrays that live in the WASM heap, the zero-copy path
+// of the batch calls. The usual batch call copies its input into the heap and its result out
+// of it (three passes over memory besides the work); with a buffer for the input and one for
+// `out`, the core reads and writes the buffers in place, as a native caller's arrays. A
+// Float32Buffer (three.js / WebGL geometry) goes through a Float64 scratch buffer in the heap,
+// reused from call to call: the core computes in doubles, the buffer gets them rounded to float.
 //
 // The view: growing the WASM memory (any call that allocates may) replaces its ArrayBuffer and
 // leaves earlier views empty, so `buffer.array` makes a new view whenever the memory has moved.
-// Read `buffer.array` after each call instead of keeping the Float64Array it returned.
+// Read `buffer.array` after each call instead of keeping the typed array it returned.
 import { disposeSymbol } from './owned.js';
-import { describe, isTypedArray } from './args.js';
+import { describe, heapBufferBrand, isTypedArray } from './args.js';
 
 const registry = typeof FinalizationRegistry === 'function'
   ? new FinalizationRegistry(({ m, address }) => m.heapFree(address))
   : null;
 
-
-export class Float64Buffer {
+// What Float64Buffer and Float32Buffer share; `ArrayType` (a static of each) is their element type.
+class HeapBuffer {
   #m;
   #address;
   #view = null;
-  /** Number of doubles. */
+  /** Number of elements. */
   length;
 
-  /** @internal Buffers come from `ib.float64Buffer(...)`. */
   constructor(m, length) {
-    const address = m.heapAlloc(length);
-    if (!address) throw new RangeError(`float64Buffer: cannot allocate ${length} doubles in the WASM heap`);
+    const { ArrayType } = new.target;
+    const address = m.heapAlloc(Math.ceil((length * ArrayType.BYTES_PER_ELEMENT) / 8));  // heapAlloc counts doubles
+    if (!address) throw new RangeError(`${lowerFirst(new.target.name)}: cannot allocate ${length} numbers in the WASM heap`);
     this.#m = m;
     this.#address = address;
     this.length = length;
@@ -32,21 +34,22 @@ export class Float64Buffer {
     registry?.register(this, { m, address }, this);
   }
 
-  /** A Float64Array view of the buffer (a new view after the WASM memory has grown). */
+  /** A typed-array view of the buffer (a new view after the WASM memory has grown). */
   get array() {
-    if (this.#address === 0) throw new Error('Float64Buffer.array: this Float64Buffer has been disposed');
+    const name = this.constructor.name;
+    if (this.#address === 0) throw new Error(`${name}.array: this ${name} has been disposed`);
     const heap = this.#m.HEAPF64.buffer;
-    if (this.#view === null || this.#view.buffer !== heap) this.#view = new Float64Array(heap, this.#address, this.length);
+    if (this.#view === null || this.#view.buffer !== heap) this.#view = new this.constructor.ArrayType(heap, this.#address, this.length);
     return this.#view;
   }
 
-  /** Copies `values` in at `offset` (default 0), like `Float64Array.prototype.set`. */
+  /** Copies `values` in at `offset` (default 0), like `TypedArray.prototype.set`. */
   set(values, offset = 0) {
     this.array.set(values, offset);
     return this;
   }
 
-  /** A plain Float64Array copy of the contents (it stays valid after dispose()). */
+  /** A plain typed-array copy of the contents (it stays valid after dispose()). */
   slice(begin, end) {
     return this.array.slice(begin, end);
   }
@@ -75,36 +78,82 @@ export class Float64Buffer {
    * "not a Float64Array" by the copying path.
    */
   static addressOf(buffer, fn, name) {
-    if (buffer.#address === 0) throw new Error(`${fn}: ${name} is a disposed Float64Buffer`);
+    if (buffer.#address === 0) throw new Error(`${fn}: ${name} is a disposed ${buffer.constructor.name}`);
     return buffer.#address;
+  }
+
+  /** @internal The module a buffer lives in (for the scratch buffers of Float32 staging). */
+  static moduleOf(buffer) {
+    return buffer.#m;
   }
 }
 
+HeapBuffer.prototype[heapBufferBrand] = true;
+
+const lowerFirst = (s) => s[0].toLowerCase() + s.slice(1);
+
+export class Float64Buffer extends HeapBuffer {
+  static ArrayType = Float64Array;
+}
+
+export class Float32Buffer extends HeapBuffer {
+  static ArrayType = Float32Array;
+}
+
+/** @internal Whether `v` is a Float64Buffer or a Float32Buffer. */
+export const isHeapBuffer = (v) => v instanceof HeapBuffer;
+
+// Float64 scratch buffers in the heap for Float32Buffers, one per argument slot (inputs, then
+// `out`), per module; each keeps the largest size asked for, so a steady batch allocates nothing.
+const scratchByModule = new WeakMap();
+function scratch(m, slot, length) {
+  let slots = scratchByModule.get(m);
+  if (!slots) scratchByModule.set(m, (slots = []));
+  if (!slots[slot] || slots[slot].length < length) {
+    slots[slot]?.dispose();
+    slots[slot] = new Float64Buffer(m, length);
+  }
+  return slots[slot];
+}
+
 /**
- * A batch call with inputs [[name, value], ...] -> `out` (outLength doubles, from the inputs'
+ * A batch call with inputs [[name, value], ...] -> `out` (outLength numbers, from the inputs'
  * lengths):
- * - every input and `out` Float64Buffers: zero copy, heapCall(addresses, lengths, outAddress);
- *   returns `out`;
+ * - every input and `out` heap buffers (and a heapCall): zero copy,
+ *   heapCall(addresses, lengths, outAddress) on doubles; a Float32Buffer is staged through a
+ *   Float64 scratch buffer; returns `out`;
  * - otherwise the copying path, copyCall(values, outArray | undefined), which returns the
- *   result array; a Float64Buffer on some sides only is copied through (correct, not faster).
- * `out` must hold outLength(lengths) doubles and, as a buffer, must not overlap an input.
+ *   result array (a Float64Array or Float32Array `out` is filled by the binding); a heap
+ *   buffer on some sides only is copied through (correct, not faster).
+ * `out` must hold outLength(lengths) numbers and, as a Float64Buffer, must not overlap a
+ * Float64Buffer input.
  */
 export function batchWithBuffers(fn, inputs, out, outLength, heapCall, copyCall) {
-  const isBuf = inputs.map(([, v]) => v instanceof Float64Buffer);
-  const outBuf = out instanceof Float64Buffer;
+  const isBuf = inputs.map(([, v]) => v instanceof HeapBuffer);
+  const outBuf = out instanceof HeapBuffer;
   if (!outBuf && !isBuf.includes(true)) return copyCall(inputs.map(([, v]) => v), out);
-  const addresses = inputs.map(([name, v], k) => (isBuf[k] ? Float64Buffer.addressOf(v, fn, name) : 0));
-  const outAddress = outBuf ? Float64Buffer.addressOf(out, fn, 'out') : 0;
-  if (outBuf && !isBuf.includes(false)) {
+  const addresses = inputs.map(([name, v], k) => (isBuf[k] ? HeapBuffer.addressOf(v, fn, name) : 0));
+  const outAddress = outBuf ? HeapBuffer.addressOf(out, fn, 'out') : 0;
+  if (heapCall && outBuf && !isBuf.includes(false)) {
     const lengths = inputs.map(([, v]) => v.length);
     const need = outLength(lengths);
     if (out.length < need) throw new RangeError(`${fn}: out holds ${out.length} numbers, needs ${need}`);
+    const direct = out instanceof Float64Buffer;
     inputs.forEach(([name, v], k) => {
       const a = addresses[k];
-      if (a < outAddress + 8 * out.length && outAddress < a + 8 * v.length)
+      if (direct && v instanceof Float64Buffer && a < outAddress + 8 * out.length && outAddress < a + 8 * v.length)
         throw new RangeError(`${fn}: out must not overlap ${name} (the results would overwrite the input)`);
     });
-    heapCall(addresses, lengths, outAddress);
+    const m = HeapBuffer.moduleOf(out);
+    const staged = inputs.map(([, v], k) => {
+      if (v instanceof Float64Buffer) return addresses[k];
+      const s = scratch(m, k, v.length);
+      s.array.set(v.array);
+      return HeapBuffer.addressOf(s, fn, 'scratch');
+    });
+    const result = direct ? null : scratch(m, inputs.length, need);
+    heapCall(staged, lengths, direct ? outAddress : HeapBuffer.addressOf(result, fn, 'scratch'));
+    if (!direct) out.array.set(result.array.subarray(0, need));
     return out;
   }
   // Some sides only: copy buffer inputs out of the heap first (a heap view dies if the call
@@ -117,32 +166,37 @@ export function batchWithBuffers(fn, inputs, out, outLength, heapCall, copyCall)
   return out;
 }
 
+// The contents of a new buffer: `length` zeros or a copy of `values` (numbers or a typed array).
+function makeBuffer(m, Buffer, fn, lengthOrValues) {
+  if (typeof lengthOrValues === 'number') {
+    const n = lengthOrValues;
+    if (!Number.isInteger(n) || n < 1) throw new RangeError(`${fn}: length must be an integer >= 1 (got ${n})`);
+    const b = new Buffer(m, n);
+    b.array.fill(0);
+    return b;
+  }
+  const v = lengthOrValues;
+  if (v instanceof BigInt64Array || v instanceof BigUint64Array) throw new TypeError(`${fn}: values must hold numbers, not BigInts`);
+  if (!Array.isArray(v) && !isTypedArray(v)) throw new TypeError(`${fn}: expected a length or an array of numbers (got ${describe(v)})`);
+  if (v.length < 1) throw new RangeError(`${fn}: values must hold at least 1 number (got 0)`);
+  if (Array.isArray(v))
+    for (let i = 0; i < v.length; i++)
+      if (typeof v[i] !== 'number') throw new TypeError(`${fn}: values[${i}] must be a number (got ${describe(v[i])})`);
+  const b = new Buffer(m, v.length);
+  b.array.set(v);
+  return b;
+}
+
 export function heapApi(m) {
   return {
-    /**
-     * A Float64Buffer of `length` zeros, or holding a copy of `values` (an array of numbers or
-     * a typed array).
-     */
+    /** A Float64Buffer of `length` zeros, or holding a copy of `values` (numbers or a typed array). */
     float64Buffer(lengthOrValues) {
-      const fn = 'float64Buffer';
-      if (typeof lengthOrValues === 'number') {
-        const n = lengthOrValues;
-        if (!Number.isInteger(n) || n < 1) throw new RangeError(`${fn}: length must be an integer >= 1 (got ${n})`);
-        const b = new Float64Buffer(m, n);
-        b.array.fill(0);
-        return b;
-      }
-      const v = lengthOrValues;
-      const ok = Array.isArray(v) || isTypedArray(v);
-      if (v instanceof BigInt64Array || v instanceof BigUint64Array) throw new TypeError(`${fn}: values must hold numbers, not BigInts`);
-      if (!ok) throw new TypeError(`${fn}: expected a length or an array of numbers (got ${describe(v)})`);
-      if (v.length < 1) throw new RangeError(`${fn}: values must hold at least 1 number (got 0)`);
-      if (Array.isArray(v))
-        for (let i = 0; i < v.length; i++)
-          if (typeof v[i] !== 'number') throw new TypeError(`${fn}: values[${i}] must be a number (got ${describe(v[i])})`);
-      const b = new Float64Buffer(m, v.length);
-      b.array.set(v);
-      return b;
+      return makeBuffer(m, Float64Buffer, 'float64Buffer', lengthOrValues);
+    },
+
+    /** A Float32Buffer of `length` zeros, or holding `values` rounded to float. */
+    float32Buffer(lengthOrValues) {
+      return makeBuffer(m, Float32Buffer, 'float32Buffer', lengthOrValues);
     },
   };
 }

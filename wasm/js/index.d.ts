@@ -48,7 +48,7 @@ export { Mesh } from './mesh.js';
 export { Lattice, LatticeKeys } from './ffd.js';
 export { ImageMorph, FeatureMorph, MeshMorph, SequenceMorph } from './morph.js';
 export { StarInterpolator, AxialInterpolator, SphereMapInterpolator } from './shape3d.js';
-export { Float64Buffer } from './heap.js';
+export { Float64Buffer, Float32Buffer } from './heap.js';
 
 /** Options for `load()`; only the first call's options take effect. */
 export interface LoadOptions {

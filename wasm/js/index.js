@@ -29,7 +29,7 @@ export { Mesh } from './mesh.js';
 export { Lattice, LatticeKeys } from './ffd.js';
 export { ImageMorph, FeatureMorph, MeshMorph, SequenceMorph } from './morph.js';
 export { StarInterpolator, AxialInterpolator, SphereMapInterpolator } from './shape3d.js';
-export { Float64Buffer } from './heap.js';
+export { Float64Buffer, Float32Buffer } from './heap.js';
 
 let ready;  // the one instantiation, shared by every load() call
 

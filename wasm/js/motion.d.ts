@@ -3,7 +3,7 @@
 // Web Animations keyframes.
 import type { Curve } from './curves.js';
 import type { Ease } from './easing.js';
-import type { NumbersInput } from './args.js';
+import type { BatchNumbers, BatchOut, NumbersInput } from './args.js';
 
 export interface MotionOptions {
   /** Tolerance of the arc-length table, relative to the length, > 0. Default 1e-10. */
@@ -77,7 +77,9 @@ export declare class Motion implements Disposable {
   /** The curve parameter u at time t. */
   parameter(t: number): number;
   /** The fast path: positions at every t, interleaved (`dim` numbers each), new or written into `out`. */
-  sample(ts: NumbersInput, out?: Float64Array): Float64Array;
+  sample(ts: BatchNumbers): Float64Array;
+  /** Into `out` (any BatchOut); returns `out`. */
+  sample<O extends BatchOut>(ts: BatchNumbers, out: O): O;
   /** Keyframes for the Web Animations API. */
   toKeyframes(options: KeyframesOptions & { mode: 'transform' }): Keyframes<TransformKeyframe>;
   toKeyframes(options?: KeyframesOptions & { mode?: 'offset-path' }): Keyframes<OffsetPathKeyframe>;

@@ -5,6 +5,7 @@ import { Owned, handleOf } from './owned.js';
 import { Curve } from './curves.js';
 import { Ease, easeHandle } from './easing.js';
 import { choice, finite, instanceHandle, integer, numbers, options, output } from './args.js';
+import { batchWithBuffers } from './heap.js';
 
 const MODES = ['offset-path', 'transform'];
 
@@ -66,8 +67,10 @@ export class Motion extends Owned {
   sample(ts, out) {
     const fn = 'Motion.sample';
     const h = handleOf(this, fn);
-    const t = numbers(fn, 'ts', ts);
-    return h.positions(t, output(fn, out, t.length * this.dim));
+    return batchWithBuffers(fn, [['ts', ts]], out, null, null, ([t0], o) => {
+      const t = numbers(fn, 'ts', t0);
+      return h.positions(t, output(fn, o, t.length * this.dim));
+    });
   }
 
   toKeyframes(opts) {

@@ -1,8 +1,7 @@
 /// <reference lib="esnext.disposable" />
 // Orientation (C++ inbetween/quaternion.hpp): unit quaternions [x, y, z, w], slerp (EQ 54),
 // conversions, and curves through key orientations (Bezier Figs. 52-56, squad, Catmull-Rom).
-import type { NumbersInput } from './args.js';
-import type { Float64Buffer } from './heap.js';
+import type { BatchNumbers, BatchOut, NumbersInput } from './args.js';
 
 /** A quaternion out: `[x, y, z, w]` (the three.js / gl-matrix order; w is the scalar part). */
 export type Quat = [number, number, number, number];
@@ -73,7 +72,9 @@ export declare class QuaternionCurve implements Disposable {
   /** The orientation at u (unit). */
   at(u: number): Quat;
   /** The fast path: orientations at every u, 4 numbers each (x, y, z, w), new or into `out` (>= 4 * us.length numbers). */
-  sample(us: NumbersInput, out?: Float64Array): Float64Array;
+  sample(us: BatchNumbers): Float64Array;
+  /** Into `out` (any BatchOut); returns `out`. */
+  sample<O extends BatchOut>(us: BatchNumbers, out: O): O;
   /** Angular velocity (world frame, radians per unit u): dq/du = omega q / 2. */
   angularVelocity(u: number): Vec3;
   /** The u at which `fraction` (in [0, 1]) of `totalAngle` has been turned: constant angular speed. */
@@ -129,9 +130,9 @@ export interface QuaternionApi {
    * `us.length` quadruples `[x, y, z, w]` each (unit: checked by the core). One result
    * quadruple per u, new or written into `out` (>= 4 * us.length numbers).
    */
-  slerpBatch(q1s: NumbersInput | Float64Buffer, q2s: NumbersInput | Float64Buffer, us: NumbersInput | Float64Buffer, out?: Float64Array): Float64Array;
-  /** Zero copy when q1s, q2s and us are Float64Buffers too (see Float64Buffer); returns `out`. */
-  slerpBatch(q1s: NumbersInput | Float64Buffer, q2s: NumbersInput | Float64Buffer, us: NumbersInput | Float64Buffer, out: Float64Buffer): Float64Buffer;
+  slerpBatch(q1s: BatchNumbers, q2s: BatchNumbers, us: BatchNumbers): Float64Array;
+  /** Into `out`; zero copy when q1s, q2s, us and out are heap buffers (see Float64Buffer); returns `out`. */
+  slerpBatch<O extends BatchOut>(q1s: BatchNumbers, q2s: BatchNumbers, us: BatchNumbers, out: O): O;
   /** A curve through >= 2 unit keys (>= 3 closed): an array of `[x, y, z, w]` or flat quadruples. */
   quaternionCurve(keys: readonly QuatInput[] | Float64Array | readonly number[], options?: QuaternionCurveOptions): QuaternionCurve;
 }

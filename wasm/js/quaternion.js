@@ -100,8 +100,10 @@ export class QuaternionCurve extends Owned {
   sample(us, out) {
     const fn = 'QuaternionCurve.sample';
     const h = handleOf(this, fn);
-    const u = numbers(fn, 'us', us);
-    return h.sample(u, output(fn, out, 4 * u.length));
+    return batchWithBuffers(fn, [['us', us]], out, null, null, ([u0], o) => {
+      const u = numbers(fn, 'us', u0);
+      return h.sample(u, output(fn, o, 4 * u.length));
+    });
   }
 
   angularVelocity(u) {

@@ -3,6 +3,7 @@
 // topology morphed by star-shaped ray sampling, axial slices, or sphere mapping with merged
 // topology.
 import type { MeshInput, Vec3Like } from './mesh.js';
+import type { BatchOut } from './args.js';
 
 /** A mesh as plain data: 3 numbers per vertex, 3 indices per triangle (counter-clockwise from outside). */
 export interface MeshData {
@@ -37,7 +38,9 @@ declare abstract class MeshInterpolator implements Disposable {
   /** The in-between mesh at t in [0, 1] (fresh arrays). t outside [0, 1] throws a RangeError. */
   at(t: number): MeshData;
   /** Only the positions at t (the triangles never change), written into `out` when given. */
-  positionsAt(t: number, out?: Float64Array): Float64Array;
+  positionsAt(t: number): Float64Array;
+  /** Into `out` (any BatchOut: a three.js position attribute's Float32Array); returns `out`. */
+  positionsAt<O extends BatchOut>(t: number, out: O): O;
   /** A copy of the triangles (the same for every t). */
   triangles(): Uint32Array;
   /** Frees the C++ object; twice is harmless; afterwards every method throws. */

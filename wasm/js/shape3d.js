@@ -8,6 +8,7 @@
 import { Owned, handleOf } from './owned.js';
 import { boolean, choice, describe, finite, integer, isTypedArray, options, output, toPoints } from './args.js';
 import { meshArrays } from './meshdata.js';
+import { batchWithBuffers } from './heap.js';
 
 export const shape3dBindings = {
   functions: ['shape3dStarKernel', 'shape3dSphereDirections', 'shape3dStarShape', 'shape3dVase', 'shape3dCharacter',
@@ -43,7 +44,8 @@ class MeshInterpolator extends Owned {
   positionsAt(t, out) {
     const fn = `${this.#name}.positionsAt`;
     const h = handleOf(this, fn);
-    return h.positionsAt(finite(fn, 't', t), output(fn, out, this.vertexCount * 3));
+    const time = finite(fn, 't', t);
+    return batchWithBuffers(fn, [], out, null, null, (_, o) => h.positionsAt(time, output(fn, o, this.vertexCount * 3)));
   }
 
   /** A copy of the in-between mesh's triangles (the same for every t). */

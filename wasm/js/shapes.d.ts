@@ -1,6 +1,6 @@
 /// <reference lib="esnext.disposable" />
 // Key-frame shape interpolation (C++ inbetween/shapes.hpp, Figs. 76-80 and 124).
-import type { NumbersInput, Point } from './args.js';
+import type { BatchOut, NumbersInput, Point } from './args.js';
 
 /**
  * One key shape: an array of `[x, y]` points, a flat `Float64Array` / `number[]`
@@ -122,7 +122,9 @@ export declare class ShapeInterpolator implements Disposable {
    * The in-between at time t (in `domain`; 1e-12 of it outside is clamped, more throws a
    * RangeError): N points interleaved x, y, a new array or written into `out` (>= 2N numbers).
    */
-  at(t: number, out?: Float64Array): Float64Array;
+  at(t: number): Float64Array;
+  /** Into `out` (any BatchOut, >= 2N numbers); returns `out`. */
+  at<O extends BatchOut>(t: number, out: O): O;
   /** The common vertex set: every key on it, which vertices are original, the alignment. */
   correspondence(): ShapeCorrespondence;
   /** The common vertex holding original vertex `vertex` of key `shape`. */

@@ -6,6 +6,7 @@
 // closed, times increasing) are the core's, whose errors arrive as RangeErrors.
 import { Owned, handleOf } from './owned.js';
 import { boolean, choice, describe, finite, integer, isTypedArray, numbers, options, output, toPoints } from './args.js';
+import { batchWithBuffers } from './heap.js';
 
 // Every Embind function and class this module calls is listed in shapesBindings, so index.js
 // can reset the C stack after a failed call (see restoreStackOnThrow there).
@@ -120,7 +121,8 @@ export class ShapeInterpolator extends Owned {
   at(t, out) {
     const fn = 'ShapeInterpolator.at';
     const h = handleOf(this, fn);
-    return h.at(finite(fn, 't', t), output(fn, out, 2 * this.vertexCount));
+    const time = finite(fn, 't', t);
+    return batchWithBuffers(fn, [], out, null, null, (_, o) => h.at(time, output(fn, o, 2 * this.vertexCount)));
   }
 
   /** The common vertex set: parameters, every key on it, original indices, alignment. */

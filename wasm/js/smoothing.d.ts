@@ -12,8 +12,6 @@ export type SmoothingInput = PointsInput;
 export interface SmoothingDimOption {
   /** Required for flat input: 1 (a signal), 2 or 3; with an array of points it must agree. */
   dim?: 1 | 2 | 3;
-  /** Write the result here (at least n * dim numbers; may be the input array) and return it: no new array per call, the fastest path. */
-  out?: Float64Array;
 }
 
 export type SmoothingKernelName = 'box' | 'tent' | 'gaussian';
@@ -100,14 +98,18 @@ export interface SmoothingStepsOptions {
 export interface SmoothingApi {
   /** EQ 59, P'_i = (P_{i-1} + 2 P_i + P_{i+1}) / 4, iterated. At least 3 points. Interleaved result. */
   smoothLinear(points: SmoothingInput, options?: SmoothLinearOptions): Float64Array;
+  /** Into `out` (at least n * dim numbers; may be the input array) and returned: no new array per call, the fastest path. */
+  smoothLinear<O extends Float64Array | Float32Array>(points: SmoothingInput, options: SmoothLinearOptions | undefined, out: O): O;
   /**
    * EQ 60-62: each point averaged with the cubic through its two neighbours on each side
    * evaluated at its parameter, (-P_{i-2} + 4 P_{i-1} + 4 P_{i+1} - P_{i+2}) / 6 for uniform
    * samples; parabolic estimates near open ends. At least 5 points. Interleaved result.
    */
   smoothCubic(points: SmoothingInput, options?: SmoothCubicOptions): Float64Array;
+  smoothCubic<O extends Float64Array | Float32Array>(points: SmoothingInput, options: SmoothCubicOptions | undefined, out: O): O;
   /** EQ 63: the step function of the data convolved with the kernel, at every sample. At least 2 points. Interleaved result. */
   smoothConvolve(points: SmoothingInput, options?: SmoothConvolveOptions): Float64Array;
+  smoothConvolve<O extends Float64Array | Float32Array>(points: SmoothingInput, options: SmoothConvolveOptions | undefined, out: O): O;
   /** The normalized kernel g(u) (or its integral G(u)) sampled over [-width, width] or at given u. */
   smoothingKernel(kernel: SmoothingKernelName, width: number, options?: SmoothingKernelSampleOptions): SmoothingKernelSamples;
   /** The weights smoothConvolve gives each sample in its value at `index` of `count` samples, after the edge rule. */

@@ -70,33 +70,33 @@ export const smoothingBindings = {
 
 export function smoothingApi(m) {
   return {
-    smoothLinear(points, opts) {
+    smoothLinear(points, opts, out) {
       const fn = 'smoothLinear';
-      const o = options(fn, opts, { iterations: 1, closed: false, dim: undefined, out: undefined });
+      const o = options(fn, opts, { iterations: 1, closed: false, dim: undefined });
       const d = data(fn, points, o.dim);
       return m.smoothLinear(d.flat, d.dim, integer(fn, 'options.iterations', o.iterations, 0),
-        boolean(fn, 'options.closed', o.closed), output(fn, o.out, d.flat.length));
+        boolean(fn, 'options.closed', o.closed), output(fn, out, d.flat.length));
     },
 
-    smoothCubic(points, opts) {
+    smoothCubic(points, opts, out) {
       const fn = 'smoothCubic';
-      const o = options(fn, opts, { ends: 'parabolic', iterations: 1, closed: false, times: undefined, period: undefined, dim: undefined, out: undefined });
+      const o = options(fn, opts, { ends: 'parabolic', iterations: 1, closed: false, times: undefined, period: undefined, dim: undefined });
       const d = data(fn, points, o.dim);
       const closed = boolean(fn, 'options.closed', o.closed);
       openOnly(fn, opts, 'ends', closed);
       return m.smoothCubic(d.flat, d.dim, choice(fn, 'options.ends', o.ends, ENDS),
         integer(fn, 'options.iterations', o.iterations, 0), closed, timesOf(fn, o.times), periodOf(fn, o),
-        output(fn, o.out, d.flat.length));
+        output(fn, out, d.flat.length));
     },
 
-    smoothConvolve(points, opts) {
+    smoothConvolve(points, opts, out) {
       const fn = 'smoothConvolve';
-      const o = options(fn, opts, { ...CONV_DEFAULTS, dim: undefined, out: undefined });
+      const o = options(fn, opts, { ...CONV_DEFAULTS, dim: undefined });
       const d = data(fn, points, o.dim);
       const c = convolution(fn, o);
       openOnly(fn, opts, 'edges', c.closed);
       return m.smoothConvolve(d.flat, d.dim, c.kernel, c.width, c.times, c.edges, c.closed, c.period,
-        output(fn, o.out, d.flat.length));
+        output(fn, out, d.flat.length));
     },
 
     smoothingKernel(kernel, width, opts) {
