@@ -77,17 +77,31 @@ const cases = [
 const out = new Float64Array(3 * VERTICES);
 for (const [key, opts] of cases) {
   const L = jittered(opts);
-  results[key] = per(settle(() => { L.deform(vertices, { out }); sink += out[5]; }), unit);
+  results[key] = per(settle(() => { L.deform(vertices, undefined, out); sink += out[5]; }), unit);
   results[key].checksum = sum(out);
   if (key === 'bernstein3') {
     let fresh;
     results.fresh = per(settle(() => { fresh = L.deform(vertices); sink += fresh[5]; }), unit);
     // Zero copy: vertices and out as Float64Buffers in the WASM heap, as native's arrays.
     const vBuf = ib.float64Buffer(vertices), oBuf = ib.float64Buffer(3 * VERTICES);
-    results.heap = per(settle(() => { L.deform(vBuf, { out: oBuf }); sink += oBuf.array[5]; }), unit);
+    results.heap = per(settle(() => { L.deform(vBuf, undefined, oBuf); sink += oBuf.array[5]; }), unit);
     results.heap.checksum = sum(oBuf.array);
     vBuf.dispose();
     oBuf.dispose();
+    // Float32 geometry (three.js / WebGL): the same vertices rounded to float, into a
+    // Float32Array (copied in and out by the binding) and between Float32Buffers (the
+    // binding's float kernel). Both must equal the Float64 path on those floats, rounded.
+    const v32 = Float32Array.from(vertices), out32 = new Float32Array(3 * VERTICES);
+    results.f32 = per(settle(() => { L.deform(v32, undefined, out32); sink += out32[5]; }), unit);
+    const v32Buf = ib.float32Buffer(v32), o32Buf = ib.float32Buffer(3 * VERTICES);
+    results.f32heap = per(settle(() => { L.deform(v32Buf, undefined, o32Buf); sink += o32Buf.array[5]; }), unit);
+    const ref32 = L.deform(Float64Array.from(v32));
+    const o32 = o32Buf.array;
+    let mismatches = 0;
+    for (let i = 0; i < ref32.length; i++) if (out32[i] !== Math.fround(ref32[i]) || o32[i] !== out32[i]) mismatches++;
+    results.f32.mismatches = mismatches;
+    v32Buf.dispose();
+    o32Buf.dispose();
     const P = L.controlPoints();
     const buf = new Float64Array(3 * VERTICES);
     results.js = per(settle(() => { plainFfd(P, vertices, buf); sink += buf[5]; }), unit);
@@ -101,8 +115,10 @@ const { lines, say, head, row, target, printTargets } = createTable();
 say(`FFD: ${VERTICES / 1e6}M vertices inside the lattice; Node ${process.version}${quick ? ' (quick)' : ''}`);
 head('ms/1M vertices');
 row('degree 3, 4x4x4: native (C++)', n('bernstein3'));
-row('degree 3, 4x4x4: WASM deform(vBuf, {out: oBuf})', results.heap, n('bernstein3'), 'native', [' Float64Buffers: zero copy']);
-row('degree 3, 4x4x4: WASM deform(v, {out})', results.bernstein3, n('bernstein3'), 'native', [' copy in, copy out']);
+row('degree 3, 4x4x4: WASM (vBuf, oBuf)', results.heap, n('bernstein3'), 'native', [' Float64Buffers: zero copy']);
+row('degree 3, 4x4x4: WASM (v, out)', results.bernstein3, n('bernstein3'), 'native', [' copy in, copy out']);
+row('degree 3, 4x4x4: WASM f32 buffers', results.f32heap, results.heap, 'f64 buf', [' Float32Buffers: float kernel, zero copy']);
+row('degree 3, 4x4x4: WASM f32 (v, out)', results.f32, results.bernstein3, '(v, out)', [' Float32Arrays: copy in, copy out']);
 row('degree 3, 4x4x4: WASM deform(v) (new)', results.fresh, n('bernstein3'), 'native');
 row('degree 3, 4x4x4: plain JS Bernstein', results.js, results.bernstein3, 'WASM');
 row('B-spline 3, 8x8x8: native', n('bspline8'));
@@ -115,6 +131,7 @@ target('FFD 1M vertices, native', '<= 30 ms', nb ? `${nb.best.toFixed(1)} ms` : 
 target('FFD 1M vertices, WASM vs native', '<= 1.5x', nb ? `${(results.heap.best / nb.best).toFixed(2)}x zero copy (copying: ${(results.bernstein3.best / nb.best).toFixed(2)}x)` : '', nb && results.heap.best <= 1.5 * nb.best);
 target('WASM result = native (checksum)', 'rel 1e-9', nb ? `${results.bernstein3.checksum} vs ${nb.checksum}` : '', agree(results.bernstein3.checksum, nb?.checksum));
 target('plain JS result = WASM (checksum)', 'rel 1e-9', `${results.js.checksum} vs ${results.bernstein3.checksum}`, agree(results.js.checksum, results.bernstein3.checksum));
+target('Float32 result = Float64 path rounded to float', '0 mismatches', `${results.f32.mismatches} of ${3 * VERTICES}`, results.f32.mismatches === 0);
 printTargets();
 if (sink === 42.4242) say('');
 console.log(lines.join('\n'));

@@ -62,7 +62,7 @@ const unit = SAMPLES * 1e-9; // seconds per ns/sample
   results.wasm = per(settle(() => { out = ib.smoothConvolve(signal, { dim: 1, kernel: 'gaussian', width: WIDTH }); sink += out[7]; }), unit);
   results.wasm.checksum = sum(out);
   const buf = new Float64Array(SAMPLES);
-  results.wasmOut = per(settle(() => { ib.smoothConvolve(signal, { dim: 1, kernel: 'gaussian', width: WIDTH, out: buf }); sink += buf[7]; }), unit);
+  results.wasmOut = per(settle(() => { ib.smoothConvolve(signal, { dim: 1, kernel: 'gaussian', width: WIDTH }, buf); sink += buf[7]; }), unit);
   results.wasmOut.checksum = sum(buf);
   results.js = per(settle(() => { plainGaussian(signal, buf); sink += buf[7]; }), unit);
   results.js.checksum = sum(buf);
