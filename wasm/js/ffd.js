@@ -56,6 +56,12 @@ function apply(m, flat) {  // the affine matrix m (column-major) applied to poin
   return out;
 }
 
+// The frame fields of a lattice, for a new Lattice wrapper that shares them.
+function frameOf(lattice) {
+  const { kind, origin, s, t, u, divisions, degree, outside } = lattice;
+  return { kind, origin, s, t, u, divisions, degree, outside };
+}
+
 const latticeHandle = (fn, name, v) => instanceHandle(fn, name, v, Lattice);
 
 function latticeList(fn, name, list) {
@@ -96,11 +102,6 @@ export class Lattice extends Owned {
     Object.freeze(this);
   }
 
-  /** @internal */
-  get frame() {
-    const { kind, origin, s, t, u, divisions, degree, outside } = this;
-    return { kind, origin, s, t, u, divisions, degree, outside };
-  }
 
   index(i, j, k) {
     const fn = 'Lattice.index';
@@ -192,7 +193,7 @@ export class Lattice extends Owned {
     const handle = h.transformed(M);
     const lin = (v) => [0, 1, 2].map((r) => M[r] * v[0] + M[4 + r] * v[1] + M[8 + r] * v[2]);
     const o = lin(this.origin).map((x, r) => x + M[12 + r]);
-    return new Lattice(handle, { ...this.frame, origin: o, s: lin(this.s), t: lin(this.t), u: lin(this.u) });
+    return new Lattice(handle, { ...frameOf(this), origin: o, s: lin(this.s), t: lin(this.t), u: lin(this.u) });
   }
 
   translated(offset) {
@@ -203,7 +204,7 @@ export class Lattice extends Owned {
   deformedBy(parent) {
     const fn = 'Lattice.deformedBy';
     const h = handleOf(this, fn);
-    return new Lattice(h.deformedBy(latticeHandle(fn, 'parent', parent)), this.frame);
+    return new Lattice(h.deformedBy(latticeHandle(fn, 'parent', parent)), frameOf(this));
   }
 }
 
@@ -294,7 +295,7 @@ export function ffdApi(m) {
       const fn = 'latticeKeys';
       const t = numbers(fn, 'times', times);
       const hs = latticeList(fn, 'lattices', lattices);
-      return new LatticeKeys(m.latticeKeys(t, hs), lattices.length > 0 ? lattices[0].frame : null);
+      return new LatticeKeys(m.latticeKeys(t, hs), lattices.length > 0 ? frameOf(lattices[0]) : null);
     },
   };
 }

@@ -58,7 +58,7 @@ export interface LoadOptions {
   printErr?: (text: string) => void;
 }
 
-/** The API object `load()` resolves to. Names mirror the C++ ones. */
+/** The API object `load()` resolves to. Names mirror the C++ ones; docs/names.md lists every difference and its reason. */
 export interface Inbetween extends CurvesApi, EasingApi, FitApi, MotionApi, QuaternionApi, FramesApi,
   SmoothingApi, MeshApi, SurfaceApi, ShapesApi, DeformApi, FfdApi, MorphApi, Shape3dApi, HeapApi {
   /** C++ objects (curves, tables, eases, motions, quaternion curves) not yet freed; tests use it to find leaks. */
