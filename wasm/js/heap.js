@@ -15,20 +15,21 @@ const registry = typeof FinalizationRegistry === 'function'
   ? new FinalizationRegistry(({ m, address }) => m.heapFree(address))
   : null;
 
-// What Float64Buffer and Float32Buffer share; `ArrayType` (a static of each) is their element type.
+// What Float64Buffer and Float32Buffer share; ArrayType is the element type.
 class HeapBuffer {
   #m;
   #address;
+  #ArrayType;
   #view = null;
   /** Number of elements. */
   length;
 
-  constructor(m, length) {
-    const { ArrayType } = new.target;
+  constructor(m, length, ArrayType) {
     const address = m.heapAlloc(Math.ceil((length * ArrayType.BYTES_PER_ELEMENT) / 8));  // heapAlloc counts doubles
     if (!address) throw new RangeError(`${lowerFirst(new.target.name)}: cannot allocate ${length} numbers in the WASM heap`);
     this.#m = m;
     this.#address = address;
+    this.#ArrayType = ArrayType;
     this.length = length;
     Object.freeze(this);
     registry?.register(this, { m, address }, this);
@@ -39,7 +40,7 @@ class HeapBuffer {
     const name = this.constructor.name;
     if (this.#address === 0) throw new Error(`${name}.array: this ${name} has been disposed`);
     const heap = this.#m.HEAPF64.buffer;
-    if (this.#view === null || this.#view.buffer !== heap) this.#view = new this.constructor.ArrayType(heap, this.#address, this.length);
+    if (this.#view === null || this.#view.buffer !== heap) this.#view = new this.#ArrayType(heap, this.#address, this.length);
     return this.#view;
   }
 
@@ -93,11 +94,17 @@ HeapBuffer.prototype[heapBufferBrand] = true;
 const lowerFirst = (s) => s[0].toLowerCase() + s.slice(1);
 
 export class Float64Buffer extends HeapBuffer {
-  static ArrayType = Float64Array;
+  /** @internal Buffers come from `ib.float64Buffer(...)`. */
+  constructor(m, length) {
+    super(m, length, Float64Array);
+  }
 }
 
 export class Float32Buffer extends HeapBuffer {
-  static ArrayType = Float32Array;
+  /** @internal Buffers come from `ib.float32Buffer(...)`. */
+  constructor(m, length) {
+    super(m, length, Float32Array);
+  }
 }
 
 /** @internal Whether `v` is a Float64Buffer or a Float32Buffer. */
