@@ -58,7 +58,10 @@ for (const [i, b] of blocks.entries()) {
 }
 
 // Imports the block as an ES module; what it prints is kept and shown only when it fails.
+// A block disposes what it creates: the C++ objects alive before and after must be the same.
 async function runModule(b) {
+  const ib = await (await import('inbetween')).load();
+  const live = ib.liveInstances();
   const file = join(OUT, `${slug(b)}.mjs`);
   writeFileSync(file, b.code);
   const printed = [];
@@ -73,6 +76,8 @@ async function runModule(b) {
   } finally {
     Object.assign(console, saved);
   }
+  const left = ib.liveInstances() - live;
+  assert.equal(left, 0, `${where(b)}: the block leaves ${left} C++ object(s) undisposed: dispose() what it creates (docs/js-api.md, "Lifetime")`);
 }
 
 // ---- Links -------------------------------------------------------------------------------
