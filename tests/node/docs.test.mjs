@@ -222,9 +222,16 @@ test('every name the package exports is shown as code in the docs', async () => 
   }
 
   for (const name of Object.keys(ib)) {
-    if (anywhere.has(name)) continue;
     const module = moduleDefining(name);
-    missing.push(`ib.${name} is undocumented: show it as code (\`ib.${name}(...)\`) on ${hint(module, name)}`);
+    if (!anywhere.has(name))
+      missing.push(`ib.${name} is undocumented: show it as code (\`ib.${name}(...)\`) on ${hint(module, name)}`);
+    // A namespace such as ib.quaternion: each of its members too.
+    const value = ib[name];
+    if (value && typeof value === 'object' && Object.getPrototypeOf(value) === Object.prototype) {
+      for (const member of Object.keys(value))
+        if (!anywhere.has(member))
+          missing.push(`ib.${name}.${member} is undocumented: show it as code (\`ib.${name}.${member}(...)\`) on ${hint(module, name)}`);
+    }
   }
 
   const baseMembers = new Set();
