@@ -24,6 +24,21 @@ inline void put(std::ostream& os, double v) {
     else os << v;
 }
 
+// Shortest decimal text that reads back as the same double (NaN / Infinity as JS shows them).
+inline std::string num(double v) {
+    if (std::isnan(v)) return "NaN";
+    if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
+    std::ostringstream os;
+    os.precision(15);
+    os << v;
+    if (std::stod(os.str()) != v) {
+        os.str("");
+        os.precision(17);
+        os << v;
+    }
+    return os.str();
+}
+
 template <class... Parts>
 [[noreturn]] void fail(const Parts&... parts) {
     std::ostringstream os;

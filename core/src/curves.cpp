@@ -9,10 +9,7 @@
 #include <limits>
 
 #include "check.hpp"
-
-#if defined(__wasm_simd128__)
-#include <wasm_simd128.h>
-#endif
+#include "simd.hpp"
 
 namespace inbetween {
 
@@ -164,9 +161,8 @@ namespace {
 // user-knot B-splines): the segment is floor(u), then Horner. x and y are evaluated as one
 // two-lane vector where the compiler has vector extensions (GCC, Clang: SSE2 natively,
 // SIMD128 in WASM), which halves the arithmetic of the loop.
-#if defined(__GNUC__) || defined(__clang__)
-typedef double Lane2 __attribute__((vector_size(16)));
-#define INBETWEEN_LANES 1
+#ifdef INBETWEEN_LANE2
+using simd::Lane2;
 #endif
 
 // Returns n, or the index of the first u outside [-slack, segs + slack] (NaN included).
@@ -177,7 +173,7 @@ template <int DIM>
 std::size_t cubicUnitPoints(const dvec3* coeffs, int segs, double slack, const double* us, std::size_t n,
                             double* out) {
     const double hi = segs;
-#ifdef INBETWEEN_LANES
+#ifdef INBETWEEN_LANE2
     // Per segment: (x, y) of d, c, b, a as four lane pairs.
     std::vector<Lane2> xy(static_cast<std::size_t>(segs) * 4);
     for (int s = 0; s < segs; ++s)
@@ -227,7 +223,7 @@ std::size_t cubicUnitPoints(const dvec3* coeffs, int segs, double slack, const d
         s = s < segs ? s : segs - 1;
         const double t = u - s;
         const dvec3* c = coeffs + 4 * s;
-#ifdef INBETWEEN_LANES
+#ifdef INBETWEEN_LANE2
         const Lane2* v = &xy[4 * static_cast<std::size_t>(s)];
         const Lane2 p = ((v[3] * t + v[2]) * t + v[1]) * t + v[0];
         std::memcpy(out + i * DIM, &p, sizeof p);  // one 16-byte store

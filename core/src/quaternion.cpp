@@ -31,10 +31,7 @@
 #include <limits>
 
 #include "check.hpp"
-
-#if defined(__wasm_simd128__)
-#include <wasm_simd128.h>
-#endif
+#include "simd.hpp"
 
 namespace inbetween {
 
@@ -302,48 +299,11 @@ Quat nlerp(const Quat& q1, const Quat& q2, double u, bool shortest) {
 // the last odd pair (and without vector extensions).
 namespace {
 
-#if defined(__GNUC__) || defined(__clang__)
-typedef double SLane2 __attribute__((vector_size(16)));
-typedef long long SMask2 __attribute__((vector_size(16)));
-#define INBETWEEN_SLERP_LANES 1
-inline SLane2 vsqrt(SLane2 x) {
-#if defined(__wasm_simd128__)
-    return (SLane2)wasm_f64x2_sqrt((v128_t)x);
-#elif defined(__SSE2__)
-    return __builtin_ia32_sqrtpd(x);
-#else
-    return SLane2{std::sqrt(x[0]), std::sqrt(x[1])};
-#endif
-}
-inline SLane2 vabs(SLane2 x) { return (SLane2)((SMask2)x & SMask2{0x7fffffffffffffffLL, 0x7fffffffffffffffLL}); }
-// -x where d < 0, x elsewhere: the sign bit of d + 0 (+0 for d = -0, as d < 0 is false
-// there) xor-ed into x (a mask from d < 0 would become a 3-instruction bitselect in WASM)
-inline SLane2 flipWhereNegative(SLane2 x, SLane2 d) {
-    const long long sign = static_cast<long long>(0x8000000000000000ULL);
-    return (SLane2)((SMask2)x ^ ((SMask2)(d + 0.0) & SMask2{sign, sign}));
-}
-// Two pairs' [x y z w] quadruples to lanes and back: 128-bit loads and stores, 64-bit
-// interleaves (unpcklpd / unpckhpd natively, i64x2 shuffles in WASM).
-inline SLane2 load2(const double* p) {
-    SLane2 v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-inline void store2(double* p, SLane2 v) { std::memcpy(p, &v, sizeof v); }
-#if defined(__clang__)
-inline SLane2 lows(SLane2 a, SLane2 b) { return __builtin_shufflevector(a, b, 0, 2); }
-inline SLane2 highs(SLane2 a, SLane2 b) { return __builtin_shufflevector(a, b, 1, 3); }
-#else
-inline SLane2 lows(SLane2 a, SLane2 b) { return __builtin_shuffle(a, b, SMask2{0, 2}); }
-inline SLane2 highs(SLane2 a, SLane2 b) { return __builtin_shuffle(a, b, SMask2{1, 3}); }
-#endif
-#endif
-inline double vsqrt(double x) { return std::sqrt(x); }
-inline double vabs(double x) { return std::fabs(x); }
-inline double flipWhereNegative(double x, double d) { return d < 0.0 ? -x : x; }
-inline bool vand(bool a, bool b) { return static_cast<bool>(static_cast<int>(a) & static_cast<int>(b)); }
-#ifdef INBETWEEN_SLERP_LANES
-inline SMask2 vand(SMask2 a, SMask2 b) { return a & b; }
+using simd::both;
+using simd::flipWhereNegative;
+#ifdef INBETWEEN_LANE2
+using simd::Lane2;
+using simd::Mask2;
 #endif
 
 // 2 g(y) = acos(1 - y)^2 / y, 0 <= y <= 1 (the coefficients of g doubled, exactly).
@@ -374,7 +334,7 @@ inline V sincOfSq(V x) {
     return x4 * (x4 * 2.7215749422983443e-15 + q1) + q0;
 }
 
-// One step: V = double (one pair) or SLane2 (pairs p, p + 1; M the matching mask type).
+// One step: V = double (one pair) or Lane2 (pairs p, p + 1; M the matching mask type).
 // Returns the "all in range" flag (norms near 1, u in [0, 1]) for the second pass.
 template <class V, class M>
 inline M slerpStep(const V& ax, const V& ay, const V& az, const V& aw, const V& bx, const V& by,
@@ -386,13 +346,13 @@ inline M slerpStep(const V& ax, const V& ay, const V& az, const V& aw, const V& 
     const V e1 = n1 - 1.0, e2 = n2 - 1.0, v = 1.0 - u;
     // e1^2 + e2^2 <= 1.9999e-6^2 implies |n^2 - 1| inside (1 -+ 1e-6)^2 - 1 for both, so every
     // pair the second pass rejects is flagged; u (1 - u) >= 0 <=> u in [0, 1]; NaN fails both
-    const M ok = vand(e1 * e1 + e2 * e2 <= 1.9999e-6 * 1.9999e-6, u * v >= 0.0);
+    const M ok = both(e1 * e1 + e2 * e2 <= 1.9999e-6 * 1.9999e-6, u * v >= 0.0);
     const V h = (e1 + e2) * 0.5;
-    const V y = 1.0 - vabs(d0) * (h * (h - 1.0) + 1.0);  // 1 / (1 + h) to h^2 (h^3 < 1e-17)
+    const V y = 1.0 - simd::abs(d0) * (h * (h - 1.0) + 1.0);  // 1 / (1 + h) to h^2 (h^3 < 1e-17)
     const V t2 = y * acosSqOverY(y);                       // theta^2
     const V wa = v * sincOfSq(v * v * t2), wb = flipWhereNegative(u * sincOfSq(u * u * t2), d0);
     const V rx = wa * ax + wb * bx, ry = wa * ay + wb * by, rz = wa * az + wb * bz, rw = wa * aw + wb * bw;
-    const V inv = 1.0 / vsqrt(rx * rx + ry * ry + rz * rz + rw * rw);
+    const V inv = 1.0 / simd::sqrt(rx * rx + ry * ry + rz * rz + rw * rw);
     ox = rx * inv; oy = ry * inv; oz = rz * inv; ow = rw * inv;
     return ok;
 }
@@ -411,22 +371,25 @@ void slerpBatch(const double* q1s, const double* q2s, const double* us, std::siz
     if (!out) fail("slerpBatch: out must not be null");
     bool allOk = true;
     std::size_t i = 0;
-#ifdef INBETWEEN_SLERP_LANES
-    SMask2 okv = SMask2{-1, -1};
+#ifdef INBETWEEN_LANE2
+    Mask2 okv = Mask2{-1, -1};
     for (; i + 2 <= n; i += 2) {
         const double* a = q1s + 4 * i;
         const double* b = q2s + 4 * i;
-        const SLane2 a01 = load2(a), a23 = load2(a + 2), a45 = load2(a + 4), a67 = load2(a + 6);
-        const SLane2 b01 = load2(b), b23 = load2(b + 2), b45 = load2(b + 4), b67 = load2(b + 6);
-        SLane2 ox, oy, oz, ow;
-        okv &= slerpStep<SLane2, SMask2>(lows(a01, a45), highs(a01, a45), lows(a23, a67), highs(a23, a67),
-                                         lows(b01, b45), highs(b01, b45), lows(b23, b67), highs(b23, b67),
-                                         load2(us + i), ox, oy, oz, ow);
+        using simd::highs;
+        using simd::load2;
+        using simd::lows;
+        const Lane2 a01 = load2(a), a23 = load2(a + 2), a45 = load2(a + 4), a67 = load2(a + 6);
+        const Lane2 b01 = load2(b), b23 = load2(b + 2), b45 = load2(b + 4), b67 = load2(b + 6);
+        Lane2 ox, oy, oz, ow;
+        okv &= slerpStep<Lane2, Mask2>(lows(a01, a45), highs(a01, a45), lows(a23, a67), highs(a23, a67),
+                                       lows(b01, b45), highs(b01, b45), lows(b23, b67), highs(b23, b67),
+                                       load2(us + i), ox, oy, oz, ow);
         double* o = out + 4 * i;
-        store2(o, lows(ox, oy));
-        store2(o + 2, lows(oz, ow));
-        store2(o + 4, highs(ox, oy));
-        store2(o + 6, highs(oz, ow));
+        simd::store2(o, lows(ox, oy));
+        simd::store2(o + 2, lows(oz, ow));
+        simd::store2(o + 4, highs(ox, oy));
+        simd::store2(o + 6, highs(oz, ow));
     }
     allOk = okv[0] != 0 && okv[1] != 0;
 #endif
