@@ -1,5 +1,5 @@
-// Internal to arclength.cpp: Gauss-Legendre rules of several orders, and a proven bound on
-// their error for the speed of a planar curve of degree <= 3.
+// Internal to arclength.cpp and arclength_table.cpp: Gauss-Legendre rules of several
+// orders, and a proven bound on their error for the speed of a planar curve of degree <= 3.
 //
 // The hodograph of such a curve, read as a complex polynomial w(t) = x'(t) + i y'(t) of
 // degree <= 2, factors as W (t - z1)(t - z2), so its speed is |w(t)| = |W| |t - z1| |t - z2|.

@@ -89,7 +89,7 @@ public:
     // round-off, else InvalidArgument). Mostly O(1): the length is cut into pieces of equal
     // length, each with u(s) as a polynomial certified at build time to within half the
     // tolerance; elsewhere (kinks, stops, tolerances near round-off) a search of the node
-    // intervals and safeguarded Newton on the exact integral (see arclength.cpp). The batch
+    // intervals and safeguarded Newton on the exact integral (see arclength_table.cpp). The batch
     // gives the same bits as parameter(s) one by one; out may be s itself (in place), no
     // other overlap.
     double parameter(double s) const;
@@ -114,7 +114,12 @@ private:
     double exactFromNode(int node, double u) const;
     struct PieceView;                                     // the pieces, for the query loops
     PieceView pieceView() const;
+    // The constructor's steps (arclength_table.cpp), in order.
+    struct Build;
+    void integrateDomain(double tolerance, Build& build);
+    void buildNodeIntervals(const Build& build);
     void buildPieces();
+    void buildEntries(const ArcLengthTableOptions& options, std::vector<ArcLengthEntry> adaptiveEntries);
     int fitPieces(int count, std::vector<double>& coeffs, std::vector<char>& certified) const;
 
     Curve curve_;
@@ -130,10 +135,10 @@ private:
     std::vector<double> nodeU_, nodeS_, nodeSpeed_;
     std::vector<int> nodeSegment_;
     // Per node interval: the exact length from its start as a degree-10 polynomial in
-    // y in [-1, 1] (11 coefficients each; see arclength.cpp).
+    // y in [-1, 1] (11 coefficients each; see arclength_table.cpp).
     std::vector<double> nodePoly_;
     // Per node interval: u(s) from Chebyshev interpolation, as monomial coefficients in
-    // [-1, 1] (11 each), where it was verified; see arclength.cpp.
+    // [-1, 1] (11 each), where it was verified; see arclength_table.cpp.
     std::vector<double> nodeInverse_;
     std::vector<char> nodeHasInverse_;
     // Pieces of equal length (pieceScale_ per unit length) for parameter(s) in O(1): per
