@@ -58,7 +58,10 @@ for (const [i, b] of blocks.entries()) {
 }
 
 // Imports the block as an ES module; what it prints is kept and shown only when it fails.
+// A block disposes what it creates: the C++ objects alive before and after must be the same.
 async function runModule(b) {
+  const ib = await (await import('inbetween')).load();
+  const live = ib.liveInstances();
   const file = join(OUT, `${slug(b)}.mjs`);
   writeFileSync(file, b.code);
   const printed = [];
@@ -73,6 +76,8 @@ async function runModule(b) {
   } finally {
     Object.assign(console, saved);
   }
+  const left = ib.liveInstances() - live;
+  assert.equal(left, 0, `${where(b)}: the block leaves ${left} C++ object(s) undisposed: dispose() what it creates (docs/js-api.md, "Lifetime")`);
 }
 
 // ---- Links -------------------------------------------------------------------------------
@@ -155,7 +160,7 @@ const anywhere = new Set(pages.flatMap((p) => [...p.ids]));
 const idsOf = (file) => pages.find((p) => p.file === file)?.ids;
 
 // wasm/js/<module>.js -> the page that documents it: docs/<module>.md, or one of these.
-const PAGE_OF_MODULE = { mesh: 'docs/surface.md', meshdata: 'docs/surface.md', heap: 'docs/js-api.md', points: 'docs/js-api.md', owned: 'docs/js-api.md', index: 'docs/js-api.md' };
+const PAGE_OF_MODULE = { mesh: 'docs/surface.md', meshdata: 'docs/surface.md', heap: 'docs/js-api.md', args: 'docs/js-api.md', points: 'docs/js-api.md', owned: 'docs/js-api.md', index: 'docs/js-api.md' };
 const pageOf = (module) => PAGE_OF_MODULE[module] ?? `docs/${module}.md`;
 
 // Which wasm/js module defines a name: the classes from index.js's re-exports, the members of
@@ -217,9 +222,16 @@ test('every name the package exports is shown as code in the docs', async () => 
   }
 
   for (const name of Object.keys(ib)) {
-    if (anywhere.has(name)) continue;
     const module = moduleDefining(name);
-    missing.push(`ib.${name} is undocumented: show it as code (\`ib.${name}(...)\`) on ${hint(module, name)}`);
+    if (!anywhere.has(name))
+      missing.push(`ib.${name} is undocumented: show it as code (\`ib.${name}(...)\`) on ${hint(module, name)}`);
+    // A namespace such as ib.quaternion: each of its members too.
+    const value = ib[name];
+    if (value && typeof value === 'object' && Object.getPrototypeOf(value) === Object.prototype) {
+      for (const member of Object.keys(value))
+        if (!anywhere.has(member))
+          missing.push(`ib.${name}.${member} is undocumented: show it as code (\`ib.${name}.${member}(...)\`) on ${hint(module, name)}`);
+    }
   }
 
   const baseMembers = new Set();
