@@ -1,6 +1,7 @@
 // The docs as a user meets them (README.md, docs/*.md):
 // - every ```js block runs as written in this Node, importing 'inbetween' as a user does
-//   (```js node24 blocks only on Node 24+, each followed by its dispose() form);
+//   (```js node24 blocks natively on Node 24+, before that lowered by TypeScript, each followed
+//   by its dispose() form);
 // - every ```cpp block compiles against the core (build/, from the native stage) and runs;
 // - every name the package exports (load, the classes, every member of `await load()`, every
 //   member of each exported class and of an instance of it) is shown as code in the docs: a
@@ -41,11 +42,11 @@ const USING = /^\s*(?:export\s+)?(?:await\s+)?using\s+[\w$]+\s*=/m;
 for (const [i, b] of blocks.entries()) {
   if (b.kind !== 'node' && b.kind !== 'node24') continue;
   const node24 = b.kind === 'node24';
-  test(`${where(b)}: the \`\`\`${b.info} block runs as written`, { skip: node24 && NODE_MAJOR < 24 && `needs Node 24 (this is ${process.versions.node})` }, async () => {
+  test(`${where(b)}: the \`\`\`${b.info} block runs as written${node24 && NODE_MAJOR < 24 ? ' (through TypeScript\'s downlevelling of `using` on this Node)' : ''}`, async () => {
     assert.match(b.code, /from\s+'inbetween'/, `${where(b)}: a doc program imports the package as a user does (import { load } from 'inbetween')`);
     if (!node24)
       assert.ok(!USING.test(b.code), `${where(b)}: \`using\` is a SyntaxError before Node 24: write the dispose() form, or mark the block \`\`\`js node24 and put the dispose() form in a \`\`\`js block right after it`);
-    await runModule(b);
+    await runModule(b, node24 && NODE_MAJOR < 24 ? await downlevel(b.code) : b.code);
   });
   if (node24) {
     test(`${where(b)}: the \`\`\`js node24 block has its dispose() form right after it`, () => {
@@ -57,13 +58,20 @@ for (const [i, b] of blocks.entries()) {
   }
 }
 
+// Before Node 24 a `using` declaration is a SyntaxError: run the block as a TypeScript user's
+// build would, with `using` lowered to try / finally (TypeScript 5.2+, the devDependency).
+async function downlevel(code) {
+  const { default: ts } = await import('typescript');
+  return ts.transpileModule(code, { compilerOptions: { target: ts.ScriptTarget.ES2022, module: ts.ModuleKind.ESNext } }).outputText;
+}
+
 // Imports the block as an ES module; what it prints is kept and shown only when it fails.
 // A block disposes what it creates: the C++ objects alive before and after must be the same.
-async function runModule(b) {
+async function runModule(b, code = b.code) {
   const ib = await (await import('inbetween')).load();
   const live = ib.liveInstances();
   const file = join(OUT, `${slug(b)}.mjs`);
-  writeFileSync(file, b.code);
+  writeFileSync(file, code);
   const printed = [];
   const saved = { log: console.log, info: console.info, warn: console.warn, table: console.table };
   const keep = (...args) => { printed.push(args.map(String).join(' ')); };
