@@ -48,7 +48,7 @@ export { Mesh } from './mesh.js';
 export { Lattice, LatticeKeys } from './ffd.js';
 export { ImageMorph, FeatureMorph, MeshMorph, SequenceMorph } from './morph.js';
 export { StarInterpolator, AxialInterpolator, SphereMapInterpolator } from './shape3d.js';
-export { Float64Buffer } from './heap.js';
+export { Float64Buffer, Float32Buffer } from './heap.js';
 
 /** Options for `load()`; only the first call's options take effect. */
 export interface LoadOptions {
@@ -58,7 +58,7 @@ export interface LoadOptions {
   printErr?: (text: string) => void;
 }
 
-/** The API object `load()` resolves to. Names mirror the C++ ones. */
+/** The API object `load()` resolves to. Names mirror the C++ ones; docs/names.md lists every difference and its reason. */
 export interface Inbetween extends CurvesApi, EasingApi, FitApi, MotionApi, QuaternionApi, FramesApi,
   SmoothingApi, MeshApi, SurfaceApi, ShapesApi, DeformApi, FfdApi, MorphApi, Shape3dApi, HeapApi {
   /** C++ objects (curves, tables, eases, motions, quaternion curves) not yet freed; tests use it to find leaks. */
