@@ -84,8 +84,9 @@ async function runModule(b, code = b.code) {
   } finally {
     Object.assign(console, saved);
   }
+  // (Fewer than before is possible: the FinalizationRegistry may free what a failed block left.)
   const left = ib.liveInstances() - live;
-  assert.equal(left, 0, `${where(b)}: the block leaves ${left} C++ object(s) undisposed: dispose() what it creates (docs/js-api.md, "Lifetime")`);
+  assert.ok(left <= 0, `${where(b)}: the block leaves ${left} C++ object(s) undisposed: dispose() what it creates (docs/js-api.md, "Lifetime")`);
 }
 
 // ---- Links -------------------------------------------------------------------------------
@@ -215,6 +216,7 @@ const SAMPLES = {
   AxialInterpolator: (ib) => ib.axialInterpolator(ib.vase({ segments: 12 }), ib.vase({ segments: 16 }), { slices: 4, rays: 8 }),
   SphereMapInterpolator: (ib) => ib.sphereMapInterpolator(ib.cube({ subdivisions: 1 }), ib.cube({ subdivisions: 2 })),
   Float64Buffer: (ib) => ib.float64Buffer(4),
+  Float32Buffer: (ib) => ib.float32Buffer(4),
 };
 const IMAGE = { width: 2, height: 1, data: new Uint8ClampedArray(8) };
 
