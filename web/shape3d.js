@@ -75,7 +75,6 @@ let ib = null;
 let interp = null;       // the current interpolator (disposed before the next is built)
 let model = null;        // what the panel and the tests read
 let objects = null;      // { a, b }: plain meshes of the chosen objects
-let positions64 = null;  // positionsAt() output, reused
 let view = null;
 let orbit = null;
 let playing = false;
@@ -219,7 +218,6 @@ function build() {
     solid = wire = geometry = null;
   }
   if (interp) {
-    positions64 = new Float64Array(interp.vertexCount * 3);
     geometry = new THREE.BufferGeometry();
     geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(interp.vertexCount * 3), 3));
     geometry.setIndex(new THREE.BufferAttribute(interp.triangles(), 1));
@@ -245,9 +243,8 @@ function build() {
 
 function updateGeometry() {
   if (!interp) return;
-  interp.positionsAt(state.t, positions64);
   const attr = geometry.getAttribute('position');
-  attr.array.set(positions64);
+  interp.positionsAt(state.t, attr.array);  // straight into three.js's Float32Array
   attr.needsUpdate = true;
   geometry.computeVertexNormals();
   geometry.computeBoundingSphere();

@@ -66,6 +66,20 @@ describe('Float32 in and out', () => {
     }
   });
 
+  test('mixed heap buffers: Float64Buffer in, Float32Buffer out and the reverse', () => {
+    const c = ib.catmullRom([[0, 0], [1, 2], [3, 1], [4, 4]]);
+    const us = f32([0, 0.25, 1.5, 2.75, 3]);
+    const ref = c.points(Float64Array.from(us));
+    const u64 = ib.float64Buffer(us), u32 = ib.float32Buffer(us);
+    const o32 = ib.float32Buffer(ref.length), o64 = ib.float64Buffer(ref.length);
+    try {
+      assert.deepEqual(Array.from(c.points(u64, o32).array), rounded(ref), 'Float64Buffer in, Float32Buffer out');
+      assert.deepEqual(Array.from(c.points(u32, o64).array), Array.from(ref), 'Float32Buffer in, Float64Buffer out');
+    } finally {
+      [c, u64, u32, o32, o64].forEach((x) => x.dispose());
+    }
+  });
+
   test('table.parameters, ease.sample, motion.sample, quaternionCurve.sample', () => {
     const r = lcg(5);
     const c = ib.naturalCubic([[0, 0], [1, 2], [3, 1], [4, 4]]);
