@@ -21,7 +21,7 @@ const GLUE = join(ROOT, 'dist/inbetween.mjs');
 const JS_DIR = join(ROOT, 'wasm/js');
 const SYMBOLS = join(ROOT, 'build-wasm/wasm/inbetween.mjs.symbols');
 
-// Issue 16's goals, in bytes (KB = 1000 bytes).
+// The package's size goals, in bytes (KB = 1000 bytes).
 export const GOALS = { wasmRaw: 600e3, wasmGzip: 200e3, glueAndJsGzip: 40e3 };
 
 export function measure(bytes) {

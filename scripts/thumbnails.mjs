@@ -8,8 +8,9 @@
 //   node scripts/thumbnails.mjs --shots DIR     also a full-window screenshot of each state
 //                                               in DIR (to look at the states, not checked in)
 //
-// Needs dist/inbetween.mjs (npm run build). Each page is opened at 1280 x 900 in its figure's
-// state (figures.html's link: PAGE?STATE&figure=N), and once it is ready (body data-ready),
+// Needs dist/inbetween.mjs and dist/inbetween.wasm (npm run build). Each page is opened at
+// 1280 x 900 in its figure's state (figures.html's link: PAGE?STATE&figure=N), and once it
+// is ready (body data-ready),
 // the top 16:10 of its .stage section (or of the element f.shot names) is scaled to fit
 // 240 x 150 in the browser and written as
 // an indexed PNG (scripts/png8.mjs), a few kB each. A page that fails to start, logs a

@@ -1,7 +1,7 @@
 # The WASM build: core/src/*.cpp + wasm/bindings/*.cpp -> dist/inbetween.wasm and its
 # Emscripten glue dist/inbetween.mjs (an ES module exporting the factory createInbetween);
-# wasm/js/loader.js fetches or reads the .wasm and hands the compiled module to the factory. Reached from the top-level CMakeLists.txt under
-# Emscripten's toolchain:
+# wasm/js/loader.js fetches or reads the .wasm and hands the compiled module to the factory.
+# Reached from the top-level CMakeLists.txt under Emscripten's toolchain:
 #
 #   emcmake cmake -B build-wasm && cmake --build build-wasm -j2     (scripts/build-wasm.sh)
 #

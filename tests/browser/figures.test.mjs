@@ -11,8 +11,11 @@
 // that differs from the one read), the "Fig. N" note and its link back, no error, and ink
 // on its canvases; the note goes when the user changes something.
 //
-// The pages are opened three at a time. The method text is ../shared/seeds/ beside the
-// repository (as CI lays it out); set INBETWEEN_METHOD_TEXT to read it elsewhere.
+// The pages are opened three at a time. The method text is not part of the repository: it is
+// read from INBETWEEN_METHOD_TEXT, else from ../shared/seeds/ beside the repository when that
+// exists (a development checkout). Without it (a fresh clone in CI) the comparison with its
+// captions is skipped, saying so, and the list is checked against the chapter's range,
+// FIGURE 28 to FIGURE 124 (97 figures).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readFileSync, statSync } from 'node:fs';
@@ -22,6 +25,7 @@ const { url, openPage } = useBrowser();
 
 const methodText = process.env.INBETWEEN_METHOD_TEXT
   || new URL('../../../shared/seeds/000_5969a5be29c13429.txt', import.meta.url).pathname;
+const haveMethodText = Boolean(process.env.INBETWEEN_METHOD_TEXT) || existsSync(methodText);
 const webDir = new URL('../../web/', import.meta.url);
 const data = JSON.parse(readFileSync(new URL('figures.json', webDir), 'utf8'));
 const figures = data.figures;
@@ -34,13 +38,19 @@ function methodFigures() {
 
 const href = (f) => `web/${f.page}?${f.state ? `${f.state}&` : ''}figure=${f.n}`;
 
-test('the list has exactly the figures of the method text, in order, with their captions', () => {
+test('the list has exactly the figures of the method text, in order, with their captions',
+  { skip: !haveMethodText && `no method text at ${methodText} (set INBETWEEN_METHOD_TEXT)` }, () => {
   const method = methodFigures();
   assert.ok(method.length > 0, 'no FIGURE lines in the method text');
   assert.deepEqual(figures.map((f) => f.n), method.map((f) => f.n));
-  assert.equal(new Set(figures.map((f) => f.n)).size, figures.length, 'a figure number twice');
   for (const [i, f] of figures.entries()) assert.equal(f.caption, method[i].caption, `caption of Fig. ${f.n}`);
+});
+
+test('one entry per figure of the chapter (28 to 124, in order), each well formed', () => {
+  assert.deepEqual(figures.map((f) => f.n), Array.from({ length: 97 }, (_, i) => 28 + i));
+  assert.equal(new Set(figures.map((f) => f.n)).size, figures.length, 'a figure number twice');
   for (const f of figures) {
+    assert.ok(typeof f.caption === 'string' && f.caption.length > 0, `Fig. ${f.n}: caption`);
     assert.ok(['live', 'view', 'code'].includes(f.kind), `Fig. ${f.n}: kind ${f.kind}`);
     assert.ok(f.title && f.look, `Fig. ${f.n}: title and description`);
     if (f.kind !== 'code') assert.ok(f.page && typeof f.state === 'string', `Fig. ${f.n}: page and state`);

@@ -169,7 +169,7 @@ const anywhere = new Set(pages.flatMap((p) => [...p.ids]));
 const idsOf = (file) => pages.find((p) => p.file === file)?.ids;
 
 // wasm/js/<module>.js -> the page that documents it: docs/<module>.md, or one of these.
-const PAGE_OF_MODULE = { mesh: 'docs/surface.md', meshdata: 'docs/surface.md', heap: 'docs/js-api.md', args: 'docs/js-api.md', loader: 'docs/js-api.md', points: 'docs/js-api.md', owned: 'docs/js-api.md', index: 'docs/js-api.md' };
+const PAGE_OF_MODULE = { mesh: 'docs/surface.md', meshdata: 'docs/surface.md', heap: 'docs/js-api.md', args: 'docs/js-api.md', loader: 'docs/js-api.md', owned: 'docs/js-api.md', index: 'docs/js-api.md' };
 const pageOf = (module) => PAGE_OF_MODULE[module] ?? `docs/${module}.md`;
 
 // Which wasm/js module defines a name: the classes from index.js's re-exports, the members of

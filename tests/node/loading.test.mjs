@@ -22,9 +22,9 @@ const freshLoad = async (options) => {
 };
 
 // Catmull-Rom interpolates its keys: point(1) is the second key, whatever loaded the module.
-function assertWorks(ib) {
+function assertWorks(ib, what = 'load()') {
   const c = ib.catmullRom([[0, 0], [1, 2], [3, 1], [4, 4]]);
-  assert.deepEqual(c.point(1).map((v) => Math.round(v * 1e9) / 1e9), [1, 2]);
+  assert.deepEqual(c.point(1).map((v) => Math.round(v * 1e9) / 1e9), [1, 2], `${what}: catmullRom point(1)`);
   c.dispose();
 }
 
@@ -49,8 +49,7 @@ test('load({ wasm }) takes a URL, a URL string, bytes, a Module, a Response and 
   };
   for (const [what, wasm] of Object.entries(sources)) {
     const { ib } = await freshLoad({ wasm });
-    assertWorks(ib);
-    assert.ok(what);
+    assertWorks(ib, `load({ wasm: ${what} })`);
   }
 });
 
