@@ -34,7 +34,7 @@ test('load() reads dist/inbetween.wasm next to the package and returns one API o
   assert.equal(await load(), ib, 'a second load() returns the same object');
 });
 
-test('load({ wasm }) takes a URL, a URL string, bytes, a Module, a Response and a promise of one', async () => {
+test('load({ wasm }) takes a URL, a URL string, bytes (any view or buffer), a Module, a Response and a promise of one', async () => {
   const compiled = await WebAssembly.compile(bytes);
   const wasmResponse = () => new Response(bytes, { headers: { 'Content-Type': 'application/wasm' } });
   const sources = {
@@ -42,6 +42,8 @@ test('load({ wasm }) takes a URL, a URL string, bytes, a Module, a Response and 
     'URL string': WASM.href,
     Uint8Array: new Uint8Array(bytes),
     ArrayBuffer: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.length),
+    DataView: new DataView(bytes.buffer, bytes.byteOffset, bytes.length),
+    SharedArrayBuffer: (() => { const sab = new SharedArrayBuffer(bytes.length); new Uint8Array(sab).set(bytes); return sab; })(),
     'WebAssembly.Module': compiled,
     'Response (application/wasm, streaming)': wasmResponse(),
     'Response (octet-stream, not streaming)': new Response(bytes, { headers: { 'Content-Type': 'application/octet-stream' } }),

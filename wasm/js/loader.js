@@ -6,7 +6,7 @@
 // workers fetch it (streaming compilation, and Chromium keeps the compiled code in its code
 // cache between visits); Node, Deno and Bun read the file: URL from disk.
 
-import { describe } from './args.js';
+import { describe, isTypedArray } from './args.js';
 
 const DEFAULT_WASM_URL = new URL('../../dist/inbetween.wasm', import.meta.url);
 
@@ -70,9 +70,14 @@ export async function compileWasm(source = DEFAULT_WASM_URL) {
   if (source instanceof URL) return fromUrl(source);
   if (typeof source === 'string') return fromUrl(toUrl(source));
   if (isResponse(source)) return fromResponse(source);
-  if (source instanceof ArrayBuffer || ArrayBuffer.isView(source)
-      || (typeof SharedArrayBuffer === 'function' && source instanceof SharedArrayBuffer)) {
-    return WebAssembly.compile(source);
+  if (source instanceof ArrayBuffer || isTypedArray(source)) return WebAssembly.compile(source);
+  // WebAssembly.compile refuses a DataView and a bare SharedArrayBuffer: their bytes as a
+  // Uint8Array view (no copy).
+  if (ArrayBuffer.isView(source)) {
+    return WebAssembly.compile(new Uint8Array(source.buffer, source.byteOffset, source.byteLength));
+  }
+  if (typeof SharedArrayBuffer === 'function' && source instanceof SharedArrayBuffer) {
+    return WebAssembly.compile(new Uint8Array(source));
   }
   if (isThenable(source)) {
     const settled = await source;
