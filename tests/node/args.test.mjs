@@ -14,7 +14,8 @@ test('describe: how a bad argument is shown', () => {
   assert.equal(describe(new Float32Array(2)), 'a Float32Array');
   assert.equal(describe({}), 'an object');
   assert.equal(describe('1'), 'string "1"');
-  assert.equal(describe(undefined), 'undefined "undefined"');
+  assert.equal(describe(undefined), 'undefined');
+  assert.equal(describe(2), 'number "2"');
 });
 
 test('isTypedArray / isFlatNumbers', () => {

@@ -8,7 +8,7 @@ import { handleOf } from './owned.js';
 
 /** How a bad argument is shown in a message: `string "1"`, `an array`, `null`, ... */
 export function describe(v) {
-  if (v === null) return 'null';
+  if (v === null || v === undefined) return String(v);
   if (Array.isArray(v)) return 'an array';
   if (ArrayBuffer.isView(v)) return `a ${v.constructor.name}`;
   return typeof v === 'object' ? 'an object' : `${typeof v} ${JSON.stringify(String(v))}`;
