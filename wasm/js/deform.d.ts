@@ -2,9 +2,10 @@
 // EQ 64), 2D grid deformation (Figs. 84-86, EQ 65), polyline deformation (Figs. 87-89) and
 // Barr's global deformations taper, twist and bend (Figs. 90-92, EQ 66) about any axis.
 //
-// Vertices in: an array of points or a flat Float64Array / number[] interleaved (x, y, z for
-// the 3D functions, x, y for the grid and polyline deformers; the dimension is implied).
-// Vertices out: a fresh interleaved Float64Array. Inputs are never modified.
+// Vertices in: an array of points or a flat Float64Array / Float32Array / number[] interleaved
+// (x, y, z for the 3D functions, x, y for the grid and polyline deformers; the dimension is
+// implied). Vertices out: a fresh interleaved Float64Array, or the caller's `out` (the last
+// argument). Inputs are never modified.
 import type { BatchOut, BatchPoints, PointsInput } from './args.js';
 import type { Vec3Input } from './quaternion.js';
 
