@@ -9,7 +9,9 @@
 //   --json FILE                            writes the numbers as JSON too
 //   --check                                exit 1 when a size goal is missed (GOALS below)
 //
-// As a module: sizes() -> { wasm, glue, js, glueAndJs } with { raw, gzip, brotli } each.
+// As a module: await sizes() -> { wasm, glue, js, glueAndJs, glueAndJsMinified } with
+// { raw, gzip, brotli } each (glueAndJsMinified: esbuild --bundle --minify of the JS layer
+// with the glue, null without esbuild).
 import { readFileSync, readdirSync, existsSync, writeFileSync } from 'node:fs';
 import { gzipSync, brotliCompressSync, constants } from 'node:zlib';
 import { resolve, join } from 'node:path';
@@ -38,25 +40,44 @@ function jsLayer() {
   return Buffer.concat(files.map((f) => readFileSync(join(JS_DIR, f))));
 }
 
-export function sizes() {
+// What a bundler ships of the glue + JS layer: esbuild (a devDependency) bundling and
+// minifying wasm/js/index.js; null where esbuild is not installed.
+export async function minifiedBundle() {
+  let esbuild;
+  try {
+    esbuild = await import('esbuild');
+  } catch {
+    return null;
+  }
+  const out = await esbuild.build({ entryPoints: [join(JS_DIR, 'index.js')], bundle: true, minify: true,
+    format: 'esm', write: false, logLevel: 'silent', external: ['node:*'] });
+  return measure(Buffer.from(out.outputFiles[0].contents));
+}
+
+export async function sizes() {
   const wasm = readFileSync(WASM);
   const glue = readFileSync(GLUE);
   const js = jsLayer();
-  return { wasm: measure(wasm), glue: measure(glue), js: measure(js), glueAndJs: measure(Buffer.concat([glue, js])) };
+  return { wasm: measure(wasm), glue: measure(glue), js: measure(js), glueAndJs: measure(Buffer.concat([glue, js])),
+    glueAndJsMinified: await minifiedBundle() };
 }
 
 const kb = (n) => `${(n / 1000).toFixed(1)} KB`;
+// The glue + JS goal is on what a user's bundle carries: minified when esbuild is at hand.
+const glueMet = (s) => (s.glueAndJsMinified ?? s.glueAndJs).gzip <= GOALS.glueAndJsGzip;
 
 export function formatSizes(s) {
   const rows = [['dist/inbetween.wasm', s.wasm], ['dist/inbetween.mjs (glue)', s.glue],
-    ['wasm/js/*.js (JS layer)', s.js], ['glue + JS layer', s.glueAndJs]];
+    ['wasm/js/*.js (JS layer)', s.js], ['glue + JS layer', s.glueAndJs],
+    ...(s.glueAndJsMinified ? [['glue + JS, bundled + minified', s.glueAndJsMinified]] : [])];
   const lines = ['size                          raw         gzip -9     brotli -11'];
   for (const [name, m] of rows) {
     lines.push(`${name.padEnd(30)}${kb(m.raw).padEnd(12)}${kb(m.gzip).padEnd(12)}${kb(m.brotli)}`);
   }
   lines.push(`goals: wasm <= ${kb(GOALS.wasmRaw)} raw (${s.wasm.raw <= GOALS.wasmRaw ? 'met' : 'missed'}), `
     + `<= ${kb(GOALS.wasmGzip)} gzip (${s.wasm.gzip <= GOALS.wasmGzip ? 'met' : 'missed'}); `
-    + `glue + JS <= ${kb(GOALS.glueAndJsGzip)} gzip (${s.glueAndJs.gzip <= GOALS.glueAndJsGzip ? 'met' : 'missed'})`);
+    + `glue + JS <= ${kb(GOALS.glueAndJsGzip)} gzip (${glueMet(s) ? 'met' : 'missed'}`
+    + `${s.glueAndJsMinified ? ', as a bundler ships it: minified' : ', as source'})`);
   return lines.join('\n');
 }
 
@@ -179,7 +200,7 @@ export function formatBreakdown(b) {
 const isMain = process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url);
 if (isMain) {
   const args = process.argv.slice(2);
-  const s = sizes();
+  const s = await sizes();
   console.log(formatSizes(s));
   const at = args.indexOf('--breakdown');
   let b;
@@ -191,7 +212,7 @@ if (isMain) {
   const json = args.indexOf('--json');
   if (json >= 0) writeFileSync(args[json + 1], JSON.stringify({ sizes: s, goals: GOALS, ...(b && { breakdown: b }) }, null, 2));
   if (args.includes('--check')) {
-    const missed = s.wasm.raw > GOALS.wasmRaw || s.wasm.gzip > GOALS.wasmGzip || s.glueAndJs.gzip > GOALS.glueAndJsGzip;
+    const missed = s.wasm.raw > GOALS.wasmRaw || s.wasm.gzip > GOALS.wasmGzip || !glueMet(s);
     process.exit(missed ? 1 : 0);
   }
 }

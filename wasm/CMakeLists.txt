@@ -44,7 +44,12 @@ target_include_directories(inbetween_wasm SYSTEM PRIVATE ${glm_only})
 #   -fwasm-exceptions  C++ errors become JS exceptions (InvalidArgument -> RangeError); needed
 #                at compile AND link time, or the link falls back to JS-based exceptions.
 set(wasm_common_flags -O3 -msimd128 -fwasm-exceptions)
-target_compile_options(inbetween_wasm PRIVATE ${wasm_common_flags} -Wall -Wextra)
+# -DNDEBUG: no assert() (GLM's index checks) and no __assert_fail message strings in the module.
+target_compile_options(inbetween_wasm PRIVATE ${wasm_common_flags} -Wall -Wextra -DNDEBUG)
+# The bindings only marshal arguments (the kernels are in core/src): -Oz, smaller code, no
+# measurable cost per call.
+file(GLOB binding_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/wasm/bindings/*.cpp)
+set_source_files_properties(${binding_sources} PROPERTIES COMPILE_OPTIONS -Oz)
 
 target_link_options(inbetween_wasm PRIVATE ${wasm_common_flags}
   # Embind: the bindings are EMSCRIPTEN_BINDINGS blocks.

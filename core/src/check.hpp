@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <cstddef>
-#include <sstream>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "inbetween/errors.hpp"
@@ -15,36 +17,40 @@
 namespace inbetween {
 namespace detail {
 
-// Numbers print as JS would show them (NaN, Infinity), so messages read the same in both.
-template <class T>
-void put(std::ostream& os, const T& v) { os << v; }
-inline void put(std::ostream& os, double v) {
-    if (std::isnan(v)) os << "NaN";
-    else if (std::isinf(v)) os << (v > 0 ? "Infinity" : "-Infinity");
-    else os << v;
+// Messages are built with std::string and snprintf, not iostreams: <sstream> would pull
+// libc++'s locale machinery (~100 KB) into the WASM module. Numbers print as JS would show
+// them (NaN, Infinity); other doubles as %.17g, which is what an ostream at precision 17
+// prints.
+inline void put(std::string& s, const char* v) { s += v; }
+inline void put(std::string& s, const std::string& v) { s += v; }
+inline void put(std::string& s, char v) { s += v; }
+inline void put(std::string& s, double v) {
+    if (std::isnan(v)) s += "NaN";
+    else if (std::isinf(v)) s += v > 0 ? "Infinity" : "-Infinity";
+    else {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.17g", v);
+        s += buf;
+    }
 }
+template <class T, std::enable_if_t<std::is_integral_v<T>, int> = 0>
+void put(std::string& s, T v) { s += std::to_string(v); }
 
 // Shortest decimal text that reads back as the same double (NaN / Infinity as JS shows them).
 inline std::string num(double v) {
     if (std::isnan(v)) return "NaN";
     if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
-    std::ostringstream os;
-    os.precision(15);
-    os << v;
-    if (std::stod(os.str()) != v) {
-        os.str("");
-        os.precision(17);
-        os << v;
-    }
-    return os.str();
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.15g", v);  // what an ostream at precision 15 prints
+    if (std::strtod(buf, nullptr) != v) std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
 }
 
 template <class... Parts>
 [[noreturn]] void fail(const Parts&... parts) {
-    std::ostringstream os;
-    os.precision(17);
-    (put(os, parts), ...);
-    throw InvalidArgument(os.str());
+    std::string message;
+    (put(message, parts), ...);
+    throw InvalidArgument(message);
 }
 
 inline bool finite(const glm::dvec3& p) {

@@ -24,7 +24,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
-#include <sstream>
 
 #include "check.hpp"
 
@@ -254,15 +253,14 @@ CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
             if (R[k].t != raw[k].t) probe(0.5 * (R[k].t + raw[k].t));
         }
         for (int i = 0; i <= 4096; ++i) probe(i / 4096.0);
-        std::ostringstream os;
-        os << "linear(";
+        std::string text = "linear(";
         for (std::size_t k = 0; k < n; ++k) {
-            if (k) os << ", ";
-            os << sText[k];
-            if (k != 0 && k + 1 != n) os << " " << tText[k] << "%";
+            if (k) text += ", ";
+            text += sText[k];
+            if (k != 0 && k + 1 != n) text += " " + tText[k] + "%";
         }
-        os << ")";
-        A.result.css = os.str();
+        text += ")";
+        A.result.css = std::move(text);
         for (const Stop& q : R) A.result.stops.emplace_back(q.t, q.s);
         A.result.maxError = maxErr;
         return A;

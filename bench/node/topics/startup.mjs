@@ -1,0 +1,113 @@
+// bench/node/topics/startup.mjs: what a user meets before the kernels' settled speed.
+//   1. sizes: dist/inbetween.wasm, the glue and the JS layer, raw / gzip -9 / brotli -11
+//      (scripts/sizes.mjs), against the goals (wasm <= 600 KB raw, <= 200 KB gzip; glue + JS
+//      <= 40 KB gzip).
+//   2. load: `import` + `await load()` in a fresh Node process against WebAssembly.compile of
+//      the same bytes in another fresh process (V8 reuses a module compiled from the same
+//      bytes within one process); median of several processes. Goal: load() <= 2x compile
+//      and <= 60 ms.
+//   3. first call: per kernel, a fresh process loads the package, times the kernel's first
+//      call (cold: V8 runs new WebAssembly from its baseline compiler, Liftoff, and optimizes
+//      hot functions in the background) and then its settled time (warm). Goals: a first
+//      cubic-bezier ease (make it + one value) under 2 ms, a first 512^2 morph frame within 3x
+//      of warm.
+//   4. Chromium (Debian's /usr/bin/chromium, headless): a page that loads the package, first
+//      and second visit in one profile (the second may use the code cache), with the same
+//      first-call timings for the morph frame and the ease.
+//
+//   node bench/node/topics/startup.mjs [--json OUT.json] [--quick] [--no-browser]
+import { writeFileSync, mkdirSync, existsSync } from 'node:fs';
+import { dirname } from 'node:path';
+import { execFileSync } from 'node:child_process';
+
+import { option, quick } from '../common.mjs';
+import { sizes, formatSizes, GOALS } from '../../../scripts/sizes.mjs';
+
+const INDEX = new URL('../../../wasm/js/index.js', import.meta.url).href;
+const WASM = new URL('../../../dist/inbetween.wasm', import.meta.url).href;
+const PROCESSES = quick ? 3 : 7;
+const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
+const ms = (x) => `${x.toFixed(x < 10 ? 2 : 1)} ms`;
+const json = { sizes: null, load: null, firstCall: {}, browser: null };
+
+// ---- 1. sizes ---------------------------------------------------------------------------
+json.sizes = await sizes();
+console.log('## startup: sizes\n' + formatSizes(json.sizes));
+
+// ---- 2. load() against compile ----------------------------------------------------------
+const node = (code) => JSON.parse(execFileSync(process.execPath, ['--input-type=module', '-e', code]).toString());
+const compileCode = `import { readFileSync } from 'node:fs';
+  const b = readFileSync(new URL(${JSON.stringify(WASM)}));
+  const t = performance.now(); await WebAssembly.compile(b); console.log(performance.now() - t);`;
+const loadCode = `const t = performance.now();
+  const { load } = await import(${JSON.stringify(INDEX)}); await load();
+  console.log(performance.now() - t);`;
+const compiles = [], loads = [];
+for (let i = 0; i < PROCESSES; i++) {
+  compiles.push(node(compileCode));
+  loads.push(node(loadCode));
+}
+json.load = { compileMs: median(compiles), loadMs: median(loads), processes: PROCESSES };
+const ratio = json.load.loadMs / json.load.compileMs;
+console.log(`\n## startup: load() in Node (median of ${PROCESSES} fresh processes each)`);
+console.log(`import + await load()          ${ms(json.load.loadMs)}`);
+console.log(`WebAssembly.compile(bytes)     ${ms(json.load.compileMs)}`);
+console.log(`ratio ${ratio.toFixed(2)}  (goal: <= 2 and <= 60 ms: ${ratio <= 2 && json.load.loadMs <= 60 ? 'met' : 'missed'})`);
+
+// ---- 3. first call, per kernel ----------------------------------------------------------
+// Each kernel: set-up (not timed), then run() timed. The same source runs in the browser.
+const KERNELS = `
+const rng = (() => { let a = 5969; return () => { a |= 0; a = (a + 0x6d2b79f5) | 0; let t = Math.imul(a ^ (a >>> 15), 1 | a);
+  t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t; return ((t ^ (t >>> 14)) >>> 0) / 4294967296; }; })();
+const keys = Array.from({ length: 16 }, (_, i) => [i, Math.sin(i) * 3]);
+const image = (n, seed) => { const d = new Uint8ClampedArray(4 * n * n); for (let i = 0; i < d.length; i++) d[i] = (i * seed) & 255; return { width: n, height: n, data: d }; };
+const KERNELS = {
+  'batch eval (Catmull-Rom, 1M points)': (ib) => { const c = ib.catmullRom(keys); const us = new Float64Array(1e6).map((_, i) => 15 * i / 1e6);
+    const out = new Float64Array(2e6); return () => c.points(us, out); },
+  'arc-length table build (16 keys)': (ib) => { const c = ib.catmullRom(keys); return () => c.arcLength().dispose(); },
+  'cubic-bezier ease (make + one value)': (ib) => () => { const e = ib.cubicBezierEase(0.25, 0.1, 0.25, 1); e.at(0.3); e.dispose(); },
+  'slerpBatch (100k pairs)': (ib) => { const n = 1e5; const q = () => { const a = new Float64Array(4 * n); for (let i = 0; i < n; i++) {
+      let x = rng() - 0.5, y = rng() - 0.5, z = rng() - 0.5, w = rng() - 0.5; const l = Math.hypot(x, y, z, w); a.set([x / l, y / l, z / l, w / l], 4 * i); } return a; };
+    const a = q(), b = q(), u = new Float64Array(n).map(() => rng()), out = new Float64Array(4 * n); return () => ib.slerpBatch(a, b, u, out); },
+  'FFD (100k vertices)': (ib) => { const L = ib.lattice({}); const cp = L.controlPoints(); for (let i = 0; i < cp.length; i++) cp[i] += (rng() - 0.5) * 0.3;
+    L.setControlPoints(cp); const v = new Float64Array(3e5).map(() => rng()); return () => L.deform(v); },
+  'morph frame (512^2, 4 line pairs)': (ib) => { const m = ib.featureMorph(image(512, 7), image(512, 13), [
+      [[[100, 100], [400, 120]], [[110, 90], [380, 140]]], [[[100, 400], [400, 380]], [[120, 420], [390, 360]]],
+      [[[250, 50], [260, 450]], [[240, 60], [270, 430]]], [[[50, 250], [450, 260]], [[60, 240], [440, 270]]]]);
+    const out = new Uint8ClampedArray(4 * 512 * 512); return () => m.frame(0.5, out); },
+  'shape set-up (2 keys, 64 + 96 vertices)': (ib) => { const ring = (n, r) => Array.from({ length: n }, (_, i) => [r * Math.cos(2 * Math.PI * i / n), r * Math.sin(2 * Math.PI * i / n)]);
+    const A = ring(64, 1), B = ring(96, 2); return () => ib.shapeInterpolator([A, B]).dispose(); },
+};`;
+
+// In a fresh process: load, set up, first call (cold), then warm = median of 15 further calls.
+const firstCallCode = (name) => `${KERNELS}
+const { load } = await import(${JSON.stringify(INDEX)});
+const ib = await load();
+const run = KERNELS[${JSON.stringify(name)}](ib);
+let t = performance.now(); run(); const cold = performance.now() - t;
+const warm = [];
+for (let i = 0; i < 15; i++) { t = performance.now(); run(); warm.push(performance.now() - t); }
+warm.sort((a, b) => a - b);
+console.log(JSON.stringify({ cold, warm: warm[7] }));`;
+
+const kernelNames = Object.keys(new Function(`${KERNELS}; return KERNELS;`)());
+console.log(`\n## startup: first call after load() in Node (median of ${PROCESSES} fresh processes)`);
+console.log('kernel                                        cold         warm      cold/warm');
+for (const name of kernelNames) {
+  const runs = Array.from({ length: PROCESSES }, () => node(firstCallCode(name)));
+  const cold = median(runs.map((r) => r.cold)), warm = median(runs.map((r) => r.warm));
+  json.firstCall[name] = { cold, warm };
+  console.log(`${name.padEnd(44)}${ms(cold).padStart(11)}  ${ms(warm).padStart(11)}  ${(cold / warm).toFixed(1).padStart(9)}x`);
+}
+
+// ---- 4. Chromium: first and second visit ------------------------------------------------
+if (!process.argv.includes('--no-browser') && existsSync('/usr/bin/chromium')) {
+  const { browserStartup } = await import('../startup_browser.mjs');
+  json.browser = await browserStartup(KERNELS, { visits: 2 });
+}
+
+const jsonOut = option('--json');
+if (jsonOut) {
+  mkdirSync(dirname(jsonOut), { recursive: true });
+  writeFileSync(jsonOut, JSON.stringify({ ...json, goals: GOALS }, null, 2));
+}
