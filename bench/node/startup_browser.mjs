@@ -5,17 +5,27 @@
 // cubic-bezier ease. Visit 1 starts from an empty profile; visit 2 is the same page again in
 // the same profile after a pause, when Chromium may use its code cache for the .wasm (the
 // compiled, optimized code it stored after visit 1).
-import { mkdtempSync, rmSync } from 'node:fs';
+import { mkdtempSync, mkdirSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { startServer } from '../../scripts/serve.mjs';
 
 const ms = (x) => `${x.toFixed(x < 10 ? 2 : 1)} ms`;
 const BROWSER_KERNELS = ['morph frame (512^2, 4 line pairs)', 'cubic-bezier ease (make + one value)'];
 
+const REPO = fileURLToPath(new URL('../..', import.meta.url));
+
+// The page is served, not routed: Playwright turns Chromium's HTTP cache (and with it the code
+// cache) off for a context with routes. A folder of links to the package plus the page.
 export async function browserStartup(kernelsSource, { visits = 2, pauseMs = 4000 } = {}) {
-  const server = await startServer({ port: 0 });
+  const root = mkdtempSync(join(tmpdir(), 'inbetween-bench-root-'));
+  mkdirSync(join(root, 'wasm'));
+  symlinkSync(join(REPO, 'wasm/js'), join(root, 'wasm/js'));
+  symlinkSync(join(REPO, 'dist'), join(root, 'dist'));
+  mkdirSync(join(root, 'web'));
+  const server = await startServer({ port: 0, root });
   const userDataDir = mkdtempSync(join(tmpdir(), 'inbetween-bench-chromium-'));
   const context = await chromium.launchPersistentContext(userDataDir, {
     executablePath: '/usr/bin/chromium',
@@ -46,7 +56,7 @@ window.__startup = result;
 </script>`;
   const results = [];
   try {
-    await context.route(pageUrl, (route) => route.fulfill({ contentType: 'text/html', body: html, headers: { 'Cache-Control': 'no-store' } }));
+    writeFileSync(join(root, 'web/__startup-bench.html'), html);
     for (let v = 0; v < visits; v++) {
       const page = await context.newPage();
       await page.goto(pageUrl);
@@ -59,6 +69,7 @@ window.__startup = result;
     await context.close();
     await server.close();
     rmSync(userDataDir, { recursive: true, force: true });
+    rmSync(root, { recursive: true, force: true });
   }
   console.log('\n## startup: Chromium (headless), a page importing the package, visit 1 = empty profile, visit 2 = same profile');
   console.log('visit  import+load()  .wasm transferred   ' + BROWSER_KERNELS.map((k) => `${k.split(' (')[0]}: cold / warm`).join('   '));
