@@ -200,22 +200,10 @@ describe('no silent non-finite or wrong output', () => {
     });
   });
 
-  test('documented rejections: projective transform, a Float64Buffer of another module instance', async () => {
+  test('documented rejections: a projective transform', () => {
     disposing(ib.lattice(), (l) => {
       const projective = [1, 0, 0, 0.5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
       throwsExactly(() => l.deform([[0.5, 0.5, 0.5]], { transform: projective }), RangeError, /^Lattice\.deform: options\.transform must be affine \(last row 0 0 0 1/);
     });
-    // A second copy of the package (another module graph) loads another module instance.
-    const other = await (await import('../../wasm/js/index.js?another-instance')).load();
-    assert.notEqual(other, ib);
-    const foreign = other.float64Buffer([0, 0.5, 1]);
-    const own = ib.float64Buffer([0, 0.5, 1]);
-    disposing(ib.catmullRom([[0, 0], [1, 2], [3, 1]]), (c) => {
-      throwsExactly(() => c.points(foreign), RangeError, /^Curve\.points: us is a Float64Buffer of another inbetween module instance/);
-      // This module's own buffers still go the zero-copy way, with the copying path's values.
-      assert.deepEqual(Array.from(c.points(own, ib.float64Buffer(6)).slice()), Array.from(c.points([0, 0.5, 1])));
-    });
-    foreign.dispose();
-    own.dispose();
   });
 });

@@ -62,7 +62,7 @@ std::string jsMessage(const char* who, const std::string& what);
 std::string currentExceptionMessage(const char* who);
 
 template <class F>
-auto guard(F&& f, const char* who) -> decltype(f()) {
+auto guard(F&& f, const char* who = nullptr) -> decltype(f()) {
     std::string message;
     try {
         return f();

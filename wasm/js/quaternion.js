@@ -100,8 +100,10 @@ export class QuaternionCurve extends Owned {
   sample(us, out) {
     const fn = 'QuaternionCurve.sample';
     const h = handleOf(this, fn);
-    const u = numbers(fn, 'us', us);
-    return h.sample(u, output(fn, out, 4 * u.length));
+    return batchWithBuffers(fn, [['us', us]], out, null, null, ([u0], o) => {
+      const u = numbers(fn, 'us', u0);
+      return h.sample(u, output(fn, o, 4 * u.length));
+    });
   }
 
   angularVelocity(u) {
@@ -236,7 +238,7 @@ export function quaternionApi(m) {
         if (na !== 4 * n) throw new RangeError(`${fn}: q1s has ${na} numbers, expected 4 * us.length = ${4 * n}`);
         if (nb !== 4 * n) throw new RangeError(`${fn}: q2s has ${nb} numbers, expected 4 * us.length = ${4 * n}`);
       };
-      return batchWithBuffers(fn, m, [['q1s', q1s], ['q2s', q2s], ['us', us]], out,
+      return batchWithBuffers(fn, [['q1s', q1s], ['q2s', q2s], ['us', us]], out,
         ([na, nb, n]) => {
           lengths(na, nb, n);
           return 4 * n;
