@@ -68,7 +68,8 @@ describe('only RangeError / TypeError; no leaked instance', () => {
 
   test('every registered binding is wrapped, and nothing else: registry = module exports', async () => {
     const { default: create } = await import('../../dist/inbetween.mjs');
-    const raw = await create();
+    const { readFileSync } = await import('node:fs');
+    const raw = await create({ wasmBinary: readFileSync(new URL('../../dist/inbetween.wasm', import.meta.url)) });
     const { functions, methods } = raw.registeredBindings();
     const exported = Object.keys(raw).filter((k) => typeof raw[k] === 'function' && 'argCount' in raw[k]);
     const classes = exported.filter((k) => raw[k].prototype && Object.getOwnPropertyNames(raw[k].prototype).some((n) => n !== 'constructor'));

@@ -9,7 +9,7 @@
 // leaves earlier views empty, so `buffer.array` makes a new view whenever the memory has moved.
 // Read `buffer.array` after each call instead of keeping the typed array it returned.
 import { disposeSymbol } from './owned.js';
-import { describe, heapBufferBrand, isTypedArray } from './args.js';
+import { describe, heapBufferBrand, integer, isTypedArray, numbers } from './args.js';
 
 const registry = typeof FinalizationRegistry === 'function'
   ? new FinalizationRegistry(({ m, address }) => m.heapFree(address))
@@ -37,8 +37,12 @@ class HeapBuffer {
 
   /** A typed-array view of the buffer (a new view after the WASM memory has grown). */
   get array() {
+    return this.#arrayFor(`${this.constructor.name}.array`);
+  }
+
+  #arrayFor(fn) {
     const name = this.constructor.name;
-    if (this.#address === 0) throw new Error(`${name}.array: this ${name} has been disposed`);
+    if (this.#address === 0) throw new Error(`${fn}: this ${name} has been disposed`);
     const heap = this.#m.HEAPF64.buffer;
     if (this.#view === null || this.#view.buffer !== heap) this.#view = new this.#ArrayType(heap, this.#address, this.length);
     return this.#view;
@@ -46,13 +50,23 @@ class HeapBuffer {
 
   /** Copies `values` in at `offset` (default 0), like `TypedArray.prototype.set`. */
   set(values, offset = 0) {
-    this.array.set(values, offset);
+    const fn = `${this.constructor.name}.set`;
+    const view = this.#arrayFor(fn);
+    const v = numbers(fn, 'values', values);
+    integer(fn, 'offset', offset, 0);
+    if (offset + v.length > this.length)
+      throw new RangeError(`${fn}: values (${v.length} numbers) at offset ${offset} run past the buffer's length ${this.length}`);
+    view.set(v, offset);
     return this;
   }
 
   /** A plain typed-array copy of the contents (it stays valid after dispose()). */
   slice(begin, end) {
-    return this.array.slice(begin, end);
+    const fn = `${this.constructor.name}.slice`;
+    const view = this.#arrayFor(fn);
+    if (begin !== undefined) integer(fn, 'begin', begin);
+    if (end !== undefined) integer(fn, 'end', end);
+    return view.slice(begin, end);
   }
 
   /** Frees the heap memory now; the buffer is unusable afterwards. Calling it again does nothing. */

@@ -269,6 +269,10 @@ export const CALLS = {
   'Float64Buffer.set': { recv: (ib) => ib.float64Buffer(4), args: () => [[1, 2], 1] },
   'Float64Buffer.slice': { recv: (ib) => ib.float64Buffer(4), args: () => [1, 3] },
   'Float64Buffer.dispose': { recv: (ib) => ib.float64Buffer(4), args: () => [] },
+  float32Buffer: { args: () => [[1, 2, 3]] },
+  'Float32Buffer.set': { recv: (ib) => ib.float32Buffer(4), args: () => [[1, 2], 1] },
+  'Float32Buffer.slice': { recv: (ib) => ib.float32Buffer(4), args: () => [1, 3] },
+  'Float32Buffer.dispose': { recv: (ib) => ib.float32Buffer(4), args: () => [] },
 };
 
 // The function or method a name refers to: 'quaternion.exp' on ib.quaternion, 'Class.m' on
