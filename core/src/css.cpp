@@ -132,7 +132,8 @@ std::string cssNumber(double v, int digits) {
 
 CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
     const char* fn = "toCssLinear";
-    detail::requirePositive(tolerance, fn, "tolerance");
+    if (!(tolerance >= kCssMinTolerance && tolerance <= kCssMaxTolerance))
+        fail(fn, ": tolerance must be in [", kCssMinTolerance, ", ", kCssMaxTolerance, "] (got ", tolerance, ")");
     auto at = [&](double t) { return ease.at(std::min(std::max(t, 0.0), 1.0)); };
 
     // 1. Breakpoints and jumps.

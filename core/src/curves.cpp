@@ -550,8 +550,11 @@ Curve bezier(const PointList& cp, const BezierOptions& opt) {
 
 std::vector<double> uniformKnots(int count, int degree, bool clamped) {
     if (degree < 1) fail("uniformKnots: degree must be >= 1 (got ", degree, ")");
-    if (count < degree + 1)
-        fail("uniformKnots: count must be >= degree + 1 = ", degree + 1, " (got ", count, ")");
+    // count <= degree rather than count < degree + 1: no overflow for a degree near INT_MAX.
+    if (count <= degree)
+        fail("uniformKnots: count must be >= degree + 1 = ", static_cast<long long>(degree) + 1, " (got ", count, ")");
+    if (count > kMaxUniformKnotCount)
+        fail("uniformKnots: count must be <= ", kMaxUniformKnotCount, " (got ", count, ")");
     std::vector<double> k(static_cast<std::size_t>(count + degree + 1));
     for (int i = 0; i < count + degree + 1; ++i)
         k[i] = clamped ? std::min(std::max(i - degree, 0), count - degree) : i - degree;

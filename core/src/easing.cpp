@@ -562,6 +562,7 @@ Ease steps(int n, StepJump jump) {
     } else if (n < 1) {
         fail("steps: n must be >= 1 (got ", n, ")");
     }
+    if (n > kMaxSteps) fail("steps: n must be <= ", kMaxSteps, " (got ", n, ")");
     return std::make_unique<StepsEase>(n, jump);
 }
 

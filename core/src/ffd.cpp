@@ -46,6 +46,15 @@ struct AxisEval {
     double dn[kMaxDegree + 1];
 };
 
+// floor(x * spans) clamped to [0, spans - 1]: the span (or cell) a local coordinate falls in.
+// Clamped before the conversion to int, since a point far outside a small lattice gives a
+// product beyond int's range (NaN gives 0).
+inline int spanIndex(double x, int spans) {
+    const double s = std::floor(x * spans);
+    if (!(s >= 1.0)) return 0;
+    return s >= spans - 1 ? spans - 1 : static_cast<int>(s);
+}
+
 // Cox-de Boor triangle (the B-spline basis of degree d on knot span `span`, x in or near
 // [knots[span], knots[span + 1]]): n[0..d] = N_{span-d..span}. With `lower`, the degree d - 1
 // values are kept there (for derivatives).
@@ -94,8 +103,7 @@ inline void evalAxis(const Lattice::Axis& a, double x, AxisEval& e, bool derivat
         scale = a.count;
     } else {
         const int spans = a.count - d;
-        int kk = static_cast<int>(std::floor(x * spans));
-        kk = std::min(std::max(kk, 0), spans - 1);
+        const int kk = spanIndex(x, spans);
         e.first = kk;
         knots = a.knots.data();
         span = d + kk;
@@ -410,8 +418,7 @@ inline int weights(const Lattice::Axis& a, double x, double* w) {
         first = static_cast<int>(fl) - d;
         tau = y - fl;
     } else {
-        sp = static_cast<int>(std::floor(x * a.spans));
-        sp = sp < 0 ? 0 : sp >= a.spans ? a.spans - 1 : sp;
+        sp = spanIndex(x, a.spans);
         tau = x - a.knots[d + sp];
         first = sp;
     }
@@ -511,10 +518,7 @@ std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const dvec
             out[3 * p + 2] = z;
             continue;
         }
-        int c0 = static_cast<int>(l0 * sp0), c1 = static_cast<int>(l1 * sp1), c2 = static_cast<int>(l2 * sp2);
-        c0 = l0 < 0.0 ? 0 : c0 >= sp0 ? sp0 - 1 : c0;  // truncation = floor for l >= 0
-        c1 = l1 < 0.0 ? 0 : c1 >= sp1 ? sp1 - 1 : c1;
-        c2 = l2 < 0.0 ? 0 : c2 >= sp2 ? sp2 - 1 : c2;
+        const int c0 = spanIndex(l0, sp0), c1 = spanIndex(l1, sp1), c2 = spanIndex(l2, sp2);
         const double t0 = l0 - k0[c0], t1 = l1 - k1[c1], t2 = l2 - k2[c2];
         const double* C = cells + ((static_cast<std::size_t>(c0) * sp1 + c1) * sp2 + c2) * B;
         if constexpr (D == 3) {

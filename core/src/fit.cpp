@@ -120,8 +120,8 @@ FitResult fitPositionTime(const std::vector<double>& times, const PointList& pos
 
     const int n = options.controlPoints == 0 ? m : options.controlPoints;
     const bool square = n == m;
-    if (n < p + 1)
-        fail(kFn, ": controlPoints must be >= degree + 1 = ", p + 1, " (got ", n,
+    if (n <= p)  // n < p + 1 without the overflow of p + 1 for a degree near INT_MAX
+        fail(kFn, ": controlPoints must be >= degree + 1 = ", static_cast<long long>(p) + 1, " (got ", n,
              options.controlPoints == 0 ? ", one per constraint" : "", ")");
     if (n > D) {
         if (square)

@@ -98,7 +98,9 @@ inline std::vector<float> toFloat(const Image& im) {
 
 inline std::uint8_t toByte(float v) {
     v += 0.5f;  // round half up
-    v = v < 0.0f ? 0.0f : (v > 255.0f ? 255.0f : v);
+    // Written so that NaN (a warp far outside its grid, t far outside [0, 1]) gives 0: the
+    // conversion of NaN to an integer is undefined.
+    v = v > 0.0f ? (v < 255.0f ? v : 255.0f) : 0.0f;
     return static_cast<std::uint8_t>(v);
 }
 

@@ -47,8 +47,8 @@ void checkIterations(const char* fn, int iterations) {
         fail(fn, ": iterations must be an integer in [0, ", kMaxIterations, "] (got ", iterations, ")");
 }
 
-// times: one per point, finite, strictly increasing; period (closed only) longer than the
-// span. Returns the period to use (closed), 0 otherwise.
+// times: one per point, finite, strictly increasing with a double strictly between neighbours;
+// period (closed only) longer than the span. Returns the period to use (closed), 0 otherwise.
 double checkTimes(const char* fn, const std::vector<double>& times, std::size_t count, bool closed,
                   double period) {
     if (!std::isfinite(period) || period < 0.0)
@@ -63,6 +63,14 @@ double checkTimes(const char* fn, const std::vector<double>& times, std::size_t 
         if (!std::isfinite(times[i])) fail(fn, ": times[", i, "] must be finite (got ", times[i], ")");
         if (i > 0 && !(times[i] > times[i - 1]))
             fail(fn, ": times must be strictly increasing (times[", i, "] = ", times[i], " after ", times[i - 1], ")");
+        // The step between two samples ends at their midpoint (makeSteps): it must lie strictly
+        // between them, or a sample's step has no width.
+        if (i > 0) {
+            const double mid = 0.5 * (times[i - 1] + times[i]);
+            if (!(mid > times[i - 1] && mid < times[i]))
+                fail(fn, ": times[", i, "] = ", times[i], " is too close to times[", i - 1, "] = ", times[i - 1],
+                     " (no number lies strictly between them)");
+        }
     }
     const double span = times[count - 1] - times[0];
     if (!closed) {

@@ -185,16 +185,17 @@ TEST_CASE("toCssLinear: steps become double stops") {
     // (including the one at t = 1).
     CHECK(r.css == "linear(0, 0 25%, 0.25 25%, 0.25 50%, 0.5 50%, 0.5 75%, 0.75 75%, 0.75 100%, 1)");
     CHECK(r.maxError == 0.0);
-    // steps(3, start): 1/3 needs more than 6 digits at the jumps to keep the bound 1e-9.
-    const CssLinear s = toCssLinear(*steps(3, StepJump::Start), 1e-9);
+    // steps(3, start): 1/3 needs more than 6 digits at the jumps to keep the bound 1e-7 (the
+    // smallest tolerance accepted).
+    const CssLinear s = toCssLinear(*steps(3, StepJump::Start), kCssMinTolerance);
     const auto st = parseLinear(s.css);
-    CHECK(measure(*steps(3, StepJump::Start), st) <= 1e-9);
+    CHECK(measure(*steps(3, StepJump::Start), st) <= kCssMinTolerance);
     CHECK(std::fabs(st[1].first - 1.0 / 3.0) <= 1e-12);
 }
 
 TEST_CASE("toCssLinear: bad tolerance") {
     auto e = easeSine();
-    for (double bad : {0.0, -1e-3, std::nan(""), HUGE_VAL}) {
+    for (double bad : {0.0, -1e-3, std::nan(""), HUGE_VAL, 1e-8, 0.6}) {
         try {
             toCssLinear(*e, bad);
             FAIL("no throw");

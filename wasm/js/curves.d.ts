@@ -174,6 +174,6 @@ export interface CurvesApi {
   bspline(controlPoints: PointsInput, options?: BSplineOptions): Curve;
   /** N_{i,degree}(t) for `knots` (t equal to the domain's last knot belongs to the last non-empty span). */
   bsplineBasis(knots: NumbersInput, degree: number, i: number, t: number): number;
-  /** The knot vector `bspline()` generates for `count` control points. */
+  /** The knot vector `bspline()` generates for `count` control points (degree + 1 <= count <= 2^24). */
   uniformKnots(count: number, degree: number, clamped?: boolean): Float64Array;
 }

@@ -19,7 +19,7 @@ export interface CssLinear {
 }
 
 export interface CssLinearOptions {
-  /** Max allowed |s(t) - linear(t)| in distance-fraction units, > 0. Default 1e-3. */
+  /** Max allowed |s(t) - linear(t)| in distance-fraction units, in [1e-7, 0.5]. Default 1e-3. */
   tolerance?: number;
 }
 
@@ -134,7 +134,7 @@ export interface EasingApi {
   easeConstantAcceleration(options?: EaseConstantAccelerationOptions): Ease;
   /** CSS `cubic-bezier(x1, y1, x2, y2)`: x1, x2 in [0, 1], y1, y2 any finite value. */
   cubicBezierEase(x1: number, y1: number, x2: number, y2: number): Ease;
-  /** CSS `steps(n, jump)`: n >= 1 (n >= 2 for 'none'); jump default 'end'. */
+  /** CSS `steps(n, jump)`: 1 <= n <= 1e6 (n >= 2 for 'none'); jump default 'end'. */
   steps(n: number, jump?: StepJump): Ease;
   /** Robert Penner's easing equation `name`, e.g. 'easeInOutCubic'; unknown names throw a RangeError listing the valid ones. */
   penner(name: PennerName | (string & {})): Ease;

@@ -25,7 +25,12 @@ struct CssLinear {
     double maxError = 0.0;                         // max |s(t) - linear(t)| found on a dense check
 };
 
-// tolerance > 0 (distance-fraction units). Numbers are printed with 6 significant digits,
+// Tolerances toCssLinear accepts: the export needs about 1/sqrt(tolerance) stops per unit of
+// curvature, and below ~1e-7 the six to nine printed digits themselves break the bound.
+inline constexpr double kCssMinTolerance = 1e-7;
+inline constexpr double kCssMaxTolerance = 0.5;
+
+// tolerance in [kCssMinTolerance, kCssMaxTolerance] (distance-fraction units). Numbers are printed with 6 significant digits,
 // more where the rounding itself would break the bound (the printed stops are parsed back
 // and measured); `stops` holds the printed values. maxError <= tolerance, measured away from
 // the jumps themselves (within 1e-12 of a discontinuity the value is a convention); only an

@@ -183,7 +183,9 @@ Curve bspline(const PointList& controlPoints, const BSplineOptions& = {});
 // the last non-empty span, so that the basis sums to 1 on the closed domain.
 double bsplineBasis(const std::vector<double>& knots, int degree, int i, double t);
 
-// The knot vector bspline() would generate for `count` control points.
+// The knot vector bspline() would generate for `count` control points: degree >= 1,
+// degree + 1 <= count <= kMaxUniformKnotCount (the vector is allocated from count alone).
+inline constexpr int kMaxUniformKnotCount = 1 << 24;
 std::vector<double> uniformKnots(int count, int degree, bool clamped);
 
 }  // namespace inbetween

@@ -73,7 +73,9 @@ Ease easeConstantAcceleration(double t1, double t2);
 // else +-Infinity (a vertical tangent); never NaN.
 Ease cubicBezierEase(double x1, double y1, double x2, double y2);
 
-// CSS steps(n, jump): n >= 1 (n >= 2 for JumpNone).
+// CSS steps(n, jump): 1 <= n <= kMaxSteps (n >= 2 for JumpNone); discontinuities() lists
+// every jump, so n bounds its memory.
+inline constexpr int kMaxSteps = 1000000;
 enum class StepJump { Start, End, None, Both };
 Ease steps(int n, StepJump jump = StepJump::End);
 

@@ -27,7 +27,8 @@
 //     tent:     g(u) = (s - |u|) / s^2
 //     gaussian: sigma = s / 3, truncated at |u| = s (3 sigma) and renormalized:
 //               g(u) = exp(-u^2 / (2 sigma^2)) / (sigma sqrt(2 pi) erf(3 / sqrt 2)).
-//   Samples are uniform (t_i = i) or at strictly increasing `times`. Edges of open data:
+//   Samples are uniform (t_i = i) or at strictly increasing `times` whose neighbours' midpoint
+//   lies strictly between them (not one ulp apart: each step needs a width). Edges of open data:
 //     clamp:   the step function continues with the end values (the kernel's area beyond
 //              an end goes to the end sample);
 //     reflect: the step function is mirrored about the outer edges of the end steps
