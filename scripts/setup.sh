@@ -1,20 +1,25 @@
 #!/usr/bin/env bash
 # scripts/setup.sh: make sure the toolchain and node_modules are in place. Quiet when they are.
-#   - system tools (emcc, GLM, Catch2, Chromium, cmake, g++): installed with apt when root,
+#   - system tools (emcc, GLM, Catch2, Chromium, cmake, g++, clang-19 with libFuzzer and the
+#     sanitizer runtimes for the fuzz stage): installed with apt when root,
 #     otherwise the apt command is printed and the script fails;
 #   - node_modules: (re)installed when missing or older than package.json / package-lock.json.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$INBETWEEN_ROOT"
 
-APT_PACKAGES=(emscripten libglm-dev catch2 chromium)
+APT_PACKAGES=(emscripten libglm-dev catch2 chromium clang-19 libfuzzer-19-dev libclang-rt-19-dev)
 missing=()
 command -v emcc >/dev/null 2>&1               || missing+=("emcc (emscripten)")
 [ -f /usr/include/glm/glm.hpp ]               || missing+=("/usr/include/glm (libglm-dev)")
 [ -f /usr/include/catch2/catch.hpp ] || [ -f /usr/lib/cmake/Catch2/Catch2Config.cmake ] \
                                               || missing+=("Catch2 (catch2)")
 [ -x /usr/bin/chromium ]                      || missing+=("/usr/bin/chromium (chromium)")
-# cmake and g++ are not pulled in by the four packages above; add them only when absent.
+command -v clang++-19 >/dev/null 2>&1         || missing+=("clang++-19 (clang-19)")
+[ -f /usr/lib/llvm-19/lib/libFuzzer.a ]       || missing+=("libFuzzer (libfuzzer-19-dev)")
+compgen -G '/usr/lib/llvm-19/lib/clang/*/lib/linux/libclang_rt.asan-*.a' >/dev/null \
+                                              || missing+=("clang sanitizer runtimes (libclang-rt-19-dev)")
+# cmake and g++ are not pulled in by the packages above; add them only when absent.
 extra=()
 command -v cmake >/dev/null 2>&1 || { missing+=("cmake"); extra+=(cmake); }
 command -v g++   >/dev/null 2>&1 || { missing+=("g++");   extra+=(g++); }

@@ -4,6 +4,10 @@
 #   native    Release build in build/, Catch2 suite through ctest
 #   asan      ASan + UBSan (+ LeakSanitizer) Debug -O1 build in build-asan/, same suite
 #   consumer  cmake --install build, then tests/consumer built against the install prefix
+#   fuzz      scripts/fuzz.sh: the libFuzzer targets of tests/fuzz (clang++-19, ASan + UBSan)
+#             built in build-fuzz/ and run INBETWEEN_FUZZ_SECONDS (default 20) each, two at a
+#             time (numbers within 1e6 unless INBETWEEN_FUZZ_NUMBERS=full); one target
+#             longer: `scripts/fuzz.sh curves 600` (tests/fuzz/README.md)
 #   wasm      scripts/build-wasm.sh (CMake, wasm/CMakeLists.txt) -> dist/inbetween.mjs
 #   types     tsc --noEmit --strict over the hand-written .d.ts and tests/types
 #   node      node --test tests/node/
@@ -112,6 +116,12 @@ consumer() {
   "$cbuild/consumer"
 }
 
+fuzz() {
+  # Numbers within 1e6 by default: coordinates near the double range (1e308) overflow in
+  # topics that have no coordinate limit yet; INBETWEEN_FUZZ_NUMBERS=full fuzzes them too.
+  INBETWEEN_FUZZ_NUMBERS="${INBETWEEN_FUZZ_NUMBERS:-moderate}" bash scripts/fuzz.sh
+}
+
 wasm() {
   [ -f scripts/build-wasm.sh ] || die "scripts/build-wasm.sh is missing"
   bash scripts/build-wasm.sh
@@ -202,6 +212,7 @@ bash scripts/setup.sh
 stage native   native
 stage asan     asan
 stage consumer consumer
+stage fuzz     fuzz
 stage wasm     wasm
 stage types    types
 stage node     node_suite
