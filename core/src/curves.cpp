@@ -78,7 +78,8 @@ Curve::Curve(int dim, int degree, std::vector<double> breakpoints, std::vector<d
             fail("Curve: breakpoints must be strictly increasing (breakpoints[", i, "] = ", breaks_[i],
                  " <= ", breaks_[i - 1], ")");
     }
-    const std::size_t expected = (breaks_.size() - 1) * static_cast<std::size_t>(degree_ + 1);
+    // degree_ + 1 in size_t: no int overflow for a degree near INT_MAX.
+    const std::size_t expected = (breaks_.size() - 1) * (static_cast<std::size_t>(degree_) + 1);
     if (coeffs_.size() != expected)
         fail("Curve: coefficients needs segments * (degree + 1) = ", expected, " values (got ",
              coeffs_.size(), ")");

@@ -76,7 +76,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             o.maxSteps = static_cast<std::size_t>(in.wild(0, 1 << 30, 64));
             const SurfacePath p = surfacePath(sm, from, to, o);
             checkPath(sm, p, o.tolerance, o.maxSteps == 0 ? m.triangles.size() + 2 : o.maxSteps);
-            FUZZ_CHECK(fuzz::finite(p.planePoint) && std::fabs(glm::length(p.planeNormal) - 1.0) <= 1e-9);
+            // from == to leaves the plane undefined (a one-point path): its normal is not checked.
+            FUZZ_CHECK(fuzz::finite(p.planePoint) && fuzz::finite(p.planeNormal));
+            if (from != to) FUZZ_CHECK(std::fabs(glm::length(p.planeNormal) - 1.0) <= 1e-9);
         } else {
             DownhillOptions o;
             o.gravity = in.flag() ? dvec3(0, -1, 0) : in.vec3();

@@ -127,3 +127,9 @@ TEST_CASE("fuzz: a mesh morph far outside [0, 1] writes defined bytes", "[fuzz][
     m.frame(0.0, out.data());
     CHECK(out == a.data);
 }
+
+TEST_CASE("fuzz: Curve with a degree near INT_MAX is refused, without overflow", "[fuzz][curves]") {
+    // fuzz_quaternion (frames along a raw curve): degree + 1 computed in int for INT_MAX.
+    CHECK_THROWS_AS(Curve(2, INT_MAX, {0.0, 1.0}, {glm::dvec3(0.0)}, false), InvalidArgument);
+    CHECK(Curve(2, 0, {0.0, 1.0}, {glm::dvec3(1.0, 2.0, 0.0)}, false).point(0.5) == glm::dvec3(1.0, 2.0, 0.0));
+}
