@@ -12,7 +12,7 @@
 # sanitizer report, other exception than InvalidArgument, failed check, timeout of one
 # input, too much memory) fails the run and leaves the input at build-fuzz/artifacts/NAME-*;
 # replay it with `build-fuzz/fuzz_NAME build-fuzz/artifacts/NAME-crash-...`.
-# INBETWEEN_FUZZ_NUMBERS=moderate keeps the numbers finite and within 1e6 (tests/fuzz/fuzz.hpp).
+# INBETWEEN_FUZZ_NUMBERS=moderate keeps numbers to magnitudes in [1e-12, 1e6] (tests/fuzz/fuzz.hpp).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$INBETWEEN_ROOT"

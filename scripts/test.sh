@@ -6,7 +6,7 @@
 #   consumer  cmake --install build, then tests/consumer built against the install prefix
 #   fuzz      scripts/fuzz.sh: the libFuzzer targets of tests/fuzz (clang++-19, ASan + UBSan)
 #             built in build-fuzz/ and run INBETWEEN_FUZZ_SECONDS (default 20) each, two at a
-#             time (numbers within 1e6 unless INBETWEEN_FUZZ_NUMBERS=full); one target
+#             time (moderate numbers unless INBETWEEN_FUZZ_NUMBERS=full); one target
 #             longer: `scripts/fuzz.sh curves 600` (tests/fuzz/README.md)
 #   wasm      scripts/build-wasm.sh (CMake, wasm/CMakeLists.txt) -> dist/inbetween.mjs
 #   types     tsc --noEmit --strict over the hand-written .d.ts and tests/types
@@ -117,8 +117,9 @@ consumer() {
 }
 
 fuzz() {
-  # Numbers within 1e6 by default: coordinates near the double range (1e308) overflow in
-  # topics that have no coordinate limit yet; INBETWEEN_FUZZ_NUMBERS=full fuzzes them too.
+  # Moderate numbers by default (magnitudes in [1e-12, 1e6]): coordinates near the double
+  # range overflow in topics that have no coordinate limit yet; INBETWEEN_FUZZ_NUMBERS=full
+  # fuzzes them too.
   INBETWEEN_FUZZ_NUMBERS="${INBETWEEN_FUZZ_NUMBERS:-moderate}" bash scripts/fuzz.sh
 }
 

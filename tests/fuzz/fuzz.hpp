@@ -10,8 +10,8 @@
 //   FUZZ_CHECK on what a call that returned normally gave back.
 // - INBETWEEN_FUZZ_TRACE=1 (environment) prints every decoded value: replay a finding's
 //   input with it to read what the target built.
-// - INBETWEEN_FUZZ_NUMBERS=moderate (environment) keeps numbers finite, within 1e6 and
-//   without denormals: for long exploratory runs that should look past the overflow class.
+// - INBETWEEN_FUZZ_NUMBERS=moderate (environment) keeps numbers finite with magnitudes 0 or in
+//   [1e-12, 1e6]: for runs that should look past the overflow class.
 #pragma once
 
 #include <glm/glm.hpp>  // vectors with their common, geometric and relational functions

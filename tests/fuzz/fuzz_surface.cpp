@@ -54,8 +54,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         fuzz::tries([&] {
             const SurfaceHit hit = sm.closestPoint(q);
             FUZZ_CHECK(hit.triangle < m.triangles.size() && std::isfinite(hit.distance));
-            for (const dvec3& v : m.positions)
-                FUZZ_CHECK(hit.distance <= glm::length(q - v) * (1 + 1e-12) + 1e-12 * sm.size());
+            for (const Triangle& t : m.triangles)  // the vertices on the mesh (not unused ones)
+                for (auto v : t)
+                    FUZZ_CHECK(hit.distance <= glm::length(q - m.positions[v]) * (1 + 1e-12) + 1e-12 * sm.size());
             const Triangle& t = m.triangles[hit.triangle];
             const dvec3 b = hit.barycentric;
             FUZZ_CHECK(std::fabs(b.x + b.y + b.z - 1.0) <= 1e-9);

@@ -159,7 +159,7 @@ double Input::decode(std::uint8_t b, bool unitRange) {
         default: v = grid; break;
     }
     if (moderateNumbers() &&
-        !(std::isfinite(v) && std::fabs(v) <= 1e6 && (v == 0.0 || std::fabs(v) >= 1e-200)))
+        !(std::isfinite(v) && std::fabs(v) <= 1e6 && (v == 0.0 || std::fabs(v) >= 1e-12)))
         v = grid;
     return v;
 }
