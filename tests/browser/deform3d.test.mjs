@@ -107,7 +107,8 @@ test('the animations; URL state: a cylindrical lattice after taper and twist', a
   assert.ok(Math.abs((await model(page)).maxDisplacement - edited.maxDisplacement) < 1e-9);
   // Play advances the time.
   await page.evaluate(() => window.__deform3d.play());
-  await page.waitForTimeout(300);
+  // Frames may be slow to come on a loaded machine: wait for one past the start, not a fixed time.
+  await page.waitForFunction(() => window.__deform3d.state.t > 0.5, null, { timeout: 10000 }).catch(() => {});
   const t1 = (await st(page)).t;
   await page.evaluate(() => window.__deform3d.pause());
   assert.ok(t1 > 0.5, `playing moved t (${t1})`);

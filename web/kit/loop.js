@@ -11,7 +11,7 @@
 //   play(phase) starts it at phase (0..1); seek(phase) re-anchors a playing clock (after a
 //   scrub or a new duration) and does nothing when paused; phase(time) is where the loop is
 //   at `time` (a requestAnimationFrame timestamp, default now()), in [0, 1): a frame stamped
-//   a little before play() reads as the start phase, not as the end of the loop. now() is the
+//   a little before play() or seek() reads as the phase they set, never an earlier one. now() is the
 //   clock's time base (performance.now; the Speed page uses the document timeline so that its
 //   CSS animations run in step, with `start`, the time of phase 0, as their startTime).
 //   button: a Play/Pause button whose label and aria-label follow the clock.
@@ -37,7 +37,8 @@ export function frameLoop(render) {
 
 export function playClock({ durationMs, now = () => performance.now(), button = null }) {
   let playing = false;
-  let start = 0; // clock time at which phase 0 of the current loop began
+  let start = 0;    // clock time at which phase 0 of the current loop began
+  let anchored = 0; // clock time of the last play() or seek(): no phase reads before it
   const label = () => {
     if (!button) return;
     const text = playing ? 'Pause' : 'Play';
@@ -49,7 +50,8 @@ export function playClock({ durationMs, now = () => performance.now(), button = 
     get start() { return start; },
     play(phase = 0) {
       playing = true;
-      start = now() - phase * durationMs();
+      anchored = now();
+      start = anchored - phase * durationMs();
       label();
     },
     pause() {
@@ -61,11 +63,14 @@ export function playClock({ durationMs, now = () => performance.now(), button = 
       else clock.play(phase);
     },
     seek(phase) {
-      if (playing) start = now() - phase * durationMs();
+      if (!playing) return;
+      anchored = now();
+      start = anchored - phase * durationMs();
     },
     phase(time = now()) {
       const d = durationMs();
-      const elapsed = Math.max(0, time - start);
+      // A frame stamped before play() or seek() reads as the phase they set, never earlier.
+      const elapsed = Math.max(time, anchored) - start;
       return (elapsed % d) / d;
     },
   };
