@@ -235,7 +235,7 @@ CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
     const char* fn = "toCssLinear";
     detail::requirePositive(tolerance, fn, "tolerance");
     if (tolerance < kCssMinTolerance || tolerance > kCssMaxTolerance)
-        fail(fn, ": tolerance must lie in [", exactNumber(kCssMinTolerance), ", ", exactNumber(kCssMaxTolerance), "] (got ",
+        fail(fn, ": tolerance must be in [", exactNumber(kCssMinTolerance), ", ", exactNumber(kCssMaxTolerance), "] (got ",
              exactNumber(tolerance), "); below it an export needs more stops than a style sheet should carry");
     auto at = [&](double t) { return ease.at(std::min(std::max(t, 0.0), 1.0)); };
     auto tooMany = [&](std::size_t stops) {

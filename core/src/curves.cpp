@@ -88,7 +88,8 @@ Curve::Curve(int dim, int degree, std::vector<double> breakpoints, std::vector<d
             fail("Curve: breakpoints must be strictly increasing (breakpoints[", i, "] = ", breaks_[i],
                  " <= ", breaks_[i - 1], ")");
     }
-    const std::size_t expected = (breaks_.size() - 1) * static_cast<std::size_t>(degree_ + 1);
+    // degree_ + 1 in size_t: no int overflow for a degree near INT_MAX.
+    const std::size_t expected = (breaks_.size() - 1) * (static_cast<std::size_t>(degree_) + 1);
     if (coeffs_.size() != expected)
         fail("Curve: coefficients needs segments * (degree + 1) = ", expected, " values (got ",
              coeffs_.size(), ")");
@@ -586,8 +587,11 @@ Curve bezier(const PointList& cp, const BezierOptions& opt) {
 
 std::vector<double> uniformKnots(int count, int degree, bool clamped) {
     if (degree < 1) fail("uniformKnots: degree must be >= 1 (got ", degree, ")");
-    if (count < degree + 1)
-        fail("uniformKnots: count must be >= degree + 1 = ", degree + 1, " (got ", count, ")");
+    // count <= degree rather than count < degree + 1: no overflow for a degree near INT_MAX.
+    if (count <= degree)
+        fail("uniformKnots: count must be >= degree + 1 = ", static_cast<long long>(degree) + 1, " (got ", count, ")");
+    if (count > kMaxUniformKnotCount)
+        fail("uniformKnots: count must be <= ", kMaxUniformKnotCount, " (got ", count, ")");
     std::vector<double> k(static_cast<std::size_t>(count + degree + 1));
     for (int i = 0; i < count + degree + 1; ++i)
         k[i] = clamped ? std::min(std::max(i - degree, 0), count - degree) : i - degree;

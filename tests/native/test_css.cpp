@@ -209,7 +209,7 @@ TEST_CASE("toCssLinear: limits") {
             toCssLinear(*easeSine(), tol);
             FAIL("no throw");
         } catch (const InvalidArgument& x) {
-            CHECK(std::string(x.what()).rfind("toCssLinear: tolerance must lie in [0.0000001, 0.5]", 0) == 0);
+            CHECK(std::string(x.what()).rfind("toCssLinear: tolerance must be in [0.0000001, 0.5]", 0) == 0);
         }
     }
     CHECK_THROWS_WITH(toCssLinear(*steps(1000000, StepJump::End), 1e-3), Catch::Matchers::Contains("more than 20000 stops"));

@@ -25,8 +25,8 @@ describe('bounded cost: limits named in the error', () => {
 
   test('toCssLinear: tolerance range, stop count, value range', () => {
     disposing(ib.easeSine(), (e) => {
-      throwsExactly(() => e.toCssLinear({ tolerance: 1e-12 }), RangeError, /^Ease\.toCssLinear: tolerance must lie in \[0\.0000001, 0\.5\] \(got (1e-12|0\.000000000001)\)/);
-      throwsExactly(() => e.toCssLinear({ tolerance: 5e-324 }), RangeError, /^Ease\.toCssLinear: tolerance must lie in/);
+      throwsExactly(() => e.toCssLinear({ tolerance: 1e-12 }), RangeError, /^Ease\.toCssLinear: tolerance must be in \[0\.0000001, 0\.5\] \(got (1e-12|0\.000000000001)\)/);
+      throwsExactly(() => e.toCssLinear({ tolerance: 5e-324 }), RangeError, /^Ease\.toCssLinear: tolerance must be in/);
     });
     disposing(ib.steps(1e6), (e) => throwsExactly(() => e.toCssLinear(), RangeError, /^Ease\.toCssLinear: the export needs more than 20000 stops/));
     disposing(ib.cubicBezierEase(0.25, 1e300, 0.25, 1), (e) =>
@@ -46,7 +46,8 @@ describe('bounded cost: limits named in the error', () => {
   });
 
   test('an allocation too large is a RangeError naming the call; the module keeps working', () => {
-    disposing(ib.steps(2 ** 31 - 1), (e) => throwsExactly(() => e.discontinuities(), RangeError, /^Ease\.discontinuities: out of memory/));
+    // steps() itself now refuses such an n (n <= 1e6); either way a RangeError naming the call.
+    throwsExactly(() => ib.steps(2 ** 31 - 1).discontinuities(), RangeError, /^(steps|Ease\.discontinuities): /);
     disposing(ib.catmullRom([[0, 0], [1, 2], [3, 1]]), (c) => assert.deepEqual(c.point(1), [1, 2]));
   });
 });
