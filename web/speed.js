@@ -45,6 +45,7 @@ const EASES = [
   { value: 'penner', label: "Penner's easing equations", ref: 'Penner 2002' },
   { value: 'keys', label: 'Distance-time keys', ref: 'Fig. 47' },
   { value: 'velocity', label: 'Velocity-time keys', ref: 'Fig. 46' },
+  { value: 'spring', label: 'Spring (damped oscillator)', ref: 'motion.dev springs' },
 ];
 
 const ABOUT = {
@@ -55,6 +56,7 @@ const ABOUT = {
   steps: 'CSS steps(n, jump): n jumps, at the start or the end of each interval, at both ends or at neither. Velocity is zero between the jumps (the jumps are impulses).',
   penner: "Robert Penner's equations, the ones most animation libraries ship: polynomial, sine, exponential and circular ease-in / ease-out, plus Back (overshoot), Elastic and Bounce.",
   keys: 'Fig. 47: a general distance-time function through (t, s) keys. Monotone (Fritsch-Carlson) never overshoots and needs s not to decrease; otherwise a Catmull-Rom curve through the keys may back up. s is held before the first and after the last key.',
+  spring: 'A mass on a damped spring released towards 1: m x″ + c x′ + k (x − 1) = 0, in closed form. Physical: mass, stiffness, damping, initial velocity; it lasts until it settles within 0.001 of 1 for good. Perceptual (motion.dev): duration and bounce, damping ratio 1 − bounce. Under-damped springs overshoot; export to linear() keeps the bounces.',
   velocity: 'Fig. 46: draw the velocity instead. The distance covered is the area under v(t), which is rarely exactly 1: normalization scales every velocity (scale), or keeps the fixed keys and scales the ones after them (adjust end).',
 };
 
@@ -126,6 +128,13 @@ const SCHEMA = {
   norm: field.choice('scale', ['scale', 'adjustEnd', 'none']),
   vi: field.choice('linear', ['linear', 'spline']),
   vfix: field.number(2, { min: 0, max: MAX_KEYS, integer: true }),
+  sm: field.choice('perceptual', ['perceptual', 'physical']),
+  sd: field.number(0.8, { min: 0.05, max: 10 }),
+  sb: field.number(0.25, { min: 0, max: 0.95 }),
+  smass: field.number(1, { min: 0.1, max: 10 }),
+  sk: field.number(100, { min: 1, max: 1000 }),
+  sc: field.number(10, { min: 0.2, max: 100 }),
+  sv: field.number(0, { min: -20, max: 20 }),
   dur: field.number(2, { min: 0.25, max: 10 }),
   t: field.number(0.4, { min: 0, max: 1 }),
   tol: field.choice('0.001', TOLERANCES),
@@ -173,6 +182,13 @@ const PRESETS = {
     { label: 'back up', set: { dk: [[0, 0], [0.35, 0.65], [0.6, 0.4], [1, 1]], mono: false } },
     { label: 'stop short', set: { dk: [[0, 0], [0.5, 0.6], [1, 0.8]], mono: true } },
     { label: 'start part way', set: { dk: [[0, 0.3], [0.6, 0.8], [1, 1]], mono: true } },
+  ],
+  spring: [
+    { label: 'motion.dev default', set: { sm: 'perceptual', sd: 0.8, sb: 0.25 } },
+    { label: 'bouncy', set: { sm: 'perceptual', sd: 1, sb: 0.6 } },
+    { label: 'no bounce', set: { sm: 'perceptual', sd: 0.5, sb: 0 } },
+    { label: 'k 100, c 10', set: { sm: 'physical', smass: 1, sk: 100, sc: 10, sv: 0 } },
+    { label: 'over-damped, flicked', set: { sm: 'physical', smass: 1, sk: 100, sc: 40, sv: 15 } },
   ],
   velocity: [
     { label: 'trapezoid', set: { vk: DEFAULT_VKEYS, norm: 'scale', vi: 'linear' } },
@@ -260,6 +276,9 @@ function makeEase() {
     case 'penner': return ib.penner(state.pn);
     case 'keys': return ib.distanceTimeFromKeys(state.dk.map(([t, s]) => ({ t, s })), { monotone: state.mono });
     case 'velocity': return ib.distanceTimeFromVelocity(velocityKeys(), { normalize: state.norm, interpolation: state.vi });
+    case 'spring': return state.sm === 'physical'
+      ? ib.spring({ mass: state.smass, stiffness: state.sk, damping: state.sc, velocity: state.sv })
+      : ib.spring({ duration: state.sd, bounce: state.sb });
     default: throw new RangeError(`unknown ease ${state.e}`);
   }
 }
@@ -325,11 +344,16 @@ function buildEase(m) {
     m.report = ease.normalization;
     userEase = ib.distanceTimeFromVelocity(velocityKeys(), { normalize: 'none', interpolation: state.vi });
   }
+  if (state.e === 'spring') {
+    const kind = ease.dampingRatio < 1 ? 'under-damped' : ease.dampingRatio === 1 ? 'critically damped' : 'over-damped';
+    m.springInfo = (`Spring: stiffness ${ease.stiffness.toFixed(1)}, damping ${ease.damping.toFixed(2)}, damping ratio ${ease.dampingRatio.toFixed(3)} (${kind}); `
+      + `t = 1 is ${ease.duration.toFixed(3)} s of the spring, settled within 0.001 after ${ease.settleTime.toFixed(3)} s.`);
+  }
 }
 
 function build() {
   disposeAll();
-  const m = { notes: [], samples: null, plots: null, ticks: null, exports: null, fit: null, report: null, usedPoints: 0 };
+  const m = { notes: [], samples: null, plots: null, ticks: null, exports: null, fit: null, report: null, usedPoints: 0, springInfo: null };
   model = m;
   try {
     buildPath(m);
@@ -1047,6 +1071,7 @@ function renderStatus() {
   const m = model;
   if (m?.error) status.error(m.error);
   else if (m?.notes.length) status.warn(m.notes.join(' '));
+  else if (m?.springInfo) status.info(m.springInfo);
   else if (model?.exports?.errors.keyframes && state.km === 'offset-path') status.info(`offset-path needs a 2D path of degree ≤ 3: the preview uses transform keyframes.`);
   else status.clear();
 }
@@ -1123,11 +1148,14 @@ function updateVisibility() {
     t1: e === 'constAccel', t2: e === 'constAccel',
     x1: e === 'cubicBezier', y1: e === 'cubicBezier', x2: e === 'cubicBezier', y2: e === 'cubicBezier',
     n: e === 'steps', jump: e === 'steps', pn: e === 'penner',
+    sm: e === 'spring', sd: e === 'spring' && state.sm === 'perceptual', sb: e === 'spring' && state.sm === 'perceptual',
+    smass: e === 'spring' && state.sm === 'physical', sk: e === 'spring' && state.sm === 'physical',
+    sc: e === 'spring' && state.sm === 'physical', sv: e === 'spring' && state.sm === 'physical',
     mono: e === 'keys', norm: e === 'velocity', vi: e === 'velocity', vfix: e === 'velocity' && state.norm === 'adjustEnd',
   };
   for (const c of controls) {
     if (c.key in vis) c.show(vis[c.key]);
-    if (['e', 'k1', 'k2', 't1', 't2', 'x1', 'y1', 'x2', 'y2', 'n', 'jump', 'pn'].includes(c.key) && pins) c.show(false);
+    if (['e', 'k1', 'k2', 't1', 't2', 'x1', 'y1', 'x2', 'y2', 'n', 'jump', 'pn', 'sm', 'sd', 'sb', 'smass', 'sk', 'sc', 'sv'].includes(c.key) && pins) c.show(false);
   }
   const easeRef = EASES.find((x) => x.value === e);
   document.getElementById('ease-ref').textContent = pins ? 'from the pins' : easeRef.ref;
@@ -1238,6 +1266,17 @@ function buildControls() {
     onChange,
   }));
   make(ez, select(state, 'pn', { label: 'Equation', options: PENNER_NAMES.map((n) => ({ value: n, label: n })), onChange }));
+  make(ez, select(state, 'sm', {
+    label: 'Spring given by',
+    options: [{ value: 'perceptual', label: 'Duration + bounce (motion.dev)' }, { value: 'physical', label: 'Mass, stiffness, damping' }],
+    onChange,
+  }));
+  make(ez, slider(state, 'sd', { label: 'Duration (s)', min: 0.05, max: 10, step: 0.05, format: n2, onChange }));
+  make(ez, slider(state, 'sb', { label: 'Bounce', min: 0, max: 0.95, step: 0.01, format: n2, onChange }));
+  make(ez, slider(state, 'smass', { label: 'Mass', min: 0.1, max: 10, step: 0.1, format: n2, onChange }));
+  make(ez, slider(state, 'sk', { label: 'Stiffness', min: 1, max: 1000, step: 1, onChange }));
+  make(ez, slider(state, 'sc', { label: 'Damping', min: 0.2, max: 100, step: 0.1, format: (v) => Number(v).toFixed(1), onChange }));
+  make(ez, slider(state, 'sv', { label: 'Initial velocity (1/s)', min: -20, max: 20, step: 0.5, format: (v) => Number(v).toFixed(1), onChange }));
 
   const kc = document.getElementById('keys-controls');
   make(kc, toggle(state, 'mono', { label: 'Monotone (no overshoot)', onChange }));

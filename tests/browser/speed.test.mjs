@@ -101,7 +101,7 @@ test('plays, scrubs with one cursor, switches eases, exports linear(), URL round
   // Switching the ease family changes the plots; every family builds without an error.
   let previous = await plotValues(page);
   assert.ok(previous, 'plots drawn');
-  for (const e of ['constAccel', 'sine', 'cubicBezier', 'steps', 'penner', 'keys', 'velocity', 'sineConstant']) {
+  for (const e of ['constAccel', 'sine', 'cubicBezier', 'steps', 'penner', 'keys', 'velocity', 'spring', 'sineConstant']) {
     await page.selectOption('select[data-key="e"]', e);
     await settle(page);
     assert.equal((await pageState(page)).e, e);

@@ -44,7 +44,7 @@ export interface NormalizationReport {
  * method throws an Error.
  */
 export declare class Ease implements Disposable {
-  private constructor();
+  protected constructor();
   /** A short description, e.g. `"easeSine"`, `"cubicBezier(0.25, 0.1, 0.25, 1)"`. */
   readonly name: string;
   /** Only on eases from `distanceTimeFromVelocity()`. */

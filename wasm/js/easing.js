@@ -25,7 +25,7 @@ export class Ease extends Owned {
     super(handle);
     this.name = handle.name();
     if (normalization !== undefined) this.normalization = Object.freeze(normalization);
-    Object.freeze(this);
+    if (new.target === Ease) Object.freeze(this);  // subclasses (Spring) add fields, then freeze
   }
 
   at(t) {

@@ -6,6 +6,7 @@
 //   const xy = curve.points(us);
 import type { CurvesApi } from './curves.js';
 import type { EasingApi } from './easing.js';
+import type { SpringApi } from './spring.js';
 import type { FitApi } from './fit.js';
 import type { MotionApi } from './motion.js';
 import type { QuaternionApi } from './quaternion.js';
@@ -24,6 +25,7 @@ export type * from './points.js';
 export type * from './curves.js';
 export type * from './arclength.js';
 export type * from './easing.js';
+export type * from './spring.js';
 export type * from './fit.js';
 export type * from './motion.js';
 export type * from './quaternion.js';
@@ -40,6 +42,7 @@ export type * from './heap.js';
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
 export { Ease } from './easing.js';
+export { Spring } from './spring.js';
 export { Motion } from './motion.js';
 export { QuaternionCurve } from './quaternion.js';
 export { GridDeformer, PolylineDeformer } from './deform.js';
@@ -59,7 +62,7 @@ export interface LoadOptions {
 }
 
 /** The API object `load()` resolves to. Names mirror the C++ ones. */
-export interface Inbetween extends CurvesApi, EasingApi, FitApi, MotionApi, QuaternionApi, FramesApi,
+export interface Inbetween extends CurvesApi, EasingApi, SpringApi, FitApi, MotionApi, QuaternionApi, FramesApi,
   SmoothingApi, MeshApi, SurfaceApi, ShapesApi, DeformApi, FfdApi, MorphApi, Shape3dApi, HeapApi {
   /** C++ objects (curves, tables, eases, motions, quaternion curves) not yet freed; tests use it to find leaks. */
   liveInstances(): number;

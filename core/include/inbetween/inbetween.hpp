@@ -5,6 +5,7 @@
 #include "inbetween/curves.hpp"
 #include "inbetween/arclength.hpp"
 #include "inbetween/easing.hpp"
+#include "inbetween/spring.hpp"
 #include "inbetween/fit.hpp"
 #include "inbetween/motion.hpp"
 #include "inbetween/css.hpp"
