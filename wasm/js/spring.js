@@ -3,7 +3,7 @@
 // names and mapping of motion.dev). Types and the choice between the two forms are checked
 // here; the value rules are the core's, whose errors arrive as RangeErrors.
 import { Ease } from './easing.js';
-import { finite, options } from './points.js';
+import { finite, options } from './args.js';
 
 // Every Embind function and class this module calls (index.js resets the C stack after a
 // failed call to one of them).
