@@ -1,5 +1,5 @@
-// Exercises wasm/js/spring.d.ts as a user would; the @ts-expect-error lines pin what the
-// types reject.
+// Exercises wasm/js/spring.d.ts as a user would; the lines marked ts-expect-error pin what
+// the types reject.
 import { load, Ease, Spring } from 'inbetween';
 import type { Inbetween, SpringOptions } from 'inbetween';
 

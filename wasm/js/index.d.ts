@@ -7,6 +7,7 @@
 import type { CurvesApi } from './curves.js';
 import type { EasingApi } from './easing.js';
 import type { SpringApi } from './spring.js';
+import type { SvgPathApi } from './svgpath.js';
 import type { FitApi } from './fit.js';
 import type { MotionApi } from './motion.js';
 import type { QuaternionApi } from './quaternion.js';
@@ -26,6 +27,7 @@ export type * from './curves.js';
 export type * from './arclength.js';
 export type * from './easing.js';
 export type * from './spring.js';
+export type * from './svgpath.js';
 export type * from './fit.js';
 export type * from './motion.js';
 export type * from './quaternion.js';
@@ -62,7 +64,7 @@ export interface LoadOptions {
 }
 
 /** The API object `load()` resolves to. Names mirror the C++ ones. */
-export interface Inbetween extends CurvesApi, EasingApi, SpringApi, FitApi, MotionApi, QuaternionApi, FramesApi,
+export interface Inbetween extends CurvesApi, EasingApi, SpringApi, SvgPathApi, FitApi, MotionApi, QuaternionApi, FramesApi,
   SmoothingApi, MeshApi, SurfaceApi, ShapesApi, DeformApi, FfdApi, MorphApi, Shape3dApi, HeapApi {
   /** C++ objects (curves, tables, eases, motions, quaternion curves) not yet freed; tests use it to find leaks. */
   liveInstances(): number;

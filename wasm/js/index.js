@@ -1,6 +1,6 @@
 // The npm package `inbetween`: `const ib = await load()` instantiates the WASM module once
 // and returns the API object (one module per topic: curves.js, arclength.js, easing.js,
-// spring.js, fit.js, motion.js, quaternion.js, frames.js, smoothing.js, mesh.js, surface.js, shapes.js,
+// spring.js, svgpath.js, fit.js, motion.js, quaternion.js, frames.js, smoothing.js, mesh.js, surface.js, shapes.js,
 // deform.js, ffd.js, morph.js, shape3d.js).
 import { curvesApi } from './curves.js';
 import { easingApi } from './easing.js';
@@ -18,6 +18,7 @@ import { morphApi, morphBindings } from './morph.js';
 import { shape3dApi, shape3dBindings } from './shape3d.js';
 import { heapApi, heapBindings } from './heap.js';
 import { springApi, springBindings } from './spring.js';
+import { svgPathApi, svgPathBindings } from './svgpath.js';
 
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
@@ -62,6 +63,7 @@ async function instantiate(options) {
     ...curvesApi(m),
     ...easingApi(m),
     ...springApi(m),
+    ...svgPathApi(m),
     ...fitApi(m),
     ...framesApi(m),
     ...motionApi(m),
@@ -93,7 +95,7 @@ const BOUND_FUNCTIONS = ['hermite', 'cardinal', 'catmullRom', 'kochanekBartels',
   'quatCloser', 'quatExp', 'quatLog', 'quatPow', 'quaternionCurve', 'frames'];
 const BOUND_CLASSES = ['Curve', 'ArcLengthTable', 'Ease', 'Motion', 'QuaternionCurve'];
 // Later topics list their own names next to their code (wasm/js/<topic>.js).
-const TOPIC_BINDINGS = [heapBindings, springBindings, smoothingBindings, meshBindings, surfaceBindings, shapesBindings, deformBindings, ffdBindings, morphBindings, shape3dBindings];
+const TOPIC_BINDINGS = [heapBindings, springBindings, svgPathBindings, smoothingBindings, meshBindings, surfaceBindings, shapesBindings, deformBindings, ffdBindings, morphBindings, shape3dBindings];
 for (const t of TOPIC_BINDINGS) {
   BOUND_FUNCTIONS.push(...t.functions);
   BOUND_CLASSES.push(...t.classes);

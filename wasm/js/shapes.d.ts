@@ -12,7 +12,12 @@ export type KeyShapeInput =
   | readonly Point[]
   | Float64Array
   | readonly number[]
-  | { readonly points: readonly Point[] | Float64Array | readonly number[]; readonly closed?: boolean };
+  | { readonly points: readonly Point[] | Float64Array | readonly number[]; readonly closed?: boolean }
+  /**
+   * SVG path data of one ring (`"M0 0 C ... Z"`): curves flattened to chords within
+   * `options.flatness` of the path's size; closed when it ends with Z.
+   */
+  | string;
 
 /**
  * How vertices are paired. `'index'`: one to one (Fig. 77; needs equal vertex counts);
@@ -39,6 +44,14 @@ export interface AssociationOptions {
   reverse?: boolean;
   /** Arc-length search resolution: 0 (automatic: the next power of two >= max(64, largest count)) or a power of two >= 8. Default 0. */
   samples?: number;
+  /** For `d` string keys: the flattening tolerance, relative to the path's size, in (0, 1]. Default 1e-3. */
+  flatness?: number;
+}
+
+/** Output of SVG path data. */
+export interface SvgPathDataOptions {
+  /** Significant digits of every coordinate, 1..17. Default 8. */
+  digits?: number;
 }
 
 /** How key k sits on the common parameterization. */
@@ -123,6 +136,13 @@ export declare class ShapeInterpolator implements Disposable {
    * RangeError): N points interleaved x, y, a new array or written into `out` (>= 2N numbers).
    */
   at(t: number, out?: Float64Array): Float64Array;
+  /** The in-between at time t as SVG path data, `"M x y L x y ... Z"` (Z when closed). */
+  svgPath(t: number, options?: SvgPathDataOptions): string;
+  /**
+   * One `d` string per key, on the common vertices: the same commands and the same count, so
+   * CSS `d: path(...)` transitions and SMIL `<animate attributeName="d">` can play them.
+   */
+  align(options?: SvgPathDataOptions): readonly string[];
   /** The common vertex set: every key on it, which vertices are original, the alignment. */
   correspondence(): ShapeCorrespondence;
   /** The common vertex holding original vertex `vertex` of key `shape`. */

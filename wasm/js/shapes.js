@@ -6,6 +6,7 @@
 // closed, times increasing) are the core's, whose errors arrive as RangeErrors.
 import { Owned, handleOf } from './owned.js';
 import { boolean, choice, describe, finite, integer, isTypedArray, numbers, options, output, toPoints } from './args.js';
+import { pathData, polygonPath } from './svgpath.js';
 
 // Every Embind function and class this module calls is listed in shapesBindings, so index.js
 // can reset the C stack after a failed call (see restoreStackOnThrow there).
@@ -18,12 +19,21 @@ const SPLINES = ['linear', 'catmullRom', 'natural'];
 const MODES = ['auto', 'arcLength', 'index'];
 
 // Key shapes -> { flats: Float64Array[], closed: boolean[] }. A shape is an array of [x, y],
-// a flat Float64Array / number[] (x0, y0, x1, ...), or { points, closed } (its own flag).
-function keyShapes(fn, shapes, closedDefault) {
+// a flat Float64Array / number[] (x0, y0, x1, ...), { points, closed } (its own flag), or an
+// SVG path data string of one ring (polygonsOf flattens it; Z makes it closed).
+function keyShapes(fn, shapes, closedDefault, polygonsOf) {
   if (!Array.isArray(shapes))
     throw new TypeError(`${fn}: shapes must be an array of key shapes (got ${describe(shapes)})`);
   const flats = [], closed = [];
   shapes.forEach((s, k) => {
+    if (typeof s === 'string') {
+      const r = polygonsOf(fn, `shapes[${k}]`, s);
+      if (r.flats.length !== 1)
+        throw new RangeError(`${fn}: shapes[${k}] has ${r.flats.length} subpaths with segments; a key shape is one ring`);
+      flats.push(r.flats[0]);
+      closed.push(r.closed[0]);
+      return;
+    }
     let pts = s, c = closedDefault;
     if (s !== null && typeof s === 'object' && !Array.isArray(s) && !isTypedArray(s)) {
       for (const key of Object.keys(s))
@@ -38,7 +48,28 @@ function keyShapes(fn, shapes, closedDefault) {
   return { flats, closed };
 }
 
-const ASSOCIATION_DEFAULTS = { closed: false, association: 'auto', rotate: true, reverse: true, samples: 0 };
+const ASSOCIATION_DEFAULTS = { closed: false, association: 'auto', rotate: true, reverse: true, samples: 0, flatness: 1e-3 };
+
+// The flattening of `d` keys: chords within options.flatness of the path's size.
+function polygonsOf(m, o) {
+  return (fn, name, d) => {
+    const flatness = finite(fn, 'options.flatness', o.flatness);
+    if (!(flatness > 0 && flatness <= 1)) throw new RangeError(`${fn}: options.flatness must be in (0, 1] (got ${flatness})`);
+    try {
+      return m.svgPathPolygons(pathData(fn, name, d), flatness);
+    } catch (e) {
+      if (e instanceof RangeError) throw new RangeError(`${fn}: ${name}: ${e.message}`);
+      throw e;
+    }
+  };
+}
+
+function digitsOf(fn, opts) {
+  const o = options(fn, opts, { digits: 8 });
+  const digits = integer(fn, 'options.digits', o.digits, 1);
+  if (digits > 17) throw new RangeError(`${fn}: options.digits must be in 1..17 (got ${digits})`);
+  return digits;
+}
 
 function associationArgs(fn, o) {
   return [
@@ -123,6 +154,21 @@ export class ShapeInterpolator extends Owned {
     return h.at(finite(fn, 't', t), output(fn, out, 2 * this.vertexCount));
   }
 
+  /** The in-between at time t as SVG path data: "M x y L ... Z" (Z when closed). */
+  svgPath(t, opts) {
+    const fn = 'ShapeInterpolator.svgPath';
+    const digits = digitsOf(fn, opts);
+    return polygonPath(this.at(t), this.closed, digits);
+  }
+
+  /** One `d` string per key on the common vertices: same commands, same count (CSS d / SMIL). */
+  align(opts) {
+    const fn = 'ShapeInterpolator.align';
+    const digits = digitsOf(fn, opts);
+    const keys = handleOf(this, fn).correspondence().keys;
+    return Object.freeze(Array.from(keys, (k) => polygonPath(k, this.closed, digits)));
+  }
+
   /** The common vertex set: parameters, every key on it, original indices, alignment. */
   correspondence() {
     return freezeAssociation(handleOf(this, 'ShapeInterpolator.correspondence').correspondence());
@@ -155,7 +201,7 @@ export function shapesApi(m) {
     associateShapes(shapes, opts) {
       const fn = 'associateShapes';
       const o = options(fn, opts, ASSOCIATION_DEFAULTS);
-      const s = keyShapes(fn, shapes, boolean(fn, 'options.closed', o.closed));
+      const s = keyShapes(fn, shapes, boolean(fn, 'options.closed', o.closed), polygonsOf(m, o));
       return freezeAssociation(m.associateShapes(s.flats, s.closed, ...associationArgs(fn, o)));
     },
 
@@ -164,7 +210,7 @@ export function shapesApi(m) {
       const o = options(fn, opts, {
         ...ASSOCIATION_DEFAULTS, times: undefined, spline: 'catmullRom', pinRadius: 0.15, pins: undefined,
       });
-      const s = keyShapes(fn, shapes, boolean(fn, 'options.closed', o.closed));
+      const s = keyShapes(fn, shapes, boolean(fn, 'options.closed', o.closed), polygonsOf(m, o));
       const times = o.times === undefined ? new Float64Array(0) : numbers(fn, 'options.times', o.times);
       if (o.times !== undefined && times.length === 0)
         throw new RangeError(`${fn}: options.times needs one time per key (${s.flats.length} keys, got 0)`);

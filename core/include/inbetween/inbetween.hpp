@@ -6,6 +6,7 @@
 #include "inbetween/arclength.hpp"
 #include "inbetween/easing.hpp"
 #include "inbetween/spring.hpp"
+#include "inbetween/svgpath.hpp"
 #include "inbetween/fit.hpp"
 #include "inbetween/motion.hpp"
 #include "inbetween/css.hpp"
