@@ -1,6 +1,6 @@
 // The npm package `inbetween`: `const ib = await load()` instantiates the WASM module once
 // and returns the API object (one module per topic: curves.js, arclength.js, easing.js,
-// fit.js, motion.js, quaternion.js, frames.js, smoothing.js, mesh.js, surface.js, shapes.js,
+// spring.js, svgpath.js, fit.js, motion.js, quaternion.js, frames.js, smoothing.js, mesh.js, surface.js, shapes.js,
 // deform.js, ffd.js, morph.js, shape3d.js).
 import { curvesApi } from './curves.js';
 import { easingApi } from './easing.js';
@@ -17,12 +17,15 @@ import { ffdApi } from './ffd.js';
 import { morphApi } from './morph.js';
 import { shape3dApi } from './shape3d.js';
 import { heapApi } from './heap.js';
+import { springApi, springBindings } from './spring.js';
+import { svgPathApi, svgPathBindings } from './svgpath.js';
 import { compileWasm, instantiateModule } from './loader.js';
 import { options as checkedOptions, describe } from './args.js';
 
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
 export { Ease } from './easing.js';
+export { Spring } from './spring.js';
 export { Motion } from './motion.js';
 export { QuaternionCurve } from './quaternion.js';
 export { GridDeformer, PolylineDeformer } from './deform.js';
@@ -62,6 +65,8 @@ async function instantiate(options) {
   return Object.freeze({
     ...curvesApi(m),
     ...easingApi(m),
+    ...springApi(m),
+    ...svgPathApi(m),
     ...fitApi(m),
     ...framesApi(m),
     ...motionApi(m),
@@ -85,6 +90,8 @@ async function instantiate(options) {
 // caught errors). Each call of a binding saves the stack pointer and a failed one puts it back.
 // The bindings register through one macro that records each name (registeredBindings()), so
 // exactly what the module exports is wrapped, with no list kept here.
+const UNREGISTERED_TOPICS = [springBindings, svgPathBindings];
+
 function restoreStackOnThrow(m) {
   const wrap = (f) => function (...args) {
     const sp = m.stackSave();
@@ -96,6 +103,15 @@ function restoreStackOnThrow(m) {
     }
   };
   const { functions, methods } = m.registeredBindings();
+  // Topics whose bindings do not register through IB_FUNCTION yet list their names.
+  for (const t of UNREGISTERED_TOPICS) {
+    for (const name of t.functions) if (typeof m[name] === 'function') m[name] = wrap(m[name]);
+    for (const cls of t.classes) {
+      const proto = m[cls]?.prototype;
+      for (const name of Object.getOwnPropertyNames(proto ?? {}))
+        if (name !== 'constructor' && typeof proto[name] === 'function') proto[name] = wrap(proto[name]);
+    }
+  }
   for (const name of functions) {
     if (typeof m[name] !== 'function') throw new Error(`inbetween: binding '${name}' is missing`);
     m[name] = wrap(m[name]);
