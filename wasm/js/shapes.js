@@ -153,6 +153,9 @@ export class ShapeInterpolator extends Owned {
   /** The in-between at time t as SVG path data: "M x y L ... Z" (Z when closed). */
   svgPath(t, opts) {
     const fn = 'ShapeInterpolator.svgPath';
+    handleOf(this, fn);
+    finite(fn, 't', t);  // checked here so the messages name svgPath, not at()
+    if (!(t >= 0 && t <= 1)) throw new RangeError(`${fn}: t must be in [0, 1] (got ${t})`);
     const digits = digitsOf(fn, opts);
     return polygonPath(this.at(t), this.closed, digits);
   }

@@ -264,6 +264,13 @@ export const CALLS = {
   'SphereMapInterpolator.positions': { recv: sphereMap, args: () => [] },
   'SphereMapInterpolator.sphereMaps': { recv: sphereMap, args: () => [] },
   liveInstances: { args: () => [] },
+  // ---- SVG paths, springs
+  parseSvgPath: { args: () => ['M 0 0 C 1 2 3 3 4 1 L 5 0', {}] },
+  fromSvgPath: { args: () => ['M 0 0 C 1 2 3 3 4 1', {}] },
+  easeFromSvgPath: { args: () => ['M 0 0 C 0.25 0.1 0.25 1 1 1', {}] },
+  spring: { args: () => [{}] },
+  'ShapeInterpolator.align': { recv: shapeInterp, args: () => [] },
+  'ShapeInterpolator.svgPath': { recv: shapeInterp, args: () => [0.5] },
   // ---- heap
   float64Buffer: { args: () => [[1, 2, 3]] },
   'Float64Buffer.set': { recv: (ib) => ib.float64Buffer(4), args: () => [[1, 2], 1] },
