@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.16)
 project(inbetween VERSION 0.1.0 LANGUAGES CXX)
 
@@ -38,6 +39,25 @@ target_include_directories(inbetween_core PUBLIC
 target_include_directories(inbetween_core SYSTEM PUBLIC $<BUILD_INTERFACE:${GLM_INCLUDE_DIR}>)
 target_compile_options(inbetween_core PRIVATE -Wall -Wextra -Wpedantic)
 
+# ---- header check: each public header compiles on its own (-Wall -Wextra -Wpedantic
+# -Werror, C++17) and declares inbetween::InvalidArgument, which its functions throw ----
+option(INBETWEEN_CHECK_HEADERS "Compile every public header alone (part of the default build)" ON)
+if(INBETWEEN_CHECK_HEADERS)
+  file(GLOB INBETWEEN_PUBLIC_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/include/inbetween/*.hpp)
+  set(INBETWEEN_HEADER_UNITS)
+  foreach(header ${INBETWEEN_PUBLIC_HEADERS})
+    get_filename_component(name ${header} NAME)
+    set(unit ${CMAKE_CURRENT_BINARY_DIR}/header_check/${name}.cpp)
+    file(GENERATE OUTPUT ${unit} CONTENT
+      "#include <inbetween/${name}>\nstatic_assert(sizeof(inbetween::InvalidArgument) > 0, \"${name} declares InvalidArgument\");\n")
+    list(APPEND INBETWEEN_HEADER_UNITS ${unit})
+  endforeach()
+  add_library(inbetween_header_check OBJECT ${INBETWEEN_HEADER_UNITS})
+  target_include_directories(inbetween_header_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
+  target_include_directories(inbetween_header_check SYSTEM PRIVATE ${GLM_INCLUDE_DIR})
+  target_compile_options(inbetween_header_check PRIVATE -Wall -Wextra -Wpedantic -Werror)
+endif()
+
 # ---- install + find_package(inbetween) ----
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -67,12 +87,10 @@ if(INBETWEEN_BUILD_TESTS)
   catch_discover_tests(inbetween_tests)
 endif()
 
-# bench/native/bench.cpp is inbetween_bench; each bench/native/topics/NAME.cpp is its own
-# inbetween_bench_NAME (scripts/bench.sh runs them all), so topics never edit a shared file.
-if(INBETWEEN_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/native/bench.cpp)
-  add_executable(inbetween_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/native/bench.cpp)
-  target_link_libraries(inbetween_bench PRIVATE inbetween::core)
-  add_custom_target(inbetween_benches DEPENDS inbetween_bench)
+# Each bench/native/topics/NAME.cpp is its own inbetween_bench_NAME (scripts/bench.sh runs
+# them all), so topics never edit a shared file.
+if(INBETWEEN_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/native/topics)
+  add_custom_target(inbetween_benches)
   file(GLOB INBETWEEN_TOPIC_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/native/topics/*.cpp)
   foreach(src ${INBETWEEN_TOPIC_BENCHES})
     get_filename_component(name ${src} NAME_WE)

@@ -1,17 +1,25 @@
 #!/usr/bin/env bash
-# npm run bench: builds the native benchmark (Release, build/) and the WASM package, runs the
-# native bench and the Node bench, and prints one table (bench/README.md).
-#   bash scripts/bench.sh [--quick]     --quick: shorter timing budgets (a smoke run)
+# SPDX-License-Identifier: MIT
+# npm run bench: builds the native benchmarks (Release, build/) and the WASM package, then runs
+# every topic: its native bench, then its Node bench, which prints its table (bench/README.md).
+#   bash scripts/bench.sh [--quick] [TOPIC...]
+#     --quick   shorter timing budgets (a smoke run)
+#     TOPIC     only these topics (names of bench/node/topics/*.mjs, e.g. easing arclength)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 QUICK=()
+TOPICS=()
 for a in "$@"; do
   case "$a" in
     --quick) QUICK=(--quick) ;;
-    *) echo "usage: bash scripts/bench.sh [--quick]" >&2; exit 2 ;;
+    -*) echo "usage: bash scripts/bench.sh [--quick] [TOPIC...]" >&2; exit 2 ;;
+    *)
+      [ -f "bench/node/topics/$a.mjs" ] || { echo "bench: no topic '$a' (bench/node/topics/$a.mjs)" >&2; exit 2; }
+      TOPICS+=("bench/node/topics/$a.mjs") ;;
   esac
 done
+[ ${#TOPICS[@]} -gt 0 ] || TOPICS=(bench/node/topics/*.mjs)
 
 # The bench wants an optimised, uninstrumented build. build/ is shared with other scripts:
 # use it when it is (or can become) a plain Release build; otherwise (another build type,
@@ -43,19 +51,14 @@ cmake --build "$BUILD" --target inbetween_benches -j2 >&2
 echo "== wasm build" >&2
 bash scripts/build-wasm.sh >&2
 
-for p in bezier-js three bezier-easing d3-ease; do
+for p in bezier-js three bezier-easing d3-ease gl-matrix; do
   [ -d "node_modules/$p" ] || { npm install --no-audit --no-fund >&2; break; }
 done
 
 mkdir -p build/bench
-echo "== native bench" >&2
-"$BUILD/inbetween_bench" --out build/bench/native.jsonl "${QUICK[@]}"
-echo "== node bench" >&2
-node bench/node/bench.mjs --native build/bench/native.jsonl --json build/bench/results.json "${QUICK[@]}"
-
 # One section per topic: bench/native/topics/NAME.cpp (optional) writes build/bench/NAME.jsonl,
 # bench/node/topics/NAME.mjs reads it and prints its table with its peers.
-for js in bench/node/topics/*.mjs; do
+for js in "${TOPICS[@]}"; do
   [ -f "$js" ] || continue
   name=$(basename "$js" .mjs)
   echo "== $name" >&2

@@ -1,4 +1,5 @@
-// bench/native/common.hpp: what every native benchmark shares (bench.cpp and topics/*.cpp).
+// SPDX-License-Identifier: MIT
+// bench/native/common.hpp: what every native benchmark (topics/*.cpp) shares.
 //
 // Mulberry32 is the PRNG whose sequence bench/node/common.mjs reproduces bit for bit.
 // settle() repeats a run until two consecutive runs agree within `tol`, then takes `extra`
@@ -87,6 +88,7 @@ inline Stats stats(std::vector<double> v) {
 }
 
 inline FILE* out = stdout;
+inline std::string outPath;  // the --out FILE (empty: stdout)
 inline volatile double sink = 0;
 
 inline void emit(const std::string& line) {
@@ -111,7 +113,8 @@ inline bool parseArgs(int argc, char** argv, bool& quick) {
     quick = false;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--out") && i + 1 < argc) {
-            out = std::fopen(argv[++i], "w");
+            outPath = argv[++i];
+            out = std::fopen(outPath.c_str(), "w");
             if (!out) {
                 std::perror("--out");
                 return false;

@@ -1,9 +1,13 @@
-// bench/node/common.mjs: what every Node benchmark shares (bench.mjs and topics/*.mjs):
-// command-line options, the settle() timing loop, the native JSON-lines reader, the
-// mulberry32 PRNG (bit-identical to bench/native/common.hpp) and the table printer.
+// SPDX-License-Identifier: MIT
+// bench/node/common.mjs: what every Node benchmark (topics/*.mjs) shares: command-line
+// options, the settle() timing loop, the native JSON-lines reader, the mulberry32 PRNG
+// (bit-identical to bench/native/common.hpp), the table printer, loading the package and
+// writing the results.
 //
-//   node bench/node/<script>.mjs [--native FILE.jsonl] [--json OUT.json] [--quick]
-import { readFileSync } from 'node:fs';
+//   node bench/node/topics/<topic>.mjs [--native FILE.jsonl] [--json OUT.json] [--quick]
+import { readFileSync, writeFileSync, mkdirSync } from 'node:fs';
+import { dirname } from 'node:path';
+import os from 'node:os';
 import { performance } from 'node:perf_hooks';
 
 const argv = process.argv.slice(2);
@@ -123,4 +127,65 @@ export function createTable() {
     for (const t of targets) say(`  ${t.pass ? 'PASS' : 'MISS'}  ${pad(t.name, 42)} ${pad(t.goal, 20)} ${t.value}`);
   };
   return { lines, targets, say, row, head, target, printTargets };
+}
+
+// The package as a user loads it. A failed load becomes a note (the WASM rows stay empty):
+// Emscripten prints its own abort text on a failed instantiation, kept out of the table.
+export async function loadPackage(notes) {
+  const { load } = await import('inbetween');
+  const warn = console.warn, error = console.error;
+  console.warn = console.error = () => {};
+  try {
+    return await load();
+  } catch (e) {
+    notes.push(`the WASM package failed to load, its rows are missing: ${String(e.message ?? e).slice(0, 200)}`);
+    return null;
+  } finally {
+    console.warn = warn;
+    console.error = error;
+  }
+}
+
+// A peer's installed version (from its package.json).
+export const version = (pkg) =>
+  JSON.parse(readFileSync(new URL(`../../node_modules/${pkg}/package.json`, import.meta.url), 'utf8')).version;
+
+// The lines a table of the early topics starts with: when and where it ran, the peers, a
+// warning when other processes load the machine, and how to read the columns.
+export function intro(say, title, startLoad, peers) {
+  const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
+  say(`${title}  ${new Date().toISOString().slice(0, 16).replace('T', ' ')} UTC  node ${process.version}  ` +
+    `${os.cpus().length} cores (${cpu})  load avg ${os.loadavg()[0].toFixed(2)} (start ${startLoad.toFixed(2)})` +
+    `${peers ? `  ${peers}` : ''}${quick ? '  QUICK' : ''}`);
+  if (Math.max(startLoad, os.loadavg()[0]) > os.cpus().length)
+    say(`WARNING: load average above ${os.cpus().length} (other processes are running): timings are noisy, rerun on a quiet machine`);
+  say('times: cold = first run; settled = median of runs after two consecutive runs agreed within 3%; ' +
+    'best = fastest settled run; runs! = never settled (median of the last 5)');
+  say('ratio = this row\'s best time / the (vs) row\'s: < 1 means this row is faster. Ratios and targets use the best settled run,');
+  say('the estimate least disturbed by other load on the machine (a disturbed run is only ever slower); median beside it.');
+  say();
+}
+
+// Largest |a[i] - b[i]| (NaN without b).
+export function maxDiff(a, b) {
+  if (!b) return NaN;
+  let m = 0;
+  for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i] - b[i]));
+  return m;
+}
+
+// True when every timing exists and has a finite best time (a row that did not run is a MISS).
+export const have = (...rs) => rs.every((r) => r && Number.isFinite(r.best));
+
+// The table, its notes and the --json file: the same ending for every topic.
+export function finish({ lines, say, printTargets }, { notes = [], jsonOut, native, results, sink }) {
+  printTargets();
+  for (const n of notes) say(`note: ${n}`);
+  if (sink === 42.4242) say('');
+  console.log(lines.join('\n'));
+  if (jsonOut) {
+    mkdirSync(dirname(jsonOut), { recursive: true });
+    writeFileSync(jsonOut, JSON.stringify({ date: new Date().toISOString(), node: process.version,
+      cores: os.cpus().length, cpu: os.cpus()[0]?.model, loadavg: os.loadavg(), native, results, table: lines }, null, 2));
+  }
 }

@@ -1,7 +1,10 @@
-// Data sets and the independent reference for the Node bench. This file mirrors
-// bench/native/bench.cpp operation by operation, so both benches see bit-identical curves
-// (the PRNG is integer-exact; the transforms use only + - * / and sqrt, which IEEE 754
-// rounds the same way everywhere). bench.mjs checks the sums against the native run.
+// SPDX-License-Identifier: MIT
+// Data sets and the independent references of the early topics' Node benches
+// (bench/node/topics/curves, arclength, easing, quaternion, frames). This file mirrors
+// bench/native/topics/ of the same names operation by operation, so both sides see
+// bit-identical data (the PRNG is integer-exact; the transforms use only + - * / and sqrt,
+// which IEEE 754 rounds the same way everywhere); each topic checks the sums against its
+// native run.
 
 export const EVAL_POINTS = 1_000_000;
 export const LENGTH_CURVES = 1000;
@@ -13,12 +16,12 @@ import { mulberry32 } from './common.mjs';
 
 export { mulberry32 };
 
-// Task 1: 4-segment piecewise cubic Bezier, 13 control points.
+// Batch evaluation: 4-segment piecewise cubic Bezier, 13 control points.
 export const EVAL_CONTROL = [
   [0, 0], [1, 2], [3, 3], [4, 1], [5, -1], [7, -1], [8, 1],
   [9, 3], [11, 2], [12, 0], [13, -2], [15, -1], [16, 1],
 ];
-// Task 3: one cubic segment with a large speed variation (no cusp).
+// Parameter(s) queries: one cubic segment with a large speed variation (no cusp).
 export const PARAM_CUBIC = [[0, 0], [2, 20], [40, 25], [50, 0]];
 
 export const isNearCusp = (i) => i % 10 === 9;
@@ -31,7 +34,7 @@ function blossom(c, t1, t2, t3) {
   return lerp(b0, b1, t3);
 }
 
-// Task 2: 1000 cubics ([[x,y] x 4]); every 10th is near-cusp (see bench.cpp).
+// Arc length: 1000 cubics ([[x,y] x 4]); every 10th is near-cusp (see bench/native/topics/arclength.cpp).
 export function lengthSet() {
   const r = mulberry32(LENGTH_SEED);
   const out = [];
@@ -135,7 +138,8 @@ class Neumaier {
 
 // Length over [0, 1]: split at the speed's extrema (roots of P'.P''), panels graded
 // geometrically towards both ends of each piece (50 halvings), `sub` parts per panel,
-// 20-point Gauss-Legendre on each. Same algorithm as referenceLength in bench.cpp.
+// 20-point Gauss-Legendre on each. Same algorithm as referenceLength in
+// bench/native/topics/arclength.cpp.
 export function referenceLength(c, sub = 2) {
   const f = new Speed(c);
   const br = [0];
@@ -193,7 +197,7 @@ export function referenceDistance(c, K = 4096) {
   };
 }
 
-// ---- tasks 4-5: eases (mirrors bench.cpp) ------------------------------------------------
+// ---- eases (mirrors bench/native/topics/easing.cpp) -------------------------------------
 
 export const EASE_SAMPLES = 1_000_000;
 const EASE_SEED = 4242;
@@ -219,7 +223,7 @@ export function accuracyTimes() {
 }
 
 // Double-double arithmetic (error-free transformations, no FMA), the same operations as
-// bench.cpp. Results go to H (high part) and L (low part) to avoid allocating pairs.
+// bench/native/topics/easing.cpp. Results go to H (high part) and L (low part) to avoid allocating pairs.
 let H = 0, L = 0;
 function twoSum(a, b) { const s = a + b, bb = s - a; H = s; L = (a - (s - bb)) + (b - bb); }
 function quickTwoSum(a, b) { const s = a + b; H = s; L = b - (s - a); }
@@ -249,7 +253,7 @@ function horner(k, u) {
   ddMulD(H, L, u);
 }
 
-// The independent reference for cubic-bezier(x1, y1, x2, y2) (see bench.cpp): bisection on
+// The independent reference for cubic-bezier(x1, y1, x2, y2) (see bench/native/topics/easing.cpp): bisection on
 // x(u) = t over the doubles, the sign of x(u) - t decided in double-double, y interpolated
 // between the bracketing u in double-double. Returns t -> y.
 export function referenceCubicBezier(x1, y1, x2, y2) {
@@ -325,7 +329,7 @@ export function evalCssLinear(pts, x) {
   return x1 > x0 ? y0 + ((y1 - y0) * (x - x0)) / (x1 - x0) : y1;
 }
 
-// ---- tasks 7-8: orientation (mirrors bench.cpp) ------------------------------------------
+// ---- orientation (mirrors bench/native/topics/quaternion.cpp and frames.cpp) ------------
 
 export const SLERP_PAIRS = 1_000_000;
 const SLERP_SEED = 5150;
@@ -334,7 +338,8 @@ const FRAME_SEED = 2024;
 const FRAME_POINTS = 16;
 
 // A random unit quaternion [x, y, z, w] into q at offset o: uniform in [-1, 1]^4, rejected
-// outside the unit ball and inside radius 1e-2, normalised (the same operations as bench.cpp).
+// outside the unit ball and inside radius 1e-2, normalised (the same operations as
+// bench/native/topics/quaternion.cpp).
 function randomUnitQuat(r, q, o) {
   for (;;) {
     const x = 2 * r() - 1;
@@ -362,7 +367,7 @@ export function slerpSet() {
   return { q1s, q2s, us };
 }
 
-// 16 points of a 3D path for task 8 ([[x, y, z], ...]): a loose helix (radius 10, 4 points per
+// 16 points of a 3D path for the frames ([[x, y, z], ...]): a loose helix (radius 10, 4 points per
 // turn, rising 3 per point), every coordinate jittered by up to +-3.
 export function framePoints() {
   const r = mulberry32(FRAME_SEED);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/native/topics/ffd.cpp: free-form deformation (EQ 72) of 1M vertices, native.
 //   inbetween_bench_ffd [--out FILE] [--quick]
 // The data set is the one bench/node/topics/ffd.mjs builds (same Mulberry32 seed): 1M

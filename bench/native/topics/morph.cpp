@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/native/topics/morph.cpp: image morphing, native.
 //   inbetween_bench_morph [--out FILE] [--quick]
 // The scene is the one bench/node/topics/morph.mjs builds (same formulas, same Mulberry32

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/native/topics/shape3d.cpp: 3D shape interpolation (Figs. 114-124), native.
 //   inbetween_bench_shape3d [--out FILE] [--quick]
 // For input meshes of about 1k, 10k and 100k triangles (A: starShape on a geodesic

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/native/topics/shapes.cpp: key-frame shape interpolation, native.
 //   inbetween_bench_shapes [--out FILE] [--quick]
 // The data set is the one bench/node/topics/shapes.mjs builds: ring A, a wobbly blob of n

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/native/topics/smoothing.cpp: Gaussian smoothing (EQ 63) of 1M samples, native.
 //   inbetween_bench_smoothing [--out FILE] [--quick]
 // The data set is the one bench/node/topics/smoothing.mjs builds (same Mulberry32 seed): a

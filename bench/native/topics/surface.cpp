@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/native/topics/surface.cpp: paths on a 1M-triangle terrain (Figs. 74-75), native.
 //   inbetween_bench_surface [--out FILE] [--quick]
 // The terrain is ib.terrain({ size: 10, resolution: 708, seed: 5969 }) (1,002,528 triangles),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/node/topics/ffd.mjs: free-form deformation (EQ 72) of 1M vertices: native (from
 // bench/native/topics/ffd.cpp's JSON lines), the WASM package, and a plain JS implementation
 // of the same Bernstein evaluation (written here: per vertex the 4 cubic Bernstein values per

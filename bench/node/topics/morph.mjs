@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/node/topics/morph.mjs: image morphing at 512 x 512: native (from
 // bench/native/topics/morph.cpp's JSON lines), the WASM package (SIMD and scalar kernels), and
 // plain JS implementations of the same algorithms written here: Beier-Neely with 10 line

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/node/topics/shape3d.mjs: 3D shape interpolation (Figs. 114-124) through the package
 // (WASM) beside the native numbers (bench/native/topics/shape3d.cpp's JSON lines), on the
 // same meshes: A = starShape on a geodesic icosphere of frequency n (20 n^2 triangles), B = a

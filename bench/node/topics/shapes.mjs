@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/node/topics/shapes.mjs: key-frame shape interpolation against flubber 0.4.2.
 //
 // Ring A is a wobbly blob of n vertices, ring B a five-lobed star of 3n/4 vertices, offset

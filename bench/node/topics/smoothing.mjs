@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/node/topics/smoothing.mjs: Gaussian smoothing (EQ 63) of 1M samples: native (from
 // bench/native/topics/smoothing.cpp's JSON lines), the WASM package, and a plain JS loop
 // applying the same kernel (the same truncated-Gaussian step weights, taken once from

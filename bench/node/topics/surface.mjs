@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench/node/topics/surface.mjs: paths on a 1M-triangle terrain (Figs. 74-75): native (from
 // bench/native/topics/surface.cpp's JSON lines) beside the WASM package, with a Mesh (its
 // spatial index built once) and with plain { positions, triangles } (indexed per call: what

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/deform.hpp: deforming an object's vertices.
 //
 // - Warping (Fig. 82, EQ 64): a seed vertex is displaced and the displacement spreads to its
@@ -37,6 +38,7 @@
 #include <variant>
 #include <vector>
 
+#include "inbetween/errors.hpp"
 #include "inbetween/mesh.hpp"
 
 namespace inbetween {

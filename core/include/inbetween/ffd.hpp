@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/ffd.hpp: free-form deformation (Sederberg and Parry 1986; EQ 67-72, Figs. 93-103).
 //
 // A Lattice is a parallelepiped (or a cylinder) of control points embedded in space. A point
@@ -48,6 +49,8 @@
 #include <array>
 #include <cstddef>
 #include <vector>
+
+#include "inbetween/errors.hpp"
 
 namespace inbetween {
 

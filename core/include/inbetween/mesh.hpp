@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/mesh.hpp: the indexed triangle mesh every 3D topic shares (paths on surfaces,
 // deformation, free-form deformation, 3D shape interpolation), its connectivity, and
 // procedural generators.
@@ -15,6 +16,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#include "inbetween/errors.hpp"
 
 namespace inbetween {
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/morph.hpp: 2D image morphing (Figs. 104-113, EQ 73): mesh warping with a
 // two-pass resampling, feature-line warping (Beier and Neely 1992), cross-dissolve, and
 // morphs of animated sequences (Fig. 109).
@@ -57,6 +58,8 @@
 #include <cstdint>
 #include <memory>
 #include <vector>
+
+#include "inbetween/errors.hpp"
 
 namespace inbetween {
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/shape3d.hpp: 3D shape interpolation between objects whose topology differs
 // (different vertex counts and connectivity): the methods of Figs. 114-124.
 //
@@ -45,6 +46,7 @@
 #include <string>
 #include <vector>
 
+#include "inbetween/errors.hpp"
 #include "inbetween/mesh.hpp"
 
 namespace inbetween {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/shapes.hpp: key-frame shape interpolation (Figs. 76-80, Fig. 124).
 //
 // Key shapes are 2D polylines (open curves) or polygons (closed rings), all open or all
@@ -48,6 +49,8 @@
 #include <cstddef>
 #include <utility>
 #include <vector>
+
+#include "inbetween/errors.hpp"
 
 namespace inbetween {
 

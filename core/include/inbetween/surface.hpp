@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/surface.hpp: paths on a polygonal surface (Figs. 74-75): the curve where a plane
 // through two surface points cuts the mesh, and the downhill path a ball or a drop of water
 // takes under gravity.
@@ -43,6 +44,7 @@
 #include <string>
 #include <vector>
 
+#include "inbetween/errors.hpp"
 #include "inbetween/mesh.hpp"
 
 namespace inbetween {
