@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The WASM build: core/src/*.cpp + wasm/bindings/*.cpp -> dist/inbetween.mjs, the Emscripten
 # ES module the JS layer (wasm/js/) loads. Reached from the top-level CMakeLists.txt under
 # Emscripten's toolchain:
@@ -39,7 +40,7 @@ target_include_directories(inbetween_wasm SYSTEM PRIVATE ${glm_only})
 
 # Shared by compile and link: the two must agree.
 #   -O3          the kernels are the product; link-time -O3 also runs binaryen's optimizer.
-#   -msimd128    the kernels use SIMD128 (relaxed SIMD is out of reach on 3.1.6, DESIGN.md 3).
+#   -msimd128    the kernels use SIMD128 (relaxed SIMD: LLVM 14 emits pre-standard opcodes that Node 20 rejects).
 #   -fwasm-exceptions  C++ errors become JS exceptions (InvalidArgument -> RangeError); needed
 #                at compile AND link time, or the link falls back to JS-based exceptions.
 set(wasm_common_flags -O3 -msimd128 -fwasm-exceptions)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // camera.js: the Camera path demo (method text EQ 56-58, Figs. 58-61).
 //
 // The user edits a 3D path (Catmull-Rom or B-spline through / near control points that are
@@ -15,13 +16,13 @@ import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine } from './kit/status.js';
 import { frameLoop, playClock, onSpace } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
+import { R3 } from './kit/units.js';
 
 // ---- constants ----------------------------------------------------------------------
 
 const MAX_POINTS = 16;
 const SAMPLES = 480; // frames per build; tripods are every few of them
 const R2 = (v) => Math.round(v * 100) / 100;
-const R3 = (v) => Math.round(v * 1000) / 1000;
 const EXTENT = 10; // the ground spans [-EXTENT, EXTENT] in x and z
 const MAX_H = 6;
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // curves.js: the Curves demo (method text Figs. 28-36).
 //
 // The user edits control points on a canvas; the page builds one Curve of the chosen
@@ -21,12 +22,11 @@ import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine } from './kit/status.js';
 import { frameLoop } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
+import { WORLD, ROUND } from './kit/units.js';
 
 // ---- constants ----------------------------------------------------------------------
 
-const WORLD = [0, 0, 160, 100]; // x0, y0, x1, y1 (y down, like the screen)
 const MAX_POINTS = 60;
-const ROUND = (v) => Math.round(v * 10) / 10; // state holds values the URL keeps exactly
 
 const FAMILIES = [
   { value: 'catmullRom', label: 'Catmull-Rom' },

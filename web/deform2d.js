@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // deform2d.js: the Deform 2D demo (method text Figs. 84-89, EQ 65).
 //
 // A figure (strokes in a 160 x 100 world, y down) is deformed two ways with the package:
@@ -17,11 +18,10 @@ import { slider, select, toggle, button } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
 import { boot, markReady } from './kit/boot.js';
+import { WORLD, ROUND } from './kit/units.js';
 
 // ---- constants ----------------------------------------------------------------------
 
-const WORLD = [0, 0, 160, 100];
-const ROUND = (v) => Math.round(v * 10) / 10;
 const STEP = 1;                 // resampling step of the strokes (world units)
 const MAX_STROKES = 24;
 const MAX_STROKE_POINTS = 240;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // deform3d.js: the Deform 3D demo (method text Figs. 90-103, EQ 66-72).
 //
 // A procedural mesh (the shared generators: ib.cylinder, ib.uvSphere, ib.cube, ib.torus) is
@@ -16,10 +17,10 @@ import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine } from './kit/status.js';
 import { frameLoop, playClock, onSpace } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
+import { R3 } from './kit/units.js';
 
 // ---- constants ----------------------------------------------------------------------
 
-const R3 = (v) => Math.round(v * 1000) / 1000;
 const MESHES = [
   { value: 'cylinder', label: 'Cylinder (capped)' },
   { value: 'sphere', label: 'UV sphere' },

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // morph.js: the Morph demo (method text Figs. 104-113, EQ 73).
 //
 // Two images (procedurally drawn faces by default, or the user's own through the file pickers
@@ -10,6 +11,7 @@ import { load } from 'inbetween';
 import { slider, select } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
+import { R3 } from './kit/units.js';
 
 // ---- state ---------------------------------------------------------------------------------
 
@@ -70,7 +72,6 @@ let lastError = '';
 function linesFromState(L) {
   return L.map((r) => ({ a: [[r[0], r[1]], [r[2], r[3]]], b: [[r[4], r[5]], [r[6], r[7]]] }));
 }
-const R3 = (v) => Math.round(v * 1000) / 1000;
 const clamp01 = (v) => Math.min(1, Math.max(0, v));
 
 function syncLinesToState() {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // orientation.js: the Orientation demo (method text EQ 53-55, Figs. 50-56).
 //
 // Key orientations (yaw, pitch, roll in degrees, three.js's YXZ order) are turned into unit
@@ -18,6 +19,7 @@ import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine } from './kit/status.js';
 import { frameLoop, playClock, onSpace } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
+import { R3 } from './kit/units.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -25,7 +27,6 @@ const MAX_KEYS = 8;
 const PER_SEGMENT = 64; // samples per segment for the traces and the speed plot
 const DEG = Math.PI / 180;
 const R1 = (v) => Math.round(v * 10) / 10;
-const R3 = (v) => Math.round(v * 1000) / 1000;
 const ORDER = 'YXZ';
 
 const METHODS = [

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shape3d.js: the Shape 3D demo (method text Figs. 114-124).
 //
 // Two objects of different topology (the shared generators plus star shapes, a vase and a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shapes.js: the Shapes demo (method text Figs. 76-80, 124).
 //
 // Two to four key shapes (closed rings or open curves, any vertex counts) are associated by
@@ -16,12 +17,11 @@ import { field, readState, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
 import { frameLoop, playClock } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
+import { WORLD, ROUND } from './kit/units.js';
 
 // ---- constants ----------------------------------------------------------------------
 
-const WORLD = [0, 0, 160, 100];  // y down, like the screen
 const MAX_VERTICES = 120;
-const ROUND = (v) => Math.round(v * 10) / 10;  // values the URL keeps exactly
 const KEY_COLORS = ['#2563eb', '#d97706', '#059669', '#9333ea'];
 const COLORS = {
   bg: '#fdfdfb', grid: '#e6e3da', line: 'rgba(95, 107, 122, 0.45)', ink: '#1d2430',

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // smoothing.js: the Smoothing demo (method text EQ 59-63, Figs. 62-73).
 //
 // Draw a noisy path (or a 1D signal) with the mouse, pen or a finger, or load a preset; the
@@ -13,14 +14,13 @@ import { plot } from './kit/plot.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine } from './kit/status.js';
 import { boot, markReady } from './kit/boot.js';
+import { WORLD, ROUND } from './kit/units.js';
 
 // ---- constants ----------------------------------------------------------------------
 
-const WORLD = [0, 0, 160, 100]; // path world, y down like the screen
 const MAX_POINTS = 400;
 const SIGNAL_RANGE = [-100, 100];
 const MIN_STEP = 2; // world units between drawn path points
-const ROUND = (v) => Math.round(v * 10) / 10;
 
 const COLORS = {
   original: '#98a2b0',

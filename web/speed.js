@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // speed.js: the Speed demo (method text EQ 44-52, Figs. 40-49).
 //
 // A path (edited like the Curves page, or fitted to position-time pins) and a distance-time
@@ -18,14 +19,12 @@ import { statusLine, describeError } from './kit/status.js';
 import { frameLoop, playClock, onSpace } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
 import { copyField } from './kit/copy.js';
+import { WORLD, ROUND, R3 } from './kit/units.js';
 
 // ---- constants ----------------------------------------------------------------------
 
-const WORLD = [0, 0, 160, 100]; // x0, y0, x1, y1 (y down), as on the Curves page
 const MAX_POINTS = 40;
 const MAX_KEYS = 24;
-const ROUND = (v) => Math.round(v * 10) / 10;
-const R3 = (v) => Math.round(v * 1000) / 1000;
 const PLOT_SAMPLES = 321;
 
 const PATH_FAMILIES = [
@@ -58,8 +57,10 @@ const ABOUT = {
   velocity: 'Fig. 46: draw the velocity instead. The distance covered is the area under v(t), which is rarely exactly 1: normalization scales every velocity (scale), or keeps the fixed keys and scales the ones after them (adjust end).',
 };
 
-const PENNER_NAMES = ['linear', ...['In', 'Out', 'InOut'].flatMap((d) =>
-  ['Quad', 'Cubic', 'Quart', 'Quint', 'Sine', 'Expo', 'Circ', 'Back', 'Elastic', 'Bounce'].map((f) => `ease${d}${f}`))];
+// The Penner equations the library has (the URL's `pn` is checked against them). load() is
+// the package's one shared instance, which boot() in main() awaits again; if it fails, the
+// list is empty and boot() reports why.
+const PENNER_NAMES = await load().then((lib) => lib.pennerNames(), () => []);
 
 const COLORS = {
   curve: '#1d2430',
@@ -291,7 +292,6 @@ function buildPath(m) {
     m.usedPoints = pts.length;
   } else {
     const pins = state.pins;
-    const need = state.cp > 0 ? state.cp : state.deg + 1;
     if (pins.length < Math.max(2, state.deg + 1)) {
       m.notes.push(`A degree-${state.deg} fit needs at least ${state.deg + 1} pins; you have ${pins.length}. Click on the canvas to place a pin at t = ${state.pt.toFixed(2)}.`);
       return;
@@ -301,7 +301,6 @@ function buildPath(m) {
       return;
     }
     const opts = { degree: state.deg, ...(state.cp > 0 ? { controlPoints: Math.max(state.cp, state.deg + 1) } : {}) };
-    void need;
     fit = ib.fitPositionTime(pins.map(([t, x, y]) => ({ t, position: [x, y] })), opts);
     curve = fit.curve;
     m.fit = {

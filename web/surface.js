@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // surface.js: the Paths on surfaces demo (method text Figs. 74-75).
 //
 // A terrain from `ib.terrain({ size, resolution, seed, height, octaves })` is drawn shaded

@@ -154,9 +154,9 @@ Pieces piecesOf(const Curve& c, const Speed& sp, double u1, double u2) {
         double a = (lo - br[s]) / h;
         const double end = hi == br[s + 1] ? 1.0 : (hi - br[s]) / h;
         sharpMinima(sp, s, a, end, [&](double cut) {
-            // A cut within 1e-9 (local t) of a piece end (seen: round-off
-            // "extrema" of a degenerate segment whose coefficients are ~1e-24) made pieces
-            // of zero width in u: repeated table entries at uMax and 0/0 = NaN in distance().
+            // No cut within 1e-9 (local t) of a piece end: round-off "extrema" of a
+            // degenerate segment (coefficients ~1e-24) would make pieces of zero width in u,
+            // repeated table entries at uMax and 0/0 = NaN in distance().
             if (!(cut - a > 1e-9 && end - cut > 1e-9)) return;
             out.push_back({s, a, cut, (cut - a) * h});
             a = cut;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "constants.hpp"
 #include "poly.hpp"
 #include "quadrature.hpp"
 #include "simd.hpp"
@@ -257,7 +258,7 @@ void ArcLengthTable::buildEntries(const ArcLengthTableOptions& options, std::vec
 namespace {
 
 constexpr int kCertifyPoints = 10 * kPieceDegree + 1;
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 
 // The 71 points of the first kind, in a scattered order (stride 23, coprime to 71) so that a
 // piece that fails usually fails within the first few; padded to an even count by repeating

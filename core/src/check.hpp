@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Internal: argument checks shared by the core's sources. Every failure throws
 // InvalidArgument with "<function>: <argument> <rule>".
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Exporting speed control to CSS / SVG: linear(), cubic-bezier(), path(). See css.hpp.
 //
 // toCssLinear, step by step:

@@ -146,7 +146,7 @@ private:
     // of D; t = 1/2 cuts the last interval of each half with two ends, Hermite on the part):
     // its samples come out NaN and go to the robust solver (values() redoes them after its
     // vector loop). Intervals cut by t = 0 or 1 (D != 1/2) interpolate on their part in [0, 1].
-    // Build cost: ~4 robust solves per interval, ~0.1 ms per curve (0.02 ms before the table).
+    // Build cost: ~4 robust solves per interval, ~0.1 ms per curve.
     static constexpr int kSubBits = 4, kSub = 1 << kSubBits;
     static constexpr int kOct = 22;                   // octave 0: |r| < 2^-20, 21: [1, 2)
     static constexpr int kSide = kOct * kSub;         // entries per sign of r

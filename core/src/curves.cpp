@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Curve evaluation and the factories of every spline family. See curves.hpp.
 #include "inbetween/curves.hpp"
 
@@ -168,7 +169,7 @@ using simd::Lane2;
 // Returns n, or the index of the first u outside [-slack, segs + slack] (NaN included).
 // Branch-free body: the range test only accumulates a flag (the first bad index is found
 // afterwards), and the clamps are compare-selects rather than std::min/max, whose NaN rules
-// cost V8 a branchy sequence each (3.7 -> 3.1 ms per 1M points in WASM; native 2.1).
+// cost V8 a branchy sequence each.
 template <int DIM>
 std::size_t cubicUnitPoints(const dvec3* coeffs, int segs, double slack, const double* us, std::size_t n,
                             double* out) {
@@ -184,7 +185,7 @@ std::size_t cubicUnitPoints(const dvec3* coeffs, int segs, double slack, const d
 #if defined(__wasm_simd128__)
     // Two u per step for the index arithmetic: the range test, the clamps, the truncation
     // (i32x4.trunc_sat_f64x2_zero, one instruction where scalar code has a guarded one per u)
-    // and t as f64x2 operations; then one Horner per point as below (3.1 -> 2.5 ms per 1M).
+    // and t as f64x2 operations; then one Horner per point as below.
     {
         const v128_t lo = wasm_f64x2_splat(-slack), top = wasm_f64x2_splat(hi + slack), zero = wasm_f64x2_splat(0.0),
                      hiv = wasm_f64x2_splat(hi), last = wasm_i32x4_splat(segs - 1);

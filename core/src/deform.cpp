@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Deformations (inbetween/deform.hpp): warping (Fig. 82, EQ 64), 2D grid deformation
 // (EQ 65), polyline deformation (Figs. 87-89) and Barr's taper, twist and bend (EQ 66).
 //

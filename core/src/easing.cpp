@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Distance-time functions ("eases"). See easing.hpp.
 //
 // Every family gives s(t), ds/dt and d2s/dt2 in closed form. Conventions shared by the
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "constants.hpp"
 #include "simd.hpp"
 
 namespace inbetween {
@@ -22,7 +24,7 @@ using detail::num;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 constexpr double kTSlack = 1e-12;  // t outside [0, 1] by less than this is clamped
 
 // Checks t and clamps it into [0, 1].

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Free-form deformation (Sederberg and Parry 1986; EQ 67-72, Figs. 93-103).
 //
 // Decisions where the header leaves room:

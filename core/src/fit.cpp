@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fitting a B-spline to position-time constraints (Figs. 32, 48-49, EQ 48-52). See fit.hpp.
 //
 // Knots. The curve is clamped: degree + 1 knots at t_min and at t_max. The interior knots

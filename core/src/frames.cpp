@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Frames along a path: Frenet (EQ 56, Figs. 58-61), center of interest (EQ 57-58) and
 // rotation-minimizing frames by double reflection (Wang, Juettler, Zheng, Liu 2008).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The shared indexed triangle mesh (inbetween/mesh.hpp): checks, normals, topology and the
 // procedural generators.
 //
@@ -27,6 +28,7 @@
 #include <unordered_map>
 
 #include "check.hpp"
+#include "constants.hpp"
 
 namespace inbetween {
 
@@ -34,6 +36,7 @@ namespace {
 
 using glm::dvec3;
 using detail::fail;
+using detail::kPi;
 
 void requireRange(int v, int lo, int hi, const char* fn, const char* arg) {
     if (v < lo || v > hi) fail(fn, ": ", arg, " must be an integer in ", lo, "..", hi, " (got ", v, ")");
@@ -434,9 +437,9 @@ Mesh uvSphere(double radius, int segments, int rings) {
     Mesh m;
     m.positions.emplace_back(0.0, radius, 0.0);  // north pole, vertex 0
     for (int r = 1; r < rings; ++r) {
-        const double th = M_PI * r / rings;
+        const double th = kPi * r / rings;
         for (int s = 0; s < segments; ++s) {
-            const double ph = 2.0 * M_PI * s / segments;
+            const double ph = 2.0 * kPi * s / segments;
             m.positions.emplace_back(radius * std::sin(th) * std::cos(ph), radius * std::cos(th),
                                      radius * std::sin(th) * std::sin(ph));
         }
@@ -465,9 +468,9 @@ Mesh torus(double majorRadius, double minorRadius, int radial, int tubular) {
     // Outward is dp/dv x dp/du: triangles (a, a + dv, a + du).
     Mesh m;
     for (int i = 0; i < radial; ++i) {
-        const double u = 2.0 * M_PI * i / radial;
+        const double u = 2.0 * kPi * i / radial;
         for (int j = 0; j < tubular; ++j) {
-            const double w = 2.0 * M_PI * j / tubular;
+            const double w = 2.0 * kPi * j / tubular;
             const double ring = majorRadius + minorRadius * std::cos(w);
             m.positions.emplace_back(ring * std::cos(u), minorRadius * std::sin(w), ring * std::sin(u));
         }
@@ -493,7 +496,7 @@ Mesh cylinder(double radius, double height, int segments, int stacks, bool cappe
     for (int k = 0; k <= stacks; ++k) {
         const double y = height * (static_cast<double>(k) / stacks - 0.5);
         for (int s = 0; s < segments; ++s) {
-            const double ph = 2.0 * M_PI * s / segments;
+            const double ph = 2.0 * kPi * s / segments;
             m.positions.emplace_back(radius * std::cos(ph), y, radius * std::sin(ph));
         }
     }

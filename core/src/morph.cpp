@@ -20,8 +20,9 @@ using namespace morphing;  // the shared checks and pixel helpers
 void checkImage(const Image& image, const char* fn, const char* arg) {
     if (image.width <= 0 || image.height <= 0)
         fail(fn, ": ", arg, " must not be empty (got ", image.width, " x ", image.height, ")");
-    if (image.width > 16384 || image.height > 16384)
-        fail(fn, ": ", arg, " must be at most 16384 pixels wide and high (got ", image.width, " x ", image.height, ")");
+    if (image.width > kMaxImageSide || image.height > kMaxImageSide)
+        fail(fn, ": ", arg, " must be at most ", kMaxImageSide, " pixels wide and high (got ", image.width, " x ",
+             image.height, ")");
     const std::size_t need = 4u * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
     if (image.data.size() != need)
         fail(fn, ": ", arg, ".data must hold 4 * width * height = ", need, " bytes (got ", image.data.size(), ")");

@@ -16,11 +16,13 @@
 #include <limits>
 #include <utility>
 
+#include "constants.hpp"
 #include "morph_internal.hpp"
 
 namespace inbetween {
 
 using namespace morphing;  // the shared checks and pixel helpers
+using detail::kPi;
 
 // ---- feature lines -------------------------------------------------------------------------
 
@@ -41,9 +43,8 @@ std::vector<Segment> interpolateLines(const std::vector<LinePair>& lines, double
         const double la = glm::length(da), lb = glm::length(db);
         const double tha = std::atan2(da.y, da.x);
         double turn = std::atan2(db.y, db.x) - tha;
-        const double pi = 3.14159265358979323846;
-        while (turn > pi) turn -= 2 * pi;
-        while (turn <= -pi) turn += 2 * pi;
+        while (turn > kPi) turn -= 2 * kPi;
+        while (turn <= -kPi) turn += 2 * kPi;
         const double th = tha + t * turn, len = la + (lb - la) * t, c = std::cos(th), s = std::sin(th);
         const glm::dvec2 centre = ca + (cb - ca) * t, half = 0.5 * len * glm::dvec2(c, s);
         out[i] = {centre - half, centre + half};
@@ -259,8 +260,8 @@ struct FeatureKernel {
                     if (N == 2) {
                         const F4 c1 = bilinearSimd(src[1], w, h, qx[1], qy[1]);
                         acc = f4add(acc, f4mul(f4splat(mix[1]), c1));
-                        if (rowA) storeBytes(f4mul(f4splat(1.0f), c0), rowA + 4 * x);
-                        if (rowB) storeBytes(f4mul(f4splat(1.0f), c1), rowB + 4 * x);
+                        if (rowA) storeBytes(c0, rowA + 4 * x);
+                        if (rowB) storeBytes(c1, rowB + 4 * x);
                     }
                     storeBytes(acc, row + 4 * x);
                     continue;
@@ -271,9 +272,9 @@ struct FeatureKernel {
                 if (N == 2) bilinear(src[1], w, h, qx[1], qy[1], c1);
                 for (int k = 0; k < 4; ++k) row[4 * x + k] = toByte(mix[0] * c0[k] + (N == 2 ? mix[1] * c1[k] : 0.0f));
                 if (N == 2 && rowA)
-                    for (int k = 0; k < 4; ++k) rowA[4 * x + k] = toByte(1.0f * c0[k] + 0.0f);
+                    for (int k = 0; k < 4; ++k) rowA[4 * x + k] = toByte(c0[k]);
                 if (N == 2 && rowB)
-                    for (int k = 0; k < 4; ++k) rowB[4 * x + k] = toByte(1.0f * c1[k] + 0.0f);
+                    for (int k = 0; k < 4; ++k) rowB[4 * x + k] = toByte(c1[k]);
             }
         }
     }

@@ -42,6 +42,13 @@ using simd::f4storeBytes;
 using simd::f4sub;
 #endif
 
+// Limits: the work of a frame grows with its pixels and a grid's cells, and the weight
+// (length^p / (a + dist))^b of EQ 73 leaves float's range beyond these exponents.
+constexpr int kMaxImageSide = 16384;       // pixels per side of an image
+constexpr int kMaxGridSide = 4096;         // columns and rows of a mesh grid
+constexpr double kMaxWeightPowerB = 8.0;   // FeatureMorphOptions::b
+constexpr double kMaxLengthPowerP = 4.0;   // FeatureMorphOptions::p
+
 constexpr double kMinLength = 1e-9;    // shorter input lines are rejected
 constexpr double kSkipLength = 1e-6;   // shorter intermediate lines are left out of a frame
 
@@ -57,8 +64,10 @@ inline void checkSameSize(const Image& a, const Image& b, const char* fn, const 
 
 inline void checkOptions(const FeatureMorphOptions& o, const char* fn) {
     if (!(std::isfinite(o.a) && o.a > 0.0)) fail(fn, ": options.a must be a finite number > 0 (got ", o.a, ")");
-    if (!(std::isfinite(o.b) && o.b >= 0.0 && o.b <= 8.0)) fail(fn, ": options.b must be in [0, 8] (got ", o.b, ")");
-    if (!(std::isfinite(o.p) && o.p >= 0.0 && o.p <= 4.0)) fail(fn, ": options.p must be in [0, 4] (got ", o.p, ")");
+    if (!(std::isfinite(o.b) && o.b >= 0.0 && o.b <= kMaxWeightPowerB))
+        fail(fn, ": options.b must be in [0, ", kMaxWeightPowerB, "] (got ", o.b, ")");
+    if (!(std::isfinite(o.p) && o.p >= 0.0 && o.p <= kMaxLengthPowerP))
+        fail(fn, ": options.p must be in [0, ", kMaxLengthPowerP, "] (got ", o.p, ")");
     if (o.mode != LineMode::Absolute && o.mode != LineMode::Relative) fail(fn, ": options.mode is not a LineMode");
     if (o.interpolation != LineInterpolation::Endpoints && o.interpolation != LineInterpolation::CenterAngleLength)
         fail(fn, ": options.interpolation is not a LineInterpolation");

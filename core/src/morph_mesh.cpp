@@ -44,9 +44,8 @@ struct Pchip {
             }
         }
         // Ends: the secant slope (within Fritsch-Carlson's |m| <= 3 |secant|: monotone stays monotone).
-        auto endSlope = [](double d, double) { return d; };
-        m[0] = endSlope((y[1] - y[0]) / (x[1] - x[0]), m[1]);
-        m[n - 1] = endSlope((y[n - 1] - y[n - 2]) / (x[n - 1] - x[n - 2]), m[n - 2]);
+        m[0] = (y[1] - y[0]) / (x[1] - x[0]);
+        m[n - 1] = (y[n - 1] - y[n - 2]) / (x[n - 1] - x[n - 2]);
     }
 
     // Power-basis coefficients per interval: v = c0 + d (c1 + d (c2 + d c3)), d = q - x[k].
@@ -153,7 +152,8 @@ MeshGrid regularGrid(int width, int height, int cols, int rows) {
     const char* fn = "regularGrid";
     if (width < 1 || height < 1) fail(fn, ": width and height must be >= 1 (got ", width, " x ", height, ")");
     if (cols < 2 || rows < 2) fail(fn, ": cols and rows must be >= 2 (got ", cols, " x ", rows, ")");
-    if (cols > 4096 || rows > 4096) fail(fn, ": cols and rows must be <= 4096 (got ", cols, " x ", rows, ")");
+    if (cols > kMaxGridSide || rows > kMaxGridSide)
+        fail(fn, ": cols and rows must be <= ", kMaxGridSide, " (got ", cols, " x ", rows, ")");
     MeshGrid g{cols, rows, {}};
     g.points.reserve(static_cast<std::size_t>(cols) * rows);
     // A 1-pixel-wide image still gets a strictly increasing grid (span at least 1).
@@ -165,7 +165,9 @@ MeshGrid regularGrid(int width, int height, int cols, int rows) {
 
 void checkGrid(const MeshGrid& g, const char* fn, const char* arg) {
     if (g.cols < 2 || g.rows < 2) fail(fn, ": ", arg, " must have at least 2 x 2 points (got ", g.cols, " x ", g.rows, ")");
-    if (g.cols > 4096 || g.rows > 4096) fail(fn, ": ", arg, " must have at most 4096 columns and rows (got ", g.cols, " x ", g.rows, ")");
+    if (g.cols > kMaxGridSide || g.rows > kMaxGridSide)
+        fail(fn, ": ", arg, " must have at most ", kMaxGridSide, " columns and rows (got ", g.cols, " x ", g.rows,
+             ")");
     const std::size_t n = static_cast<std::size_t>(g.cols) * g.rows;
     if (g.points.size() != n)
         fail(fn, ": ", arg, " has ", g.points.size(), " points, cols x rows = ", g.cols, " x ", g.rows, " needs ", n);

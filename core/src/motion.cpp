@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Motion along a path (curve + arc-length table + ease) and the distance-time function a
 // time-parameterized curve implies. See motion.hpp.
 //

@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "constants.hpp"
+
 namespace inbetween {
 namespace poly {
 
@@ -111,10 +113,9 @@ struct ChebyshevFit {
     double z[N];
     double matrix[N][N];  // coefficient k = sum_i matrix[k][i] value_i
     explicit ChebyshevFit(bool lobatto) {
-        const double pi = 3.14159265358979323846;
         const int d = N - 1;
         for (int i = 0; i < N; ++i) {
-            const double angle = lobatto ? pi * i / d : pi * (i + 0.5) / N;
+            const double angle = lobatto ? detail::kPi * i / d : detail::kPi * (i + 0.5) / N;
             z[i] = std::cos(angle);
             double cheb[N], mono[N];
             for (int m = 0; m < N; ++m) {

@@ -175,7 +175,7 @@ void derivativeCoefficients(const Curve& c, int& degree, Out& out) {
 // and never while it is wider than four times the speed's boundary layer at either end. That
 // layer (Speed::layer; |P'| / |P''| next to a near-cusp) is the distance to the complex
 // singularity of |P'(t)|; a wider panel is outside the regime where whole-vs-halves estimates the
-// error (seen: 4e-11 relative error reported as 4e-12). Layers under 1e-6 of the panel
+// error (it can report 4e-12 for an actual relative error of 4e-11). Layers under 1e-6 of the panel
 // are true cusps in effect: there |P'| is |P''| |t - c| to round-off, which the rule
 // integrates exactly. `accept(s, a, mid, b, left, right)` sees the accepted panels in order.
 struct Adaptive {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Orientations as unit quaternions and their interpolation. See quaternion.hpp.
 //
 // Numerical choices (each is tested in tests/native/test_quaternion.cpp):
@@ -31,6 +32,7 @@
 #include <limits>
 
 #include "check.hpp"
+#include "constants.hpp"
 #include "simd.hpp"
 
 namespace inbetween {
@@ -40,7 +42,7 @@ using glm::dvec3;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 constexpr double kUnitTol = 1e-6;
 
 inline double norm4(const Quat& q) { return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z); }

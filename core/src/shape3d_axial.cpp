@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Axial slices (Figs. 116-119) and Fig. 124's association of boundaries by normalized
 // distance.
 #include <glm/geometric.hpp>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "constants.hpp"
 #include "check.hpp"
 #include "inbetween/shape3d.hpp"
 #include "shape3d_internal.hpp"
@@ -18,7 +20,7 @@ using detail::fail;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 
 AxisFrame axisFrame(const Mesh& m, const std::optional<glm::dvec3>& given, const char* fn, const char* arg) {
     AxisFrame f;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shared pieces of the shape3d sources (see shape3d_internal.hpp).
 #include <glm/geometric.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Internal to the shape3d sources: mesh checks, a ray BVH, a 3x3 eigen solver and the
 // geodesic icosphere shared by shape3d_star.cpp, shape3d_axial.cpp and shape3d_sphere.cpp.
 #pragma once

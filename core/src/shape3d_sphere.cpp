@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Sphere mapping with merged topology (Figs. 120-124; Kent, Carlson and Parent 1992).
 #include <glm/geometric.hpp>
 

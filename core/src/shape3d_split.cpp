@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Sphere map by a front/back split (Fig. 123; Kent, Carlson and Parent 1992): the fallback
 // for genus-0 meshes that are neither star-shaped nor untangled by spherical relaxation.
 //
@@ -31,6 +32,7 @@
 #include <deque>
 #include <queue>
 
+#include "constants.hpp"
 #include "check.hpp"
 #include "inbetween/shape3d.hpp"
 #include "shape3d_internal.hpp"
@@ -57,7 +59,7 @@ std::size_t sphereFlips(const Mesh& mesh, const std::vector<glm::dvec3>& u, doub
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 
 glm::dvec3 centroid(const Mesh& m, std::size_t f) {
     const auto& t = m.triangles[f];

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Star-shaped polyhedra (Figs. 114-115): the kernel point by linear programming, ray
 // sampling from it, and the demo shapes.
 #include <glm/geometric.hpp>
@@ -5,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "constants.hpp"
 #include "check.hpp"
 #include "inbetween/shape3d.hpp"
 #include "shape3d_internal.hpp"
@@ -288,13 +290,12 @@ Mesh vase(double height, int segments, int stacks) {
                          0.13 * std::exp(-std::pow((s - 1.0) / 0.09, 2)));
     };
     Mesh m;
-    const double pi = 3.14159265358979323846;
     m.positions.push_back({0.0, -height / 2, 0.0});
     for (int i = 0; i <= stacks; ++i) {
         const double s = static_cast<double>(i) / stacks;
         const double r = radius(s);
         for (int j = 0; j < segments; ++j) {
-            const double a = 2.0 * pi * j / segments;
+            const double a = 2.0 * detail::kPi * j / segments;
             m.positions.push_back({r * std::cos(a), -height / 2 + s * height, -r * std::sin(a)});
         }
     }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Key-frame shape interpolation: association of key shapes (Figs. 77, 124), splines over
 // time through the keys (Figs. 76-77) and moving point constraints (Fig. 80).
 //
@@ -24,6 +25,7 @@
 #include <string>
 
 #include "check.hpp"
+#include "constants.hpp"
 
 namespace inbetween {
 
@@ -33,7 +35,7 @@ using glm::dvec2;
 using detail::fail;
 using cplx = std::complex<double>;
 
-constexpr double kPi = 3.14159265358979323846;
+using detail::kPi;
 constexpr double kMerge = 1e-10;      // normalized arc length: vertices this close share one
 constexpr double kTie = 1e-9;         // relative cost margin a later candidate must beat
 constexpr int kMaxSamples = 1 << 24;  // search resolution cap

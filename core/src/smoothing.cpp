@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Smoothing sampled data: linear averaging (EQ 59), cubic estimates with parabolic ends
 // (EQ 60-62, Figs. 64-68) and convolution of the data's step function with a kernel
 // (EQ 63, Figs. 69-72). See smoothing.hpp for the conventions.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Gauss-Legendre error bounds for the speed of a planar curve of degree <= 3. See
 // speed_bound.hpp.
 #include "speed_bound.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Internal to arclength.cpp and arclength_table.cpp: Gauss-Legendre rules of several
 // orders, and a proven bound on their error for the speed of a planar curve of degree <= 3.
 //

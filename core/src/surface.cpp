@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Paths on a polygonal surface (inbetween/surface.hpp): the plane-cut path of Fig. 74 and the
 // downhill path of Fig. 75, on a SurfaceMesh (topology + face normals + a uniform grid).
 //

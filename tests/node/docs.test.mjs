@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The docs as a user meets them (README.md, docs/*.md):
 // - every ```js block runs as written in this Node, importing 'inbetween' as a user does
 //   (```js node24 blocks only on Node 24+, each followed by its dispose() form);
@@ -129,7 +130,9 @@ async function compileAndRun(b) {
   const exe = join(OUT, slug(b));
   writeFileSync(src, b.code);
   try {
-    await run(CXX, ['-std=c++17', '-O0', '-Wall', '-Wextra', '-I', join(ROOT, 'core', 'include'), src, LIB, '-o', exe],
+    // -pedantic-errors: C++20 features GCC accepts in C++17 mode as extensions (designated
+    // initialisers) fail the block, as they would for a user on another compiler.
+    await run(CXX, ['-std=c++17', '-pedantic-errors', '-O0', '-Wall', '-Wextra', '-I', join(ROOT, 'core', 'include'), src, LIB, '-o', exe],
       { timeout: 120000, maxBuffer: 1 << 24 });
   } catch (e) {
     throw new Error(`${where(b)}: the \`\`\`cpp block does not compile as written (copied to ${src}):\n${e.stderr || e.message}`);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // kit/boot.js: the start-up sequence of a page and the "ready" marks the browser tests wait for.
 //
 // boot({ status, load, setup, needs, api }) -> Promise<{ ib, views } | null>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // kit/canvas.js: a canvas that fills its CSS box at the device's pixel ratio.
 //
 // setupCanvas(canvas, draw) sizes the backing store to CSS size x devicePixelRatio, keeps it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // kit/controls.js: labelled sliders, selects, toggles and buttons bound to a state object.
 //
 // Each control reads state[key] when built and on refresh(), and writes state[key] then

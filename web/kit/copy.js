@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // kit/copy.js: copy a read-only textarea's text, with a fallback where the async Clipboard
 // API is missing or refused (insecure origin, headless browser, no permission).
 //

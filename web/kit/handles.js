@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // kit/handles.js: draggable points on a canvas, for mouse, pen and touch (pointer events).
 //
 // dragHandles(canvas, options) listens on the canvas and reports through callbacks; the

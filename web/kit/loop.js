@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // kit/loop.js: the animation-frame scheduling and the looping play clock the pages share.
 //
 // frameLoop(render) -> { request(), pending }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // kit/plot.js: a tiny 2D line/dot plot with axes, for canvases set up by kit/canvas.js.
 //
 // plot(ctx, { x, y, width, height }, {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Where a click adds a point to an editable control polygon, in screen space: shared by the
 // 2D editors (Curves, Speed) so clicking works the same on every page.
 

@@ -1,9 +1,9 @@
+// SPDX-License-Identifier: MIT
 // kit/status.js: one line that tells the user what is wrong, instead of the console.
 //
 // statusLine(el) -> { info(text), warn(text), error(errOrText), clear(), text }.
 // error() shows a library RangeError/TypeError by its message (the message names the
 // function, the argument and the rule); anything else is shown as an unexpected error.
-// guard(status, fn) runs fn and shows what it throws, returning undefined instead.
 
 export function describeError(err) {
   if (err instanceof RangeError || err instanceof TypeError) return err.message;
@@ -28,13 +28,4 @@ export function statusLine(el) {
     get text() { return el.textContent; },
     get kind() { return el.dataset.kind; },
   };
-}
-
-export function guard(status, fn) {
-  try {
-    return fn();
-  } catch (err) {
-    status.error(err);
-    return undefined;
-  }
 }

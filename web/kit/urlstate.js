@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // kit/urlstate.js: page state in the URL's query string, shareable and reload-proof.
 //
 // A schema maps each key to a field: { def, parse(string) -> value | undefined,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // kit/view3d.js: three.js (WebGL2) views for the 3D demos, sized and redrawn like
 // kit/canvas.js, plus an orbit camera and an arcball (trackball) for pointer input.
 //

@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: MIT
 // inbetween/curves.hpp: piecewise polynomial curves in 2D and 3D.
 //
 // Every family (Hermite, cardinal, Catmull-Rom, Kochanek-Bartels, natural cubic, Bezier,
 // B-spline) is built into one value type, `Curve`: a list of polynomial segments with the
 // same degree. Segment i covers the parameter interval [breakpoints[i], breakpoints[i+1]];
 // for every family except a B-spline with user-given knots the breakpoints are 0, 1, ...,
-// segments, so u runs over [0, segments] (DESIGN.md, "Parameters"). A B-spline with its
+// segments, so u runs over [0, segments] (docs/curves.md). A B-spline with its
 // own knot vector keeps the knot values as its parameter, so that its continuity at the
 // knots is the parametric continuity the knot multiplicities promise.
 //
