@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # npm run build: core/src + wasm/bindings -> dist/inbetween.mjs through CMake. The flags and
 # emcc workarounds live in wasm/CMakeLists.txt. Configured once; after that CMake decides what
 # is out of date (it re-configures itself when a CMakeLists.txt or a globbed folder changes).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # shellcheck shell=bash
 # scripts/lib.sh: shell helpers shared by setup.sh, start.sh and test.sh (source it).
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env node
+// SPDX-License-Identifier: MIT
 // scripts/serve.mjs: the playground's static server. No dependencies (node:http only).
 //
 // Serves these folders of the repository, nothing else:

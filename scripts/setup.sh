@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # scripts/setup.sh: make sure the toolchain and node_modules are in place. Quiet when they are.
 #   - system tools (emcc, GLM, Catch2, Chromium, cmake, g++): installed with apt when root,
 #     otherwise the apt command is printed and the script fails;

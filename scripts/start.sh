@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # scripts/start.sh (npm start): set up, rebuild the WASM module if its sources changed, serve
 # the playground on 127.0.0.1 (PORT, default 8080).
 set -euo pipefail

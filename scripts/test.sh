@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # scripts/test.sh (npm test, .ci/run): every suite, in order, failing on the first failure.
 #
 #   native    Release build in build/, Catch2 suite through ctest

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/camera.test.mjs: the Camera path page in headless Chromium (playwright-core).
 //
 // Checks: no console or page errors; two WebGL2 contexts; both views render more than the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/curves.test.mjs: the Curves page in headless Chromium (playwright-core).
 //
 // Starts scripts/serve.mjs on a free port, opens the landing page and the Curves page, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/deform2d.test.mjs: the Deform 2D page in headless Chromium (playwright-core).
 //
 // Checks: no console or page errors; the default page draws (inked pixels); dragging a grid

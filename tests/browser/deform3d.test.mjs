@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/deform3d.test.mjs: the Deform 3D page in headless Chromium (playwright-core).
 //
 // Checks: no console or page errors; WebGL2; the view draws more than the background; the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every ```js browser block of README.md and docs/*.md runs as written in Chromium: a blank
 // page with the playground's import map ("inbetween" -> /wasm/js/index.js) imports the block
 // as a module; any exception, console.error or failed request fails the test.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/harness.mjs: shared set-up for the browser tests (not a test file itself).
 //
 // useBrowser() registers node:test before/after hooks that start scripts/serve.mjs on a free

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/morph.test.mjs: the Morph page in headless Chromium (playwright-core).
 //
 // Checks: no console or page errors; the default faces, their warps and the morph are drawn;

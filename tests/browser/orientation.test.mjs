@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/orientation.test.mjs: the Orientation page in headless Chromium (playwright-core).
 //
 // Checks: no console or page errors; a WebGL2 context; the views render more than the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/shape3d.test.mjs: the Shape 3D page in headless Chromium (playwright-core).
 //
 // Checks: no console or page errors; WebGL2; the in-between view and the merged-topology

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/shapes.test.mjs: the Shapes page in headless Chromium (playwright-core).
 //
 // Checks: no console errors; the canvas is drawn (ink, and the in-between changes with t);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/smoothing.test.mjs: the Smoothing page in headless Chromium (playwright-core).
 //
 // Checks: no console or page errors; the stage, step view and kernel plot draw; each method

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/speed.test.mjs: the Speed page in headless Chromium (playwright-core).
 //
 // Starts scripts/serve.mjs on a free port and checks: the landing page links the demo; the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/surface.test.mjs: the Paths on surfaces page in headless Chromium.
 //
 // Checks: no console or page errors; WebGL2; the terrain and both paths are drawn (pixels);

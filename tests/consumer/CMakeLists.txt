@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A downstream project: checks that `cmake --install` gives a working find_package(inbetween).
 # scripts/test.sh configures it with -DCMAKE_PREFIX_PATH=<install prefix>.
 cmake_minimum_required(VERSION 3.16)

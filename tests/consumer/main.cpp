@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Uses the installed library the way a downstream project would: one umbrella header, one
 // curve, and a check that the interpolating curve passes through its keys.
 #include <inbetween/inbetween.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shared helpers for the native suite. Everything here is written independently of the
 // library: its own quadrature, de Casteljau, binomials, finite differences, so that the
 // tests compare the library with a second computation rather than with itself.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Arc length (adaptive Gauss-Legendre) and the ArcLengthTable, checked against closed forms
 // (straight lines, the parabola, Pythagorean-hodograph cubics, an exact cusp) and against an
 // independent graded composite Gauss rule written in helpers.hpp.

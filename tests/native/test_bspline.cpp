@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // B-spline basis and curves, Bezier curves, and the Bezier <-> power basis conversions.
 // References: closed-form uniform B-spline pieces, de Boor's algorithm and de Casteljau's
 // algorithm written here, binomial conversion formulas.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // CSS / SVG export. References: a small parser for the CSS Easing Level 2 linear() grammar
 // written here (with the spec's rules: a first/last stop without an input is 0% / 100%, and
 // at an input shared by two stops the later one holds from there on), evaluated at dense

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Interpolating families, evaluation, derivatives, curvature and continuity classes.
 // Expected values come from closed forms (Hermite basis, Barry-Goldman pyramid, KB tangent
 // formulas), from properties that characterise a construction (natural cubic = interpolation +

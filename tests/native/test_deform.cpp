@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Deformations: warping (EQ 64), grid (EQ 65), polyline (Figs. 87-89) and Barr's taper,
 // twist and bend (EQ 66). Expected values come from closed forms (EQ 64's power functions
 // at hop counts found by an independent breadth-first search over the triangles' edges,

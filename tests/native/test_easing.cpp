@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Distance-time functions (easing.hpp). Expected values come from closed forms written here
 // from the method text (EQ 44, Fig. 41 / EQ 45 corrected, EQ 46-47 / Figs. 44-45), from a
 // second cubic-bezier solver (plain bisection on the Bernstein form), from the CSS spec's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Bad input throws inbetween::InvalidArgument whose message names the argument.
 // Assumptions where the header is silent (see the report): every family needs at least 2
 // points open; closed curves need at least 3 (hermite: 2, its tangents define the loop); bezier needs 3n+1 >= 4 points open and 3n >= 3

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Free-form deformation: identity reproduction for every degree, EQ 72 against an
 // independent Bernstein sum, B-spline lattices against the recursive Cox-de Boor
 // definition, affine maps, points outside, Jacobians against finite differences, C1 joins

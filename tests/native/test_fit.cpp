@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fitPositionTime (Figs. 48-49, EQ 48-52). References: knot vectors recomputed here from
 // their formulas (de Boor averaging, Piegl & Tiller 9.68-9.69), the collocation matrix from
 // bsplineBasis, the normal equations N^T (N B - P) = 0 checked directly, and nested spline

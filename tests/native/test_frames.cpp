@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Frames along a path: Frenet (EQ 56, Figs. 58-61), center of interest (EQ 57-58) and
 // rotation-minimizing frames (double reflection). Expected values come from closed forms
 // (the twisted cubic (s, s^2, s^3) reproduced exactly by Hermite segments; Bezier

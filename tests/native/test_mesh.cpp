@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The shared triangle mesh: checks, normals, topology and generators. Expected values come
 // from topology (Euler characteristic V - E + F = 2 - 2g for closed orientable surfaces: 2
 // for cube, sphere and capped cylinder, 0 for the torus and the open cylinder tube), from

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Image morphing: feature lines (Figs. 110-113, EQ 73), two-pass mesh warping (Figs.
 // 104-108), cross-dissolve, sequences (Fig. 109). Expected values come from closed forms:
 // a "coordinate image" whose red and green channels are x and y (bilinear sampling and box

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Motion along a path and impliedDistanceTime. References: closed forms of the eases
 // (EQ 44: s = (1 - cos(pi t)) / 2), finite differences of position and velocity (fourth
 // order, step and tolerance justified at each use), Curve::curvature for the normal part of

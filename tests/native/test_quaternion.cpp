@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Quaternions: conversions, slerp (EQ 54) and its relatives, and QuaternionCurve.
 // Independent references: GLM's own quaternion / matrix code (angleAxis, mat3_cast, rotate,
 // quaternion-vector product), closed forms (angle linear in u, Fig. 56's normalized sum),

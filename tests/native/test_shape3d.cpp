@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // 3D shape interpolation (Figs. 114-124): star-shaped kernels by LP, ray sampling, axial
 // slices, Fig. 124's association, sphere mapping with merged topology. Expected values come
 // from closed forms (a box's largest inscribed ball, an icosphere's counts), from an

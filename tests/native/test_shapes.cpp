@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Key-frame shape interpolation (Figs. 76-80, 124). Expected values come from the figures
 // (Fig. 124's breakpoint union), from constructions whose answer is known (a ring re-sampled
 // from a shifted / reversed start, a regular polygon rotated by whole vertices), from an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Smoothing: linear averaging (EQ 59), cubic estimates with parabolic ends (EQ 60-62,
 // Figs. 64-68) and convolution with box / tent / Gaussian kernels over the data's step
 // function (EQ 63, Figs. 69-72). Expected values come from hand computation (EQ 59 on an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The certified quadrature of core/src/speed_bound.hpp (internal to arclength.cpp), checked
 // directly: the rule tables, the panel maps, and above all that the bound certify() returns
 // is never below the true error of the rule it picks, on random, near-cusp, cusp and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Paths on surfaces (Figs. 74-75). Expected values come from geometry that can be stated
 // without the walker: a plane path lies in its plane and on the mesh and consecutive points
 // share a face (checked against the triangles directly, with an independent point-triangle

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Arc length through the package: lengths against closed forms, the table's round trips.
 import assert from 'node:assert/strict';
 import { describe, test } from 'node:test';

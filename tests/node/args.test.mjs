@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The argument module (wasm/js/args.js) that every topic module uses: its helpers' messages,
 // and that no topic module carries a copy of them.
 import test from 'node:test';

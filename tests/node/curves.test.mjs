@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Curves through the package, as a user calls them: the same behaviour as the C++ suite.
 import assert from 'node:assert/strict';
 import { describe, test } from 'node:test';

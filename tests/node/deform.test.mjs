@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Deformations through the package: warp against EQ 64 at hop counts found here by a
 // breadth-first search of the triangles, taper / twist / bend against their closed forms
 // (Barr's bend: the axis on a circle, its length kept, continuous at the region's limits),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/node/docblocks.mjs: reads the code blocks and code spans of README.md and docs/*.md
 // for the docs tests (tests/node/docs.test.mjs, tests/browser/docs.test.mjs); not a test file.
 //

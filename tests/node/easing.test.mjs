@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Speed control through the package: every ease family, derivatives against finite
 // differences, the CSS exports parsed back, key- and velocity-based eases, bad input.
 import assert from 'node:assert/strict';

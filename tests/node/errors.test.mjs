@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Bad input: RangeError for bad values, TypeError for wrong types, Error after dispose; the
 // message names the function and the argument. A failed call leaks nothing.
 import assert from 'node:assert/strict';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Free-form deformation through the package: identity at rest for every degree, EQ 72
 // against a plain Bernstein sum, affine maps, the cylinder, a C1 join measured from both
 // sides, sequential / hierarchical / moving / key-framed FFDs, and bad input.

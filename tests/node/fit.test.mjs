@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Position-time fitting through the package: exact reproduction of data sampled from a known
 // B-spline, least squares on noisy data, 1D / 2D / 3D, bad input.
 import assert from 'node:assert/strict';

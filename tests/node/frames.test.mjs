@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Frames along paths through the package: orthonormal right-handed frames for every method,
 // Frenet filled spans on a straight run, a center of interest looked at, a rotation-minimizing
 // frame that closes with closeTwist, and bad input.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Float64Buffer: arrays in the WASM heap, the zero-copy path of the batch calls. Results must be
 // exactly those of the copying path; misuse gets errors naming the call and the rule.
 import assert from 'node:assert/strict';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shared by the node:test files (not itself a test: the runner picks *.test.mjs).
 import assert from 'node:assert/strict';
 import { after } from 'node:test';

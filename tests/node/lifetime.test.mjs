@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Lifetime: the live-instance count, dispose(), Symbol.dispose and the FinalizationRegistry net.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // ib.mesh and the generators through the package: topology counts from closed forms
 // (V - E + F = 2 for cube / sphere / capped cylinder, 0 for a torus, 1 for a grid; grid
 // boundary 2 (nx + nz)), normals against cross products computed here, terrainHeight against

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Image morphing through the package: feature lines (Beier-Neely, Figs. 110-113, EQ 73), mesh
 // warping (Figs. 104-108), cross-dissolve, sequences (Fig. 109). Expected values: closed forms
 // on a "coordinate image" (red = x, green = y: bilinear sampling and box averaging reproduce a

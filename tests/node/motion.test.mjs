@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Motion along a path through the package: constant speed is the identity ease, the chain
 // rule against finite differences, owned copies, Web Animations keyframes, implied eases.
 import assert from 'node:assert/strict';

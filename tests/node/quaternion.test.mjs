@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Orientation through the package: slerp against an independent axis-angle computation,
 // the batch path against the one-off, conversions round trip, quaternion curves through their
 // keys with continuous angular velocity, and bad input.

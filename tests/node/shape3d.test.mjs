@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // 3D shape interpolation through the package (Figs. 114-124). Expected values: a box's
 // largest inscribed ball (the kernel LP's optimum), the cube's faces (|coordinate| = 1/2 at
 // t = 0), a convex polytope's face planes (on B's surface at t = 1: max signed plane distance

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Key-frame shape interpolation through the package: association keeps the original
 // vertices and is symmetric in its inputs, Fig. 124's breakpoint union, the in-between
 // reproduces the keys at their times (and linear motion in time for every spline), pins

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Smoothing through the package: EQ 59 by hand, the cubic estimate reproducing cubic data,
 // Fig. 72's tent weights, the truncated Gaussian's weights against the test's own quadrature,
 // kernels normalized, straight lines and constants kept, closed data without a seam, the 1D /

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // ib.surfacePath / ib.downhillPath through the package. Checked without the walker: every
 // point on the mesh (distance to its face computed here) and in the plane, consecutive points
 // in a shared face, the ends at from / to; downhill heights never increase and known shapes

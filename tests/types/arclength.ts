@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Exercises wasm/js/arclength.d.ts as a user would; the lines marked ts-expect-error pin what
 // the types reject.
 import { load, ArcLengthTable } from 'inbetween';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Exercises the CSS / Web Animations exports (ease.toCssLinear, ease.toCssCubicBezier,
 // motion.toKeyframes, ib.svgPath) as a user would; the lines marked ts-expect-error pin what
 // the types reject.

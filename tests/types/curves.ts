@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Exercises wasm/js/curves.d.ts (and load(), the lifetime members) as a user would; the lines
 // marked ts-expect-error pin what the types reject.
 import { load, Curve } from 'inbetween';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The deform part of the .d.ts as a user would write it; `npx tsc -p tests/types` must pass.
 import { load } from 'inbetween';
 import type { DeformStep, GridDeformer, PolylineDeformer, PolylineRegions, TaperOptions, BendOptions, WarpOptions } from 'inbetween';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Type usage of Float64Buffer and the zero-copy batch calls (checked by tsc --strict).
 import { load, Float64Buffer } from 'inbetween';
 

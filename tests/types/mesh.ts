@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Exercises wasm/js/mesh.d.ts (the shared mesh and its generators) as a user would; the lines
 // marked ts-expect-error pin what the types reject. The surface paths: surface.ts.
 import { load, Mesh } from 'inbetween';

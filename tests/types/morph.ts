@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Typed usage of the morph API (checked by `npx tsc -p tests/types`).
 import { load } from 'inbetween';
 import type { FeatureMorph, LinePair, MorphFrame, MorphGrid, MorphImage } from '../../wasm/js/morph.js';

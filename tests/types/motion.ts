@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Exercises wasm/js/motion.d.ts as a user would; the lines marked ts-expect-error pin what the
 // types reject.
 import { load, Motion } from 'inbetween';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Typed usage of the Shape 3D API (wasm/js/shape3d.d.ts); `npx tsc -p tests/types` must pass.
 // Lines marked @ts-expect-error must stay errors.
 import { load } from 'inbetween';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Exercises wasm/js/shapes.d.ts as a user would; the @ts-expect-error lines pin what the
 // types reject.
 import { load } from 'inbetween';

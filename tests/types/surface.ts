@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Typed usage of the mesh and surface-path API (checked by `npx tsc -p tests/types`).
 import { load } from '../../wasm/js/index.js';
 import type { Mesh, MeshTopology, PathEndReason, SurfacePathResult, DownhillPathResult } from '../../wasm/js/index.js';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/arclength.cpp: Embind glue for inbetween/arclength.hpp.
 //
 // Curve lengths are Curve members on the JS side (curve.length(), curve.measure()); the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/common.hpp: what every Embind topic file shares.
 //
 // - guard(): runs a call into the core and turns its C++ exceptions into JS errors with the

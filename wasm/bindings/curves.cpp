@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/curves.cpp: Embind glue for inbetween/curves.hpp.
 //
 // The JS layer (wasm/js/curves.js) has already checked types and shapes and hands over flat

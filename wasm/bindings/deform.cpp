@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/deform.cpp: Embind glue for inbetween/deform.hpp.
 //
 // The JS layer (wasm/js/deform.js) has checked types, shapes and option names and hands over

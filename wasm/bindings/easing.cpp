@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/easing.cpp: Embind glue for inbetween/easing.hpp and the ease half of
 // inbetween/css.hpp (toCssLinear, toCssCubicBezier).
 //

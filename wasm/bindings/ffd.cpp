@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/ffd.cpp: Embind glue for inbetween/ffd.hpp.
 //
 // The JS layer (wasm/js/ffd.js) has checked the options and shapes and hands over vectors as

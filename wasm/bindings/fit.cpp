@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/fit.cpp: Embind glue for inbetween/fit.hpp.
 //
 // fitPositionTime returns the fitted Curve as an Owned<Curve> (the same type the curve

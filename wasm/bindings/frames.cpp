@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/frames.cpp: Embind glue for inbetween/frames.hpp.
 //
 // The JS layer (wasm/js/frames.js) has checked the options and hands over the method code,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Float64 buffers in the WASM heap (wasm/js/heap.js): the zero-copy path of the batch calls.
 // JS fills a buffer in place and passes its address; the core reads and writes it directly,
 // the same work as a native caller with its own arrays (no copy in, no copy out).

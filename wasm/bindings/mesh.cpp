@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/mesh.cpp: Embind glue for inbetween/mesh.hpp.
 //
 // The JS layer (wasm/js/mesh.js) checks types and shapes (meshdata.js) and the generator

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/mesh_io.hpp: meshes across the JS boundary, for every topic that takes or
 // returns one (surface, deform, ffd, shape3d).
 //

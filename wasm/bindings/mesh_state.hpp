@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/mesh_state.hpp: what a JS Mesh (wasm/js/mesh.js) holds on the C++ side: the
 // checked mesh plus the structures built from it on first use and then kept (topology for
 // topology(), the SurfaceMesh with its grid for surfacePath / downhillPath / closestPoint), so

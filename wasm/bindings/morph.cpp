@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/morph.cpp: Embind glue for inbetween/morph.hpp.
 //
 // The JS layer (wasm/js/morph.js) has checked the types and hands over image sizes and their

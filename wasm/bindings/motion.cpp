@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/motion.cpp: Embind glue for inbetween/motion.hpp and the path half of
 // inbetween/css.hpp (svgPath, for offset-path keyframes).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/quaternion.cpp: Embind glue for inbetween/quaternion.hpp.
 //
 // Quaternions cross as [x, y, z, w] arrays (a value_array over glm::dquat's x, y, z, w: the

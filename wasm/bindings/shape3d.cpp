@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/shape3d.cpp: Embind glue for inbetween/shape3d.hpp.
 //
 // The JS layer (wasm/js/shape3d.js) checks types and shapes and hands over flat typed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/shapes.cpp: Embind glue for inbetween/shapes.hpp.
 //
 // The JS layer (wasm/js/shapes.js) has checked the types and options and hands over the key

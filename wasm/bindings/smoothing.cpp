@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/smoothing.cpp: Embind glue for inbetween/smoothing.hpp.
 //
 // The JS layer (wasm/js/smoothing.js) has checked types and option names and hands over the

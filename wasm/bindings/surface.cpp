@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/surface.cpp: Embind glue for inbetween/surface.hpp.
 //
 // Paths run on a MeshHandle (mesh_state.hpp), whose SurfaceMesh (topology + grid) is built on

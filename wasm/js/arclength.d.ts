@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// <reference lib="esnext.disposable" />
 // Arc length (C++ inbetween/arclength.hpp): the parameter <-> distance table of a curve.
 import type { Float64Buffer } from './heap.js';

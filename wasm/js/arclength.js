@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Arc length (inbetween/arclength.hpp): the ArcLengthTable wrapper. Curve.length(),
 // Curve.measure() and Curve.arcLength() (in curves.js) are the ways in.
 import { Owned, handleOf } from './owned.js';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Types shared by every topic: how points and numbers go in (checked by args.js).
 
 /** One point: `[x, y]` or `[x, y, z]`. */

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Argument checking and conversion for every topic module (the one place for them): points
 // to flat Float64Arrays, numbers, vectors, string choices, options, wrapped C++ objects.
 // Wrong types throw TypeError, bad values RangeError; messages name the function and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// <reference lib="esnext.disposable" />
 // Curves (C++ inbetween/curves.hpp): seven families built into one piecewise polynomial type.
 import type { ArcLengthTable, ArcLengthTableOptions } from './arclength.js';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Curves (inbetween/curves.hpp): the factories and the Curve wrapper around the Embind
 // handle. Arguments are checked and converted here; the maths and the value rules (how many
 // points, u inside the domain) are the core's, whose errors arrive as RangeErrors.

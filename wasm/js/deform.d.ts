@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Deformations (C++ inbetween/deform.hpp): warping a mesh from a seed vertex (Fig. 82,
 // EQ 64), 2D grid deformation (Figs. 84-86, EQ 65), polyline deformation (Figs. 87-89) and
 // Barr's global deformations taper, twist and bend (Figs. 90-92, EQ 66) about any axis.

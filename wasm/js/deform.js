@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Deformations (inbetween/deform.hpp): warp (Fig. 82, EQ 64), the 2D grid deformer (EQ 65),
 // the polyline deformer (Figs. 87-89) and Barr's taper, twist and bend (EQ 66) about any
 // axis, alone or chained. Shapes, types and option names are checked here (an unknown or

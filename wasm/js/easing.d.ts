@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// <reference lib="esnext.disposable" />
 // Speed control (C++ inbetween/easing.hpp, css.hpp): distance-time functions ("eases").
 import type { NumbersInput } from './args.js';

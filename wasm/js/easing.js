@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Speed control (inbetween/easing.hpp, the ease half of css.hpp): the distance-time
 // factories and the Ease wrapper around the Embind handle. Arguments are checked and
 // converted here; the value rules (0 <= k1 <= k2 <= 1, t in [0, 1], keys increasing) are the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// <reference lib="esnext.disposable" />
 // Free-form deformation (C++ inbetween/ffd.hpp; EQ 67-72, Figs. 93-103).
 import type { Float64Buffer } from './heap.js';

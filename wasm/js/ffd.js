@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Free-form deformation (inbetween/ffd.hpp; EQ 67-72, Figs. 93-103): box and cylindrical
 // lattices of any degree per axis, C1 joins, sequential / hierarchical / animated FFDs.
 // Types, shapes and option names are checked here; the value rules (volume, degree limits,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fitting (C++ inbetween/fit.hpp): a B-spline through position-time constraints.
 import type { Curve } from './curves.js';
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fitting (inbetween/fit.hpp): a B-spline through (or near) position-time constraints,
 // returned as a Curve whose parameter is time, with the fit's control points, knots and
 // residuals beside it. Types and shapes are checked here; the value rules (enough distinct

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Frames along a path (C++ inbetween/frames.hpp): Frenet (EQ 56), center of interest
 // (EQ 57-58) and rotation-minimizing frames.
 import type { Curve } from './curves.js';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Frames along a path (inbetween/frames.hpp): Frenet, rotation-minimizing and
 // center-of-interest frames at many parameters at once, as interleaved Float64Arrays.
 // Options are checked here (an option that belongs to another method is a TypeError, so it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// <reference lib="esnext.disposable" />
 // Float64Buffer: doubles in the WASM heap, the zero-copy path of the batch calls (heap.js).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Float64Buffer: a Float64Array that lives in the WASM heap, the zero-copy path of the batch
 // calls. The usual batch call copies its input into the heap and its result out of it (three
 // passes over memory besides the work); with a buffer for the input and one for `out`, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The npm package `inbetween`: computer-animation interpolation in WebAssembly.
 //
 //   import { load } from 'inbetween';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The npm package `inbetween`: `const ib = await load()` instantiates the WASM module once
 // and returns the API object (one module per topic: curves.js, arclength.js, easing.js,
 // fit.js, motion.js, quaternion.js, frames.js, smoothing.js, mesh.js, surface.js, shapes.js,

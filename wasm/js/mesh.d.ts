@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// <reference lib="esnext.disposable" />
 // Meshes (C++ inbetween/mesh.hpp): the indexed triangle mesh shared by the 3D topics, and its
 // procedural generators.

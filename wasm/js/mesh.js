@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // mesh (inbetween/mesh.hpp): the shared triangle mesh as an owned JS class, and the
 // procedural generators. A Mesh holds the C++ mesh (with its topology and spatial index built
 // on first use and kept, so repeated surface paths on a big terrain do not rebuild them) and

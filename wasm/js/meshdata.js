@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Meshes as plain data, shared by every topic that takes or returns one (surface, deform,
 // ffd, shape3d). A mesh argument is anything with `positions` and `triangles`:
 //   positions: Float64Array / number[] of 3n numbers, or an array of [x, y, z]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Image morphing (inbetween/morph.hpp): feature lines (Beier-Neely, Figs. 110-113, EQ 73),
 // two-pass mesh warping (Figs. 104-108), cross-dissolve and animated sequences (Fig. 109).
 //

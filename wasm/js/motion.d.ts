@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// <reference lib="esnext.disposable" />
 // Motion along a path (C++ inbetween/motion.hpp, css.hpp): curve + arc length + ease, and
 // Web Animations keyframes.

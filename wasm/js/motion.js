@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Motion along a path (inbetween/motion.hpp, the path half of css.hpp): a curve, its
 // arc-length table and an ease; Web Animations keyframes out. A Motion owns copies of the
 // curve and the ease it was made from: both may be disposed afterwards.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Lifetime of JS objects that own C++ state (curves, tables, ...).
 //
 // dispose() frees the C++ object at once (and is harmless twice); [Symbol.dispose] makes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// <reference lib="esnext.disposable" />
 // Orientation (C++ inbetween/quaternion.hpp): unit quaternions [x, y, z, w], slerp (EQ 54),
 // conversions, and curves through key orientations (Bezier Figs. 52-56, squad, Catmull-Rom).

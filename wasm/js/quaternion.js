@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Orientation (inbetween/quaternion.hpp): quaternions as [x, y, z, w] (the three.js /
 // gl-matrix order), slerp / nlerp one-offs and the batch fast path, conversions, and
 // QuaternionCurve (Bezier, squad or Catmull-Rom through key orientations). Shapes, types,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// <reference lib="esnext.disposable" />
 // 3D shape interpolation (C++ inbetween/shape3d.hpp, Figs. 114-124): objects of different
 // topology morphed by star-shaped ray sampling, axial slices, or sphere mapping with merged

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // shape3d (inbetween/shape3d.hpp): 3D shape interpolation between objects of different
 // topology (Figs. 114-124): star-shaped ray sampling, axial slices, sphere mapping with
 // merged topology, and the demo shapes. Arguments are checked and converted here (meshes by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// <reference lib="esnext.disposable" />
 // Key-frame shape interpolation (C++ inbetween/shapes.hpp, Figs. 76-80 and 124).
 import type { NumbersInput, Point } from './args.js';

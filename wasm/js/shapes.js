@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Key-frame shape interpolation (inbetween/shapes.hpp, Figs. 76-80 and 124): associate key
 // shapes with different vertex counts (normalized arc length, the start and direction of
 // closed rings chosen by FFT), then move every vertex along a spline through its key

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Smoothing sampled data (C++ inbetween/smoothing.hpp): linear averaging (EQ 59), cubic
 // estimates with parabolic ends (EQ 60-62, Figs. 64-68), convolution of the data's step
 // function with a box, tent or Gaussian kernel (EQ 63, Figs. 69-72).

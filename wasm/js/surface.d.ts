@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Paths on surfaces (C++ inbetween/surface.hpp): the plane-cut path (Fig. 74) and the downhill
 // path (Fig. 75) on a triangle mesh.
 import type { MeshInput, Point3, Vec3Like } from './mesh.js';

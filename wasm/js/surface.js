@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // surface (inbetween/surface.hpp): paths on a triangle mesh. surfacePath cuts the mesh with a
 // plane through two surface points (Fig. 74); downhillPath follows gravity projected onto the
 // faces (Fig. 75). Both take a Mesh (fast: its spatial index is built once and kept) or plain

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/arclength.hpp: arc length of a Curve and the parameter <-> distance mapping.
 //
 // Length(u1, u2) = integral of |P'(u)| du (EQ 31-33) by adaptive Gauss-Legendre quadrature

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/css.hpp: exporting speed control to the web platform.
 //
 // - toCssLinear: a CSS linear() easing whose piecewise-linear graph stays within a caller's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/easing.hpp: distance-time functions ("eases") for speed control.
 //
 // A DistanceTime maps normalized time t in [0, 1] to a distance fraction s(t) (usually

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/errors.hpp: the one exception type every public function throws on bad input.
 //
 // The message always names the argument and the rule it broke, e.g.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/fit.hpp: fitting a B-spline to position-time constraints (Figs. 32, 48-49).
 //
 // Given pairs (t_j, P_j), find control points B_i of P(t) = sum B_i N_i,k(t) (EQ 48) so that

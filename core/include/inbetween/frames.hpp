@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/frames.hpp: coordinate frames carried along a path (a camera or any object).
 //
 // Every frame is right-handed and orthonormal: binormal = tangent x normal.

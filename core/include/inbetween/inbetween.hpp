@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/inbetween.hpp: every public header of the library.
 #pragma once
 

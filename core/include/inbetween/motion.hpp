@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/motion.hpp: motion along a path = a curve + its arc-length table + an ease.
 //
 // At normalized time t in [0, 1] the object is at arc length s = ease(t) * L, i.e. at

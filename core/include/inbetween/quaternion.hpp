@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/quaternion.hpp: orientations as unit quaternions (glm::dquat) and their
 // interpolation: slerp (EQ 54), Bezier quaternion curves built as in Figs. 52-55 and evaluated
 // by de Casteljau with slerps (Fig. 56), squad and a Catmull-Rom on quaternions.

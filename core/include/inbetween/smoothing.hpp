@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/smoothing.hpp: smoothing sampled data (a 1D signal, or a 2D / 3D polyline such
 // as a digitized or motion-captured path), open or closed (the last point joins the first).
 //
