@@ -7,7 +7,7 @@
 // can reset the C stack after a failed call (see restoreStackOnThrow there).
 import { Owned, handleOf } from './owned.js';
 import { boolean, choice, describe, finite, instanceHandle, integer, isTypedArray, numbers, options, output, pointsOfDim, vector } from './args.js';
-import { Float64Buffer, batchWithBuffers } from './heap.js';
+import { Float32Buffer, batchWithBuffers, isHeapBuffer } from './heap.js';
 
 export const ffdBindings = {
   functions: ['lattice', 'joinLattices', 'latticeContinuity', 'deformHierarchical', 'latticeKeys'],
@@ -21,10 +21,11 @@ const CONTINUITY = { 1: 'C1', 0: 'C0', [-1]: 'none' };
 
 const vec3 = (fn, name, v) => vector(fn, name, v, 3, '[x, y, z]');
 
-// Vertices as a flat Float64Array of 3n numbers: a Float64Array passes through (the binding
-// checks finiteness), arrays of numbers or of [x, y, z] are converted and checked.
+// Vertices as a flat array of 3n numbers: a Float64Array or Float32Array passes through (the
+// binding copies it in as doubles and the core checks finiteness), arrays of numbers or of
+// [x, y, z] are converted and checked.
 function vertices(fn, v) {
-  if (v instanceof Float64Array) {
+  if (v instanceof Float64Array || v instanceof Float32Array) {
     if (v.length % 3 !== 0) throw new RangeError(`${fn}: vertices has ${v.length} numbers, not a multiple of 3`);
     return v;
   }
@@ -56,11 +57,29 @@ function apply(m, flat) {  // the affine matrix m (column-major) applied to poin
   return out;
 }
 
+// The frame fields of a lattice, for a new Lattice wrapper that shares them.
+function frameOf(lattice) {
+  const { kind, origin, s, t, u, divisions, degree, outside } = lattice;
+  return { kind, origin, s, t, u, divisions, degree, outside };
+}
+
 const latticeHandle = (fn, name, v) => instanceHandle(fn, name, v, Lattice);
 
 function latticeList(fn, name, list) {
   if (!Array.isArray(list)) throw new TypeError(`${fn}: ${name} must be an array of Lattices (got ${describe(list)})`);
   return list.map((l, i) => latticeHandle(fn, `${name}[${i}]`, l));
+}
+
+// Float32Buffer to Float32Buffer: lengths and overlap checked like the Float64 heap path.
+function deformFloat32(fn, h, input, out) {
+  const n = input.length;
+  if (n % 3 !== 0) throw new RangeError(`${fn}: vertices has ${n} numbers, not a multiple of 3`);
+  if (out.length < n) throw new RangeError(`${fn}: out holds ${out.length} numbers, needs ${n}`);
+  const a = Float32Buffer.addressOf(input, fn, 'vertices'), b = Float32Buffer.addressOf(out, fn, 'out');
+  if (a < b + 4 * out.length && b < a + 4 * n)
+    throw new RangeError(`${fn}: out must not overlap vertices (the results would overwrite the input)`);
+  h.deformHeapF32(a, n / 3, b);
+  return out;
 }
 
 function report(r) {
@@ -84,11 +103,6 @@ export class Lattice extends Owned {
     Object.freeze(this);
   }
 
-  /** @internal */
-  get frame() {
-    const { kind, origin, s, t, u, divisions, degree, outside } = this;
-    return { kind, origin, s, t, u, divisions, degree, outside };
-  }
 
   index(i, j, k) {
     const fn = 'Lattice.index';
@@ -145,14 +159,16 @@ export class Lattice extends Owned {
     return h.contains(q[0], q[1], q[2]);
   }
 
-  deform(verts, opts) {
+  deform(verts, opts, out) {
     const fn = 'Lattice.deform';
     const h = handleOf(this, fn);
-    const o = options(fn, opts, { out: undefined, transform: undefined });
-    // Float64Buffers for the vertices and options.out: zero copy (not with a transform, which
-    // makes new coordinates anyway)
-    const input = o.transform !== undefined && verts instanceof Float64Buffer ? verts.slice() : verts;
-    return batchWithBuffers(fn, [['vertices', input]], o.out, ([n]) => n,
+    const o = options(fn, opts, { transform: undefined });
+    // Heap buffers for the vertices and out: zero copy (not with a transform, which makes new
+    // coordinates anyway); two Float32Buffers go through the float kernel of the binding.
+    const input = o.transform !== undefined && isHeapBuffer(verts) ? verts.slice() : verts;
+    if (input instanceof Float32Buffer && out instanceof Float32Buffer)
+      return deformFloat32(fn, h, input, out);
+    return batchWithBuffers(fn, [['vertices', input]], out, ([n]) => n,
       ([a], [n], b) => {
         if (n % 3 !== 0) throw new RangeError(`${fn}: vertices has ${n} numbers, not a multiple of 3`);
         h.deformHeap(a, n / 3, b);
@@ -178,7 +194,7 @@ export class Lattice extends Owned {
     const handle = h.transformed(M);
     const lin = (v) => [0, 1, 2].map((r) => M[r] * v[0] + M[4 + r] * v[1] + M[8 + r] * v[2]);
     const o = lin(this.origin).map((x, r) => x + M[12 + r]);
-    return new Lattice(handle, { ...this.frame, origin: o, s: lin(this.s), t: lin(this.t), u: lin(this.u) });
+    return new Lattice(handle, { ...frameOf(this), origin: o, s: lin(this.s), t: lin(this.t), u: lin(this.u) });
   }
 
   translated(offset) {
@@ -189,7 +205,7 @@ export class Lattice extends Owned {
   deformedBy(parent) {
     const fn = 'Lattice.deformedBy';
     const h = handleOf(this, fn);
-    return new Lattice(h.deformedBy(latticeHandle(fn, 'parent', parent)), this.frame);
+    return new Lattice(h.deformedBy(latticeHandle(fn, 'parent', parent)), frameOf(this));
   }
 }
 
@@ -280,7 +296,7 @@ export function ffdApi(m) {
       const fn = 'latticeKeys';
       const t = numbers(fn, 'times', times);
       const hs = latticeList(fn, 'lattices', lattices);
-      return new LatticeKeys(m.latticeKeys(t, hs), lattices.length > 0 ? lattices[0].frame : null);
+      return new LatticeKeys(m.latticeKeys(t, hs), lattices.length > 0 ? frameOf(lattices[0]) : null);
     },
   };
 }

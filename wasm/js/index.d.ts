@@ -49,7 +49,7 @@ export { Mesh } from './mesh.js';
 export { Lattice, LatticeKeys } from './ffd.js';
 export { ImageMorph, FeatureMorph, MeshMorph, SequenceMorph } from './morph.js';
 export { StarInterpolator, AxialInterpolator, SphereMapInterpolator } from './shape3d.js';
-export { Float64Buffer } from './heap.js';
+export { Float64Buffer, Float32Buffer } from './heap.js';
 
 /** Options for `load()`; only the first call's options take effect. */
 export interface LoadOptions {
@@ -57,9 +57,16 @@ export interface LoadOptions {
   print?: (text: string) => void;
   /** Receives the module's standard error. */
   printErr?: (text: string) => void;
+  /**
+   * Where the WebAssembly comes from (default: `dist/inbetween.wasm` next to the package's
+   * JS, fetched in browsers and workers, read from disk in Node). A URL (or URL string; a
+   * relative one resolves against `location`), a `Response` or a promise of one, the bytes,
+   * or an already compiled `WebAssembly.Module` (e.g. one posted to a worker).
+   */
+  wasm?: URL | string | Response | PromiseLike<Response> | ArrayBuffer | ArrayBufferView | WebAssembly.Module;
 }
 
-/** The API object `load()` resolves to. Names mirror the C++ ones. */
+/** The API object `load()` resolves to. Names mirror the C++ ones; docs/names.md lists every difference and its reason. */
 export interface Inbetween extends CurvesApi, EasingApi, FitApi, MotionApi, QuaternionApi, FramesApi,
   SmoothingApi, MeshApi, SurfaceApi, ShapesApi, DeformApi, FfdApi, MorphApi, Shape3dApi, HeapApi {
   /** C++ objects (curves, tables, eases, motions, quaternion curves) not yet freed; tests use it to find leaks. */
