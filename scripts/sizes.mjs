@@ -1,4 +1,5 @@
 #!/usr/bin/env node
+// SPDX-License-Identifier: MIT
 // scripts/sizes.mjs: what the package weighs, and where the WebAssembly's bytes go.
 //
 //   node scripts/sizes.mjs                 raw / gzip -9 / brotli -11 sizes of dist/inbetween.wasm,

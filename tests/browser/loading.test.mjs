@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/loading.test.mjs: how the playground server hands out the WebAssembly, and
 // that a page fetches it as its own file: dist/inbetween.wasm is application/wasm with
 // Cache-Control: no-cache and an ETag (a matching If-None-Match gets 304, a stale one the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The runtime API equals what the .d.ts files declare: the package's exports, the keys of the
 // API object (and of its namespace objects such as ib.quaternion), and the methods of every
 // exported class. The declarations are read with the TypeScript compiler's type checker

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Geometry in the user's Float32Arrays: every batch call that takes or returns coordinates
 // accepts a Float32Array (or Float32Buffer) as input and as `out`. The core computes in
 // doubles, so the Float32 result must be exactly the Float64 path's result on the same

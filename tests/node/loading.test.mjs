@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/node/loading.test.mjs: load() finds dist/inbetween.wasm by itself, and load({ wasm })
 // takes every documented source (URL, URL string, Response or a promise of one, bytes,
 // WebAssembly.Module); wrong sources fail with a TypeError naming load's options.wasm; a

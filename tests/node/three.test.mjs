@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The docs' three.js recipe (docs/ffd.md, "FFD on a three.js BufferGeometry"): a lattice
 // deforms a BufferGeometry's position attribute every frame, straight into its Float32Array,
 // without allocating. Checked here: the attribute keeps its array, every frame's positions are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/pack/apps.mjs APP_DIR: the packed package as browser users meet it (the pack stage of
 // scripts/test.sh runs this after installing the tarball into APP_DIR).
 //

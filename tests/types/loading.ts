@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Type test: every source load({ wasm }) accepts. (lib.dom's WebAssembly.Module is an empty
 // interface, so TypeScript cannot refuse a wrong value there; load() does, with a TypeError.)
 import { load } from 'inbetween';

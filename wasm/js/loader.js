@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Finds and compiles the package's WebAssembly (dist/inbetween.wasm), then instantiates it
 // through the Emscripten factory (dist/inbetween.mjs). index.js's load() is the caller.
 //
