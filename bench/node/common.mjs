@@ -189,3 +189,13 @@ export function finish({ lines, say, printTargets }, { notes = [], jsonOut, nati
       cores: os.cpus().length, cpu: os.cpus()[0]?.model, loadavg: os.loadavg(), native, results, table: lines }, null, 2));
   }
 }
+
+// What every early topic starts with: the --native lines, the --json path, the load average
+// at the start (timings on a busy machine are not worth much), the results object (with its
+// notes) and the package.
+export async function start(results) {
+  const run = { native: readNative(option('--native')), jsonOut: option('--json'), startLoad: os.loadavg()[0],
+    results: { ...results, notes: [] } };
+  run.ib = await loadPackage(run.results.notes);
+  return run;
+}

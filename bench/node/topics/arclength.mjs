@@ -7,23 +7,17 @@
 //   node bench/node/topics/arclength.mjs [--native FILE.jsonl] [--json OUT.json] [--quick]
 //
 // FILE.jsonl is the output of build/inbetween_bench_arclength --out FILE.jsonl (same data sets).
-import os from 'node:os';
 import { performance } from 'node:perf_hooks';
 
 import { Bezier } from 'bezier-js';
 import { CubicBezierCurve, Vector2, REVISION } from 'three';
-import { BUDGET, option, settle, alternate, per, stats, readNative, createTable, fmt, fmtE, ratio, loadPackage, version, intro, have, finish } from '../common.mjs';
+import { BUDGET, settle, alternate, per, stats, createTable, fmt, fmtE, ratio, start, version, intro, have, finish } from '../common.mjs';
 import {
   LENGTH_CURVES, QUERIES, QUERY_SEED, PARAM_CUBIC, isNearCusp, lengthSet, mulberry32, referenceLength, referenceDistance,
 } from '../data.mjs';
 
-// ---- arguments, native results, the package ----------------------------------------------
-const native = readNative(option('--native'));
-const jsonOut = option('--json');
-const startLoad = os.loadavg()[0]; // timings on a busy machine are not worth much
+const { native, jsonOut, startLoad, results, ib } = await start({ length: {}, parameter: {} });
 let sink = 0; // results feed this so that no work can be optimised away
-const results = { length: {}, parameter: {}, notes: [] };
-const ib = await loadPackage(results.notes);
 
 // ---- 2. arc length of 1000 cubics --------------------------------------------------------
 {

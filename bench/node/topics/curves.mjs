@@ -6,19 +6,13 @@
 //   node bench/node/topics/curves.mjs [--native FILE.jsonl] [--json OUT.json] [--quick]
 //
 // FILE.jsonl is the output of build/inbetween_bench_curves --out FILE.jsonl (same data sets).
-import os from 'node:os';
 import { Bezier } from 'bezier-js';
 import { CubicBezierCurve, Vector2, REVISION } from 'three';
-import { option, settle, per, readNative, createTable, fmtE, ratio, loadPackage, version, intro, maxDiff, have, finish } from '../common.mjs';
+import { settle, per, createTable, fmtE, ratio, start, version, intro, maxDiff, have, finish } from '../common.mjs';
 import { EVAL_POINTS, EVAL_CONTROL } from '../data.mjs';
 
-// ---- arguments, native results, the package ----------------------------------------------
-const native = readNative(option('--native'));
-const jsonOut = option('--json');
-const startLoad = os.loadavg()[0]; // timings on a busy machine are not worth much
+const { native, jsonOut, startLoad, results, ib } = await start({ eval: {} });
 let sink = 0; // results feed this so that no work can be optimised away
-const results = { eval: {}, notes: [] };
-const ib = await loadPackage(results.notes);
 
 // ---- 1. batch evaluation of 1M points ----------------------------------------------------
 {

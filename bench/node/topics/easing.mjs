@@ -6,23 +6,17 @@
 //   node bench/node/topics/easing.mjs [--native FILE.jsonl] [--json OUT.json] [--quick]
 //
 // FILE.jsonl is the output of build/inbetween_bench_easing --out FILE.jsonl (same data sets).
-import os from 'node:os';
 import { performance } from 'node:perf_hooks';
 
 import BezierEasing from 'bezier-easing';
 import { easeCubicInOut, easeSinInOut, easeElasticOut, easeBounceOut } from 'd3-ease';
-import { quick, option, settle, per, readNative, createTable, fmt, fmtE, pad, padL, loadPackage, version, intro, maxDiff, have, finish } from '../common.mjs';
+import { quick, settle, per, createTable, fmt, fmtE, pad, padL, start, version, intro, maxDiff, have, finish } from '../common.mjs';
 import {
   EASE_SAMPLES, ACCURACY_GRID, easeTimes, accuracyTimes, referenceCubicBezier, hostileClosedForm, parseCssLinear, evalCssLinear,
 } from '../data.mjs';
 
-// ---- arguments, native results, the package ----------------------------------------------
-const native = readNative(option('--native'));
-const jsonOut = option('--json');
-const startLoad = os.loadavg()[0]; // timings on a busy machine are not worth much
+const { native, jsonOut, startLoad, results, ib } = await start({ ease: {}, easeAccuracy: {}, cssLinear: [] });
 let sink = 0; // results feed this so that no work can be optimised away
-const results = { ease: {}, easeAccuracy: {}, cssLinear: [], notes: [] };
-const ib = await loadPackage(results.notes);
 
 // ---- 4. batch easing of 1M samples -------------------------------------------------------
 // The easing API (wasm/js/easing.js); older builds of the package do not have it.

@@ -6,18 +6,12 @@
 //   node bench/node/topics/frames.mjs [--native FILE.jsonl] [--json OUT.json] [--quick]
 //
 // FILE.jsonl is the output of build/inbetween_bench_frames --out FILE.jsonl (same data sets).
-import os from 'node:os';
 import { CatmullRomCurve3, Vector3, REVISION } from 'three';
-import { quick, option, settle, per, readNative, createTable, fmtE, loadPackage, intro, have, finish } from '../common.mjs';
+import { quick, settle, per, createTable, fmtE, start, intro, have, finish } from '../common.mjs';
 import { FRAME_SAMPLES, framePoints } from '../data.mjs';
 
-// ---- arguments, native results, the package ----------------------------------------------
-const native = readNative(option('--native'));
-const jsonOut = option('--json');
-const startLoad = os.loadavg()[0]; // timings on a busy machine are not worth much
+const { native, jsonOut, startLoad, results, ib } = await start({ frames: {} });
 let sink = 0; // results feed this so that no work can be optimised away
-const results = { frames: {}, notes: [] };
-const ib = await loadPackage(results.notes);
 
 // The frames API (wasm/js/frames.js).
 const hasFrames = !!ib && typeof ib.frames === 'function';

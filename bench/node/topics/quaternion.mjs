@@ -6,21 +6,15 @@
 //   node bench/node/topics/quaternion.mjs [--native FILE.jsonl] [--json OUT.json] [--quick]
 //
 // FILE.jsonl is the output of build/inbetween_bench_quaternion --out FILE.jsonl (same data sets).
-import os from 'node:os';
 import { readFileSync } from 'node:fs';
 
 import { quat } from 'gl-matrix';
 import { Quaternion, REVISION } from 'three';
-import { quick, option, settle, per, readNative, createTable, fmtE, loadPackage, version, intro, maxDiff, have, finish } from '../common.mjs';
+import { quick, settle, per, createTable, fmtE, start, version, intro, maxDiff, have, finish } from '../common.mjs';
 import { SLERP_PAIRS, slerpSet } from '../data.mjs';
 
-// ---- arguments, native results, the package ----------------------------------------------
-const native = readNative(option('--native'));
-const jsonOut = option('--json');
-const startLoad = os.loadavg()[0]; // timings on a busy machine are not worth much
+const { native, jsonOut, startLoad, results, ib } = await start({ slerp: {} });
 let sink = 0; // results feed this so that no work can be optimised away
-const results = { slerp: {}, notes: [] };
-const ib = await loadPackage(results.notes);
 
 // ---- 7. batch slerp of 1M pairs ----------------------------------------------------------
 // The orientation API (wasm/js/quaternion.js, frames.js); older builds of the package lack it.
