@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // scripts/png8.mjs: a small palette PNG encoder for the figure thumbnails (no dependencies).
 //
 // encodePng8(rgba, width, height) -> Buffer: an 8-bit indexed PNG of an opaque RGBA image

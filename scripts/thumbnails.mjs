@@ -1,4 +1,5 @@
 #!/usr/bin/env node
+// SPDX-License-Identifier: MIT
 // scripts/thumbnails.mjs: the figure index's thumbnails, web/thumbs/fig-N.png, made from the
 // live states in web/figures.json by headless Chromium (playwright-core with Debian's
 // /usr/bin/chromium; no browser is downloaded).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // figures.js: the figure index (figures.html). One entry per figure of the method text,
 // from figures.json: number, title, caption, a thumbnail (thumbs/fig-N.png, made by
 // scripts/thumbnails.mjs) and the link that opens the figure's state (figureHref).

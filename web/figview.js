@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // figview.js: small dedicated views for the chapter's diagrams that no demo page shows as
 // such (figures.json kind "view"), each drawn from the library's results.
 //   lerp       Fig. 50: equal steps on the chord between two points of the unit circle,
@@ -35,9 +36,8 @@ import { plot } from './kit/plot.js';
 import { statusLine } from './kit/status.js';
 import { boot, markReady } from './kit/boot.js';
 import { frameLoop } from './kit/loop.js';
+import { WORLD, ROUND } from './kit/units.js';
 
-const WORLD = [0, 0, 160, 100]; // as on the Curves page: y down
-const ROUND = (v) => Math.round(v * 10) / 10;
 const inWorld = (p) => p[0] >= WORLD[0] && p[0] <= WORLD[2] && p[1] >= WORLD[1] && p[1] <= WORLD[3];
 const COLORS = { ink: '#1d2430', faint: '#a3abb6', lerp: '#8a63c9', slerp: '#2b8a8f', a: '#b8612c', b: '#3f6fc1', curve: '#1d2430', grid: '#e9e7e0' };
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // tests/browser/figures.test.mjs: the figure index (web/figures.html, web/figures.json) and
 // every figure state it links to, in headless Chromium.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // kit/figure.js: the note a demo page shows when it was opened from the figure index
 // (web/figures.html): "Fig. 51: caption · All figures", under the top bar.
 //
