@@ -455,7 +455,7 @@ double ArcLengthTable::parameter(double s) const {
 
 void ArcLengthTable::checkDistance(double s, const char* what) const {
     if (!std::isfinite(s)) fail("ArcLengthTable: ", what, " must be finite (got ", s, ")");
-    const double slack = 1e-12 * std::max(total_, curve_.sizeScale());
+    const double slack = detail::kDomainSlack * std::max(total_, curve_.sizeScale());
     if (s < -slack || s > total_ + slack)
         fail("ArcLengthTable: ", what, " must lie in [0, length = ", total_, "] (got ", s, ")");
 }
@@ -533,7 +533,8 @@ double ArcLengthTable::hermiteGuess(int k, double x) const {
 void ArcLengthTable::parameters(const double* s, std::size_t n, double* out) const {
     if (n > 0 && (s == nullptr || out == nullptr)) fail("ArcLengthTable: s and out must not be null");
     // Validate the whole batch first (a NaN fails both comparisons), then solve unchecked.
-    const double slack = 1e-12 * std::max(total_, curve_.sizeScale()), lo = -slack, hi = total_ + slack;
+    const double slack = detail::kDomainSlack * std::max(total_, curve_.sizeScale()), lo = -slack,
+                 hi = total_ + slack;
     for (std::size_t i = 0; i < n; ++i)
         if (!(s[i] >= lo && s[i] <= hi)) checkDistance(s[i], ("s[" + std::to_string(i) + "]").c_str());
     // Certified pieces first, in a loop with no call in it (NaN marks the rest); then the rest
@@ -554,7 +555,7 @@ void ArcLengthTable::parameters(const double* s, std::size_t n, double* out) con
 
 namespace {
 void checkFraction(double f) {
-    if (!(std::isfinite(f) && f >= -1e-12 && f <= 1.0 + 1e-12))
+    if (!(std::isfinite(f) && f >= -detail::kDomainSlack && f <= 1.0 + detail::kDomainSlack))
         fail("ArcLengthTable: fraction must lie in [0, 1] (got ", f, ")");
 }
 }  // namespace

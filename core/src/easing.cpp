@@ -25,7 +25,7 @@ using detail::num;
 namespace {
 
 using detail::kPi;
-constexpr double kTSlack = 1e-12;  // t outside [0, 1] by less than this is clamped
+constexpr double kTSlack = detail::kDomainSlack;  // t outside [0, 1] by less than this is clamped
 
 // Checks t and clamps it into [0, 1].
 double checkT(double t, const char* fn) {
