@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: MIT
 # The WASM build: core/src/*.cpp + wasm/bindings/*.cpp -> dist/inbetween.wasm and its
 # Emscripten glue dist/inbetween.mjs (an ES module exporting the factory createInbetween);
-# wasm/js/loader.js fetches or reads the .wasm and hands the compiled module to the factory. Reached from the top-level CMakeLists.txt under
-# Emscripten's toolchain:
+# wasm/js/loader.js fetches or reads the .wasm and hands the compiled module to the factory.
+# Reached from the top-level CMakeLists.txt under Emscripten's toolchain:
 #
 #   emcmake cmake -B build-wasm && cmake --build build-wasm -j2     (scripts/build-wasm.sh)
 #
@@ -45,7 +45,12 @@ target_include_directories(inbetween_wasm SYSTEM PRIVATE ${glm_only})
 #   -fwasm-exceptions  C++ errors become JS exceptions (InvalidArgument -> RangeError); needed
 #                at compile AND link time, or the link falls back to JS-based exceptions.
 set(wasm_common_flags -O3 -msimd128 -fwasm-exceptions)
-target_compile_options(inbetween_wasm PRIVATE ${wasm_common_flags} -Wall -Wextra)
+# -DNDEBUG: no assert() (GLM's index checks) and no __assert_fail message strings in the module.
+target_compile_options(inbetween_wasm PRIVATE ${wasm_common_flags} -Wall -Wextra -DNDEBUG)
+# The bindings only marshal arguments (the kernels are in core/src): -Oz, smaller code, no
+# measurable cost per call.
+file(GLOB binding_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/wasm/bindings/*.cpp)
+set_source_files_properties(${binding_sources} PROPERTIES COMPILE_OPTIONS -Oz)
 
 target_link_options(inbetween_wasm PRIVATE ${wasm_common_flags}
   # Embind: the bindings are EMSCRIPTEN_BINDINGS blocks.

@@ -23,9 +23,9 @@ const freshLoad = async (options) => {
 };
 
 // Catmull-Rom interpolates its keys: point(1) is the second key, whatever loaded the module.
-function assertWorks(ib) {
+function assertWorks(ib, what = 'load()') {
   const c = ib.catmullRom([[0, 0], [1, 2], [3, 1], [4, 4]]);
-  assert.deepEqual(c.point(1).map((v) => Math.round(v * 1e9) / 1e9), [1, 2]);
+  assert.deepEqual(c.point(1).map((v) => Math.round(v * 1e9) / 1e9), [1, 2], `${what}: catmullRom point(1)`);
   c.dispose();
 }
 
@@ -35,7 +35,7 @@ test('load() reads dist/inbetween.wasm next to the package and returns one API o
   assert.equal(await load(), ib, 'a second load() returns the same object');
 });
 
-test('load({ wasm }) takes a URL, a URL string, bytes, a Module, a Response and a promise of one', async () => {
+test('load({ wasm }) takes a URL, a URL string, bytes (any view or buffer), a Module, a Response and a promise of one', async () => {
   const compiled = await WebAssembly.compile(bytes);
   const wasmResponse = () => new Response(bytes, { headers: { 'Content-Type': 'application/wasm' } });
   const sources = {
@@ -43,6 +43,8 @@ test('load({ wasm }) takes a URL, a URL string, bytes, a Module, a Response and 
     'URL string': WASM.href,
     Uint8Array: new Uint8Array(bytes),
     ArrayBuffer: bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.length),
+    DataView: new DataView(bytes.buffer, bytes.byteOffset, bytes.length),
+    SharedArrayBuffer: (() => { const sab = new SharedArrayBuffer(bytes.length); new Uint8Array(sab).set(bytes); return sab; })(),
     'WebAssembly.Module': compiled,
     'Response (application/wasm, streaming)': wasmResponse(),
     'Response (octet-stream, not streaming)': new Response(bytes, { headers: { 'Content-Type': 'application/octet-stream' } }),
@@ -50,8 +52,7 @@ test('load({ wasm }) takes a URL, a URL string, bytes, a Module, a Response and 
   };
   for (const [what, wasm] of Object.entries(sources)) {
     const { ib } = await freshLoad({ wasm });
-    assertWorks(ib);
-    assert.ok(what);
+    assertWorks(ib, `load({ wasm: ${what} })`);
   }
 });
 
