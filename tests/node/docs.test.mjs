@@ -204,6 +204,7 @@ const SAMPLES = {
   Curve: (ib) => ib.catmullRom([[0, 0], [1, 1], [2, 0]]),
   ArcLengthTable: (ib, own) => own(ib.catmullRom([[0, 0], [1, 1], [2, 0]])).arcLength(),
   Ease: (ib) => ib.easeSine(),
+  Spring: (ib) => ib.spring(),
   Motion: (ib, own) => ib.motion(own(ib.catmullRom([[0, 0], [1, 1], [2, 0]]))),
   QuaternionCurve: (ib) => ib.quaternionCurve([[0, 0, 0, 1], [0, 0, Math.SQRT1_2, Math.SQRT1_2]]),
   GridDeformer: (ib) => ib.gridDeformer({ origin: [0, 0], size: [10, 5], cells: [4, 2] }),

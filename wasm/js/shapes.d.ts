@@ -13,7 +13,12 @@ export type KeyShapeInput =
   | readonly Point[]
   | Float64Array
   | readonly number[]
-  | { readonly points: readonly Point[] | Float64Array | readonly number[]; readonly closed?: boolean };
+  | { readonly points: readonly Point[] | Float64Array | readonly number[]; readonly closed?: boolean }
+  /**
+   * SVG path data of one ring (`"M0 0 C ... Z"`): curves flattened to chords within
+   * `options.flatness` of the path's size; closed when it ends with Z.
+   */
+  | string;
 
 /**
  * How vertices are paired. `'index'`: one to one (Fig. 77; needs equal vertex counts);
@@ -40,6 +45,14 @@ export interface AssociationOptions {
   reverse?: boolean;
   /** Arc-length search resolution: 0 (automatic: the next power of two >= max(64, largest count)) or a power of two >= 8. Default 0. */
   samples?: number;
+  /** For `d` string keys: the flattening tolerance, relative to the path's size, in (0, 1]. Default 1e-3. */
+  flatness?: number;
+}
+
+/** Output of SVG path data. */
+export interface SvgPathDataOptions {
+  /** Significant digits of every coordinate, 1..17. Default 8. */
+  digits?: number;
 }
 
 /** How key k sits on the common parameterization. */
@@ -126,6 +139,13 @@ export declare class ShapeInterpolator implements Disposable {
   at(t: number): Float64Array;
   /** Into `out` (any BatchOut, >= 2N numbers); returns `out`. */
   at<O extends BatchOut>(t: number, out: O): O;
+  /** The in-between at time t as SVG path data, `"M x y L x y ... Z"` (Z when closed). */
+  svgPath(t: number, options?: SvgPathDataOptions): string;
+  /**
+   * One `d` string per key, on the common vertices: the same commands and the same count, so
+   * CSS `d: path(...)` transitions and SMIL `<animate attributeName="d">` can play them.
+   */
+  align(options?: SvgPathDataOptions): readonly string[];
   /** The common vertex set: every key on it, which vertices are original, the alignment. */
   correspondence(): ShapeCorrespondence;
   /** The common vertex holding original vertex `vertex` of key `shape`. */
