@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # scripts/setup.sh: make sure the toolchain and node_modules are in place. Quiet when they are.
 #   - system tools (emcc, GLM, Catch2, Chromium, cmake, g++, clang-19 with libFuzzer and the
 #     sanitizer runtimes for the fuzz stage): installed with apt when root,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Types shared by every topic: how points and numbers go in (checked by args.js), and the
 // `out` of the batch calls.
 import type { Float32Buffer, Float64Buffer } from './heap.js';
