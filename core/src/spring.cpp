@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The damped spring as an ease. See spring.hpp.
 //
 // With the displacement y = 1 - x, decay rate a = c / (2m), w2 = k / m and d = a^2 - w2, every

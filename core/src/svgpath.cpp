@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SVG path data. See svgpath.hpp.
 //
 // parseSvgPath is one pass over the text (a hand-written scanner for the path grammar of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/registry.cpp: the list of registered bindings (IB_FUNCTION / IB_CLASS in
 // common.hpp), the live-instance count, and the JS names put into error messages.
 #include "common.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/spring.cpp: Embind glue for inbetween/spring.hpp.
 //
 // spring() returns the same Owned<Ease> handle as the other ease factories (the Ease class is

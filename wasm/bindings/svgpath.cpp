@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wasm/bindings/svgpath.cpp: Embind glue for inbetween/svgpath.hpp.
 //
 // parseSvgPath returns every subpath in four flat arrays (all points interleaved x, y; all

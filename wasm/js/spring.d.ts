@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Springs: a damped harmonic oscillator from 0 to 1 as an Ease (inbetween/spring.hpp).
 import { Ease } from './easing.js';
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Springs (inbetween/spring.hpp): a damped harmonic oscillator from 0 to 1 as an Ease, given
 // physically ({ mass, stiffness, damping, velocity }) or perceptually ({ duration, bounce }, the
 // names and mapping of motion.dev). Types and the choice between the two forms are checked

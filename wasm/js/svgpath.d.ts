@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SVG path data in and out (inbetween/svgpath.hpp).
 import type { Curve } from './curves.js';
 import type { Ease } from './easing.js';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SVG path data (inbetween/svgpath.hpp): parse `d` strings into exact Bezier segments, a
 // subpath as a Curve, a path whose x is time as an Ease, and in-betweens back out as `d`.
 // The string and option types are checked here; the grammar (errors name the character

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/limits.hpp: the coordinate range every topic accepts.
 //
 // Positions, offsets and sizes lie within +-kMaxCoordinate (1e150). The algorithms square and
@@ -6,6 +7,8 @@
 // would overflow to Infinity / NaN. Beyond it a call throws InvalidArgument (RangeError in
 // JS) stating the range.
 #pragma once
+
+#include "inbetween/errors.hpp"
 
 namespace inbetween {
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/spring.hpp: a damped spring as an ease (what motion.dev, SwiftUI and react-spring
 // call a spring animation).
 //

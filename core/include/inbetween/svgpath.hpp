@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // inbetween/svgpath.hpp: SVG path data (the `d` attribute, CSS path()) in and out.
 //
 // parseSvgPath reads the full SVG 1.1 / SVG 2 path grammar: M L H V C S Q T A Z in absolute
