@@ -793,6 +793,18 @@ ContinuityReport latticeContinuity(const Lattice& a, const Lattice& b, const Joi
 
 // ---- composition ---------------------------------------------------------------------------
 
+namespace {
+
+// Extrapolating lattices grow like |x|^degree outside their box, and a chain multiplies the
+// growth: a point far outside can leave the double range without any input being too big.
+void requireFiniteResult(const std::vector<dvec3>& out, const char* fn) {
+    for (std::size_t i = 0; i < out.size(); ++i)
+        if (!detail::finite(out[i]))
+            fail(fn, ": points[", i, "] leaves the double range after the lattices (extrapolated too far outside them)");
+}
+
+}  // namespace
+
 std::vector<glm::dvec3> deformSequential(const std::vector<const Lattice*>& lattices,
                                          const std::vector<glm::dvec3>& points) {
     for (std::size_t i = 0; i < lattices.size(); ++i)
@@ -801,6 +813,7 @@ std::vector<glm::dvec3> deformSequential(const std::vector<const Lattice*>& latt
     std::vector<dvec3> out = points;
     for (const Lattice* l : lattices)
         if (!out.empty()) l->deform(&out[0].x, &out[0].x, out.size());
+    requireFiniteResult(out, "deformSequential");
     return out;
 }
 
@@ -822,6 +835,7 @@ std::vector<glm::dvec3> deformHierarchical(const Lattice& parent, const std::vec
             }
         out[p] = use->deform(points[p]);
     }
+    requireFiniteResult(out, "deformHierarchical");
     return out;
 }
 
