@@ -5,7 +5,8 @@
 // port and one headless Chromium (playwright-core) context, and returns url() for the
 // server and openPage() for a fresh page that records its problems. The other exports are
 // small page helpers the demo tests share: waiting until a page is ready, settling
-// renders, and reading / comparing canvas pixels.
+// renders, reading / comparing canvas pixels, and counting the 3D views' renders.
+// Pages see window.__inbetweenTest = true (kit/view3d.js then preserves the drawing buffer).
 //
 // Set CHROMIUM to use another browser binary, INBETWEEN_SERVE_ROOT to serve another folder.
 import { before, after } from 'node:test';
@@ -37,6 +38,8 @@ export function useBrowser() {
       viewport: { width: 1280, height: 900 },
       deviceScaleFactor: 1,
     });
+    // The 3D views keep their drawing buffer (readable by toDataURL) only under test.
+    await context.addInitScript(() => { window.__inbetweenTest = true; });
   });
 
   after(async () => {
@@ -116,3 +119,46 @@ export function assertSamePixels(a, b, what) {
   }
   assert.fail(`${what}: canvas pixels differ (images in test-results/${name}-*.png)`);
 }
+
+// Frames drawn so far by the page's 3D views (kit/view3d.js lists them in window.__views3d).
+export const renders3d = (page) =>
+  page.evaluate(() => (window.__views3d || []).reduce((n, v) => n + v.frames, 0));
+
+// Asserts that an untouched page draws no 3D frame in `ms` (render on change: an idle page
+// costs no CPU), and, when poke is given, that poke() makes it draw again.
+export async function assertIdle(page, what, { ms = 700, poke = null } = {}) {
+  await settle(page);
+  const a = await renders3d(page);
+  await page.waitForTimeout(ms);
+  const b = await renders3d(page);
+  assert.equal(b, a, `${what}: ${b - a} 3D frames drawn in ${ms} ms while idle`);
+  if (poke) {
+    await poke();
+    await settle(page);
+    assert.ok(await renders3d(page) > b, `${what}: a change draws a frame`);
+  }
+}
+
+// Share of the canvas's pixels under the element matching selector (its bounding box,
+// clipped to the canvas) that differ from the background: 0 when a label covers no drawing.
+export const inkedUnder = (page, id, selector) => page.evaluate(([i, sel]) => {
+  const src = document.getElementById(i);
+  const el = document.querySelector(sel);
+  const r = src.getBoundingClientRect();
+  const e = el.getBoundingClientRect();
+  const sx = src.width / r.width;
+  const x0 = Math.max(0, Math.floor((e.left - r.left) * sx));
+  const y0 = Math.max(0, Math.floor((e.top - r.top) * sx));
+  const x1 = Math.min(src.width, Math.ceil((e.right - r.left) * sx));
+  const y1 = Math.min(src.height, Math.ceil((e.bottom - r.top) * sx));
+  if (x1 <= x0 || y1 <= y0) return 0;
+  const c = document.createElement('canvas');
+  c.width = src.width;
+  c.height = src.height;
+  const ctx = c.getContext('2d');
+  ctx.drawImage(src, 0, 0);
+  const d = ctx.getImageData(x0, y0, x1 - x0, y1 - y0).data;
+  let n = 0;
+  for (let k = 0; k < d.length; k += 4) if (Math.abs(d[k] - 253) + Math.abs(d[k + 1] - 253) + Math.abs(d[k + 2] - 251) > 24) n++;
+  return n / (d.length / 4);
+}, [id, selector]);

@@ -8,11 +8,20 @@
 //
 // setupView3d(canvas, draw, { background }) -> { renderer, gl, width, height, dpr, frames,
 //   redraw(), drawNow(), destroy() }
-//   A WebGLRenderer on `canvas` (antialiased, preserveDrawingBuffer so that tests and
-//   screenshots can read the pixels), its drawing buffer kept at CSS size x
+//   A WebGLRenderer on `canvas` (antialiased), its drawing buffer kept at CSS size x
 //   devicePixelRatio; draw(renderer, { width, height, dpr }) renders one frame (CSS pixels).
+//   Pages draw only when something changed (redraw() coalesces requests into one animation
+//   frame); `frames` counts the frames drawn. The drawing buffer is preserved (so that
+//   toDataURL reads the last frame) only when window.__inbetweenTest is true, as the browser
+//   tests set it: preserving costs a copy per frame. Every view is listed in
+//   window.__views3d, for the tests that count renders (render on change, idle pages).
 //   renderViewport(renderer, scene, camera, { x, y, width, height }) draws into a rectangle
 //   given in CSS pixels from the top left (scissored), for several views on one canvas.
+//
+// labelledViewport(label, cell) -> the part of cell (CSS pixels from the canvas's top left)
+//   below its label: the label element (absolutely placed in the canvas's wrapper) is moved
+//   to the cell's top left and kept within its width, and the view is drawn under it, so a
+//   label never covers the picture, whatever its wrapped height (phones).
 //
 // orbitControl(canvas, { camera, target, distance, yaw, pitch, onChange, accept })
 //   Pointer drag (mouse, pen, one finger) turns the camera about `target`, the wheel and a
@@ -27,7 +36,8 @@
 import * as THREE from 'three';
 
 export function setupView3d(canvas, draw, { background = 0xfdfdfb } = {}) {
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  const preserveDrawingBuffer = window.__inbetweenTest === true;
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer });
   renderer.setClearColor(background, 1);
   renderer.outputColorSpace = THREE.SRGBColorSpace;
   let width = 1;
@@ -68,7 +78,7 @@ export function setupView3d(canvas, draw, { background = 0xfdfdfb } = {}) {
   observer.observe(canvas);
   resize();
 
-  return {
+  const view = {
     canvas,
     renderer,
     gl: renderer.getContext(),
@@ -81,8 +91,12 @@ export function setupView3d(canvas, draw, { background = 0xfdfdfb } = {}) {
     destroy() {
       observer.disconnect();
       renderer.dispose();
+      const list = window.__views3d;
+      if (list?.includes(view)) list.splice(list.indexOf(view), 1);
     },
   };
+  (window.__views3d ??= []).push(view);
+  return view;
 }
 
 // Draws scene with camera into a CSS-pixel rectangle measured from the canvas's top left.
@@ -98,6 +112,18 @@ export function renderViewport(renderer, scene, camera, { x, y, width, height })
   }
   renderer.render(scene, camera);
   renderer.setScissorTest(false);
+}
+
+export function labelledViewport(label, cell) {
+  if (!label || label.hidden) return cell;
+  const left = `${cell.x}px`;
+  const top = `${cell.y}px`;
+  const maxWidth = `${cell.width}px`;
+  if (label.style.left !== left) label.style.left = left;
+  if (label.style.top !== top) label.style.top = top;
+  if (label.style.maxWidth !== maxWidth) label.style.maxWidth = maxWidth;
+  const band = Math.min(cell.height / 2, label.offsetHeight);
+  return { x: cell.x, y: cell.y + band, width: cell.width, height: cell.height - band };
 }
 
 export function orbitControl(canvas, options) {
@@ -220,7 +246,7 @@ export function arcballRotation(a, b) {
 }
 
 // Thin line helpers: a LineSegments / Line with per-vertex colours from flat arrays, whose
-// geometry can be replaced in place (setLine(obj, positions, colors)).
+// buffers setLine(obj, positions, colors) rewrites in place (no new GPU buffer per frame).
 export function makeLines(kind = 'segments', { width = 1, opacity = 1, vertexColors = true, color = 0xffffff } = {}) {
   const geom = new THREE.BufferGeometry();
   const mat = new THREE.LineBasicMaterial({
@@ -231,10 +257,29 @@ export function makeLines(kind = 'segments', { width = 1, opacity = 1, vertexCol
 
 export function setLine(obj, positions, colors) {
   const g = obj.geometry;
-  g.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
-  if (colors) g.setAttribute('color', new THREE.Float32BufferAttribute(colors, 3));
+  const count = positions.length / 3;
+  writeAttribute(g, 'position', positions);
+  if (colors) writeAttribute(g, 'color', colors);
+  g.setDrawRange(0, count);
   g.computeBoundingSphere();
   obj.visible = positions.length >= 6;
+}
+
+// Copies values into the geometry's attribute in place (one upload of the used range), or
+// gives it a new one with room to grow when it is too small; the draw range limits what is
+// drawn, and the bounding sphere (which spans the whole buffer) stays conservative.
+function writeAttribute(g, name, values) {
+  let attr = g.getAttribute(name);
+  if (!attr || attr.array.length < values.length) {
+    const capacity = Math.max(6, 3 * 2 ** Math.ceil(Math.log2(Math.max(2, values.length / 3))));
+    attr = new THREE.BufferAttribute(new Float32Array(capacity), 3);
+    attr.setUsage(THREE.DynamicDrawUsage);
+    g.setAttribute(name, attr);
+  }
+  attr.array.set(values);
+  attr.clearUpdateRanges();
+  attr.addUpdateRange(0, values.length);
+  attr.needsUpdate = true;
 }
 
 // tube(points, radius, color): a thin tube through a dense polyline [[x, y, z], ...], for
@@ -253,4 +298,60 @@ export function disposeObject(obj) {
     if (Array.isArray(o.material)) o.material.forEach((m) => m.dispose());
     else o.material?.dispose();
   });
+}
+
+// mergeParts([{ geometry, color }]) -> one BufferGeometry (non-indexed, position, normal,
+// colour per vertex) of the parts as placed, for an object drawn in one call.
+export function mergeParts(parts) {
+  const flat = parts.map((p) => ({ g: p.geometry.index ? p.geometry.toNonIndexed() : p.geometry, color: new THREE.Color(p.color) }));
+  const n = flat.reduce((sum, p) => sum + p.g.attributes.position.count, 0);
+  const position = new Float32Array(3 * n);
+  const normal = new Float32Array(3 * n);
+  const color = new Float32Array(3 * n);
+  let at = 0;
+  for (const { g, color: c } of flat) {
+    const count = g.attributes.position.count;
+    position.set(g.attributes.position.array, 3 * at);
+    normal.set(g.attributes.normal.array, 3 * at);
+    for (let i = 0; i < count; i++) color.set([c.r, c.g, c.b], 3 * (at + i));
+    at += count;
+  }
+  for (const p of parts) p.geometry.dispose();
+  const out = new THREE.BufferGeometry();
+  out.setAttribute('position', new THREE.BufferAttribute(position, 3));
+  out.setAttribute('normal', new THREE.BufferAttribute(normal, 3));
+  out.setAttribute('color', new THREE.BufferAttribute(color, 3));
+  out.computeBoundingSphere();
+  return out;
+}
+
+// bakeLambert(normals, albedo, { hemisphere, sun }) -> Float32Array of linear RGB per vertex:
+// the diffuse light a MeshStandardMaterial (metalness 0, high roughness) reflects under a
+// HemisphereLight and a DirectionalLight that do not move, for a MeshBasicMaterial with
+// vertex colours. Static surfaces (terrain, ground) then cost no lighting per pixel, which is
+// most of a frame in a software renderer. three.js's physical units: a light of intensity I
+// gives albedo * I * max(0, n . l) / pi; the hemisphere light mixes ground and sky colours by
+// (n . up + 1) / 2. albedo: one [r, g, b] (linear) or a flat array per vertex.
+// hemisphere: { sky, ground, intensity }, sun: { direction: [x, y, z] towards the light,
+// color, intensity } (colours as THREE.Color inputs, sRGB hex as three.js reads them).
+export function bakeLambert(normals, albedo, { hemisphere, sun }) {
+  const n = normals.length / 3;
+  const out = new Float32Array(3 * n);
+  const sky = new THREE.Color(hemisphere.sky).multiplyScalar(hemisphere.intensity);
+  const ground = new THREE.Color(hemisphere.ground).multiplyScalar(hemisphere.intensity);
+  const sunColor = new THREE.Color(sun.color).multiplyScalar(sun.intensity);
+  const l = new THREE.Vector3(...sun.direction).normalize();
+  const perVertex = albedo.length === 3 * n && n > 1;
+  for (let i = 0; i < n; i++) {
+    const nx = normals[3 * i], ny = normals[3 * i + 1], nz = normals[3 * i + 2];
+    const w = 0.5 * ny + 0.5;
+    const d = Math.max(0, nx * l.x + ny * l.y + nz * l.z);
+    for (let c = 0; c < 3; c++) {
+      const key = ['r', 'g', 'b'][c];
+      const light = ground[key] + (sky[key] - ground[key]) * w + sunColor[key] * d;
+      const a = perVertex ? albedo[3 * i + c] : albedo[c];
+      out[3 * i + c] = (a * light) / Math.PI;
+    }
+  }
+  return out;
 }
