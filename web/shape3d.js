@@ -10,11 +10,14 @@
 // and Play drive the morph; a wireframe toggle shows the in-between mesh's triangles.
 // The sphere map of each object (central projection, spherical relaxation, or the
 // front/back split of Fig. 123 for shapes like the bent tube) is automatic or forced by the
-// Sphere map control. Errors (a vase for the star method, a torus for the sphere method)
-// are shown in the status line. State is in the URL.
+// Sphere map control. Objects A and B are drawn beside the in-between. A method/object pair
+// that cannot work (a vase or a torus for the star method, a torus for the sphere method) is
+// greyed out in the selects, with the reason as the option's tooltip; the library's own test
+// decides (starKernel, the mesh's Euler characteristic). A pair that still fails (a URL)
+// keeps the last good in-between on screen and says why. State is in the URL.
 import * as THREE from 'three';
 import { load } from 'inbetween';
-import { setupView3d, renderViewport, orbitControl, disposeObject } from './kit/view3d.js';
+import { setupView3d, renderViewport, labelledViewport, orbitControl, disposeObject } from './kit/view3d.js';
 import { slider, select, toggle } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
@@ -82,7 +85,10 @@ let playing = false;
 let clockStart = 0;
 let controls = [];
 let needsBuild = true;
+let needsGeometry = true; // the in-between's positions are behind state.t or the interpolator
 let pending = false;
+let shownPair = null;     // { a, b, m } of the interpolator on screen
+let traits = {};          // object name -> { starShaped, genus0 } (see objectTraits)
 
 // ---- scene --------------------------------------------------------------------------
 
@@ -96,6 +102,10 @@ const scene = new THREE.Scene();
 lights(scene);
 const sphereScene = new THREE.Scene();
 lights(sphereScene);
+const keyScenes = { a: new THREE.Scene(), b: new THREE.Scene() };
+lights(keyScenes.a);
+lights(keyScenes.b);
+const keyMeshes = { a: null, b: null };
 const camera = new THREE.PerspectiveCamera(38, 1, 0.05, 100);
 
 const solidMaterial = new THREE.MeshStandardMaterial({
@@ -151,6 +161,66 @@ function disposeInterp() {
   interp = null;
 }
 
+// What each method needs of an object, from the library: star-shaped (a kernel point sees
+// the whole surface) and genus 0 (closed, manifold, one piece, Euler characteristic 2).
+function objectTraits(name, data) {
+  if (traits[name]) return traits[name];
+  const kernel = ib.starKernel(data);
+  const mesh = ib.mesh(data.positions, data.triangles);
+  const topo = mesh.topology();
+  mesh.dispose();
+  const genus0 = topo.closed && topo.manifold && topo.components === 1 && topo.eulerCharacteristic === 2;
+  traits[name] = { starShaped: kernel.starShaped, genus0 };
+  return traits[name];
+}
+
+const labelOf = (name) => OBJECTS.find((o) => o.value === name).label.replace(/ \(.*\)$/, '').toLowerCase();
+
+// Why method m (with sphere map smap) cannot morph objects a and b, in UI words, or null.
+function pairProblem(m, smap, a, b) {
+  for (const name of [a, b]) {
+    const t = traits[name];
+    if (!t) continue;
+    if (m === 'star' && !t.starShaped)
+      return `The ${labelOf(name)} is not star-shaped: no point inside it sees its whole surface, so rays from a kernel point cannot sample it. Use axial slices or sphere mapping.`;
+    if (m === 'sphere' && !t.genus0)
+      return `The ${labelOf(name)} has a hole (genus 1): sphere mapping needs objects without holes. Use axial slices.`;
+    if (m === 'sphere' && smap === 'central' && !t.starShaped)
+      return `Central projection needs a star-shaped object; the ${labelOf(name)} is not. Use the automatic sphere map.`;
+  }
+  return null;
+}
+
+// Greys out the select options that would make a pair that cannot work, with the reason.
+function markImpossible() {
+  const mark = (control, problemOf) => {
+    for (const opt of control.el.querySelector('select').options) {
+      const why = problemOf(opt.value);
+      opt.disabled = !!why && opt.value !== state[control.key];
+      opt.title = why || '';
+      opt.classList.toggle('cannot', !!why);
+    }
+  };
+  mark(controls.byKey.a, (v) => pairProblem(state.m, state.smap, v, state.b));
+  mark(controls.byKey.b, (v) => pairProblem(state.m, state.smap, state.a, v));
+  mark(controls.byKey.m, (v) => pairProblem(v, state.smap, state.a, state.b));
+  mark(controls.byKey.smap, (v) => pairProblem(state.m, v, state.a, state.b));
+}
+
+function setKeyMesh(which, data, color) {
+  if (keyMeshes[which]) {
+    keyScenes[which].remove(keyMeshes[which]);
+    keyMeshes[which].geometry.dispose();
+    keyMeshes[which].material.dispose();
+  }
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.Float32BufferAttribute(Float32Array.from(data.positions), 3));
+  g.setIndex(new THREE.BufferAttribute(data.triangles, 1));
+  g.computeVertexNormals();
+  keyMeshes[which] = new THREE.Mesh(g, new THREE.MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.05, side: THREE.DoubleSide }));
+  keyScenes[which].add(keyMeshes[which]);
+}
+
 function edgeLines(tris, pos, color, scale) {
   const seen = new Set();
   const pts = [];
@@ -199,58 +269,80 @@ function buildSphereView() {
 
 function build() {
   needsBuild = false;
-  disposeInterp();
-  model = null;
+  needsGeometry = true;
   status.clear();
   const t0 = performance.now();
+  let next = null;
+  let problem = null;
   try {
     objects = { a: makeObject(state.a), b: makeObject(state.b) };
-    if (state.m === 'star') interp = ib.starInterpolator(objects.a, objects.b, { directions: state.dir });
-    else if (state.m === 'axial') interp = ib.axialInterpolator(objects.a, objects.b, { slices: state.sl, rays: state.ry, sampling: state.smp });
-    else interp = ib.sphereMapInterpolator(objects.a, objects.b, { mapping: state.smap });
+    for (const o of OBJECTS) objectTraits(o.value, o.value === state.a ? objects.a : o.value === state.b ? objects.b : makeObject(o.value));
+    setKeyMesh('a', objects.a, COLOR_A);
+    setKeyMesh('b', objects.b, COLOR_B);
+    problem = pairProblem(state.m, state.smap, state.a, state.b);
+    if (!problem) {
+      if (state.m === 'star') next = ib.starInterpolator(objects.a, objects.b, { directions: state.dir });
+      else if (state.m === 'axial') next = ib.axialInterpolator(objects.a, objects.b, { slices: state.sl, rays: state.ry, sampling: state.smp });
+      else next = ib.sphereMapInterpolator(objects.a, objects.b, { mapping: state.smap });
+    }
   } catch (err) {
-    disposeInterp();
-    status.error(err);
+    next?.dispose();
+    next = null;
+    problem = `This method could not morph these objects. Details: ${describeError(err)}`;
+  }
+  markImpossible();
+  if (!next) {
+    // The last good in-between stays on screen; the panel says what it shows.
+    status.error(interp ? `${problem} Still showing the last good in-between (A: ${shownPair.a}, B: ${shownPair.b}).` : problem);
+    renderStats();
+    document.getElementById('live').textContent = `live C++ objects: ${ib.liveInstances()}`;
+    return;
   }
   const ms = performance.now() - t0;
+  disposeInterp();
+  interp = next;
+  shownPair = { a: state.a, b: state.b, m: state.m };
   if (solid) {
     scene.remove(solid, wire);
     geometry.dispose();
     solid = wire = geometry = null;
   }
-  if (interp) {
-    geometry = new THREE.BufferGeometry();
-    geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(interp.vertexCount * 3), 3));
-    geometry.setIndex(new THREE.BufferAttribute(interp.triangles(), 1));
-    solid = new THREE.Mesh(geometry, solidMaterial);
-    wire = new THREE.Mesh(geometry, wireMaterial);
-    scene.add(solid, wire);
-    model = {
-      method: state.m,
-      vertexCount: interp.vertexCount,
-      triangleCount: interp.triangleCount,
-      buildMs: ms,
-      ...(state.m === 'sphere' ? {
-        intersections: interp.intersections, steinerPoints: interp.steinerPoints, perturbation: interp.perturbation,
-        mappingA: interp.mappingA, mappingB: interp.mappingB,
-      } : {}),
-      ...(state.m === 'star' ? { kernelA: interp.kernelA, kernelB: interp.kernelB } : {}),
-    };
-  }
+  geometry = new THREE.BufferGeometry();
+  const position = new THREE.BufferAttribute(new Float32Array(interp.vertexCount * 3), 3);
+  position.setUsage(THREE.DynamicDrawUsage);
+  geometry.setAttribute('position', position);
+  geometry.setIndex(new THREE.BufferAttribute(interp.triangles(), 1));
+  solid = new THREE.Mesh(geometry, solidMaterial);
+  wire = new THREE.Mesh(geometry, wireMaterial);
+  scene.add(solid, wire);
+  model = {
+    method: state.m,
+    pair: { ...shownPair },
+    vertexCount: interp.vertexCount,
+    triangleCount: interp.triangleCount,
+    buildMs: ms,
+    ...(state.m === 'sphere' ? {
+      intersections: interp.intersections, steinerPoints: interp.steinerPoints, perturbation: interp.perturbation,
+      mappingA: interp.mappingA, mappingB: interp.mappingB,
+    } : {}),
+    ...(state.m === 'star' ? { kernelA: interp.kernelA, kernelB: interp.kernelB } : {}),
+  };
   buildSphereView();
   renderStats();
   document.getElementById('live').textContent = `live C++ objects: ${ib.liveInstances()}`;
 }
 
+// Positions and normals at state.t, into the same buffers (only when t or the mesh changed).
 function updateGeometry() {
-  if (!interp) return;
+  if (wire) wire.visible = state.wf;
+  if (!interp || !needsGeometry) return;
+  needsGeometry = false;
   const attr = geometry.getAttribute('position');
   interp.positionsAt(state.t, attr.array);  // straight into three.js's Float32Array
   attr.needsUpdate = true;
   geometry.computeVertexNormals();
   geometry.computeBoundingSphere();
   solidMaterial.color.copy(COLOR_A).lerp(COLOR_B, state.t);
-  wire.visible = state.wf;
 }
 
 function renderStats() {
@@ -260,6 +352,10 @@ function renderStats() {
     dl.innerHTML = '';
     return;
   }
+  const pairShown = shownPair && (shownPair.a !== state.a || shownPair.b !== state.b || shownPair.m !== state.m);
+  document.getElementById('sub-left').textContent = pairShown ? `last good: ${shownPair.a} → ${shownPair.b}` : `t = ${state.t.toFixed(2)}`;
+  document.getElementById('sub-a').textContent = labelOf(state.a);
+  document.getElementById('sub-b').textContent = labelOf(state.b);
   const fmt = (p) => `(${p.map((v) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2)).join(', ')})`;
   let html = `<dt>in-between mesh</dt><dd id="counts">${model.vertexCount} vertices, ${model.triangleCount} triangles</dd>` +
     `<dt>built in</dt><dd>${model.buildMs.toFixed(0)} ms</dd>`;
@@ -269,7 +365,6 @@ function renderStats() {
       `<dt>edge crossings</dt><dd id="crossings">${model.intersections}</dd><dt>face centres added</dt><dd>${model.steinerPoints}</dd>` +
       (model.perturbation ? `<dt>B's map turned</dt><dd>${model.perturbation} step(s) (coinciding vertices)</dd>` : '');
   dl.innerHTML = html;
-  document.getElementById('sub-left').textContent = `A: ${state.a}, B: ${state.b}`;
   document.getElementById('sub-right').textContent = 'A orange, B blue';
 }
 
@@ -277,12 +372,29 @@ function renderStats() {
 
 const showMerged = () => state.m === 'sphere' && state.mg && !!interp;
 
-function draw(renderer, { width, height }) {
+// The in-between (and the merged topology beside it) on top, objects A and B below; each
+// view is drawn under its label.
+function layout(width, height) {
   const split = showMerged();
-  document.getElementById('label-right').hidden = !split;
-  const w = split ? Math.floor(width / 2) : width;
-  renderViewport(renderer, scene, camera, { x: 0, y: 0, width: w, height });
-  if (split) renderViewport(renderer, sphereScene, camera, { x: w, y: 0, width: width - w, height });
+  const top = Math.round(height * 0.66);
+  const half = Math.floor(width / 2);
+  return {
+    main: { x: 0, y: 0, width: split ? half : width, height: top },
+    merged: split ? { x: half, y: 0, width: width - half, height: top } : null,
+    a: { x: 0, y: top, width: half, height: height - top },
+    b: { x: half, y: top, width: width - half, height: height - top },
+  };
+}
+
+const label = (id) => document.getElementById(id);
+
+function draw(renderer, { width, height }) {
+  const cells = layout(width, height);
+  label('label-right').hidden = !cells.merged;
+  renderViewport(renderer, scene, camera, labelledViewport(label('label-left'), cells.main));
+  if (cells.merged) renderViewport(renderer, sphereScene, camera, labelledViewport(label('label-right'), cells.merged));
+  renderViewport(renderer, keyScenes.a, camera, labelledViewport(label('label-a'), cells.a));
+  renderViewport(renderer, keyScenes.b, camera, labelledViewport(label('label-b'), cells.b));
 }
 
 function frame(now) {
@@ -291,6 +403,7 @@ function frame(now) {
     const d = state.dur * 1000;
     const phase = ((now - clockStart) % (2 * d)) / d;  // there and back
     state.t = phase <= 1 ? phase : 2 - phase;
+    needsGeometry = true;
   }
   if (needsBuild) build();
   updateGeometry();
@@ -298,12 +411,15 @@ function frame(now) {
   const time = document.getElementById('time');
   if (document.activeElement !== time || playing) time.value = state.t;
   document.getElementById('time-out').textContent = `t ${state.t.toFixed(3)}`;
+  if (!pairShownDiffers()) document.getElementById('sub-left').textContent = `t = ${state.t.toFixed(2)}`;
   if (playing) schedule();
   if (!document.body.dataset.ready) {
     document.body.dataset.ready = 'true';
     window.__shape3dReady = true;
   }
 }
+
+const pairShownDiffers = () => !!shownPair && (shownPair.a !== state.a || shownPair.b !== state.b || shownPair.m !== state.m);
 
 function schedule() {
   if (pending) return;
@@ -334,6 +450,7 @@ function setPlaying(on) {
 
 function setTime(t) {
   state.t = Math.min(1, Math.max(0, t));
+  needsGeometry = true;
   url.write(state);
   schedule();
 }
@@ -367,6 +484,7 @@ function buildControls() {
   const dur = slider(state, 'dur', { label: 'Duration (one way)', min: 1, max: 30, step: 1, format: (v) => `${v} s`, onChange: () => changed() });
   vBox.append(wf.el, mg.el, dur.el);
   controls = [m, dir, sl, ry, smp, smap, a, b, wf, mg, dur];
+  controls.byKey = { m, smap, a, b };
   controls.updateVisibility = () => {
     dir.show(state.m === 'star');
     sl.show(state.m === 'axial');
@@ -435,6 +553,13 @@ async function main() {
     setTime: (t) => setTime(t),
     // The in-between mesh's positions at the current t (a plain array, for tests).
     positions: () => (interp ? Array.from(interp.positionsAt(state.t)) : null),
+    // Why the method / object option cannot be chosen now ('' when it can): the tooltip.
+    optionTitle: (key, value) => controls.byKey[key].el.querySelector(`option[value="${value}"]`).title,
+    optionDisabled: (key, value) => controls.byKey[key].el.querySelector(`option[value="${value}"]`).disabled,
+    shownPair: () => (shownPair ? { ...shownPair } : null),
+    keyVertexCounts: () => ({ a: keyMeshes.a?.geometry.attributes.position.count ?? 0, b: keyMeshes.b?.geometry.attributes.position.count ?? 0 }),
+    // Canvas-relative rectangles of the views (CSS pixels), for tests.
+    cells: () => { const r = canvas.getBoundingClientRect(); return layout(r.width, r.height); },
     status: () => status.text,
     webgl2: () => view.gl instanceof WebGL2RenderingContext,
     liveInstances: () => ib.liveInstances(),
