@@ -12,7 +12,7 @@
 import * as THREE from 'three';
 import { load } from 'inbetween';
 import { setupCanvas } from './kit/canvas.js';
-import { setupView3d, renderViewport, orbitControl, arcball, arcballRotation, makeLines, setLine } from './kit/view3d.js';
+import { setupView3d, renderViewport, labelledViewport, orbitControl, arcball, arcballRotation, makeLines, setLine, mergeParts } from './kit/view3d.js';
 import { slider, select, toggle } from './kit/controls.js';
 import { plot } from './kit/plot.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
@@ -193,54 +193,61 @@ function orientationOf(method, u) {
 
 const BODY_AXES = { x: new THREE.Vector3(1, 0, 0), y: new THREE.Vector3(0, 1, 0), z: new THREE.Vector3(0, 0, 1) };
 
+// One mesh (one draw call): the parts merged with their colours as vertex colours.
 function makePlane() {
-  const g = new THREE.Group();
-  const mat = (c) => new THREE.MeshStandardMaterial({ color: c, roughness: 0.55, metalness: 0.05, flatShading: true });
-  const body = new THREE.Mesh(new THREE.CylinderGeometry(0.07, 0.11, 0.9, 10), mat(0xe7e4dc));
-  body.rotation.x = Math.PI / 2;
-  const nose = new THREE.Mesh(new THREE.ConeGeometry(0.07, 0.26, 10), mat(0x3f6fc1));
-  nose.rotation.x = Math.PI / 2;
-  nose.position.z = 0.58;
-  const wing = new THREE.Mesh(new THREE.BoxGeometry(1.2, 0.035, 0.24), mat(0xe7e4dc));
-  wing.position.z = 0.05;
-  const tipR = new THREE.Mesh(new THREE.BoxGeometry(0.22, 0.05, 0.25), mat(0xd1493f));
-  tipR.position.set(0.58, 0, 0.05);
-  const tipL = new THREE.Mesh(new THREE.BoxGeometry(0.22, 0.05, 0.25), mat(0x8b94a3));
-  tipL.position.set(-0.58, 0, 0.05);
-  const fin = new THREE.Mesh(new THREE.BoxGeometry(0.035, 0.3, 0.2), mat(0x3a9a4c));
-  fin.position.set(0, 0.17, -0.36);
-  const tail = new THREE.Mesh(new THREE.BoxGeometry(0.44, 0.03, 0.14), mat(0xe7e4dc));
-  tail.position.set(0, 0.02, -0.38);
-  g.add(body, nose, wing, tipR, tipL, fin, tail);
+  const part = (geom, color, { rx = 0, pos = [0, 0, 0] } = {}) => {
+    geom.rotateX(rx);
+    geom.translate(...pos);
+    return { geometry: geom, color };
+  };
+  const geom = mergeParts([
+    part(new THREE.CylinderGeometry(0.07, 0.11, 0.9, 10), 0xe7e4dc, { rx: Math.PI / 2 }),
+    part(new THREE.ConeGeometry(0.07, 0.26, 10), 0x3f6fc1, { rx: Math.PI / 2, pos: [0, 0, 0.58] }),
+    part(new THREE.BoxGeometry(1.2, 0.035, 0.24), 0xe7e4dc, { pos: [0, 0, 0.05] }),
+    part(new THREE.BoxGeometry(0.22, 0.05, 0.25), 0xd1493f, { pos: [0.58, 0, 0.05] }),
+    part(new THREE.BoxGeometry(0.22, 0.05, 0.25), 0x8b94a3, { pos: [-0.58, 0, 0.05] }),
+    part(new THREE.BoxGeometry(0.035, 0.3, 0.2), 0x3a9a4c, { pos: [0, 0.17, -0.36] }),
+    part(new THREE.BoxGeometry(0.44, 0.03, 0.14), 0xe7e4dc, { pos: [0, 0.02, -0.38] }),
+  ]);
+  const g = new THREE.Mesh(geom, new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.55, metalness: 0.05, flatShading: true }));
   g.scale.setScalar(0.92);
   return g;
 }
 
+// The guide sphere: its great circles and latitude rings as one set of line segments (one
+// draw call, colours per vertex) and a faint shell.
 function makeSphereGuide() {
   const g = new THREE.Group();
-  const ring = (axis, color, opacity) => {
-    const pts = [];
+  const pos = [];
+  const col = [];
+  const ring = (axis, color, opacity, scale = 1, y = 0) => {
+    // Blended against the background by hand: opaque lines, no sorting.
+    const c = new THREE.Color(color).lerp(new THREE.Color(0xfdfdfb), 1 - opacity);
+    let prev = null;
     for (let i = 0; i <= 96; i++) {
       const a = (i / 96) * Math.PI * 2;
       const p = new THREE.Vector3(Math.cos(a), Math.sin(a), 0);
       if (axis === 'x') p.set(0, p.x, p.y);
       if (axis === 'y') p.set(p.x, 0, p.y);
-      pts.push(p);
+      p.multiplyScalar(scale);
+      p.y += y;
+      if (prev) {
+        pos.push(prev.x, prev.y, prev.z, p.x, p.y, p.z);
+        col.push(c.r, c.g, c.b, c.r, c.g, c.b);
+      }
+      prev = p;
     }
-    const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts),
-      new THREE.LineBasicMaterial({ color, transparent: true, opacity }));
-    return line;
   };
-  g.add(ring('y', 0x98a2b0, 0.55), ring('x', 0xc8cdd4, 0.5), ring('z', 0xc8cdd4, 0.5));
+  ring('y', 0x98a2b0, 0.55);
+  ring('x', 0xc8cdd4, 0.5);
+  ring('z', 0xc8cdd4, 0.5);
   for (let k = 1; k <= 2; k++) {
     const lat = (k * Math.PI) / 6;
-    for (const s of [-1, 1]) {
-      const r = ring('y', 0xdfe2e6, 0.5);
-      r.scale.setScalar(Math.cos(lat));
-      r.position.y = s * Math.sin(lat);
-      g.add(r);
-    }
+    for (const s of [-1, 1]) ring('y', 0xdfe2e6, 0.5, Math.cos(lat), s * Math.sin(lat));
   }
+  const lines = makeLines('segments');
+  setLine(lines, pos, col);
+  g.add(lines);
   const shell = new THREE.Mesh(new THREE.SphereGeometry(1, 40, 24),
     new THREE.MeshBasicMaterial({ color: 0xdbe3ea, transparent: true, opacity: 0.16, depthWrite: false }));
   g.add(shell);
@@ -260,14 +267,15 @@ const scenes = METHODS.map((m) => {
   const trace = makeLines('strip', { vertexColors: false, color: new THREE.Color(m.color) });
   trace.renderOrder = 2;
   scene.add(trace);
-  const dotGeom = new THREE.SphereGeometry(0.035, 14, 10);
-  const keyDots = new THREE.Group();
+  // The key dots: one instanced mesh (one draw call), colour and size per instance.
+  const keyDots = new THREE.InstancedMesh(new THREE.SphereGeometry(0.035, 14, 10), new THREE.MeshBasicMaterial(), MAX_KEYS);
+  keyDots.count = 0;
   scene.add(keyDots);
   const tip = new THREE.Mesh(new THREE.SphereGeometry(0.05, 16, 12), new THREE.MeshBasicMaterial({ color: new THREE.Color(m.color) }));
   scene.add(tip);
   const axisLine = makeLines('segments', { vertexColors: false, color: new THREE.Color(m.color) });
   scene.add(axisLine);
-  return { method: m.key, scene, plane, trace, keyDots, dotGeom, tip, axisLine };
+  return { method: m.key, scene, plane, trace, keyDots, tip, axisLine };
 });
 
 function updateSceneGeometry() {
@@ -275,6 +283,9 @@ function updateSceneGeometry() {
   const axis = BODY_AXES[state.ax];
   const q = new THREE.Quaternion();
   const v = new THREE.Vector3();
+  const m4 = new THREE.Matrix4();
+  const one = new THREE.Quaternion();
+  const colorOf = (selected) => new THREE.Color(selected ? 0x1d2430 : 0x5f6b7a);
   for (const s of scenes) {
     const samples = model.samples[s.method];
     const n = samples.length / 4;
@@ -287,19 +298,18 @@ function updateSceneGeometry() {
     setLine(s.trace, pos);
     s.trace.visible = state.tr;
     // Key dots: the axis at each key as the method sees it.
-    while (s.keyDots.children.length) {
-      const c = s.keyDots.children.pop();
-      c.material.dispose();
-    }
     for (let i = 0; i < model.qs.length; i++) {
       q.fromArray(model.qs[i]);
       v.copy(axis).applyQuaternion(q);
       const selected = i === state.sel;
-      const dot = new THREE.Mesh(s.dotGeom, new THREE.MeshBasicMaterial({ color: selected ? 0x1d2430 : 0x5f6b7a }));
-      dot.position.copy(v);
-      dot.scale.setScalar(selected ? 1.5 : 1);
-      s.keyDots.add(dot);
+      const size = selected ? 1.5 : 1;
+      s.keyDots.setMatrixAt(i, m4.compose(v, one, new THREE.Vector3(size, size, size)));
+      s.keyDots.setColorAt(i, colorOf(selected));
     }
+    s.keyDots.count = model.qs.length;
+    s.keyDots.instanceMatrix.needsUpdate = true;
+    s.keyDots.instanceColor.needsUpdate = true;
+    s.keyDots.computeBoundingSphere();
   }
 }
 
@@ -327,9 +337,11 @@ function viewports(width, height) {
   ];
 }
 
+// Each view is drawn under its label (the labels never cover the objects, also on phones).
 function drawViews(renderer, { width, height }) {
   const vps = viewports(width, height);
-  scenes.forEach((s, i) => renderViewport(renderer, s.scene, camera, vps[i]));
+  const labels = document.getElementById('view-labels').children;
+  scenes.forEach((s, i) => renderViewport(renderer, s.scene, camera, labelledViewport(labels[i], vps[i])));
 }
 
 // ---- the angular speed plot ---------------------------------------------------------------
