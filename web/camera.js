@@ -7,10 +7,12 @@
 // interest (a draggable point looked at). Tripods show the frames (tangent blue, normal
 // green, binormal red); the spans where the Frenet frame is undefined (straight runs,
 // inflections) are drawn orange on the path. The second view looks through a camera that
-// rides the path: forward = tangent, up = normal, right = binormal. State is in the URL.
+// rides the path: forward, up and right are the frame's tangent, normal and binormal, which
+// for the center of interest are the view direction, the camera's up and its right (its
+// subtitle and the legend say which). State is in the URL.
 import * as THREE from 'three';
 import { load } from 'inbetween';
-import { setupView3d, renderViewport, orbitControl, makeLines, setLine, tube, disposeObject } from './kit/view3d.js';
+import { setupView3d, renderViewport, orbitControl, makeLines, setLine, tube, disposeObject, bakeLambert } from './kit/view3d.js';
 import { slider, select, toggle } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine } from './kit/status.js';
@@ -35,6 +37,18 @@ const ABOUT = {
   frenet: 'Tangent along P′, binormal along P′ × P″, normal towards the centre of curvature. Where P′ × P″ vanishes (the straight run, inflection points) the frame is undefined: the library fills it by turning the neighbouring frames about the tangent (orange spans). Across an inflection the textbook frame flips 180°; the library keeps the sign closest to the previous frame instead, so after an inflection the normal points away from the centre of curvature.',
   rotationMinimizing: 'Carried along the path by double reflection (Wang et al. 2008): no spin about the tangent from one sample to the next, so straight runs and inflections are calm. Bank leans the normal into the turns; closed paths can spread the leftover twist so the frame closes.',
   centerOfInterest: 'The camera looks at the centre of interest (the orange ball: drag it too), its right vector is view × up and its up is right × view (EQ 57), so the horizon stays level.',
+};
+// What the ride-along camera's axes are, per method (its subtitle), and the legend's words
+// for the three rods.
+const RIDE = {
+  frenet: 'forward = tangent, up = normal (towards the centre of curvature)',
+  rotationMinimizing: 'forward = tangent, up = the carried normal (no spin about the tangent)',
+  centerOfInterest: 'forward = towards the centre of interest, up = right × forward (level horizon, EQ 57)',
+};
+const AXIS_WORDS = {
+  frenet: ['tangent (forward)', 'normal (camera up)', 'binormal (right)'],
+  rotationMinimizing: ['tangent (forward)', 'carried normal (camera up)', 'binormal (right)'],
+  centerOfInterest: ['view direction (forward, to the centre)', 'camera up', 'right (view × up)'],
 };
 const COLORS = { tangent: 0x3f6fc1, normal: 0x3a9a4c, binormal: 0xd1493f, path: 0x1d2430, filled: 0xe08a2e, handle: 0xffffff, selected: 0x2b6f75, center: 0xe08a2e };
 
@@ -83,13 +97,20 @@ let heightControl = null;
 
 const scene = new THREE.Scene();
 scene.fog = new THREE.Fog(0xfdfdfb, 26, 60);
-scene.add(new THREE.HemisphereLight(0xffffff, 0xc9c2b4, 2.0));
-const sun = new THREE.DirectionalLight(0xffffff, 1.8);
-sun.position.set(6, 12, 5);
+const LIGHTS = {
+  hemisphere: { sky: 0xffffff, ground: 0xc9c2b4, intensity: 2.0 },
+  sun: { direction: [6, 12, 5], color: 0xffffff, intensity: 1.8 },
+};
+scene.add(new THREE.HemisphereLight(LIGHTS.hemisphere.sky, LIGHTS.hemisphere.ground, LIGHTS.hemisphere.intensity));
+const sun = new THREE.DirectionalLight(LIGHTS.sun.color, LIGHTS.sun.intensity);
+sun.position.set(...LIGHTS.sun.direction);
 scene.add(sun);
 
+// The ground's (flat, fixed) lighting baked into one colour: it fills most of both views.
+const groundAlbedo = new THREE.Color(0xf1efe8);
+const groundLit = bakeLambert([0, 1, 0], [groundAlbedo.r, groundAlbedo.g, groundAlbedo.b], LIGHTS);
 const ground = new THREE.Mesh(new THREE.PlaneGeometry(2 * EXTENT + 4, 2 * EXTENT + 4),
-  new THREE.MeshStandardMaterial({ color: 0xf1efe8, roughness: 1 }));
+  new THREE.MeshBasicMaterial({ color: new THREE.Color(groundLit[0], groundLit[1], groundLit[2]) }));
 ground.rotation.x = -Math.PI / 2;
 ground.position.y = -0.002;
 scene.add(ground);
@@ -128,10 +149,14 @@ const rods = [COLORS.tangent, COLORS.normal, COLORS.binormal].map((c) => {
   editorOnly.add(r);
   return r;
 });
-const handleGeom = new THREE.SphereGeometry(0.26, 20, 14);
-const shadowGeom = new THREE.CircleGeometry(0.24, 20);
-const handleGroup = new THREE.Group();
-editorOnly.add(handleGroup);
+// The control-point handles and their ground shadows: two instanced meshes (two draw calls
+// for all of them), the selected handle coloured per instance.
+const handles = new THREE.InstancedMesh(new THREE.SphereGeometry(0.26, 20, 14),
+  new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.35 }), MAX_POINTS);
+const shadows = new THREE.InstancedMesh(new THREE.CircleGeometry(0.24, 20).rotateX(-Math.PI / 2),
+  new THREE.MeshBasicMaterial({ color: 0x98a2b0, transparent: true, opacity: 0.45 }), MAX_POINTS);
+handles.count = shadows.count = 0;
+editorOnly.add(handles, shadows);
 const centerHandle = new THREE.Mesh(new THREE.SphereGeometry(0.28, 24, 16), new THREE.MeshStandardMaterial({ color: COLORS.center, roughness: 0.4 }));
 editorOnly.add(centerHandle);
 const lookLine = makeLines('segments', { vertexColors: false, color: COLORS.center, opacity: 0.7 });
@@ -224,22 +249,22 @@ function placeInFrame(obj, fr) {
 
 function updateGeometry() {
   // Handles and their drop lines.
-  while (handleGroup.children.length) {
-    const c = handleGroup.children.pop();
-    c.material.dispose();
-  }
   const dropPts = [];
+  const place = new THREE.Matrix4();
+  const white = new THREE.Color(COLORS.handle);
+  const teal = new THREE.Color(COLORS.selected);
   state.p.forEach((p, i) => {
-    const sel = i === state.sel;
-    const h = new THREE.Mesh(handleGeom, new THREE.MeshStandardMaterial({ color: sel ? COLORS.selected : COLORS.handle, roughness: 0.35, emissive: sel ? 0x0d3538 : 0x000000 }));
-    h.position.set(...p);
-    h.userData.index = i;
-    const s = new THREE.Mesh(shadowGeom, new THREE.MeshBasicMaterial({ color: 0x98a2b0, transparent: true, opacity: 0.45 }));
-    s.rotation.x = -Math.PI / 2;
-    s.position.set(p[0], 0.01, p[2]);
-    handleGroup.add(h, s);
+    handles.setMatrixAt(i, place.makeTranslation(p[0], p[1], p[2]));
+    handles.setColorAt(i, i === state.sel ? teal : white);
+    shadows.setMatrixAt(i, place.makeTranslation(p[0], 0.01, p[2]));
     dropPts.push(p[0], 0, p[2], p[0], p[1], p[2]);
   });
+  handles.count = shadows.count = state.p.length;
+  for (const im of [handles, shadows]) {
+    im.instanceMatrix.needsUpdate = true;
+    im.computeBoundingSphere();
+  }
+  handles.instanceColor.needsUpdate = true;
   const c = state.c[0];
   centerHandle.position.set(...c);
   centerHandle.visible = state.m === 'centerOfInterest';
@@ -526,8 +551,9 @@ function updateVisibility() {
 function renderLegend() {
   const el = document.getElementById('legend');
   const item = (color, text, cls = '') => `<span class="item"><span class="swatch ${cls}" style="background:${color}"></span>${text}</span>`;
-  el.innerHTML = item('#3f6fc1', 'tangent (forward)', 'bar') + item('#3a9a4c', 'normal (camera up)', 'bar') +
-    item('#d1493f', 'binormal (right)', 'bar') + item('#e08a2e', 'Frenet frame undefined (filled in)', 'bar');
+  const [t, n, b] = AXIS_WORDS[state.m];
+  el.innerHTML = item('#3f6fc1', t, 'bar') + item('#3a9a4c', n, 'bar') +
+    item('#d1493f', b, 'bar') + item('#e08a2e', 'Frenet frame undefined (filled in)', 'bar');
 }
 
 function renderStats() {
@@ -542,7 +568,8 @@ function renderStats() {
     (state.m === 'rotationMinimizing' && state.closed && state.twist ? `<dt>closing twist</dt><dd>${((model.closingTwist * 180) / Math.PI).toFixed(1)}°</dd>` : '');
   const sub = METHODS.find((m) => m.value === state.m).label;
   document.getElementById('editor-sub').textContent = sub;
-  document.getElementById('through-sub').textContent = `${sub} · forward = tangent, up = normal`;
+  document.getElementById('through-sub').textContent = `${sub} · ${RIDE[state.m]}`;
+  renderLegend();
 }
 
 // ---- time -----------------------------------------------------------------------------------
@@ -653,6 +680,7 @@ async function main() {
       return [r.left + x, r.top + y];
     },
     cameraPosition: () => rideCamera.position.toArray(),
+    cameraForward: () => rideCamera.getWorldDirection(new THREE.Vector3()).toArray(),
     webgl2: () => editorView.gl instanceof WebGL2RenderingContext && throughView.gl instanceof WebGL2RenderingContext,
     liveInstances: () => ib.liveInstances(),
     flushUrl: () => url.flush(state),

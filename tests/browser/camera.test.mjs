@@ -11,7 +11,7 @@
 // INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/, node_modules/three).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReady, waitForReadyOrError, settle, canvasPixels, inkedShare } from './harness.mjs';
+import { useBrowser, waitForReady, waitForReadyOrError, settle, canvasPixels, inkedShare, assertIdle } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -105,6 +105,36 @@ test('drag a point, height slider, play, URL round trip, Reset, no leaks', async
   await page.click('#reset');
   await settle(page);
   assert.deepEqual(await st(page), s0);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('the ride-along subtitle says what the camera axes are; centre of interest looks at it; idle', async () => {
+  const { page, problems } = await openPage();
+  await goto(page);
+  const sub = () => page.locator('#through-sub').innerText();
+  assert.match(await sub(), /forward = tangent, up = normal/);
+  await page.selectOption('select[data-key="m"]', 'rotationMinimizing');
+  await settle(page);
+  assert.match(await sub(), /forward = tangent, up = the carried normal/);
+  await page.selectOption('select[data-key="m"]', 'centerOfInterest');
+  await settle(page);
+  assert.match(await sub(), /forward = towards the centre of interest/);
+  assert.doesNotMatch(await sub(), /tangent/);
+  assert.match(await page.locator('#legend').innerText(), /view direction/);
+  // What the subtitle says holds: the ride camera looks straight at the centre (EQ 57).
+  for (const u of [0.1, 0.45, 0.8]) {
+    await page.evaluate((x) => window.__camera.setTime(x), u);
+    await settle(page);
+    const { forward, position, center } = await page.evaluate(() => ({
+      forward: window.__camera.cameraForward(), position: window.__camera.cameraPosition(), center: window.__camera.state.c[0],
+    }));
+    const to = center.map((v, i) => v - position[i]);
+    const len = Math.hypot(...to);
+    const cos = forward.reduce((s, v, i) => s + v * to[i], 0) / len;
+    assert.ok(cos > 1 - 1e-4, `u ${u}: the camera looks at the centre (cos ${cos})`);
+  }
+  await assertIdle(page, 'Camera', { poke: () => page.evaluate(() => window.__camera.setTime(0.2)) });
   assert.deepEqual(problems, []);
   await page.close();
 });
