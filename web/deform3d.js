@@ -278,8 +278,19 @@ function edges(points, counts, periodicJ) {
 
 function updateScene() {
   if (!shown) return;
-  const pos = new Float32Array(shown.positions);
-  meshGeom.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+  // The deformed positions go into the same buffer while the vertex count stays (every
+  // animation frame); a new mesh gets a new one.
+  let attr = meshGeom.getAttribute('position');
+  if (attr && attr.array.length === shown.positions.length) {
+    attr.array.set(shown.positions);
+    attr.needsUpdate = true;
+  } else {
+    meshGeom.dispose();
+    attr = new THREE.BufferAttribute(new Float32Array(shown.positions), 3);
+    attr.setUsage(THREE.DynamicDrawUsage);
+    meshGeom.setAttribute('position', attr);
+    meshGeom.deleteAttribute('normal');
+  }
   meshGeom.computeVertexNormals();
   meshGeom.computeBoundingSphere();
   wireObj.visible = state.wire;
@@ -413,7 +424,7 @@ function setupEditing(canvas) {
     ev.stopImmediatePropagation();
     canvas.focus({ preventScroll: true });
     if (state.anim) {
-      status.info('Turn Animate off to edit the lattice.');
+      status.info('Choose Animation: None to edit the lattice.');
       return;
     }
     selected = id;
@@ -496,11 +507,27 @@ function buildControls() {
   lBox.append(kind.el, div.el, deg.el, around.el, out.el);
 
   const aBox = document.getElementById('anim-controls');
-  const anim = toggle(state, 'anim', { label: 'Animate', onChange: () => { if (!state.anim) setPlaying(false); selected = null; changed({ redraw: true }); } });
-  const am = select(state, 'am', { label: 'Animation', options: ANIMS, onChange: () => changed({ redraw: true }) });
+  // One control chooses the animation (or none: the lattice is edited); Play plays it.
+  const animState = {
+    get mode() { return state.anim ? state.am : 'off'; },
+    set mode(v) {
+      state.anim = v !== 'off';
+      if (state.anim) state.am = v;
+    },
+  };
+  const am = select(animState, 'mode', {
+    label: 'Animation',
+    options: [{ value: 'off', label: 'None: edit the lattice' }, ...ANIMS],
+    onChange: () => {
+      if (!state.anim) setPlaying(false);
+      selected = null;
+      changed({ redraw: true });
+    },
+  });
+  am.el.querySelector('select').dataset.key = 'animation';
   const dur = slider(state, 'dur', { label: 'Duration', min: 2, max: 30, step: 1, format: (v) => `${v} s`, onChange: () => changed({ writeUrl: true }) });
-  aBox.append(anim.el, am.el, dur.el);
-  controls = [meshSel, res, taper, twist, bend, wire, kind, div, deg, around, out, anim, am, dur];
+  aBox.append(am.el, dur.el);
+  controls = [meshSel, res, taper, twist, bend, wire, kind, div, deg, around, out, am, dur];
   const barr = typeof ib?.taper === 'function' && typeof ib?.twist === 'function' && typeof ib?.bend === 'function';
   for (const c of [taper, twist, bend]) c.enable(barr);
   controls.updateVisibility = () => {

@@ -11,7 +11,7 @@
 // Needs dist/inbetween.mjs with the FFD and mesh APIs and /usr/bin/chromium.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReady, waitForReadyOrError, settle, canvasPixels, inkedShare } from './harness.mjs';
+import { useBrowser, waitForReady, waitForReadyOrError, settle, canvasPixels, inkedShare, assertIdle } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -121,6 +121,32 @@ test('the animations; URL state: a cylindrical lattice after taper and twist', a
   assert.deepEqual(m.degree, [2, 3, 2]);
   assert.equal(await page.locator('select[data-key="kind"]').inputValue(), 'cylinder');
   assert.ok((await inkedShare(page, 'view')) > 0.05);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('one control for animation: the Animation select and Play; idle page draws nothing', async () => {
+  const { page, problems } = await openPage();
+  await goto(page);
+  assert.equal(await page.getByLabel('Animate', { exact: true }).count(), 0, 'no separate Animate switch');
+  const mode = page.locator('select[data-key="animation"]');
+  assert.equal(await mode.inputValue(), 'off');
+  // Play starts the chosen animation (the first one when none is chosen) and the select says so.
+  await page.click('#play');
+  await page.waitForFunction(() => window.__deform3d.playing, null, { timeout: 5000 });
+  assert.equal(await mode.inputValue(), 'tool');
+  await page.click('#play');
+  assert.equal((await st(page)).anim, true, 'pausing keeps the animation frame');
+  // None: back to editing, and it stops a playing animation.
+  await page.click('#play');
+  await mode.selectOption('off');
+  await settle(page);
+  assert.equal(await page.evaluate(() => window.__deform3d.playing), false);
+  assert.equal((await st(page)).anim, false);
+  await mode.selectOption('keys');
+  await settle(page);
+  assert.deepEqual([(await st(page)).anim, (await st(page)).am], [true, 'keys']);
+  await assertIdle(page, 'Deform 3D', { poke: () => page.evaluate(() => window.__deform3d.setTime(0.4)) });
   assert.deepEqual(problems, []);
   await page.close();
 });
