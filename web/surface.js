@@ -10,7 +10,7 @@
 // Points are stored as (x, z); y is the mesh's height there. State is in the URL.
 import * as THREE from 'three';
 import { load } from 'inbetween';
-import { setupView3d, orbitControl, tube, disposeObject } from './kit/view3d.js';
+import { setupView3d, orbitControl, tube, disposeObject, bakeLambert } from './kit/view3d.js';
 import { slider, toggle } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
@@ -63,14 +63,19 @@ const loop = frameLoop(frame);
 // ---- the scene ------------------------------------------------------------------------
 
 const scene = new THREE.Scene();
-scene.add(new THREE.HemisphereLight(0xffffff, 0x8d8577, 1.6));
-const sun = new THREE.DirectionalLight(0xffffff, 2.2);
-sun.position.set(-6, 10, 4);
+const LIGHTS = {
+  hemisphere: { sky: 0xffffff, ground: 0x8d8577, intensity: 1.6 },
+  sun: { direction: [-6, 10, 4], color: 0xffffff, intensity: 2.2 },
+};
+scene.add(new THREE.HemisphereLight(LIGHTS.hemisphere.sky, LIGHTS.hemisphere.ground, LIGHTS.hemisphere.intensity));
+const sun = new THREE.DirectionalLight(LIGHTS.sun.color, LIGHTS.sun.intensity);
+sun.position.set(...LIGHTS.sun.direction);
 scene.add(sun);
 const camera = new THREE.PerspectiveCamera(40, 16 / 10, 0.1, 200);
 
-const terrainObj = new THREE.Mesh(new THREE.BufferGeometry(),
-  new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.92, metalness: 0, flatShading: false }));
+// The terrain's lighting is baked into its vertex colours (the lights do not move): no
+// lighting per pixel for the largest thing on screen.
+const terrainObj = new THREE.Mesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial({ vertexColors: true }));
 scene.add(terrainObj);
 const wire = new THREE.LineSegments(new THREE.BufferGeometry(),
   new THREE.LineBasicMaterial({ color: 0x1d2430, transparent: true, opacity: 0.07, depthWrite: false }));
@@ -131,7 +136,7 @@ function buildTerrain() {
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.Float32BufferAttribute(p, 3));
   g.setAttribute('normal', new THREE.Float32BufferAttribute(normals, 3));
-  g.setAttribute('color', new THREE.Float32BufferAttribute(colors, 3));
+  g.setAttribute('color', new THREE.Float32BufferAttribute(bakeLambert(normals, colors, LIGHTS), 3));
   g.setIndex(new THREE.BufferAttribute(terrain.triangles, 1));
   g.computeBoundingSphere();
   terrainObj.geometry.dispose();
@@ -363,8 +368,11 @@ function setupPicking(canvas) {
 
 // ---- frame loop ---------------------------------------------------------------------------
 
+// A frame redraws the panel only after a change of state (orbiting redraws the view alone).
+let panelDirty = true;
 function changed({ rebuild = true } = {}) {
   if (rebuild) dirty = true;
+  panelDirty = true;
   url.write(state);
   loop.request();
 }
@@ -379,7 +387,10 @@ function frame() {
     }
     updateGeometry();
   }
-  renderPanel();
+  if (panelDirty) {
+    panelDirty = false;
+    renderPanel();
+  }
   view.drawNow();
   markReady('__surfaceReady');
 }

@@ -9,7 +9,7 @@
 // no leaked C++ objects.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReadyOrError, settle, canvasPixels, inkedShare, statusText } from './harness.mjs';
+import { useBrowser, waitForReadyOrError, settle, canvasPixels, inkedShare, statusText, assertIdle } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -65,6 +65,20 @@ test('draws the terrain and both paths; a click places the start; reasons shown'
   const d = (await st(page)).d[0];
   assert.ok(Math.abs(d[0] + 2) < 0.06 && Math.abs(d[1] - 1) < 0.06, `drop placed at ${JSON.stringify(d)}`);
   assert.equal(await statusText(page), '');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('an idle page draws nothing; the wheel redraws the view', async () => {
+  const { page, problems } = await openPage();
+  await goto(page);
+  await assertIdle(page, 'Surface', {
+    poke: async () => {
+      const box = await page.locator('#view').boundingBox();
+      await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+      await page.mouse.wheel(0, 120);
+    },
+  });
   assert.deepEqual(problems, []);
   await page.close();
 });
