@@ -21,8 +21,12 @@
 //              their shared face by ib.joinLattices, two lattices applied one after the
 //              other (ib.deformSequential), a child lattice carried by its parent
 //              (ib.deformHierarchical).
+//   sequence   Fig. 109: two short animated sequences (a ball bouncing across, a bar
+//              turning), morphed frame by frame by ib.sequenceMorph with the feature line
+//              key-framed at the first, middle and last frame: row A, the morphed row (frame i
+//              at t = i / (frames - 1)) and row B.
 // State in the query string: v (view), step (1-3), k, n, a0, a1, u, hops and wk (the warp's
-// neighbourhood and EQ 64's k), amt (the FFD views'
+// neighbourhood and EQ 64's k), sf (the sequence view's frames), amt (the FFD views'
 // edit, as a multiple of the default), p (4 points of the
 // bezier view), c (4 control points of the casteljau view), d (5 data points of the
 // smoothing views). Test hooks: window.__figviewReady,
@@ -52,6 +56,7 @@ const VIEWS = [
   { value: 'ffdjoin', label: 'FFD: C1 between adjacent lattices', refs: 'Fig. 95' },
   { value: 'ffdseq', label: 'FFD: sequential lattices', refs: 'Fig. 97' },
   { value: 'ffdtree', label: 'FFD: hierarchical lattices', refs: 'Fig. 98' },
+  { value: 'sequence', label: 'Morphing animated sequences', refs: 'Fig. 109' },
 ];
 const STEPS = [
   { value: '1', label: '1. the control point after p_n (Fig. 52)' },
@@ -68,6 +73,7 @@ const ABOUT = {
   ffdseq: 'Sequential FFD: lattice A bulges the middle of the grid, then lattice B, on the same box, shears its top; ib.deformSequential([A, B], points) applies A first and B to its result. The order matters: B then A gives another shape.',
   ffdtree: 'Hierarchical FFD: the parent lattice bends the whole grid; a small child lattice inside it bulges one region. The child lives in the parent\'s undeformed space and is carried by it (child.deformedBy(parent), drawn solid): points inside the child follow the carried child, all others the parent (ib.deformHierarchical).',
   warp: 'ib.warp(mesh, seed, displacement, { hops, k }) on a flat 12 x 12 grid mesh: the seed vertex (orange) is moved up by the displacement; every vertex up to hops mesh edges away moves by S times it, S from EQ 64 with x = hops away / (hops + 1). Grey: the mesh at rest.',
+  sequence: 'Two animated sequences of the same length: in A a ball bounces across, in B a bar turns. Frame i of A is morphed with frame i of B (ib.sequenceMorph) at t = i / (frames - 1), so the morphed row starts as A and ends as B while both keep moving. One feature line (across the ball, along the bar) is key-framed at the first, middle and last frame; at the frames between, the library interpolates it between the keys (drawn on every frame).',
   power: 'EQ 64 as the library implements it: S = 1 - x^(k+1) for k >= 0 (a rounded bulge), S = (1 - x)^(1-k) for k < 0 (a spike), x the distance from the seed vertex over the radius. The two branches mirror each other about the anti-diagonal.',
 };
 
@@ -88,6 +94,7 @@ const SCHEMA = {
   u: field.number(1 / 3, { min: 0, max: 1, digits: 3 }),
   amt: field.number(1, { min: 0, max: 2, digits: 2 }),
   hops: field.number(4, { min: 1, max: 8, integer: true }),
+  sf: field.number(5, { min: 3, max: 9, integer: true }),
   wk: field.number(1, { min: -3, max: 3, digits: 2 }),
   p: pointsField(DEFAULT_P),
   c: pointsField(DEFAULT_C),
@@ -212,10 +219,85 @@ function build() {
     }
   } else if (state.v.startsWith('ffd')) {
     model = buildFfd();
+  } else if (state.v === 'sequence') {
+    model = buildSequence();
   } else {
     const ks = [-3, -2, -1, 0, 1, 2, 3];
     const xs = Array.from({ length: 101 }, (_, i) => i / 100);
     model = { view: 'power', ks, xs, ys: ks.map((k) => xs.map((x) => ib.warpAttenuation(x, k))) };
+  }
+}
+
+// ---- Fig. 109: two animated sequences ----------------------------------------------------------
+
+const SEQ_SIZE = 64; // pixels per frame (square)
+
+// Frame f of n (f in [0, n - 1]) of each sequence, with its feature line. A: a ball moving
+// left to right and bouncing at the middle frame (piecewise linear between the key frames, so
+// the key-framed line follows it exactly); B: a bar turning through 90 degrees about the
+// centre. Both are painted pixel by pixel (the images the library morphs).
+function sequenceFrame(which, f, n) {
+  const S = SEQ_SIZE;
+  const data = new Uint8ClampedArray(4 * S * S);
+  const u = f / (n - 1);
+  let inside;
+  let color;
+  let line;
+  if (which === 'a') {
+    const cx = 14 + 36 * u;
+    const cy = 18 + 28 * (1 - Math.abs(2 * u - 1));
+    const r = 10;
+    inside = (x, y) => (x - cx) ** 2 + (y - cy) ** 2 <= r * r;
+    color = [208, 118, 58];
+    line = [[cx - r, cy], [cx + r, cy]];
+  } else {
+    const angle = (Math.PI / 2) * u;
+    const [ux, uy] = [Math.cos(angle), Math.sin(angle)];
+    const half = [20, 6];
+    inside = (x, y) => {
+      const dx = x - S / 2;
+      const dy = y - S / 2;
+      return Math.abs(dx * ux + dy * uy) <= half[0] && Math.abs(-dx * uy + dy * ux) <= half[1];
+    };
+    color = [63, 111, 193];
+    line = [[S / 2 - half[0] * ux, S / 2 - half[0] * uy], [S / 2 + half[0] * ux, S / 2 + half[0] * uy]];
+  }
+  for (let y = 0; y < S; y++)
+    for (let x = 0; x < S; x++) {
+      const c = inside(x, y) ? color : [246, 244, 238];
+      data.set([c[0], c[1], c[2], 255], 4 * (y * S + x));
+    }
+  return { image: { width: S, height: S, data }, line };
+}
+
+function buildSequence() {
+  const n = state.sf;
+  const a = [];
+  const b = [];
+  for (let f = 0; f < n; f++) {
+    a.push(sequenceFrame('a', f, n));
+    b.push(sequenceFrame('b', f, n));
+  }
+  const keyFrames = [0, (n - 1) / 2, n - 1].filter((f, i, all) => Number.isInteger(f) && all.indexOf(f) === i);
+  const lineKeys = keyFrames.map((f) => ({ frame: f, lines: [[a[f].line, b[f].line]] }));
+  const seq = ib.sequenceMorph(a.map((x) => x.image), b.map((x) => x.image), lineKeys, { interpolation: 'centerAngleLength' });
+  try {
+    const frames = [];
+    const lines = [];
+    for (let f = 0; f < n; f++) {
+      frames.push(seq.frame(f));
+      const pair = seq.linesAt(f)[0];
+      const t = f / (n - 1);
+      lines.push({ a: pair.a, b: pair.b, m: ib.interpolateLines([[pair.a, pair.b]], t, { interpolation: 'centerAngleLength' })[0] });
+    }
+    // The ends of the morphed row are the sequences' own ends (t = 0 and t = 1).
+    const maxDiff = (p, q) => p.reduce((m, v, k) => Math.max(m, Math.abs(v - q[k])), 0);
+    return {
+      view: 'sequence', n, keyFrames, a: a.map((x) => x.image), b: b.map((x) => x.image), frames, lines,
+      firstGap: maxDiff(frames[0].data, a[0].image.data), lastGap: maxDiff(frames[n - 1].data, b[n - 1].image.data),
+    };
+  } finally {
+    seq.dispose();
   }
 }
 
@@ -459,6 +541,51 @@ function drawPower(ctx, { width, height }) {
   });
 }
 
+// Three rows of frames (A, the morph, B), each frame scaled to fit, its feature line on top.
+function drawSequence(ctx, { width, height }) {
+  const { n } = model;
+  const labelW = 64;
+  const gap = 8;
+  const cell = Math.max(8, Math.min((width - labelW - gap * (n + 1)) / n, (height - gap * 4) / 3));
+  const scratch = document.createElement('canvas');
+  scratch.width = scratch.height = SEQ_SIZE;
+  const sctx = scratch.getContext('2d');
+  const rows = [['A', model.a, 'a', COLORS.ink], ['morph', model.frames, 'm', COLORS.lerp], ['B', model.b, 'b', COLORS.ink]];
+  ctx.imageSmoothingEnabled = false;
+  rows.forEach(([name, images, which, color], r) => {
+    const y = gap + r * (cell + gap);
+    ctx.fillStyle = color;
+    ctx.font = '600 13px system-ui, sans-serif';
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(name, 8, y + cell / 2);
+    images.forEach((img, f) => {
+      const x = labelW + gap + f * (cell + gap);
+      sctx.putImageData(new ImageData(new Uint8ClampedArray(img.data), img.width, img.height), 0, 0);
+      ctx.drawImage(scratch, x, y, cell, cell);
+      const key = model.keyFrames.includes(f);
+      ctx.strokeStyle = key ? COLORS.a : '#d6d3ca';
+      ctx.lineWidth = key ? 2 : 1;
+      ctx.strokeRect(x - 0.5, y - 0.5, cell + 1, cell + 1);
+      const [[x1, y1], [x2, y2]] = model.lines[f][which];
+      const k = cell / SEQ_SIZE;
+      ctx.strokeStyle = COLORS.ink;
+      ctx.lineWidth = 1.5;
+      ctx.beginPath();
+      ctx.moveTo(x + x1 * k, y + y1 * k);
+      ctx.lineTo(x + x2 * k, y + y2 * k);
+      ctx.stroke();
+      if (r === 2) {
+        ctx.fillStyle = COLORS.faint;
+        ctx.font = '11px system-ui, sans-serif';
+        ctx.textAlign = 'center';
+        ctx.textBaseline = 'top';
+        ctx.fillText(`${f}${key ? ' (key)' : ''}`, x + cell / 2, y + cell + 2);
+      }
+    });
+  });
+}
+
 function drawStage(ctx, size) {
   view = fitView(WORLD, size.width, size.height, 14);
   if (!model) return;
@@ -468,6 +595,7 @@ function drawStage(ctx, size) {
   else if (model.view === 'cubic' || model.view === 'parabolic') drawEstimate(ctx);
   else if (model.view === 'ffd') drawFfd(ctx);
   else if (model.view === 'warp') drawWarp(ctx);
+  else if (model.view === 'sequence') drawSequence(ctx, size);
   else drawPower(ctx, size);
   markReady('__figviewReady');
 }
@@ -516,12 +644,18 @@ function renderPanel() {
     const names = { ffdjoin: ['lattice A', 'lattice B'], ffdseq: ['A (first)', 'B (then, dashed)'], ffdtree: ['parent', 'child, carried by the parent'] }[state.v];
     legend.innerHTML = item(COLORS.a, names[0]) + item(COLORS.b, names[1]) + item(COLORS.curve, 'the grid, deformed');
     hint.textContent = 'Change the size of the edits with the slider.';
+  } else if (model?.view === 'sequence') {
+    stats.innerHTML = `<dt>frames</dt><dd>${model.n}</dd><dt>line keys at frames</dt><dd>${model.keyFrames.join(', ')}</dd>` +
+      `<dt>morph frame 0 − A frame 0</dt><dd>${model.firstGap} (max byte difference)</dd>` +
+      `<dt>last morph frame − last B frame</dt><dd>${model.lastGap}</dd>`;
+    legend.innerHTML = item(COLORS.a, 'key frame of the feature line') + item(COLORS.ink, 'the feature line (interpolated between keys)') + item(COLORS.lerp, 'frame i of A morphed with frame i of B at t = i / (frames − 1)');
+    hint.textContent = 'Change the number of frames in the panel.';
   } else if (model) {
     stats.innerHTML = model.ks.map((k, i) => `<dt>S(0.5), k = ${k}</dt><dd>${model.ys[i][50].toFixed(4)}</dd>`).join('');
     legend.innerHTML = '';
     hint.textContent = 'ib.warpAttenuation(x, k), sampled at 101 values of x.';
   }
-  const vis = { step: state.v === 'bezier', k: state.v === 'bezier', n: state.v === 'lerp', a0: state.v === 'lerp', a1: state.v === 'lerp', u: state.v === 'casteljau', amt: state.v.startsWith('ffd'), hops: state.v === 'warp', wk: state.v === 'warp' };
+  const vis = { step: state.v === 'bezier', k: state.v === 'bezier', n: state.v === 'lerp', a0: state.v === 'lerp', a1: state.v === 'lerp', u: state.v === 'casteljau', amt: state.v.startsWith('ffd'), sf: state.v === 'sequence', hops: state.v === 'warp', wk: state.v === 'warp' };
   for (const c of controls) if (c.key in vis) c.show(vis[c.key]);
   document.getElementById('live').textContent = ib ? `live C++ objects: ${ib.liveInstances()}` : '';
 }
@@ -556,6 +690,7 @@ function buildControls() {
   make(slider(state, 'u', { label: 'u', min: 0, max: 1, step: 0.001, format: (v) => v.toFixed(3), onChange: changed }));
   make(slider(state, 'hops', { label: 'Neighbourhood (mesh edges)', min: 1, max: 8, step: 1, onChange: changed }));
   make(slider(state, 'wk', { label: 'k (EQ 64)', min: -3, max: 3, step: 0.1, format: (v) => v.toFixed(1), onChange: changed }));
+  make(slider(state, 'sf', { label: 'Frames', min: 3, max: 9, step: 1, onChange: changed }));
   make(slider(state, 'amt', { label: 'Edit size', min: 0, max: 2, step: 0.05, format: (v) => `${v.toFixed(2)}×`, onChange: changed }));
 }
 
@@ -575,7 +710,7 @@ async function main() {
     for (const c of controls) c.refresh();
     changed();
   });
-  const booted = await boot({ status, load, needs: ['slerp', 'bezier', 'smoothCubic', 'warpAttenuation', 'lattice', 'joinLattices', 'deformSequential', 'deformHierarchical', 'planeGrid', 'warp', 'warpWeights'], api: 'figure view' });
+  const booted = await boot({ status, load, needs: ['slerp', 'bezier', 'smoothCubic', 'warpAttenuation', 'lattice', 'joinLattices', 'deformSequential', 'deformHierarchical', 'planeGrid', 'warp', 'warpWeights', 'sequenceMorph'], api: 'figure view' });
   if (!booted) return;
   ib = booted.ib;
   const move = (id, p) => {
