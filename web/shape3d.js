@@ -174,7 +174,11 @@ function objectTraits(name, data) {
   return traits[name];
 }
 
-const labelOf = (name) => OBJECTS.find((o) => o.value === name).label.replace(/ \(.*\)$/, '').toLowerCase();
+// 'Cube (4 x 4 per face)' -> 'cube', 'UV sphere' stays as it is.
+const labelOf = (name) => {
+  const l = OBJECTS.find((o) => o.value === name).label.replace(/ \(.*\)$/, '');
+  return /^[A-Z][a-z]/.test(l) ? l[0].toLowerCase() + l.slice(1) : l;
+};
 
 // Why method m (with sphere map smap) cannot morph objects a and b, in UI words, or null.
 function pairProblem(m, smap, a, b) {
