@@ -246,14 +246,14 @@ function sequenceFrame(which, f, n) {
   if (which === 'a') {
     const cx = 14 + 36 * u;
     const cy = 18 + 28 * (1 - Math.abs(2 * u - 1));
-    const r = 10;
+    const r = 10.5; // half-integer sizes: no pixel centre falls on an edge
     inside = (x, y) => (x - cx) ** 2 + (y - cy) ** 2 <= r * r;
     color = [208, 118, 58];
     line = [[cx - r, cy], [cx + r, cy]];
   } else {
     const angle = (Math.PI / 2) * u;
     const [ux, uy] = [Math.cos(angle), Math.sin(angle)];
-    const half = [20, 6];
+    const half = [20.5, 6.5];
     inside = (x, y) => {
       const dx = x - S / 2;
       const dy = y - S / 2;
