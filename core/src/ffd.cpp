@@ -192,6 +192,46 @@ void buildPolynomials(Lattice::Axis& a) {
     }
 }
 
+// Classical Gram-Schmidt with one reorthogonalization pass: Q orthogonal to round-off while
+// the frame's condition number times epsilon stays below 1 (the volume check keeps it there).
+Lattice::Frame frameOf(const dvec3& s, const dvec3& t, const dvec3& u) {
+    Lattice::Frame f;
+    const double r00 = detail::robustLength(s);
+    f.q[0] = s / r00;
+    dvec3 v = t;
+    for (int pass = 0; pass < 2; ++pass) {
+        const double c = glm::dot(f.q[0], v);
+        v -= c * f.q[0];
+        f.r01 += c;
+    }
+    const double r11 = detail::robustLength(v);
+    f.q[1] = v / r11;
+    v = u;
+    for (int pass = 0; pass < 2; ++pass) {
+        const double c0 = glm::dot(f.q[0], v);
+        v -= c0 * f.q[0];
+        const double c1 = glm::dot(f.q[1], v);
+        v -= c1 * f.q[1];
+        f.r02 += c0;
+        f.r12 += c1;
+    }
+    const double r22 = detail::robustLength(v);
+    f.q[2] = v / r22;
+    f.inv[0] = 1.0 / r00;
+    f.inv[1] = 1.0 / r11;
+    f.inv[2] = 1.0 / r22;
+    return f;
+}
+
+// R l = Q^T d by back substitution.
+inline dvec3 solveFrame(const Lattice::Frame& f, const dvec3& d) {
+    const double y0 = glm::dot(f.q[0], d), y1 = glm::dot(f.q[1], d), y2 = glm::dot(f.q[2], d);
+    const double l2 = y2 * f.inv[2];
+    const double l1 = (y1 - f.r12 * l2) * f.inv[1];
+    const double l0 = (y0 - f.r01 * l1 - f.r02 * l2) * f.inv[0];
+    return {l0, l1, l2};
+}
+
 double maxAbs(const glm::dmat3& m) {
     double v = 0.0;
     for (int c = 0; c < 3; ++c)
@@ -234,14 +274,24 @@ Lattice::Lattice(const LatticeOptions& o) : o_(o) {
         }
         buildPolynomials(axes_[a]);
     }
-    const double volume = glm::dot(o.s, glm::cross(o.t, o.u));
-    const double scale = glm::length(o.s) * glm::length(o.t) * glm::length(o.u);
-    if (!(std::fabs(volume) > 1e-12 * scale) || !(scale > 0.0) || !std::isfinite(volume))
-        fail(fn, ": s, t, u must span a volume (s . (t x u) = ", volume, ", |s||t||u| = ", scale, ")");
-    // EQ 67-69: the three denominators are the same triple product.
-    rows_[0] = glm::cross(o.t, o.u) / volume;
-    rows_[1] = glm::cross(o.u, o.s) / volume;
-    rows_[2] = glm::cross(o.s, o.t) / volume;
+    // The triple product in units of |s||t||u| (from unit vectors: no product of three
+    // lengths to underflow or overflow); 1 for orthogonal axes, 0 for coplanar ones.
+    const double ls = detail::robustLength(o.s), lt = detail::robustLength(o.t), lu = detail::robustLength(o.u);
+    if (!(ls > 0.0 && lt > 0.0 && lu > 0.0))
+        fail(fn, ": s, t, u must span a volume (|s| = ", ls, ", |t| = ", lt, ", |u| = ", lu, ")");
+    const dvec3 sh = o.s / ls, th = o.t / lt, uh = o.u / lu;
+    const double ratio = glm::dot(sh, glm::cross(th, uh));
+    if (!(std::fabs(ratio) > 1e-12))
+        fail(fn, ": s, t, u must span a volume (s . (t x u) / (|s||t||u|) = ", ratio, ")");
+    // EQ 67-69: the three denominators are the same triple product, ratio |s||t||u|.
+    rows_[0] = glm::cross(th, uh) / (ratio * ls);
+    rows_[1] = glm::cross(uh, sh) / (ratio * lt);
+    rows_[2] = glm::cross(sh, th) / (ratio * lu);
+    frame_ = frameOf(o.s, o.t, o.u);
+    for (int a = 0; a < 3; ++a)
+        if (!detail::finite(rows_[a]) || !detail::finite(frame_.q[a]) || !std::isfinite(frame_.inv[a]))
+            fail(fn, ": s, t, u are too short to invert in double precision (|s| = ", ls, ", |t| = ", lt,
+                 ", |u| = ", lu, ")");
 
     const int cl = axes_[0].count, cm = axes_[1].count, cn = axes_[2].count;
     rest_.resize(static_cast<std::size_t>(cl) * cm * cn);
@@ -353,8 +403,7 @@ void Lattice::reset() {
 }
 
 glm::dvec3 Lattice::localCoordinates(const glm::dvec3& x) const {
-    const dvec3 d = x - o_.origin;
-    const dvec3 l(glm::dot(rows_[0], d), glm::dot(rows_[1], d), glm::dot(rows_[2], d));
+    const dvec3 l = solveFrame(frame_, x - o_.origin);
     if (o_.kind == LatticeKind::Box) return l;
     const double r = std::hypot(l.x, l.y);
     double th = r > 0.0 ? std::atan2(l.y, l.x) / kTwoPi : 0.0;
@@ -390,6 +439,30 @@ inline dvec3 contract(const dvec3* P, int cm, int cn, const AxisEval* e, const i
             ri += w[1][b] * q;
         }
         acc += w[0][a] * ri;
+    }
+    return acc;
+}
+
+// The cylinder's dF/dtheta: sum_i sum_j sum_k ns[i] nt'[j] nu[k] (D[i, j, k] - D[i, first j, k]).
+// The basis derivatives along theta sum to zero, so subtracting one offset per (i, k) leaves
+// the value unchanged; on the axis (i = 0, where the control points of a ring coincide at
+// rest and usually move together) the differences are exactly zero, so the term stays zero
+// there instead of carrying round-off that the 1 / r of the theta gradient would magnify.
+inline dvec3 thetaDerivative(const dvec3* P, int cm, int cn, const AxisEval* e, const int* deg, int around) {
+    dvec3 acc(0.0);
+    for (int a = 0; a <= deg[0]; ++a) {
+        const int i = e[0].first + a;
+        dvec3 ri(0.0);
+        const int j0 = ((e[1].first % around) + around) % around;
+        const dvec3* ref = P + (static_cast<std::size_t>(i) * cm + j0) * cn + e[2].first;
+        for (int b = 0; b <= deg[1]; ++b) {
+            const int j = (((e[1].first + b) % around) + around) % around;
+            const dvec3* row = P + (static_cast<std::size_t>(i) * cm + j) * cn + e[2].first;
+            dvec3 q(0.0);
+            for (int c = 0; c <= deg[2]; ++c) q += e[2].n[c] * (row[c] - ref[c]);
+            ri += e[1].dn[b] * q;
+        }
+        acc += e[0].n[a] * ri;
     }
     return acc;
 }
@@ -435,18 +508,17 @@ inline int weights(const Lattice::Axis& a, double x, double* w) {
 // Points in -> out through a box (D > 0: every axis of degree D) or, with periodic theta, a
 // cylinder (displacement form). Contracts k first, then j, then i.
 template <int D>
-std::size_t deformKernel(const Lattice::Axis* ax, const dvec3* P, const dvec3* rows, const dvec3& p0, bool keep,
-                  bool cyl, const double* in, double* out, std::size_t n) {
+std::size_t deformKernel(const Lattice::Axis* ax, const dvec3* P, const Lattice::Frame& frame, const dvec3& p0,
+                         bool keep, bool cyl, const double* in, double* out, std::size_t n) {
     constexpr int kW = (D > 0 ? D : kMaxDegree) + 1;
     const int d0 = D > 0 ? D : ax[0].degree, d1 = D > 0 ? D : ax[1].degree, d2 = D > 0 ? D : ax[2].degree;
     const int cm = ax[1].count, cn = ax[2].count;
-    const dvec3 r0 = rows[0], r1 = rows[1], r2 = rows[2];
     double w0[kW], w1[kW], w2[kW];
     std::size_t bad = 0;  // 1 + the first point whose local coordinates are not finite
     for (std::size_t p = 0; p < n; ++p) {
         const dvec3 x(in[3 * p], in[3 * p + 1], in[3 * p + 2]);
-        const dvec3 dx = x - p0;
-        double l0 = glm::dot(r0, dx), l1 = glm::dot(r1, dx), l2 = glm::dot(r2, dx);
+        const dvec3 l = solveFrame(frame, x - p0);
+        double l0 = l.x, l1 = l.y, l2 = l.z;
         if (cyl) {
             const double r = std::sqrt(l0 * l0 + l1 * l1);  // not hypot: slow in glibc, and l is O(1) inside
             double th = r > 0.0 ? std::atan2(l1, l0) / kTwoPi : 0.0;
@@ -493,21 +565,23 @@ template <int D>
 #if defined(__GNUC__)
 __attribute__((always_inline)) inline
 #endif
-std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const dvec3* rows, const dvec3& p0, bool keep,
-                 const double* in, double* out, std::size_t n) {
+std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const Lattice::Frame& frame, const dvec3& p0,
+                        bool keep, const double* in, double* out, std::size_t n) {
     constexpr int N = D + 1, B = N * N * N * 3;
     const int sp0 = ax[0].spans, sp1 = ax[1].spans, sp2 = ax[2].spans;
     const double* k0 = ax[0].knots.data() + D;
     const double* k1 = ax[1].knots.data() + D;
     const double* k2 = ax[2].knots.data() + D;
-    const dvec3 r0 = rows[0], r1 = rows[1], r2 = rows[2];
+    const dvec3 q0 = frame.q[0], q1 = frame.q[1], q2 = frame.q[2];
+    const double r01 = frame.r01, r02 = frame.r02, r12 = frame.r12;
+    const double i0 = frame.inv[0], i1 = frame.inv[1], i2 = frame.inv[2];
     std::size_t bad = 0;
     for (std::size_t p = 0; p < n; ++p) {
         const double x = in[3 * p], y = in[3 * p + 1], z = in[3 * p + 2];
         const double dx = x - p0.x, dy = y - p0.y, dz = z - p0.z;
-        const double l0 = r0.x * dx + r0.y * dy + r0.z * dz;
-        const double l1 = r1.x * dx + r1.y * dy + r1.z * dz;
-        const double l2 = r2.x * dx + r2.y * dy + r2.z * dz;
+        const double l2 = (q2.x * dx + q2.y * dy + q2.z * dz) * i2;
+        const double l1 = (q1.x * dx + q1.y * dy + q1.z * dz - r12 * l2) * i1;
+        const double l0 = (q0.x * dx + q0.y * dy + q0.z * dz - r01 * l1 - r02 * l2) * i0;
         const bool finite = std::isfinite(l0) && std::isfinite(l1) && std::isfinite(l2);
         const bool inside = l0 >= -kMargin && l0 <= 1.0 + kMargin && l1 >= -kMargin && l1 <= 1.0 + kMargin &&
                             l2 >= -kMargin && l2 <= 1.0 + kMargin;
@@ -571,9 +645,9 @@ std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const dvec
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
-std::size_t powerKernel3(const Lattice::Axis* ax, const double* cells, const dvec3* rows, const dvec3& p0,
+std::size_t powerKernel3(const Lattice::Axis* ax, const double* cells, const Lattice::Frame& frame, const dvec3& p0,
                          bool keep, const double* in, double* out, std::size_t n) {
-    return powerKernel<3>(ax, cells, rows, p0, keep, in, out, n);
+    return powerKernel<3>(ax, cells, frame, p0, keep, in, out, n);
 }
 
 }  // namespace
@@ -581,18 +655,18 @@ std::size_t powerKernel3(const Lattice::Axis* ax, const double* cells, const dve
 void Lattice::deform(const double* in, double* out, std::size_t n) const {
     const bool keep = o_.outside == OutsidePoints::Keep;
     std::size_t bad = 0;
-    if (fastDegree_ == 3) bad = powerKernel3(axes_.data(), cells_.data(), rows_, o_.origin, keep, in, out, n);
-    else if (fastDegree_ == 2) bad = powerKernel<2>(axes_.data(), cells_.data(), rows_, o_.origin, keep, in, out, n);
-    else if (fastDegree_ == 1) bad = powerKernel<1>(axes_.data(), cells_.data(), rows_, o_.origin, keep, in, out, n);
+    if (fastDegree_ == 3) bad = powerKernel3(axes_.data(), cells_.data(), frame_, o_.origin, keep, in, out, n);
+    else if (fastDegree_ == 2) bad = powerKernel<2>(axes_.data(), cells_.data(), frame_, o_.origin, keep, in, out, n);
+    else if (fastDegree_ == 1) bad = powerKernel<1>(axes_.data(), cells_.data(), frame_, o_.origin, keep, in, out, n);
     else {
         const bool cyl = o_.kind == LatticeKind::Cylinder;
         const dvec3* P = cyl ? offsets_.data() : points_.data();
         const int d = axes_[0].degree;
         const bool same = !cyl && axes_[1].degree == d && axes_[2].degree == d;
-        if (same && d == 3) bad = deformKernel<3>(axes_.data(), P, rows_, o_.origin, keep, false, in, out, n);
-        else if (same && d == 2) bad = deformKernel<2>(axes_.data(), P, rows_, o_.origin, keep, false, in, out, n);
-        else if (same && d == 1) bad = deformKernel<1>(axes_.data(), P, rows_, o_.origin, keep, false, in, out, n);
-        else bad = deformKernel<0>(axes_.data(), P, rows_, o_.origin, keep, cyl, in, out, n);
+        if (same && d == 3) bad = deformKernel<3>(axes_.data(), P, frame_, o_.origin, keep, false, in, out, n);
+        else if (same && d == 2) bad = deformKernel<2>(axes_.data(), P, frame_, o_.origin, keep, false, in, out, n);
+        else if (same && d == 1) bad = deformKernel<1>(axes_.data(), P, frame_, o_.origin, keep, false, in, out, n);
+        else bad = deformKernel<0>(axes_.data(), P, frame_, o_.origin, keep, cyl, in, out, n);
     }
     // Checked in the same pass (no second sweep over the input); out is then unspecified.
     if (bad) fail("Lattice.deform: vertices[", bad - 1, "] must be finite (got a NaN, infinite or overflowing coordinate)");
@@ -608,8 +682,7 @@ std::vector<glm::dvec3> Lattice::deform(const std::vector<glm::dvec3>& points) c
 glm::dmat3 Lattice::jacobian(const glm::dvec3& x) const {
     if (!detail::finite(x)) fail("Lattice.jacobian: x must have finite coordinates");
     const bool cyl = o_.kind == LatticeKind::Cylinder;
-    const dvec3 d = x - o_.origin;
-    const dvec3 lin(glm::dot(rows_[0], d), glm::dot(rows_[1], d), glm::dot(rows_[2], d));
+    const dvec3 lin = solveFrame(frame_, x - o_.origin);
     const dvec3 l = localCoordinates(x);
     if (o_.outside == OutsidePoints::Keep && !contains(x)) return glm::dmat3(1.0);
     const int deg[3] = {axes_[0].degree, axes_[1].degree, axes_[2].degree};
@@ -622,23 +695,42 @@ glm::dmat3 Lattice::jacobian(const glm::dvec3& x) const {
     for (int a = 0; a < 3; ++a) {
         const double* w[3] = {e[0].n, e[1].n, e[2].n};
         w[a] = e[a].dn;
-        dl[a] = contract(P, counts[1], counts[2], e, deg, counts, periodic, w);
+        dl[a] = cyl && a == 1 ? thetaDerivative(P, counts[1], counts[2], e, deg, counts[1])
+                              : contract(P, counts[1], counts[2], e, deg, counts, periodic, w);
     }
-    // Gradients of the local coordinates with respect to x.
-    dvec3 g[3] = {rows_[0], rows_[1], rows_[2]};
-    if (cyl) {
-        const double r = l.x;
-        if (r > 0.0) {
-            g[0] = (lin.x * rows_[0] + lin.y * rows_[1]) / r;
-            g[1] = (lin.x * rows_[1] - lin.y * rows_[0]) / (r * r * kTwoPi);
-        } else {
-            g[0] = rows_[0];  // one-sided along theta = 0
-            g[1] = dvec3(0.0);
-        }
+    const auto finiteResult = [](const glm::dmat3& J) {
+        for (int k = 0; k < 3; ++k)
+            if (!detail::finite(J[k])) fail("Lattice.jacobian: the derivative at x leaves the double range");
+        return J;
+    };
+    if (!cyl) {
+        glm::dmat3 J(0.0);
+        for (int a = 0; a < 3; ++a) J += glm::outerProduct(dl[a], rows_[a]);
+        return finiteResult(J);
     }
-    glm::dmat3 J = cyl ? glm::dmat3(1.0) : glm::dmat3(0.0);
-    for (int a = 0; a < 3; ++a) J += glm::outerProduct(dl[a], g[a]);
-    return J;
+    // Cylinder, x + D(r, theta, z): grad r = cos rows0 + sin rows1, grad theta = (cos rows1 -
+    // sin rows0) / (2 pi r). The cosine and sine are lin / r (bounded, no r^2 to underflow),
+    // and dD/dtheta is divided by 2 pi r before it multiplies anything: it vanishes like r on
+    // the axis when the axis control points agree, so the quotient stays finite even for a
+    // denormal r. When they were moved apart the deformation tears at the axis and its
+    // derivative grows like 1 / r; past the double range that is a refusal, not Infinity.
+    glm::dmat3 J(1.0);
+    J += glm::outerProduct(dl[2], rows_[2]);
+    const double r = l.x;
+    if (r > 0.0) {
+        const double c = lin.x / r, s = lin.y / r;
+        J += glm::outerProduct(dl[0], c * rows_[0] + s * rows_[1]);
+        const dvec3 rate = dl[1] / (kTwoPi * r);
+        const glm::dmat3 theta = glm::outerProduct(rate, c * rows_[1] - s * rows_[0]);
+        for (int k = 0; k < 3; ++k)
+            if (!detail::finite(rate) || !detail::finite(theta[k]))
+                fail("Lattice.jacobian: x is ", r, " (in lattice units) from the cylinder's axis, where the "
+                     "deformation's derivative is unbounded: the control points on the axis were moved apart");
+        J += theta;
+    } else {
+        J += glm::outerProduct(dl[0], rows_[0]);  // one-sided along theta = 0
+    }
+    return finiteResult(J);
 }
 
 Lattice Lattice::transformed(const glm::dmat4& m) const {

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <climits>
+#include <limits>
 #include <cmath>
 #include <vector>
 
@@ -132,4 +133,81 @@ TEST_CASE("fuzz: Curve with a degree near INT_MAX is refused, without overflow",
     // fuzz_quaternion (frames along a raw curve): degree + 1 computed in int for INT_MAX.
     CHECK_THROWS_AS(Curve(2, INT_MAX, {0.0, 1.0}, {glm::dvec3(0.0)}, false), InvalidArgument);
     CHECK(Curve(2, 0, {0.0, 1.0}, {glm::dvec3(1.0, 2.0, 0.0)}, false).point(0.5) == glm::dvec3(1.0, 2.0, 0.0));
+}
+
+TEST_CASE("fuzz: a cylinder lattice's Jacobian stays finite at a denormal distance from its axis", "[fuzz][ffd]") {
+    // fuzz_ffd (full-range numbers): a cylinder (5, 5, 5 divisions, degree 3) at rest, x at
+    // r = 5e-324 from the axis: grad theta = (...) / r^2 underflowed to Infinity times a zero
+    // dD/dtheta, a NaN Jacobian for a point inside the lattice.
+    LatticeOptions o;
+    o.kind = LatticeKind::Cylinder;
+    o.divisions = {5, 5, 5};
+    const double tiny = std::numeric_limits<double>::denorm_min();
+    Lattice l(o);
+    const glm::dvec3 x(-tiny, 0.0, -tiny);
+    REQUIRE(l.contains(x));
+    CHECK(l.jacobian(x) == glm::dmat3(1.0));  // the undeformed cylinder is the identity
+
+    // Rings off the axis moved: along one ray the Jacobian tends to a limit as r -> 0 (the
+    // deformation is r times a function of theta near the axis), and at r = 1e-3 it matches
+    // central differences of deform().
+    l.setControlPoint(1, 2, 1, l.controlPoint(1, 2, 1) + glm::dvec3(0.1, 0.2, -0.1));
+    l.setControlPoint(2, 4, 3, l.controlPoint(2, 4, 3) + glm::dvec3(-0.2, 0.1, 0.3));
+    const glm::dvec3 ray = glm::normalize(glm::dvec3(0.6, 0.8, 0.0));
+    const glm::dvec3 base(0.0, 0.0, 0.4);
+    const glm::dmat3 jTiny = l.jacobian(base + tiny * 1e10 * ray), jSmall = l.jacobian(base + 1e-9 * ray);
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) {
+            CHECK(std::isfinite(jTiny[c][r]));
+            CHECK(std::fabs(jTiny[c][r] - jSmall[c][r]) <= 1e-6);
+        }
+    const glm::dvec3 p = base + 1e-3 * ray;
+    const glm::dmat3 J = l.jacobian(p);
+    const double h = 1e-7;
+    for (int c = 0; c < 3; ++c) {
+        glm::dvec3 e(0.0);
+        e[c] = h;
+        const glm::dvec3 fd = (l.deform(p + e) - l.deform(p - e)) / (2 * h);
+        CHECK(glm::length(fd - J[c]) <= 1e-6);
+    }
+
+    // Ring 0 (on the axis) moved apart: the deformation tears there and its derivative grows
+    // like 1 / r, beyond the double range at a denormal r: refused.
+    l.setControlPoint(0, 0, 2, l.controlPoint(0, 0, 2) + glm::dvec3(0.3, 0.0, 0.0));
+    CHECK_THROWS_WITH(l.jacobian(glm::dvec3(4 * tiny, 2 * tiny, 0.4)), Catch::Contains("Lattice.jacobian") && Catch::Contains("axis"));
+}
+
+TEST_CASE("fuzz: an undeformed box on a skewed frame is the identity to round-off of its size", "[fuzz][ffd]") {
+    // fuzz_ffd (moderate numbers): nearly coplanar axes (condition ~1e10) at rest moved points
+    // by ~1e-5 of the lattice's size, above linear precision's round-off: the explicit inverse
+    // (EQ 67-69's cross products over the triple product) is forward stable only, so X - P0 was
+    // reproduced with an error of condition x epsilon. Local coordinates from Q R of the frame
+    // are backward stable: the error is round-off of the lattice's size at any condition.
+    const glm::dvec3 origin(0.3, -0.7, 0.2), s(0.9, -0.2, 0.4), t(-0.3, 0.8, 0.5), w(0.1, 0.3, -0.9);
+    for (const double skew : {1e-2, 1e-6, 1e-10}) {
+        for (int degree : {1, 2, 3, 4}) {  // 1-3: the per-cell power form; 4: the basis per point
+            LatticeOptions o;
+            o.origin = origin;
+            o.s = s;
+            o.t = t;
+            o.u = 0.5 * s + 0.3 * t + skew * w;
+            o.divisions = {4, 4, 4};
+            o.degree = {degree, degree, degree};
+            const Lattice l(o);
+            const double scale = glm::length(origin) + glm::length(o.s) + glm::length(o.t) + glm::length(o.u);
+            double worst = 0.0;
+            int inside = 0;
+            for (int i = 0; i <= 6; ++i)
+                for (int j = 0; j <= 6; ++j)
+                    for (int k = 0; k <= 6; ++k) {
+                        const glm::dvec3 p = origin + (i / 6.0) * o.s + (j / 6.0) * o.t + (k / 6.0) * o.u;
+                        if (!l.contains(p)) continue;  // faces: round-off either way of the margin
+                        ++inside;
+                        worst = std::max(worst, glm::length(l.deform(p) - p));
+                    }
+            INFO("skew " << skew << " degree " << degree);
+            CHECK(inside >= 125);  // at least the interior 5^3 grid points
+            CHECK(worst <= 1e-14 * scale);
+        }
+    }
 }

@@ -117,6 +117,16 @@ public:
         std::vector<double> coef;
     };
 
+    // The frame [s t u] as Q R (Gram-Schmidt, twice): local coordinates solve R l = Q^T (X - P0)
+    // by back substitution, which is backward stable, so a point inside the lattice is
+    // reproduced to round-off of the lattice's size however skewed the frame (the explicit
+    // inverse rows_ lose the frame's condition number instead). inv: 1 / R's diagonal.
+    struct Frame {
+        glm::dvec3 q[3];
+        double r01 = 0.0, r02 = 0.0, r12 = 0.0;
+        double inv[3] = {1.0, 1.0, 1.0};
+    };
+
 private:
     // Box lattices of one degree <= 3 on every axis evaluate from the power form of each cell
     // (knot span box): cells_ holds (d + 1)^3 x 3 coefficients per cell, refreshed when
@@ -127,7 +137,8 @@ private:
 
     LatticeOptions o_;
     std::array<Axis, 3> axes_;
-    glm::dvec3 rows_[3];  // (T x U)/V, (U x S)/V, (S x T)/V: local coordinates are rows . (X - P0)
+    Frame frame_;         // local coordinates of points (deform, contains, localCoordinates)
+    glm::dvec3 rows_[3];  // (T x U)/V, (U x S)/V, (S x T)/V: the gradients of the local coordinates
     std::vector<glm::dvec3> points_, rest_, offsets_;  // offsets_ = points_ - rest_ (cylinder)
 };
 
