@@ -51,60 +51,51 @@ double distanceToSegment(const dvec3& p, const dvec3& a, const dvec3& b) {
     return glm::length(p - closestOnSegment(p, a, b, t));
 }
 
-// Closest point on triangle abc (Ericson, Real-Time Collision Detection 5.1.5, by Voronoi
-// regions); degenerate triangles fall back to their three sides. bary gets (u, v, w).
+// Closest point on triangle abc; degenerate triangles fall back to their three sides. bary
+// gets (u, v, w). The projection onto the plane is found in an orthonormal frame of it
+// (e1 along ab, e2 the part of ac across ab, Gram-Schmidt twice) and solved as a 2 x 2
+// triangular system, then the point is rebuilt from the weights. The error of e2's
+// direction, large for a sliver (about epsilon |ac| / its width), moves the point only by
+// that angle times the point's offset across ab, which the sliver's width bounds, so the
+// answer is within round-off of the mesh's size. (Ericson's Voronoi-region form, RTCD
+// 5.1.5, works with differences of products of dot products, which lose digits in
+// proportion to the aspect ratio: a point on a 1000:1 sliver came out 1e-7 of its length
+// off it.) Outside the triangle the closest point is on its boundary (convexity).
 dvec3 closestOnTriangle(const dvec3& p, const dvec3& a, const dvec3& b, const dvec3& c, dvec3& bary) {
     const dvec3 ab = b - a, ac = c - a;
     const double area2 = glm::length(glm::cross(ab, ac));
     const double scale = std::max({glm::dot(ab, ab), glm::dot(ac, ac), glm::dot(c - b, c - b)});
-    if (!(area2 > 1e-14 * scale)) {
-        double best = std::numeric_limits<double>::infinity(), t;
-        dvec3 q(0.0);
-        const dvec3* v[3] = {&a, &b, &c};
-        for (int k = 0; k < 3; ++k) {
-            const dvec3 x = closestOnSegment(p, *v[k], *v[(k + 1) % 3], t);
-            const double d = glm::length(p - x);
-            if (d < best) {
-                best = d;
-                q = x;
-                bary = dvec3(0.0);
-                bary[k] = 1.0 - t;
-                bary[(k + 1) % 3] = t;
-            }
+    if (area2 > 1e-14 * scale) {
+        const double lab = glm::length(ab);
+        const dvec3 e1 = ab / lab;
+        const double cx = glm::dot(ac, e1);
+        dvec3 across = ac - cx * e1;
+        across -= glm::dot(across, e1) * e1;
+        const double cy = glm::length(across);
+        const dvec3 e2 = across / cy;
+        const dvec3 ap = p - a;
+        const double w = glm::dot(ap, e2) / cy;
+        const double v = (glm::dot(ap, e1) - w * cx) / lab;
+        if (v >= 0.0 && w >= 0.0 && v + w <= 1.0) {
+            bary = {1.0 - v - w, v, w};
+            return a + v * ab + w * ac;
         }
-        return q;
     }
-    const dvec3 ap = p - a;
-    const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
-    if (d1 <= 0.0 && d2 <= 0.0) { bary = {1, 0, 0}; return a; }
-    const dvec3 bp = p - b;
-    const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
-    if (d3 >= 0.0 && d4 <= d3) { bary = {0, 1, 0}; return b; }
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-        const double v = d1 / (d1 - d3);
-        bary = {1 - v, v, 0};
-        return a + v * ab;
+    double best = std::numeric_limits<double>::infinity(), t;
+    dvec3 q(0.0);
+    const dvec3* vs[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) {
+        const dvec3 x = closestOnSegment(p, *vs[k], *vs[(k + 1) % 3], t);
+        const double d = glm::length(p - x);
+        if (d < best) {
+            best = d;
+            q = x;
+            bary = dvec3(0.0);
+            bary[k] = 1.0 - t;
+            bary[(k + 1) % 3] = t;
+        }
     }
-    const dvec3 cp = p - c;
-    const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
-    if (d6 >= 0.0 && d5 <= d6) { bary = {0, 0, 1}; return c; }
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-        const double w = d2 / (d2 - d6);
-        bary = {1 - w, 0, w};
-        return a + w * ac;
-    }
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-        const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-        bary = {0, 1 - w, w};
-        return b + w * (c - b);
-    }
-    const double denom = 1.0 / (va + vb + vc);
-    const double v = vb * denom, w = vc * denom;
-    bary = {1 - v - w, v, w};
-    return a + ab * v + ac * w;
+    return q;
 }
 
 void requireFiniteVec(const dvec3& p, const char* fn, const char* arg) {
@@ -630,6 +621,12 @@ SurfacePath downhillPath(const SurfaceMesh& sm, const glm::dvec3& from, const Do
     SurfacePath path;
     pushPoint(path, loc.p, loc.face, -1.0);
     const double merge = 1e-12 * sm.size();
+    // Moves that get nowhere (within `merge`): on slivers thinner than that, round-off can
+    // hand the flow back and forth between faces without descending. A real walk makes such
+    // moves only across features below the mesh's resolution, at most once per face and
+    // vertex in a row; past that the point is a minimum at this resolution.
+    const std::size_t maxStalled = sm.mesh().triangles.size() + sm.mesh().positions.size();
+    std::size_t stalled = 0;
     for (;;) {
         const Move m = w.best(loc);
         if (m.rate <= 0.0) {
@@ -656,6 +653,11 @@ SurfacePath downhillPath(const SurfaceMesh& sm, const glm::dvec3& from, const Do
             next.p = pos(sm, m.target);
         } else {
             next = w.moveInFace(loc, m);
+        }
+        stalled = glm::length(next.p - loc.p) <= merge ? stalled + 1 : 0;
+        if (stalled > maxStalled) {
+            path.end = PathEnd::Minimum;
+            return path;
         }
         pushPoint(path, next.p, next.face, merge);
         loc = next;

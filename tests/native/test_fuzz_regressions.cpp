@@ -15,8 +15,10 @@
 #include "inbetween/easing.hpp"
 #include "inbetween/ffd.hpp"
 #include "inbetween/fit.hpp"
+#include "inbetween/mesh.hpp"
 #include "inbetween/morph.hpp"
 #include "inbetween/smoothing.hpp"
+#include "inbetween/surface.hpp"
 
 using namespace inbetween;
 
@@ -210,4 +212,60 @@ TEST_CASE("fuzz: an undeformed box on a skewed frame is the identity to round-of
             CHECK(worst <= 1e-14 * scale);
         }
     }
+}
+
+TEST_CASE("fuzz: closest points on sliver triangles are exact to round-off of the mesh size", "[fuzz][surface]") {
+    // fuzz_surface (moderate numbers): path points on a sliver were reported off the mesh by
+    // more than tolerance x size for tolerances near 1e-13. Ericson's Voronoi-region closest
+    // point works with differences of products of dot products and lost digits in proportion
+    // to the aspect ratio (1e-7 of the length on a 1e6:1 sliver); the plane-frame solve keeps
+    // the error at round-off. Points built on the triangle are at distance 0 (up to the
+    // rounding of their construction, ~1e-16 of the coordinates).
+    for (const double width : {1e-3, 1e-6, 1e-9}) {
+        Mesh m;
+        m.positions = {{0, 0, 0}, {8, 0, 0}, {5.625, width, 0}, {0, 5, 1}};
+        m.triangles = {{0, 1, 2}, {0, 3, 1}};
+        const SurfaceMesh sm(m, "test");
+        double worst = 0.0;
+        for (int i = 0; i <= 20; ++i)
+            for (int j = 0; i + j <= 20; ++j) {
+                const double v = i / 20.0, w = j / 20.0;
+                const glm::dvec3 p = m.positions[0] + v * (m.positions[1] - m.positions[0]) + w * (m.positions[2] - m.positions[0]);
+                const SurfaceHit hit = sm.closestPoint(p);
+                worst = std::max(worst, hit.distance);
+                const Triangle& t = m.triangles[hit.triangle];
+                const glm::dvec3 b = hit.barycentric;
+                CHECK(glm::length(b.x * m.positions[t[0]] + b.y * m.positions[t[1]] + b.z * m.positions[t[2]] - hit.point) <= 1e-14 * sm.size());
+            }
+        INFO("width " << width);
+        CHECK(worst <= 1e-15 * sm.size());
+        // A path at a tight tolerance starts and ends on the sliver (it was "off the mesh").
+        SurfacePathOptions o;
+        o.tolerance = 1e-13;
+        const glm::dvec3 from = 0.6 * m.positions[0] + 0.3 * m.positions[1] + 0.1 * m.positions[2];
+        const glm::dvec3 to = 0.2 * m.positions[0] + 0.5 * m.positions[1] + 0.3 * m.positions[2];
+        const SurfacePath path = surfacePath(sm, from, to, o);
+        CHECK(path.end == PathEnd::Reached);
+        for (const glm::dvec3& q : path.points) CHECK(sm.closestPoint(q).distance <= 2.0 * o.tolerance * sm.size());
+    }
+}
+
+TEST_CASE("fuzz: a downhill walk that stops getting anywhere ends, without waiting for maxSteps", "[fuzz][surface]") {
+    // fuzz_surface (moderate numbers, a timeout): a cylinder of radius 1e-12 and height 1.5
+    // (faces thinner than 1e-12 of the mesh size) with one vertex collapsed onto another;
+    // round-off passed the flow between faces without moving, until maxSteps = INT_MAX.
+    Mesh m = cylinder(1e-12, 1.53125, 6, 4, false);
+    m.positions[0] = m.positions[204 % m.positions.size()];
+    const SurfaceMesh sm(m, "test");
+    const Triangle& t = m.triangles[55 % m.triangles.size()];
+    const glm::dvec3 from = m.positions[t[0]] + 0.5 * (m.positions[t[1]] - m.positions[t[0]]) +
+                            0.005235602094240838 * (m.positions[t[2]] - m.positions[t[0]]);
+    DownhillOptions o;
+    o.gravity = {0, -1, 0};
+    o.maxSteps = static_cast<std::size_t>(INT_MAX);
+    const SurfacePath p = downhillPath(sm, from, o);
+    CHECK(p.end == PathEnd::Minimum);
+    // Bounded by the faces and vertices (one stalled move each in a row), not by maxSteps.
+    CHECK(p.steps <= m.triangles.size() + m.positions.size() + 1);
+    for (std::size_t i = 1; i < p.points.size(); ++i) CHECK(p.points[i].y <= p.points[i - 1].y + 1e-12 * sm.size());
 }
