@@ -74,14 +74,9 @@ describe('only RangeError / TypeError; no leaked instance', () => {
     const { functions, methods } = raw.registeredBindings();
     const exported = Object.keys(raw).filter((k) => typeof raw[k] === 'function' && 'argCount' in raw[k]);
     const classes = exported.filter((k) => raw[k].prototype && Object.getOwnPropertyNames(raw[k].prototype).some((n) => n !== 'constructor'));
-    // Topics not yet registering through IB_FUNCTION list their names (index.js wraps them too).
-    const { springBindings } = await import('../../wasm/js/spring.js');
-    const { svgPathBindings } = await import('../../wasm/js/svgpath.js');
-    const legacy = [springBindings, svgPathBindings];
-    const legacyFunctions = legacy.flatMap((t) => t.functions), legacyClasses = legacy.flatMap((t) => t.classes);
-    const plain = exported.filter((k) => !classes.includes(k) && k !== 'registeredBindings' && !legacyFunctions.includes(k));
+    const plain = exported.filter((k) => !classes.includes(k) && k !== 'registeredBindings');
     assert.deepEqual([...plain].sort(), [...functions].sort(), 'bound functions vs registered');
-    const bound = classes.filter((c) => !legacyClasses.includes(c)).flatMap((c) => Object.getOwnPropertyNames(raw[c].prototype)
+    const bound = classes.flatMap((c) => Object.getOwnPropertyNames(raw[c].prototype)
       .filter((n) => n !== 'constructor' && typeof raw[c].prototype[n] === 'function').map((n) => `${c}.${n}`));
     assert.deepEqual(bound.sort(), [...methods].sort(), 'bound methods vs registered');
   });

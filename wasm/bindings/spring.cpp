@@ -14,35 +14,31 @@ using JsEase = Owned<Ease>;
 
 JsEase makeSpring(double mass, double stiffness, double damping, double velocity, double restDelta,
                   double duration, val info) {
-    return guard([&] {
-        SpringOptions o;
-        o.mass = mass;
-        o.stiffness = stiffness;
-        o.damping = damping;
-        o.velocity = velocity;
-        o.restDelta = restDelta;
-        o.duration = duration;
-        std::unique_ptr<Spring> s = spring(o);
-        info.set("duration", s->duration());
-        info.set("settleTime", s->settleTime());
-        info.set("dampingRatio", s->dampingRatio());
-        info.set("naturalFrequency", s->naturalFrequency());
-        return JsEase(Ease(std::move(s)));
-    });
+    SpringOptions o;
+    o.mass = mass;
+    o.stiffness = stiffness;
+    o.damping = damping;
+    o.velocity = velocity;
+    o.restDelta = restDelta;
+    o.duration = duration;
+    std::unique_ptr<Spring> s = spring(o);
+    info.set("duration", s->duration());
+    info.set("settleTime", s->settleTime());
+    info.set("dampingRatio", s->dampingRatio());
+    info.set("naturalFrequency", s->naturalFrequency());
+    return JsEase(Ease(std::move(s)));
 }
 
 // { mass, stiffness, damping, velocity, duration } of motion.dev's perceptual mapping.
 val fromDurationBounce(double duration, double bounce) {
-    return guard([&] {
-        const SpringOptions o = springFromDurationBounce(duration, bounce);
-        val out = val::object();
-        out.set("mass", o.mass);
-        out.set("stiffness", o.stiffness);
-        out.set("damping", o.damping);
-        out.set("velocity", o.velocity);
-        out.set("duration", o.duration);
-        return out;
-    });
+    const SpringOptions o = springFromDurationBounce(duration, bounce);
+    val out = val::object();
+    out.set("mass", o.mass);
+    out.set("stiffness", o.stiffness);
+    out.set("damping", o.damping);
+    out.set("velocity", o.velocity);
+    out.set("duration", o.duration);
+    return out;
 }
 
 }  // namespace
@@ -52,6 +48,7 @@ EMSCRIPTEN_BINDINGS(inbetween_spring) {
     using namespace emscripten;
     using namespace inbetween::wasm;
 
-    function("spring", &makeSpring);
-    function("springFromDurationBounce", &fromDurationBounce);
+    // nullptr: the core's messages keep their own names (both serve ib.spring).
+    IB_FUNCTION_AS("spring", makeSpring, nullptr);
+    IB_FUNCTION_AS("springFromDurationBounce", fromDurationBounce, nullptr);
 }

@@ -53,48 +53,46 @@ val flat(const std::vector<SvgSubpath>& subpaths) {
 }
 
 val parse(std::string d, double arcTolerance) {
-    return guard([&] { return flat(parseSvgPath(d, pathOptions(arcTolerance))); });
+    return flat(parseSvgPath(d, pathOptions(arcTolerance)));
 }
 
 JsCurve curveFromPath(std::string d, int index, double arcTolerance) {
-    return guard([&] { return JsCurve(fromSvgPath(d, index, pathOptions(arcTolerance))); });
+    return JsCurve(fromSvgPath(d, index, pathOptions(arcTolerance)));
 }
 
 JsEase easeFromPath(std::string d, double arcTolerance) {
-    return guard([&] { return JsEase(easeFromSvgPath(d, pathOptions(arcTolerance))); });
+    return JsEase(easeFromSvgPath(d, pathOptions(arcTolerance)));
 }
 
 // Every subpath with segments as a polygon: { flats: [Float64Array], closed: [bool] }.
 val polygons(std::string d, double flatness) {
-    return guard([&] {
-        const std::vector<SvgSubpath> all = parseSvgPath(d);
-        double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
-        for (const SvgSubpath& sp : all)
-            for (const glm::dvec2& p : sp.points)
-                for (int k = 0; k < 2; ++k) {
-                    lo[k] = std::min(lo[k], p[k]);
-                    hi[k] = std::max(hi[k], p[k]);
-                }
-        const double size = std::max(hi[0] - lo[0], hi[1] - lo[1]);
-        val flats = val::array(), closed = val::array();
-        int i = 0;
-        for (const SvgSubpath& sp : all) {
-            if (sp.degrees.empty()) continue;
-            const std::vector<glm::dvec2> poly = flattenSvgSubpath(sp, flatness * (size > 0 ? size : 1.0));
-            std::vector<double> xy(2 * poly.size());
-            for (std::size_t j = 0; j < poly.size(); ++j) {
-                xy[2 * j] = poly[j].x;
-                xy[2 * j + 1] = poly[j].y;
+    const std::vector<SvgSubpath> all = parseSvgPath(d);
+    double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+    for (const SvgSubpath& sp : all)
+        for (const glm::dvec2& p : sp.points)
+            for (int k = 0; k < 2; ++k) {
+                lo[k] = std::min(lo[k], p[k]);
+                hi[k] = std::max(hi[k], p[k]);
             }
-            flats.set(i, copyOut(xy));
-            closed.set(i, sp.closed);
-            ++i;
+    const double size = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+    val flats = val::array(), closed = val::array();
+    int i = 0;
+    for (const SvgSubpath& sp : all) {
+        if (sp.degrees.empty()) continue;
+        const std::vector<glm::dvec2> poly = flattenSvgSubpath(sp, flatness * (size > 0 ? size : 1.0));
+        std::vector<double> xy(2 * poly.size());
+        for (std::size_t j = 0; j < poly.size(); ++j) {
+            xy[2 * j] = poly[j].x;
+            xy[2 * j + 1] = poly[j].y;
         }
-        val out = val::object();
-        out.set("flats", flats);
-        out.set("closed", closed);
-        return out;
-    });
+        flats.set(i, copyOut(xy));
+        closed.set(i, sp.closed);
+        ++i;
+    }
+    val out = val::object();
+    out.set("flats", flats);
+    out.set("closed", closed);
+    return out;
 }
 
 }  // namespace
@@ -104,8 +102,10 @@ EMSCRIPTEN_BINDINGS(inbetween_svgpath) {
     using namespace emscripten;
     using namespace inbetween::wasm;
 
-    function("parseSvgPath", &parse);
-    function("fromSvgPath", &curveFromPath);
-    function("easeFromSvgPath", &easeFromPath);
-    function("svgPathPolygons", &polygons);
+    // nullptr: the core's messages keep their own function names (parseSvgPath, fromSvgPath,
+    // easeFromSvgPath are the JS names too; svgPathPolygons serves several shape functions).
+    IB_FUNCTION_AS("parseSvgPath", parse, nullptr);
+    IB_FUNCTION_AS("fromSvgPath", curveFromPath, nullptr);
+    IB_FUNCTION_AS("easeFromSvgPath", easeFromPath, nullptr);
+    IB_FUNCTION_AS("svgPathPolygons", polygons, nullptr);
 }

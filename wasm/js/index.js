@@ -18,8 +18,8 @@ import { ffdApi } from './ffd.js';
 import { morphApi } from './morph.js';
 import { shape3dApi } from './shape3d.js';
 import { heapApi } from './heap.js';
-import { springApi, springBindings } from './spring.js';
-import { svgPathApi, svgPathBindings } from './svgpath.js';
+import { springApi } from './spring.js';
+import { svgPathApi } from './svgpath.js';
 import { compileWasm, instantiateModule } from './loader.js';
 import { options as checkedOptions, describe } from './args.js';
 
@@ -91,8 +91,6 @@ async function instantiate(options) {
 // caught errors). Each call of a binding saves the stack pointer and a failed one puts it back.
 // The bindings register through one macro that records each name (registeredBindings()), so
 // exactly what the module exports is wrapped, with no list kept here.
-const UNREGISTERED_TOPICS = [springBindings, svgPathBindings];
-
 function restoreStackOnThrow(m) {
   const wrap = (f) => function (...args) {
     const sp = m.stackSave();
@@ -104,15 +102,6 @@ function restoreStackOnThrow(m) {
     }
   };
   const { functions, methods } = m.registeredBindings();
-  // Topics whose bindings do not register through IB_FUNCTION yet list their names.
-  for (const t of UNREGISTERED_TOPICS) {
-    for (const name of t.functions) if (typeof m[name] === 'function') m[name] = wrap(m[name]);
-    for (const cls of t.classes) {
-      const proto = m[cls]?.prototype;
-      for (const name of Object.getOwnPropertyNames(proto ?? {}))
-        if (name !== 'constructor' && typeof proto[name] === 'function') proto[name] = wrap(proto[name]);
-    }
-  }
   for (const name of functions) {
     if (typeof m[name] !== 'function') throw new Error(`inbetween: binding '${name}' is missing`);
     m[name] = wrap(m[name]);

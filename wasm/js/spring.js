@@ -6,13 +6,6 @@
 import { Ease } from './easing.js';
 import { finite, options } from './args.js';
 
-// Every Embind function and class this module calls (index.js resets the C stack after a
-// failed call to one of them).
-export const springBindings = {
-  functions: ['spring', 'springFromDurationBounce'],
-  classes: [],
-};
-
 const PHYSICAL = ['mass', 'stiffness', 'damping'];
 const DEFAULTS = {
   mass: undefined, stiffness: undefined, damping: undefined, velocity: 0, restDelta: 1e-3,

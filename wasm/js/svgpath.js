@@ -7,12 +7,6 @@ import { Curve } from './curves.js';
 import { Ease } from './easing.js';
 import { describe, finite, integer, options } from './args.js';
 
-// Every Embind function this module calls (index.js resets the C stack after a failed call).
-export const svgPathBindings = {
-  functions: ['parseSvgPath', 'fromSvgPath', 'easeFromSvgPath', 'svgPathPolygons'],
-  classes: [],
-};
-
 /** @internal A `d` string argument (TypeError otherwise). */
 export function pathData(fn, name, d) {
   if (typeof d !== 'string') throw new TypeError(`${fn}: ${name} must be an SVG path data string (got ${describe(d)})`);
