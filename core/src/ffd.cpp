@@ -13,6 +13,8 @@
 //   theta = j / count.
 // - The 1e-12 margin: a point on a face (round-off either way) must not flip between
 //   deformed and left alone.
+// Joins between lattices are in ffd_join.cpp, lattices used together (sequence, hierarchy,
+// key frames) in ffd_compose.cpp.
 #include "inbetween/ffd.hpp"
 
 #include <glm/geometric.hpp>
@@ -36,8 +38,6 @@ constexpr int kMaxDegree = 20;
 constexpr int kMaxDivisions = 64;
 constexpr double kMargin = 1e-12;
 constexpr double kTwoPi = 6.283185307179586476925286766559;
-
-const char* axisName(int a) { return a == 0 ? "s" : a == 1 ? "t" : "u"; }
 
 // One axis's basis at a coordinate: the degree + 1 non-zero values (and derivatives with
 // respect to the coordinate), for control points first .. first + degree (periodic: mod count).
@@ -190,13 +190,6 @@ void buildPolynomials(Lattice::Axis& a) {
         if (a.periodic) spanPolynomials(kUniform.k, d, d, &a.coef[0]);
         else spanPolynomials(a.knots.data(), d + sp, d, &a.coef[static_cast<std::size_t>(sp) * w]);
     }
-}
-
-double maxAbs(const glm::dmat3& m) {
-    double v = 0.0;
-    for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) v = std::max(v, std::fabs(m[c][r]));
-    return v;
 }
 
 }  // namespace
@@ -671,229 +664,6 @@ Lattice Lattice::deformedBy(const Lattice& parent) const {
     parent.deform(&points_[0].x, &pts[0].x, points_.size());
     out.setControlPoints(pts);
     return out;
-}
-
-// ---- joins ---------------------------------------------------------------------------------
-
-namespace {
-
-struct JoinGeometry {
-    int f, g, h;                // face axis, the other two
-    double wa, wb;              // derivative weights: k_a and k_b / lambda
-};
-
-JoinGeometry checkJoin(const Lattice& a, const Lattice& b, const JoinOptions& o, const char* fn) {
-    if (a.kind() != LatticeKind::Box || b.kind() != LatticeKind::Box)
-        fail(fn, ": both lattices must be boxes (got ", a.kind() == LatticeKind::Box ? "box" : "cylinder", " and ",
-             b.kind() == LatticeKind::Box ? "box" : "cylinder", ")");
-    const int f = static_cast<int>(o.face);
-    if (f < 0 || f > 2) fail(fn, ": face must be s, t or u (got ", f, ")");
-    if (o.samples < 2 || o.samples > 64) fail(fn, ": samples must be in [2, 64] (got ", o.samples, ")");
-    const int g = (f + 1) % 3, h = (f + 2) % 3;
-    const LatticeOptions &oa = a.options(), &ob = b.options();
-    const dvec3 axA[3] = {oa.s, oa.t, oa.u}, axB[3] = {ob.s, ob.t, ob.u};
-    const double size = std::max({glm::length(oa.s), glm::length(oa.t), glm::length(oa.u)});
-    const double tol = 1e-9 * size;
-    if (glm::length(ob.origin - (oa.origin + axA[f])) > tol)
-        fail(fn, ": b's origin must be a's origin + a.", axisName(f), " (off by ",
-             glm::length(ob.origin - (oa.origin + axA[f])), ")");
-    for (int x : {g, h})
-        if (glm::length(axA[x] - axB[x]) > tol)
-            fail(fn, ": a.", axisName(x), " and b.", axisName(x), " must be equal (differ by ",
-                 glm::length(axA[x] - axB[x]), ")");
-    const double lambda = glm::dot(axB[f], axA[f]) / glm::dot(axA[f], axA[f]);
-    if (!(lambda > 0.0) || glm::length(axB[f] - lambda * axA[f]) > 1e-9 * glm::length(axB[f]))
-        fail(fn, ": b.", axisName(f), " must point the same way as a.", axisName(f));
-    const auto ca = a.counts(), cb = b.counts();
-    for (int x : {g, h}) {
-        if (ca[x] != cb[x])
-            fail(fn, ": a and b need the same divisions along ", axisName(x), " (got ", ca[x] - 1, " and ", cb[x] - 1, ")");
-        if (oa.degree[x] != ob.degree[x])
-            fail(fn, ": a and b need the same degree along ", axisName(x), " (got ", oa.degree[x], " and ",
-                 ob.degree[x], ")");
-    }
-    // End derivatives of a clamped B-spline: F'(1) = d/(1 - u_last interior) (P_n - P_{n-1}),
-    // F'(0) = d/u_first interior (P_1 - P_0) (d * divisions for Bernstein).
-    const int da = oa.degree[f], db = ob.degree[f];
-    const double spansA = ca[f] - da, spansB = cb[f] - db;
-    JoinGeometry jg;
-    jg.f = f;
-    jg.g = g;
-    jg.h = h;
-    jg.wa = da * spansA;
-    jg.wb = db * spansB / lambda;
-    return jg;
-}
-
-std::size_t at(const std::array<int, 3>& counts, int f, int g, int h, int vf, int vg, int vh) {
-    int c[3];
-    c[f] = vf;
-    c[g] = vg;
-    c[h] = vh;
-    return (static_cast<std::size_t>(c[0]) * counts[1] + c[1]) * counts[2] + c[2];
-}
-
-ContinuityReport measure(const Lattice& a, const Lattice& b, const JoinGeometry& jg, int samples) {
-    ContinuityReport rep;
-    const LatticeOptions& ob = b.options();
-    const dvec3 axB[3] = {ob.s, ob.t, ob.u};
-    const double size = std::max({glm::length(a.options().s), glm::length(a.options().t), glm::length(a.options().u)});
-    double jmax = 0.0;
-    for (int p = 0; p < samples; ++p)
-        for (int q = 0; q < samples; ++q) {
-            const double vp = static_cast<double>(p) / (samples - 1), vq = static_cast<double>(q) / (samples - 1);
-            const dvec3 x = ob.origin + vp * axB[jg.g] + vq * axB[jg.h];
-            rep.positionGap = std::max(rep.positionGap, glm::length(a.deform(x) - b.deform(x)));
-            const glm::dmat3 ja = a.jacobian(x), jb = b.jacobian(x);
-            rep.derivativeJump = std::max(rep.derivativeJump, maxAbs(ja - jb));
-            jmax = std::max({jmax, maxAbs(ja), maxAbs(jb)});
-            ++rep.samples;
-        }
-    rep.relativeJump = jmax > 0.0 ? rep.derivativeJump / jmax : rep.derivativeJump;
-    const bool c0 = rep.positionGap <= 1e-9 * size;
-    rep.continuity = !c0 ? -1 : rep.relativeJump <= 1e-9 ? 1 : 0;
-    return rep;
-}
-
-}  // namespace
-
-ContinuityReport joinLattices(Lattice& a, Lattice& b, const JoinOptions& o) {
-    const JoinGeometry jg = checkJoin(a, b, o, "joinLattices");
-    const auto ca = a.counts(), cb = b.counts();
-    std::vector<dvec3> pa = a.controlPoints(), pb = b.controlPoints();
-    const int last = ca[jg.f] - 1;
-    for (int vg = 0; vg < ca[jg.g]; ++vg)
-        for (int vh = 0; vh < ca[jg.h]; ++vh) {
-            const std::size_t iA = at(ca, jg.f, jg.g, jg.h, last - 1, vg, vh);
-            const std::size_t iQa = at(ca, jg.f, jg.g, jg.h, last, vg, vh);
-            const std::size_t iQb = at(cb, jg.f, jg.g, jg.h, 0, vg, vh);
-            const std::size_t iB = at(cb, jg.f, jg.g, jg.h, 1, vg, vh);
-            const dvec3 A = pa[iA];
-            if (o.keepA) {
-                // Fig. 95: B on the line through A and Q, wa (Q - A) = wb (B - Q).
-                const dvec3 Q = pa[iQa];
-                pb[iQb] = Q;
-                pb[iB] = Q + (jg.wa / jg.wb) * (Q - A);
-            } else {
-                const dvec3 B = pb[iB];
-                const dvec3 Q = (jg.wa * A + jg.wb * B) / (jg.wa + jg.wb);
-                pa[iQa] = Q;
-                pb[iQb] = Q;
-            }
-        }
-    a.setControlPoints(pa);
-    b.setControlPoints(pb);
-    return measure(a, b, jg, o.samples);
-}
-
-ContinuityReport latticeContinuity(const Lattice& a, const Lattice& b, const JoinOptions& o) {
-    const JoinGeometry jg = checkJoin(a, b, o, "latticeContinuity");
-    return measure(a, b, jg, o.samples);
-}
-
-// ---- composition ---------------------------------------------------------------------------
-
-namespace {
-
-// Extrapolating lattices grow like |x|^degree outside their box, and a chain multiplies the
-// growth: a point far outside can leave the double range without any input being too big.
-void requireFiniteResult(const std::vector<dvec3>& out, const char* fn) {
-    for (std::size_t i = 0; i < out.size(); ++i)
-        if (!detail::finite(out[i]))
-            fail(fn, ": points[", i, "] leaves the double range after the lattices (extrapolated too far outside them)");
-}
-
-}  // namespace
-
-std::vector<glm::dvec3> deformSequential(const std::vector<const Lattice*>& lattices,
-                                         const std::vector<glm::dvec3>& points) {
-    for (std::size_t i = 0; i < lattices.size(); ++i)
-        if (!lattices[i]) fail("deformSequential: lattices[", i, "] must not be null");
-    detail::requireFinitePoints(points, "deformSequential", "points");
-    std::vector<dvec3> out = points;
-    for (const Lattice* l : lattices)
-        if (!out.empty()) l->deform(&out[0].x, &out[0].x, out.size());
-    requireFiniteResult(out, "deformSequential");
-    return out;
-}
-
-std::vector<glm::dvec3> deformHierarchical(const Lattice& parent, const std::vector<const Lattice*>& children,
-                                           const std::vector<glm::dvec3>& points) {
-    for (std::size_t i = 0; i < children.size(); ++i)
-        if (!children[i]) fail("deformHierarchical: children[", i, "] must not be null");
-    detail::requireFinitePoints(points, "deformHierarchical", "points");
-    std::vector<Lattice> carried;
-    carried.reserve(children.size());
-    for (const Lattice* c : children) carried.push_back(c->deformedBy(parent));
-    std::vector<dvec3> out(points.size());
-    for (std::size_t p = 0; p < points.size(); ++p) {
-        const Lattice* use = &parent;
-        for (std::size_t c = 0; c < children.size(); ++c)
-            if (children[c]->contains(points[p])) {
-                use = &carried[c];
-                break;
-            }
-        out[p] = use->deform(points[p]);
-    }
-    requireFiniteResult(out, "deformHierarchical");
-    return out;
-}
-
-// ---- key-framed lattices -------------------------------------------------------------------
-
-LatticeKeys::LatticeKeys(std::vector<double> times, std::vector<Lattice> keys)
-    : times_(std::move(times)), keys_(std::move(keys)) {
-    const char* fn = "latticeKeys";
-    if (keys_.size() > kMaxLatticeKeys) fail(fn, ": lattices must number <= ", kMaxLatticeKeys, " (got ", keys_.size(), ")");
-    if (keys_.size() < 2) fail(fn, ": lattices needs at least 2 keys (got ", keys_.size(), ")");
-    if (times_.size() != keys_.size())
-        fail(fn, ": times must hold one time per key (got ", times_.size(), " for ", keys_.size(), " keys)");
-    for (std::size_t i = 0; i < times_.size(); ++i) {
-        detail::requireFinite(times_[i], fn, "times");
-        if (i > 0 && !(times_[i] > times_[i - 1]))
-            fail(fn, ": times must be strictly increasing (times[", i, "] = ", times_[i], " after ", times_[i - 1], ")");
-    }
-    const Lattice& k0 = keys_[0];
-    const LatticeOptions& o0 = k0.options();
-    const double size = std::max({glm::length(o0.s), glm::length(o0.t), glm::length(o0.u)});
-    for (std::size_t i = 1; i < keys_.size(); ++i) {
-        const LatticeOptions& oi = keys_[i].options();
-        if (oi.kind != o0.kind || k0.counts() != keys_[i].counts() || oi.degree != o0.degree)
-            fail(fn, ": lattices[", i, "] must have the kind, divisions and degree of lattices[0]");
-        const double off = glm::length(oi.origin - o0.origin) + glm::length(oi.s - o0.s) +
-                           glm::length(oi.t - o0.t) + glm::length(oi.u - o0.u);
-        if (off > 1e-9 * size)
-            fail(fn, ": lattices[", i, "] must have the frame (origin, s, t, u) of lattices[0] (differs by ", off, ")");
-    }
-}
-
-Lattice LatticeKeys::at(double t) const {
-    detail::requireFinite(t, "LatticeKeys.at", "t");
-    const std::size_t n = keys_.size();
-    t = std::min(std::max(t, times_.front()), times_.back());
-    std::size_t seg = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin());
-    seg = seg == 0 ? 0 : std::min(seg - 1, n - 2);
-    const double t0 = times_[seg], t1 = times_[seg + 1], h = t1 - t0;
-    const double x = (t - t0) / h;
-    const double h00 = (1 + 2 * x) * (1 - x) * (1 - x), h10 = x * (1 - x) * (1 - x);
-    const double h01 = x * x * (3 - 2 * x), h11 = x * x * (x - 1);
-    auto tangent = [&](std::size_t k, std::size_t idx) {
-        const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 >= n ? n - 1 : k + 1;
-        return (keys_[b].controlPoints()[idx] - keys_[a].controlPoints()[idx]) / (times_[b] - times_[a]);
-    };
-    const std::size_t count = keys_[0].controlPoints().size();
-    std::vector<dvec3> pts(count);
-    for (std::size_t i = 0; i < count; ++i) {
-        const dvec3 p0 = keys_[seg].controlPoints()[i], p1 = keys_[seg + 1].controlPoints()[i];
-        pts[i] = h00 * p0 + h10 * h * tangent(seg, i) + h01 * p1 + h11 * h * tangent(seg + 1, i);
-    }
-    Lattice out = keys_[0];
-    out.setControlPoints(pts);
-    return out;
-}
-
-std::vector<glm::dvec3> LatticeKeys::deform(double t, const std::vector<glm::dvec3>& points) const {
-    return at(t).deform(points);
 }
 
 }  // namespace inbetween
