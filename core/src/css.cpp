@@ -230,110 +230,10 @@ private:
     std::vector<double> in_, out_;
 };
 
-}  // namespace
-
-CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
-    const char* fn = "toCssLinear";
-    detail::requirePositive(tolerance, fn, "tolerance");
-    if (tolerance < kCssMinTolerance || tolerance > kCssMaxTolerance)
-        fail(fn, ": tolerance must be in [", exactNumber(kCssMinTolerance), ", ", exactNumber(kCssMaxTolerance), "] (got ",
-             exactNumber(tolerance), "); below it an export needs more stops than a style sheet should carry");
-    auto at = [&](double t) { return ease.at(std::min(std::max(t, 0.0), 1.0)); };
-    auto tooMany = [&](std::size_t stops) {
-        fail(fn, ": the export needs more than ", kCssMaxStops, " stops at tolerance ", exactNumber(tolerance), " (got ",
-             stops, " so far); raise options.tolerance");
-    };
-
-    // 1. Breakpoints and jumps.
-    std::vector<double> breaks{0.0};
-    {
-        std::vector<double> d = ease.discontinuities();
-        if (2 * d.size() + 2 > kCssMaxStops) tooMany(2 * d.size() + 2);
-        std::sort(d.begin(), d.end());
-        for (double x : d)
-            if (std::isfinite(x) && x > breaks.back() && x < 1.0) breaks.push_back(x);
-        breaks.push_back(1.0);
-    }
-    // linear() carries numbers of order 1: an ease whose values run far outside [0, 1] (a
-    // cubic-bezier() with y1 = 1e300) cannot be exported within a distance tolerance.
-    for (int i = 0; i <= 1024; ++i) {
-        const double v = at(i / 1024.0);
-        if (!(std::fabs(v) <= kCssMaxValue))
-            fail(fn, ": the ease reaches s = ", v, " at t = ", i / 1024.0, "; linear() exports values within [-",
-                 kCssMaxValue, ", ", kCssMaxValue, "]");
-    }
-    const std::size_t nb = breaks.size();
-    auto inset = [&](std::size_t i, std::size_t j) {  // 1e-11 inside piece [breaks[i], breaks[j]]
-        return std::min(1e-11, 0.25 * (breaks[j] - breaks[i]));
-    };
-    // A jump at an end that discontinuities() does not list (steps() jump at 1): the one-sided
-    // limit differs from the end value by about the same at 1e-11 and 1e-13 inside. A steep but
-    // continuous end (a vertical tangent, s ~ sqrt(t)) differs ten times less at 1e-13.
-    auto endJump = [&](double end, double dir, double limit) {
-        const double d11 = at(end + dir * 1e-11) - at(end), d13 = at(end + dir * 1e-13) - at(end);
-        return std::fabs(d11) > 0.25 * tolerance && std::fabs(d13) > 0.5 * std::fabs(d11) &&
-               std::fabs(limit - at(end)) > 0.25 * tolerance;
-    };
-    std::vector<double> jumps;  // inputs where linear() has a double stop
-    std::vector<Stop> raw{{0.0, at(0.0)}};
-    {
-        const double start = at(inset(0, 1));
-        if (endJump(0.0, 1.0, start)) {
-            raw.push_back({0.0, start});
-            jumps.push_back(0.0);
-        }
-    }
-    const double greedyTol = 0.99 * tolerance;
-    for (std::size_t i = 0; i + 1 < nb; ++i) {
-        const double a = breaks[i], b = breaks[i + 1];
-        double fb = at(b - inset(i, i + 1));
-        const bool last = i + 2 == nb;
-        if (last && !endJump(1.0, -1.0, fb)) fb = at(1.0);
-        // f on the piece: the limits at its ends, s(t) inside.
-        const double fa = raw.back().s;
-        auto f = [&](double t) { return t <= a ? fa : (t >= b ? fb : at(t)); };
-        double ta = a, sa = fa;
-        while (true) {
-            if (raw.size() > kCssMaxStops) tooMany(raw.size());
-            if (chordError(f, ta, sa, b, fb).err <= greedyTol) {
-                raw.push_back({b, fb});
-                break;
-            }
-            // Binary search down to a few ulps of t: a steep end (s ~ sqrt(t)) needs its first
-            // stop within 1e-11 of it at tolerance 1e-6.
-            double lo = ta, hi = b;
-            while (hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(hi))) {
-                const double mid = 0.5 * (lo + hi);
-                if (chordError(f, ta, sa, mid, f(mid)).err <= greedyTol) lo = mid;
-                else hi = mid;
-            }
-            if (!(lo > ta)) lo = hi;  // forced progress; the measure below splits if needed
-            ta = lo;
-            sa = f(lo);
-            raw.push_back({ta, sa});
-        }
-        if (!last) {
-            const double right = at(b + inset(i + 1, i + 2));
-            if (right != fb) {
-                raw.push_back({b, right});
-                jumps.push_back(b);
-            }
-        } else if (fb != at(1.0)) {
-            raw.push_back({1.0, at(1.0)});
-            jumps.push_back(1.0);
-        }
-    }
-    // An interior discontinuity without a jump leaves two equal stops: keep one.
-    {
-        std::vector<Stop> u;
-        for (const Stop& s : raw)
-            if (u.empty() || s.t != u.back().t || s.s != u.back().s) u.push_back(s);
-        raw.swap(u);
-    }
-    auto isJump = [&](double t) { return std::find(jumps.begin(), jumps.end(), t) != jumps.end(); };
-
-    // 3. Print, parse the printed text back as CSS does, measure, and refine until it keeps
-    // the bound. Only the exact input of a jump is not measured (its value is a convention).
+// toCssLinear's work, one method a step of the file comment: the ease, the tolerance, and
+// the stops found so far.
+class LinearExport {
+public:
     struct Bad {
         std::size_t interval;
         Worst w;
@@ -342,19 +242,78 @@ CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
         CssLinear result;
         std::vector<Bad> bad;
     };
-    auto attempt = [&](int digits) {
-        Attempt A;
-        const std::size_t n = raw.size();
-        std::ostringstream os;
-        os << "linear(";
-        for (std::size_t k = 0; k < n; ++k) {
-            if (k) os << ", ";
-            os << cssNumber(raw[k].s, digits);
-            if (k != 0 && k + 1 != n)
-                os << " " << (isJump(raw[k].t) ? exactPercent(raw[k].t) : cssPercent(raw[k].t, digits)) << "%";
+
+    LinearExport(const DistanceTime& ease, double tolerance) : ease_(ease), tolerance_(tolerance) {}
+
+    // s(t) with t clamped into [0, 1] (limits are evaluated just inside the pieces).
+    double at(double t) const { return ease_.at(std::min(std::max(t, 0.0), 1.0)); }
+
+    [[noreturn]] void tooMany(std::size_t stops) const {
+        fail(kFn, ": the export needs more than ", kCssMaxStops, " stops at tolerance ", exactNumber(tolerance_),
+             " (got ", stops, " so far); raise options.tolerance");
+    }
+
+    // 1. Breakpoints: 0, the discontinuities inside (0, 1), 1.
+    void findPieces() {
+        breaks_ = {0.0};
+        std::vector<double> d = ease_.discontinuities();
+        if (2 * d.size() + 2 > kCssMaxStops) tooMany(2 * d.size() + 2);
+        std::sort(d.begin(), d.end());
+        for (double x : d)
+            if (std::isfinite(x) && x > breaks_.back() && x < 1.0) breaks_.push_back(x);
+        breaks_.push_back(1.0);
+    }
+
+    // linear() carries numbers of order 1: an ease whose values run far outside [0, 1] (a
+    // cubic-bezier() with y1 = 1e300) cannot be exported within a distance tolerance.
+    void checkValues() const {
+        for (int i = 0; i <= 1024; ++i) {
+            const double v = at(i / 1024.0);
+            if (!(std::fabs(v) <= kCssMaxValue))
+                fail(kFn, ": the ease reaches s = ", v, " at t = ", i / 1024.0, "; linear() exports values within [-",
+                     kCssMaxValue, ", ", kCssMaxValue, "]");
         }
-        os << ")";
-        A.result.css = os.str();
+    }
+
+    // 2. Greedy stops per piece, a double stop at each jump.
+    void greedyStops() {
+        const std::size_t nb = breaks_.size();
+        raw_ = {{0.0, at(0.0)}};
+        const double start = at(inset(0, 1));
+        if (endJump(0.0, 1.0, start)) {
+            raw_.push_back({0.0, start});
+            jumps_.push_back(0.0);
+        }
+        for (std::size_t i = 0; i + 1 < nb; ++i) {
+            const double b = breaks_[i + 1];
+            double fb = at(b - inset(i, i + 1));
+            const bool last = i + 2 == nb;
+            if (last && !endJump(1.0, -1.0, fb)) fb = at(1.0);
+            greedyPiece(breaks_[i], b, fb);
+            if (!last) {
+                const double right = at(b + inset(i + 1, i + 2));
+                if (right != fb) {
+                    raw_.push_back({b, right});
+                    jumps_.push_back(b);
+                }
+            } else if (fb != at(1.0)) {
+                raw_.push_back({1.0, at(1.0)});
+                jumps_.push_back(1.0);
+            }
+        }
+        // An interior discontinuity without a jump leaves two equal stops: keep one.
+        std::vector<Stop> u;
+        for (const Stop& st : raw_)
+            if (u.empty() || st.t != u.back().t || st.s != u.back().s) u.push_back(st);
+        raw_.swap(u);
+    }
+
+    // 3. Print with `digits` digits, parse the printed text back as CSS does and measure it.
+    // Only the exact input of a jump is not measured (its value is a convention).
+    Attempt attempt(int digits) const {
+        Attempt A;
+        const std::size_t n = raw_.size();
+        A.result.css = print(digits);
         const CssLinearFunction css(A.result.css);
         const std::vector<double>& T = css.inputs();
         const std::vector<double>& S = css.outputs();
@@ -362,7 +321,7 @@ CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
         // between it and its printed input (the value there is the same convention).
         std::vector<std::pair<double, double>> windows;
         for (std::size_t k = 0; k < n; ++k)
-            if (isJump(raw[k].t)) windows.emplace_back(std::min(raw[k].t, T[k]), std::max(raw[k].t, T[k]));
+            if (isJump(raw_[k].t)) windows.emplace_back(std::min(raw_[k].t, T[k]), std::max(raw_[k].t, T[k]));
         auto measured = [&](double t) {
             if (!(t >= 0.0 && t <= 1.0)) return false;
             for (const auto& [lo, hi] : windows)
@@ -383,7 +342,7 @@ CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
                 const Worst w = chordError(f, lo, css(lo), hi, css(hi));
                 if (measured(w.t)) {
                     maxErr = std::max(maxErr, w.err);
-                    if (w.err > tolerance) A.bad.push_back({k, w});
+                    if (w.err > tolerance_) A.bad.push_back({k, w});
                 }
                 probe(lo);
                 probe(hi);
@@ -393,37 +352,123 @@ CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
         for (std::size_t k = 0; k < n; ++k) {
             probe(T[k]);
             // Between a stop's printed and its computed input (a jump printed off its place).
-            if (T[k] != raw[k].t) {
-                probe(0.5 * (T[k] + raw[k].t));
-                probe(std::nextafter(raw[k].t, T[k]));
+            if (T[k] != raw_[k].t) {
+                probe(0.5 * (T[k] + raw_[k].t));
+                probe(std::nextafter(raw_[k].t, T[k]));
             }
         }
         for (int i = 0; i <= 4096; ++i) probe(i / 4096.0);
         for (std::size_t k = 0; k < n; ++k) A.result.stops.emplace_back(T[k], S[k]);
         A.result.maxError = maxErr;
         return A;
-    };
+    }
 
-    Attempt best;
+    // 17 digits do not suffice: a stop at the worst point of each failing interval. False when
+    // there is nothing left to split.
+    bool splitFailing(const Attempt& best) {
+        std::vector<Stop> next;
+        std::size_t b = 0;
+        for (std::size_t k = 0; k < raw_.size(); ++k) {
+            next.push_back(raw_[k]);
+            for (; b < best.bad.size() && best.bad[b].interval == k; ++b) {
+                const double t = best.bad[b].w.t;
+                if (k + 1 < raw_.size() && t > raw_[k].t && t < raw_[k + 1].t) next.push_back({t, at(t)});
+            }
+        }
+        if (next.size() == raw_.size()) return false;
+        if (next.size() > kCssMaxStops) tooMany(next.size());
+        raw_.swap(next);
+        return true;
+    }
+
+private:
+    static constexpr const char* kFn = "toCssLinear";
+
+    // 1e-11 inside piece [breaks[i], breaks[j]].
+    double inset(std::size_t i, std::size_t j) const { return std::min(1e-11, 0.25 * (breaks_[j] - breaks_[i])); }
+
+    // A jump at an end that discontinuities() does not list (steps() jump at 1): the one-sided
+    // limit differs from the end value by about the same at 1e-11 and 1e-13 inside. A steep but
+    // continuous end (a vertical tangent, s ~ sqrt(t)) differs ten times less at 1e-13.
+    bool endJump(double end, double dir, double limit) const {
+        const double d11 = at(end + dir * 1e-11) - at(end), d13 = at(end + dir * 1e-13) - at(end);
+        return std::fabs(d11) > 0.25 * tolerance_ && std::fabs(d13) > 0.5 * std::fabs(d11) &&
+               std::fabs(limit - at(end)) > 0.25 * tolerance_;
+    }
+
+    // The stops of piece [a, b] after raw_.back() (its left limit), up to (b, fb): from each
+    // stop the farthest next one whose chord keeps 0.99 tolerance.
+    void greedyPiece(double a, double b, double fb) {
+        const double greedyTol = 0.99 * tolerance_;
+        // f on the piece: the limits at its ends, s(t) inside.
+        const double fa = raw_.back().s;
+        auto f = [&](double t) { return t <= a ? fa : (t >= b ? fb : at(t)); };
+        double ta = a, sa = fa;
+        while (true) {
+            if (raw_.size() > kCssMaxStops) tooMany(raw_.size());
+            if (chordError(f, ta, sa, b, fb).err <= greedyTol) {
+                raw_.push_back({b, fb});
+                return;
+            }
+            // Binary search down to a few ulps of t: a steep end (s ~ sqrt(t)) needs its first
+            // stop within 1e-11 of it at tolerance 1e-6.
+            double lo = ta, hi = b;
+            while (hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(hi))) {
+                const double mid = 0.5 * (lo + hi);
+                if (chordError(f, ta, sa, mid, f(mid)).err <= greedyTol) lo = mid;
+                else hi = mid;
+            }
+            if (!(lo > ta)) lo = hi;  // forced progress; the measure below splits if needed
+            ta = lo;
+            sa = f(lo);
+            raw_.push_back({ta, sa});
+        }
+    }
+
+    bool isJump(double t) const { return std::find(jumps_.begin(), jumps_.end(), t) != jumps_.end(); }
+
+    std::string print(int digits) const {
+        const std::size_t n = raw_.size();
+        std::ostringstream os;
+        os << "linear(";
+        for (std::size_t k = 0; k < n; ++k) {
+            if (k) os << ", ";
+            os << cssNumber(raw_[k].s, digits);
+            if (k != 0 && k + 1 != n)
+                os << " " << (isJump(raw_[k].t) ? exactPercent(raw_[k].t) : cssPercent(raw_[k].t, digits)) << "%";
+        }
+        os << ")";
+        return os.str();
+    }
+
+    const DistanceTime& ease_;
+    const double tolerance_;
+    std::vector<double> breaks_;  // piece ends
+    std::vector<double> jumps_;   // inputs where linear() has a double stop
+    std::vector<Stop> raw_;       // the stops, unrounded
+};
+
+}  // namespace
+
+CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
+    const char* fn = "toCssLinear";
+    detail::requirePositive(tolerance, fn, "tolerance");
+    if (tolerance < kCssMinTolerance || tolerance > kCssMaxTolerance)
+        fail(fn, ": tolerance must be in [", exactNumber(kCssMinTolerance), ", ", exactNumber(kCssMaxTolerance), "] (got ",
+             exactNumber(tolerance), "); below it an export needs more stops than a style sheet should carry");
+    LinearExport ex(ease, tolerance);
+    ex.findPieces();
+    ex.checkValues();
+    ex.greedyStops();
+    // 3. Print, measure, and refine until the printed text keeps the bound.
+    LinearExport::Attempt best;
     for (int round = 0; round < 30; ++round) {
         for (int digits = 6; digits <= 17; ++digits) {
-            Attempt A = attempt(digits);
+            LinearExport::Attempt A = ex.attempt(digits);
             if (A.result.maxError <= tolerance) return A.result;
             if (digits == 17) best = std::move(A);
         }
-        // 17 digits do not suffice: split the failing intervals at their worst points.
-        std::vector<Stop> next;
-        std::size_t b = 0;
-        for (std::size_t k = 0; k < raw.size(); ++k) {
-            next.push_back(raw[k]);
-            for (; b < best.bad.size() && best.bad[b].interval == k; ++b) {
-                const double t = best.bad[b].w.t;
-                if (k + 1 < raw.size() && t > raw[k].t && t < raw[k + 1].t) next.push_back({t, at(t)});
-            }
-        }
-        if (next.size() == raw.size()) break;  // nothing left to split
-        if (next.size() > kCssMaxStops) tooMany(next.size());
-        raw.swap(next);
+        if (!ex.splitFailing(best)) break;
     }
     // An ease that is not continuous between its reported discontinuities: no export keeps
     // the promise, so none is returned.
