@@ -105,6 +105,26 @@ private:
         return {x, number()};
     }
 
+    // k coordinate pairs, each relative to base, comma-whitespace between them.
+    void points(dvec2* p, int k, const dvec2& base) {
+        for (int j = 0; j < k; ++j) {
+            if (j > 0) skipCommaWsp();
+            p[j] = base + pair();
+        }
+    }
+    // C S Q T: a Bezier segment of `degree`. The smooth forms (S, T) do not write their first
+    // control point: it is the previous segment's last control point reflected about the
+    // current point when that segment was of the same family (`continues`), else the current
+    // point. lastControl becomes this segment's last control point.
+    void bezierTo(int degree, bool smooth, bool continues, const dvec2& base, dvec2& lastControl) {
+        dvec2 p[3];
+        const int given = smooth ? 1 : 0;
+        if (smooth) p[0] = continues ? 2.0 * cur_ - lastControl : cur_;
+        points(p + given, degree - given, base);
+        segment(degree, p);
+        lastControl = p[degree - 2];
+    }
+
     void track(const dvec2& p) {
         lo_ = dvec2(std::min(lo_.x, p.x), std::min(lo_.y, p.y));
         hi_ = dvec2(std::max(hi_.x, p.x), std::max(hi_.y, p.y));
@@ -267,48 +287,16 @@ std::vector<SvgSubpath> Parser::run(std::vector<Arc>& arcs, dvec2& lo, dvec2& hi
                     segment(1, &p);
                     break;
                 }
-                case 'C': {
-                    dvec2 p[3];
-                    p[0] = base + pair();
-                    skipCommaWsp();
-                    p[1] = base + pair();
-                    skipCommaWsp();
-                    p[2] = base + pair();
-                    segment(3, p);
-                    lastCubic = p[1];
+                case 'C':
+                case 'S':
+                    bezierTo(3, cmd == 'S', cubicBefore, base, lastCubic);
                     cubicNow = true;
                     break;
-                }
-                case 'S': {
-                    dvec2 p[3];
-                    p[0] = cubicBefore ? 2.0 * cur_ - lastCubic : cur_;
-                    p[1] = base + pair();
-                    skipCommaWsp();
-                    p[2] = base + pair();
-                    segment(3, p);
-                    lastCubic = p[1];
-                    cubicNow = true;
-                    break;
-                }
-                case 'Q': {
-                    dvec2 p[2];
-                    p[0] = base + pair();
-                    skipCommaWsp();
-                    p[1] = base + pair();
-                    segment(2, p);
-                    lastQuad = p[0];
+                case 'Q':
+                case 'T':
+                    bezierTo(2, cmd == 'T', quadBefore, base, lastQuad);
                     quadNow = true;
                     break;
-                }
-                case 'T': {
-                    dvec2 p[2];
-                    p[0] = quadBefore ? 2.0 * cur_ - lastQuad : cur_;
-                    p[1] = base + pair();
-                    segment(2, p);
-                    lastQuad = p[0];
-                    quadNow = true;
-                    break;
-                }
                 case 'A': {
                     Arc a;
                     a.rx = std::fabs(number());
