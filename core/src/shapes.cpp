@@ -26,6 +26,7 @@
 
 #include "check.hpp"
 #include "constants.hpp"
+#include "shapes_internal.hpp"
 
 namespace inbetween {
 
@@ -377,7 +378,9 @@ Match matchPair(const KeyShape& sa, const Ring& A, const KeyShape& sb, const Rin
 
 // ---- validation ----------------------------------------------------------------------------
 
-void validateShapes(const std::vector<KeyShape>& shapes, const char* fn) {
+}  // namespace
+
+void detail::validateKeyShapes(const std::vector<KeyShape>& shapes, const char* fn) {
     if (shapes.size() < 2) fail(fn, ": shapes needs at least 2 key shapes (got ", shapes.size(), ")");
     for (std::size_t k = 0; k < shapes.size(); ++k) {
         const KeyShape& s = shapes[k];
@@ -394,99 +397,83 @@ void validateShapes(const std::vector<KeyShape>& shapes, const char* fn) {
     }
 }
 
-ShapeAssociation associate(const std::vector<KeyShape>& shapes, const AssociationOptions& o, const char* fn) {
-    validateShapes(shapes, fn);
-    if (o.samples != 0 && (o.samples < 8 || o.samples > kMaxSamples || (o.samples & (o.samples - 1)) != 0))
-        fail(fn, ": options.samples must be 0 (automatic) or a power of two in [8, ", kMaxSamples, "] (got ",
-             o.samples, ")");
+namespace {
+
+// Key k relative to key 0: v = D[k] u + off[k] (ArcLength) or vertex j = D[k] i + shift[k]
+// mod n (Index), from each key relative to the previous one.
+struct Chain {
+    std::vector<int> D;
+    std::vector<double> off;
+    std::vector<long> shift;
+};
+
+Chain chainKeys(const std::vector<KeyShape>& shapes, const std::vector<Ring>& rings, bool byIndex, std::size_t M,
+                const AssociationOptions& o, std::vector<double>& cost) {
     const std::size_t K = shapes.size();
-    std::vector<Ring> rings;
-    rings.reserve(K);
-    for (std::size_t k = 0; k < K; ++k) {
-        rings.push_back(makeRing(shapes[k]));
-        const double L = rings.back().length;
-        if (!(L > 0.0) || !std::isfinite(L))
-            fail(fn, ": shapes[", k, "] has ", std::isfinite(L) ? "zero length (every point is the same)" :
-                                                                   "an infinite length (coordinates too large)");
-    }
-    bool equal = true;
-    for (std::size_t k = 1; k < K; ++k) equal = equal && shapes[k].points.size() == shapes[0].points.size();
-    if (o.mode == ShapeAssociationMode::Index && !equal)
-        for (std::size_t k = 1; k < K; ++k)
-            if (shapes[k].points.size() != shapes[0].points.size())
-                fail(fn, ": the Index association needs every key to have the same vertex count (shapes[0] has ",
-                     shapes[0].points.size(), ", shapes[", k, "] has ", shapes[k].points.size(), ")");
-    const bool byIndex = o.mode == ShapeAssociationMode::Index || (o.mode == ShapeAssociationMode::Auto && equal);
-    std::size_t maxN = 0;
-    for (const auto& s : shapes) maxN = std::max(maxN, s.points.size());
-    const std::size_t M = o.samples ? static_cast<std::size_t>(o.samples)
-                                    : nextPow2(std::max<std::size_t>(64, maxN));
     const bool closed = shapes[0].closed;
-
-    ShapeAssociation out;
-    out.closed = closed;
-    out.byIndex = byIndex;
-    out.keys.resize(K);
-    out.original.resize(K);
-    out.alignment.resize(K);
-
-    // Chain: key k relative to key 0 from key k relative to key k - 1.
-    std::vector<int> D(K, 1);
-    std::vector<double> off(K, 0.0);
-    std::vector<long> shift(K, 0);
+    Chain c{std::vector<int>(K, 1), std::vector<double>(K, 0.0), std::vector<long>(K, 0)};
     for (std::size_t k = 1; k < K; ++k) {
         const Match m = matchPair(shapes[k - 1], rings[k - 1], shapes[k], rings[k], byIndex, M, o);
-        out.cost.push_back(m.cost);
-        D[k] = m.D * D[k - 1];
+        cost.push_back(m.cost);
+        c.D[k] = m.D * c.D[k - 1];
         if (byIndex) {
             const long n = static_cast<long>(shapes[0].points.size());
-            shift[k] = ((m.D * shift[k - 1] + m.shift) % n + n) % n;
+            c.shift[k] = ((m.D * c.shift[k - 1] + m.shift) % n + n) % n;
         } else {
-            const double v = m.D * off[k - 1] + m.offset;
-            off[k] = closed ? frac(v) : v;
+            const double v = m.D * c.off[k - 1] + m.offset;
+            c.off[k] = closed ? frac(v) : v;
         }
     }
+    return c;
+}
 
-    if (byIndex) {
-        const std::size_t n = shapes[0].points.size();
-        out.parameter = rings[0].s;
-        for (std::size_t k = 0; k < K; ++k) {
-            out.keys[k].resize(n);
-            out.original[k].resize(n);
-            for (std::size_t i = 0; i < n; ++i) {
-                const long j = ((D[k] * static_cast<long>(i) + shift[k]) % static_cast<long>(n) + static_cast<long>(n)) %
-                               static_cast<long>(n);
-                out.keys[k][i] = shapes[k].points[static_cast<std::size_t>(j)];
-                out.original[k][i] = static_cast<int>(j);
-            }
-            out.alignment[k].offset = rings[k].s[static_cast<std::size_t>(shift[k])];
-            out.alignment[k].shift = static_cast<int>(shift[k]);
-            out.alignment[k].reversed = D[k] < 0;
+void indexKeys(const std::vector<KeyShape>& shapes, const std::vector<Ring>& rings, const Chain& c,
+               ShapeAssociation& out) {
+    const std::size_t n = shapes[0].points.size();
+    const long ln = static_cast<long>(n);
+    out.parameter = rings[0].s;
+    for (std::size_t k = 0; k < shapes.size(); ++k) {
+        out.keys[k].resize(n);
+        out.original[k].resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const long j = ((c.D[k] * static_cast<long>(i) + c.shift[k]) % ln + ln) % ln;
+            out.keys[k][i] = shapes[k].points[static_cast<std::size_t>(j)];
+            out.original[k][i] = static_cast<int>(j);
         }
-        return out;
+        out.alignment[k].offset = rings[k].s[static_cast<std::size_t>(c.shift[k])];
+        out.alignment[k].shift = static_cast<int>(c.shift[k]);
+        out.alignment[k].reversed = c.D[k] < 0;
     }
+}
 
-    // ArcLength: every original vertex placed on the common parameter s (shape 0's arc
-    // length): v = D s + off  =>  s = D (v - off).
-    struct Event {
-        double s;
-        std::size_t k, j;
-    };
-    // Each key's events are already in cyclic order of s (a shift / flip of its arc length):
-    // start each at its smallest s and merge the K runs (stable: ties by key); std::sort
-    // only if round-off broke the order.
+struct Event {
+    double s;
+    std::size_t k, j;
+};
+
+// Every original vertex placed on the common parameter s (shape 0's arc length):
+// v = D s + off  =>  s = D (v - off), all keys' vertices in increasing s. Each key's events
+// are already in cyclic order of s (a shift / flip of its arc length): start each at its
+// smallest s and merge the K runs (stable: ties by key); std::sort only if round-off broke
+// the order.
+std::vector<Event> placedVertices(const std::vector<KeyShape>& shapes, const std::vector<Ring>& rings,
+                                  const Chain& c) {
+    const bool closed = shapes[0].closed;
     std::vector<Event> ev, run, merged;
-    std::size_t total = 0;
-    for (const auto& s : shapes) total += s.points.size();
+    std::size_t total = 0, maxN = 0;
+    for (const auto& s : shapes) {
+        total += s.points.size();
+        maxN = std::max(maxN, s.points.size());
+    }
     ev.reserve(total);
     run.reserve(maxN);
     merged.reserve(total);
     const auto byS = [](const Event& a, const Event& b) { return a.s < b.s; };
-    for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t k = 0; k < shapes.size(); ++k) {
         const std::size_t n = shapes[k].points.size();
         run.clear();
         for (std::size_t j = 0; j < n; ++j) {
-            double s = D[k] * (rings[k].s[j] - off[k]);
+            double s = c.D[k] * (rings[k].s[j] - c.off[k]);
             s = closed ? frac(s) : std::min(1.0, std::max(0.0, s));
             run.push_back({s, k, j});
         }
@@ -494,8 +481,8 @@ ShapeAssociation associate(const std::vector<KeyShape>& shapes, const Associatio
             const std::size_t first = static_cast<std::size_t>(
                 std::min_element(run.begin(), run.end(), byS) - run.begin());
             std::rotate(run.begin(), run.begin() + static_cast<std::ptrdiff_t>(first), run.end());
-            if (D[k] < 0) std::reverse(run.begin() + 1, run.end());  // reversed: s falls with j
-        } else if (D[k] < 0) {
+            if (c.D[k] < 0) std::reverse(run.begin() + 1, run.end());  // reversed: s falls with j
+        } else if (c.D[k] < 0) {
             std::reverse(run.begin(), run.end());
         }
         if (!std::is_sorted(run.begin(), run.end(), byS)) std::stable_sort(run.begin(), run.end(), byS);
@@ -503,6 +490,14 @@ ShapeAssociation associate(const std::vector<KeyShape>& shapes, const Associatio
         std::merge(ev.begin(), ev.end(), run.begin(), run.end(), std::back_inserter(merged), byS);
         ev.swap(merged);
     }
+    return ev;
+}
+
+void arcLengthKeys(const std::vector<KeyShape>& shapes, const std::vector<Ring>& rings, const Chain& c,
+                   ShapeAssociation& out) {
+    const std::size_t K = shapes.size();
+    const bool closed = shapes[0].closed;
+    const std::vector<Event> ev = placedVertices(shapes, rings, c);
     // Groups of events closer than kMerge, at most one vertex per key each; flat: group g's
     // original vertex of key k is groups[g * K + k] (-1 none).
     std::vector<int> groups;
@@ -541,256 +536,58 @@ ShapeAssociation associate(const std::vector<KeyShape>& shapes, const Associatio
         for (std::size_t i = 0; i < N; ++i) {
             const int j = groups[i * K + k];
             out.original[k][i] = j;
-            out.keys[k][i] = j >= 0 ? P[static_cast<std::size_t>(j)] : R.at(D[k] * par[i] + off[k]);
+            out.keys[k][i] = j >= 0 ? P[static_cast<std::size_t>(j)] : R.at(c.D[k] * par[i] + c.off[k]);
         }
-        out.alignment[k].offset = off[k];
+        out.alignment[k].offset = c.off[k];
         out.alignment[k].shift = groups[k];
-        out.alignment[k].reversed = D[k] < 0;
+        out.alignment[k].reversed = c.D[k] < 0;
     }
-    return out;
-}
-
-// ---- splines over time ---------------------------------------------------------------------
-
-// Natural cubic spline through (T_i, y_i): the second derivatives are M = G y (G is K x K,
-// row-major); G's column j solves the tridiagonal system for the unit data e_j.
-std::vector<double> naturalMatrix(const std::vector<double>& T) {
-    const std::size_t K = T.size();
-    std::vector<double> G(K * K, 0.0);
-    if (K < 3) return G;
-    const std::size_t n = K - 2;  // unknowns M_1 .. M_{K-2}
-    std::vector<double> diag(n), upper(n), rhs(n), cprime(n), dprime(n);
-    for (std::size_t j = 0; j < K; ++j) {
-        for (std::size_t r = 0; r < n; ++r) {
-            const std::size_t i = r + 1;
-            const double h0 = T[i] - T[i - 1], h1 = T[i + 1] - T[i];
-            diag[r] = 2.0 * (h0 + h1);
-            upper[r] = h1;
-            const double y0 = (i - 1 == j), y1 = (i == j), y2 = (i + 1 == j);
-            rhs[r] = 6.0 * ((y2 - y1) / h1 - (y1 - y0) / h0);
-        }
-        // Thomas algorithm (diagonally dominant: stable); sub-diagonal of row r is h_{r}.
-        for (std::size_t r = 0; r < n; ++r) {
-            const double lower = r > 0 ? T[r + 1] - T[r] : 0.0;
-            const double den = diag[r] - (r > 0 ? lower * cprime[r - 1] : 0.0);
-            cprime[r] = upper[r] / den;
-            dprime[r] = (rhs[r] - (r > 0 ? lower * dprime[r - 1] : 0.0)) / den;
-        }
-        for (std::size_t r = n; r-- > 0;) {
-            const double x = dprime[r] - (r + 1 < n ? cprime[r] * G[(r + 2) * K + j] : 0.0);
-            G[(r + 1) * K + j] = x;
-        }
-    }
-    return G;
-}
-
-// w[j]: weight of key j at time t (already clamped into [T_0, T_{K-1}]).
-void splineWeights(const std::vector<double>& T, ShapeSpline mode, const std::vector<double>& G, double t,
-                   std::vector<double>& w) {
-    const std::size_t K = T.size();
-    w.assign(K, 0.0);
-    if (K == 1) {
-        w[0] = 1.0;
-        return;
-    }
-    std::size_t i = static_cast<std::size_t>(std::upper_bound(T.begin(), T.end(), t) - T.begin());
-    i = i == 0 ? 0 : std::min(i - 1, K - 2);
-    const double h = T[i + 1] - T[i];
-    const double u = std::min(1.0, std::max(0.0, (t - T[i]) / h));
-    if (mode == ShapeSpline::Linear || K == 2) {
-        w[i] = 1.0 - u;
-        w[i + 1] = u;
-        return;
-    }
-    if (mode == ShapeSpline::Natural) {
-        const double a = 1.0 - u;
-        const double ca = h * h / 6.0 * (a * a * a - a), cb = h * h / 6.0 * (u * u * u - u);
-        w[i] += a;
-        w[i + 1] += u;
-        for (std::size_t j = 0; j < K; ++j) w[j] += ca * G[i * K + j] + cb * G[(i + 1) * K + j];
-        return;
-    }
-    // Catmull-Rom over uneven times: cubic Hermite with finite-difference tangents.
-    const double u2 = u * u, u3 = u2 * u;
-    const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-    w[i] += h00;
-    w[i + 1] += h01;
-    auto tangent = [&](std::size_t k, double c) {  // adds c * m_k
-        const std::size_t lo = k == 0 ? 0 : k - 1, hi = k == K - 1 ? K - 1 : k + 1;
-        const double dt = T[hi] - T[lo];
-        w[hi] += c / dt;
-        w[lo] -= c / dt;
-    };
-    tangent(i, h10 * h);
-    tangent(i + 1, h11 * h);
-}
-
-void checkTimes(const std::vector<double>& T, const char* fn, const char* arg) {
-    for (std::size_t i = 0; i < T.size(); ++i) {
-        if (!std::isfinite(T[i])) fail(fn, ": ", arg, "[", i, "] must be finite (got ", T[i], ")");
-        if (i > 0 && !(T[i] > T[i - 1]))
-            fail(fn, ": ", arg, " must be strictly increasing (", arg, "[", i, "] = ", T[i], " after ", T[i - 1], ")");
-    }
-}
-
-// Wendland's C2 kernel (positive definite in up to 3 dimensions).
-double wendland(double r) {
-    if (r >= 1.0) return 0.0;
-    const double a = 1.0 - r;
-    return a * a * a * a * (4.0 * r + 1.0);
 }
 
 }  // namespace
 
-ShapeAssociation associateShapes(const std::vector<KeyShape>& shapes, const AssociationOptions& options) {
-    return associate(shapes, options, "associateShapes");
-}
-
-// ---- ShapeInterpolator ---------------------------------------------------------------------
-
-ShapeInterpolator::ShapeInterpolator(const std::vector<KeyShape>& shapes, const ShapeInterpolatorOptions& o)
-    : spline_(o.spline), pinRadius_(o.pinRadius) {
-    constexpr const char* fn = "shapeInterpolator";
-    validateShapes(shapes, fn);
+ShapeAssociation detail::associateKeyShapes(const std::vector<KeyShape>& shapes, const AssociationOptions& o, const char* fn) {
+    validateKeyShapes(shapes, fn);
+    if (o.samples != 0 && (o.samples < 8 || o.samples > kMaxSamples || (o.samples & (o.samples - 1)) != 0))
+        fail(fn, ": options.samples must be 0 (automatic) or a power of two in [8, ", kMaxSamples, "] (got ",
+             o.samples, ")");
     const std::size_t K = shapes.size();
-    if (o.times.empty()) {
-        times_.resize(K);
-        for (std::size_t k = 0; k < K; ++k) times_[k] = static_cast<double>(k) / static_cast<double>(K - 1);
-    } else {
-        if (o.times.size() != K) fail(fn, ": options.times needs one time per key (", K, " keys, got ", o.times.size(), ")");
-        checkTimes(o.times, fn, "options.times");
-        times_ = o.times;
-    }
-    if (!(std::isfinite(pinRadius_) && pinRadius_ > 0.0 && pinRadius_ <= 1.0))
-        fail(fn, ": options.pinRadius must be in (0, 1] (got ", pinRadius_, ")");
-    if (spline_ != ShapeSpline::Linear && spline_ != ShapeSpline::CatmullRom && spline_ != ShapeSpline::Natural)
-        fail(fn, ": options.spline is not a known spline (got ", static_cast<int>(spline_), ")");
-    assoc_ = associate(shapes, o.association, fn);
-    if (spline_ == ShapeSpline::Natural) natural_ = naturalMatrix(times_);
-
-    // Mean normalized arc length of the keys at each common vertex (pins' distances).
-    const std::size_t N = assoc_.size();
-    sigma_.assign(N, 0.0);
-    std::vector<double> acc(N);
+    std::vector<Ring> rings;
+    rings.reserve(K);
     for (std::size_t k = 0; k < K; ++k) {
-        const auto& P = assoc_.keys[k];
-        acc[0] = 0.0;
-        for (std::size_t i = 1; i < N; ++i) acc[i] = acc[i - 1] + glm::length(P[i] - P[i - 1]);
-        const double L = acc[N - 1] + (assoc_.closed ? glm::length(P[0] - P[N - 1]) : 0.0);
-        for (std::size_t i = 0; i < N; ++i) sigma_[i] += acc[i] / L / static_cast<double>(K);
+        rings.push_back(makeRing(shapes[k]));
+        const double L = rings.back().length;
+        if (!(L > 0.0) || !std::isfinite(L))
+            fail(fn, ": shapes[", k, "] has ", std::isfinite(L) ? "zero length (every point is the same)" :
+                                                                   "an infinite length (coordinates too large)");
     }
-}
+    bool equal = true;
+    for (std::size_t k = 1; k < K; ++k) equal = equal && shapes[k].points.size() == shapes[0].points.size();
+    if (o.mode == ShapeAssociationMode::Index && !equal)
+        for (std::size_t k = 1; k < K; ++k)
+            if (shapes[k].points.size() != shapes[0].points.size())
+                fail(fn, ": the Index association needs every key to have the same vertex count (shapes[0] has ",
+                     shapes[0].points.size(), ", shapes[", k, "] has ", shapes[k].points.size(), ")");
+    const bool byIndex = o.mode == ShapeAssociationMode::Index || (o.mode == ShapeAssociationMode::Auto && equal);
+    std::size_t maxN = 0;
+    for (const auto& s : shapes) maxN = std::max(maxN, s.points.size());
+    const std::size_t M = o.samples ? static_cast<std::size_t>(o.samples)
+                                    : nextPow2(std::max<std::size_t>(64, maxN));
 
-std::size_t ShapeInterpolator::commonIndex(std::size_t shape, std::size_t vertex) const {
-    constexpr const char* fn = "ShapeInterpolator.commonIndex";
-    if (shape >= keyCount()) fail(fn, ": shape must be < ", keyCount(), " (got ", shape, ")");
-    const auto& orig = assoc_.original[shape];
-    for (std::size_t i = 0; i < orig.size(); ++i)
-        if (orig[i] == static_cast<int>(vertex)) return i;
-    fail(fn, ": vertex must be a vertex of shapes[", shape, "] (got ", vertex, ")");
-}
-
-void ShapeInterpolator::setPins(const std::vector<MovingPoint>& pins) {
-    constexpr const char* fn = "ShapeInterpolator.setPins";
-    const std::size_t N = vertexCount();
-    for (std::size_t p = 0; p < pins.size(); ++p) {
-        const MovingPoint& q = pins[p];
-        if (q.index >= N) fail(fn, ": pins[", p, "].index must be < ", N, " (got ", q.index, ")");
-        for (std::size_t r = 0; r < p; ++r)
-            if (pins[r].index == q.index) fail(fn, ": pins[", p, "].index pins the same vertex as pins[", r, "] (", q.index, ")");
-        if (q.times.empty()) fail(fn, ": pins[", p, "] needs at least 1 path key (got 0)");
-        if (q.times.size() != q.positions.size())
-            fail(fn, ": pins[", p, "] has ", q.times.size(), " times but ", q.positions.size(), " positions");
-        const std::string arg = "pins[" + std::to_string(p) + "].times";
-        checkTimes(q.times, fn, arg.c_str());
-        for (std::size_t j = 0; j < q.positions.size(); ++j)
-            if (!std::isfinite(q.positions[j].x) || !std::isfinite(q.positions[j].y))
-                fail(fn, ": pins[", p, "].positions[", j, "] has a NaN or infinite coordinate");
-    }
-    const std::size_t m = pins.size();
-    auto dist = [&](std::size_t i, std::size_t j) {
-        const double d = std::fabs(sigma_[i] - sigma_[j]);
-        return assoc_.closed ? std::sin(kPi * std::min(d, 1.0 - d)) / kPi : d;  // chord on the circle
-    };
-    // Kernel matrix of the pins (SPD: Wendland's kernel on points of a line or a circle).
-    std::vector<double> L(m * m, 0.0);
-    for (std::size_t a = 0; a < m; ++a)
-        for (std::size_t b = 0; b <= a; ++b) {
-            double v = wendland(dist(pins[a].index, pins[b].index) / pinRadius_);
-            for (std::size_t c = 0; c < b; ++c) v -= L[a * m + c] * L[b * m + c];
-            if (a == b) {
-                if (!(v > 1e-10))
-                    fail(fn, ": pins[", a, "] is too close to another pin to be met independently ",
-                         "(kernel matrix singular): move it or lower options.pinRadius");
-                L[a * m + a] = std::sqrt(v);
-            } else {
-                L[a * m + b] = v / L[b * m + b];
-            }
-        }
-    std::vector<PinState> state(m);
-    for (std::size_t p = 0; p < m; ++p) {
-        if (spline_ == ShapeSpline::Natural) state[p].weights = naturalMatrix(pins[p].times);
-        for (std::size_t i = 0; i < N; ++i) {
-            const double w = wendland(dist(i, pins[p].index) / pinRadius_);
-            if (w > 0.0) state[p].support.emplace_back(i, w);
-        }
-    }
-    pins_ = pins;
-    pinState_ = std::move(state);
-    cholesky_ = std::move(L);
-}
-
-void ShapeInterpolator::weightsAt(double t, std::vector<double>& w) const {
-    splineWeights(times_, spline_, natural_, t, w);
-}
-
-std::vector<glm::dvec2> ShapeInterpolator::at(double t) const {
-    std::vector<glm::dvec2> out(vertexCount());
-    at(t, out.data());
+    ShapeAssociation out;
+    out.closed = shapes[0].closed;
+    out.byIndex = byIndex;
+    out.keys.resize(K);
+    out.original.resize(K);
+    out.alignment.resize(K);
+    const Chain chain = chainKeys(shapes, rings, byIndex, M, o, out.cost);
+    if (byIndex) indexKeys(shapes, rings, chain, out);
+    else arcLengthKeys(shapes, rings, chain, out);
     return out;
 }
 
-void ShapeInterpolator::at(double t, glm::dvec2* out) const {
-    constexpr const char* fn = "ShapeInterpolator.at";
-    const double t0 = times_.front(), t1 = times_.back();
-    const double slack = 1e-12 * (t1 - t0);
-    if (!std::isfinite(t)) fail(fn, ": t must be finite (got ", t, ")");
-    if (t < t0 - slack || t > t1 + slack) fail(fn, ": t must be in [", t0, ", ", t1, "] (got ", t, ")");
-    t = std::min(t1, std::max(t0, t));
-    std::vector<double> w;
-    weightsAt(t, w);
-    const std::size_t N = vertexCount();
-    std::fill(out, out + N, glm::dvec2(0.0));
-    for (std::size_t k = 0; k < w.size(); ++k) {
-        if (w[k] == 0.0) continue;
-        const double wk = w[k];
-        const glm::dvec2* P = assoc_.keys[k].data();
-        for (std::size_t i = 0; i < N; ++i) out[i] += wk * P[i];
-    }
-    const std::size_t m = pins_.size();
-    if (m == 0) return;
-    // Displacements the pins need, then kernel weights c with W c = d (W = L L^T).
-    std::vector<glm::dvec2> c(m);
-    std::vector<double> pw;
-    for (std::size_t p = 0; p < m; ++p) {
-        const MovingPoint& q = pins_[p];
-        const double tp = std::min(q.times.back(), std::max(q.times.front(), t));
-        splineWeights(q.times, spline_, pinState_[p].weights, tp, pw);
-        glm::dvec2 target(0.0);
-        for (std::size_t j = 0; j < pw.size(); ++j) target += pw[j] * q.positions[j];
-        c[p] = target - out[q.index];
-    }
-    const double* L = cholesky_.data();
-    for (std::size_t a = 0; a < m; ++a) {
-        for (std::size_t b = 0; b < a; ++b) c[a] -= L[a * m + b] * c[b];
-        c[a] /= L[a * m + a];
-    }
-    for (std::size_t a = m; a-- > 0;) {
-        for (std::size_t b = a + 1; b < m; ++b) c[a] -= L[b * m + a] * c[b];
-        c[a] /= L[a * m + a];
-    }
-    for (std::size_t p = 0; p < m; ++p)
-        for (const auto& sw : pinState_[p].support) out[sw.first] += sw.second * c[p];
+ShapeAssociation associateShapes(const std::vector<KeyShape>& shapes, const AssociationOptions& options) {
+    return detail::associateKeyShapes(shapes, options, "associateShapes");
 }
 
 }  // namespace inbetween
