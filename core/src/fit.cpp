@@ -88,6 +88,47 @@ std::vector<double> makeKnots(const std::vector<double>& distinct, int n, int p)
     return k;
 }
 
+// Householder QR of the column-major m x n matrix A in place: column c's reflector zeroes
+// rows c+1..m-1, R overwrites the upper part (its diagonal returned), the same reflections
+// applied to the three right-hand-side columns of rhs (column d at d * m).
+std::vector<double> householderQR(std::vector<double>& A, std::vector<double>& rhs, int m, int n) {
+    std::vector<double> diag(static_cast<std::size_t>(n));
+    for (int c = 0; c < n; ++c) {
+        double* col = &A[static_cast<std::size_t>(c) * m];
+        double norm = 0.0;
+        for (int r = c; r < m; ++r) norm = std::hypot(norm, col[r]);
+        if (norm == 0.0) { diag[c] = 0.0; continue; }
+        const double alpha = col[c] > 0.0 ? -norm : norm;  // R_cc, sign opposite to avoid cancellation
+        col[c] -= alpha;  // v = x - alpha e1, stored in col[c..m-1]
+        const double vtv = -2.0 * alpha * col[c];  // |v|^2 = 2 (norm^2 - alpha x_c) = -2 alpha v_c
+        auto reflect = [&](double* y) {
+            double dot = 0.0;
+            for (int r = c; r < m; ++r) dot += col[r] * y[r];
+            const double f = 2.0 * dot / vtv;
+            for (int r = c; r < m; ++r) y[r] -= f * col[r];
+        };
+        for (int c2 = c + 1; c2 < n; ++c2) reflect(&A[static_cast<std::size_t>(c2) * m]);
+        for (int d = 0; d < 3; ++d) reflect(&rhs[static_cast<std::size_t>(d) * m]);
+        diag[c] = alpha;
+    }
+    return diag;
+}
+
+// Back substitution R B = (Q^T P)[0..n-1] for the first `dim` coordinates (the others 0).
+std::vector<dvec3> backSubstitute(const std::vector<double>& A, const std::vector<double>& diag,
+                                  const std::vector<double>& rhs, int m, int n, int dim) {
+    std::vector<dvec3> B(static_cast<std::size_t>(n), dvec3(0.0));
+    for (int d = 0; d < dim; ++d) {
+        const double* y = &rhs[static_cast<std::size_t>(d) * m];
+        for (int c = n - 1; c >= 0; --c) {
+            double v = y[c];
+            for (int c2 = c + 1; c2 < n; ++c2) v -= A[static_cast<std::size_t>(c2) * m + c] * B[c2][d];
+            B[c][d] = v / diag[c];
+        }
+    }
+    return B;
+}
+
 }  // namespace
 
 FitResult fitPositionTime(const std::vector<double>& times, const PointList& positions,
@@ -148,26 +189,7 @@ FitResult fitPositionTime(const std::vector<double>& times, const PointList& pos
         rhs[2 * m + r] = dim == 3 ? q.z : 0.0;
     }
 
-    // Householder QR: column c's reflector zeroes rows c+1..m-1; R overwrites the upper part.
-    std::vector<double> diag(static_cast<std::size_t>(n));
-    for (int c = 0; c < n; ++c) {
-        double* col = &A[static_cast<std::size_t>(c) * m];
-        double norm = 0.0;
-        for (int r = c; r < m; ++r) norm = std::hypot(norm, col[r]);
-        if (norm == 0.0) { diag[c] = 0.0; continue; }
-        const double alpha = col[c] > 0.0 ? -norm : norm;  // R_cc, sign opposite to avoid cancellation
-        col[c] -= alpha;  // v = x - alpha e1, stored in col[c..m-1]
-        const double vtv = -2.0 * alpha * col[c];  // |v|^2 = 2 (norm^2 - alpha x_c) = -2 alpha v_c
-        auto reflect = [&](double* y) {
-            double dot = 0.0;
-            for (int r = c; r < m; ++r) dot += col[r] * y[r];
-            const double f = 2.0 * dot / vtv;
-            for (int r = c; r < m; ++r) y[r] -= f * col[r];
-        };
-        for (int c2 = c + 1; c2 < n; ++c2) reflect(&A[static_cast<std::size_t>(c2) * m]);
-        for (int d = 0; d < 3; ++d) reflect(&rhs[static_cast<std::size_t>(d) * m]);
-        diag[c] = alpha;
-    }
+    const std::vector<double> diag = householderQR(A, rhs, m, n);
     double big = 0.0;
     for (double d : diag) big = std::max(big, std::fabs(d));
     for (int c = 0; c < n; ++c) {
@@ -188,16 +210,7 @@ FitResult fitPositionTime(const std::vector<double>& times, const PointList& pos
         }
     }
 
-    // Back substitution R B = (Q^T P)[0..n-1].
-    std::vector<dvec3> B(static_cast<std::size_t>(n), dvec3(0.0));
-    for (int d = 0; d < dim; ++d) {
-        const double* y = &rhs[static_cast<std::size_t>(d) * m];
-        for (int c = n - 1; c >= 0; --c) {
-            double v = y[c];
-            for (int c2 = c + 1; c2 < n; ++c2) v -= A[static_cast<std::size_t>(c2) * m + c] * B[c2][d];
-            B[c][d] = v / diag[c];
-        }
-    }
+    const std::vector<dvec3> B = backSubstitute(A, diag, rhs, m, n, dim);
 
     PointList controls(B);
     controls.dim = dim;
