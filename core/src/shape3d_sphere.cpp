@@ -289,32 +289,37 @@ double meanChord(const std::vector<glm::dvec3>& u, const std::vector<Edge>& e) {
     return e.empty() ? 1.0 : s / static_cast<double>(e.size());
 }
 
-Overlay overlay(const Embedded& A, const Embedded& B) {
-    constexpr double eps = 1e-9;
-    Overlay out;
-    const std::size_t nA = A.u.size(), nB = B.u.size();
-    std::vector<glm::dvec3> x;    // sphere points of the merged vertices
-    std::vector<glm::dvec3>& pa = out.posA;
-    std::vector<glm::dvec3>& pb = out.posB;
-    x.reserve(nA + nB);
-    // Fig. 120: every vertex located in the other mesh, well inside a triangle (else the
-    // configuration is degenerate: a vertex on an edge or on a vertex of the other).
-    for (std::size_t i = 0; i < nA; ++i) {
+constexpr double kLocateMargin = 1e-9;
+
+// Fig. 120: every vertex located in the other mesh, well inside a triangle (else the
+// configuration is degenerate: a vertex on an edge or on a vertex of the other). False when
+// degenerate. x gets A's sphere points then B's; out.posA / posB their positions on each mesh.
+bool locateVertices(const Embedded& A, const Embedded& B, std::vector<glm::dvec3>& x, Overlay& out) {
+    for (std::size_t i = 0; i < A.u.size(); ++i) {
         const Located l = B.locate(A.u[i]);
-        if (!(l.margin > eps)) return out;
+        if (!(l.margin > kLocateMargin)) return false;
         x.push_back(A.u[i]);
-        pa.push_back(A.p[i]);
-        pb.push_back(B.position(l.tri, A.u[i]));
+        out.posA.push_back(A.p[i]);
+        out.posB.push_back(B.position(l.tri, A.u[i]));
     }
-    for (std::size_t i = 0; i < nB; ++i) {
+    for (std::size_t i = 0; i < B.u.size(); ++i) {
         const Located l = A.locate(B.u[i]);
-        if (!(l.margin > eps)) return out;
+        if (!(l.margin > kLocateMargin)) return false;
         x.push_back(B.u[i]);
-        pa.push_back(A.position(l.tri, B.u[i]));
-        pb.push_back(B.p[i]);
+        out.posA.push_back(A.position(l.tri, B.u[i]));
+        out.posB.push_back(B.p[i]);
     }
-    // Fig. 121: each edge's intersection list (fraction along the edge, merged vertex).
-    std::vector<std::vector<std::pair<double, std::uint32_t>>> listA(A.edges.size()), listB(B.edges.size());
+    return true;
+}
+
+// Per edge, its crossings with the other mesh's edges: (fraction along the edge, merged vertex).
+using Crossings = std::vector<std::vector<std::pair<double, std::uint32_t>>>;
+
+// Fig. 121: each pair of crossing arcs adds a merged vertex, listed on both edges.
+void intersectEdges(const Embedded& A, const Embedded& B, std::vector<glm::dvec3>& x, Overlay& out,
+                    Crossings& listA, Crossings& listB) {
+    listA.assign(A.edges.size(), {});
+    listB.assign(B.edges.size(), {});
     std::vector<std::uint32_t> stamp(B.edges.size(), 0);
     for (std::size_t e = 0; e < A.edges.size(); ++e) {
         const glm::dvec3 &a0 = A.u[A.edges[e][0]], &a1 = A.u[A.edges[e][1]];
@@ -340,111 +345,143 @@ Overlay overlay(const Embedded& A, const Embedded& B) {
             const auto id = static_cast<std::uint32_t>(x.size());
             x.push_back(p);
             const double fa = A.edgeFraction(e, p), fb = B.edgeFraction(f, p);
-            pa.push_back(A.p[A.edges[e][0]] + fa * (A.p[A.edges[e][1]] - A.p[A.edges[e][0]]));
-            pb.push_back(B.p[B.edges[f][0]] + fb * (B.p[B.edges[f][1]] - B.p[B.edges[f][0]]));
+            out.posA.push_back(A.p[A.edges[e][0]] + fa * (A.p[A.edges[e][1]] - A.p[A.edges[e][0]]));
+            out.posB.push_back(B.p[B.edges[f][0]] + fb * (B.p[B.edges[f][1]] - B.p[B.edges[f][0]]));
             listA[e].push_back({fa, id});
             listB[f].push_back({fb, id + 0u});
         });
     }
-    out.intersections = x.size() - nA - nB;
-    // The merged edge graph: every edge cut at its sorted intersections.
-    const std::size_t V = x.size();
+}
+
+// The merged edge graph: every edge cut at its sorted crossings; each vertex's neighbours
+// (adj[start[v] .. start[v + 1]]) counter-clockwise about its outward normal.
+struct EdgeGraph {
     std::vector<std::array<std::uint32_t, 2>> edges;
+    std::vector<std::uint32_t> start, adj;
+
+    // The slot of w among v's neighbours, -1 if w is none.
+    std::int64_t slotOf(std::uint32_t v, std::uint32_t w) const {
+        for (std::uint32_t s = start[v]; s < start[v + 1]; ++s)
+            if (adj[s] == w) return s;
+        return -1;
+    }
+};
+
+// False when two edges join the same vertices (degenerate).
+bool buildEdgeGraph(const Embedded& A, const Embedded& B, const std::vector<glm::dvec3>& x, Crossings& listA,
+                    Crossings& listB, EdgeGraph& g) {
+    const std::size_t nA = A.u.size(), V = x.size();
     auto chain = [&](std::uint32_t from, std::uint32_t to, std::vector<std::pair<double, std::uint32_t>>& list) {
         std::sort(list.begin(), list.end());
         std::uint32_t prev = from;
         for (const auto& [f, id] : list) {
-            edges.push_back({prev, id});
+            g.edges.push_back({prev, id});
             prev = id;
         }
-        edges.push_back({prev, to});
+        g.edges.push_back({prev, to});
     };
     for (std::size_t e = 0; e < A.edges.size(); ++e) chain(A.edges[e][0], A.edges[e][1], listA[e]);
     for (std::size_t f = 0; f < B.edges.size(); ++f)
         chain(static_cast<std::uint32_t>(nA + B.edges[f][0]), static_cast<std::uint32_t>(nA + B.edges[f][1]), listB[f]);
-    std::vector<std::uint32_t> start(V + 1, 0);
-    for (const auto& e : edges) { ++start[e[0] + 1]; ++start[e[1] + 1]; }
-    for (std::size_t v = 0; v < V; ++v) start[v + 1] += start[v];
-    std::vector<std::uint32_t> adj(start[V]);
+    g.start.assign(V + 1, 0);
+    for (const auto& e : g.edges) { ++g.start[e[0] + 1]; ++g.start[e[1] + 1]; }
+    for (std::size_t v = 0; v < V; ++v) g.start[v + 1] += g.start[v];
+    g.adj.assign(g.start[V], 0);
     {
-        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-        for (const auto& e : edges) { adj[fill[e[0]]++] = e[1]; adj[fill[e[1]]++] = e[0]; }
+        std::vector<std::uint32_t> fill(g.start.begin(), g.start.end() - 1);
+        for (const auto& e : g.edges) { g.adj[fill[e[0]]++] = e[1]; g.adj[fill[e[1]]++] = e[0]; }
     }
-    // Neighbours counter-clockwise about the outward normal (the sphere point).
     for (std::size_t v = 0; v < V; ++v) {
         const glm::dvec3& n = x[v];
         const glm::dvec3 ref = std::fabs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
         const glm::dvec3 e1 = glm::normalize(ref - glm::dot(ref, n) * n), e2 = glm::cross(n, e1);
-        std::sort(adj.begin() + start[v], adj.begin() + start[v + 1], [&](std::uint32_t a, std::uint32_t b) {
+        std::sort(g.adj.begin() + g.start[v], g.adj.begin() + g.start[v + 1], [&](std::uint32_t a, std::uint32_t b) {
             return std::atan2(glm::dot(x[a], e2), glm::dot(x[a], e1)) < std::atan2(glm::dot(x[b], e2), glm::dot(x[b], e1));
         });
-        for (std::uint32_t s = start[v] + 1; s < start[v + 1]; ++s)
-            if (adj[s] == adj[s - 1]) return out;  // a doubled edge: degenerate
+        for (std::uint32_t s = g.start[v] + 1; s < g.start[v + 1]; ++s)
+            if (g.adj[s] == g.adj[s - 1]) return false;
     }
-    auto slotOf = [&](std::uint32_t v, std::uint32_t w) -> std::int64_t {
-        for (std::uint32_t s = start[v]; s < start[v + 1]; ++s)
-            if (adj[s] == w) return s;
-        return -1;
-    };
-    // Faces: the face left of u -> v continues along v -> (u's predecessor about v).
-    std::vector<char> used(adj.size(), 0);
-    std::size_t faces = 0;
-    std::vector<std::uint32_t> poly;
-    auto& tris = out.merged.triangles;
-    tris.reserve(2 * edges.size());
+    return true;
+}
+
+// Fig. 122: the polygon poly (a face of the merged graph) as triangles, a fan from a corner
+// that gives no degenerate triangle, else from an added centre point. False when degenerate.
+bool triangulateFace(const std::vector<std::uint32_t>& poly, std::vector<glm::dvec3>& x, Overlay& out) {
     auto goodTri = [&](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
         const double l = glm::length(b - a) * glm::length(c - a);
         return l > 0 && det(a, b, c) > 1e-12 * l;
     };
+    auto& tris = out.merged.triangles;
+    const std::size_t k = poly.size();
+    for (std::size_t apex = 0; apex < k; ++apex) {
+        bool fine = true;
+        for (std::size_t i = 1; i + 1 < k && fine; ++i)
+            fine = goodTri(x[poly[apex]], x[poly[(apex + i) % k]], x[poly[(apex + i + 1) % k]]);
+        if (!fine) continue;
+        for (std::size_t i = 1; i + 1 < k; ++i) tris.push_back({poly[apex], poly[(apex + i) % k], poly[(apex + i + 1) % k]});
+        return true;
+    }
+    glm::dvec3 c(0.0), ca(0.0), cb(0.0);
+    for (auto id : poly) { c += x[id]; ca += out.posA[id]; cb += out.posB[id]; }
+    c = glm::normalize(c);
+    for (std::size_t i = 0; i < k; ++i)
+        if (!goodTri(c, x[poly[i]], x[poly[(i + 1) % k]])) return false;
+    const auto id = static_cast<std::uint32_t>(x.size());
+    // The face lies in one flat triangle of each mesh: the mean stays on it.
+    x.push_back(c);
+    out.posA.push_back(ca / static_cast<double>(k));
+    out.posB.push_back(cb / static_cast<double>(k));
+    for (std::size_t i = 0; i < k; ++i) tris.push_back({id, poly[i], poly[(i + 1) % k]});
+    ++out.steiner;
+    return true;
+}
+
+// Faces: the face left of u -> v continues along v -> (u's predecessor about v); each is
+// triangulated. The number of faces, or -1 when degenerate.
+long long triangulateFaces(const EdgeGraph& g, std::size_t V, std::vector<glm::dvec3>& x, Overlay& out) {
+    std::vector<char> used(g.adj.size(), 0);
+    long long faces = 0;
+    std::vector<std::uint32_t> poly;
+    out.merged.triangles.reserve(2 * g.edges.size());
     for (std::size_t v0 = 0; v0 < V; ++v0)
-        for (std::uint32_t s0 = start[v0]; s0 < start[v0 + 1]; ++s0) {
+        for (std::uint32_t s0 = g.start[v0]; s0 < g.start[v0 + 1]; ++s0) {
             if (used[s0]) continue;
             poly.clear();
             std::uint32_t u = static_cast<std::uint32_t>(v0), s = s0;
             for (std::size_t step = 0;; ++step) {
-                if (step > adj.size() || used[s]) return out;
+                if (step > g.adj.size() || used[s]) return -1;
                 used[s] = 1;
                 poly.push_back(u);
-                const std::uint32_t v = adj[s];
-                const std::int64_t back = slotOf(v, u);
-                if (back < 0) return out;
-                const std::uint32_t deg = start[v + 1] - start[v];
-                const std::uint32_t ns = start[v] + (static_cast<std::uint32_t>(back - start[v]) + deg - 1) % deg;
+                const std::uint32_t v = g.adj[s];
+                const std::int64_t back = g.slotOf(v, u);
+                if (back < 0) return -1;
+                const std::uint32_t deg = g.start[v + 1] - g.start[v];
+                const std::uint32_t ns = g.start[v] + (static_cast<std::uint32_t>(back - g.start[v]) + deg - 1) % deg;
                 u = v;
                 s = ns;
                 if (s == s0) break;
             }
             ++faces;
-            const std::size_t k = poly.size();
-            if (k < 3) return out;
-            // Fig. 122: a fan from a corner that gives no degenerate triangle, else from
-            // an added centre point.
-            bool done = false;
-            for (std::size_t apex = 0; apex < k && !done; ++apex) {
-                bool fine = true;
-                for (std::size_t i = 1; i + 1 < k && fine; ++i)
-                    fine = goodTri(x[poly[apex]], x[poly[(apex + i) % k]], x[poly[(apex + i + 1) % k]]);
-                if (!fine) continue;
-                for (std::size_t i = 1; i + 1 < k; ++i)
-                    tris.push_back({poly[apex], poly[(apex + i) % k], poly[(apex + i + 1) % k]});
-                done = true;
-            }
-            if (!done) {
-                glm::dvec3 c(0.0), ca(0.0), cb(0.0);
-                for (auto id : poly) { c += x[id]; ca += pa[id]; cb += pb[id]; }
-                c = glm::normalize(c);
-                for (std::size_t i = 0; i < k; ++i)
-                    if (!goodTri(c, x[poly[i]], x[poly[(i + 1) % k]])) return out;
-                const auto id = static_cast<std::uint32_t>(x.size());
-                // The face lies in one flat triangle of each mesh: the mean stays on it.
-                x.push_back(c);
-                pa.push_back(ca / static_cast<double>(k));
-                pb.push_back(cb / static_cast<double>(k));
-                for (std::size_t i = 0; i < k; ++i) tris.push_back({id, poly[i], poly[(i + 1) % k]});
-                ++out.steiner;
-            }
+            if (poly.size() < 3 || !triangulateFace(poly, x, out)) return -1;
         }
-    const long long euler = static_cast<long long>(V) - static_cast<long long>(edges.size()) + static_cast<long long>(faces);
+    return faces;
+}
+
+// The overlay of two sphere-embedded meshes (Figs. 120-122); ok false when degenerate.
+Overlay overlay(const Embedded& A, const Embedded& B) {
+    Overlay out;
+    std::vector<glm::dvec3> x;  // sphere points of the merged vertices
+    x.reserve(A.u.size() + B.u.size());
+    if (!locateVertices(A, B, x, out)) return out;
+    Crossings listA, listB;
+    intersectEdges(A, B, x, out, listA, listB);
+    out.intersections = x.size() - A.u.size() - B.u.size();
+    const std::size_t V = x.size();
+    EdgeGraph g;
+    if (!buildEdgeGraph(A, B, x, listA, listB, g)) return out;
+    const long long faces = triangulateFaces(g, V, x, out);
+    if (faces < 0) return out;
+    const long long euler = static_cast<long long>(V) - static_cast<long long>(g.edges.size()) + faces;
     if (euler != 2) return out;
     out.merged.positions = std::move(x);
     out.ok = true;
