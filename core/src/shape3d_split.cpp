@@ -131,117 +131,123 @@ struct Cut {
     bool ok = false;
 };
 
-// Checks that `back` splits the mesh into two disks sharing one simple loop, chooses the
-// front (the side with triangles whose three corners lie on the loop, since only the
-// gnomonic cap keeps those positive; fails if both sides have some) and orders the loop.
-Cut makeCut(const Mesh& m, const MeshTopology& topo, std::vector<std::uint8_t> back) {
-    Cut cut;
-    const std::size_t F = m.triangles.size(), V = m.positions.size();
-    std::size_t nBack = 0;
-    for (auto b : back) nBack += b;
-    if (nBack == 0 || nBack == F) return cut;
-    std::vector<std::uint8_t> onLoop(V, 0);
-    for (std::size_t f = 0; f < F; ++f)
-        for (int k = 0; k < 3; ++k) {
-            const std::int64_t n = topo.neighbour(f, k);
-            if (n >= 0 && back[static_cast<std::size_t>(n)] != back[f]) onLoop[m.triangles[f][k]] = 1;
+// A two-sided split of the triangles (back[f] = 1: side 1) and the vertices on the loop
+// between the sides. Triangles with all three corners on the loop lie on the loop's circle:
+// fine in the gnomonic front cap (a strictly convex polygon), a fold-over in the back. So
+// smooth() changes the cut until the back (side 1) has none: a loop vertex w of such a
+// triangle is made interior to one side by moving w's fan on the other side across, allowed
+// when that fan touches the loop only at w and its two loop neighbours (both sides then stay
+// disks; an ear is the one-triangle case), and kept only when it lowers the number of such
+// back triangles near it (so the smoothing terminates).
+class CutSides {
+public:
+    CutSides(const Mesh& m, const MeshTopology& topo, std::vector<std::uint8_t> back, std::size_t nBack)
+        : m_(m), topo_(topo), back_(std::move(back)), onLoop_(m.positions.size(), 0),
+          sideCount_{m.triangles.size() - nBack, nBack}, stamp_(m.triangles.size(), 0) {
+        for (std::size_t f = 0; f < m_.triangles.size(); ++f)
+            for (int k = 0; k < 3; ++k) {
+                const std::int64_t n = topo_.neighbour(f, k);
+                if (n >= 0 && back_[static_cast<std::size_t>(n)] != back_[f]) onLoop_[m_.triangles[f][k]] = 1;
+            }
+    }
+
+    void smooth() {
+        for (int pass = 0; pass < 64; ++pass) {
+            bool changed = false;
+            for (std::size_t f = 0; f < m_.triangles.size(); ++f) {
+                if (!fullBack(f)) continue;
+                const auto& t = m_.triangles[f];
+                for (int k = 0; k < 6; ++k)
+                    if (absorb(t[k % 3], static_cast<std::uint8_t>(k < 3 ? 0 : 1))) {
+                        changed = true;
+                        break;
+                    }
+            }
+            if (!changed) break;
         }
-    // Triangles with all three corners on the loop lie on the loop's circle: fine in the
-    // gnomonic front cap (a strictly convex polygon), a fold-over in the back. So the cut is
-    // smoothed until the back (side 1) has none: a loop vertex w of such a triangle is made
-    // interior to one side by moving w's fan on the other side across, allowed when that
-    // fan touches the loop only at w and its two loop neighbours (both sides then stay
-    // disks; an ear is the one-triangle case), and kept only when it lowers the number of
-    // such back triangles near it (so the smoothing terminates).
-    auto isOnLoop = [&](std::uint32_t v) {
+    }
+
+    bool onLoop(std::uint32_t v) const { return onLoop_[v] != 0; }
+    std::vector<std::uint8_t>& back() { return back_; }
+
+private:
+    bool isOnLoop(std::uint32_t v) const {
         bool s0 = false, s1 = false;
-        for (auto g : topo.vertexTriangles(v)) (back[g] ? s1 : s0) = true;
+        for (auto g : topo_.vertexTriangles(v)) (back_[g] ? s1 : s0) = true;
         return s0 && s1;
-    };
-    auto fullBack = [&](std::size_t f) {
-        const auto& t = m.triangles[f];
-        return back[f] == 1 && onLoop[t[0]] && onLoop[t[1]] && onLoop[t[2]];
-    };
-    std::size_t sideCount[2] = {F - nBack, nBack};
-    std::vector<std::uint32_t> fan, link, near;
-    std::vector<std::size_t> stamp(F, 0);
-    std::size_t stampId = 0;
-    auto countNear = [&]() {
-        ++stampId;
+    }
+    bool fullBack(std::size_t f) const {
+        const auto& t = m_.triangles[f];
+        return back_[f] == 1 && onLoop_[t[0]] && onLoop_[t[1]] && onLoop_[t[2]];
+    }
+    // Back triangles with three loop corners around the vertices near_.
+    std::size_t countNear() {
+        ++stampId_;
         std::size_t c = 0;
-        for (auto x : near)
-            for (auto g : topo.vertexTriangles(x))
-                if (stamp[g] != stampId) {
-                    stamp[g] = stampId;
+        for (auto x : near_)
+            for (auto g : topo_.vertexTriangles(x))
+                if (stamp_[g] != stampId_) {
+                    stamp_[g] = stampId_;
                     c += fullBack(g);
                 }
         return c;
-    };
-    auto absorb = [&](std::uint32_t w, std::uint8_t into) {
-        fan.clear();
-        link.clear();
-        for (auto g : topo.vertexTriangles(w))
-            if (back[g] != into) {
-                fan.push_back(g);
-                for (auto x : m.triangles[g])
-                    if (x != w) link.push_back(x);
+    }
+    // Moves w's fan on the other side into side `into` if allowed and better; true if moved.
+    bool absorb(std::uint32_t w, std::uint8_t into) {
+        fan_.clear();
+        link_.clear();
+        for (auto g : topo_.vertexTriangles(w))
+            if (back_[g] != into) {
+                fan_.push_back(g);
+                for (auto x : m_.triangles[g])
+                    if (x != w) link_.push_back(x);
             }
-        std::sort(link.begin(), link.end());
-        link.erase(std::unique(link.begin(), link.end()), link.end());
+        std::sort(link_.begin(), link_.end());
+        link_.erase(std::unique(link_.begin(), link_.end()), link_.end());
         std::size_t touching = 0;
-        for (auto x : link) touching += onLoop[x];
-        if (fan.empty() || touching != 2 || fan.size() >= sideCount[1 - into]) return false;
-        near = link;
-        near.push_back(w);
+        for (auto x : link_) touching += onLoop_[x];
+        if (fan_.empty() || touching != 2 || fan_.size() >= sideCount_[1 - into]) return false;
+        near_ = link_;
+        near_.push_back(w);
         const std::size_t before = countNear();
         std::vector<std::uint8_t> oldLoop;
-        for (auto x : near) oldLoop.push_back(onLoop[x]);
-        for (auto g : fan) back[g] = into;
-        onLoop[w] = 0;
-        for (auto x : link) onLoop[x] = isOnLoop(x) ? 1 : 0;
+        for (auto x : near_) oldLoop.push_back(onLoop_[x]);
+        for (auto g : fan_) back_[g] = into;
+        onLoop_[w] = 0;
+        for (auto x : link_) onLoop_[x] = isOnLoop(x) ? 1 : 0;
         if (countNear() < before) {
-            sideCount[into] += fan.size();
-            sideCount[1 - into] -= fan.size();
+            sideCount_[into] += fan_.size();
+            sideCount_[1 - into] -= fan_.size();
             return true;
         }
-        for (auto g : fan) back[g] = static_cast<std::uint8_t>(1 - into);  // undo
-        for (std::size_t i = 0; i < near.size(); ++i) onLoop[near[i]] = oldLoop[i];
+        for (auto g : fan_) back_[g] = static_cast<std::uint8_t>(1 - into);  // undo
+        for (std::size_t i = 0; i < near_.size(); ++i) onLoop_[near_[i]] = oldLoop[i];
         return false;
-    };
-    for (int pass = 0; pass < 64; ++pass) {
-        bool changed = false;
-        for (std::size_t f = 0; f < F; ++f) {
-            if (!fullBack(f)) continue;
-            const auto& t = m.triangles[f];
-            for (int k = 0; k < 6; ++k)
-                if (absorb(t[k % 3], static_cast<std::uint8_t>(k < 3 ? 0 : 1))) {
-                    changed = true;
-                    break;
-                }
-        }
-        if (!changed) break;
     }
-    nBack = 0;
-    for (auto b : back) nBack += b;
-    if (nBack == 0 || nBack == F) return cut;
-    std::size_t full[2] = {0, 0};
-    for (std::size_t f = 0; f < F; ++f) {
-        const auto& t = m.triangles[f];
-        if (onLoop[t[0]] && onLoop[t[1]] && onLoop[t[2]]) ++full[back[f]];
-    }
-    if (full[0] > 0 && full[1] > 0) return cut;
-    if (full[1] > 0)
-        for (auto& b : back) b = static_cast<std::uint8_t>(1 - b);
-    // The loop: the front's boundary edges u -> v (front on the left), one out-edge per vertex.
-    std::vector<std::int64_t> next(V, -1);
-    std::size_t edges = 0;
+
+    const Mesh& m_;
+    const MeshTopology& topo_;
+    std::vector<std::uint8_t> back_, onLoop_;
+    std::size_t sideCount_[2];
+    std::vector<std::uint32_t> fan_, link_, near_;
+    std::vector<std::size_t> stamp_;
+    std::size_t stampId_ = 0;
+};
+
+// The loop: the front's boundary edges u -> v (front on the left), one out-edge per vertex,
+// followed from one vertex. Its number of edges, or -1 if the loop touches itself.
+long long orderLoop(const Mesh& m, const MeshTopology& topo, const std::vector<std::uint8_t>& back,
+                    std::vector<std::uint32_t>& loop) {
+    const std::size_t F = m.triangles.size();
+    std::vector<std::int64_t> next(m.positions.size(), -1);
+    long long edges = 0;
     for (std::size_t f = 0; f < F; ++f) {
         if (back[f]) continue;
         for (int k = 0; k < 3; ++k) {
             const std::int64_t n = topo.neighbour(f, k);
             if (n < 0 || !back[static_cast<std::size_t>(n)]) continue;
             const std::uint32_t u = m.triangles[f][k], v = m.triangles[f][(k + 1) % 3];
-            if (next[u] >= 0) return cut;  // the loop touches itself: not a disk
+            if (next[u] >= 0) return -1;  // the loop touches itself: not a disk
             next[u] = v;
             ++edges;
         }
@@ -249,27 +255,59 @@ Cut makeCut(const Mesh& m, const MeshTopology& topo, std::vector<std::uint8_t> b
     std::uint32_t start = 0;
     while (next[start] < 0) ++start;
     std::uint32_t v = start;
-    for (std::size_t step = 0; step <= edges; ++step) {
-        cut.loop.push_back(v);
+    for (long long step = 0; step <= edges; ++step) {
+        loop.push_back(v);
         v = static_cast<std::uint32_t>(next[v]);
         if (v == start) break;
     }
-    if (cut.loop.size() != edges || edges < 3) return cut;  // more than one loop
-    // Euler characteristic of each side: V - E + F = 1 for a disk.
+    return edges;
+}
+
+// Euler characteristic of each side, V - E + F = 1 for a disk, given the loop's edge count.
+bool bothSidesDisks(const Mesh& m, const std::vector<std::uint8_t>& back, long long loopEdges) {
     for (int side = 0; side < 2; ++side) {
-        std::vector<std::uint8_t> used(V, 0);
-        long long faces = 0, halfEdges = 0, vertices = 0;
-        for (std::size_t f = 0; f < F; ++f) {
+        std::vector<std::uint8_t> used(m.positions.size(), 0);
+        long long faces = 0, vertices = 0;
+        for (std::size_t f = 0; f < m.triangles.size(); ++f) {
             if (back[f] != side) continue;
             ++faces;
             for (auto w : m.triangles[f])
                 if (!used[w]) { used[w] = 1; ++vertices; }
         }
-        halfEdges = 3 * faces;
-        const long long e = (halfEdges + static_cast<long long>(edges)) / 2;  // inner edges twice, loop once
-        if (vertices - e + faces != 1) return cut;
+        const long long e = (3 * faces + loopEdges) / 2;  // inner edges twice, loop once
+        if (vertices - e + faces != 1) return false;
     }
-    cut.back = std::move(back);
+    return true;
+}
+
+// Checks that `back` splits the mesh into two disks sharing one simple loop, chooses the
+// front (the side with triangles whose three corners lie on the loop, since only the
+// gnomonic cap keeps those positive; fails if both sides have some) and orders the loop.
+Cut makeCut(const Mesh& m, const MeshTopology& topo, std::vector<std::uint8_t> back) {
+    Cut cut;
+    const std::size_t F = m.triangles.size();
+    std::size_t nBack = 0;
+    for (auto b : back) nBack += b;
+    if (nBack == 0 || nBack == F) return cut;
+    CutSides sides(m, topo, std::move(back), nBack);
+    sides.smooth();
+    std::vector<std::uint8_t>& side = sides.back();
+    nBack = 0;
+    for (auto b : side) nBack += b;
+    if (nBack == 0 || nBack == F) return cut;
+    std::size_t full[2] = {0, 0};
+    for (std::size_t f = 0; f < F; ++f) {
+        const auto& t = m.triangles[f];
+        if (sides.onLoop(t[0]) && sides.onLoop(t[1]) && sides.onLoop(t[2])) ++full[side[f]];
+    }
+    if (full[0] > 0 && full[1] > 0) return cut;
+    if (full[1] > 0)
+        for (auto& b : side) b = static_cast<std::uint8_t>(1 - b);
+    const long long edges = orderLoop(m, topo, side, cut.loop);
+    if (edges < 0) return cut;
+    if (static_cast<long long>(cut.loop.size()) != edges || edges < 3) return cut;  // more than one loop
+    if (!bothSidesDisks(m, side, edges)) return cut;
+    cut.back = std::move(side);
     cut.ok = true;
     return cut;
 }
