@@ -118,10 +118,11 @@ export class QuaternionCurve extends Owned {
   }
 }
 
-export function quaternionApi(m) {
+// ib.quaternion: the operations on single quaternions.
+function quaternionNamespace(m) {
   const order = (fn, o) => choice(fn, 'order', o, EULER_ORDERS);
 
-  const quaternion = Object.freeze({
+  return Object.freeze({
     identity: () => [0, 0, 0, 1],
 
     fromAxisAngle(axis, angle) {
@@ -218,9 +219,11 @@ export function quaternionApi(m) {
       return [vx + w * tx + (y * tz - z * ty), vy + w * ty + (z * tx - x * tz), vz + w * tz + (x * ty - y * tx)];
     },
   });
+}
 
+export function quaternionApi(m) {
   return {
-    quaternion,
+    quaternion: quaternionNamespace(m),
 
     slerp(q1, q2, u, opts) {
       const fn = 'slerp';
