@@ -13,6 +13,15 @@
 # input, too much memory) fails the run and leaves the input at build-fuzz/artifacts/NAME-*;
 # replay it with `build-fuzz/fuzz_NAME build-fuzz/artifacts/NAME-crash-...`.
 # INBETWEEN_FUZZ_NUMBERS=moderate keeps numbers to magnitudes in [1e-12, 1e6] (tests/fuzz/fuzz.hpp).
+#
+# Two phases per target:
+#   replay   every input of tests/fuzz/corpus/NAME/ once (the seeds and every past finding):
+#            deterministic, and a failure always fails the run.
+#   explore  libFuzzer mutating from there for the time budget. Its path depends on timing and
+#            on addresses (ASLR), so two runs never see the same inputs. A finding fails the
+#            run, except with INBETWEEN_FUZZ_EXPLORE=advisory (npm test sets it): then it is
+#            printed, its input kept, and listed in build-fuzz/advisory.txt, so a random
+#            discovery is reported without turning CI red on a change that did not cause it.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$INBETWEEN_ROOT"
@@ -49,10 +58,29 @@ cmake --build "$BUILD" -j"${INBETWEEN_JOBS:-2}" "${build_targets[@]}" > "$BUILD/
 say "fuzz: built in $((SECONDS - t0))s"
 
 mkdir -p "$BUILD/artifacts" "$BUILD/logs"
+EXPLORE="${INBETWEEN_FUZZ_EXPLORE:-gate}"
+case "$EXPLORE" in gate|advisory) ;; *) die "INBETWEEN_FUZZ_EXPLORE must be gate or advisory, not '$EXPLORE'";; esac
+rm -f "$BUILD/advisory.txt"
 # Leaks are findings where LeakSanitizer works (not under ptrace); test.sh's asan stage
 # checks that, here libFuzzer's own check decides.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:print_stacktrace=1:detect_stack_use_after_return=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
+
+# Phase 1: replay the checked-in corpus, one process per target (-runs=0: load, run, stop).
+say "fuzz: replaying tests/fuzz/corpus/ (${#targets[@]} target(s))"
+replay_failed=()
+for t in "${targets[@]}"; do
+  seeds="tests/fuzz/corpus/$t"
+  [ -d "$seeds" ] || continue
+  if ! "$BUILD/fuzz_$t" -runs=0 -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=512 \
+      -artifact_prefix="$BUILD/artifacts/$t-replay-" "$seeds" > "$BUILD/logs/$t-replay.log" 2>&1; then
+    say "  $t: FAILED on a checked-in input, log $BUILD/logs/$t-replay.log:"
+    grep -aE 'FUZZ FINDING|ERROR: |SUMMARY: |runtime error|Test unit written' "$BUILD/logs/$t-replay.log" | head -8 | sed 's/^/    /'
+    replay_failed+=("$t")
+  fi
+done
+[ ${#replay_failed[@]} -eq 0 ] || die "fuzz: checked-in inputs fail in: ${replay_failed[*]}"
+say "  every checked-in input passes ($(find tests/fuzz/corpus -type f | wc -l) files)"
 
 run_one() {
   local t="$1" corpus="$BUILD/corpus/$1" seeds="tests/fuzz/corpus/$1"
@@ -64,7 +92,7 @@ run_one() {
     -artifact_prefix="$BUILD/artifacts/$t-" > "$BUILD/logs/$t.log" 2>&1
 }
 
-say "fuzz: ${#targets[@]} target(s), ${SECONDS_EACH}s each, $PARALLEL at a time"
+say "fuzz: exploring, ${#targets[@]} target(s), ${SECONDS_EACH}s each, $PARALLEL at a time ($EXPLORE)"
 failed=()
 declare -A running=()  # pid -> target
 report() {  # target, exit code
@@ -91,4 +119,11 @@ for t in "${targets[@]}"; do
 done
 while [ ${#running[@]} -gt 0 ]; do wait_one; done
 
-[ ${#failed[@]} -eq 0 ] || die "fuzz findings in: ${failed[*]} (inputs in $BUILD/artifacts/)"
+[ ${#failed[@]} -eq 0 ] && exit 0
+if [ "$EXPLORE" = advisory ]; then
+  printf '%s\n' "${failed[@]}" > "$BUILD/advisory.txt"
+  say "fuzz: exploration findings (advisory) in: ${failed[*]}: inputs in $BUILD/artifacts/;"
+  say "      fix, then add each input to tests/fuzz/corpus/NAME/ so the replay guards it"
+  exit 0
+fi
+die "fuzz findings in: ${failed[*]} (inputs in $BUILD/artifacts/)"

@@ -6,9 +6,10 @@
 #   asan      ASan + UBSan (+ LeakSanitizer) Debug -O1 build in build-asan/, same suite
 #   consumer  cmake --install build, then tests/consumer built against the install prefix
 #   fuzz      scripts/fuzz.sh: the libFuzzer targets of tests/fuzz (clang++-19, ASan + UBSan)
-#             built in build-fuzz/ and run INBETWEEN_FUZZ_SECONDS (default 20) each, two at a
-#             time (moderate numbers unless INBETWEEN_FUZZ_NUMBERS=full); one target
-#             longer: `scripts/fuzz.sh curves 600` (tests/fuzz/README.md)
+#             built in build-fuzz/; replays tests/fuzz/corpus/ (fails on any finding), then
+#             explores INBETWEEN_FUZZ_SECONDS (default 20) each, two at a time, its findings
+#             reported as warnings (moderate numbers unless INBETWEEN_FUZZ_NUMBERS=full); one
+#             target longer: `scripts/fuzz.sh curves 600` (tests/fuzz/README.md)
 #   wasm      scripts/build-wasm.sh (CMake, wasm/CMakeLists.txt) -> dist/inbetween.mjs
 #   types     tsc --noEmit --strict over the hand-written .d.ts and tests/types
 #   node      node --test tests/node/
@@ -121,7 +122,13 @@ fuzz() {
   # Moderate numbers by default (magnitudes in [1e-12, 1e6]): coordinates near the double
   # range overflow in topics that have no coordinate limit yet; INBETWEEN_FUZZ_NUMBERS=full
   # fuzzes them too.
-  INBETWEEN_FUZZ_NUMBERS="${INBETWEEN_FUZZ_NUMBERS:-moderate}" bash scripts/fuzz.sh
+  # The replay of tests/fuzz/corpus/ gates; exploration findings are reported (advisory):
+  # exploration is not repeatable, so it must not fail a change at random (scripts/fuzz.sh).
+  INBETWEEN_FUZZ_NUMBERS="${INBETWEEN_FUZZ_NUMBERS:-moderate}" \
+    INBETWEEN_FUZZ_EXPLORE="${INBETWEEN_FUZZ_EXPLORE:-advisory}" bash scripts/fuzz.sh
+  if [ -s build-fuzz/advisory.txt ]; then
+    SUMMARY+=("fuzz: WARNING exploration findings in $(tr '\n' ' ' < build-fuzz/advisory.txt)(build-fuzz/artifacts/)")
+  fi
 }
 
 wasm() {
