@@ -86,7 +86,8 @@ run_one() {
   local t="$1" corpus="$BUILD/corpus/$1" seeds="tests/fuzz/corpus/$1"
   mkdir -p "$corpus" "$seeds"
   # -timeout: one input may take 10 s at most; memory: 2 GB in all, 512 MB per allocation.
-  # -seed: a fixed seed (INBETWEEN_FUZZ_SEED) so a run can be repeated input for input.
+  # -seed (INBETWEEN_FUZZ_SEED, default 1): the mutation seed; it does not make a run repeatable
+  # (see the header), but a different seed explores differently.
   "$BUILD/fuzz_$t" "$corpus" "$seeds" -seed="${INBETWEEN_FUZZ_SEED:-1}" -max_total_time="$SECONDS_EACH" -timeout=10 \
     -rss_limit_mb=2048 -malloc_limit_mb=512 -max_len=4096 -print_final_stats=1 \
     -artifact_prefix="$BUILD/artifacts/$t-" > "$BUILD/logs/$t.log" 2>&1
