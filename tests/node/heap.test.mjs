@@ -193,3 +193,40 @@ describe('Lattice.deform with buffers', () => {
     }
   });
 });
+
+describe('buffers of another module instance', () => {
+  // A second URL of index.js is a second module record, so its load() instantiates a second
+  // WASM module (heap.js and the classes are shared): the case where a buffer's address would
+  // be read in the wrong heap.
+  test('a TypeError naming the call and argument; the buffer still works where it was made', async () => {
+    const { load } = await import(`../../wasm/js/index.js?instance=second`);
+    const other = await load();
+    assert.notEqual(other, ib);
+    const curve = ib.catmullRom(P2), curveB = other.catmullRom(P2);
+    const lattice = ib.lattice({ divisions: 2 });
+    const foreign = other.float64Buffer([0, 0.5, 1]), foreignOut = other.float64Buffer(6);
+    const foreign32 = other.float32Buffer(9), own32 = ib.float32Buffer(9), own = ib.float64Buffer([0, 0.5, 1]);
+    const before = ib.liveInstances();
+    try {
+      const isForeign = (name) => (e) => e instanceof TypeError &&
+        new RegExp(`^Curve\\.points: ${name} is a Float64Buffer of another inbetween module instance`).test(e.message);
+      const ownOut = ib.float64Buffer(6);
+      assert.throws(() => curve.points(foreign, ownOut), isForeign('us'));
+      ownOut.dispose();
+      assert.throws(() => curve.points(foreign), isForeign('us'));                      // buffer on one side
+      assert.throws(() => curve.points([0, 0.5, 1], foreignOut), isForeign('out'));
+      assert.throws(() => curve.points(own, foreignOut), isForeign('out'));
+      assert.throws(() => lattice.deform(foreign32, undefined, own32),
+        (e) => e instanceof TypeError && /^Lattice\.deform: vertices is a Float32Buffer of another inbetween module instance/.test(e.message));
+      assert.throws(() => lattice.deform(own32, undefined, foreign32),
+        (e) => e instanceof TypeError && /^Lattice\.deform: out is a Float32Buffer of another inbetween module instance/.test(e.message));
+      assert.throws(() => ib.slerpBatch(foreign, foreign, foreign, foreignOut),
+        (e) => e instanceof TypeError && /^slerpBatch: q1s is a Float64Buffer of another inbetween module instance/.test(e.message));
+      assert.equal(ib.liveInstances(), before);
+      // Where it was made, the same buffers give the copying path's numbers.
+      assert.deepEqual(Array.from(curveB.points(foreign, foreignOut).array), Array.from(curve.points([0, 0.5, 1])));
+    } finally {
+      for (const x of [curve, curveB, lattice, foreign, foreignOut, foreign32, own32, own]) x.dispose();
+    }
+  });
+});

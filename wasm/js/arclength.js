@@ -52,7 +52,7 @@ export class ArcLengthTable extends Owned {
   parameters(ss, out) {
     const fn = 'ArcLengthTable.parameters';
     const h = handleOf(this, fn);
-    return batchWithBuffers(fn, [['ss', ss]], out, ([n]) => n,
+    return batchWithBuffers(h, fn, [['ss', ss]], out, ([n]) => n,
       ([a], [n], b) => h.parametersHeap(a, n, b),
       ([s0], o) => {
         const s = numbers(fn, 'ss', s0);

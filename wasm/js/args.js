@@ -12,9 +12,11 @@ export function describe(v) {
   if (v === null || v === undefined) return String(v);
   if (Array.isArray(v)) return 'an array';
   if (ArrayBuffer.isView(v)) return `a ${v.constructor.name}`;
-  // This copy's Float64Buffers never get here: a buffer here belongs to another copy of the
-  // package, i.e. another module instance and heap.
-  if (typeof v === 'object' && v.constructor?.name === 'Float64Buffer') return 'a Float64Buffer of another inbetween module instance';
+  // A buffer of this copy carries heapBufferBrand; one of the same name without it comes from
+  // another copy of the package, i.e. another module instance and heap.
+  const name = typeof v === 'object' ? v.constructor?.name : undefined;
+  if (name === 'Float64Buffer' || name === 'Float32Buffer')
+    return v[heapBufferBrand] === true ? 'an object' : `a ${name} of another copy of the inbetween package (another module instance)`;
   return typeof v === 'object' ? 'an object' : `${typeof v} ${JSON.stringify(String(v))}`;
 }
 

@@ -35,7 +35,7 @@ export class Curve extends Owned {
   points(us, out) {
     const fn = 'Curve.points';
     const h = handleOf(this, fn);
-    return batchWithBuffers(fn, [['us', us]], out, ([n]) => n * this.dim,
+    return batchWithBuffers(h, fn, [['us', us]], out, ([n]) => n * this.dim,
       ([a], [n], b) => h.pointsHeap(a, n, b),
       ([u], o) => {
         const v = numbers(fn, 'us', u);
@@ -52,7 +52,7 @@ export class Curve extends Owned {
     const fn = 'Curve.derivatives';
     const h = handleOf(this, fn);
     const k = integer(fn, 'order', order, 0);
-    return batchWithBuffers(fn, [['us', us]], out, ([n]) => n * this.dim,
+    return batchWithBuffers(h, fn, [['us', us]], out, ([n]) => n * this.dim,
       ([a], [n], b) => h.derivativesHeap(a, n, k, b),
       ([u], o) => {
         const v = numbers(fn, 'us', u);

@@ -119,7 +119,7 @@ export class GridDeformer extends Owned {
   deform(points, out) {
     const fn = 'GridDeformer.deform';
     const h = handleOf(this, fn);
-    return batchWithBuffers(fn, [['points', points]], out, null, null, ([p0], o) => {
+    return batchWithBuffers(h, fn, [['points', points]], out, null, null, ([p0], o) => {
       const p = pointsOfDim(fn, 'points', p0, 2);
       return h.deform(p, output(fn, o, p.length));
     });
@@ -159,7 +159,7 @@ export class PolylineDeformer extends Owned {
   deform(points, newPolyline, out) {
     const fn = 'PolylineDeformer.deform';
     const h = handleOf(this, fn);
-    return batchWithBuffers(fn, [['points', points]], out, null, null, ([p0], o) => {
+    return batchWithBuffers(h, fn, [['points', points]], out, null, null, ([p0], o) => {
       const p = pointsOfDim(fn, 'points', p0, 2);
       return h.deform(p, pointsOfDim(fn, 'newPolyline', newPolyline, 2), output(fn, o, p.length));
     });
@@ -210,7 +210,7 @@ export function deformApi(m) {
   // A copy of the input's coordinates for Barr's deformations, into `out` when given; fn is
   // the JS name the core's messages are given (one binding serves four functions).
   function chain(fn, vertices, steps, single, out) {
-    return batchWithBuffers(fn, [['vertices', vertices]], out, null, null, ([v0], o) => {
+    return batchWithBuffers(m, fn, [['vertices', vertices]], out, null, null, ([v0], o) => {
       const v = pointsOfDim(fn, 'vertices', v0, 3);
       return m.deformChain(v, steps, single, output(fn, o, v.length), fn);
     });
@@ -219,7 +219,7 @@ export function deformApi(m) {
   return {
     warp(mesh, seed, displacement, opts, out) {
       const fn = 'warp';
-      return batchWithBuffers(fn, [], out, null, null, (_, o) => {
+      return batchWithBuffers(m, fn, [], out, null, null, (_, o) => {
         const [positions, triangles, s, metric, hops, radius, k] = warpArgs(fn, mesh, seed, opts);
         const d = vec(fn, 'displacement', displacement, 3);
         return m.deformWarp(positions, triangles, s, d, metric, hops, radius, k, output(fn, o, positions.length));

@@ -38,7 +38,7 @@ export class Ease extends Owned {
   sample(ts, out) {
     const fn = 'Ease.sample';
     const h = handleOf(this, fn);
-    return batchWithBuffers(fn, [['ts', ts]], out, ([n]) => n,
+    return batchWithBuffers(h, fn, [['ts', ts]], out, ([n]) => n,
       ([a], [n], b) => h.sampleHeap(a, n, b),
       ([t0], o) => {
         const t = numbers(fn, 'ts', t0);

@@ -78,7 +78,7 @@ function deformFloat32(fn, h, input, out) {
   const n = input.length;
   if (n % 3 !== 0) throw new RangeError(`${fn}: vertices has ${n} numbers, not a multiple of 3`);
   if (out.length < n) throw new RangeError(`${fn}: out holds ${out.length} numbers, needs ${n}`);
-  const a = Float32Buffer.addressOf(input, fn, 'vertices'), b = Float32Buffer.addressOf(out, fn, 'out');
+  const a = Float32Buffer.addressOf(input, fn, 'vertices', h), b = Float32Buffer.addressOf(out, fn, 'out', h);
   if (a < b + 4 * out.length && b < a + 4 * n)
     throw new RangeError(`${fn}: out must not overlap vertices (the results would overwrite the input)`);
   h.deformHeapF32(a, n / 3, b);
@@ -173,7 +173,7 @@ export class Lattice extends Owned {
     const input = o.transform !== undefined && isHeapBuffer(verts) ? verts.slice() : verts;
     if (input instanceof Float32Buffer && out instanceof Float32Buffer)
       return deformFloat32(fn, h, input, out);
-    return batchWithBuffers(fn, [['vertices', input]], out, ([n]) => n,
+    return batchWithBuffers(h, fn, [['vertices', input]], out, ([n]) => n,
       ([a], [n], b) => {
         if (n % 3 !== 0) throw new RangeError(`${fn}: vertices has ${n} numbers, not a multiple of 3`);
         h.deformHeap(a, n / 3, b);

@@ -88,13 +88,17 @@ class HeapBuffer {
   }
 
   /**
-   * @internal The heap address for a batch call, or an Error naming the call. One copy of the
-   * package holds one module (load() is a singleton), so a buffer of this class belongs to the
-   * module the call runs in; another copy's buffers are another class and are rejected as
-   * "not a Float64Array" by the copying path.
+   * @internal The heap address for a batch call, or an Error naming the call. `owner` is the
+   * module the call runs in, or an Embind handle of it: a buffer of another module instance
+   * (a second load() through another URL of this package) is a TypeError, since its address
+   * means nothing in this heap. Another copy of the package has other classes: its buffers
+   * reach the copying path and are refused there by type.
    */
-  static addressOf(buffer, fn, name) {
+  static addressOf(buffer, fn, name, owner) {
     if (buffer.#address === 0) throw new Error(`${fn}: ${name} is a disposed ${buffer.constructor.name}`);
+    if (moduleOfOwner(owner) !== buffer.#m)
+      throw new TypeError(`${fn}: ${name} is a ${buffer.constructor.name} of another inbetween module instance ` +
+        '(a buffer works only with the module whose load() made it)');
     return buffer.#address;
   }
 
@@ -107,6 +111,20 @@ class HeapBuffer {
 HeapBuffer.prototype[heapBufferBrand] = true;
 
 const lowerFirst = (s) => s[0].toLowerCase() + s.slice(1);
+
+// Every module instance made through this copy of the package, with the prototypes of its
+// Embind classes: a batch call knows its module, or only a handle of it (methods), and each
+// instance has classes of its own, so a handle's prototype tells its module.
+const modules = [];
+function registerModule(m) {
+  const prototypes = new Set();
+  for (const v of Object.values(m)) if (typeof v === 'function' && v.prototype) prototypes.add(v.prototype);
+  modules.push({ m, prototypes });
+}
+function moduleOfOwner(owner) {
+  for (const r of modules) if (r.m === owner || r.prototypes.has(Object.getPrototypeOf(owner))) return r.m;
+  return undefined;
+}
 
 export class Float64Buffer extends HeapBuffer {
   /** @internal Buffers come from `ib.float64Buffer(...)`. */
@@ -150,12 +168,12 @@ function scratch(m, slot, length) {
  * `out` must hold outLength(lengths) numbers and, as a Float64Buffer, must not overlap a
  * Float64Buffer input.
  */
-export function batchWithBuffers(fn, inputs, out, outLength, heapCall, copyCall) {
+export function batchWithBuffers(owner, fn, inputs, out, outLength, heapCall, copyCall) {
   const isBuf = inputs.map(([, v]) => v instanceof HeapBuffer);
   const outBuf = out instanceof HeapBuffer;
   if (!outBuf && !isBuf.includes(true)) return copyCall(inputs.map(([, v]) => v), out);
-  const addresses = inputs.map(([name, v], k) => (isBuf[k] ? HeapBuffer.addressOf(v, fn, name) : 0));
-  const outAddress = outBuf ? HeapBuffer.addressOf(out, fn, 'out') : 0;
+  const addresses = inputs.map(([name, v], k) => (isBuf[k] ? HeapBuffer.addressOf(v, fn, name, owner) : 0));
+  const outAddress = outBuf ? HeapBuffer.addressOf(out, fn, 'out', owner) : 0;
   if (heapCall && outBuf && !isBuf.includes(false)) {
     const lengths = inputs.map(([, v]) => v.length);
     const need = outLength(lengths);
@@ -171,10 +189,10 @@ export function batchWithBuffers(fn, inputs, out, outLength, heapCall, copyCall)
       if (v instanceof Float64Buffer) return addresses[k];
       const s = scratch(m, k, v.length);
       s.array.set(v.array);
-      return HeapBuffer.addressOf(s, fn, 'scratch');
+      return HeapBuffer.addressOf(s, fn, 'scratch', m);
     });
     const result = direct ? null : scratch(m, inputs.length, need);
-    heapCall(staged, lengths, direct ? outAddress : HeapBuffer.addressOf(result, fn, 'scratch'));
+    heapCall(staged, lengths, direct ? outAddress : HeapBuffer.addressOf(result, fn, 'scratch', m));
     if (!direct) out.array.set(result.array.subarray(0, need));
     return out;
   }
@@ -210,6 +228,7 @@ function makeBuffer(m, Buffer, fn, lengthOrValues) {
 }
 
 export function heapApi(m) {
+  registerModule(m);
   return {
     /** A Float64Buffer of `length` zeros, or holding a copy of `values` (numbers or a typed array). */
     float64Buffer(lengthOrValues) {

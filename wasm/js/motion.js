@@ -71,7 +71,7 @@ export class Motion extends Owned {
   sample(ts, out) {
     const fn = 'Motion.sample';
     const h = handleOf(this, fn);
-    return batchWithBuffers(fn, [['ts', ts]], out, null, null, ([t0], o) => {
+    return batchWithBuffers(h, fn, [['ts', ts]], out, null, null, ([t0], o) => {
       const t = numbers(fn, 'ts', t0);
       return h.positions(t, output(fn, o, t.length * this.dim));
     });

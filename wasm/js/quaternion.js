@@ -101,7 +101,7 @@ export class QuaternionCurve extends Owned {
   sample(us, out) {
     const fn = 'QuaternionCurve.sample';
     const h = handleOf(this, fn);
-    return batchWithBuffers(fn, [['us', us]], out, null, null, ([u0], o) => {
+    return batchWithBuffers(h, fn, [['us', us]], out, null, null, ([u0], o) => {
       const u = numbers(fn, 'us', u0);
       return h.sample(u, output(fn, o, 4 * u.length));
     });
@@ -242,7 +242,7 @@ export function quaternionApi(m) {
         if (na !== 4 * n) throw new RangeError(`${fn}: q1s has ${na} numbers, expected 4 * us.length = ${4 * n}`);
         if (nb !== 4 * n) throw new RangeError(`${fn}: q2s has ${nb} numbers, expected 4 * us.length = ${4 * n}`);
       };
-      return batchWithBuffers(fn, [['q1s', q1s], ['q2s', q2s], ['us', us]], out,
+      return batchWithBuffers(m, fn, [['q1s', q1s], ['q2s', q2s], ['us', us]], out,
         ([na, nb, n]) => {
           lengths(na, nb, n);
           return 4 * n;

@@ -46,7 +46,7 @@ class MeshInterpolator extends Owned {
     const fn = `${this.#name}.positionsAt`;
     const h = handleOf(this, fn);
     const time = unitTime(fn, t);
-    return batchWithBuffers(fn, [], out, null, null, (_, o) => h.positionsAt(time, output(fn, o, this.vertexCount * 3)));
+    return batchWithBuffers(h, fn, [], out, null, null, (_, o) => h.positionsAt(time, output(fn, o, this.vertexCount * 3)));
   }
 
   /** A copy of the in-between mesh's triangles (the same for every t). */

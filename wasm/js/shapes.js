@@ -148,7 +148,7 @@ export class ShapeInterpolator extends Owned {
     const fn = 'ShapeInterpolator.at';
     const h = handleOf(this, fn);
     const time = finite(fn, 't', t);
-    return batchWithBuffers(fn, [], out, null, null, (_, o) => h.at(time, output(fn, o, 2 * this.vertexCount)));
+    return batchWithBuffers(h, fn, [], out, null, null, (_, o) => h.at(time, output(fn, o, 2 * this.vertexCount)));
   }
 
   /** The in-between at time t as SVG path data: "M x y L ... Z" (Z when closed). */
