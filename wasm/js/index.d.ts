@@ -55,6 +55,8 @@ export { Lattice, LatticeKeys } from './ffd.js';
 export { ImageMorph, FeatureMorph, MeshMorph, SequenceMorph } from './morph.js';
 export { StarInterpolator, AxialInterpolator, SphereMapInterpolator } from './shape3d.js';
 export { Float64Buffer, Float32Buffer } from './heap.js';
+export type * from './remote.js';
+export { loadWorker, transfer } from './remote.js';
 
 /** Options for `load()`; only the first call's options take effect. */
 export interface LoadOptions {

@@ -36,6 +36,7 @@ export { Lattice, LatticeKeys } from './ffd.js';
 export { ImageMorph, FeatureMorph, MeshMorph, SequenceMorph } from './morph.js';
 export { StarInterpolator, AxialInterpolator, SphereMapInterpolator } from './shape3d.js';
 export { Float64Buffer, Float32Buffer } from './heap.js';
+export { loadWorker, transfer } from './remote.js';
 
 let ready;  // the one instantiation, shared by every load() call
 
