@@ -12,7 +12,7 @@
 // changed it since (split.js's changesObject); later changes go to every copy.
 import { options as checkedOptions, describe, integer } from './args.js';
 import { disposeSymbol } from './owned.js';
-import { REF, errorFromWire, isPlainObject, post } from './wire.js';
+import { REF, errorFromWire, isPlainObject, nodeModule, post } from './wire.js';
 import { API_SPLITS, SPLITS, changesObject } from './split.js';
 
 const transfers = new WeakMap();  // an argument -> the buffers to transfer with it
@@ -75,7 +75,7 @@ async function startWorker() {
       close: () => w.terminate(),
     };
   }
-  const { Worker: NodeWorker } = await import(/* @vite-ignore */ 'node:worker_threads');
+  const { Worker: NodeWorker } = await import(/* @vite-ignore */ nodeModule('worker_threads'));
   const w = new NodeWorker(new URL('./worker.js', import.meta.url));
   w.unref();  // an idle worker does not keep Node running; busy() refs it while calls are pending
   return {
@@ -95,7 +95,7 @@ async function startWorker() {
 async function hardwareThreads() {
   if (typeof navigator === 'object' && navigator.hardwareConcurrency > 0) return navigator.hardwareConcurrency;
   try {
-    const os = await import(/* @vite-ignore */ 'node:os');
+    const os = await import(/* @vite-ignore */ nodeModule('os'));
     return os.availableParallelism?.() ?? os.cpus().length;
   } catch {
     return 1;

@@ -3,6 +3,12 @@
 // a C++-owning object held in the worker travels (a reference by id), which buffers a message
 // transfers, and how an error crosses as the same RangeError / TypeError with the same message.
 
+/**
+ * A Node built-in's specifier, computed: bundlers for the browser leave a computed import()
+ * alone (a literal 'node:...' would fail to resolve there); it only runs under Node.
+ */
+export const nodeModule = (name) => `node:${name}`;
+
 /** Key of a reference to an object held in the worker: { [REF]: id }. */
 export const REF = '__inbetweenRef';
 

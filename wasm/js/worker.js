@@ -9,7 +9,7 @@
 // Messages out: { id, value } | { id, error: { name, message } } | { op: 'print' | 'printErr', text }
 // target 0 is the API object; any other is an object this worker holds (see hold()).
 import { load } from './index.js';
-import { REF, errorToWire, isPlainObject, post, transferablesOf, arraysCopied } from './wire.js';
+import { REF, arraysCopied, errorToWire, isPlainObject, nodeModule, post, transferablesOf } from './wire.js';
 
 // The browser's worker scope, or Node's parentPort (set below; no top-level await, which
 // bundlers' classic-worker output cannot hold).
@@ -122,7 +122,7 @@ if (inBrowser) {
   globalThis.onmessage = (e) => onMessage(e.data);
 } else {
   // Messages posted before the listener is attached wait in the port's queue.
-  import(/* @vite-ignore */ 'node:worker_threads').then(({ parentPort }) => {
+  import(/* @vite-ignore */ nodeModule('worker_threads')).then(({ parentPort }) => {
     port = parentPort;
     port.on('message', onMessage);
   });
