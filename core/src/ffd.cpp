@@ -395,9 +395,12 @@ void Lattice::reset() {
     updateCells(-1, 0, 0);
 }
 
-glm::dvec3 Lattice::localCoordinates(const glm::dvec3& x) const {
-    const dvec3 l = solveFrame(frame_, x - o_.origin);
-    if (o_.kind == LatticeKind::Box) return l;
+namespace {
+
+// (s, t, u) or (r, theta, z) of x; Infinity for a point too far from a small lattice.
+dvec3 localOf(const Lattice::Frame& frame, const dvec3& origin, LatticeKind kind, const dvec3& x) {
+    const dvec3 l = solveFrame(frame, x - origin);
+    if (kind == LatticeKind::Box) return l;
     const double r = std::hypot(l.x, l.y);
     double th = r > 0.0 ? std::atan2(l.y, l.x) / kTwoPi : 0.0;
     if (th < 0.0) th += 1.0;
@@ -405,8 +408,18 @@ glm::dvec3 Lattice::localCoordinates(const glm::dvec3& x) const {
     return {r, th, l.z};
 }
 
+}  // namespace
+
+glm::dvec3 Lattice::localCoordinates(const glm::dvec3& x) const {
+    const dvec3 l = localOf(frame_, o_.origin, o_.kind, x);
+    if (!detail::finite(l))
+        fail("Lattice.localCoordinates: x is too far from the lattice for its local coordinates to be finite (got (",
+             x.x, ", ", x.y, ", ", x.z, "))");
+    return l;
+}
+
 bool Lattice::contains(const glm::dvec3& x) const {
-    const dvec3 l = localCoordinates(x);
+    const dvec3 l = localOf(frame_, o_.origin, o_.kind, x);  // Infinity / NaN: outside
     for (int a = 0; a < 3; ++a) {
         if (axes_[a].periodic) continue;
         if (!(l[a] >= -kMargin && l[a] <= 1.0 + kMargin)) return false;
@@ -544,6 +557,7 @@ std::size_t deformKernel(const Lattice::Axis* ax, const dvec3* P, const Lattice:
             }
             y = cyl ? x + acc : acc;
         }
+        if (bad == 0 && !(std::isfinite(y.x) && std::isfinite(y.y) && std::isfinite(y.z))) bad = p + 1;
         out[3 * p] = y.x;
         out[3 * p + 1] = y.y;
         out[3 * p + 2] = y.z;
@@ -605,6 +619,8 @@ std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const Latt
                 g[j] = (h0 + h1 * t1) + (h2 + h3 * t1) * t1s;
             }
             for (int e = 0; e < 3; ++e) out[3 * p + e] = (g[e] + g[3 + e] * t0) + (g[6 + e] + g[9 + e] * t0) * t0s;
+            if (bad == 0 && !(std::isfinite(out[3 * p]) && std::isfinite(out[3 * p + 1]) && std::isfinite(out[3 * p + 2])))
+                bad = p + 1;
             continue;
         }
         // Horner in tau2 for one power of tau1 at a time (n x 3 numbers), folded at once into
@@ -624,6 +640,7 @@ std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const Latt
         double v[3] = {g[D * 3], g[D * 3 + 1], g[D * 3 + 2]};
         for (int q = D - 1; q >= 0; --q)
             for (int e = 0; e < 3; ++e) v[e] = v[e] * t0 + g[q * 3 + e];
+        if (bad == 0 && !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]))) bad = p + 1;
         out[3 * p] = v[0];
         out[3 * p + 1] = v[1];
         out[3 * p + 2] = v[2];
@@ -662,7 +679,9 @@ void Lattice::deform(const double* in, double* out, std::size_t n) const {
         else bad = deformKernel<0>(axes_.data(), P, frame_, o_.origin, keep, cyl, in, out, n);
     }
     // Checked in the same pass (no second sweep over the input); out is then unspecified.
-    if (bad) fail("Lattice.deform: vertices[", bad - 1, "] must be finite (got a NaN, infinite or overflowing coordinate)");
+    if (bad)
+        fail("Lattice.deform: vertices[", bad - 1, "] must be finite (got a NaN, infinite or overflowing coordinate, "
+             "or a point extrapolated so far outside the lattice that its image leaves the double range)");
 }
 
 std::vector<glm::dvec3> Lattice::deform(const std::vector<glm::dvec3>& points) const {
@@ -676,8 +695,10 @@ glm::dmat3 Lattice::jacobian(const glm::dvec3& x) const {
     if (!detail::finite(x)) fail("Lattice.jacobian: x must have finite coordinates");
     const bool cyl = o_.kind == LatticeKind::Cylinder;
     const dvec3 lin = solveFrame(frame_, x - o_.origin);
-    const dvec3 l = localCoordinates(x);
+    const dvec3 l = localOf(frame_, o_.origin, o_.kind, x);
     if (o_.outside == OutsidePoints::Keep && !contains(x)) return glm::dmat3(1.0);
+    if (!detail::finite(l) || !detail::finite(lin))
+        fail("Lattice.jacobian: x is too far from the lattice for its local coordinates to be finite");
     const int deg[3] = {axes_[0].degree, axes_[1].degree, axes_[2].degree};
     const int counts[3] = {axes_[0].count, axes_[1].count, axes_[2].count};
     const bool periodic[3] = {false, cyl, false};

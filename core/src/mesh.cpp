@@ -75,10 +75,15 @@ void checkMesh(const Mesh& mesh, const char* fn) {
     if (mesh.triangles.empty()) fail(fn, ": triangles must hold at least one triangle (got 0)");
     if (mesh.positions.size() > std::numeric_limits<std::uint32_t>::max())
         fail(fn, ": positions has more than 2^32 - 1 points (got ", mesh.positions.size(), ")");
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-        if (!detail::finite(mesh.positions[i]))
-            fail(fn, ": positions[", i, "] has a NaN or infinite coordinate (got (", mesh.positions[i].x,
-                 ", ", mesh.positions[i].y, ", ", mesh.positions[i].z, "))");
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::dvec3& p = mesh.positions[i];
+        if (!detail::finite(p))
+            fail(fn, ": positions[", i, "] has a NaN or infinite coordinate (got (", p.x, ", ", p.y, ", ", p.z, "))");
+        // Areas, normals and distances square coordinates: within the range they stay finite.
+        for (int k = 0; k < 3; ++k)
+            if (!(std::fabs(p[k]) <= kMaxCoordinate))
+                fail(fn, ": positions[", i, "] must have coordinates within +-", kMaxCoordinateText, " (got ", p[k], ")");
+    }
     const std::size_t n = mesh.positions.size();
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
         const Triangle& t = mesh.triangles[i];

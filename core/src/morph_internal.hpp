@@ -54,7 +54,9 @@ constexpr double kSkipLength = 1e-6;   // shorter intermediate lines are left ou
 
 inline bool finite2(const glm::dvec2& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
-inline void requireT(double t, const char* fn) { detail::requireFinite(t, fn, "t"); }
+// t outside [0, 1] extrapolates; within +-kMaxCoordinate (like the coordinates it multiplies)
+// the products stay finite.
+inline void requireT(double t, const char* fn) { detail::requireCoordinate(t, fn, "t"); }
 
 inline void checkSameSize(const Image& a, const Image& b, const char* fn, const char* an, const char* bn) {
     if (a.width != b.width || a.height != b.height)
@@ -76,6 +78,9 @@ inline void checkOptions(const FeatureMorphOptions& o, const char* fn) {
 inline void checkSegment(const glm::dvec2& p1, const glm::dvec2& p2, const char* fn, const char* arg, std::size_t i,
                   const char* which) {
     if (!finite2(p1) || !finite2(p2)) fail(fn, ": ", arg, "[", i, "].", which, " has a NaN or infinite coordinate");
+    for (const double v : {p1.x, p1.y, p2.x, p2.y})
+        if (!(std::fabs(v) <= kMaxCoordinate))
+            fail(fn, ": ", arg, "[", i, "].", which, " must have coordinates within +-", kMaxCoordinateText, " (got ", v, ")");
     const double len = glm::length(p2 - p1);
     if (!(len > kMinLength))
         fail(fn, ": ", arg, "[", i, "].", which, " has zero length (its two endpoints coincide at (", p1.x, ", ", p1.y,
@@ -94,6 +99,9 @@ inline void checkSegments(const std::vector<Segment>& s, const char* fn, const c
     if (s.empty()) fail(fn, ": ", arg, " needs at least 1 line (got 0)");
     for (std::size_t i = 0; i < s.size(); ++i) {
         if (!finite2(s[i].p1) || !finite2(s[i].p2)) fail(fn, ": ", arg, "[", i, "] has a NaN or infinite coordinate");
+        for (const double v : {s[i].p1.x, s[i].p1.y, s[i].p2.x, s[i].p2.y})
+            if (!(std::fabs(v) <= kMaxCoordinate))
+                fail(fn, ": ", arg, "[", i, "] must have coordinates within +-", kMaxCoordinateText, " (got ", v, ")");
         if (!(glm::length(s[i].p2 - s[i].p1) > kMinLength)) fail(fn, ": ", arg, "[", i, "] has zero length");
     }
 }

@@ -91,6 +91,18 @@ Quat slerpRaw(const Quat& q1, const Quat& q2, double u) {
         if (u <= 0.5) return slerpRaw(q1, p, 2.0 * u);
         return slerpRaw(p, q2, 2.0 * u - 1.0);
     }
+    if (std::fabs(u) > 2.0) {
+        // Far extrapolation: (1 - u) q1 + u q2 cancels to nothing for nearby q1, q2 when u is
+        // huge (slerp(q, q, 1e300) came out NaN). The same great circle as the rotation from q1
+        // by the angle u theta towards q2: cos(phi) q1 + sin(phi) e, e the unit part of q2
+        // across q1, phi reduced by the circle's period 2 pi / theta.
+        const Quat across = sub(q2, scaled(q1, dot4(q1, q2)));
+        const double n = norm4(across);
+        if (!(n > 0.0) || !(theta > 0.0)) return q1;  // the same quaternion: every u gives q1
+        const double period = 2.0 * kPi / theta;
+        const double phi = std::isfinite(period) ? theta * std::fmod(u, period) : u * theta;
+        return normalized(add(scaled(q1, std::cos(phi)), scaled(across, std::sin(phi) / n)));
+    }
     const double s = sinc(theta);
     const double a = (1.0 - u) * sinc((1.0 - u) * theta) / s;
     const double b = u * sinc(u * theta) / s;
@@ -284,7 +296,10 @@ Quat nlerp(const Quat& q1, const Quat& q2, double u, bool shortest) {
     requireQuat(q2, "nlerp", "q2");
     detail::requireFinite(u, "nlerp", "u");
     const Quat b = (shortest && dot4(q1, q2) < 0.0) ? scaled(q2, -1.0) : q2;
-    const Quat s = add(scaled(q1, 1.0 - u), scaled(b, u));
+    // (1 - u) q1 + u b; far outside [0, 1] divided by |u| first (same direction), so a huge u
+    // neither overflows nor rounds (1 - u) to -u and cancels q1 away.
+    const Quat s = std::fabs(u) <= 2.0 ? add(scaled(q1, 1.0 - u), scaled(b, u))
+                                       : scaled(add(scaled(q1, 1.0 / u), sub(b, q1)), u > 0.0 ? 1.0 : -1.0);
     const double n = norm4(s);
     if (n < 1e-9) return slerpRaw(q1, b, u);  // opposite inputs at the midpoint: slerp's choice
     return scaled(s, 1.0 / n);

@@ -38,9 +38,13 @@ void checkData(const char* fn, const double* data, std::size_t count, int dim, s
     if (dim < 1 || dim > 3) fail(fn, ": dim must be 1, 2 or 3 (got ", dim, ")");
     detail::requireCount(count, min, fn, "points");
     if (!data) fail(fn, ": points must not be null");
-    for (std::size_t i = 0; i < count * static_cast<std::size_t>(dim); ++i)
+    for (std::size_t i = 0; i < count * static_cast<std::size_t>(dim); ++i) {
         if (!std::isfinite(data[i]))
             fail(fn, ": points[", i / dim, "] has a NaN or infinite coordinate (got ", data[i], ")");
+        // Sums of weighted values (and the cubic estimate's differences) stay finite within it.
+        if (!(std::fabs(data[i]) <= kMaxCoordinate))
+            fail(fn, ": points[", i / dim, "] must have coordinates within +-", kMaxCoordinateText, " (got ", data[i], ")");
+    }
 }
 
 void checkIterations(const char* fn, int iterations) {

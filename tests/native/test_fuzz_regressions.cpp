@@ -3,6 +3,7 @@
 // promises (a refusal with InvalidArgument, or a result that keeps the documented property).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <climits>
 #include <limits>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "inbetween/fit.hpp"
 #include "inbetween/mesh.hpp"
 #include "inbetween/morph.hpp"
+#include "inbetween/quaternion.hpp"
 #include "inbetween/smoothing.hpp"
 #include "inbetween/surface.hpp"
 
@@ -268,4 +270,91 @@ TEST_CASE("fuzz: a downhill walk that stops getting anywhere ends, without waiti
     // Bounded by the faces and vertices (one stalled move each in a row), not by maxSteps.
     CHECK(p.steps <= m.triangles.size() + m.positions.size() + 1);
     for (std::size_t i = 1; i < p.points.size(); ++i) CHECK(p.points[i].y <= p.points[i - 1].y + 1e-12 * sm.size());
+}
+
+TEST_CASE("fuzz: slerp far outside [0, 1] stays unit, on the same great circle", "[fuzz][quaternion]") {
+    // fuzz_quaternion (full-range numbers, a checked-in seed): slerp(q, q, 1e300) gave
+    // (1 - u) q + u q = 0, a NaN after normalizing.
+    const Quat q = glm::normalize(Quat(0.5, 0.5, 0.5, 0.5));
+    for (const double u : {1e300, -1e300, 1e20, 3.0}) {
+        const Quat r = slerp(q, q, u);
+        CHECK(r == q);  // the same quaternion for every u
+    }
+    // Distinct keys: the result is a rotation from q1 by u times the angle, the other side of
+    // the switch to the far-extrapolation form included. Independent: the angle to q1 is
+    // |u theta| reduced to [0, pi], and the result stays in the plane of q1 and q2.
+    const Quat a = glm::normalize(Quat(0.9, 0.1, -0.3, 0.2)), b = glm::normalize(Quat(0.7, 0.4, -0.2, 0.5));
+    const double theta = std::acos(glm::dot(a, b));
+    for (const double u : {1.9999999, 2.0, 2.0000001, 7.5, -3.25, 1e6, 1e300}) {
+        const Quat r = slerp(a, b, u);
+        INFO("u " << u);
+        CHECK(std::fabs(glm::length(r) - 1.0) <= 1e-14);
+        const double reduced = std::fmod(std::fabs(u) * theta, 2 * 3.141592653589793);
+        const double expected = reduced > 3.141592653589793 ? 2 * 3.141592653589793 - reduced : reduced;
+        if (std::fabs(u) < 1e10)  // beyond, u theta itself carries the rounding of u
+            CHECK(std::fabs(std::acos(std::clamp(glm::dot(a, r), -1.0, 1.0)) - expected) <= 1e-7);
+        // In span{a, b}: the part of r across both is zero.
+        const Quat e = glm::normalize(b - glm::dot(a, b) * a);
+        const Quat rest = r - glm::dot(r, a) * a - glm::dot(r, e) * e;
+        CHECK(glm::length(rest) <= 1e-12);
+    }
+    // Continuity at the switch (|u| = 2): the two forms agree.
+    CHECK(glm::length(slerp(a, b, 2.0) - slerp(a, b, std::nextafter(2.0, 3.0))) <= 1e-14);
+    CHECK(std::fabs(glm::length(nlerp(q, q, 1e300)) - 1.0) <= 1e-14);
+}
+
+TEST_CASE("fuzz: feature lines and t beyond the coordinate range are refused, not Infinity", "[fuzz][morph]") {
+    // fuzz_morph (full-range numbers, a checked-in seed): a line endpoint at 1e308 gave
+    // interpolated segments at Infinity.
+    const LinePair ok{{1, 1}, {6, 1}, {1, 2}, {6, 2}};
+    LinePair huge = ok;
+    huge.b1 = {1e308, 2};
+    CHECK_THROWS_WITH(interpolateLines({huge}, 0.5, LineInterpolation::Endpoints),
+                      Catch::Contains("interpolateLines: lines[0].b must have coordinates within +-1e150"));
+    CHECK_THROWS_WITH(interpolateLines({ok}, 1e300, LineInterpolation::CenterAngleLength),
+                      Catch::Contains("interpolateLines: t must be finite and within +-1e150"));
+    // At the limits the segments are finite: 1e150-sized lines extrapolated to t = 1e150.
+    const LinePair big{{-1e150, 0}, {1e150, 0}, {0, -1e150}, {0, 1e150}};
+    for (const auto how : {LineInterpolation::Endpoints, LineInterpolation::CenterAngleLength})
+        for (const Segment& sg : interpolateLines({big}, 1e150, how))
+            CHECK(std::isfinite(sg.p1.x + sg.p1.y + sg.p2.x + sg.p2.y));
+}
+
+TEST_CASE("fuzz: coordinates beyond +-1e150 in meshes and smoothing data are refused", "[fuzz][mesh][smoothing]") {
+    // fuzz_mesh / fuzz_surface / fuzz_smoothing (full-range numbers): a vertex moved to
+    // -1e308 / 8 gave an infinite area and mesh size; smoothing 1.8e308 values summed to Infinity.
+    const std::vector<Triangle> tri{{0, 1, 2}};
+    CHECK_THROWS_WITH(makeMesh({{0, 0, 0}, {1, 0, 0}, {0, -1.25e307, 0}}, tri),
+                      Catch::Contains("positions[2] must have coordinates within +-1e150"));
+    CHECK_NOTHROW(makeMesh({{0, 0, 0}, {1e150, 0, 0}, {0, -1e150, 0}}, tri));
+    const double big = std::numeric_limits<double>::max();
+    CHECK_THROWS_WITH(smoothLinear(std::vector<double>{1, big, 2, 3}),
+                      Catch::Contains("points[1] must have coordinates within +-1e150"));
+    CHECK_THROWS_AS(smoothConvolve(std::vector<double>{big, big, big}), InvalidArgument);
+    // At the limit the smoothed values stay finite and within the data's range.
+    for (const double v : smoothLinear(std::vector<double>{1e150, -1e150, 1e150, -1e150, 1e150}))
+        CHECK(std::fabs(v) <= 1e150);
+}
+
+TEST_CASE("fuzz: an extrapolating lattice refuses points whose image leaves the double range", "[fuzz][ffd]") {
+    // fuzz_ffd (full-range numbers): a box (divisions 1, 2, 6; degrees 1, 1, 4) extrapolating
+    // a point 1e300 lattice widths out returned Infinity from deform and localCoordinates.
+    LatticeOptions o;
+    o.s = {-4.125, -12, -4.125};
+    o.t = {-4.125, -4.5, -9.5};
+    o.divisions = {1, 2, 6};
+    o.degree = {1, 1, 4};
+    o.outside = OutsidePoints::Extrapolate;
+    const Lattice l(o);
+    const glm::dvec3 far = 1e300 * o.s + 0.26 * o.t + 0.25 * o.u;
+    CHECK_THROWS_WITH(l.deform(far), Catch::Contains("Lattice.deform: vertices[0]") && Catch::Contains("double range"));
+    LatticeOptions small = o;  // 1e-20 wide: a point at 1e300 has local coordinates beyond 1e308
+    small.s *= 1e-20;
+    small.t *= 1e-20;
+    small.u *= 1e-20;
+    CHECK_THROWS_WITH(Lattice(small).localCoordinates(glm::dvec3(1e300, 0, 0)), Catch::Contains("Lattice.localCoordinates"));
+    CHECK_FALSE(l.contains(far));
+    // Near the lattice the extrapolated rest lattice is still the identity.
+    const glm::dvec3 near = 1.5 * o.s + 0.25 * o.t - 0.5 * o.u;
+    CHECK(glm::length(l.deform(near) - near) <= 1e-12 * glm::length(near));
 }

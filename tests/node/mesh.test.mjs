@@ -83,7 +83,8 @@ test('ib.mesh: nested or flat input, copies, neighbours symmetric, closestPoint,
     assert.deepEqual(Array.from(m.triangles), triangles.flat());
     assert.deepEqual(Array.from(m.neighbours()), [-1, -1, 1, 0, -1, -1]);
     const c = m.closestPoint([0.25, 0.75, 2]);
-    assert.deepEqual(c.point, [0.25, 0.75, 0]);
+    // The projection onto the triangle's plane, to round-off (the plane-frame solve rounds).
+    [0.25, 0.75, 0].forEach((v, k) => assert.ok(Math.abs(c.point[k] - v) <= 1e-15, `point[${k}] = ${c.point[k]}`));
     assert.equal(c.triangle, 1);
     assert.equal(c.distance, 2);
     assert.equal(m.prepare(), m);

@@ -10,6 +10,13 @@
 import { Owned, handleOf } from './owned.js';
 import { boolean, choice, describe, finite, integer, isArrayOf, isFlatNumbers, isTypedArray, options, toPointArrays } from './args.js';
 
+// t of a morph: any number within +-1e150 (outside [0, 1] it extrapolates the lines and grids,
+// which are within +-1e150 too, so the products stay finite; the core's limit).
+function morphTime(fn, t) {
+  finite(fn, 't', t);
+  if (!(Math.abs(t) <= 1e150)) throw new RangeError(`${fn}: t must be finite and within +-1e150 (got ${t})`);
+  return t;
+}
 
 const MODES = ['absolute', 'relative'];
 const INTERPOLATIONS = ['endpoints', 'centerAngleLength'];
@@ -140,7 +147,7 @@ export class ImageMorph extends Owned {
 
   #render(fn, which, t, out) {
     const h = handleOf(this, fn);
-    finite(fn, 't', t);
+    morphTime(fn, t);
     const o = outArray(fn, out, 4 * this.width * this.height);
     return frameOf(this.width, this.height, h.render(which, t, o));
   }
@@ -159,7 +166,7 @@ export class ImageMorph extends Owned {
   frameAndWarps(t, out) {
     const fn = `${this.constructor.name}.frameAndWarps`;
     const h = handleOf(this, fn);
-    finite(fn, 't', t);
+    morphTime(fn, t);
     const n = 4 * this.width * this.height;
     const o = options(fn, out, { frame: undefined, warpA: undefined, warpB: undefined });
     const r = h.renderAll(t, outArray(fn, o.frame, n), outArray(fn, o.warpA, n), outArray(fn, o.warpB, n));
@@ -193,7 +200,7 @@ export class FeatureMorph extends ImageMorph {
   frameRows(t, y0, y1, out) {
     const fn = 'FeatureMorph.frameRows';
     const h = handleOf(this, fn);
-    finite(fn, 't', t);
+    morphTime(fn, t);
     integer(fn, 'y0', y0);
     integer(fn, 'y1', y1);
     // Checked here too, before the output buffer is sized from them.
@@ -207,7 +214,7 @@ export class FeatureMorph extends ImageMorph {
   /** The intermediate lines at t. */
   linesAt(t) {
     const fn = 'FeatureMorph.linesAt';
-    return fromSegments(handleOf(this, fn).linesAt(finite(fn, 't', t)));
+    return fromSegments(handleOf(this, fn).linesAt(morphTime(fn, t)));
   }
 }
 
@@ -231,7 +238,7 @@ export class MeshMorph extends ImageMorph {
   /** The intermediate grid at t. */
   gridAt(t) {
     const fn = 'MeshMorph.gridAt';
-    return gridOut(this.cols, this.rows, handleOf(this, fn).gridAt(finite(fn, 't', t)));
+    return gridOut(this.cols, this.rows, handleOf(this, fn).gridAt(morphTime(fn, t)));
   }
 }
 
@@ -250,7 +257,7 @@ export class SequenceMorph extends Owned {
     const fn = 'SequenceMorph.frame';
     const h = handleOf(this, fn);
     integer(fn, 'i', i);
-    if (t !== undefined) finite(fn, 't', t);
+    if (t !== undefined) morphTime(fn, t);
     const o = outArray(fn, out, 4 * this.width * this.height);
     return frameOf(this.width, this.height, h.render(i, t ?? 0, t === undefined, o));
   }
@@ -333,7 +340,7 @@ export function morphApi(m) {
     crossDissolve(imageA, imageB, t) {
       const fn = 'crossDissolve';
       const a = image(fn, 'imageA', imageA), b = image(fn, 'imageB', imageB);
-      finite(fn, 't', t);
+      morphTime(fn, t);
       return frameOf(a.width, a.height, m.morphCrossDissolve(a.width, a.height, a.data, b.data, b.width, b.height, t));
     },
 
@@ -347,7 +354,7 @@ export function morphApi(m) {
       const fn = 'interpolateLines';
       const l = toLinePairs(fn, 'lines', lines);
       const o = options(fn, opts, { interpolation: 'endpoints' });
-      return fromSegments(m.morphInterpolateLines(l, finite(fn, 't', t), choice(fn, 'options.interpolation', o.interpolation, INTERPOLATIONS)));
+      return fromSegments(m.morphInterpolateLines(l, morphTime(fn, t), choice(fn, 'options.interpolation', o.interpolation, INTERPOLATIONS)));
     },
 
     linesAtFrame(keys, frame) {
