@@ -171,13 +171,6 @@ function kept(v, isProxy) {
   return v;
 }
 
-function holdsProxy(v, isProxy) {
-  if (v === null || typeof v !== 'object' || ArrayBuffer.isView(v)) return false;
-  if (isProxy(v)) return true;
-  if (Array.isArray(v)) return v.some((x) => holdsProxy(x, isProxy));
-  return isPlainObject(v) && Object.values(v).some((x) => holdsProxy(x, isProxy));
-}
-
 /**
  * The API of `load(options)`, run in a worker. Every function returns a promise of what the
  * same function of load()'s API returns; objects owning C++ state stay in the worker.
@@ -203,18 +196,18 @@ export async function loadWorker(opts = {}) {
     return channels[k];
   };
 
-  // Arguments for worker k: proxies become references to worker k's copies; marked values
-  // add their buffers to the transfer list.
-  async function toWire(v, k, list) {
+  // Arguments for worker k: proxies become references to worker k's copies (ids: proxy -> id,
+  // made beforehand); marked values add their buffers to the transfer list.
+  function toWire(v, ids, list) {
     if (v === null || typeof v !== 'object') return v;
     const marked = transfers.get(v);
     if (marked) for (const b of marked) list.add(b);
-    if (isProxy(v)) return { [REF]: await copyIn(v, k) };
+    if (isProxy(v)) return { [REF]: ids.get(v) };
     if (ArrayBuffer.isView(v)) return v;
     if (Array.isArray(v)) {
       let out = v;
       for (let i = 0; i < v.length; i++) {
-        const x = await toWire(v[i], k, list);
+        const x = toWire(v[i], ids, list);
         if (x !== v[i]) {
           if (out === v) out = v.slice();
           out[i] = x;
@@ -225,7 +218,7 @@ export async function loadWorker(opts = {}) {
     if (isPlainObject(v)) {
       let out = v;
       for (const [key, x0] of Object.entries(v)) {
-        const x = await toWire(x0, k, list);
+        const x = toWire(x0, ids, list);
         if (x !== x0) {
           if (out === v) out = { ...v };
           out[key] = x;
@@ -236,11 +229,22 @@ export async function loadWorker(opts = {}) {
     return v;
   }
 
+  // The proxies among call arguments (nested in arrays and plain objects).
+  function proxiesIn(v, found = new Set()) {
+    if (v === null || typeof v !== 'object' || ArrayBuffer.isView(v)) return found;
+    if (isProxy(v)) found.add(v);
+    else if (Array.isArray(v)) for (const x of v) proxiesIn(x, found);
+    else if (isPlainObject(v)) for (const x of Object.values(v)) proxiesIn(x, found);
+    return found;
+  }
+
   // One call in worker k: target is a proxy (or null: the API object).
   async function callIn(k, target, name, args, extraTransfer = []) {
     const c = await channel(k);
     const list = new Set(extraTransfer);
-    const wireArgs = await toWire(args, k, list);
+    const ids = new Map();
+    for (const p of proxiesIn(args)) ids.set(p, await copyIn(p, k));
+    const wireArgs = toWire(args, ids, list);
     const targetId = target === null ? 0 : await copyIn(target, k);
     return c.request({ op: 'call', target: targetId, name, args: wireArgs }, [...list]);
   }
@@ -324,7 +328,7 @@ export async function loadWorker(opts = {}) {
   // A split call (split.js) on target (a proxy, or null: the API object), or null if the call
   // does not split.
   async function splitCall(split, target, name, args) {
-    const plan = split && threads > 1 && !holdsProxy(args, isProxy) ? split(args, target, threads) : null;
+    const plan = split && threads > 1 && proxiesIn(args).size === 0 ? split(args, target, threads) : null;
     if (!plan) return null;
     try {
       const results = await Promise.all(plan.parts.map((part, k) => callIn(k, target, plan.method ?? name, part.args, part.transfer)));
