@@ -44,6 +44,8 @@ test('Lattice.deform: the same bytes for 1, 2 and 3 threads, before and after ch
   for (const r of remotes) await assert.rejects(r.deform(bad), (e) => e.constructor === RangeError && e.message === expectedError.message);
   L.dispose();
   await Promise.all(remotes.map((r) => r.dispose()));
+  // A split call on a disposed object: the Error of a disposed local one.
+  for (const r of remotes) await assert.rejects(r.deform(vertices), { message: 'Lattice.deform: this Lattice has been disposed' });
 });
 
 test('FeatureMorph.frame, Curve.points, Ease.sample, QuaternionCurve.sample: the same bytes for every pool size', async () => {

@@ -292,6 +292,7 @@ export async function loadWorker(opts = {}) {
       const home = callIn(0, proxy, 'dispose', []);
       for (const [w, copyId] of state.ids) if (w !== 0) channels[w]?.then((c) => c.release(copyId), () => {});
       state.ids = new Map([[0, id]]);
+      state.recipe = null;  // a split call now runs whole in worker 0, which says it was disposed
       return home;
     };
     Object.defineProperty(proxy, 'disposed', { get: () => disposed });
