@@ -73,6 +73,11 @@ auto guard(F&& f, const char* who = nullptr) -> decltype(f()) {
     throwJs("RangeError", message);
 }
 
+// String arguments arrive as `val` (then .as<std::string>()), not as std::string: Embind copies
+// a std::string argument into a malloc'd buffer that its JS invoker frees after the call
+// returns, and a binding that throws never returns there (24 bytes lost per failed call of a
+// short string). A val is a handle; the std::string made from it is C++'s, freed by unwinding.
+
 // ---- registration --------------------------------------------------------------------------
 // Every binding goes through IB_FUNCTION(jsName, f) or IB_CLASS(T, jsName).method<&f>(name):
 // they wrap f in guard() (so no binding can forget it) and record the name in registered(),

@@ -160,7 +160,8 @@ val applyChain(val vertices, val steps, bool single, val out) {
     return out3(GlobalDeformation(std::move(list)).apply(v), out);
 }
 
-val jsDeformChain(val vertices, val steps, bool single, val out, std::string fn) {
+val jsDeformChain(val vertices, val steps, bool single, val out, val fnName) {
+    const std::string fn = fnName.as<std::string>();
     try {
         return applyChain(vertices, steps, single, out);
     } catch (const InvalidArgument& e) {

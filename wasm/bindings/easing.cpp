@@ -40,8 +40,8 @@ JsEase makeSteps(int n, int jump) {
     return JsEase(steps(n, jumps[jump >= 0 && jump < 4 ? jump : 1]));
 }
 
-JsEase makePenner(std::string name) {
-    return JsEase(penner(name));
+JsEase makePenner(val name) {
+    return JsEase(penner(name.as<std::string>()));
 }
 
 val names() {

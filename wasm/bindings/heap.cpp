@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <malloc.h>
 #include <new>
 
 #include "common.hpp"
@@ -22,11 +23,16 @@ double heapAlloc(double n) {
 
 void heapFree(double address) { std::free(reinterpret_cast<void*>(static_cast<std::uintptr_t>(address))); }
 
+// Bytes malloc has handed out and not yet taken back (dlmalloc's mallinfo().uordblks): what a
+// leak grows, unlike the memory's size, which only ever grows in 64 KiB pages and stays grown.
+double heapInUse() { return static_cast<double>(mallinfo().uordblks); }
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(inbetween_heap) {
     IB_FUNCTION_AS("heapAlloc", heapAlloc, "float64Buffer");
     IB_FUNCTION_AS("heapFree", heapFree, "Float64Buffer.dispose");
+    IB_FUNCTION_AS("heapInUse", heapInUse, nullptr);  // for the tests' leak checks
 }
 
 }  // namespace inbetween::wasm

@@ -52,21 +52,21 @@ val flat(const std::vector<SvgSubpath>& subpaths) {
     return out;
 }
 
-val parse(std::string d, double arcTolerance) {
-    return flat(parseSvgPath(d, pathOptions(arcTolerance)));
+val parse(val d, double arcTolerance) {
+    return flat(parseSvgPath(d.as<std::string>(), pathOptions(arcTolerance)));
 }
 
-JsCurve curveFromPath(std::string d, int index, double arcTolerance) {
-    return JsCurve(fromSvgPath(d, index, pathOptions(arcTolerance)));
+JsCurve curveFromPath(val d, int index, double arcTolerance) {
+    return JsCurve(fromSvgPath(d.as<std::string>(), index, pathOptions(arcTolerance)));
 }
 
-JsEase easeFromPath(std::string d, double arcTolerance) {
-    return JsEase(easeFromSvgPath(d, pathOptions(arcTolerance)));
+JsEase easeFromPath(val d, double arcTolerance) {
+    return JsEase(easeFromSvgPath(d.as<std::string>(), pathOptions(arcTolerance)));
 }
 
 // Every subpath with segments as a polygon: { flats: [Float64Array], closed: [bool] }.
-val polygons(std::string d, double flatness) {
-    const std::vector<SvgSubpath> all = parseSvgPath(d);
+val polygons(val d, double flatness) {
+    const std::vector<SvgSubpath> all = parseSvgPath(d.as<std::string>());
     double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
     for (const SvgSubpath& sp : all)
         for (const glm::dvec2& p : sp.points)
