@@ -555,16 +555,8 @@ void ArcLengthTable::parameters(const double* s, std::size_t n, double* out) con
         if (out[i] != out[i]) out[i] = parameterInRange(s[i]);
 }
 
-namespace {
-void checkFraction(double f) {
-    if (!(std::isfinite(f) && f >= -detail::kDomainSlack && f <= 1.0 + detail::kDomainSlack))
-        fail("ArcLengthTable: fraction must lie in [0, 1] (got ", f, ")");
-}
-}  // namespace
-
 double ArcLengthTable::parameterAtFraction(double fraction) const {
-    checkFraction(fraction);
-    return parameter(std::min(std::max(fraction, 0.0), 1.0) * total_);
+    return parameter(detail::clampIntoDomain(fraction, 0.0, 1.0, "ArcLengthTable", "fraction") * total_);
 }
 
 glm::dvec3 ArcLengthTable::pointAt(double s) const { return curve_.point(parameter(s)); }

@@ -5,6 +5,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "inbetween/errors.hpp"
+#include "constants.hpp"
 #include "inbetween/limits.hpp"
 
 namespace inbetween {
@@ -106,6 +108,24 @@ inline void requireCoordinates(const std::vector<glm::dvec3>& pts, const char* f
                 if (!std::isfinite(pts[i][k])) fail(fn, ": ", arg, "[", i, "] has a NaN or infinite coordinate");
                 fail(fn, ": ", arg, "[", i, "][", k, "] must lie within +-", kMaxCoordinateText, " (got ", pts[i][k], ")");
             }
+}
+
+// v checked to lie in the domain [lo, hi] (a curve's parameter range, an ease's [0, 1]) and
+// returned clamped into it. Round-off of up to kDomainSlack * (hi - lo) outside is accepted;
+// NaN, Infinity and anything farther out throw "<fn>: <arg> must be finite (got v)" or
+// "<fn>: <arg> must lie in [lo, hi] (got v)".
+inline double clampIntoDomain(double v, double lo, double hi, const char* fn, const char* arg) {
+    if (!std::isfinite(v)) fail(fn, ": ", arg, " must be finite (got ", v, ")");
+    const double slack = kDomainSlack * (hi - lo);
+    if (v < lo - slack || v > hi + slack) fail(fn, ": ", arg, " must lie in [", num(lo), ", ", num(hi), "] (got ", num(v), ")");
+    return std::min(std::max(v, lo), hi);
+}
+// The same for element `index` of the array argument `arg` (named "arg[index]" in messages).
+inline double clampIntoDomain(double v, double lo, double hi, const char* fn, const char* arg, std::size_t index) {
+    const double slack = kDomainSlack * (hi - lo);
+    if (!(std::isfinite(v) && v >= lo - slack && v <= hi + slack))
+        clampIntoDomain(v, lo, hi, fn, (std::string(arg) + "[" + std::to_string(index) + "]").c_str());
+    return std::min(std::max(v, lo), hi);
 }
 
 inline void requireCount(std::size_t n, std::size_t min, const char* fn, const char* arg) {

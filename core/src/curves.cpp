@@ -113,12 +113,7 @@ Curve::Curve(int dim, int degree, std::vector<double> breakpoints, std::vector<d
 }
 
 double Curve::checkParameter(double u, const char* what) const {
-    if (!std::isfinite(u)) fail("Curve: ", what, " must be finite (got ", u, ")");
-    const double lo = uMin(), hi = uMax();
-    const double slack = 1e-12 * (hi - lo);
-    if (u < lo - slack || u > hi + slack)
-        fail("Curve: ", what, " must lie in [", lo, ", ", hi, "] (got ", u, ")");
-    return std::min(std::max(u, lo), hi);
+    return detail::clampIntoDomain(u, uMin(), uMax(), "Curve", what);
 }
 
 int Curve::segmentAt(double u) const {
@@ -282,7 +277,7 @@ void Curve::derivatives(const double* us, std::size_t n, int order, double* out)
     if (order < 0) fail("Curve: order must be >= 0 (got ", order, ")");
     if (n > 0 && (us == nullptr || out == nullptr)) fail("Curve: us and out must not be null");
     const int segs = segments();
-    const double lo = uMin(), hi = uMax(), slack = 1e-12 * (hi - lo);
+    const double lo = uMin(), hi = uMax(), slack = detail::kDomainSlack * (hi - lo);
     // A u outside the domain (a NaN fails both comparisons) throws; `out` is then unspecified.
     auto reject = [&](std::size_t i) { checkParameter(us[i], ("us[" + std::to_string(i) + "]").c_str()); };
     const bool unit = lo == 0.0 && hi == static_cast<double>(segs) &&

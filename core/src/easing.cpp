@@ -30,12 +30,7 @@ using detail::kPi;
 using detail::D3;
 constexpr double kTSlack = detail::kDomainSlack;  // t outside [0, 1] by less than this is clamped
 
-// Checks t and clamps it into [0, 1].
-double checkT(double t, const char* fn) {
-    if (!(t >= -kTSlack && t <= 1.0 + kTSlack))  // also catches NaN
-        fail(fn, ": t must be a finite number in [0, 1] (got ", num(t), ")");
-    return std::min(1.0, std::max(0.0, t));
-}
+double checkT(double t, const char* fn) { return detail::clampIntoDomain(t, 0.0, 1.0, fn, "t"); }
 
 }  // namespace
 
@@ -77,12 +72,7 @@ void DistanceTime::sample(const double* ts, std::size_t n, double* out) const {
             buf[i] = std::min(1.0, std::max(0.0, t));
         }
         if (!ok)
-            for (i = 0; i < m; ++i) {
-                const double t = ts[b + i];
-                if (!(t >= -kTSlack && t <= 1.0 + kTSlack))
-                    fail("DistanceTime::sample: ts[", b + i, "] must be a finite number in [0, 1] (got ", num(t),
-                         ")");
-            }
+            for (i = 0; i < m; ++i) detail::clampIntoDomain(ts[b + i], 0.0, 1.0, "DistanceTime::sample", "ts", b + i);
         values(buf, m, out + b);
     }
 }

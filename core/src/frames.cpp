@@ -139,20 +139,13 @@ Sample sampleAt(const Context& cx, double u, bool frenet) {
 std::vector<double> checkUs(const Curve& curve, const std::vector<double>& us) {
     if (us.empty()) fail(kFn, ": us must not be empty");
     std::vector<double> out(us.size());
-    const double lo = curve.uMin(), hi = curve.uMax(), slack = 1e-12 * (hi - lo);
-    for (std::size_t i = 0; i < us.size(); ++i) {
-        const double u = us[i];
-        if (!std::isfinite(u)) fail(kFn, ": us[", i, "] must be finite (got ", u, ")");
-        if (u < lo - slack || u > hi + slack)
-            fail(kFn, ": us[", i, "] must lie in the curve's domain [", lo, ", ", hi, "] (got ", u, ")");
-        out[i] = std::min(std::max(u, lo), hi);
-    }
+    for (std::size_t i = 0; i < us.size(); ++i) out[i] = detail::clampIntoDomain(us[i], curve.uMin(), curve.uMax(), kFn, "us", i);
     return out;
 }
 
 void checkPathDomain(const Curve* path, const char* name, const std::vector<double>& us) {
     if (!path) return;
-    const double lo = path->uMin(), hi = path->uMax(), slack = 1e-12 * (hi - lo);
+    const double lo = path->uMin(), hi = path->uMax(), slack = detail::kDomainSlack * (hi - lo);
     for (std::size_t i = 0; i < us.size(); ++i)
         if (us[i] < lo - slack || us[i] > hi + slack)
             fail(kFn, ": ", name, "'s domain [", lo, ", ", hi, "] must contain every u (us[", i, "] = ", us[i],

@@ -54,7 +54,7 @@ dvec3 unitTangent(const Curve& c, double u, const dvec3& d1) {
 
 // The ease asks for a distance outside the path (beyond round-off): the object rests there.
 bool resting(double s, double L) {
-    const double slack = 1e-12 * L;
+    const double slack = detail::kDomainSlack * L;
     return !(L > 0.0) || s < -slack || s > L + slack;
 }
 

@@ -601,11 +601,8 @@ Quat evalSegment(QuaternionMethod m, const std::vector<Quat>& keys, const std::v
 }  // namespace
 
 Quat QuaternionCurve::at(double u) const {
-    if (!std::isfinite(u)) fail("QuaternionCurve.at: u must be finite (got ", u, ")");
     const int segs = segments();
-    if (u < -1e-12 || u > segs + 1e-12)
-        fail("QuaternionCurve.at: u must be in [0, ", segs, "] (got ", u, ")");
-    u = std::clamp(u, 0.0, double(segs));
+    u = detail::clampIntoDomain(u, 0.0, segs, "QuaternionCurve.at", "u");
     const int s = std::min(static_cast<int>(std::floor(u)), segs - 1);
     const double t = u - s;
     if (t == 0.0) return keys_[s];  // exact at the keys
@@ -627,11 +624,8 @@ void QuaternionCurve::sample(const double* us, std::size_t n, double* out) const
 }
 
 glm::dvec3 QuaternionCurve::angularVelocity(double u) const {
-    if (!std::isfinite(u)) fail("QuaternionCurve.angularVelocity: u must be finite (got ", u, ")");
     const int segs = segments();
-    if (u < -1e-12 || u > segs + 1e-12)
-        fail("QuaternionCurve.angularVelocity: u must be in [0, ", segs, "] (got ", u, ")");
-    u = std::clamp(u, 0.0, double(segs));
+    u = detail::clampIntoDomain(u, 0.0, segs, "QuaternionCurve.angularVelocity", "u");
     const int s = std::min(static_cast<int>(std::floor(u)), segs - 1);
     const double t = u - s;
     const double h = 2e-3;
@@ -647,9 +641,7 @@ glm::dvec3 QuaternionCurve::angularVelocity(double u) const {
 double QuaternionCurve::totalAngle() const { return angleS_.back(); }
 
 double QuaternionCurve::parameterAtFraction(double fraction) const {
-    if (!std::isfinite(fraction) || fraction < -1e-12 || fraction > 1.0 + 1e-12)
-        fail("QuaternionCurve.parameterAtFraction: fraction must be in [0, 1] (got ", fraction, ")");
-    fraction = std::clamp(fraction, 0.0, 1.0);
+    fraction = detail::clampIntoDomain(fraction, 0.0, 1.0, "QuaternionCurve.parameterAtFraction", "fraction");
     const double total = angleS_.back();
     if (!(total > 0.0)) return fraction * segments();  // no rotation at all: any u; use linear
     const double target = fraction * total;

@@ -278,11 +278,7 @@ Mesh icosphere(int n) {
     return mesh;
 }
 
-double checkT(double t, const char* fn) {
-    if (!std::isfinite(t) || t < -1e-12 || t > 1.0 + 1e-12)
-        fail(fn, ": t must be a finite number in [0, 1] (got ", t, ")");
-    return std::clamp(t, 0.0, 1.0);
-}
+double checkT(double t, const char* fn) { return detail::clampIntoDomain(t, 0.0, 1.0, fn, "t"); }
 
 }  // namespace s3d
 }  // namespace inbetween

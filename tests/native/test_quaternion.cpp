@@ -583,11 +583,11 @@ TEST_CASE("QuaternionCurve: bad inputs throw naming the argument", "[quaternion]
     badK.k = kNaN;
     REQUIRE_THROWS_WITH(QuaternionCurve(keys, badK), has("QuaternionCurve: k must be"));
     const QuaternionCurve c(keys);
-    REQUIRE_THROWS_WITH(c.at(4.1), has("QuaternionCurve.at: u must be in [0, 4]"));
+    REQUIRE_THROWS_WITH(c.at(4.1), has("QuaternionCurve.at: u must lie in [0, 4]"));
     REQUIRE_THROWS_WITH(c.at(kNaN), has("u must be finite"));
     REQUIRE_NOTHROW(c.at(4.0 + 1e-13));
-    REQUIRE_THROWS_WITH(c.angularVelocity(-0.5), has("angularVelocity: u must be in"));
-    REQUIRE_THROWS_WITH(c.parameterAtFraction(1.5), has("parameterAtFraction: fraction must be in [0, 1]"));
+    REQUIRE_THROWS_WITH(c.angularVelocity(-0.5), has("angularVelocity: u must lie in [0, 4]"));
+    REQUIRE_THROWS_WITH(c.parameterAtFraction(1.5), has("parameterAtFraction: fraction must lie in [0, 1]"));
     REQUIRE_THROWS_WITH(c.controlPoints(4), has("controlPoints: segment"));
     std::vector<double> us = {0.0, 2.5, 4.0}, out(12);
     c.sample(us.data(), us.size(), out.data());

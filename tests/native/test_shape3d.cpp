@@ -218,7 +218,7 @@ TEST_CASE("StarInterpolator reproduces both objects along its rays", "[shape3d]"
         REQUIRE(glm::length(mh.positions[i] - 0.5 * (m0.positions[i] + m1.positions[i])) < 1e-12);
     requireClosedManifoldSphere(mh);
     CHECK(volume(mh) > 0);
-    CHECK_THROWS_WITH(s.at(1.5), has("t must be a finite number in [0, 1]"));
+    CHECK_THROWS_WITH(s.at(1.5), has("t must lie in [0, 1]"));
     CHECK_THROWS_WITH(StarInterpolator(A, vase(), {642}), has("meshB is not star-shaped"));
     CHECK_THROWS_WITH(StarInterpolator(Mesh{}, B, {642}), has("at least one triangle"));
 }

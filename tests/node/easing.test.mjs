@@ -449,12 +449,12 @@ describe('bad input', () => {
 
   test('t outside [0, 1], NaN, not a number; bad out', () => {
     disposing(ib.easeSine(), (e) => {
-      throwsExactly(() => e.at(1.5), RangeError, /t must be a finite number in \[0, 1\] \(got 1.5\)/);
-      throwsExactly(() => e.velocity(-0.1), RangeError, /t must be a finite number in \[0, 1\]/);
-      throwsExactly(() => e.acceleration(2), RangeError, /t must be a finite number in \[0, 1\]/);
+      throwsExactly(() => e.at(1.5), RangeError, /t must lie in \[0, 1\] \(got 1.5\)/);
+      throwsExactly(() => e.velocity(-0.1), RangeError, /t must lie in \[0, 1\]/);
+      throwsExactly(() => e.acceleration(2), RangeError, /t must lie in \[0, 1\]/);
       throwsExactly(() => e.at(NaN), RangeError, /^Ease.at: t must be finite \(got NaN\)/);
       throwsExactly(() => e.at('0.5'), TypeError, /^Ease.at: t must be a number \(got string "0.5"\)/);
-      throwsExactly(() => e.sample([0, 2]), RangeError, /ts\[1\] must be a finite number in \[0, 1\] \(got 2\)/);
+      throwsExactly(() => e.sample([0, 2]), RangeError, /ts\[1\] must lie in \[0, 1\] \(got 2\)/);
       throwsExactly(() => e.sample([0, '1']), TypeError, /^Ease.sample: ts\[1\] must be a number/);
       throwsExactly(() => e.sample([0, 1], new Float64Array(1)), RangeError, /^Ease.sample: out holds 1 numbers, needs 2/);
       throwsExactly(() => e.sample([0, 1], [0, 0]), TypeError, /^Ease.sample: out must be a Float64Array/);

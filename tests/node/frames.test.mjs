@@ -172,8 +172,8 @@ describe('bad input', () => {
 
   test('us out of the domain, NaN, empty, decreasing for rotation-minimizing', () => {
     disposing(helix(), (c) => {
-      throwsExactly(() => ib.frames(c, [0, c.domain[1] + 1]), RangeError, /^frames: us\[1\] must lie in the curve's domain/);
-      throwsExactly(() => ib.frames(c, [-1]), RangeError, /^frames: us\[0\] must lie in the curve's domain/);
+      throwsExactly(() => ib.frames(c, [0, c.domain[1] + 1]), RangeError, /^frames: us\[1\] must lie in \[0, /);
+      throwsExactly(() => ib.frames(c, [-1]), RangeError, /^frames: us\[0\] must lie in \[0, /);
       throwsExactly(() => ib.frames(c, [0, NaN]), RangeError, /^frames: us\[1\] must be finite/);
       throwsExactly(() => ib.frames(c, []), RangeError, /^frames: us must not be empty/);
       throwsExactly(() => ib.frames(c, [1, 0.5], { method: 'rotationMinimizing' }), RangeError, /^frames: us must be non-decreasing/);

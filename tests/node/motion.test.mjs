@@ -217,11 +217,11 @@ describe('bad input', () => {
 
   test('Motion members', () => {
     disposing(wiggly(), (c) => disposing(ib.motion(c), (m) => {
-      throwsExactly(() => m.position(1.5), RangeError, /t must be a finite number in \[0, 1\] \(got 1.5\)/);
-      throwsExactly(() => m.speed(-1), RangeError, /t must be a finite number in \[0, 1\]/);
+      throwsExactly(() => m.position(1.5), RangeError, /t must lie in \[0, 1\] \(got 1.5\)/);
+      throwsExactly(() => m.speed(-1), RangeError, /t must lie in \[0, 1\]/);
       throwsExactly(() => m.position(NaN), RangeError, /^Motion.position: t must be finite/);
       throwsExactly(() => m.velocity('0'), TypeError, /^Motion.velocity: t must be a number/);
-      throwsExactly(() => m.sample([0, 2]), RangeError, /ts\[1\] must be a finite number in \[0, 1\] \(got 2\)/);
+      throwsExactly(() => m.sample([0, 2]), RangeError, /ts\[1\] must lie in \[0, 1\] \(got 2\)/);
       throwsExactly(() => m.sample([0, 1], new Float64Array(3)), RangeError, /^Motion.sample: out holds 3 numbers, needs 4/);
       throwsExactly(() => m.toKeyframes({ mode: 'svg' }), RangeError, /^Motion.toKeyframes: options.mode must be one of 'offset-path', 'transform' \(got 'svg'\)/);
       throwsExactly(() => m.toKeyframes({ mode: 'transform', samples: 1 }), RangeError, /^Motion.toKeyframes: options.samples must be >= 2/);

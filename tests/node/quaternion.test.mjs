@@ -397,11 +397,11 @@ describe('bad input', () => {
     throwsExactly(() => ib.quaternionCurve([A, B], { k: -1 }), RangeError, /k must be a finite number > 0/);
     throwsExactly(() => ib.quaternionCurve('AB'), TypeError, /^quaternionCurve: keys must be an array/);
     disposing(ib.quaternionCurve([A, B, KEYS[2]]), (c) => {
-      throwsExactly(() => c.at(2.5), RangeError, /u must be in \[0, 2\] \(got 2.5\)/);
-      throwsExactly(() => c.at(-0.1), RangeError, /u must be in \[0, 2\]/);
-      throwsExactly(() => c.sample([0, 1, 3]), RangeError, /u must be in \[0, 2\] \(got 3\)/);
+      throwsExactly(() => c.at(2.5), RangeError, /u must lie in \[0, 2\] \(got 2.5\)/);
+      throwsExactly(() => c.at(-0.1), RangeError, /u must lie in \[0, 2\]/);
+      throwsExactly(() => c.sample([0, 1, 3]), RangeError, /u must lie in \[0, 2\] \(got 3\)/);
       throwsExactly(() => c.angularVelocity(NaN), RangeError, /^QuaternionCurve.angularVelocity: u must be finite/);
-      throwsExactly(() => c.parameterAtFraction(1.5), RangeError, /fraction must be in \[0, 1\]/);
+      throwsExactly(() => c.parameterAtFraction(1.5), RangeError, /fraction must lie in \[0, 1\]/);
       throwsExactly(() => c.controlPoints(5), RangeError, /segment must be in \[0, 1\]/);
       throwsExactly(() => c.sample([0], new Float64Array(2)), RangeError, /^QuaternionCurve.sample: out holds 2 numbers, needs 4/);
     });

@@ -131,7 +131,7 @@ test('starInterpolator: on A at 0 and on B at 1 along the same rays', (t) => {
   assert.equal(top.closed, true);
   assert.equal(top.euler, 2);
   assert.ok(volume(s.at(0.7)) > 0);
-  assert.throws(() => s.at(2), { name: 'RangeError', message: /t must be a finite number in \[0, 1\]/ });
+  assert.throws(() => s.at(2), { name: 'RangeError', message: /t must lie in \[0, 1\]/ });
 });
 
 test('axialInterpolator: slices at even heights on both objects, rays and contours', (t) => {

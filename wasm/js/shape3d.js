@@ -18,7 +18,7 @@ const deepFreeze = (o) => {
 // t in [0, 1], checked here as both methods share one binding.
 function unitTime(fn, t) {
   finite(fn, 't', t);
-  if (!(t >= 0 && t <= 1)) throw new RangeError(`${fn}: t must be a finite number in [0, 1] (got ${t})`);
+  if (!(t >= 0 && t <= 1)) throw new RangeError(`${fn}: t must lie in [0, 1] (got ${t})`);
   return t;
 }
 
