@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "inbetween/arclength.hpp"
+#include "inbetween/errors.hpp"
 #include "inbetween/curves.hpp"
 
 namespace th {
@@ -41,6 +42,21 @@ inline std::string str(const dvec3& v) {
                     << "  |diff| " << ::th::dist(va_, vb_) << "  tol " << (tol));    \
         CHECK(::th::dist(va_, vb_) <= (tol));                                        \
     } while (0)
+
+// Case-insensitive "message contains s", for CHECK_THROWS_WITH(expr, th::has("...")).
+inline Catch::Matchers::StdString::ContainsMatcher has(const std::string& s) {
+    return Catch::Contains(s, Catch::CaseSensitive::No);
+}
+
+// The message of the InvalidArgument that f throws, "(no throw)" if it throws none.
+inline std::string message(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const inbetween::InvalidArgument& e) {
+        return e.what();
+    }
+    return "(no throw)";
+}
 
 // Deterministic pseudo-random numbers (portable, unlike std distributions).
 struct Rng {

@@ -325,14 +325,7 @@ TEST_CASE("svgPath reproduces the Bezier control points") {
             }
     }
     SECTION("bad input") {
-        auto msg = [](const std::function<void()>& f) {
-            try {
-                f();
-            } catch (const InvalidArgument& e) {
-                return std::string(e.what());
-            }
-            return std::string("(no throw)");
-        };
+        const auto msg = th::message;
         const Curve c3 = bezier(PointList{dvec3(0, 0, 0), dvec3(1, 1, 1), dvec3(2, 0, 1), dvec3(3, 1, 0)});
         CHECK(msg([&] { svgPath(c3); }).rfind("svgPath: curve must be 2D (got dim 3)", 0) == 0);
         const double flat[] = {0, 1, 3, 2};

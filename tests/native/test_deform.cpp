@@ -21,11 +21,9 @@
 using namespace inbetween;
 using th::dvec2;
 using th::dvec3;
-using Catch::Contains;
+using th::has;
 
 namespace {
-
-Catch::Matchers::StdString::ContainsMatcher has(const std::string& s) { return Contains(s, Catch::CaseSensitive::No); }
 
 double len2(dvec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 

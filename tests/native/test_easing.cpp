@@ -16,13 +16,12 @@
 #include "inbetween/easing.hpp"
 
 using namespace inbetween;
-using Catch::Contains;
+using th::has;
 
 namespace {
 
 const double kPi = 3.14159265358979323846;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
-Catch::Matchers::StdString::ContainsMatcher has(const std::string& s) { return Contains(s, Catch::CaseSensitive::No); }
 
 double before(double t) { return std::nextafter(t, -1.0); }
 double after(double t) { return std::nextafter(t, 2.0); }

@@ -13,11 +13,11 @@ using namespace inbetween;
 using th::dvec2;
 using th::dvec3;
 using Catch::Contains;
+using th::has;
 
 namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
-Catch::Matchers::StdString::ContainsMatcher has(const std::string& s) { return Contains(s, Catch::CaseSensitive::No); }
 }  // namespace
 
 TEST_CASE("InvalidArgument is a std::invalid_argument", "[errors]") {

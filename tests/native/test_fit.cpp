@@ -14,6 +14,7 @@
 #include "inbetween/fit.hpp"
 
 using namespace inbetween;
+using th::message;
 using th::dvec3;
 
 namespace {
@@ -75,15 +76,6 @@ PointList asList(const std::vector<dvec3>& p, int dim) {
     PointList l(p);
     l.dim = dim;
     return l;
-}
-
-std::string message(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InvalidArgument& e) {
-        return e.what();
-    }
-    return "(no throw)";
 }
 
 }  // namespace

@@ -16,11 +16,9 @@
 
 using namespace inbetween;
 using th::dvec3;
-using Catch::Contains;
+using th::has;
 
 namespace {
-
-Catch::Matchers::StdString::ContainsMatcher has(const std::string& s) { return Contains(s, Catch::CaseSensitive::No); }
 
 dvec3 centroid(const Mesh& m) {
     dvec3 c(0.0);

@@ -6,7 +6,7 @@
 // sampled, to compare with the analytic map: translation, rotation, scaling); hand-computed
 // bilinear taps and Fig. 107 pixel coverages; an independent double-precision
 // Beier-Neely in this file; and properties (identity, t = 0 / 1 reproduce the inputs).
-#include <catch2/catch.hpp>
+#include "helpers.hpp"
 
 #include "inbetween/errors.hpp"
 #include "inbetween/morph.hpp"
@@ -21,12 +21,10 @@
 #include <vector>
 
 using namespace inbetween;
-using Catch::Contains;
+using th::has;
 using glm::dvec2;
 
 namespace {
-
-Catch::Matchers::StdString::ContainsMatcher has(const std::string& s) { return Contains(s, Catch::CaseSensitive::No); }
 
 Image makeImage(int w, int h, const std::function<int(int, int, int)>& f) {
     Image im{w, h, std::vector<std::uint8_t>(4u * w * h)};

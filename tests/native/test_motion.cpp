@@ -15,6 +15,7 @@
 #include "inbetween/motion.hpp"
 
 using namespace inbetween;
+using th::message;
 using th::dvec2;
 using th::dvec3;
 
@@ -32,15 +33,6 @@ ArcLengthTableOptions tight() {
     ArcLengthTableOptions o;
     o.tolerance = 1e-13;  // s(u) and u(s) to 1e-13 L: position noise well below the FD error
     return o;
-}
-
-std::string message(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InvalidArgument& e) {
-        return e.what();
-    }
-    return "(no throw)";
 }
 
 }  // namespace

@@ -16,14 +16,13 @@
 
 using namespace inbetween;
 using th::dvec3;
-using Catch::Contains;
+using th::has;
 
 namespace {
 
 const double kPi = 3.14159265358979323846;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Catch::Matchers::StdString::ContainsMatcher has(const std::string& s) { return Contains(s, Catch::CaseSensitive::No); }
 
 double qnorm(const Quat& q) { return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z); }
 double qdist(const Quat& a, const Quat& b) {

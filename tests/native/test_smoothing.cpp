@@ -17,11 +17,9 @@
 using namespace inbetween;
 using th::dvec2;
 using th::dvec3;
-using Catch::Contains;
+using th::has;
 
 namespace {
-
-Catch::Matchers::StdString::ContainsMatcher has(const std::string& s) { return Contains(s, Catch::CaseSensitive::No); }
 
 const SmoothingKernel kKernels[] = {SmoothingKernel::Box, SmoothingKernel::Tent, SmoothingKernel::Gaussian};
 const SmoothingEdges kEdges[] = {SmoothingEdges::Clamp, SmoothingEdges::Reflect, SmoothingEdges::Shrink};

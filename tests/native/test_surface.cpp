@@ -17,11 +17,9 @@
 
 using namespace inbetween;
 using th::dvec3;
-using Catch::Contains;
+using th::has;
 
 namespace {
-
-Catch::Matchers::StdString::ContainsMatcher has(const std::string& s) { return Contains(s, Catch::CaseSensitive::No); }
 
 // Distance from p to triangle abc by brute force: the plane foot if inside, else the sides.
 double distTriangle(const dvec3& p, const dvec3& a, const dvec3& b, const dvec3& c) {

@@ -7,12 +7,9 @@
 // uniform in the unit lattice, control points jittered by +-0.15.
 //
 //   node bench/node/topics/ffd.mjs [--native FILE.jsonl] [--json OUT.json] [--quick]
-import { writeFileSync, mkdirSync } from 'node:fs';
-import { dirname } from 'node:path';
-import os from 'node:os';
 
 import { load } from 'inbetween';
-import { option, quick, settle, per, readNative, createTable, mulberry32 } from '../common.mjs';
+import { option, quick, settle, per, readNative, createTable, mulberry32, finish } from '../common.mjs';
 
 const VERTICES = 1000000;
 const native = readNative(option('--native'));
@@ -133,11 +130,4 @@ target('FFD 1M vertices, WASM vs native', '<= 1.5x', nb ? `${(results.heap.best 
 target('WASM result = native (checksum)', 'rel 1e-9', nb ? `${results.bernstein3.checksum} vs ${nb.checksum}` : '', agree(results.bernstein3.checksum, nb?.checksum));
 target('plain JS result = WASM (checksum)', 'rel 1e-9', `${results.js.checksum} vs ${results.bernstein3.checksum}`, agree(results.js.checksum, results.bernstein3.checksum));
 target('Float32 result = Float64 path rounded to float', '0 mismatches', `${results.f32.mismatches} of ${3 * VERTICES}`, results.f32.mismatches === 0);
-printTargets();
-if (sink === 42.4242) say('');
-console.log(lines.join('\n'));
-if (jsonOut) {
-  mkdirSync(dirname(jsonOut), { recursive: true });
-  writeFileSync(jsonOut, JSON.stringify({ date: new Date().toISOString(), node: process.version,
-    cores: os.cpus().length, loadavg: os.loadavg(), native, results, table: lines }, null, 2));
-}
+finish({ lines, say, printTargets }, { jsonOut, native, results, sink });

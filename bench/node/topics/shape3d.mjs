@@ -9,12 +9,9 @@
 // No maintained JS library offers these methods, so there is no peer column.
 //
 //   node bench/node/topics/shape3d.mjs [--native FILE.jsonl] [--json OUT.json] [--quick]
-import { writeFileSync, mkdirSync } from 'node:fs';
-import { dirname } from 'node:path';
-import os from 'node:os';
 
 import { load } from 'inbetween';
-import { option, quick, settle, per, readNative, createTable } from '../common.mjs';
+import { option, quick, settle, per, readNative, createTable, finish } from '../common.mjs';
 
 const native = readNative(option('--native'));
 const jsonOut = option('--json');
@@ -71,11 +68,4 @@ const w100 = results['sphere-100k'];
 target('sphere map 100k triangles, WASM vs native', '<= 3x', s100 ? `${(w100.best / s100.best).toFixed(2)}x` : '', s100 && w100.best <= 3 * s100.best);
 const st100 = native['shape3d:star-100k'];
 target('star 100k triangles (100k rays), native', '<= 2 s', st100 ? `${(st100.best / 1e3).toFixed(2)} s` : '', st100 && st100.best <= 2000);
-printTargets();
-if (sink === 42.4242) say('');
-console.log(lines.join('\n'));
-if (jsonOut) {
-  mkdirSync(dirname(jsonOut), { recursive: true });
-  writeFileSync(jsonOut, JSON.stringify({ date: new Date().toISOString(), node: process.version,
-    cores: os.cpus().length, loadavg: os.loadavg(), native, results, table: lines }, null, 2));
-}
+finish({ lines, say, printTargets }, { jsonOut, native, results, sink });

@@ -8,12 +8,9 @@
 // first touching) a fresh 8 MB result per call.
 //
 //   node bench/node/topics/smoothing.mjs [--native FILE.jsonl] [--json OUT.json] [--quick]
-import { writeFileSync, mkdirSync } from 'node:fs';
-import { dirname } from 'node:path';
-import os from 'node:os';
 
 import { load } from 'inbetween';
-import { option, quick, settle, per, readNative, createTable, mulberry32 } from '../common.mjs';
+import { option, quick, settle, per, readNative, createTable, mulberry32, finish } from '../common.mjs';
 
 const SAMPLES = 1000000;
 const WIDTH = 8; // half-width: sigma = 8/3 samples, 17 taps
@@ -88,11 +85,4 @@ const agree = (a, b) => a !== undefined && b !== undefined && Math.abs(a - b) <=
 target('WASM result = native (checksum)', 'rel 1e-9', nU ? `${results.wasm.checksum} vs ${nU.checksum}` : '', agree(results.wasm.checksum, nU?.checksum));
 target('plain JS result = WASM (checksum)', 'rel 1e-9', `${results.js.checksum} vs ${results.wasm.checksum}`, agree(results.js.checksum, results.wasm.checksum));
 target('non-uniform: WASM = native (checksum)', 'rel 1e-9', nT ? `${results.wasmTimes.checksum} vs ${nT.checksum}` : '', agree(results.wasmTimes.checksum, nT?.checksum));
-printTargets();
-if (sink === 42.4242) say('');
-console.log(lines.join('\n'));
-if (jsonOut) {
-  mkdirSync(dirname(jsonOut), { recursive: true });
-  writeFileSync(jsonOut, JSON.stringify({ date: new Date().toISOString(), node: process.version,
-    cores: os.cpus().length, loadavg: os.loadavg(), native, results, table: lines }, null, 2));
-}
+finish({ lines, say, printTargets }, { jsonOut, native, results, sink });

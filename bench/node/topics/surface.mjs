@@ -5,12 +5,10 @@
 // caching saves).
 //
 //   node bench/node/topics/surface.mjs [--native FILE.jsonl] [--json OUT.json] [--quick]
-import { writeFileSync, mkdirSync } from 'node:fs';
-import { dirname } from 'node:path';
 import os from 'node:os';
 
 import { load } from 'inbetween';
-import { option, quick, settle, per, readNative, createTable, mulberry32 } from '../common.mjs';
+import { option, quick, settle, per, readNative, createTable, mulberry32, finish } from '../common.mjs';
 
 const RES = 708; // 2 * 708^2 = 1,002,528 triangles
 const native = readNative(option('--native'));
@@ -102,11 +100,4 @@ target('Mesh faster than plain data per call', '> 10x', `${(results.plainPlane.b
 target('WASM within 3x of native (plane path)', '<= 3x', n('plane') ? `${(results.plane.best / n('plane').best).toFixed(2)}x` : '', n('plane') && results.plane.best / n('plane').best <= 3);
 target('plane paths: WASM = native (lengths)', 'rel 1e-9', n('plane') ? `${lengths} vs ${n('plane').checksum}` : '', agree(lengths, n('plane')?.checksum));
 target('downhill paths: WASM = native (lengths)', 'rel 1e-9', n('downhill') ? `${dl} vs ${n('downhill').checksum}` : '', agree(dl, n('downhill')?.checksum));
-printTargets();
-if (sink === 42.4242) say('');
-console.log(lines.join('\n'));
-if (jsonOut) {
-  mkdirSync(dirname(jsonOut), { recursive: true });
-  writeFileSync(jsonOut, JSON.stringify({ date: new Date().toISOString(), node: process.version,
-    cores: os.cpus().length, loadavg: os.loadavg(), native, results, table: lines }, null, 2));
-}
+finish({ lines, say, printTargets }, { jsonOut, native, results, sink });
