@@ -152,9 +152,7 @@ void SequenceMorph::frame(int i, double t, std::uint8_t* out) {
     morph_->frame(t, out);
 }
 Image SequenceMorph::frame(int i, double t) {
-    Image im{width(), height(), std::vector<std::uint8_t>(4u * width() * height())};
-    frame(i, t, im.data.data());
-    return im;
+    return renderedImage(width(), height(), [&](std::uint8_t* o) { frame(i, t, o); });
 }
 Image SequenceMorph::frame(int i) { return frame(i, frames() > 1 ? static_cast<double>(i) / (frames() - 1) : 0.0); }
 

@@ -404,20 +404,8 @@ void FeatureMorph::frameRows(double t, int y0, int y1, std::uint8_t* out) {
         fail(fn, ": rows must satisfy 0 <= y0 < y1 <= height = ", k_->h, " (got ", y0, ", ", y1, ")");
     k_->render(t, 2, out, y0, y1);
 }
-Image FeatureMorph::frame(double t) {
-    Image im{k_->w, k_->h, std::vector<std::uint8_t>(4u * k_->w * k_->h)};
-    frame(t, im.data.data());
-    return im;
-}
-Image FeatureMorph::warpA(double t) {
-    Image im{k_->w, k_->h, std::vector<std::uint8_t>(4u * k_->w * k_->h)};
-    warpA(t, im.data.data());
-    return im;
-}
-Image FeatureMorph::warpB(double t) {
-    Image im{k_->w, k_->h, std::vector<std::uint8_t>(4u * k_->w * k_->h)};
-    warpB(t, im.data.data());
-    return im;
-}
+Image FeatureMorph::frame(double t) { return renderedImage(k_->w, k_->h, [&](std::uint8_t* o) { frame(t, o); }); }
+Image FeatureMorph::warpA(double t) { return renderedImage(k_->w, k_->h, [&](std::uint8_t* o) { warpA(t, o); }); }
+Image FeatureMorph::warpB(double t) { return renderedImage(k_->w, k_->h, [&](std::uint8_t* o) { warpB(t, o); }); }
 
 }  // namespace inbetween

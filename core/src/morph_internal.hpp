@@ -56,6 +56,14 @@ inline bool finite2(const glm::dvec2& p) { return std::isfinite(p.x) && std::isf
 
 inline void requireT(double t, const char* fn) { detail::requireFinite(t, fn, "t"); }
 
+// A w x h RGBA8 image whose pixels render(data) writes.
+template <class Render>
+Image renderedImage(int w, int h, Render&& render) {
+    Image im{w, h, std::vector<std::uint8_t>(4u * w * h)};
+    render(im.data.data());
+    return im;
+}
+
 inline void checkSameSize(const Image& a, const Image& b, const char* fn, const char* an, const char* bn) {
     if (a.width != b.width || a.height != b.height)
         fail(fn, ": ", bn, " is ", b.width, " x ", b.height, " but ", an, " is ", a.width, " x ", a.height,

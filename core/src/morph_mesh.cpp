@@ -431,20 +431,8 @@ void MeshMorph::warpB(double t, std::uint8_t* out) {
     requireT(t, "MeshMorph.warpB");
     k_->render(t, 1, out);
 }
-Image MeshMorph::frame(double t) {
-    Image im{k_->w, k_->h, std::vector<std::uint8_t>(4u * k_->w * k_->h)};
-    frame(t, im.data.data());
-    return im;
-}
-Image MeshMorph::warpA(double t) {
-    Image im{k_->w, k_->h, std::vector<std::uint8_t>(4u * k_->w * k_->h)};
-    warpA(t, im.data.data());
-    return im;
-}
-Image MeshMorph::warpB(double t) {
-    Image im{k_->w, k_->h, std::vector<std::uint8_t>(4u * k_->w * k_->h)};
-    warpB(t, im.data.data());
-    return im;
-}
+Image MeshMorph::frame(double t) { return renderedImage(k_->w, k_->h, [&](std::uint8_t* o) { frame(t, o); }); }
+Image MeshMorph::warpA(double t) { return renderedImage(k_->w, k_->h, [&](std::uint8_t* o) { warpA(t, o); }); }
+Image MeshMorph::warpB(double t) { return renderedImage(k_->w, k_->h, [&](std::uint8_t* o) { warpB(t, o); }); }
 
 }  // namespace inbetween

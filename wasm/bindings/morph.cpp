@@ -191,13 +191,9 @@ int meshRows(const JsMeshMorph& self) { return self.value.gridA().rows; }
 
 // ---- sequences -----------------------------------------------------------------------------
 
-// framesA / framesB: JS arrays of byte arrays (one per frame, width x height each); keyFrames:
-// Float64Array of frame indices; keyLines: 8 numbers per pair, pairsPerKey pairs per key.
-JsSequenceMorph jsSequenceMorph(int width, int height, val framesA, val framesB, val keyFrames, val keyLines,
-                                 int pairsPerKey, double a, double b, double p, int mode, int interpolation, bool simd) {
-    std::vector<Image> fa, fb;
-    for (std::size_t i = 0; i < lengthOf(framesA); ++i) fa.push_back(toImage(width, height, framesA[i]));
-    for (std::size_t i = 0; i < lengthOf(framesB); ++i) fb.push_back(toImage(width, height, framesB[i]));
+// keyFrames: Float64Array of frame indices; keyLines: 8 numbers per pair, pairsPerKey pairs
+// per key (a key whose pairs are not all there gets none: the core reports the count).
+std::vector<LineKey> toLineKeys(val keyFrames, val keyLines, int pairsPerKey) {
     const std::vector<double> frames = toVector(keyFrames);
     const std::vector<LinePair> all = toLines(keyLines);
     std::vector<LineKey> keys(frames.size());
@@ -208,6 +204,17 @@ JsSequenceMorph jsSequenceMorph(int width, int height, val framesA, val framesB,
             keys[k].lines.assign(all.begin() + static_cast<std::ptrdiff_t>(k * per),
                                  all.begin() + static_cast<std::ptrdiff_t>((k + 1) * per));
     }
+    return keys;
+}
+
+// framesA / framesB: JS arrays of byte arrays (one per frame, width x height each); keyFrames:
+// Float64Array of frame indices; keyLines: 8 numbers per pair, pairsPerKey pairs per key.
+JsSequenceMorph jsSequenceMorph(int width, int height, val framesA, val framesB, val keyFrames, val keyLines,
+                                 int pairsPerKey, double a, double b, double p, int mode, int interpolation, bool simd) {
+    std::vector<Image> fa, fb;
+    for (std::size_t i = 0; i < lengthOf(framesA); ++i) fa.push_back(toImage(width, height, framesA[i]));
+    for (std::size_t i = 0; i < lengthOf(framesB); ++i) fb.push_back(toImage(width, height, framesB[i]));
+    std::vector<LineKey> keys = toLineKeys(keyFrames, keyLines, pairsPerKey);
     return JsSequenceMorph(
         SequenceMorph(std::move(fa), std::move(fb), std::move(keys), toOptions(a, b, p, mode, interpolation, simd)));
 }
@@ -242,16 +249,7 @@ val jsInterpolateLines(val lines, double t, int interpolation) {
     return fromSegments(interpolateLines(toLines(lines), t, static_cast<LineInterpolation>(interpolation)));
 }
 val jsLinesAtFrame(val keyFrames, val keyLines, int pairsPerKey, double f) {
-    const std::vector<double> frames = toVector(keyFrames);
-    const std::vector<LinePair> all = toLines(keyLines);
-    std::vector<LineKey> keys(frames.size());
-    const std::size_t per = static_cast<std::size_t>(std::max(pairsPerKey, 0));
-    for (std::size_t k = 0; k < keys.size(); ++k) {
-        keys[k].frame = frames[k];
-        if ((k + 1) * per <= all.size())
-            keys[k].lines.assign(all.begin() + static_cast<std::ptrdiff_t>(k * per),
-                                 all.begin() + static_cast<std::ptrdiff_t>((k + 1) * per));
-    }
+    std::vector<LineKey> keys = toLineKeys(keyFrames, keyLines, pairsPerKey);
     return fromLines(linesAtFrame(keys, f));
 }
 
