@@ -35,11 +35,7 @@ namespace {
 using glm::dvec3;
 using detail::fail;
 
-using ffd_detail::kMargin;
-using ffd_detail::kMaxDegree;
-using ffd_detail::kTwoPi;
-using ffd_detail::solveFrame;
-using ffd_detail::spanIndex;
+using namespace ffd_detail;  // kMargin, kMaxDegree, kTwoPi, spanIndex, solveFrame
 
 constexpr int kMaxDivisions = 64;
 

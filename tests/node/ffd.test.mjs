@@ -5,6 +5,7 @@
 import assert from 'node:assert/strict';
 import { describe, test } from 'node:test';
 import { ib, checkNoLeaks, close, disposing } from './helpers.mjs';
+import { rng } from './random.mjs';
 
 checkNoLeaks();
 
@@ -16,17 +17,6 @@ function throwsExactly(f, cls, pattern) {
   });
 }
 
-// mulberry32, for reproducible random points
-function rng(seed = 7) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const frame = { origin: [-1, 0.5, 2], s: [2, 0.3, -0.1], t: [0.4, 1.5, 0.2], u: [-0.3, 0.1, 1.2] };
 const at = (s, t, u) => [0, 1, 2].map((c) => frame.origin[c] + s * frame.s[c] + t * frame.t[c] + u * frame.u[c]);
@@ -44,7 +34,7 @@ const applyA = (p) => [0, 1, 2].map((r) => A[r] * p[0] + A[4 + r] * p[1] + A[8 +
 
 describe('ffd', () => {
   test('the undeformed lattice reproduces every point to 1e-12, every degree', () => {
-    const r = rng();
+    const r = rng(7);
     for (let div = 1; div <= 6; div++)
       for (let deg = 1; deg <= div; deg++)
         disposing(ib.lattice({ ...frame, divisions: [div, 3, div], degree: [deg, 3, 1] }), (L) => {

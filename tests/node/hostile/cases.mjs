@@ -4,17 +4,7 @@
 // arrays, Proxies of typed arrays, unknown options, disposed receivers and disposed objects
 // as arguments. A case is (export name, index): the worker rebuilds it from the same seed.
 
-// A small deterministic generator (mulberry32).
-export function rng(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+import { rng } from '../random.mjs';  // the seeded generator the cases are drawn with
 
 export function hashName(name) {
   let h = 2166136261;

@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: MIT
+// A small deterministic generator (mulberry32) for reproducible test inputs: rng(seed)
+// returns a function giving numbers in [0, 1).
+export function rng(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
