@@ -38,6 +38,13 @@ std::vector<Named> tableCurves() {
     return v;
 }
 
+ArcLengthTable tableWith(const Curve& c, TableMethod method, int samples) {
+    ArcLengthTableOptions o;
+    o.method = method;
+    o.samples = samples;
+    return ArcLengthTable(c, o);
+}
+
 }  // namespace
 
 TEST_CASE("ArcLengthTable entries", "[arclength][table]") {
@@ -45,10 +52,7 @@ TEST_CASE("ArcLengthTable entries", "[arclength][table]") {
         for (TableMethod m : {TableMethod::Adaptive, TableMethod::ForwardDifference}) {
             DYNAMIC_SECTION(nc.name << (m == TableMethod::Adaptive ? " adaptive" : " forward")) {
                 const Curve& c = nc.curve;
-                ArcLengthTableOptions o;
-                o.method = m;
-                o.samples = 64;
-                ArcLengthTable t(c, o);
+                const ArcLengthTable t = tableWith(c, m, 64);
                 CHECK(t.method() == m);
                 CHECK(t.curve().segments() == c.segments());
                 const double ref = th::referenceLength(c, c.uMin(), c.uMax(), nc.extra);
@@ -110,10 +114,7 @@ TEST_CASE("ArcLengthTable distance and parameter", "[arclength][table]") {
         for (TableMethod m : {TableMethod::Adaptive, TableMethod::ForwardDifference}) {
             DYNAMIC_SECTION(nc.name << (m == TableMethod::Adaptive ? " adaptive" : " forward")) {
                 const Curve& c = nc.curve;
-                ArcLengthTableOptions o;
-                o.method = m;
-                o.samples = 16;
-                ArcLengthTable t(c, o);
+                const ArcLengthTable t = tableWith(c, m, 16);
                 const double tol = t.tolerance();
                 const double L = t.length();
                 // distance(u) against the integral

@@ -128,6 +128,13 @@ double chordAngle(const QuaternionCurve& c, double u0, double u1, int steps) {
     return s;
 }
 
+QuaternionCurve curveWith(const std::vector<Quat>& keys, QuaternionMethod method, bool closed) {
+    QuaternionCurveOptions o;
+    o.method = method;
+    o.closed = closed;
+    return QuaternionCurve(keys, o);
+}
+
 }  // namespace
 
 // ---- slerp -------------------------------------------------------------------------------
@@ -473,10 +480,7 @@ TEST_CASE("QuaternionCurve: every method passes through its keys, open and close
     keys[2] = -keys[2];  // Fig. 51: the curve must flip it back
     for (auto m : {QuaternionMethod::Bezier, QuaternionMethod::Squad, QuaternionMethod::CatmullRom})
         for (bool closed : {false, true}) {
-            QuaternionCurveOptions o;
-            o.method = m;
-            o.closed = closed;
-            const QuaternionCurve c(keys, o);
+            const QuaternionCurve c = curveWith(keys, m, closed);
             REQUIRE(c.segments() == (closed ? 5 : 4));
             for (std::size_t i = 1; i < c.keys().size(); ++i)
                 CHECK(glm::dot(c.keys()[i - 1], c.keys()[i]) >= 0.0);
@@ -520,10 +524,7 @@ TEST_CASE("QuaternionCurve: angular velocity is right and continuous at interior
     const std::vector<Quat> keys = sampleKeys();
     for (auto m : {QuaternionMethod::Bezier, QuaternionMethod::Squad, QuaternionMethod::CatmullRom})
         for (bool closed : {false, true}) {
-            QuaternionCurveOptions o;
-            o.method = m;
-            o.closed = closed;
-            const QuaternionCurve c(keys, o);
+            const QuaternionCurve c = curveWith(keys, m, closed);
             INFO("method " << int(m) << " closed " << closed);
             // against an independent central difference of at()
             for (double u : {0.13, 0.5, 1.77, 2.31, 3.5}) CHECK_VEC_NEAR(c.angularVelocity(u), fdOmega(c, u), 1e-8);
