@@ -377,9 +377,12 @@ void Lattice::reset() {
     updateCells(-1, 0, 0);
 }
 
-glm::dvec3 Lattice::localCoordinates(const glm::dvec3& x) const {
-    const dvec3 l = solveFrame(frame_, x - o_.origin);
-    if (o_.kind == LatticeKind::Box) return l;
+namespace {
+
+// (s, t, u) or (r, theta, z) of x; Infinity for a point too far from a small lattice.
+dvec3 localOf(const Lattice::Frame& frame, const dvec3& origin, LatticeKind kind, const dvec3& x) {
+    const dvec3 l = solveFrame(frame, x - origin);
+    if (kind == LatticeKind::Box) return l;
     const double r = std::hypot(l.x, l.y);
     double th = r > 0.0 ? std::atan2(l.y, l.x) / kTwoPi : 0.0;
     if (th < 0.0) th += 1.0;
@@ -387,8 +390,18 @@ glm::dvec3 Lattice::localCoordinates(const glm::dvec3& x) const {
     return {r, th, l.z};
 }
 
+}  // namespace
+
+glm::dvec3 Lattice::localCoordinates(const glm::dvec3& x) const {
+    const dvec3 l = localOf(frame_, o_.origin, o_.kind, x);
+    if (!detail::finite(l))
+        fail("Lattice.localCoordinates: x is too far from the lattice for its local coordinates to be finite (got (",
+             x.x, ", ", x.y, ", ", x.z, "))");
+    return l;
+}
+
 bool Lattice::contains(const glm::dvec3& x) const {
-    const dvec3 l = localCoordinates(x);
+    const dvec3 l = localOf(frame_, o_.origin, o_.kind, x);  // Infinity / NaN: outside
     for (int a = 0; a < 3; ++a) {
         if (axes_[a].periodic) continue;
         if (!(l[a] >= -kMargin && l[a] <= 1.0 + kMargin)) return false;
@@ -454,8 +467,10 @@ glm::dmat3 Lattice::jacobian(const glm::dvec3& x) const {
     if (!detail::finite(x)) fail("Lattice.jacobian: x must have finite coordinates");
     const bool cyl = o_.kind == LatticeKind::Cylinder;
     const dvec3 lin = solveFrame(frame_, x - o_.origin);
-    const dvec3 l = localCoordinates(x);
+    const dvec3 l = localOf(frame_, o_.origin, o_.kind, x);
     if (o_.outside == OutsidePoints::Keep && !contains(x)) return glm::dmat3(1.0);
+    if (!detail::finite(l) || !detail::finite(lin))
+        fail("Lattice.jacobian: x is too far from the lattice for its local coordinates to be finite");
     const int deg[3] = {axes_[0].degree, axes_[1].degree, axes_[2].degree};
     const int counts[3] = {axes_[0].count, axes_[1].count, axes_[2].count};
     const bool periodic[3] = {false, cyl, false};

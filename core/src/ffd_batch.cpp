@@ -96,6 +96,7 @@ std::size_t deformKernel(const Lattice::Axis* ax, const dvec3* P, const Lattice:
             }
             y = cyl ? x + acc : acc;
         }
+        if (bad == 0 && !(std::isfinite(y.x) && std::isfinite(y.y) && std::isfinite(y.z))) bad = p + 1;
         out[3 * p] = y.x;
         out[3 * p + 1] = y.y;
         out[3 * p + 2] = y.z;
@@ -157,6 +158,8 @@ std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const Latt
                 g[j] = (h0 + h1 * t1) + (h2 + h3 * t1) * t1s;
             }
             for (int e = 0; e < 3; ++e) out[3 * p + e] = (g[e] + g[3 + e] * t0) + (g[6 + e] + g[9 + e] * t0) * t0s;
+            if (bad == 0 && !(std::isfinite(out[3 * p]) && std::isfinite(out[3 * p + 1]) && std::isfinite(out[3 * p + 2])))
+                bad = p + 1;
             continue;
         }
         // Horner in tau2 for one power of tau1 at a time (n x 3 numbers), folded at once into
@@ -176,6 +179,7 @@ std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const Latt
         double v[3] = {g[D * 3], g[D * 3 + 1], g[D * 3 + 2]};
         for (int q = D - 1; q >= 0; --q)
             for (int e = 0; e < 3; ++e) v[e] = v[e] * t0 + g[q * 3 + e];
+        if (bad == 0 && !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]))) bad = p + 1;
         out[3 * p] = v[0];
         out[3 * p + 1] = v[1];
         out[3 * p + 2] = v[2];
@@ -214,7 +218,9 @@ void Lattice::deform(const double* in, double* out, std::size_t n) const {
         else bad = deformKernel<0>(axes_.data(), P, frame_, o_.origin, keep, cyl, in, out, n);
     }
     // Checked in the same pass (no second sweep over the input); out is then unspecified.
-    if (bad) fail("Lattice.deform: vertices[", bad - 1, "] must be finite (got a NaN, infinite or overflowing coordinate)");
+    if (bad)
+        fail("Lattice.deform: vertices[", bad - 1, "] must be finite (got a NaN, infinite or overflowing coordinate, "
+             "or a point extrapolated so far outside the lattice that its image leaves the double range)");
 }
 
 std::vector<glm::dvec3> Lattice::deform(const std::vector<glm::dvec3>& points) const {
