@@ -112,14 +112,14 @@ const SCHEMA = {
   degree: field.number(3, { min: 1, max: 7, integer: true }),
   clamped: field.boolean(true),
   closed: field.boolean(false),
-  n: field.number(13, { min: 2, max: 80, integer: true }),
+  n: field.number(13, { min: 2, max: 60, integer: true }),
   du: field.boolean(true),
   ds: field.boolean(true),
   method: field.choice('adaptive', ['adaptive', 'forward']),
   samples: field.number(20, { min: 1, max: 256, integer: true }),
   // A second curve drawn dashed for comparison (Figs. 28, 30): another family through the
   // same points (vs), and/or the curve before the last move of one point (was: i, x, y).
-  vs: field.choice('none', ['none', ...FAMILIES.map((f) => f.value)]),
+  vs: field.choice('none', ['none', ...FAMILIES.filter((f) => f.value !== 'hermite').map((f) => f.value)]),
   was: field.tuples([], { arity: 3, minCount: 0, maxCount: 1, digits: 2,
     ranges: [[0, MAX_POINTS - 1], [WORLD[0], WORLD[2]], [WORLD[1], WORLD[3]]],
     check: (rows) => rows.every((r) => Number.isInteger(r[0])) }),

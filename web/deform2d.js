@@ -15,9 +15,10 @@ import { setupCanvas, fitView } from './kit/canvas.js';
 import { dragHandles } from './kit/handles.js';
 import { insertionIndex } from './kit/polygon.js';
 import { slider, select, toggle, button } from './kit/controls.js';
-import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
-import { statusLine, describeError } from './kit/status.js';
-import { boot, markReady } from './kit/boot.js';
+import { field } from './kit/urlstate.js';
+import { describeError } from './kit/status.js';
+import { boot } from './kit/boot.js';
+import { createPage } from './kit/page.js';
 import { WORLD, ROUND } from './kit/units.js';
 
 // ---- constants ----------------------------------------------------------------------
@@ -90,9 +91,8 @@ const SCHEMA = {
 
 // ---- state --------------------------------------------------------------------------
 
-const state = readState(SCHEMA);
-const url = urlWriter(SCHEMA, 250);
-const status = statusLine(document.getElementById('status'));
+const page = createPage({ schema: SCHEMA, hook: '__deform2dReady', name: '__deform2d' });
+const { state, url, status } = page;
 if (state.pd.length !== state.pl.length) state.pd = state.pl.map((p) => [...p]);
 
 let ib = null;
@@ -509,7 +509,7 @@ function buildControls() {
   fb.append(
     drawBtn,
     button('Clear figure', () => { state.fig = []; changed(); }, { className: 'clear' }),
-    button('Default figure', () => { state.fig = defaults(SCHEMA).fig; changed(); }, { className: 'default-figure' }),
+    button('Default figure', () => { state.fig = page.defaults().fig; changed(); }, { className: 'default-figure' }),
   );
 }
 
@@ -532,13 +532,16 @@ function renderPanel() {
     c.show(c.modes.includes(state.m));
   }
   document.getElementById('mode-about').textContent = ABOUT[state.m];
-  document.getElementById('hint').innerHTML = drawing
-    ? 'Drag on the canvas to draw a stroke; press <em>Done drawing</em> to deform the figure again.'
+  page.hint(document.getElementById('hint'), drawing
+    ? { keys: 'Drag on the canvas to draw a stroke; press <em>Done drawing</em> to deform the figure again.' }
     : state.m === 'grid'
-      ? 'Drag a grid vertex (mouse, pen or touch); with the canvas focused <kbd>←</kbd><kbd>→</kbd><kbd>↑</kbd><kbd>↓</kbd> nudge the selected one, <kbd>[</kbd> <kbd>]</kbd> cycle, <kbd>Delete</kbd> puts it back.'
+      ? { keys: 'Drag a grid vertex (mouse, pen or touch); with the canvas focused <kbd>←</kbd><kbd>→</kbd><kbd>↑</kbd><kbd>↓</kbd> nudge the selected one, <kbd>[</kbd> <kbd>]</kbd> cycle, <kbd>Delete</kbd> puts it back, <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes.',
+        touch: 'Drag a grid vertex with your finger; a swipe elsewhere scrolls the page. Undo takes an edit back.' }
       : state.edit
-        ? 'Drag the rest polyline\'s vertices, click near it to add one, <kbd>Delete</kbd> removes the selected one.'
-        : 'Drag the orange polyline\'s vertices: the figure follows. <kbd>Delete</kbd> puts the selected vertex back at rest.';
+        ? { keys: 'Drag the rest polyline\'s vertices, click near it to add one, <kbd>Delete</kbd> removes the selected one, <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes.',
+          touch: 'Drag the rest polyline\'s vertices, tap near it to add one; a swipe elsewhere scrolls the page.' }
+        : { keys: 'Drag the orange polyline\'s vertices: the figure follows. <kbd>Delete</kbd> puts the selected vertex back at rest, <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes.',
+          touch: 'Drag the orange polyline\'s vertices with your finger: the figure follows. A swipe elsewhere scrolls the page.' });
   const stats = [
     ['figure points', String(model.count)],
     ['strokes', String(state.fig.length)],
@@ -577,21 +580,31 @@ function changed({ rebuild: full = true, writeUrl = true } = {}) {
   renderPanel();
   stage?.redraw();
   if (writeUrl) url.write(state);
-  if (!document.body.dataset.ready && ib) {
-    requestAnimationFrame(() => requestAnimationFrame(() => markReady('__deform2dReady')));
-  }
+  if (!handles?.dragging) undo?.commit();
+  if (ib) page.ready();
+}
+
+// The edited data (what Undo restores); view toggles are not part of it.
+const EDITED = ['m', 'fig', 'nx', 'ny', 'gv', 'out', 'pl', 'pd', 'edit'];
+let undo = null;
+
+function restore(snapshot) {
+  Object.assign(state, snapshot);
+  handles?.select(null);
+  for (const c of controls) c.refresh();
+  changed();
 }
 
 function reset() {
-  Object.assign(state, defaults(SCHEMA));
+  page.resetState();
   if (drawing) setDrawing(false);
   handles?.select(null);
-  url.flush(state);
   changed({ writeUrl: false });
 }
 
 async function main() {
   renderLegend();
+  modeChips();
   buildControls();
   document.getElementById('reset').addEventListener('click', reset);
   const canvas = document.getElementById('stage');
@@ -609,10 +622,18 @@ async function main() {
     onDelete: removeHandle,
     onSelect: () => stage.redraw(),
     onHover: () => stage.redraw(),
-    onDragEnd: () => url.flush(state),
+    onDragEnd: () => {
+      url.flush(state);
+      undo.commit();
+    },
+    touchEditsAll: () => drawing,
   });
-  window.__deform2d = {
-    get state() { return JSON.parse(JSON.stringify(state)); },
+  undo = page.undo({
+    capture: () => Object.fromEntries(EDITED.map((k) => [k, state[k]])),
+    restore,
+    into: document.getElementById('undo-row'),
+  });
+  page.expose({
     get model() {
       return { count: model.count, deformed: Array.from(model.deformed), segment: model.segment ? Array.from(model.segment) : null, error: model.error ? describeError(model.error) : null };
     },
@@ -625,12 +646,9 @@ async function main() {
       return h ? [h.x, h.y] : null;
     },
     liveInstances: () => ib.liveInstances(),
-    flushUrl: () => url.flush(state),
-  };
-  window.addEventListener('pagehide', () => {
-    url.flush(state);
-    disposeAll();
+    get undoSize() { return undo.size; },
   });
+  page.onDispose(disposeAll);
   changed({ writeUrl: false });
 }
 

@@ -38,7 +38,7 @@ const SCHEMA = {
   p: field.number(0.5, { min: 0, max: 1, digits: 2 }),
   mode: field.choice('absolute', ['absolute', 'relative']),
   interp: field.choice('endpoints', ['endpoints', 'centerAngleLength']),
-  size: field.number(256, { min: 64, max: 512, integer: true }),
+  size: field.numberChoice(256, [128, 256, 384, 512]),
   L: field.tuples(DEFAULT_LINES, { arity: 8, minCount: 0, maxCount: 40, digits: 3, ranges: Array(8).fill(unit) }),
   gc: field.number(5, { min: 2, max: 12, integer: true }),
   gr: field.number(5, { min: 2, max: 12, integer: true }),
@@ -46,7 +46,7 @@ const SCHEMA = {
   gb: field.tuples([], { arity: 2, minCount: 0, maxCount: 144, digits: 3, ranges: [unit, unit] }),
   dur: field.number(3, { min: 0.5, max: 20, digits: 1 }),
 };
-const SIZES = [128, 256, 384, 512];
+const SIZES = SCHEMA.size.values;
 const ABOUT = {
   lines: 'Beier-Neely (Figs. 110-113): each pixel of the in-between image finds its place relative to every in-between line (along it, and its distance from it), the same place relative to the line in A and in B gives the two source points, weighted per line by (length^p / (a + distance))^b (EQ 73). Both warps are dissolved.',
   mesh: 'Two-pass mesh warp (Figs. 104-108): the grids are interpolated to t; each image is resampled along its rows onto an auxiliary grid (x from the in-between grid, y from its own), then along the columns, with monotone splines through the grid lines and area averaging over the covered pixels; then dissolved.',

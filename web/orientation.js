@@ -56,7 +56,7 @@ const SCHEMA = {
   ax: field.choice('z', ['x', 'y', 'z']),
   neg: field.number(-1, { min: -1, max: MAX_KEYS - 1, integer: true }),
   fix: field.boolean(true),
-  dur: field.number(8, { min: 1, max: 60 }),
+  dur: field.number(8, { min: 1, max: 30, step: 0.5 }),
   tr: field.boolean(true),
 };
 

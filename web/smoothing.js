@@ -11,9 +11,9 @@ import { load } from 'inbetween';
 import { setupCanvas, fitView } from './kit/canvas.js';
 import { slider, select, toggle, button } from './kit/controls.js';
 import { plot } from './kit/plot.js';
-import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
-import { statusLine } from './kit/status.js';
-import { boot, markReady } from './kit/boot.js';
+import { field } from './kit/urlstate.js';
+import { boot } from './kit/boot.js';
+import { createPage } from './kit/page.js';
 import { WORLD, ROUND } from './kit/units.js';
 
 // ---- constants ----------------------------------------------------------------------
@@ -122,9 +122,12 @@ const SCHEMA = {
 
 // ---- state --------------------------------------------------------------------------
 
-const state = readState(SCHEMA);
-const url = urlWriter(SCHEMA, 250);
-const status = statusLine(document.getElementById('status'));
+const page = createPage({ schema: SCHEMA, hook: '__smoothingReady', name: '__smoothing' });
+const { state, url, status } = page;
+// The data the user edits (what Undo restores).
+const EDITED = ['d', 'p', 's', 'closed'];
+let undo = null;
+let drawLock = false;  // touch: a finger draws only while the Draw button is on
 
 let ib = null;
 let model = null;
@@ -211,6 +214,7 @@ function changed({ writeUrl = true } = {}) {
   updateControls();
   renderWeights();
   if (writeUrl) url.write(state);
+  if (!drawingNow) undo?.commit();
   stage.redraw();
   stepsCanvas.redraw();
   kernelCanvas.redraw();
@@ -326,10 +330,12 @@ function drawSteps(ctx, { width, height }) {
   }
   series.push({ xs: Array.from({ length: n }, (_, j) => abscissa(j)), ys: vals, color: COLORS.originalDot, width: 0, dots: 2.4 });
   if (sm) series.push({ xs: Array.from({ length: n }, (_, j) => abscissa(j)), ys: Array.from({ length: n }, (_, j) => value(sm, j, model.dim)), color: COLORS.smoothed, width: 2.2 });
-  const label = model.dim === 2 ? (state.c === 'y' ? 'y (down the canvas)' : 'x coordinate') : 'value';
+  const label = model.dim === 2 ? (state.c === 'y' ? 'y (down, as on the canvas)' : 'x coordinate') : 'value';
+  // A path's y grows down the canvas: the step view draws it the same way up.
+  const down = model.dim === 2 && state.c === 'y';
   stepsMap = plot(ctx, { x: 0, y: 0, width, height }, {
     xRange: [x0, x1], yRange: [lo, hi], xLabel: model.times ? 'chord-length abscissa (mean spacing 1)' : 'sample i',
-    yLabel: label, series,
+    yLabel: label, series, yDown: down,
   });
   const i = model.sel;
   if (i < 0) return;
@@ -340,7 +346,8 @@ function drawSteps(ctx, { width, height }) {
   if (state.m === 'convolve' && model.kernel && e) {
     const { x, y } = model.kernel;
     const peak = Math.max(...y) || 1;
-    const base = lo, scale = ((hi - lo) * 0.38) / peak;
+    // The kernel rises from the plot's bottom edge (hi when y grows downwards).
+    const base = down ? hi : lo, scale = ((down ? -1 : 1) * (hi - lo) * 0.38) / peak;
     const area = stepsMap.area;
     ctx.save();
     ctx.beginPath();
@@ -523,9 +530,10 @@ function updateControls() {
   kernelHead.querySelector('.figure-ref').textContent = conv ? 'Fig. 71, 72' : state.m === 'linear' ? 'EQ 59' : 'EQ 60-62, Fig. 67';
   document.getElementById('method-about').textContent = ABOUT[state.m];
   document.getElementById('method-ref').textContent = { linear: 'EQ 59, Fig. 63', cubic: 'EQ 60-62, Figs. 64-68', convolve: 'EQ 63, Figs. 69-73' }[state.m];
+  const how = page.touch ? 'Turn on Draw, then drag a finger on the canvas' : 'Press and drag on the canvas';
   document.getElementById('data-about').textContent = isPath()
-    ? 'Press and drag on the canvas to draw a new path (a point every 2 units). Chord length makes the samples non-uniform: the cubic fit and the step function use the distances between points.'
-    : 'Press and drag on the canvas to paint the signal values (one sample per column).';
+    ? `${how} to draw a new path (a point every 2 units); Undo takes a stroke back. Chord length makes the samples non-uniform: the cubic fit and the step function use the distances between points.`
+    : `${how} to paint the signal values (one sample per column); Undo takes a stroke back.`;
   document.getElementById('hint').textContent = 'Below: the step function of the data (Fig. 70), the smoothed values (teal), and, for convolution, the ' +
     'kernel over the selected sample with the area over each step shaded (Fig. 72). Drag on it, or use ← →, to select a sample.';
 }
@@ -561,8 +569,16 @@ function capture(canvas, ev) {
   }
 }
 
+let drawingNow = false;  // a stroke is being drawn: Undo takes the whole stroke back at once
+
+// Mouse and pen draw at once; a finger draws only with the Draw button on, so that a swipe
+// over the canvas scrolls the page (touch-action: pan-y) instead of replacing the data.
 function setupDrawing(canvas) {
   let drawing = null; // { pointerId, lastIndex }
+  canvas.style.touchAction = 'pan-y pinch-zoom';
+  canvas.addEventListener('touchstart', (ev) => {
+    if (drawLock && ev.touches.length === 1) ev.preventDefault();
+  }, { passive: false });
   const clampWorld = (p) => [ROUND(Math.max(WORLD[0], Math.min(WORLD[2], p[0]))), ROUND(Math.max(WORLD[1], Math.min(WORLD[3], p[1])))];
   const signalAt = (px, py) => {
     const [x, y] = stageView.toData(px, py);
@@ -571,7 +587,9 @@ function setupDrawing(canvas) {
   };
   canvas.addEventListener('pointerdown', (ev) => {
     if (ev.button !== 0 || !stageView) return;
+    if (ev.pointerType === 'touch' && !drawLock) return;
     capture(canvas, ev);
+    drawingNow = true;
     ev.preventDefault();
     const [px, py] = localXY(canvas, ev);
     if (isPath()) {
@@ -610,6 +628,8 @@ function setupDrawing(canvas) {
   const end = (ev) => {
     if (!drawing || ev.pointerId !== drawing.pointerId) return;
     drawing = null;
+    drawingNow = false;
+    undo?.commit();
     url.flush(state);
   };
   canvas.addEventListener('pointerup', end);
@@ -653,10 +673,18 @@ function setupSampleSelection(canvas) {
 }
 
 function reset() {
-  Object.assign(state, defaults(SCHEMA));
+  page.resetState();
   refreshControls();
-  url.flush(state);
   changed({ writeUrl: false });
+}
+
+function setDrawLock(on) {
+  drawLock = on;
+  const b = document.getElementById('draw-lock');
+  b.setAttribute('aria-pressed', String(on));
+  b.classList.toggle('primary', on);
+  b.textContent = on ? 'Drawing: on' : 'Draw';
+  document.getElementById('stage').classList.toggle('drawing', on);
 }
 
 async function main() {
@@ -673,8 +701,24 @@ async function main() {
   ib = booted.ib;
   setupDrawing(canvas);
   setupSampleSelection(steps);
-  window.__smoothing = {
-    get state() { return JSON.parse(JSON.stringify(state)); },
+  const tools = document.getElementById('stage-tools');
+  const lock = button('Draw', () => setDrawLock(!drawLock), { className: 'draw-lock',
+    title: 'With a finger: draw on the canvas while this is on (a swipe scrolls the page while it is off). The mouse and a pen always draw.' });
+  lock.id = 'draw-lock';
+  lock.setAttribute('aria-pressed', 'false');
+  tools.append(lock);
+  undo = page.undo({
+    capture: () => Object.fromEntries(EDITED.map((k) => [k, state[k]])),
+    restore: (snap) => {
+      Object.assign(state, snap, { i: -1 });
+      refreshControls();
+      changed();
+    },
+    into: tools,
+  });
+  page.expose({
+    setDrawLock,
+    get undoSize() { return undo.size; },
     get model() {
       return model && {
         n: model.n, dim: model.dim, method: model.method, sel: model.sel, closed: model.closed,
@@ -691,11 +735,9 @@ async function main() {
       return [x, stepsMap.area.top + stepsMap.area.height / 2];
     },
     liveInstances: () => ib.liveInstances(),
-    flushUrl: () => url.flush(state),
-  };
-  window.addEventListener('pagehide', () => url.flush(state));
+  });
   changed({ writeUrl: false });
-  requestAnimationFrame(() => requestAnimationFrame(() => markReady('__smoothingReady')));
+  page.ready();
 }
 
 main();

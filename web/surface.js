@@ -32,8 +32,8 @@ const PICKS = [
 
 const xz = (def) => field.tuples([def], { arity: 2, minCount: 1, maxCount: 1, digits: 2, ranges: [[-LIMIT, LIMIT], [-LIMIT, LIMIT]] });
 const SCHEMA = {
-  seed: field.number(7, { min: 0, max: 99999, integer: true }),
-  res: field.number(96, { min: 8, max: 256, integer: true }),
+  seed: field.number(7, { min: 0, max: 60, integer: true }),
+  res: field.number(96, { min: 8, max: 256, integer: true, step: 8 }),
   h: field.number(2.2, { min: 0.2, max: 4, digits: 2 }),
   oct: field.number(4, { min: 1, max: 8, integer: true }),
   a: xz([-3.6, -2.4]),

@@ -114,7 +114,8 @@ test('garbage URL falls back to the defaults', async () => {
   await goto(page);
   const defaults = await st(page);
   await goto(page, '?p=1,2,3;4&f=nurbs&closed=7&m=up&c=99,0,0&n=-1&bank=x&u=2&sel=40&len=0');
-  assert.deepEqual(await st(page), defaults);
+  // Malformed values fall back; numbers outside their sliders are clamped to them.
+  assert.deepEqual(await st(page), { ...defaults, n: 4, u: 1, len: 0.2 });
   assert.ok((await inked(page, 'editor')) > 0.05);
   assert.deepEqual(problems, []);
   await page.close();

@@ -177,14 +177,17 @@ test('garbage in the URL falls back to the defaults without errors', async () =>
   const defaults = await pageState(page);
   const reference = await pixels(page);
   const garbage = '?f=spirograph&p=1,2;3&t=x&tension=NaN&alpha=1e999&T=--1&C=%ZZ&degree=2.5' +
-    '&clamped=maybe&closed=2&n=-4&du=&method=psychic&samples=100000&extra=1';
+    '&clamped=maybe&closed=2&n=-4.5&du=&method=psychic&samples=1e9999&extra=1';
   await page.goto(url(`web/curves.html${garbage}`));
   await waitForReady(page, '__curvesReady');
   await settle(page);
   assert.deepEqual(await pageState(page), defaults);
   assertSamePixels(await pixels(page), reference, 'garbage URL draws the defaults');
   assert.equal(await statusText(page), '');
-  // Out-of-range points are garbage too.
+  // Numbers outside their sliders are clamped to them.
+  await gotoCurves(page, '?n=-4&samples=100000');
+  assert.deepEqual(await pageState(page), { ...defaults, n: 2, samples: 256 });
+  // Out-of-range points are garbage.
   await gotoCurves(page, '?p=10,10;5000,20;30,40');
   assert.deepEqual((await pageState(page)).p, defaults.p);
   assert.deepEqual(problems, []);

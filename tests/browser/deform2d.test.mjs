@@ -149,13 +149,105 @@ test('polyline: touch drag, regions, drawing a stroke, bad input message', async
   // A deformed polyline that doubles back: the library's message, no crash.
   await gotoPage(page, '?m=polyline&pl=10,50;50,50;90,50&pd=10,50;50,50;20,50');
   assert.match(await statusText(page), /^error: PolylineDeformer\.deformed: newPolyline\[1\] turns back by 180 degrees/);
-  // Garbage in the URL falls back to the defaults.
-  await gotoPage(page, '?m=sideways&nx=-3&pl=1,2&fig=oops');
+  // Garbage in the URL falls back to the defaults; a number out of its slider's range is
+  // clamped to it; the address is rewritten and a notice names the parts.
+  await gotoPage(page, '?m=sideways&nx=-3&ny=99&pl=1,2&fig=oops');
   const g = await pageState(page);
   assert.equal(g.m, 'grid');
-  assert.equal(g.nx, 4);
+  assert.equal(g.nx, 1, 'nx=-3 clamped to the slider minimum');
+  assert.equal(g.ny, 12, 'ny=99 clamped to the slider maximum');
   assert.ok(g.fig.length >= 5);
   assert.equal(await statusText(page), '');
+  assert.equal(new URL(page.url()).search, '?nx=1&ny=12', 'the address shows the state in use');
+  const notice = await page.locator('#url-notice').textContent();
+  assert.match(notice, /nx=-3 is now 1/);
+  assert.match(notice, /ny=99 is now 12/);
+  assert.match(notice, /m=sideways is not valid/);
+  assert.match(notice, /fig=oops is not valid/);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('mode chips switch Grid / Polyline; Undo and Redo, buttons and keys', async () => {
+  const { page, problems } = await openPage();
+  await gotoPage(page);
+  assert.deepEqual(await page.locator('#mode-chips button').allTextContents(), ['Grid (EQ 65)', 'Polyline (Figs. 87-89)']);
+  await page.click('#mode-chips button[data-mode="polyline"]');
+  await settle(page);
+  assert.equal((await pageState(page)).m, 'polyline');
+  assert.equal(await page.getAttribute('#mode-chips button[data-mode="polyline"]', 'aria-pressed'), 'true');
+  assert.ok((await page.evaluate(() => window.__deform2d.handleScreen('p:1'))), 'polyline handles shown');
+  await page.click('#mode-chips button[data-mode="grid"]');
+  await settle(page);
+  const s0 = await pageState(page);
+  assert.equal(s0.m, 'grid');
+
+  // Clear the figure, then take it back with the Undo button; Redo clears it again.
+  await page.click('button.clear');
+  await settle(page);
+  assert.equal((await pageState(page)).fig.length, 0);
+  await page.click('button.undo');
+  await settle(page);
+  assert.deepEqual((await pageState(page)).fig, s0.fig, 'Undo restores the figure');
+  await page.click('button.redo');
+  await settle(page);
+  assert.equal((await pageState(page)).fig.length, 0, 'Redo clears it again');
+  // A drag is one step: Ctrl+Z puts the vertex back where it was.
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  const [x, y] = await handleAt(page, 'g:1:1');
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let k = 1; k <= 6; k++) await page.mouse.move(x + 4 * k, y);
+  await page.mouse.up();
+  await settle(page);
+  assert.ok((await pageState(page)).gv.some((r) => r[0] === 1 && r[1] === 1));
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  assert.deepEqual(await pageState(page), s0, 'Ctrl+Z after the drag gives the state before it');
+  await page.keyboard.press('Control+Shift+z');
+  await settle(page);
+  assert.ok((await pageState(page)).gv.some((r) => r[0] === 1 && r[1] === 1), 'Ctrl+Shift+Z redoes the drag');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('phone: a vertical swipe over the canvas scrolls, a touch on a vertex drags it', async () => {
+  const { page, problems } = await openPage();
+  await page.setViewportSize({ width: 390, height: 844 });
+  await gotoPage(page);
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 5 });
+  const s0 = await pageState(page);
+  const touch = async (points) => {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: points[0][0], y: points[0][1] }] });
+    for (const [px, py] of points.slice(1)) {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: px, y: py }] });
+    }
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  };
+  // Swipe up from empty canvas (the left margin, away from the grid).
+  const box = await page.locator('#stage').boundingBox();
+  const sx = box.x + 20;
+  const sy = box.y + box.height * 0.8;
+  const y0 = await page.evaluate(() => window.scrollY);
+  await touch(Array.from({ length: 10 }, (_, k) => [sx, sy - 12 * k]));
+  await page.waitForTimeout(300);
+  const y1 = await page.evaluate(() => window.scrollY);
+  assert.ok(y1 > y0 + 20, `the page scrolled (${y0} -> ${y1})`);
+  await settle(page);
+  assert.deepEqual(await pageState(page), s0, 'the swipe edited nothing');
+
+  // A touch that starts on grid vertex (4, 4) drags it, even straight up.
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await settle(page);
+  const [hx, hy] = await handleAt(page, 'g:4:4');
+  const vp = await page.evaluate(() => [window.scrollX, window.scrollY]);
+  await touch(Array.from({ length: 8 }, (_, k) => [hx - vp[0], hy - vp[1] - 4 * k]));
+  await settle(page);
+  const moved = (await pageState(page)).gv.find((r) => r[0] === 4 && r[1] === 4);
+  assert.ok(moved && moved[3] < 92 - 5, `vertex (4, 4) dragged up: ${JSON.stringify(moved)}`);  // rest y = 8 + 84
+  assert.equal(await page.evaluate(() => window.scrollY), 0, 'the drag did not scroll');
   assert.deepEqual(problems, []);
   await page.close();
 });

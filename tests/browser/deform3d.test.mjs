@@ -139,7 +139,7 @@ test('bad input: degree above the divisions shows the message; garbage URL falls
   await goto(page, '?kind=blob&div=99&cp=1,2&taper=abc');
   const g = await st(page);
   assert.equal(g.kind, 'box');
-  assert.equal(g.div, 3);
+  assert.equal(g.div, 6, 'div=99 clamped to the slider maximum');
   assert.equal(g.taper, 0);
   assert.ok(g.cp.length > 0, 'the default edit');
   assert.deepEqual(problems, []);

@@ -194,7 +194,7 @@ async function checkFigure(f) {
     });
     assert.equal(status.ready, 'true', `${where}: page failed: ${status.text}`);
     assert.notEqual(status.kind, 'error', `${where}: error shown: ${status.text}`);
-    assert.deepEqual(await page.evaluate(() => window.__urlReport), { unknown: [], rejected: [] }, `${where}: URL keys`);
+    assert.deepEqual(await page.evaluate(() => window.__urlReport), { unknown: [], rejected: [], clamped: [] }, `${where}: URL keys`);
     // The page keeps the state it read: writing its URL now changes nothing.
     const hook = hookOf(f.page);
     assert.equal(await page.evaluate((h) => typeof window[h]?.flushUrl, hook), 'function', `${where}: no ${hook}.flushUrl`);

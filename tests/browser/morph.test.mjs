@@ -112,11 +112,12 @@ test('bad input shows the library message; export; play; reset', async () => {
   const { page, problems } = await openPage();
   await goto(page, '?L=0.5,0.5,0.5,0.5,0.2,0.2,0.4,0.4');
   assert.match(await statusText(page), /^error: featureMorph: lines\[0\]\.a has zero length/);
-  // A garbage URL value falls back to the default.
+  // A garbage URL value falls back to the default; a size that is no option reads as the
+  // nearest one.
   await goto(page, '?t=banana&size=7');
   const s = await st(page);
   assert.equal(s.t, 0.5);
-  assert.equal(s.size, 256);
+  assert.equal(s.size, 128);
   // PNG export downloads a file.
   const [png] = await Promise.all([page.waitForEvent('download'), page.click('#export-png')]);
   assert.match(png.suggestedFilename(), /^morph-t0\.50\.png$/);

@@ -126,7 +126,8 @@ test('garbage URL falls back to the defaults', async () => {
   await goto(page);
   const defaults = await st(page);
   await goto(page, '?k=1,2;x&sel=99&u=7&bk=nan&ax=w&neg=-5&fix=maybe&dur=0&tr=2');
-  assert.deepEqual(await st(page), defaults);
+  // Malformed values fall back; numbers outside their sliders are clamped to them.
+  assert.deepEqual(await st(page), { ...defaults, sel: 4, u: 1, dur: 1 });
   assert.ok((await inked(page)) > 0.03);
   assert.deepEqual(problems, []);
   await page.close();

@@ -106,7 +106,7 @@ test('bad inputs say why; URL round trip; garbage URL; play; reset', async () =>
   await goto(page, '?m=bogus&t=7&dir=x');
   const d = await st(page);
   assert.equal(d.m, 'sphere');
-  assert.equal(d.t, 0.5);
+  assert.equal(d.t, 1, 't=7 clamped to the slider end');
   assert.equal(d.dir, 2562);
 
   const t0 = (await st(page)).t;

@@ -144,11 +144,11 @@ test('pin mode pins the in-between where clicked (Fig. 80); bad input and garbag
   await gotoShapes(page, '?as=index');
   assert.match(await statusText(page), /^error: shapeInterpolator: the Index association needs every key to have the same vertex count/);
 
-  // Garbage falls back to the defaults.
+  // Garbage falls back to the defaults; t=7 is clamped to the slider's end.
   await gotoShapes(page, '?pre=nope&t=7&k0=1,2,3&sp=spline&pins=a,b');
   const g = await pageState(page);
   assert.equal(g.pre, 'squareCircle');
-  assert.equal(g.t, 0.5);
+  assert.equal(g.t, 1);
   assert.equal(g.k0.length, 4);
   assert.deepEqual(g.pins, []);
   assert.equal(await statusText(page), '');

@@ -68,11 +68,11 @@ test("Fig. 72 through the URL: the tent of width 1 gives 1/8, 3/4, 1/8; bad inpu
   await goto(page, '?m=cubic&p=10,10;50,10;50,50;10,50');
   assert.match(await statusText(page), /^error: smoothCubic: points needs at least 5 points \(got 4\)$/);
   assert.equal((await model(page)).smoothed, null);
-  // garbage falls back to the defaults
+  // garbage falls back to the defaults; w=-3 is clamped to the slider's start
   await goto(page, '?m=nope&w=-3&k=1&p=abc&it=2.5');
   const s = await st(page);
   assert.equal(s.m, 'convolve');
-  assert.equal(s.w, 3);
+  assert.equal(s.w, 0.1);
   assert.equal(s.k, 'gaussian');
   assert.equal(s.it, 1);
   assert.ok(s.p.length > 10);

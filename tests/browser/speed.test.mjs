@@ -211,12 +211,18 @@ test('garbage in the URL falls back to the defaults without errors', async () =>
   await gotoSpeed(page);
   const defaults = await pageState(page);
   const reference = await pixels(page);
-  const garbage = '?src=teleport&pf=spiral&p=1,2;3&e=warp&k1=NaN&k2=1e999&t1=-3&x1=2&y1=x&n=0&jump=sideways' +
-    '&pn=easeInOutNothing&dk=0,0;0,1&vk=0.5,1;1,1&norm=maybe&vfix=-1&pins=2,3,4&deg=9&dur=0&t=7&tol=5&km=teleport&extra=1';
+  const garbage = '?src=teleport&pf=spiral&p=1,2;3&e=warp&k1=NaN&k2=1e999&t1=--3&x1=2e&y1=x&n=0.5&jump=sideways' +
+    '&pn=easeInOutNothing&dk=0,0;0,1&vk=0.5,1;1,1&norm=maybe&vfix=-1.5&pins=2,3,4&deg=9.5&dur=&t=7t&tol=5&km=teleport&extra=1';
   await gotoSpeed(page, garbage);
   assert.deepEqual(await pageState(page), defaults);
+  // A notice names the parts the page could not use; the address is clean again.
+  assert.match(await page.locator('#url-notice').textContent(), /src=teleport is not valid/);
+  assert.equal(new URL(page.url()).search, '');
   assertSamePixels(await pixels(page), reference, 'garbage URL draws the defaults');
   assert.equal(await statusText(page), '');
+  // Numbers outside their sliders are clamped to them.
+  await gotoSpeed(page, '?t1=-3&deg=9&dur=0&t=7&n=0');
+  assert.deepEqual(await pageState(page), { ...defaults, t1: 0, deg: 5, dur: 0.5, t: 1, n: 1 });
   assert.deepEqual(problems, []);
   await page.close();
 });

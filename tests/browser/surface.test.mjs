@@ -106,12 +106,12 @@ test('URL state round trip, off-terrain message, Reset, no leaks', async () => {
   assert.equal(await statusText(page), '');
   await page.waitForFunction(() => location.search === '');
 
-  // garbage falls back to the defaults
+  // garbage falls back to the defaults; numbers outside their sliders are clamped to them
   await goto(page, '?seed=abc&res=3&tilt=999&a=1;2');
   s = await st(page);
   assert.equal(s.seed, 7);
-  assert.equal(s.res, 96);
-  assert.equal(s.tilt, 0);
+  assert.equal(s.res, 8);
+  assert.equal(s.tilt, await page.evaluate(() => window.__urlSchema.tilt.max));
   assert.deepEqual(problems, []);
   await page.close();
 });

@@ -13,6 +13,13 @@
 // Hit radius: hitRadius CSS px (default 24) for mouse/pen, at least 32 for touch.
 // Keys (canvas must be focused; it gets tabindex=0): arrows nudge, Delete removes,
 // [ and ] select the previous / next handle, Escape clears the selection.
+//
+// Touch: a one-finger swipe that starts away from every handle scrolls the page (the canvas
+// has touch-action: pan-y pinch-zoom), so reading a page on a phone never edits it. Edits
+// are explicit: a touch that starts on a handle drags it (its touchstart is cancelled, so
+// the page does not scroll), and a tap (press and release within 10 px, no scroll) on empty
+// canvas adds a point. touchEditsAll() -> true (optional) makes every one-finger touch an
+// edit, for a mode the user switched on (drawing).
 
 export function dragHandles(canvas, options) {
   const {
@@ -25,13 +32,16 @@ export function dragHandles(canvas, options) {
     onHover = () => {},
     onDragEnd = () => {},
     hitRadius = 24,
+    touchEditsAll = () => false,
   } = options;
   let selected = null;
   let hovered = null;
   let drag = null; // { id, pointerId, dx, dy }
+  let tap = null;  // { pointerId, x, y }: a touch on empty canvas that may become a tap
+  const TAP_SLOP = 10;
 
   if (!canvas.hasAttribute('tabindex')) canvas.tabIndex = 0;
-  canvas.style.touchAction = 'none';
+  canvas.style.touchAction = 'pan-y pinch-zoom';
 
   const local = (ev) => {
     const r = canvas.getBoundingClientRect();
@@ -66,12 +76,30 @@ export function dragHandles(canvas, options) {
     onHover(id);
   }
 
+  // A touch that starts on a handle (or any touch while touchEditsAll()) edits: cancel its
+  // touchstart so the browser does not scroll; the pointer events that follow drag.
+  function touchStart(ev) {
+    if (ev.touches.length !== 1) return;
+    if (touchEditsAll()) {
+      ev.preventDefault();
+      return;
+    }
+    const t = ev.touches[0];
+    const r = canvas.getBoundingClientRect();
+    if (hit(t.clientX - r.left, t.clientY - r.top, Math.max(32, hitRadius))) ev.preventDefault();
+  }
+
   function down(ev) {
     if (ev.button !== undefined && ev.button !== 0) return;
     if (drag) return;
     const [x, y] = local(ev);
-    const radius = ev.pointerType === 'touch' ? Math.max(32, hitRadius) : hitRadius;
+    const touch = ev.pointerType === 'touch';
+    const radius = touch ? Math.max(32, hitRadius) : hitRadius;
     let h = hit(x, y, radius);
+    if (!h && touch && !touchEditsAll()) {
+      tap = { pointerId: ev.pointerId, x, y };  // a tap adds on release; a swipe scrolls
+      return;
+    }
     if (!h) {
       const id = onAdd(x, y);
       if (id === null || id === undefined) {
@@ -94,6 +122,7 @@ export function dragHandles(canvas, options) {
 
   function move(ev) {
     const [x, y] = local(ev);
+    if (tap && ev.pointerId === tap.pointerId && Math.hypot(x - tap.x, y - tap.y) > TAP_SLOP) tap = null;
     if (drag && ev.pointerId === drag.pointerId) {
       ev.preventDefault();
       onMove(drag.id, x + drag.dx, y + drag.dy);
@@ -106,6 +135,19 @@ export function dragHandles(canvas, options) {
   }
 
   function up(ev) {
+    if (tap && ev.pointerId === tap.pointerId) {
+      const t = tap;
+      tap = null;
+      if (ev.type !== 'pointerup') return;  // cancelled: the browser scrolled
+      const id = onAdd(t.x, t.y);
+      if (id === null || id === undefined) {
+        select(null);
+        return;
+      }
+      select(id);
+      onDragEnd(id);
+      return;
+    }
     if (!drag || ev.pointerId !== drag.pointerId) return;
     const id = drag.id;
     drag = null;
@@ -152,6 +194,7 @@ export function dragHandles(canvas, options) {
     }
   }
 
+  canvas.addEventListener('touchstart', touchStart, { passive: false });
   canvas.addEventListener('pointerdown', down);
   canvas.addEventListener('pointermove', move);
   canvas.addEventListener('pointerup', up);
@@ -165,6 +208,7 @@ export function dragHandles(canvas, options) {
     get dragging() { return drag ? drag.id : null; },
     select,
     destroy() {
+      canvas.removeEventListener('touchstart', touchStart);
       canvas.removeEventListener('pointerdown', down);
       canvas.removeEventListener('pointermove', move);
       canvas.removeEventListener('pointerup', up);

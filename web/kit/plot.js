@@ -5,6 +5,7 @@
 //   xRange: [x0, x1], yRange: [y0, y1], xLabel, yLabel, xTicks, yTicks (values),
 //   series: [{ xs, ys, color, width, dash, dots: radius }]   xs, ys: arrays of numbers
 //   vlines: [{ x, color, dash }]
+//   yDown: true draws y increasing downwards (a canvas's y, to match a picture above it)
 // }) draws in CSS pixels and returns { toScreen(x, y), toData(px, py), area } for overlays
 // and pointer input (area: the plotting rectangle { left, top, width, height }).
 
@@ -38,7 +39,8 @@ export function plot(ctx, box, spec) {
   const [x0, x1] = xRange;
   const [y0, y1] = yRange;
   const sx = (v) => x + padL + ((v - x0) / (x1 - x0 || 1)) * w;
-  const sy = (v) => y + padT + h - ((v - y0) / (y1 - y0 || 1)) * h;
+  const down = !!spec.yDown;
+  const sy = (v) => (down ? y + padT + ((v - y0) / (y1 - y0 || 1)) * h : y + padT + h - ((v - y0) / (y1 - y0 || 1)) * h);
 
   ctx.save();
   ctx.font = font;
@@ -126,7 +128,7 @@ export function plot(ctx, box, spec) {
   return {
     toScreen: (vx, vy) => [sx(vx), sy(vy)],
     // The inverse, for pointer input: CSS pixels -> data values.
-    toData: (px, py) => [x0 + ((px - x - padL) / w) * (x1 - x0), y0 + ((y + padT + h - py) / h) * (y1 - y0)],
+    toData: (px, py) => [x0 + ((px - x - padL) / w) * (x1 - x0), y0 + ((down ? py - y - padT : y + padT + h - py) / h) * (y1 - y0)],
     // The plotting area in CSS pixels.
     area: { left: x + padL, top: y + padT, width: w, height: h },
   };
