@@ -114,10 +114,11 @@ test('bad input shows the library message; export; play; reset', async () => {
   assert.match(await statusText(page), /^error: featureMorph: lines\[0\]\.a has zero length/);
   // A garbage URL value falls back to the default; a size that is no option reads as the
   // nearest one.
-  await goto(page, '?t=banana&size=7');
+  await goto(page, '?t=banana&size=300');
   const s = await st(page);
   assert.equal(s.t, 0.5);
-  assert.equal(s.size, 128);
+  assert.equal(s.size, 256);
+  assert.equal(await page.evaluate(() => document.getElementById('result').width), 256, 'the output canvas is the working size');
   // PNG export downloads a file.
   const [png] = await Promise.all([page.waitForEvent('download'), page.click('#export-png')]);
   assert.match(png.suggestedFilename(), /^morph-t0\.50\.png$/);

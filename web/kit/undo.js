@@ -5,11 +5,20 @@
 //   redo(), reset(), canUndo, canRedo, size }
 //   capture() -> a JSON-able snapshot of the edited data (not view settings); restore(s)
 //   puts it back and redraws. commit() after an edit records the new snapshot when it
-//   differs from the last one (a drag commits once, at its end). The buttons (optional) are
+//   differs from the last one (a drag commits once, at its end; so does a slider drag: commits
+//   while a slider is held are skipped, its change event commits). The buttons (optional) are
 //   enabled while there is something to undo / redo. Ctrl+Z / Cmd+Z undo, Ctrl+Shift+Z,
 //   Cmd+Shift+Z and Ctrl+Y redo, anywhere on the page but in text fields (which have their
 //   own undo).
 const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
+
+// A slider held by the pointer: its input events are one step, taken when it is let go.
+let pressing = false;
+if (typeof document !== 'undefined') {
+  document.addEventListener('pointerdown', () => { pressing = true; }, true);
+  for (const t of ['pointerup', 'pointercancel']) document.addEventListener(t, () => { pressing = false; }, true);
+}
+const slidingNow = () => pressing && !!document.activeElement?.matches?.('input[type="range"]');
 const copy = (v) => JSON.parse(JSON.stringify(v));
 
 export function undoStack({ capture, restore, limit = 100, undoButton = null, redoButton = null }) {
@@ -21,6 +30,7 @@ export function undoStack({ capture, restore, limit = 100, undoButton = null, re
   };
   const stack = {
     commit() {
+      if (slidingNow()) return false;
       const now = copy(capture());
       if (same(now, past[past.length - 1])) return false;
       past.push(now);
@@ -54,6 +64,9 @@ export function undoStack({ capture, restore, limit = 100, undoButton = null, re
     get canRedo() { return future.length > 0; },
     get size() { return past.length - 1; },
   };
+  document.addEventListener('change', (ev) => {
+    if (ev.target.matches?.('input[type="range"]')) setTimeout(() => stack.commit());
+  });
   undoButton?.addEventListener('click', () => stack.undo());
   redoButton?.addEventListener('click', () => stack.redo());
   document.addEventListener('keydown', (ev) => {
