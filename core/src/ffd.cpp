@@ -13,6 +13,8 @@
 //   theta = j / count.
 // - The 1e-12 margin: a point on a face (round-off either way) must not flip between
 //   deformed and left alone.
+// Joins between lattices are in ffd_join.cpp, lattices used together (sequence, hierarchy,
+// key frames) in ffd_compose.cpp.
 #include "inbetween/ffd.hpp"
 
 #include <glm/geometric.hpp>
@@ -36,8 +38,6 @@ constexpr int kMaxDegree = 20;
 constexpr int kMaxDivisions = 64;
 constexpr double kMargin = 1e-12;
 constexpr double kTwoPi = 6.283185307179586476925286766559;
-
-const char* axisName(int a) { return a == 0 ? "s" : a == 1 ? "t" : "u"; }
 
 // One axis's basis at a coordinate: the degree + 1 non-zero values (and derivatives with
 // respect to the coordinate), for control points first .. first + degree (periodic: mod count).
@@ -192,11 +192,44 @@ void buildPolynomials(Lattice::Axis& a) {
     }
 }
 
-double maxAbs(const glm::dmat3& m) {
-    double v = 0.0;
-    for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) v = std::max(v, std::fabs(m[c][r]));
-    return v;
+// Classical Gram-Schmidt with one reorthogonalization pass: Q orthogonal to round-off while
+// the frame's condition number times epsilon stays below 1 (the volume check keeps it there).
+Lattice::Frame frameOf(const dvec3& s, const dvec3& t, const dvec3& u) {
+    Lattice::Frame f;
+    const double r00 = detail::robustLength(s);
+    f.q[0] = s / r00;
+    dvec3 v = t;
+    for (int pass = 0; pass < 2; ++pass) {
+        const double c = glm::dot(f.q[0], v);
+        v -= c * f.q[0];
+        f.r01 += c;
+    }
+    const double r11 = detail::robustLength(v);
+    f.q[1] = v / r11;
+    v = u;
+    for (int pass = 0; pass < 2; ++pass) {
+        const double c0 = glm::dot(f.q[0], v);
+        v -= c0 * f.q[0];
+        const double c1 = glm::dot(f.q[1], v);
+        v -= c1 * f.q[1];
+        f.r02 += c0;
+        f.r12 += c1;
+    }
+    const double r22 = detail::robustLength(v);
+    f.q[2] = v / r22;
+    f.inv[0] = 1.0 / r00;
+    f.inv[1] = 1.0 / r11;
+    f.inv[2] = 1.0 / r22;
+    return f;
+}
+
+// R l = Q^T d by back substitution.
+inline dvec3 solveFrame(const Lattice::Frame& f, const dvec3& d) {
+    const double y0 = glm::dot(f.q[0], d), y1 = glm::dot(f.q[1], d), y2 = glm::dot(f.q[2], d);
+    const double l2 = y2 * f.inv[2];
+    const double l1 = (y1 - f.r12 * l2) * f.inv[1];
+    const double l0 = (y0 - f.r01 * l1 - f.r02 * l2) * f.inv[0];
+    return {l0, l1, l2};
 }
 
 }  // namespace
@@ -234,14 +267,24 @@ Lattice::Lattice(const LatticeOptions& o) : o_(o) {
         }
         buildPolynomials(axes_[a]);
     }
-    const double volume = glm::dot(o.s, glm::cross(o.t, o.u));
-    const double scale = glm::length(o.s) * glm::length(o.t) * glm::length(o.u);
-    if (!(std::fabs(volume) > 1e-12 * scale) || !(scale > 0.0) || !std::isfinite(volume))
-        fail(fn, ": s, t, u must span a volume (s . (t x u) = ", volume, ", |s||t||u| = ", scale, ")");
-    // EQ 67-69: the three denominators are the same triple product.
-    rows_[0] = glm::cross(o.t, o.u) / volume;
-    rows_[1] = glm::cross(o.u, o.s) / volume;
-    rows_[2] = glm::cross(o.s, o.t) / volume;
+    // The triple product in units of |s||t||u| (from unit vectors: no product of three
+    // lengths to underflow or overflow); 1 for orthogonal axes, 0 for coplanar ones.
+    const double ls = detail::robustLength(o.s), lt = detail::robustLength(o.t), lu = detail::robustLength(o.u);
+    if (!(ls > 0.0 && lt > 0.0 && lu > 0.0))
+        fail(fn, ": s, t, u must span a volume (|s| = ", ls, ", |t| = ", lt, ", |u| = ", lu, ")");
+    const dvec3 sh = o.s / ls, th = o.t / lt, uh = o.u / lu;
+    const double ratio = glm::dot(sh, glm::cross(th, uh));
+    if (!(std::fabs(ratio) > 1e-12))
+        fail(fn, ": s, t, u must span a volume (s . (t x u) / (|s||t||u|) = ", ratio, ")");
+    // EQ 67-69: the three denominators are the same triple product, ratio |s||t||u|.
+    rows_[0] = glm::cross(th, uh) / (ratio * ls);
+    rows_[1] = glm::cross(uh, sh) / (ratio * lt);
+    rows_[2] = glm::cross(sh, th) / (ratio * lu);
+    frame_ = frameOf(o.s, o.t, o.u);
+    for (int a = 0; a < 3; ++a)
+        if (!detail::finite(rows_[a]) || !detail::finite(frame_.q[a]) || !std::isfinite(frame_.inv[a]))
+            fail(fn, ": s, t, u are too short to invert in double precision (|s| = ", ls, ", |t| = ", lt,
+                 ", |u| = ", lu, ")");
 
     const int cl = axes_[0].count, cm = axes_[1].count, cn = axes_[2].count;
     rest_.resize(static_cast<std::size_t>(cl) * cm * cn);
@@ -353,8 +396,7 @@ void Lattice::reset() {
 }
 
 glm::dvec3 Lattice::localCoordinates(const glm::dvec3& x) const {
-    const dvec3 d = x - o_.origin;
-    const dvec3 l(glm::dot(rows_[0], d), glm::dot(rows_[1], d), glm::dot(rows_[2], d));
+    const dvec3 l = solveFrame(frame_, x - o_.origin);
     if (o_.kind == LatticeKind::Box) return l;
     const double r = std::hypot(l.x, l.y);
     double th = r > 0.0 ? std::atan2(l.y, l.x) / kTwoPi : 0.0;
@@ -390,6 +432,30 @@ inline dvec3 contract(const dvec3* P, int cm, int cn, const AxisEval* e, const i
             ri += w[1][b] * q;
         }
         acc += w[0][a] * ri;
+    }
+    return acc;
+}
+
+// The cylinder's dF/dtheta: sum_i sum_j sum_k ns[i] nt'[j] nu[k] (D[i, j, k] - D[i, first j, k]).
+// The basis derivatives along theta sum to zero, so subtracting one offset per (i, k) leaves
+// the value unchanged; on the axis (i = 0, where the control points of a ring coincide at
+// rest and usually move together) the differences are exactly zero, so the term stays zero
+// there instead of carrying round-off that the 1 / r of the theta gradient would magnify.
+inline dvec3 thetaDerivative(const dvec3* P, int cm, int cn, const AxisEval* e, const int* deg, int around) {
+    dvec3 acc(0.0);
+    for (int a = 0; a <= deg[0]; ++a) {
+        const int i = e[0].first + a;
+        dvec3 ri(0.0);
+        const int j0 = ((e[1].first % around) + around) % around;
+        const dvec3* ref = P + (static_cast<std::size_t>(i) * cm + j0) * cn + e[2].first;
+        for (int b = 0; b <= deg[1]; ++b) {
+            const int j = (((e[1].first + b) % around) + around) % around;
+            const dvec3* row = P + (static_cast<std::size_t>(i) * cm + j) * cn + e[2].first;
+            dvec3 q(0.0);
+            for (int c = 0; c <= deg[2]; ++c) q += e[2].n[c] * (row[c] - ref[c]);
+            ri += e[1].dn[b] * q;
+        }
+        acc += e[0].n[a] * ri;
     }
     return acc;
 }
@@ -435,18 +501,17 @@ inline int weights(const Lattice::Axis& a, double x, double* w) {
 // Points in -> out through a box (D > 0: every axis of degree D) or, with periodic theta, a
 // cylinder (displacement form). Contracts k first, then j, then i.
 template <int D>
-std::size_t deformKernel(const Lattice::Axis* ax, const dvec3* P, const dvec3* rows, const dvec3& p0, bool keep,
-                  bool cyl, const double* in, double* out, std::size_t n) {
+std::size_t deformKernel(const Lattice::Axis* ax, const dvec3* P, const Lattice::Frame& frame, const dvec3& p0,
+                         bool keep, bool cyl, const double* in, double* out, std::size_t n) {
     constexpr int kW = (D > 0 ? D : kMaxDegree) + 1;
     const int d0 = D > 0 ? D : ax[0].degree, d1 = D > 0 ? D : ax[1].degree, d2 = D > 0 ? D : ax[2].degree;
     const int cm = ax[1].count, cn = ax[2].count;
-    const dvec3 r0 = rows[0], r1 = rows[1], r2 = rows[2];
     double w0[kW], w1[kW], w2[kW];
     std::size_t bad = 0;  // 1 + the first point whose local coordinates are not finite
     for (std::size_t p = 0; p < n; ++p) {
         const dvec3 x(in[3 * p], in[3 * p + 1], in[3 * p + 2]);
-        const dvec3 dx = x - p0;
-        double l0 = glm::dot(r0, dx), l1 = glm::dot(r1, dx), l2 = glm::dot(r2, dx);
+        const dvec3 l = solveFrame(frame, x - p0);
+        double l0 = l.x, l1 = l.y, l2 = l.z;
         if (cyl) {
             const double r = std::sqrt(l0 * l0 + l1 * l1);  // not hypot: slow in glibc, and l is O(1) inside
             double th = r > 0.0 ? std::atan2(l1, l0) / kTwoPi : 0.0;
@@ -493,21 +558,23 @@ template <int D>
 #if defined(__GNUC__)
 __attribute__((always_inline)) inline
 #endif
-std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const dvec3* rows, const dvec3& p0, bool keep,
-                 const double* in, double* out, std::size_t n) {
+std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const Lattice::Frame& frame, const dvec3& p0,
+                        bool keep, const double* in, double* out, std::size_t n) {
     constexpr int N = D + 1, B = N * N * N * 3;
     const int sp0 = ax[0].spans, sp1 = ax[1].spans, sp2 = ax[2].spans;
     const double* k0 = ax[0].knots.data() + D;
     const double* k1 = ax[1].knots.data() + D;
     const double* k2 = ax[2].knots.data() + D;
-    const dvec3 r0 = rows[0], r1 = rows[1], r2 = rows[2];
+    const dvec3 q0 = frame.q[0], q1 = frame.q[1], q2 = frame.q[2];
+    const double r01 = frame.r01, r02 = frame.r02, r12 = frame.r12;
+    const double i0 = frame.inv[0], i1 = frame.inv[1], i2 = frame.inv[2];
     std::size_t bad = 0;
     for (std::size_t p = 0; p < n; ++p) {
         const double x = in[3 * p], y = in[3 * p + 1], z = in[3 * p + 2];
         const double dx = x - p0.x, dy = y - p0.y, dz = z - p0.z;
-        const double l0 = r0.x * dx + r0.y * dy + r0.z * dz;
-        const double l1 = r1.x * dx + r1.y * dy + r1.z * dz;
-        const double l2 = r2.x * dx + r2.y * dy + r2.z * dz;
+        const double l2 = (q2.x * dx + q2.y * dy + q2.z * dz) * i2;
+        const double l1 = (q1.x * dx + q1.y * dy + q1.z * dz - r12 * l2) * i1;
+        const double l0 = (q0.x * dx + q0.y * dy + q0.z * dz - r01 * l1 - r02 * l2) * i0;
         const bool finite = std::isfinite(l0) && std::isfinite(l1) && std::isfinite(l2);
         const bool inside = l0 >= -kMargin && l0 <= 1.0 + kMargin && l1 >= -kMargin && l1 <= 1.0 + kMargin &&
                             l2 >= -kMargin && l2 <= 1.0 + kMargin;
@@ -571,9 +638,9 @@ std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const dvec
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
-std::size_t powerKernel3(const Lattice::Axis* ax, const double* cells, const dvec3* rows, const dvec3& p0,
+std::size_t powerKernel3(const Lattice::Axis* ax, const double* cells, const Lattice::Frame& frame, const dvec3& p0,
                          bool keep, const double* in, double* out, std::size_t n) {
-    return powerKernel<3>(ax, cells, rows, p0, keep, in, out, n);
+    return powerKernel<3>(ax, cells, frame, p0, keep, in, out, n);
 }
 
 }  // namespace
@@ -581,18 +648,18 @@ std::size_t powerKernel3(const Lattice::Axis* ax, const double* cells, const dve
 void Lattice::deform(const double* in, double* out, std::size_t n) const {
     const bool keep = o_.outside == OutsidePoints::Keep;
     std::size_t bad = 0;
-    if (fastDegree_ == 3) bad = powerKernel3(axes_.data(), cells_.data(), rows_, o_.origin, keep, in, out, n);
-    else if (fastDegree_ == 2) bad = powerKernel<2>(axes_.data(), cells_.data(), rows_, o_.origin, keep, in, out, n);
-    else if (fastDegree_ == 1) bad = powerKernel<1>(axes_.data(), cells_.data(), rows_, o_.origin, keep, in, out, n);
+    if (fastDegree_ == 3) bad = powerKernel3(axes_.data(), cells_.data(), frame_, o_.origin, keep, in, out, n);
+    else if (fastDegree_ == 2) bad = powerKernel<2>(axes_.data(), cells_.data(), frame_, o_.origin, keep, in, out, n);
+    else if (fastDegree_ == 1) bad = powerKernel<1>(axes_.data(), cells_.data(), frame_, o_.origin, keep, in, out, n);
     else {
         const bool cyl = o_.kind == LatticeKind::Cylinder;
         const dvec3* P = cyl ? offsets_.data() : points_.data();
         const int d = axes_[0].degree;
         const bool same = !cyl && axes_[1].degree == d && axes_[2].degree == d;
-        if (same && d == 3) bad = deformKernel<3>(axes_.data(), P, rows_, o_.origin, keep, false, in, out, n);
-        else if (same && d == 2) bad = deformKernel<2>(axes_.data(), P, rows_, o_.origin, keep, false, in, out, n);
-        else if (same && d == 1) bad = deformKernel<1>(axes_.data(), P, rows_, o_.origin, keep, false, in, out, n);
-        else bad = deformKernel<0>(axes_.data(), P, rows_, o_.origin, keep, cyl, in, out, n);
+        if (same && d == 3) bad = deformKernel<3>(axes_.data(), P, frame_, o_.origin, keep, false, in, out, n);
+        else if (same && d == 2) bad = deformKernel<2>(axes_.data(), P, frame_, o_.origin, keep, false, in, out, n);
+        else if (same && d == 1) bad = deformKernel<1>(axes_.data(), P, frame_, o_.origin, keep, false, in, out, n);
+        else bad = deformKernel<0>(axes_.data(), P, frame_, o_.origin, keep, cyl, in, out, n);
     }
     // Checked in the same pass (no second sweep over the input); out is then unspecified.
     if (bad) fail("Lattice.deform: vertices[", bad - 1, "] must be finite (got a NaN, infinite or overflowing coordinate)");
@@ -608,8 +675,7 @@ std::vector<glm::dvec3> Lattice::deform(const std::vector<glm::dvec3>& points) c
 glm::dmat3 Lattice::jacobian(const glm::dvec3& x) const {
     if (!detail::finite(x)) fail("Lattice.jacobian: x must have finite coordinates");
     const bool cyl = o_.kind == LatticeKind::Cylinder;
-    const dvec3 d = x - o_.origin;
-    const dvec3 lin(glm::dot(rows_[0], d), glm::dot(rows_[1], d), glm::dot(rows_[2], d));
+    const dvec3 lin = solveFrame(frame_, x - o_.origin);
     const dvec3 l = localCoordinates(x);
     if (o_.outside == OutsidePoints::Keep && !contains(x)) return glm::dmat3(1.0);
     const int deg[3] = {axes_[0].degree, axes_[1].degree, axes_[2].degree};
@@ -622,23 +688,42 @@ glm::dmat3 Lattice::jacobian(const glm::dvec3& x) const {
     for (int a = 0; a < 3; ++a) {
         const double* w[3] = {e[0].n, e[1].n, e[2].n};
         w[a] = e[a].dn;
-        dl[a] = contract(P, counts[1], counts[2], e, deg, counts, periodic, w);
+        dl[a] = cyl && a == 1 ? thetaDerivative(P, counts[1], counts[2], e, deg, counts[1])
+                              : contract(P, counts[1], counts[2], e, deg, counts, periodic, w);
     }
-    // Gradients of the local coordinates with respect to x.
-    dvec3 g[3] = {rows_[0], rows_[1], rows_[2]};
-    if (cyl) {
-        const double r = l.x;
-        if (r > 0.0) {
-            g[0] = (lin.x * rows_[0] + lin.y * rows_[1]) / r;
-            g[1] = (lin.x * rows_[1] - lin.y * rows_[0]) / (r * r * kTwoPi);
-        } else {
-            g[0] = rows_[0];  // one-sided along theta = 0
-            g[1] = dvec3(0.0);
-        }
+    const auto finiteResult = [](const glm::dmat3& J) {
+        for (int k = 0; k < 3; ++k)
+            if (!detail::finite(J[k])) fail("Lattice.jacobian: the derivative at x leaves the double range");
+        return J;
+    };
+    if (!cyl) {
+        glm::dmat3 J(0.0);
+        for (int a = 0; a < 3; ++a) J += glm::outerProduct(dl[a], rows_[a]);
+        return finiteResult(J);
     }
-    glm::dmat3 J = cyl ? glm::dmat3(1.0) : glm::dmat3(0.0);
-    for (int a = 0; a < 3; ++a) J += glm::outerProduct(dl[a], g[a]);
-    return J;
+    // Cylinder, x + D(r, theta, z): grad r = cos rows0 + sin rows1, grad theta = (cos rows1 -
+    // sin rows0) / (2 pi r). The cosine and sine are lin / r (bounded, no r^2 to underflow),
+    // and dD/dtheta is divided by 2 pi r before it multiplies anything: it vanishes like r on
+    // the axis when the axis control points agree, so the quotient stays finite even for a
+    // denormal r. When they were moved apart the deformation tears at the axis and its
+    // derivative grows like 1 / r; past the double range that is a refusal, not Infinity.
+    glm::dmat3 J(1.0);
+    J += glm::outerProduct(dl[2], rows_[2]);
+    const double r = l.x;
+    if (r > 0.0) {
+        const double c = lin.x / r, s = lin.y / r;
+        J += glm::outerProduct(dl[0], c * rows_[0] + s * rows_[1]);
+        const dvec3 rate = dl[1] / (kTwoPi * r);
+        const glm::dmat3 theta = glm::outerProduct(rate, c * rows_[1] - s * rows_[0]);
+        for (int k = 0; k < 3; ++k)
+            if (!detail::finite(rate) || !detail::finite(theta[k]))
+                fail("Lattice.jacobian: x is ", r, " (in lattice units) from the cylinder's axis, where the "
+                     "deformation's derivative is unbounded: the control points on the axis were moved apart");
+        J += theta;
+    } else {
+        J += glm::outerProduct(dl[0], rows_[0]);  // one-sided along theta = 0
+    }
+    return finiteResult(J);
 }
 
 Lattice Lattice::transformed(const glm::dmat4& m) const {
@@ -671,229 +756,6 @@ Lattice Lattice::deformedBy(const Lattice& parent) const {
     parent.deform(&points_[0].x, &pts[0].x, points_.size());
     out.setControlPoints(pts);
     return out;
-}
-
-// ---- joins ---------------------------------------------------------------------------------
-
-namespace {
-
-struct JoinGeometry {
-    int f, g, h;                // face axis, the other two
-    double wa, wb;              // derivative weights: k_a and k_b / lambda
-};
-
-JoinGeometry checkJoin(const Lattice& a, const Lattice& b, const JoinOptions& o, const char* fn) {
-    if (a.kind() != LatticeKind::Box || b.kind() != LatticeKind::Box)
-        fail(fn, ": both lattices must be boxes (got ", a.kind() == LatticeKind::Box ? "box" : "cylinder", " and ",
-             b.kind() == LatticeKind::Box ? "box" : "cylinder", ")");
-    const int f = static_cast<int>(o.face);
-    if (f < 0 || f > 2) fail(fn, ": face must be s, t or u (got ", f, ")");
-    if (o.samples < 2 || o.samples > 64) fail(fn, ": samples must be in [2, 64] (got ", o.samples, ")");
-    const int g = (f + 1) % 3, h = (f + 2) % 3;
-    const LatticeOptions &oa = a.options(), &ob = b.options();
-    const dvec3 axA[3] = {oa.s, oa.t, oa.u}, axB[3] = {ob.s, ob.t, ob.u};
-    const double size = std::max({glm::length(oa.s), glm::length(oa.t), glm::length(oa.u)});
-    const double tol = 1e-9 * size;
-    if (glm::length(ob.origin - (oa.origin + axA[f])) > tol)
-        fail(fn, ": b's origin must be a's origin + a.", axisName(f), " (off by ",
-             glm::length(ob.origin - (oa.origin + axA[f])), ")");
-    for (int x : {g, h})
-        if (glm::length(axA[x] - axB[x]) > tol)
-            fail(fn, ": a.", axisName(x), " and b.", axisName(x), " must be equal (differ by ",
-                 glm::length(axA[x] - axB[x]), ")");
-    const double lambda = glm::dot(axB[f], axA[f]) / glm::dot(axA[f], axA[f]);
-    if (!(lambda > 0.0) || glm::length(axB[f] - lambda * axA[f]) > 1e-9 * glm::length(axB[f]))
-        fail(fn, ": b.", axisName(f), " must point the same way as a.", axisName(f));
-    const auto ca = a.counts(), cb = b.counts();
-    for (int x : {g, h}) {
-        if (ca[x] != cb[x])
-            fail(fn, ": a and b need the same divisions along ", axisName(x), " (got ", ca[x] - 1, " and ", cb[x] - 1, ")");
-        if (oa.degree[x] != ob.degree[x])
-            fail(fn, ": a and b need the same degree along ", axisName(x), " (got ", oa.degree[x], " and ",
-                 ob.degree[x], ")");
-    }
-    // End derivatives of a clamped B-spline: F'(1) = d/(1 - u_last interior) (P_n - P_{n-1}),
-    // F'(0) = d/u_first interior (P_1 - P_0) (d * divisions for Bernstein).
-    const int da = oa.degree[f], db = ob.degree[f];
-    const double spansA = ca[f] - da, spansB = cb[f] - db;
-    JoinGeometry jg;
-    jg.f = f;
-    jg.g = g;
-    jg.h = h;
-    jg.wa = da * spansA;
-    jg.wb = db * spansB / lambda;
-    return jg;
-}
-
-std::size_t at(const std::array<int, 3>& counts, int f, int g, int h, int vf, int vg, int vh) {
-    int c[3];
-    c[f] = vf;
-    c[g] = vg;
-    c[h] = vh;
-    return (static_cast<std::size_t>(c[0]) * counts[1] + c[1]) * counts[2] + c[2];
-}
-
-ContinuityReport measure(const Lattice& a, const Lattice& b, const JoinGeometry& jg, int samples) {
-    ContinuityReport rep;
-    const LatticeOptions& ob = b.options();
-    const dvec3 axB[3] = {ob.s, ob.t, ob.u};
-    const double size = std::max({glm::length(a.options().s), glm::length(a.options().t), glm::length(a.options().u)});
-    double jmax = 0.0;
-    for (int p = 0; p < samples; ++p)
-        for (int q = 0; q < samples; ++q) {
-            const double vp = static_cast<double>(p) / (samples - 1), vq = static_cast<double>(q) / (samples - 1);
-            const dvec3 x = ob.origin + vp * axB[jg.g] + vq * axB[jg.h];
-            rep.positionGap = std::max(rep.positionGap, glm::length(a.deform(x) - b.deform(x)));
-            const glm::dmat3 ja = a.jacobian(x), jb = b.jacobian(x);
-            rep.derivativeJump = std::max(rep.derivativeJump, maxAbs(ja - jb));
-            jmax = std::max({jmax, maxAbs(ja), maxAbs(jb)});
-            ++rep.samples;
-        }
-    rep.relativeJump = jmax > 0.0 ? rep.derivativeJump / jmax : rep.derivativeJump;
-    const bool c0 = rep.positionGap <= 1e-9 * size;
-    rep.continuity = !c0 ? -1 : rep.relativeJump <= 1e-9 ? 1 : 0;
-    return rep;
-}
-
-}  // namespace
-
-ContinuityReport joinLattices(Lattice& a, Lattice& b, const JoinOptions& o) {
-    const JoinGeometry jg = checkJoin(a, b, o, "joinLattices");
-    const auto ca = a.counts(), cb = b.counts();
-    std::vector<dvec3> pa = a.controlPoints(), pb = b.controlPoints();
-    const int last = ca[jg.f] - 1;
-    for (int vg = 0; vg < ca[jg.g]; ++vg)
-        for (int vh = 0; vh < ca[jg.h]; ++vh) {
-            const std::size_t iA = at(ca, jg.f, jg.g, jg.h, last - 1, vg, vh);
-            const std::size_t iQa = at(ca, jg.f, jg.g, jg.h, last, vg, vh);
-            const std::size_t iQb = at(cb, jg.f, jg.g, jg.h, 0, vg, vh);
-            const std::size_t iB = at(cb, jg.f, jg.g, jg.h, 1, vg, vh);
-            const dvec3 A = pa[iA];
-            if (o.keepA) {
-                // Fig. 95: B on the line through A and Q, wa (Q - A) = wb (B - Q).
-                const dvec3 Q = pa[iQa];
-                pb[iQb] = Q;
-                pb[iB] = Q + (jg.wa / jg.wb) * (Q - A);
-            } else {
-                const dvec3 B = pb[iB];
-                const dvec3 Q = (jg.wa * A + jg.wb * B) / (jg.wa + jg.wb);
-                pa[iQa] = Q;
-                pb[iQb] = Q;
-            }
-        }
-    a.setControlPoints(pa);
-    b.setControlPoints(pb);
-    return measure(a, b, jg, o.samples);
-}
-
-ContinuityReport latticeContinuity(const Lattice& a, const Lattice& b, const JoinOptions& o) {
-    const JoinGeometry jg = checkJoin(a, b, o, "latticeContinuity");
-    return measure(a, b, jg, o.samples);
-}
-
-// ---- composition ---------------------------------------------------------------------------
-
-namespace {
-
-// Extrapolating lattices grow like |x|^degree outside their box, and a chain multiplies the
-// growth: a point far outside can leave the double range without any input being too big.
-void requireFiniteResult(const std::vector<dvec3>& out, const char* fn) {
-    for (std::size_t i = 0; i < out.size(); ++i)
-        if (!detail::finite(out[i]))
-            fail(fn, ": points[", i, "] leaves the double range after the lattices (extrapolated too far outside them)");
-}
-
-}  // namespace
-
-std::vector<glm::dvec3> deformSequential(const std::vector<const Lattice*>& lattices,
-                                         const std::vector<glm::dvec3>& points) {
-    for (std::size_t i = 0; i < lattices.size(); ++i)
-        if (!lattices[i]) fail("deformSequential: lattices[", i, "] must not be null");
-    detail::requireFinitePoints(points, "deformSequential", "points");
-    std::vector<dvec3> out = points;
-    for (const Lattice* l : lattices)
-        if (!out.empty()) l->deform(&out[0].x, &out[0].x, out.size());
-    requireFiniteResult(out, "deformSequential");
-    return out;
-}
-
-std::vector<glm::dvec3> deformHierarchical(const Lattice& parent, const std::vector<const Lattice*>& children,
-                                           const std::vector<glm::dvec3>& points) {
-    for (std::size_t i = 0; i < children.size(); ++i)
-        if (!children[i]) fail("deformHierarchical: children[", i, "] must not be null");
-    detail::requireFinitePoints(points, "deformHierarchical", "points");
-    std::vector<Lattice> carried;
-    carried.reserve(children.size());
-    for (const Lattice* c : children) carried.push_back(c->deformedBy(parent));
-    std::vector<dvec3> out(points.size());
-    for (std::size_t p = 0; p < points.size(); ++p) {
-        const Lattice* use = &parent;
-        for (std::size_t c = 0; c < children.size(); ++c)
-            if (children[c]->contains(points[p])) {
-                use = &carried[c];
-                break;
-            }
-        out[p] = use->deform(points[p]);
-    }
-    requireFiniteResult(out, "deformHierarchical");
-    return out;
-}
-
-// ---- key-framed lattices -------------------------------------------------------------------
-
-LatticeKeys::LatticeKeys(std::vector<double> times, std::vector<Lattice> keys)
-    : times_(std::move(times)), keys_(std::move(keys)) {
-    const char* fn = "latticeKeys";
-    if (keys_.size() > kMaxLatticeKeys) fail(fn, ": lattices must number <= ", kMaxLatticeKeys, " (got ", keys_.size(), ")");
-    if (keys_.size() < 2) fail(fn, ": lattices needs at least 2 keys (got ", keys_.size(), ")");
-    if (times_.size() != keys_.size())
-        fail(fn, ": times must hold one time per key (got ", times_.size(), " for ", keys_.size(), " keys)");
-    for (std::size_t i = 0; i < times_.size(); ++i) {
-        detail::requireFinite(times_[i], fn, "times");
-        if (i > 0 && !(times_[i] > times_[i - 1]))
-            fail(fn, ": times must be strictly increasing (times[", i, "] = ", times_[i], " after ", times_[i - 1], ")");
-    }
-    const Lattice& k0 = keys_[0];
-    const LatticeOptions& o0 = k0.options();
-    const double size = std::max({glm::length(o0.s), glm::length(o0.t), glm::length(o0.u)});
-    for (std::size_t i = 1; i < keys_.size(); ++i) {
-        const LatticeOptions& oi = keys_[i].options();
-        if (oi.kind != o0.kind || k0.counts() != keys_[i].counts() || oi.degree != o0.degree)
-            fail(fn, ": lattices[", i, "] must have the kind, divisions and degree of lattices[0]");
-        const double off = glm::length(oi.origin - o0.origin) + glm::length(oi.s - o0.s) +
-                           glm::length(oi.t - o0.t) + glm::length(oi.u - o0.u);
-        if (off > 1e-9 * size)
-            fail(fn, ": lattices[", i, "] must have the frame (origin, s, t, u) of lattices[0] (differs by ", off, ")");
-    }
-}
-
-Lattice LatticeKeys::at(double t) const {
-    detail::requireFinite(t, "LatticeKeys.at", "t");
-    const std::size_t n = keys_.size();
-    t = std::min(std::max(t, times_.front()), times_.back());
-    std::size_t seg = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin());
-    seg = seg == 0 ? 0 : std::min(seg - 1, n - 2);
-    const double t0 = times_[seg], t1 = times_[seg + 1], h = t1 - t0;
-    const double x = (t - t0) / h;
-    const double h00 = (1 + 2 * x) * (1 - x) * (1 - x), h10 = x * (1 - x) * (1 - x);
-    const double h01 = x * x * (3 - 2 * x), h11 = x * x * (x - 1);
-    auto tangent = [&](std::size_t k, std::size_t idx) {
-        const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 >= n ? n - 1 : k + 1;
-        return (keys_[b].controlPoints()[idx] - keys_[a].controlPoints()[idx]) / (times_[b] - times_[a]);
-    };
-    const std::size_t count = keys_[0].controlPoints().size();
-    std::vector<dvec3> pts(count);
-    for (std::size_t i = 0; i < count; ++i) {
-        const dvec3 p0 = keys_[seg].controlPoints()[i], p1 = keys_[seg + 1].controlPoints()[i];
-        pts[i] = h00 * p0 + h10 * h * tangent(seg, i) + h01 * p1 + h11 * h * tangent(seg + 1, i);
-    }
-    Lattice out = keys_[0];
-    out.setControlPoints(pts);
-    return out;
-}
-
-std::vector<glm::dvec3> LatticeKeys::deform(double t, const std::vector<glm::dvec3>& points) const {
-    return at(t).deform(points);
 }
 
 }  // namespace inbetween
