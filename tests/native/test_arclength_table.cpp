@@ -39,10 +39,7 @@ std::vector<Named> tableCurves() {
 }
 
 ArcLengthTable tableWith(const Curve& c, TableMethod method, int samples) {
-    ArcLengthTableOptions o;
-    o.method = method;
-    o.samples = samples;
-    return ArcLengthTable(c, o);
+    return ArcLengthTable(c, ArcLengthTableOptions{method, samples});
 }
 
 }  // namespace

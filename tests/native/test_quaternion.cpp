@@ -129,10 +129,7 @@ double chordAngle(const QuaternionCurve& c, double u0, double u1, int steps) {
 }
 
 QuaternionCurve curveWith(const std::vector<Quat>& keys, QuaternionMethod method, bool closed) {
-    QuaternionCurveOptions o;
-    o.method = method;
-    o.closed = closed;
-    return QuaternionCurve(keys, o);
+    return QuaternionCurve(keys, QuaternionCurveOptions{method, QuaternionCurveOptions{}.k, closed});
 }
 
 }  // namespace
