@@ -16,11 +16,9 @@
 
 using namespace inbetween;
 using th::dvec3;
-using Catch::Contains;
+using th::has;
 
 namespace {
-
-Catch::Matchers::StdString::ContainsMatcher has(const std::string& s) { return Contains(s, Catch::CaseSensitive::No); }
 
 double volume(const Mesh& m) {
     double v = 0;
@@ -218,7 +216,7 @@ TEST_CASE("StarInterpolator reproduces both objects along its rays", "[shape3d]"
         REQUIRE(glm::length(mh.positions[i] - 0.5 * (m0.positions[i] + m1.positions[i])) < 1e-12);
     requireClosedManifoldSphere(mh);
     CHECK(volume(mh) > 0);
-    CHECK_THROWS_WITH(s.at(1.5), has("t must be a finite number in [0, 1]"));
+    CHECK_THROWS_WITH(s.at(1.5), has("t must lie in [0, 1]"));
     CHECK_THROWS_WITH(StarInterpolator(A, vase(), {642}), has("meshB is not star-shaped"));
     CHECK_THROWS_WITH(StarInterpolator(Mesh{}, B, {642}), has("at least one triangle"));
 }

@@ -18,7 +18,7 @@ const deepFreeze = (o) => {
 // t in [0, 1], checked here as both methods share one binding.
 function unitTime(fn, t) {
   finite(fn, 't', t);
-  if (!(t >= 0 && t <= 1)) throw new RangeError(`${fn}: t must be a finite number in [0, 1] (got ${t})`);
+  if (!(t >= 0 && t <= 1)) throw new RangeError(`${fn}: t must lie in [0, 1] (got ${t})`);
   return t;
 }
 
@@ -46,7 +46,7 @@ class MeshInterpolator extends Owned {
     const fn = `${this.#name}.positionsAt`;
     const h = handleOf(this, fn);
     const time = unitTime(fn, t);
-    return batchWithBuffers(fn, [], out, null, null, (_, o) => h.positionsAt(time, output(fn, o, this.vertexCount * 3)));
+    return batchWithBuffers(h, fn, [], out, null, null, (_, o) => h.positionsAt(time, output(fn, o, this.vertexCount * 3)));
   }
 
   /** A copy of the in-between mesh's triangles (the same for every t). */
