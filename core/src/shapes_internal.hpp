@@ -23,8 +23,9 @@ std::vector<double> naturalMatrix(const std::vector<double>& T);
 
 // w[j]: weight of key j at time t (already clamped into [T_0, T_{K-1}]). At a key time the
 // weights are exactly 1 and 0, so the in-between there is the key itself, bit for bit.
+// held (Catmull-Rom only): keys whose tangent is zero.
 void splineWeights(const std::vector<double>& T, ShapeSpline mode, const std::vector<double>& G, double t,
-                   std::vector<double>& w);
+                   std::vector<double>& w, const std::vector<char>* held = nullptr);
 
 // Finite, strictly increasing (messages name fn and arg).
 void checkTimes(const std::vector<double>& T, const char* fn, const char* arg);

@@ -44,7 +44,7 @@ std::vector<double> naturalMatrix(const std::vector<double>& T) {
 
 // w[j]: weight of key j at time t (already clamped into [T_0, T_{K-1}]).
 void splineWeights(const std::vector<double>& T, ShapeSpline mode, const std::vector<double>& G, double t,
-                   std::vector<double>& w) {
+                   std::vector<double>& w, const std::vector<char>* held) {
     const std::size_t K = T.size();
     w.assign(K, 0.0);
     if (K == 1) {
@@ -74,6 +74,7 @@ void splineWeights(const std::vector<double>& T, ShapeSpline mode, const std::ve
     w[i] += h00;
     w[i + 1] += h01;
     auto tangent = [&](std::size_t k, double c) {  // adds c * m_k
+        if (held && (*held)[k]) return;
         const std::size_t lo = k == 0 ? 0 : k - 1, hi = k == K - 1 ? K - 1 : k + 1;
         const double dt = T[hi] - T[lo];
         w[hi] += c / dt;

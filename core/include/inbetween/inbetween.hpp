@@ -18,6 +18,7 @@
 #include "inbetween/mesh.hpp"
 #include "inbetween/surface.hpp"
 #include "inbetween/shapes.hpp"
+#include "inbetween/shape_rings.hpp"
 #include "inbetween/deform.hpp"
 #include "inbetween/ffd.hpp"
 #include "inbetween/morph.hpp"
