@@ -89,7 +89,9 @@ test('d strings as shapeInterpolator keys; svgPath(t) and align() read back', ()
       assert.ok(n >= 8);
     });
   }
-  assert.throws(() => ib.shapeInterpolator([icons.ring, icons.star]), /shapes\[0\] has 2 subpaths/);
+  // A key of two subpaths makes a multi-ring interpolator (tests/node/shape_rings.test.mjs).
+  disposing(ib.shapeInterpolator([icons.ring, icons.star]), (si) => assert.equal(si.ringCount, 2));
+  assert.throws(() => ib.associateShapes([icons.ring, icons.star]), /shapes\[0\] has 2 rings/);
   assert.throws(() => ib.shapeInterpolator([icons.star, 'M0 0 Q']), (e) => e instanceof RangeError && /^shapeInterpolator: shapes\[1\]: .*the end at offset 6/.test(e.message));
   assert.throws(() => ib.shapeInterpolator([icons.star, 7]), TypeError);
   assert.throws(() => ib.shapeInterpolator([icons.star, icons.heart], { flatness: 0 }), /options\.flatness/);

@@ -2,7 +2,8 @@
 // Exercises wasm/js/shapes.d.ts as a user would; the @ts-expect-error lines pin what the
 // types reject.
 import { load } from 'inbetween';
-import type { Inbetween, ShapeCorrespondence, ShapeInterpolator, ShapeInterpolatorOptions, Pin, KeyShapeInput } from 'inbetween';
+import { MultiShapeInterpolator } from 'inbetween';
+import type { Inbetween, ShapeCorrespondence, ShapeInterpolator, ShapeInterpolatorOptions, Pin, KeyShapeInput, RingInput, RingRole, FillRule } from 'inbetween';
 
 const ib: Inbetween = await load();
 
@@ -39,3 +40,20 @@ si.at('0.5');
 si.vertexCount = 3;
 
 export { n, firstKey, orig, reversed, frame, reuse, stored, i, dom, corr, gone };
+
+// Keys of several rings: a union back (one ring per key gives a ShapeInterpolator).
+const ring2: RingInput = { points: [[0, 0], [2, 0], [1, 2]], closed: true };
+const many = ib.shapeInterpolator([[square, ring2], { rings: [ring2] }, 'M0 0 H4 V4 H0 Z M1 1 V3 H3 V1 Z'], { fillRule: 'evenodd' });
+if (many instanceof MultiShapeInterpolator) {
+  const count: number = many.ringCount;
+  const role: RingRole | undefined = many.tracks[0]?.role;
+  const rings: Float64Array[] = many.rings(0.5);
+  const offsets: readonly number[] = many.offsets;
+  const rule: FillRule = many.fillRule;
+  void [count, role, rings, offsets, rule];
+}
+const roles: readonly RingRole[] = ib.ringRoles('M0 0 H4 V4 H0 Z M1 1 V3 H3 V1 Z', { fillRule: 'nonzero' });
+// @ts-expect-error not a fill rule
+ib.shapeInterpolator([square, tri], { fillRule: 'winding' });
+many.dispose();
+void roles;

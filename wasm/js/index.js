@@ -31,6 +31,7 @@ export { Motion } from './motion.js';
 export { QuaternionCurve } from './quaternion.js';
 export { GridDeformer, PolylineDeformer } from './deform.js';
 export { ShapeInterpolator } from './shapes.js';
+export { MultiShapeInterpolator } from './shape_rings.js';
 export { Mesh } from './mesh.js';
 export { Lattice, LatticeKeys } from './ffd.js';
 export { ImageMorph, FeatureMorph, MeshMorph, SequenceMorph } from './morph.js';

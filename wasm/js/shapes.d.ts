@@ -2,6 +2,7 @@
 /// <reference lib="esnext.disposable" />
 // Key-frame shape interpolation (C++ inbetween/shapes.hpp, Figs. 76-80 and 124).
 import type { BatchOut, NumbersInput, Point } from './args.js';
+import type { FillRule, MultiShapeInterpolator, RingRole } from './shape_rings.js';
 
 /**
  * One key shape: an array of `[x, y]` points, a flat `Float64Array` / `number[]`
@@ -15,10 +16,24 @@ export type KeyShapeInput =
   | readonly number[]
   | { readonly points: readonly Point[] | Float64Array | readonly number[]; readonly closed?: boolean }
   /**
-   * SVG path data of one ring (`"M0 0 C ... Z"`): curves flattened to chords within
-   * `options.flatness` of the path's size; closed when it ends with Z.
+   * SVG path data (`"M0 0 C ... Z"`): each subpath with segments is a ring, curves flattened
+   * to chords within `options.flatness` of the path's size, closed when it ends with Z. Of one
+   * subpath for `associateShapes`; any number for `shapeInterpolator`.
    */
   | string;
+
+/** One ring of a key of several rings. */
+export type RingInput =
+  | readonly Point[]
+  | Float64Array
+  | readonly number[]
+  | { readonly points: readonly Point[] | Float64Array | readonly number[]; readonly closed?: boolean };
+
+/**
+ * A key of several rings (outlines, holes, open polylines): a list of rings, `{ rings }`, or
+ * a `d` string of several subpaths. At most 256 rings per key, 2^22 points over all keys.
+ */
+export type MultiKeyShapeInput = readonly RingInput[] | { readonly rings: readonly RingInput[] } | string;
 
 /**
  * How vertices are paired. `'index'`: one to one (Fig. 77; needs equal vertex counts);
@@ -109,8 +124,19 @@ export interface ShapeInterpolatorOptions extends AssociationOptions {
   spline?: ShapeSpline;
   /** How far a pin's pull reaches along the shape, in normalized arc length, (0, 1]. Default 0.15. */
   pinRadius?: number;
-  /** Moving point constraints (see `setPins`). */
+  /** Moving point constraints (see `setPins`); keys of one ring each only. */
   pins?: readonly Pin[];
+  /** Keys of several rings: the fill rule that tells holes from outlines, kept. Default `'nonzero'`. */
+  fillRule?: FillRule;
+}
+
+export interface RingRolesOptions {
+  /** Default for rings given as plain point arrays. Default true. */
+  closed?: boolean;
+  /** Default `'nonzero'`. */
+  fillRule?: FillRule;
+  /** For a `d` string: the flattening tolerance, relative to the path's size, in (0, 1]. Default 1e-3. */
+  flatness?: number;
 }
 
 /**
@@ -160,6 +186,16 @@ export declare class ShapeInterpolator implements Disposable {
 export interface ShapesApi {
   /** Pairs the vertices of >= 2 key shapes: the common vertex set (step 1 of `shapeInterpolator`). */
   associateShapes(shapes: readonly KeyShapeInput[], options?: AssociationOptions): ShapeCorrespondence;
-  /** Key shapes associated, then interpolated over time with `at(t)`. */
-  shapeInterpolator(shapes: readonly KeyShapeInput[], options?: ShapeInterpolatorOptions): ShapeInterpolator;
+  /** Key shapes of one ring each associated, then interpolated over time with `at(t)`. */
+  shapeInterpolator(shapes: readonly Exclude<KeyShapeInput, string>[], options?: ShapeInterpolatorOptions): ShapeInterpolator;
+  /**
+   * Key shapes (any of them several rings, or `d` strings): a `ShapeInterpolator` when every
+   * key is one ring, else a `MultiShapeInterpolator` (rings paired, holes kept; no pins).
+   */
+  shapeInterpolator(
+    shapes: readonly (KeyShapeInput | MultiKeyShapeInput)[],
+    options?: ShapeInterpolatorOptions,
+  ): ShapeInterpolator | MultiShapeInterpolator;
+  /** The role of each ring of one key (a `d` string or a list of rings) under the fill rule. */
+  ringRoles(shape: MultiKeyShapeInput, options?: RingRolesOptions): readonly RingRole[];
 }

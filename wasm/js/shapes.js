@@ -9,39 +9,74 @@ import { Owned, handleOf } from './owned.js';
 import { boolean, choice, describe, finite, integer, isTypedArray, numbers, options, output, toPoints } from './args.js';
 import { batchWithBuffers } from './heap.js';
 import { pathData, polygonPath } from './svgpath.js';
+import { FILL_RULES, ROLES, digitsOf, multiShapeInterpolator } from './shape_rings.js';
 
 
 const SPLINES = ['linear', 'catmullRom', 'natural'];
 const MODES = ['auto', 'arcLength', 'index'];
 
-// Key shapes -> { flats: Float64Array[], closed: boolean[] }. A shape is an array of [x, y],
-// a flat Float64Array / number[] (x0, y0, x1, ...), { points, closed } (its own flag), or an
-// SVG path data string of one ring (polygonsOf flattens it; Z makes it closed).
-function keyShapes(fn, shapes, closedDefault, polygonsOf) {
+// One ring: an array of [x, y], a flat Float64Array / number[] (x0, y0, x1, ...), or
+// { points, closed } (its own flag).
+function ringOf(fn, name, s, closedDefault) {
+  let pts = s, c = closedDefault;
+  if (s !== null && typeof s === 'object' && !Array.isArray(s) && !isTypedArray(s)) {
+    for (const key of Object.keys(s))
+      if (key !== 'points' && key !== 'closed')
+        throw new TypeError(`${fn}: ${name} has an unknown key '${key}' (known: points, closed)`);
+    pts = s.points;
+    if (s.closed !== undefined) c = boolean(fn, `${name}.closed`, s.closed);
+  }
+  return { flat: toPoints(fn, name, pts, 2).flat, closed: c };
+}
+
+// Whether an array key is a list of rings rather than a list of points: its first element is
+// itself a ring (an array of points, a flat array too long to be a point, or { points }).
+function isRingList(s) {
+  if (!Array.isArray(s) || s.length === 0) return false;
+  const e = s[0];
+  if (isTypedArray(e)) return e.length !== 2;
+  if (Array.isArray(e)) return e.length > 0 && (Array.isArray(e[0]) || isTypedArray(e[0]));
+  return e !== null && typeof e === 'object';
+}
+
+// Key shapes -> per key { flats: Float64Array[], closed: boolean[] } (its rings). A key is one
+// ring (see ringOf), a list of rings, { rings: [...] }, or an SVG path data string (each
+// subpath with segments a ring, flattened by polygonsOf; Z makes it closed).
+function keyRings(fn, shapes, closedDefault, polygonsOf) {
   if (!Array.isArray(shapes))
     throw new TypeError(`${fn}: shapes must be an array of key shapes (got ${describe(shapes)})`);
-  const flats = [], closed = [];
-  shapes.forEach((s, k) => {
+  return Array.from(shapes, (s, k) => {  // holes of a sparse array visited (as undefined)
+    const name = `shapes[${k}]`;
     if (typeof s === 'string') {
-      const r = polygonsOf(fn, `shapes[${k}]`, s);
-      if (r.flats.length !== 1)
-        throw new RangeError(`${fn}: shapes[${k}] has ${r.flats.length} subpaths with segments; a key shape is one ring`);
-      flats.push(r.flats[0]);
-      closed.push(r.closed[0]);
-      return;
+      const r = polygonsOf(fn, name, s);
+      if (r.flats.length === 0) throw new RangeError(`${fn}: ${name} has no subpath with segments`);
+      return { flats: r.flats, closed: r.closed };
     }
-    let pts = s, c = closedDefault;
-    if (s !== null && typeof s === 'object' && !Array.isArray(s) && !isTypedArray(s)) {
+    let list = null;
+    if (s !== null && typeof s === 'object' && !Array.isArray(s) && !isTypedArray(s) && 'rings' in s) {
       for (const key of Object.keys(s))
-        if (key !== 'points' && key !== 'closed')
-          throw new TypeError(`${fn}: shapes[${k}] has an unknown key '${key}' (known: points, closed)`);
-      pts = s.points;
-      if (s.closed !== undefined) c = boolean(fn, `shapes[${k}].closed`, s.closed);
+        if (key !== 'rings') throw new TypeError(`${fn}: ${name} has an unknown key '${key}' (known: rings)`);
+      if (!Array.isArray(s.rings)) throw new TypeError(`${fn}: ${name}.rings must be an array of rings (got ${describe(s.rings)})`);
+      list = { rings: s.rings, name: `${name}.rings` };
+    } else if (isRingList(s)) {
+      list = { rings: s, name };
     }
-    flats.push(toPoints(fn, `shapes[${k}]`, pts, 2).flat);
-    closed.push(c);
+    if (list === null) {
+      const r = ringOf(fn, name, s, closedDefault);
+      return { flats: [r.flat], closed: [r.closed] };
+    }
+    const rings = list.rings.map((ring, i) => ringOf(fn, `${list.name}[${i}]`, ring, closedDefault));
+    return { flats: rings.map((r) => r.flat), closed: rings.map((r) => r.closed) };
   });
-  return { flats, closed };
+}
+
+// Keys of one ring each -> { flats, closed } for the single-ring interpolator.
+function singleRings(fn, keys) {
+  keys.forEach((key, k) => {
+    if (key.flats.length !== 1)
+      throw new RangeError(`${fn}: shapes[${k}] has ${key.flats.length} rings; associateShapes takes one ring per key (shapeInterpolator takes several)`);
+  });
+  return { flats: keys.map((key) => key.flats[0]), closed: keys.map((key) => key.closed[0]) };
 }
 
 const ASSOCIATION_DEFAULTS = { closed: false, association: 'auto', rotate: true, reverse: true, samples: 0, flatness: 1e-3 };
@@ -58,13 +93,6 @@ function polygonsOf(m, o) {
       throw e;
     }
   };
-}
-
-function digitsOf(fn, opts) {
-  const o = options(fn, opts, { digits: 8 });
-  const digits = integer(fn, 'options.digits', o.digits, 1);
-  if (digits > 17) throw new RangeError(`${fn}: options.digits must be in 1..17 (got ${digits})`);
-  return digits;
 }
 
 function associationArgs(fn, o) {
@@ -201,16 +229,37 @@ export function shapesApi(m) {
     associateShapes(shapes, opts) {
       const fn = 'associateShapes';
       const o = options(fn, opts, ASSOCIATION_DEFAULTS);
-      const s = keyShapes(fn, shapes, boolean(fn, 'options.closed', o.closed), polygonsOf(m, o));
+      const s = singleRings(fn, keyRings(fn, shapes, boolean(fn, 'options.closed', o.closed), polygonsOf(m, o)));
       return freezeAssociation(m.associateShapes(s.flats, s.closed, ...associationArgs(fn, o)));
+    },
+
+    ringRoles(shape, opts) {
+      const fn = 'ringRoles';
+      const o = options(fn, opts, { fillRule: 'nonzero', closed: true, flatness: 1e-3 });
+      const rule = choice(fn, 'options.fillRule', o.fillRule, FILL_RULES);
+      const key = keyRings(fn, [shape], boolean(fn, 'options.closed', o.closed), polygonsOf(m, o))[0];
+      return Object.freeze(Array.from(m.ringRoles(key.flats, key.closed, rule), (r) => ROLES[r]));
     },
 
     shapeInterpolator(shapes, opts) {
       const fn = 'shapeInterpolator';
       const o = options(fn, opts, {
         ...ASSOCIATION_DEFAULTS, times: undefined, spline: 'catmullRom', pinRadius: 0.15, pins: undefined,
+        fillRule: 'nonzero',
       });
-      const s = keyShapes(fn, shapes, boolean(fn, 'options.closed', o.closed), polygonsOf(m, o));
+      const keys = keyRings(fn, shapes, boolean(fn, 'options.closed', o.closed), polygonsOf(m, o));
+      const fillRule = choice(fn, 'options.fillRule', o.fillRule, FILL_RULES);
+      if (keys.some((key) => key.flats.length !== 1)) {
+        if (o.pins !== undefined)
+          throw new RangeError(`${fn}: options.pins needs keys of one ring each (pins name a vertex of the one ring)`);
+        finite(fn, 'options.pinRadius', o.pinRadius);
+        const times = o.times === undefined ? new Float64Array(0) : numbers(fn, 'options.times', o.times);
+        if (o.times !== undefined && times.length === 0)
+          throw new RangeError(`${fn}: options.times needs one time per key (${keys.length} keys, got 0)`);
+        return multiShapeInterpolator(m, keys, times, choice(fn, 'options.spline', o.spline, SPLINES), fillRule,
+          associationArgs(fn, o));
+      }
+      const s = singleRings(fn, keys);
       const times = o.times === undefined ? new Float64Array(0) : numbers(fn, 'options.times', o.times);
       if (o.times !== undefined && times.length === 0)
         throw new RangeError(`${fn}: options.times needs one time per key (${s.flats.length} keys, got 0)`);

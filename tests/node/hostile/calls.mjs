@@ -34,6 +34,7 @@ const star = (ib, own) => ib.starInterpolator(own(sphere(ib)), own(ib.cube()), {
 const axial = (ib, own) => ib.axialInterpolator(own(ib.cylinder({ segments: 8, stacks: 3 })), own(ib.cylinder({ segments: 10, stacks: 2, radius: 0.5 })), { slices: 4, rays: 8 });
 const sphereMap = (ib, own) => ib.sphereMapInterpolator(own(sphere(ib)), own(ib.uvSphere({ segments: 10, rings: 5, radius: 2 })));
 const shapeInterp = (ib) => ib.shapeInterpolator([shape(5, 1), shape(7, 2)]);
+const ringsInterp = (ib) => ib.shapeInterpolator(['M0 0H4V4H0Z M1 1V3H3V1Z', 'M0 0H6V6H0Z']);
 const terrain = (ib) => ib.terrain({ resolution: 8 });
 const onTerrain = (mesh, x, z) => Array.from(mesh.closestPoint([x, 0, z]).point);
 
@@ -271,6 +272,12 @@ export const CALLS = {
   spring: { args: () => [{}] },
   'ShapeInterpolator.align': { recv: shapeInterp, args: () => [] },
   'ShapeInterpolator.svgPath': { recv: shapeInterp, args: () => [0.5] },
+  ringRoles: { args: () => ['M0 0H4V4H0Z M1 1V3H3V1Z', { fillRule: 'nonzero' }] },
+  'MultiShapeInterpolator.at': { recv: ringsInterp, args: () => [0.5] },
+  'MultiShapeInterpolator.rings': { recv: ringsInterp, args: () => [0.5] },
+  'MultiShapeInterpolator.svgPath': { recv: ringsInterp, args: () => [0.5, { digits: 3 }] },
+  'MultiShapeInterpolator.align': { recv: ringsInterp, args: () => [{ digits: 3 }] },
+  'MultiShapeInterpolator.dispose': { recv: ringsInterp, args: () => [] },
   // ---- heap
   float64Buffer: { args: () => [[1, 2, 3]] },
   'Float64Buffer.set': { recv: (ib) => ib.float64Buffer(4), args: () => [[1, 2], 1] },
