@@ -166,23 +166,41 @@ void fft(std::vector<cplx>& a, const std::vector<cplx>& tw, bool inverse) {
         j ^= bit;
         if (i < j) std::swap(a[i], a[j]);
     }
+    // std::complex<double> is an array of two doubles (real, imaginary) by the standard.
+    double* z = reinterpret_cast<double*>(a.data());
+    for (std::size_t i = 0; i + 1 < n; i += 2) {  // length 2: the twiddle is 1
+        const double ur = z[2 * i], ui = z[2 * i + 1], vr = z[2 * i + 2], vi = z[2 * i + 3];
+        z[2 * i] = ur + vr;
+        z[2 * i + 1] = ui + vi;
+        z[2 * i + 2] = ur - vr;
+        z[2 * i + 3] = ui - vi;
+    }
     const double sign = inverse ? -1.0 : 1.0;  // the inverse uses conj(twiddle)
-    for (std::size_t len = 2; len <= n; len <<= 1) {
+    std::vector<double> w(n);                   // one stage's twiddles, contiguous
+    for (std::size_t len = 4; len <= n; len <<= 1) {
         const std::size_t half = len / 2, step = n / len;
-        for (std::size_t i = 0; i < n; i += len)
+        for (std::size_t k = 0; k < half; ++k) {
+            w[2 * k] = tw[k * step].real();
+            w[2 * k + 1] = sign * tw[k * step].imag();
+        }
+        for (std::size_t i = 0; i < n; i += len) {
+            double* lo = z + 2 * i;
+            double* hi = z + 2 * (i + half);
             for (std::size_t k = 0; k < half; ++k) {
-                const cplx w = tw[k * step];
-                const double wr = w.real(), wi = sign * w.imag();
-                const cplx x = a[i + k + half];
-                const double vr = x.real() * wr - x.imag() * wi, vi = x.real() * wi + x.imag() * wr;
-                const cplx u = a[i + k];
-                a[i + k] = cplx(u.real() + vr, u.imag() + vi);
-                a[i + k + half] = cplx(u.real() - vr, u.imag() - vi);
+                const double wr = w[2 * k], wi = w[2 * k + 1];
+                const double xr = hi[2 * k], xi = hi[2 * k + 1];
+                const double vr = xr * wr - xi * wi, vi = xr * wi + xi * wr;
+                const double ur = lo[2 * k], ui = lo[2 * k + 1];
+                lo[2 * k] = ur + vr;
+                lo[2 * k + 1] = ui + vi;
+                hi[2 * k] = ur - vr;
+                hi[2 * k + 1] = ui - vi;
             }
+        }
     }
     if (inverse) {
         const double inv = 1.0 / static_cast<double>(n);
-        for (auto& z : a) z *= inv;
+        for (auto& v : a) v *= inv;
     }
 }
 

@@ -107,11 +107,19 @@ std::vector<RingInfo> ringInfos(const MultiKeyShape& rings, FillRule rule) {
         outlineMoments(rings[i], info[i]);
         if (rings[i].closed) info[i].area = signedArea(rings[i].points);
     }
+    std::vector<dvec2> lo(n, dvec2(HUGE_VAL)), hi(n, dvec2(-HUGE_VAL));  // bounding boxes
+    for (std::size_t i = 0; i < n; ++i)
+        for (const dvec2& q : rings[i].points) {
+            lo[i] = glm::min(lo[i], q);
+            hi[i] = glm::max(hi[i], q);
+        }
     for (std::size_t i = 0; i < n; ++i) {
         if (!rings[i].closed) continue;
+        const dvec2 q = rings[i].points[0];
         int depth = 0, winding = 0, parent = -1;
         for (std::size_t j = 0; j < n; ++j) {
-            if (j == i || !rings[j].closed || !insideRing(rings[i].points[0], rings[j].points)) continue;
+            if (j == i || !rings[j].closed) continue;
+            if (q.x < lo[j].x || q.x > hi[j].x || q.y < lo[j].y || q.y > hi[j].y || !insideRing(q, rings[j].points)) continue;
             ++depth;
             winding += (info[j].area > 0) - (info[j].area < 0);
             if (parent < 0 || std::fabs(info[j].area) < std::fabs(info[static_cast<std::size_t>(parent)].area))

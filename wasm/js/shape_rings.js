@@ -41,7 +41,7 @@ function freezeTracks(raw, K) {
 }
 
 export class MultiShapeInterpolator extends Owned {
-  #tracks;
+  #tracks = null;  // copied out on first use (they hold every key on the common vertices)
 
   /** @internal Interpolators come from ib.shapeInterpolator(...). */
   constructor(handle, fillRule) {  // fillRule: its name
@@ -51,9 +51,8 @@ export class MultiShapeInterpolator extends Owned {
     this.fillRule = fillRule;
     this.times = Object.freeze(Array.from(handle.times()));
     this.domain = Object.freeze([this.times[0], this.times[this.times.length - 1]]);
-    this.#tracks = freezeTracks(handle.tracks(), this.keyCount);
-    this.ringCount = this.#tracks.length;
     this.offsets = Object.freeze(Array.from(handle.offsets()));
+    this.ringCount = this.offsets.length - 1;
     Object.freeze(this);
   }
 
@@ -72,7 +71,13 @@ export class MultiShapeInterpolator extends Owned {
   }
 
   #split(all) {
-    return Array.from(this.#tracks, (_, j) => all.subarray(2 * this.offsets[j], 2 * this.offsets[j + 1]));
+    return Array.from({ length: this.ringCount }, (_, j) => all.subarray(2 * this.offsets[j], 2 * this.offsets[j + 1]));
+  }
+
+  #tracksOf(fn) {
+    const h = handleOf(this, fn);
+    this.#tracks ??= freezeTracks(h.tracks(), this.keyCount);
+    return this.#tracks;
   }
 
   /** The in-between's rings at time t: one Float64Array (x, y interleaved) per ring. */
@@ -85,24 +90,24 @@ export class MultiShapeInterpolator extends Owned {
     const fn = 'MultiShapeInterpolator.svgPath';
     const all = this.#points(fn, t);
     const digits = digitsOf(fn, opts);
-    return this.#split(all).map((ring, j) => polygonPath(ring, this.#tracks[j].closed, digits)).join(' ');
+    const tracks = this.#tracksOf(fn);
+    return this.#split(all).map((ring, j) => polygonPath(ring, tracks[j].closed, digits)).join(' ');
   }
 
   /** One `d` string per key: every ring on its common vertices, the same commands in every key. */
   align(opts) {
     const fn = 'MultiShapeInterpolator.align';
-    handleOf(this, fn);
+    const tracks = this.#tracksOf(fn);
     const digits = digitsOf(fn, opts);
     const out = [];
     for (let k = 0; k < this.keyCount; k++)
-      out.push(this.#tracks.map((tr) => polygonPath(tr.keys[k], tr.closed, digits)).join(' '));
+      out.push(tracks.map((tr) => polygonPath(tr.keys[k], tr.closed, digits)).join(' '));
     return Object.freeze(out);
   }
 
   /** The tracks: one ring each, moving through every key. */
   get tracks() {
-    handleOf(this, 'MultiShapeInterpolator.tracks');
-    return this.#tracks;
+    return this.#tracksOf('MultiShapeInterpolator.tracks');
   }
 }
 
