@@ -76,27 +76,24 @@ struct RingInfo {
 
 // Centroid and RMS radius of a polyline by arc length: on an edge a + u (b - a), u uniform,
 // the mean of x is (a + b) / 2 and the mean of |x - c|^2 is (|a'|^2 + a'.b' + |b'|^2) / 3
-// with a' = a - c, b' = b - c.
+// with a' = a - c, b' = b - c. Edges weigh len / L (not len: squared coordinates near the
+// coordinate limit times a length would overflow); moments about the first vertex.
 void outlineMoments(const KeyShape& r, RingInfo& info) {
     const auto& p = r.points;
     const std::size_t edges = r.closed ? p.size() : p.size() - 1;
+    const auto edge = [&](std::size_t i) { return glm::length(p[(i + 1) % p.size()] - p[i]); };
     double L = 0.0;
+    for (std::size_t i = 0; i < edges; ++i) L += edge(i);
+    const dvec2 o = p[0];
     dvec2 c(0.0);
-    const dvec2 o = p[0];  // moments about the first vertex: smaller round-off
-    for (std::size_t i = 0; i < edges; ++i) {
-        const dvec2 a = p[i] - o, b = p[(i + 1) % p.size()] - o;
-        const double len = glm::length(b - a);
-        L += len;
-        c += len * 0.5 * (a + b);
-    }
-    c /= L;
+    for (std::size_t i = 0; i < edges; ++i) c += (edge(i) / L) * 0.5 * ((p[i] - o) + (p[(i + 1) % p.size()] - o));
     double second = 0.0;
     for (std::size_t i = 0; i < edges; ++i) {
         const dvec2 a = p[i] - o - c, b = p[(i + 1) % p.size()] - o - c;
-        second += glm::length(b - a) * (glm::dot(a, a) + glm::dot(a, b) + glm::dot(b, b)) / 3.0;
+        second += (edge(i) / L) * (glm::dot(a, a) + glm::dot(a, b) + glm::dot(b, b)) / 3.0;
     }
     info.centre = o + c;
-    info.radius = std::sqrt(std::max(0.0, second / L));
+    info.radius = std::sqrt(std::max(0.0, second));
 }
 
 // Roles and parents of one key's rings (the header's rule).

@@ -184,6 +184,17 @@ TEST_CASE("MultiShapeInterpolator: equal counts paired by position and by size",
     }
 }
 
+TEST_CASE("MultiShapeInterpolator: coordinates near the limit pair as at unit scale", "[shape_rings]") {
+    for (double scale : {1e-140, 1.0, 1e148}) {
+        const MultiKeyShape a = {square(scale * dvec2(0, 0), scale), square(scale * dvec2(10, 0), 3 * scale)};
+        const MultiKeyShape b = {square(scale * dvec2(10.5, 0.5), 3 * scale), square(scale * dvec2(0.2, 0.1), scale)};
+        const MultiShapeInterpolator si({a, b});
+        CHECK(si.tracks()[0].ring == std::vector<int>{0, 1});
+        CHECK(si.tracks()[1].ring == std::vector<int>{1, 0});
+        for (const dvec2& q : si.at(0.5)) CHECK((std::isfinite(q.x) && std::isfinite(q.y)));
+    }
+}
+
 TEST_CASE("MultiShapeInterpolator: a ring without a partner grows from a point, area t^2 area(E)", "[shape_rings]") {
     const MultiKeyShape a = {square({0, 0}, 4)};
     const KeyShape extra = square({6, 1}, 2);  // centre (7, 2): outside a's square
