@@ -67,7 +67,7 @@ export class MultiShapeInterpolator extends Owned {
     if (!(time >= this.domain[0] - 1e-12 * (this.domain[1] - this.domain[0]) &&
           time <= this.domain[1] + 1e-12 * (this.domain[1] - this.domain[0])))
       throw new RangeError(`${fn}: t must be in [${this.domain[0]}, ${this.domain[1]}] (got ${time})`);
-    return batchWithBuffers(fn, [], out, null, null, (_, o) => h.at(time, output(fn, o, 2 * this.vertexCount)));
+    return batchWithBuffers(h, fn, [], out, null, null, (_, o) => h.at(time, output(fn, o, 2 * this.vertexCount)));
   }
 
   #split(all) {
