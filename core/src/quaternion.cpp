@@ -91,6 +91,18 @@ Quat slerpRaw(const Quat& q1, const Quat& q2, double u) {
         if (u <= 0.5) return slerpRaw(q1, p, 2.0 * u);
         return slerpRaw(p, q2, 2.0 * u - 1.0);
     }
+    if (std::fabs(u) > 2.0) {
+        // Far extrapolation: (1 - u) q1 + u q2 cancels to nothing for nearby q1, q2 when u is
+        // huge (slerp(q, q, 1e300) came out NaN). The same great circle as the rotation from q1
+        // by the angle u theta towards q2: cos(phi) q1 + sin(phi) e, e the unit part of q2
+        // across q1, phi reduced by the circle's period 2 pi / theta.
+        const Quat across = sub(q2, scaled(q1, dot4(q1, q2)));
+        const double n = norm4(across);
+        if (!(n > 0.0) || !(theta > 0.0)) return q1;  // the same quaternion: every u gives q1
+        const double period = 2.0 * kPi / theta;
+        const double phi = std::isfinite(period) ? theta * std::fmod(u, period) : u * theta;
+        return normalized(add(scaled(q1, std::cos(phi)), scaled(across, std::sin(phi) / n)));
+    }
     const double s = sinc(theta);
     const double a = (1.0 - u) * sinc((1.0 - u) * theta) / s;
     const double b = u * sinc(u * theta) / s;
@@ -284,7 +296,10 @@ Quat nlerp(const Quat& q1, const Quat& q2, double u, bool shortest) {
     requireQuat(q2, "nlerp", "q2");
     detail::requireFinite(u, "nlerp", "u");
     const Quat b = (shortest && dot4(q1, q2) < 0.0) ? scaled(q2, -1.0) : q2;
-    const Quat s = add(scaled(q1, 1.0 - u), scaled(b, u));
+    // (1 - u) q1 + u b; far outside [0, 1] divided by |u| first (same direction), so a huge u
+    // neither overflows nor rounds (1 - u) to -u and cancels q1 away.
+    const Quat s = std::fabs(u) <= 2.0 ? add(scaled(q1, 1.0 - u), scaled(b, u))
+                                       : scaled(add(scaled(q1, 1.0 / u), sub(b, q1)), u > 0.0 ? 1.0 : -1.0);
     const double n = norm4(s);
     if (n < 1e-9) return slerpRaw(q1, b, u);  // opposite inputs at the midpoint: slerp's choice
     return scaled(s, 1.0 / n);
@@ -601,11 +616,8 @@ Quat evalSegment(QuaternionMethod m, const std::vector<Quat>& keys, const std::v
 }  // namespace
 
 Quat QuaternionCurve::at(double u) const {
-    if (!std::isfinite(u)) fail("QuaternionCurve.at: u must be finite (got ", u, ")");
     const int segs = segments();
-    if (u < -1e-12 || u > segs + 1e-12)
-        fail("QuaternionCurve.at: u must be in [0, ", segs, "] (got ", u, ")");
-    u = std::clamp(u, 0.0, double(segs));
+    u = detail::clampIntoDomain(u, 0.0, segs, "QuaternionCurve.at", "u");
     const int s = std::min(static_cast<int>(std::floor(u)), segs - 1);
     const double t = u - s;
     if (t == 0.0) return keys_[s];  // exact at the keys
@@ -627,11 +639,8 @@ void QuaternionCurve::sample(const double* us, std::size_t n, double* out) const
 }
 
 glm::dvec3 QuaternionCurve::angularVelocity(double u) const {
-    if (!std::isfinite(u)) fail("QuaternionCurve.angularVelocity: u must be finite (got ", u, ")");
     const int segs = segments();
-    if (u < -1e-12 || u > segs + 1e-12)
-        fail("QuaternionCurve.angularVelocity: u must be in [0, ", segs, "] (got ", u, ")");
-    u = std::clamp(u, 0.0, double(segs));
+    u = detail::clampIntoDomain(u, 0.0, segs, "QuaternionCurve.angularVelocity", "u");
     const int s = std::min(static_cast<int>(std::floor(u)), segs - 1);
     const double t = u - s;
     const double h = 2e-3;
@@ -647,9 +656,7 @@ glm::dvec3 QuaternionCurve::angularVelocity(double u) const {
 double QuaternionCurve::totalAngle() const { return angleS_.back(); }
 
 double QuaternionCurve::parameterAtFraction(double fraction) const {
-    if (!std::isfinite(fraction) || fraction < -1e-12 || fraction > 1.0 + 1e-12)
-        fail("QuaternionCurve.parameterAtFraction: fraction must be in [0, 1] (got ", fraction, ")");
-    fraction = std::clamp(fraction, 0.0, 1.0);
+    fraction = detail::clampIntoDomain(fraction, 0.0, 1.0, "QuaternionCurve.parameterAtFraction", "fraction");
     const double total = angleS_.back();
     if (!(total > 0.0)) return fraction * segments();  // no rotation at all: any u; use linear
     const double target = fraction * total;
