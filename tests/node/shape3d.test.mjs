@@ -132,6 +132,10 @@ test('starInterpolator: on A at 0 and on B at 1 along the same rays', (t) => {
   assert.equal(top.euler, 2);
   assert.ok(volume(s.at(0.7)) > 0);
   assert.throws(() => s.at(2), { name: 'RangeError', message: /t must lie in \[0, 1\]/ });
+  assert.throws(() => s.at(1 + 1e-11), { name: 'RangeError', message: /t must lie in \[0, 1\]/ });
+  // Round-off past an end is the end (the domain rule of docs/js-api.md#errors).
+  assert.deepEqual(s.at(1 + 5e-13).positions, m1.positions);
+  assert.deepEqual(s.positionsAt(-5e-13), m0.positions);
 });
 
 test('axialInterpolator: slices at even heights on both objects, rays and contours', (t) => {

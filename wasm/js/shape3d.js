@@ -15,10 +15,11 @@ const deepFreeze = (o) => {
   return Object.freeze(o);
 };
 
-// t in [0, 1], checked here as both methods share one binding.
+// t in [0, 1], checked here as both methods share one binding: the core's domain rule (within
+// 1e-12 outside, round-off the core clamps; farther out refused), with this method's name.
 function unitTime(fn, t) {
   finite(fn, 't', t);
-  if (!(t >= 0 && t <= 1)) throw new RangeError(`${fn}: t must lie in [0, 1] (got ${t})`);
+  if (!(t >= -1e-12 && t <= 1 + 1e-12)) throw new RangeError(`${fn}: t must lie in [0, 1] (got ${t})`);
   return t;
 }
 
