@@ -59,7 +59,7 @@ export type InbetweenWorker = {
 /** loadWorker()'s options: load()'s, and the pool size. */
 export interface LoadWorkerOptions extends LoadOptions {
   /**
-   * Workers in the pool, 1..64 (default: the hardware's threads). The split methods
+   * Workers in the pool, 1..64 (default: the hardware's threads, at most 64). The split methods
    * (docs/threads.md: Lattice.deform, FeatureMorph.frame, Curve.points, Ease.sample,
    * QuaternionCurve.sample) cut big calls into one part per worker; the same bytes for every size.
    */

@@ -91,7 +91,7 @@ async function startWorker() {
   };
 }
 
-// The hardware's threads: the default pool size.
+// The hardware's threads: the default pool size (at most MAX_THREADS, like an explicit one).
 async function hardwareThreads() {
   if (typeof navigator === 'object' && navigator.hardwareConcurrency > 0) return navigator.hardwareConcurrency;
   try {
@@ -179,7 +179,7 @@ function kept(v, isProxy) {
  */
 export async function loadWorker(opts = {}) {
   const [wireOptions, hooks] = workerOptions(opts);
-  const threads = hooks.threads ?? await hardwareThreads();
+  const threads = hooks.threads ?? Math.min(MAX_THREADS, await hardwareThreads());
   const channels = [];  // promises of the pool's workers, started when first needed
   const states = new WeakMap();  // proxy -> { ids: Map(worker -> id), recipe, changes }
   const isProxy = (v) => states.has(v);
