@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // bench/threads/pthreads_probe.cpp: the WASM-pthreads side of the threads measurement
 // (docs/threads.md). Built by bench/threads/measure.sh with -pthread into a Node program; it
-// times the two kernels issue 20 names on 1 and 2 threads sharing one memory:
+// times two data-parallel kernels on 1 and 2 threads sharing one memory:
 //   - a 512 x 512 feature morph frame (10 line pairs, t = 0.5; each thread one FeatureMorph,
 //     rendering its band of rows with frameRows into the shared frame),
 //   - FFD of 1M vertices through a degree-3 4x4x4 box lattice (one Lattice, each thread a
