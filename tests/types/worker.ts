@@ -16,7 +16,14 @@ const buffer = await w.float64Buffer(8);
 const copy: Float64Array = await buffer.array;
 const us = new Float64Array(4);
 await curve.points(transfer(us, [us.buffer]));
-void [one, dim, xy, length, disposed, copy];
+const si = await w.shapeInterpolator([[[0, 0], [1, 0], [0, 1]], [[0, 0], [2, 0], [0, 2]]]);
+const pins = await si.pins;  // a getter: read in the worker, a promise here
+// @ts-expect-error a getter of a proxy is a promise, not the value
+const pinsNow: readonly unknown[] = si.pins;
+const img = { width: 4, height: 4, data: new Uint8ClampedArray(64) };
+const morph = await w.featureMorph(img, img, [{ a: [[0, 0], [1, 1]], b: [[0, 0], [1, 1]] }]);
+const lines: readonly unknown[] = await morph.lines;
+void [one, dim, xy, length, disposed, copy, pins, pinsNow, lines];
 // @ts-expect-error a call returns a promise, not the value
 const n: number = w.liveInstances();
 // @ts-expect-error unknown option

@@ -30,15 +30,21 @@ export type RemoteFunction<F> =
   : never;
 
 /**
+ * The getters of the package's classes (the .d.ts files declare them as readonly fields): on a
+ * proxy each is a promise, read in the worker when it is used.
+ */
+export type RemoteGetter = 'array' | 'lines' | 'pins' | 'tracks';
+
+/**
  * A proxy of an object held in the worker (a Curve, a FeatureMorph, a Float64Buffer, ...):
- * its methods are async, its fields a copy made when the object was, a getter (`array`) a
- * promise; `dispose()` frees it in the worker and resolves when done.
+ * its methods are async, its fields a copy made when the object was, a getter (`array`,
+ * `lines`, `pins`, `tracks`) a promise; `dispose()` frees it in the worker and resolves when done.
  */
 export type RemoteObject<T> = {
   readonly [K in keyof T as K extends string ? K : never]:
     K extends 'dispose' ? () => Promise<void>
     : K extends 'disposed' ? boolean
-    : K extends 'array' ? Promise<T[K]>
+    : K extends RemoteGetter ? Promise<RemoteValue<T[K]>>
     : T[K] extends (...args: never[]) => unknown ? RemoteFunction<T[K]>
     : RemoteValue<T[K]>;
 } & {
@@ -53,7 +59,7 @@ export type InbetweenWorker = {
   readonly [K in keyof Inbetween]: RemoteFunction<Inbetween[K]>;
 } & {
   /** Ends the worker: pending and later calls reject, held objects are gone. */
-  close(): Promise<void> | void;
+  close(): Promise<void>;
 };
 
 /** loadWorker()'s options: load()'s, and the pool size. */
