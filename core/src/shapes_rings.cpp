@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 
 #include "check.hpp"
 #include "shapes_internal.hpp"
@@ -132,20 +133,21 @@ std::vector<RingInfo> ringInfos(const MultiKeyShape& rings, FillRule rule) {
 
 // ---- validation ----------------------------------------------------------------------------
 
-void checkRing(const KeyShape& r, const char* fn, std::size_t k, std::size_t i) {
+// `name` is the ring as the caller's argument names it ("shapes[k][i]", "shape[i]").
+void checkRing(const KeyShape& r, const char* fn, const std::string& name) {
     const std::size_t need = r.closed ? 3 : 2;
     if (r.points.size() < need)
-        fail(fn, ": shapes[", k, "][", i, "] needs at least ", need, " points as ", r.closed ? "a closed ring" : "an open polyline",
+        fail(fn, ": ", name, " needs at least ", need, " points as ", r.closed ? "a closed ring" : "an open polyline",
              " (got ", r.points.size(), ")");
     double length = 0.0;
     for (std::size_t j = 0; j < r.points.size(); ++j) {
         const dvec2& q = r.points[j];
         if (!(std::fabs(q.x) <= kMaxCoordinate && std::fabs(q.y) <= kMaxCoordinate))
-            fail(fn, ": shapes[", k, "][", i, "].points[", j, "] must have finite coordinates within +-", kMaxCoordinateText,
+            fail(fn, ": ", name, ".points[", j, "] must have finite coordinates within +-", kMaxCoordinateText,
                  " (got ", q.x, ", ", q.y, ")");
         if (j > 0) length += glm::length(q - r.points[j - 1]);
     }
-    if (!(length > 0.0)) fail(fn, ": shapes[", k, "][", i, "] has zero length (every point is the same)");
+    if (!(length > 0.0)) fail(fn, ": ", name, " has zero length (every point is the same)");
 }
 
 // Validates every key; returns the larger side of the bounding box of all points.
@@ -161,7 +163,7 @@ double checkKeys(const std::vector<MultiKeyShape>& keys, const char* fn) {
             total += keys[k][i].points.size();
             if (total > kMaxShapeRingPoints)
                 fail(fn, ": shapes holds more than ", kMaxShapeRingPoints, " points over all rings of all keys");
-            checkRing(keys[k][i], fn, k, i);
+            checkRing(keys[k][i], fn, "shapes[" + std::to_string(k) + "][" + std::to_string(i) + "]");
             for (const dvec2& q : keys[k][i].points) {
                 lo = glm::min(lo, q);
                 hi = glm::max(hi, q);
@@ -373,15 +375,15 @@ void sortTracks(std::vector<RingTrack>& tracks) {
 
 }  // namespace
 
-std::vector<RingRole> ringRoles(const MultiKeyShape& rings, FillRule fillRule) {
+std::vector<RingRole> ringRoles(const MultiKeyShape& shape, FillRule fillRule) {
     constexpr const char* fn = "ringRoles";
-    if (rings.empty()) fail(fn, ": rings needs at least 1 ring (got 0)");
-    if (rings.size() > kMaxRingsPerKey) fail(fn, ": rings has ", rings.size(), " rings; at most ", kMaxRingsPerKey, " are allowed");
+    if (shape.empty()) fail(fn, ": shape needs at least 1 ring (got 0)");
+    if (shape.size() > kMaxRingsPerKey) fail(fn, ": shape has ", shape.size(), " rings; at most ", kMaxRingsPerKey, " are allowed");
     if (fillRule != FillRule::NonZero && fillRule != FillRule::EvenOdd)
         fail(fn, ": fillRule is not a known fill rule (got ", static_cast<int>(fillRule), ")");
-    for (std::size_t i = 0; i < rings.size(); ++i) checkRing(rings[i], fn, 0, i);
+    for (std::size_t i = 0; i < shape.size(); ++i) checkRing(shape[i], fn, "shape[" + std::to_string(i) + "]");
     std::vector<RingRole> out;
-    for (const RingInfo& r : ringInfos(rings, fillRule)) out.push_back(r.role);
+    for (const RingInfo& r : ringInfos(shape, fillRule)) out.push_back(r.role);
     return out;
 }
 

@@ -156,9 +156,9 @@ TEST_CASE("ringRoles: holes by the fill rule's own definition", "[shape_rings]")
     // Clockwise outline with a counter-clockwise hole: the signs, not their values, matter.
     CHECK(ringRoles({square({0, 0}, 10, true), square({2, 2}, 6)}, FillRule::NonZero) == std::vector<R>{R::Outer, R::Hole});
     CHECK(ringRoles({outer, KeyShape{{{1, 1}, {3, 3}}, false}}, FillRule::NonZero) == std::vector<R>{R::Outer, R::Open});
-    CHECK_THROWS_WITH(ringRoles({}, FillRule::NonZero), has("ringRoles: rings needs at least 1 ring"));
+    CHECK_THROWS_WITH(ringRoles({}, FillRule::NonZero), has("ringRoles: shape needs at least 1 ring"));
     CHECK_THROWS_WITH(ringRoles({outer, KeyShape{{{1, 1}, {3, 3}}, true}}, FillRule::NonZero),
-                      has("ringRoles: shapes[0][1] needs at least 3 points"));
+                      has("ringRoles: shape[1] needs at least 3 points"));
 }
 
 TEST_CASE("MultiShapeInterpolator: equal counts paired by position and by size", "[shape_rings]") {

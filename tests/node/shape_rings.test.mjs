@@ -210,6 +210,13 @@ test('shapeInterpolator (several rings): errors name the function and argument',
     assert.throws(() => si.at(0.5, new Float64Array(3)), RangeError);
   });
   assert.throws(() => ib.ringRoles(two, { fillRule: 'x' }), RangeError);
+  // ringRoles' argument is `shape`: its errors name it (the JS checks and the core's).
+  const named = (re) => (e) => e instanceof RangeError && re.test(e.message);
+  assert.throws(() => ib.ringRoles([[[0, 0], [1, 0], [0, 1]], [[0, 0], [1, 0]]]), named(/^ringRoles: shape\[1\] needs at least 3 points/));
+  assert.throws(() => ib.ringRoles([[[0, 0], [0, 0], [0, 0]]]), named(/^ringRoles: shape\[0\] has zero length/));
+  assert.throws(() => ib.ringRoles([[[0, 0], [1, 0], [NaN, 1]]]), named(/^ringRoles: shape\[0\]\[2\]\[0\] must be finite/));
+  assert.throws(() => ib.ringRoles('M 0 0'), named(/^ringRoles: shape has no subpath with segments/));
+  assert.throws(() => ib.ringRoles({ rings: 5 }), (e) => e instanceof TypeError && /^ringRoles: shape\.rings must be an array/.test(e.message));
   assert.deepEqual(ib.ringRoles(icons.frame), ['outer', 'hole']);
   assert.deepEqual(ib.ringRoles(icons.sameWindingFrame), ['outer', 'outer']);
   assert.deepEqual(ib.ringRoles(icons.sameWindingFrame, { fillRule: 'evenodd' }), ['outer', 'hole']);

@@ -39,35 +39,38 @@ function isRingList(s) {
   return e !== null && typeof e === 'object';
 }
 
-// Key shapes -> per key { flats: Float64Array[], closed: boolean[] } (its rings). A key is one
-// ring (see ringOf), a list of rings, { rings: [...] }, or an SVG path data string (each
-// subpath with segments a ring, flattened by polygonsOf; Z makes it closed).
+// Key shapes -> per key { flats: Float64Array[], closed: boolean[] } (its rings).
 function keyRings(fn, shapes, closedDefault, polygonsOf) {
   if (!Array.isArray(shapes))
     throw new TypeError(`${fn}: shapes must be an array of key shapes (got ${describe(shapes)})`);
-  return Array.from(shapes, (s, k) => {  // holes of a sparse array visited (as undefined)
-    const name = `shapes[${k}]`;
-    if (typeof s === 'string') {
-      const r = polygonsOf(fn, name, s);
-      if (r.flats.length === 0) throw new RangeError(`${fn}: ${name} has no subpath with segments`);
-      return { flats: r.flats, closed: r.closed };
-    }
-    let list = null;
-    if (s !== null && typeof s === 'object' && !Array.isArray(s) && !isTypedArray(s) && 'rings' in s) {
-      for (const key of Object.keys(s))
-        if (key !== 'rings') throw new TypeError(`${fn}: ${name} has an unknown key '${key}' (known: rings)`);
-      if (!Array.isArray(s.rings)) throw new TypeError(`${fn}: ${name}.rings must be an array of rings (got ${describe(s.rings)})`);
-      list = { rings: s.rings, name: `${name}.rings` };
-    } else if (isRingList(s)) {
-      list = { rings: s, name };
-    }
-    if (list === null) {
-      const r = ringOf(fn, name, s, closedDefault);
-      return { flats: [r.flat], closed: [r.closed] };
-    }
-    const rings = list.rings.map((ring, i) => ringOf(fn, `${list.name}[${i}]`, ring, closedDefault));
-    return { flats: rings.map((r) => r.flat), closed: rings.map((r) => r.closed) };
-  });
+  // holes of a sparse array visited (as undefined)
+  return Array.from(shapes, (s, k) => keyRingsOf(fn, `shapes[${k}]`, s, closedDefault, polygonsOf));
+}
+
+// One key shape, the argument `name` -> { flats, closed }. A key is one ring (see ringOf), a
+// list of rings, { rings: [...] }, or an SVG path data string (each subpath with segments a
+// ring, flattened by polygonsOf; Z makes it closed).
+function keyRingsOf(fn, name, s, closedDefault, polygonsOf) {
+  if (typeof s === 'string') {
+    const r = polygonsOf(fn, name, s);
+    if (r.flats.length === 0) throw new RangeError(`${fn}: ${name} has no subpath with segments`);
+    return { flats: r.flats, closed: r.closed };
+  }
+  let list = null;
+  if (s !== null && typeof s === 'object' && !Array.isArray(s) && !isTypedArray(s) && 'rings' in s) {
+    for (const key of Object.keys(s))
+      if (key !== 'rings') throw new TypeError(`${fn}: ${name} has an unknown key '${key}' (known: rings)`);
+    if (!Array.isArray(s.rings)) throw new TypeError(`${fn}: ${name}.rings must be an array of rings (got ${describe(s.rings)})`);
+    list = { rings: s.rings, name: `${name}.rings` };
+  } else if (isRingList(s)) {
+    list = { rings: s, name };
+  }
+  if (list === null) {
+    const r = ringOf(fn, name, s, closedDefault);
+    return { flats: [r.flat], closed: [r.closed] };
+  }
+  const rings = list.rings.map((ring, i) => ringOf(fn, `${list.name}[${i}]`, ring, closedDefault));
+  return { flats: rings.map((r) => r.flat), closed: rings.map((r) => r.closed) };
 }
 
 // Keys of one ring each -> { flats, closed } for the single-ring interpolator.
@@ -237,7 +240,7 @@ export function shapesApi(m) {
       const fn = 'ringRoles';
       const o = options(fn, opts, { fillRule: 'nonzero', closed: true, flatness: 1e-3 });
       const rule = choice(fn, 'options.fillRule', o.fillRule, FILL_RULES);
-      const key = keyRings(fn, [shape], boolean(fn, 'options.closed', o.closed), polygonsOf(m, o))[0];
+      const key = keyRingsOf(fn, 'shape', shape, boolean(fn, 'options.closed', o.closed), polygonsOf(m, o));
       return Object.freeze(Array.from(m.ringRoles(key.flats, key.closed, rule), (r) => ROLES[r]));
     },
 

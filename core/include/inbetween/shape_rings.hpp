@@ -80,8 +80,8 @@ struct MultiShapeOptions {
     AssociationOptions association;  // within each track (closed rings: reverse ignored)
 };
 
-// The role of each ring of one key under the fill rule (see above).
-std::vector<RingRole> ringRoles(const MultiKeyShape& rings, FillRule fillRule);
+// The role of each ring of one key shape under the fill rule (see above).
+std::vector<RingRole> ringRoles(const MultiKeyShape& shape, FillRule fillRule);
 
 struct RingTrack {
     RingRole role = RingRole::Outer;
