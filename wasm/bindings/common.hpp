@@ -26,6 +26,8 @@
 #include <utility>
 #include <vector>
 
+#include "inbetween/errors.hpp"
+
 namespace inbetween::wasm {
 
 using emscripten::val;
@@ -62,15 +64,39 @@ std::string jsMessage(const char* who, const std::string& what);
 // `who` put in front by jsMessage().
 std::string currentExceptionMessage(const char* who);
 
+// A wrong type at the boundary (enumArg below): leaves as a TypeError.
+struct WrongType : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
 template <class F>
 auto guard(F&& f, const char* who = nullptr) -> decltype(f()) {
     std::string message;
+    const char* errorClass = "RangeError";
     try {
         return f();
+    } catch (const WrongType& e) {
+        message = jsMessage(who, e.what());
+        errorClass = "TypeError";
     } catch (...) {
         message = currentExceptionMessage(who);
     }
-    throwJs("RangeError", message);
+    throwJs(errorClass, message);
+}
+
+// An enum argument by its JS name ('box', 'catmullRom', ...), looked up in the binding's
+// table: a non-string is a TypeError, an unknown name a RangeError listing the names. The JS
+// layer checks first with the same names; this keeps the boundary itself from casting a
+// number it was handed into an enum.
+template <class E, std::size_t N>
+E enumArg(const val& v, const char* arg, const std::pair<const char*, E> (&names)[N]) {
+    std::string list;
+    for (std::size_t i = 0; i < N; ++i) list += std::string(i ? ", '" : "'") + names[i].first + "'";
+    if (!v.isString()) throw WrongType(std::string(arg) + " must be one of " + list + " (got a " + v.typeOf().as<std::string>() + ")");
+    const std::string s = v.as<std::string>();
+    for (const auto& [name, e] : names)
+        if (s == name) return e;
+    throw InvalidArgument(std::string(arg) + " must be one of " + list + " (got '" + s + "')");
 }
 
 // String arguments arrive as `val` (then .as<std::string>()), not as std::string: Embind copies

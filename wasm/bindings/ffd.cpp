@@ -37,18 +37,22 @@ val flatOut(const std::vector<glm::dvec3>& p) {
     return copyOut(reinterpret_cast<const double*>(p.data()), 3 * p.size());
 }
 
-// kind: 0 box, 1 cylinder; outside: 0 keep, 1 extrapolate (the enum orders).
-JsLattice makeLattice(int kind, val origin, val s, val t, val u, int l, int m, int n, int dl, int dm, int dn,
-                      int outside) {
+constexpr std::pair<const char*, LatticeKind> kKinds[] = {{"box", LatticeKind::Box}, {"cylinder", LatticeKind::Cylinder}};
+constexpr std::pair<const char*, OutsidePoints> kOutside[] = {{"keep", OutsidePoints::Keep},
+                                                               {"extrapolate", OutsidePoints::Extrapolate}};
+constexpr std::pair<const char*, LatticeFace> kFaces[] = {{"s", LatticeFace::S}, {"t", LatticeFace::T}, {"u", LatticeFace::U}};
+
+JsLattice makeLattice(val kind, val origin, val s, val t, val u, int l, int m, int n, int dl, int dm, int dn,
+                      val outside) {
     LatticeOptions o;
-    o.kind = static_cast<LatticeKind>(kind);
+    o.kind = enumArg(kind, "options.kind", kKinds);
     o.origin = vec3(origin);
     o.s = vec3(s);
     o.t = vec3(t);
     o.u = vec3(u);
     o.divisions = {l, m, n};
     o.degree = {dl, dm, dn};
-    o.outside = static_cast<OutsidePoints>(outside);
+    o.outside = enumArg(outside, "options.outside", kOutside);
     return JsLattice(Lattice(o));
 }
 
@@ -150,21 +154,21 @@ val report(const ContinuityReport& r) {
     o.set("positionGap", r.positionGap);
     o.set("derivativeJump", r.derivativeJump);
     o.set("relativeJump", r.relativeJump);
-    o.set("continuity", r.continuity);
+    o.set("continuity", std::string(r.continuity == 1 ? "C1" : r.continuity == 0 ? "C0" : "none"));
     return o;
 }
 
-val join(JsLattice& a, JsLattice& b, int face, bool keepA, int samples) {
+val join(JsLattice& a, JsLattice& b, val face, bool keepA, int samples) {
     JoinOptions o;
-    o.face = static_cast<LatticeFace>(face);
+    o.face = enumArg(face, "options.face", kFaces);
     o.keepA = keepA;
     o.samples = samples;
     return report(joinLattices(a.value, b.value, o));
 }
 
-val continuity(const JsLattice& a, const JsLattice& b, int face, int samples) {
+val continuity(const JsLattice& a, const JsLattice& b, val face, int samples) {
     JoinOptions o;
-    o.face = static_cast<LatticeFace>(face);
+    o.face = enumArg(face, "options.face", kFaces);
     o.samples = samples;
     return report(latticeContinuity(a.value, b.value, o));
 }

@@ -19,11 +19,14 @@ glm::dvec3 vec3(const val& flat) {
     return v.size() >= 3 ? glm::dvec3(v[0], v[1], v[2]) : glm::dvec3(0.0);
 }
 
-// method: 0 Frenet, 1 RotationMinimizing, 2 CenterOfInterest (the FrameMethod order).
-val jsFrames(const JsCurve& curve, val us, int method, val center, const JsCurve* centerPath,
+constexpr std::pair<const char*, FrameMethod> kMethods[] = {{"frenet", FrameMethod::Frenet},
+                                                            {"rotationMinimizing", FrameMethod::RotationMinimizing},
+                                                            {"centerOfInterest", FrameMethod::CenterOfInterest}};
+
+val jsFrames(const JsCurve& curve, val us, val method, val center, const JsCurve* centerPath,
              val up, const JsCurve* upPath, val initialNormal, bool closeTwist, double bank) {
     FrameOptions o;
-    o.method = static_cast<FrameMethod>(method);
+    o.method = enumArg(method, "options.method", kMethods);
     o.center = vec3(center);
     o.centerPath = centerPath ? &centerPath->value : nullptr;
     o.up = vec3(up);

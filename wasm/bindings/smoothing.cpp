@@ -42,13 +42,20 @@ val jsSmoothLinear(val points, int dim, int iterations, bool closed, val out) {
 }
 
 // ends: 0 parabolic, 1 fixed (SmoothingEnds order).
-val jsSmoothCubic(val points, int dim, int ends, int iterations, bool closed, val times, double period, val out) {
+constexpr std::pair<const char*, SmoothingEnds> kEnds[] = {{"parabolic", SmoothingEnds::Parabolic},
+                                                            {"fixed", SmoothingEnds::Fixed}};
+constexpr std::pair<const char*, SmoothingKernel> kKernels[] = {
+    {"box", SmoothingKernel::Box}, {"tent", SmoothingKernel::Tent}, {"gaussian", SmoothingKernel::Gaussian}};
+constexpr std::pair<const char*, SmoothingEdges> kEdges[] = {
+    {"clamp", SmoothingEdges::Clamp}, {"reflect", SmoothingEdges::Reflect}, {"shrink", SmoothingEdges::Shrink}};
+
+val jsSmoothCubic(val points, int dim, val ends, int iterations, bool closed, val times, double period, val out) {
     Buffers& b = buffers();
     copyIn(points, b.in);
     const std::size_t n = pointCount(b.in, dim);
     b.out.resize(b.in.size());
     CubicSmoothing o;
-    o.ends = static_cast<SmoothingEnds>(ends);
+    o.ends = enumArg(ends, "options.ends", kEnds);
     o.iterations = iterations;
     o.closed = closed;
     o.times = toVector(times);
@@ -57,19 +64,19 @@ val jsSmoothCubic(val points, int dim, int ends, int iterations, bool closed, va
     return copyOut(b.out.data(), b.in.size(), out);
 }
 
-ConvolutionSmoothing convOptions(int kernel, double width, const val& times, int edges, bool closed, double period) {
+ConvolutionSmoothing convOptions(const val& kernel, double width, const val& times, const val& edges, bool closed,
+                                 double period) {
     ConvolutionSmoothing o;
-    o.kernel = static_cast<SmoothingKernel>(kernel);
+    o.kernel = enumArg(kernel, "options.kernel", kKernels);
     o.width = width;
     o.times = toVector(times);
-    o.edges = static_cast<SmoothingEdges>(edges);
+    o.edges = enumArg(edges, "options.edges", kEdges);
     o.closed = closed;
     o.period = period;
     return o;
 }
 
-// kernel: 0 box, 1 tent, 2 gaussian; edges: 0 clamp, 1 reflect, 2 shrink.
-val jsSmoothConvolve(val points, int dim, int kernel, double width, val times, int edges, bool closed, double period,
+val jsSmoothConvolve(val points, int dim, val kernel, double width, val times, val edges, bool closed, double period,
                      val out) {
     Buffers& b = buffers();
     copyIn(points, b.in);
@@ -81,17 +88,17 @@ val jsSmoothConvolve(val points, int dim, int kernel, double width, val times, i
 }
 
 // g(u) (integral = false) or G(u) (integral = true) at every u.
-val jsSmoothingKernel(int kernel, double width, val us, bool integral) {
+val jsSmoothingKernel(val kernel, double width, val us, bool integral) {
     const std::vector<double> u = toVector(us);
     std::vector<double> v(u.size());
-    const auto k = static_cast<SmoothingKernel>(kernel);
+    const SmoothingKernel k = enumArg(kernel, "kernel", kKernels);
     for (std::size_t i = 0; i < u.size(); ++i)
         v[i] = integral ? kernelIntegral(k, width, u[i]) : kernelValue(k, width, u[i]);
     if (u.empty()) (void)kernelValue(k, width, 0.0);  // still check the kernel and width
     return copyOut(v);
 }
 
-val jsSmoothingWeights(double count, double index, int kernel, double width, val times, int edges, bool closed,
+val jsSmoothingWeights(double count, double index, val kernel, double width, val times, val edges, bool closed,
                        double period) {
     const ConvolutionSmoothing o = convOptions(kernel, width, times, edges, closed, period);
     const StepWeights w = convolutionWeights(static_cast<std::size_t>(count), static_cast<std::size_t>(index), o);

@@ -128,6 +128,12 @@ export function choice(fn, name, v, choices) {
   return i;
 }
 
+/** A string option among `choices`, as the string itself (the bindings take enums by name). */
+export function choiceName(fn, name, v, choices) {
+  choice(fn, name, v, choices);
+  return v;
+}
+
 /** A fixed-length vector of finite numbers as a plain array (TypeError / RangeError). */
 export function vector(fn, name, v, n, what = `[${'xyzw'.slice(0, n).split('').join(', ')}]`) {
   if (!Array.isArray(v) && !isTypedArray(v))

@@ -4,14 +4,13 @@
 // Types, shapes and option names are checked here; the value rules (volume, degree limits,
 // index ranges, matching lattices) are the core's, arriving as RangeErrors.
 import { Owned, handleOf } from './owned.js';
-import { boolean, choice, describe, finite, instanceHandle, integer, isArrayOf, isTypedArray, numbers, options, output, pointsOfDim, vector } from './args.js';
+import { boolean, choice, choiceName, describe, finite, instanceHandle, integer, isArrayOf, isTypedArray, numbers, options, output, pointsOfDim, vector } from './args.js';
 import { Float32Buffer, batchWithBuffers, isHeapBuffer } from './heap.js';
 
 
-const KINDS = ['box', 'cylinder'];         // index = LatticeKind
-const OUTSIDE = ['keep', 'extrapolate'];   // index = OutsidePoints
-const FACES = ['s', 't', 'u'];             // index = LatticeFace
-const CONTINUITY = { 1: 'C1', 0: 'C0', [-1]: 'none' };
+const KINDS = ['box', 'cylinder'];         // the bindings take these names
+const OUTSIDE = ['keep', 'extrapolate'];
+const FACES = ['s', 't', 'u'];
 
 const vec3 = (fn, name, v) => vector(fn, name, v, 3, '[x, y, z]');
 
@@ -86,7 +85,7 @@ function deformFloat32(fn, h, input, out) {
 }
 
 function report(r) {
-  return Object.freeze({ ...r, continuity: CONTINUITY[r.continuity] });
+  return Object.freeze({ ...r });
 }
 
 export class Lattice extends Owned {
@@ -267,8 +266,8 @@ export function ffdApi(m) {
         t: vec3(fn, 'options.t', o.t), u: vec3(fn, 'options.u', o.u), divisions, degree, outside: OUTSIDE[outside],
       };
       const f64 = (v) => new Float64Array(v);
-      const handle = m.lattice(kind, f64(frame.origin), f64(frame.s), f64(frame.t), f64(frame.u),
-        divisions[0], divisions[1], divisions[2], degree[0], degree[1], degree[2], outside);
+      const handle = m.lattice(frame.kind, f64(frame.origin), f64(frame.s), f64(frame.t), f64(frame.u),
+        divisions[0], divisions[1], divisions[2], degree[0], degree[1], degree[2], frame.outside);
       return new Lattice(handle, frame);
     },
 
@@ -276,7 +275,7 @@ export function ffdApi(m) {
       const fn = 'joinLattices';
       const o = options(fn, opts, { face: 's', keepA: false, samples: 9 });
       return report(m.joinLattices(latticeHandle(fn, 'a', a), latticeHandle(fn, 'b', b),
-        choice(fn, 'options.face', o.face, FACES), boolean(fn, 'options.keepA', o.keepA),
+        choiceName(fn, 'options.face', o.face, FACES), boolean(fn, 'options.keepA', o.keepA),
         integer(fn, 'options.samples', o.samples)));
     },
 
@@ -284,7 +283,7 @@ export function ffdApi(m) {
       const fn = 'latticeContinuity';
       const o = options(fn, opts, { face: 's', samples: 9 });
       return report(m.latticeContinuity(latticeHandle(fn, 'a', a), latticeHandle(fn, 'b', b),
-        choice(fn, 'options.face', o.face, FACES), integer(fn, 'options.samples', o.samples)));
+        choiceName(fn, 'options.face', o.face, FACES), integer(fn, 'options.samples', o.samples)));
     },
 
     deformSequential(lattices, verts) {

@@ -7,7 +7,7 @@
 import { Curve } from './curves.js';
 import { boolean, choice, describe, finite, instanceHandle, isTypedArray, numbers, options, vector } from './args.js';
 
-const METHODS = ['frenet', 'rotationMinimizing', 'centerOfInterest'];  // index = FrameMethod
+const METHODS = ['frenet', 'rotationMinimizing', 'centerOfInterest'];  // the binding takes these names
 const ONLY = {  // options that apply to one method only
   center: 'centerOfInterest', up: 'centerOfInterest',
   initialNormal: 'rotationMinimizing', closeTwist: 'rotationMinimizing', bank: 'rotationMinimizing',
@@ -48,7 +48,7 @@ export function framesApi(m) {
       const [center, centerPath] = pointOrPath(fn, 'options.center', o.center, [0, 0, 0]);
       const [up, upPath] = pointOrPath(fn, 'options.up', o.up, [0, 1, 0]);
       const initialNormal = o.initialNormal === undefined ? NONE : vec3(fn, 'options.initialNormal', o.initialNormal);
-      const r = m.frames(c, u, method, center, centerPath, up, upPath, initialNormal,
+      const r = m.frames(c, u, METHODS[method], center, centerPath, up, upPath, initialNormal,
         boolean(fn, 'options.closeTwist', o.closeTwist), finite(fn, 'options.bank', o.bank));
       r.filled = Object.freeze(r.filled.map((s) => Object.freeze(s)));
       return Object.freeze(r);

@@ -7,11 +7,11 @@
 // interleaved Float64Array of the same layout, a fresh copy or written into `options.out`.
 // Types, shapes and option names are checked here; value rules (counts, width > 0, times
 // increasing) are the core's and arrive as RangeErrors with its messages.
-import { boolean, choice, describe, finite, integer, isFlatNumbers, numbers, options, output, toPoints } from './args.js';
+import { boolean, choiceName, describe, finite, integer, isFlatNumbers, numbers, options, output, toPoints } from './args.js';
 
-const ENDS = ['parabolic', 'fixed'];             // index = SmoothingEnds
-const KERNELS = ['box', 'tent', 'gaussian'];     // index = SmoothingKernel
-const EDGES = ['clamp', 'reflect', 'shrink'];    // index = SmoothingEdges
+const ENDS = ['parabolic', 'fixed'];             // the bindings take these names
+const KERNELS = ['box', 'tent', 'gaussian'];
+const EDGES = ['clamp', 'reflect', 'shrink'];
 const NONE = new Float64Array(0);
 
 /** { flat, dim, count } for 1D signals (dim: 1, flat numbers) and 2D / 3D points. */
@@ -53,10 +53,10 @@ function openOnly(fn, opts, key, closed) {
 function convolution(fn, o) {
   const closed = boolean(fn, 'options.closed', o.closed);
   return {
-    kernel: choice(fn, 'options.kernel', o.kernel, KERNELS),
+    kernel: choiceName(fn, 'options.kernel', o.kernel, KERNELS),
     width: finite(fn, 'options.width', o.width),
     times: timesOf(fn, o.times),
-    edges: choice(fn, 'options.edges', o.edges, EDGES),
+    edges: choiceName(fn, 'options.edges', o.edges, EDGES),
     closed,
     period: periodOf(fn, o),
   };
@@ -81,7 +81,7 @@ export function smoothingApi(m) {
       const d = data(fn, points, o.dim);
       const closed = boolean(fn, 'options.closed', o.closed);
       openOnly(fn, opts, 'ends', closed);
-      return m.smoothCubic(d.flat, d.dim, choice(fn, 'options.ends', o.ends, ENDS),
+      return m.smoothCubic(d.flat, d.dim, choiceName(fn, 'options.ends', o.ends, ENDS),
         integer(fn, 'options.iterations', o.iterations, 0), closed, timesOf(fn, o.times), periodOf(fn, o),
         output(fn, out, d.flat.length));
     },
@@ -99,7 +99,7 @@ export function smoothingApi(m) {
     smoothingKernel(kernel, width, opts) {
       const fn = 'smoothingKernel';
       const o = options(fn, opts, { samples: 101, at: undefined, integral: false });
-      const k = choice(fn, 'kernel', kernel, KERNELS);
+      const k = choiceName(fn, 'kernel', kernel, KERNELS);
       const w = finite(fn, 'width', width);
       let x;
       if (o.at !== undefined) {

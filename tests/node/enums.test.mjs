@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// Enums cross the JS/WASM boundary by name: the JS API takes the documented strings (a number,
+// e.g. an old index code, is a TypeError naming the option), and the bindings themselves take
+// the names too, so a number handed to a binding is a TypeError and an unknown name a
+// RangeError listing the names, never an index cast into the enum (a silent default).
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { describe, test } from 'node:test';
+import { ib, checkNoLeaks } from './helpers.mjs';
+
+checkNoLeaks();
+
+const { default: create } = await import('../../dist/inbetween.mjs');
+const raw = await create({ wasmBinary: readFileSync(new URL('../../dist/inbetween.wasm', import.meta.url)) });
+const f64 = (v) => new Float64Array(v);
+const latticeRaw = (kind, outside) => raw.lattice(kind, f64([0, 0, 0]), f64([1, 0, 0]), f64([0, 1, 0]), f64([0, 0, 1]), 2, 2, 2, 2, 2, 2, outside);
+const typeError = (re) => (e) => e instanceof TypeError && re.test(e.message);
+const rangeError = (re) => (e) => e instanceof RangeError && re.test(e.message);
+
+describe('enums by name', () => {
+  test('the JS API refuses index codes with a TypeError naming the option', () => {
+    assert.throws(() => ib.lattice({ kind: 1 }), typeError(/^lattice: options\.kind must be one of 'box', 'cylinder' \(got number "1"\)/));
+    assert.throws(() => ib.lattice({ outside: 0 }), typeError(/^lattice: options\.outside must be one of 'keep', 'extrapolate'/));
+    assert.throws(() => ib.smoothConvolve([1, 2, 3], { kernel: 2, dim: 1 }), typeError(/^smoothConvolve: options\.kernel must be one of 'box', 'tent', 'gaussian'/));
+    assert.throws(() => ib.smoothCubic([1, 2, 3, 4], { ends: 1, dim: 1 }), typeError(/^smoothCubic: options\.ends must be one of/));
+    assert.throws(() => ib.smoothingKernel(0, 1), typeError(/^smoothingKernel: kernel must be one of/));
+  });
+
+  test('the bindings take names: a number is a TypeError, an unknown name a RangeError', () => {
+    assert.throws(() => latticeRaw(0, 'keep'), typeError(/^lattice: options\.kind must be one of 'box', 'cylinder' \(got a number\)/));
+    assert.throws(() => latticeRaw('box', 1), typeError(/^lattice: options\.outside must be one of 'keep', 'extrapolate' \(got a number\)/));
+    assert.throws(() => latticeRaw('sphere', 'keep'), rangeError(/^lattice: options\.kind must be one of 'box', 'cylinder' \(got 'sphere'\)/));
+    const a = latticeRaw('box', 'keep');
+    try {
+      assert.deepEqual(Array.from(a.counts()), [3, 3, 3], 'built as a box of 2 divisions per axis');
+      assert.throws(() => raw.latticeContinuity(a, a, 0, 9), typeError(/^latticeContinuity: options\.face must be one of 's', 't', 'u'/));
+    } finally {
+      a.delete();
+    }
+    assert.throws(() => raw.smoothingKernel(2, 1, f64([0]), false), typeError(/^smoothingKernel: kernel must be one of 'box', 'tent', 'gaussian'/));
+    assert.throws(() => raw.smoothingKernel('triangle', 1, f64([0]), false), rangeError(/^smoothingKernel: kernel must be one of .* \(got 'triangle'\)/));
+    // The names give what the codes gave: a tent of width 2 at 1 is 1/4 (height 1/w, halfway down).
+    assert.ok(Math.abs(raw.smoothingKernel('tent', 2, f64([1]), false)[0] - 0.25) < 1e-15);
+  });
+
+  test('results carry names too: lattice continuity is C1 / C0 / none', () => {
+    const a = ib.lattice({ divisions: 2 }), b = ib.lattice({ origin: [1, 0, 0], divisions: 2 });
+    try {
+      assert.equal(ib.latticeContinuity(a, b).continuity, 'C1');  // two rest lattices side by side: the identity
+      b.setControlPoint(0, 1, 1, [1.2, 0.5, 0.5]);
+      assert.equal(ib.latticeContinuity(a, b).continuity, 'none');  // the shared face no longer matches
+    } finally {
+      a.dispose();
+      b.dispose();
+    }
+  });
+});
