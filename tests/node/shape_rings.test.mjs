@@ -220,6 +220,13 @@ test('shapeInterpolator (several rings): errors name the function and argument',
   assert.deepEqual(ib.ringRoles(icons.frame), ['outer', 'hole']);
   assert.deepEqual(ib.ringRoles(icons.sameWindingFrame), ['outer', 'outer']);
   assert.deepEqual(ib.ringRoles(icons.sameWindingFrame, { fillRule: 'evenodd' }), ['outer', 'hole']);
+  disposing(ib.shapeInterpolator([two, icons.dot]), (s) => {
+    // The tracks are the caller's copy: writing into their typed arrays changes no output.
+    const d = s.align(), path = s.svgPath(0.5);
+    for (const tr of s.tracks) for (const key of tr.keys) key.fill(1e6);
+    assert.deepEqual(s.align(), d);
+    assert.equal(s.svgPath(0.5), path);
+  });
   const si = ib.shapeInterpolator([two, icons.dot]);
   si.dispose();
   assert.throws(() => si.at(0), /has been disposed/);

@@ -57,7 +57,7 @@ export declare class MultiShapeInterpolator implements Disposable {
   readonly times: readonly number[];
   readonly domain: readonly [number, number];
   readonly disposed: boolean;
-  /** The tracks (frozen copies). */
+  /** The tracks (copies: frozen objects; writing into their typed arrays changes nothing the interpolator draws). */
   readonly tracks: readonly RingTrack[];
   /**
    * Every ring of the in-between at time t (in `domain`; 1e-12 of it outside is clamped),

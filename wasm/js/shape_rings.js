@@ -41,7 +41,11 @@ function freezeTracks(raw, K) {
 }
 
 export class MultiShapeInterpolator extends Owned {
-  #tracks = null;  // copied out on first use (they hold every key on the common vertices)
+  // Copied out on first use (they hold every key on the common vertices): #own for svgPath and
+  // align, #given for the tracks getter, so a caller writing into a given track's typed
+  // arrays (typed arrays cannot be frozen) changes nothing this object draws.
+  #own = null;
+  #given = null;
 
   /** @internal Interpolators come from ib.shapeInterpolator(...). */
   constructor(handle, fillRule) {  // fillRule: its name
@@ -76,8 +80,8 @@ export class MultiShapeInterpolator extends Owned {
 
   #tracksOf(fn) {
     const h = handleOf(this, fn);
-    this.#tracks ??= freezeTracks(h.tracks(), this.keyCount);
-    return this.#tracks;
+    this.#own ??= freezeTracks(h.tracks(), this.keyCount);
+    return this.#own;
   }
 
   /** The in-between's rings at time t: one Float64Array (x, y interleaved) per ring. */
@@ -107,7 +111,9 @@ export class MultiShapeInterpolator extends Owned {
 
   /** The tracks: one ring each, moving through every key. */
   get tracks() {
-    return this.#tracksOf('MultiShapeInterpolator.tracks');
+    const h = handleOf(this, 'MultiShapeInterpolator.tracks');
+    this.#given ??= freezeTracks(h.tracks(), this.keyCount);
+    return this.#given;
   }
 }
 
