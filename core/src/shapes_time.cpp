@@ -109,11 +109,7 @@ void checkSpline(ShapeSpline spline, const char* fn) {
 }
 
 double clampTime(const std::vector<double>& T, double t, const char* fn) {
-    const double t0 = T.front(), t1 = T.back();
-    const double slack = 1e-12 * (t1 - t0);
-    if (!std::isfinite(t)) fail(fn, ": t must be finite (got ", t, ")");
-    if (t < t0 - slack || t > t1 + slack) fail(fn, ": t must be in [", t0, ", ", t1, "] (got ", t, ")");
-    return std::min(t1, std::max(t0, t));
+    return clampIntoDomain(t, T.front(), T.back(), fn, "t");
 }
 
 }  // namespace inbetween::detail

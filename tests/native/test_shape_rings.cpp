@@ -328,6 +328,6 @@ TEST_CASE("MultiShapeInterpolator: index association and the checks", "[shape_ri
     MultiShapeOptions rule;
     rule.fillRule = static_cast<FillRule>(7);
     CHECK_THROWS_WITH(MultiShapeInterpolator({a, b}, rule), has(fn + "options.fillRule is not a known fill rule"));
-    CHECK_THROWS_WITH(si.at(1.5), has("MultiShapeInterpolator.at: t must be in [0, 1]"));
+    CHECK_THROWS_WITH(si.at(1.5), has("MultiShapeInterpolator.at: t must lie in [0, 1]"));
     CHECK_THROWS_WITH(si.at(NAN), has("MultiShapeInterpolator.at: t must be finite"));
 }

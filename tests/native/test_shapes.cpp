@@ -437,7 +437,7 @@ TEST_CASE("Shape interpolation rejects bad input with messages", "[shapes]") {
     CHECK_THROWS_WITH(ShapeInterpolator({a, b}, o), has("options.pinRadius must be in (0, 1] (got 0)"));
 
     ShapeInterpolator si({a, b});
-    CHECK_THROWS_WITH(si.at(1.5), has("ShapeInterpolator.at: t must be in [0, 1] (got 1.5)"));
+    CHECK_THROWS_WITH(si.at(1.5), has("ShapeInterpolator.at: t must lie in [0, 1] (got 1.5)"));
     CHECK_THROWS_WITH(si.at(std::nan("")), has("t must be finite (got NaN)"));
     CHECK_NOTHROW(si.at(1.0 + 1e-14));
     const std::size_t N = si.vertexCount();

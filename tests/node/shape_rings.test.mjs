@@ -204,8 +204,8 @@ test('shapeInterpolator (several rings): errors name the function and argument',
   assert.throws(() => ib.shapeInterpolator([two, many]), /shapes\[1\] has 257 rings; at most 256/);
   assert.throws(() => ib.associateShapes([two, icons.dot]), /associateShapes: shapes\[0\] has 2 rings/);
   disposing(ib.shapeInterpolator([two, icons.dot]), (si) => {
-    assert.throws(() => si.at(2), (e) => e instanceof RangeError && /MultiShapeInterpolator.at: t must be in \[0, 1\]/.test(e.message));
-    assert.throws(() => si.svgPath(-1), /MultiShapeInterpolator.svgPath: t must be in/);
+    assert.throws(() => si.at(2), (e) => e instanceof RangeError && /MultiShapeInterpolator.at: t must lie in \[0, 1\]/.test(e.message));
+    assert.throws(() => si.svgPath(-1), /MultiShapeInterpolator.svgPath: t must lie in/);
     assert.throws(() => si.svgPath(0.5, { digits: 18 }), /options.digits must be in 1..17/);
     assert.throws(() => si.at(0.5, new Float64Array(3)), RangeError);
   });

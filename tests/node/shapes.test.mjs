@@ -183,8 +183,16 @@ describe('shapeInterpolator', () => {
     throwsExactly(() => ib.shapeInterpolator([a, { points: b, closd: true }]), TypeError, /shapes\[1\] has an unknown key 'closd'/);
     throwsExactly(() => ib.associateShapes([a, b], { samples: 100 }), RangeError, /options.samples must be 0 \(automatic\) or a power of two/);
     const si = ib.shapeInterpolator([a, b], { closed: true });
-    throwsExactly(() => si.at(2), RangeError, /ShapeInterpolator.at: t must be in \[0, 1\] \(got 2\)/);
+    throwsExactly(() => si.at(2), RangeError, /ShapeInterpolator.at: t must lie in \[0, 1\] \(got 2\)/);
     throwsExactly(() => si.at('0.5'), TypeError, /t must be a number/);
+    throwsExactly(() => si.svgPath(1.5), RangeError, /^ShapeInterpolator.svgPath: t must lie in \[0, 1\] \(got 1.5\)/);
+    // svgPath takes the interpolator's domain (the key times), with at()'s round-off slack.
+    disposing(ib.shapeInterpolator([a, b], { times: [0, 5] }), (s5) => {
+      assert.match(s5.svgPath(2.5), /^M-?[0-9]/);
+      assert.equal(s5.svgPath(5 + 1e-12), s5.svgPath(5));
+      assert.equal(s5.svgPath(5), s5.align()[1]);
+      throwsExactly(() => s5.svgPath(5.1), RangeError, /^ShapeInterpolator.svgPath: t must lie in \[0, 5\] \(got 5.1\)/);
+    });
     throwsExactly(() => si.at(0.5, new Float64Array(3)), RangeError, /out holds 3 numbers/);
     throwsExactly(() => si.setPins([{ index: 1, path: [[0, 0, 0]] }, { index: 1, path: [[0, 1, 1]] }]), RangeError,
       /pins\[1\].index pins the same vertex as pins\[0\]/);

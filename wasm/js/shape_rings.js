@@ -12,6 +12,18 @@ import { polygonPath } from './svgpath.js';
 export const FILL_RULES = ['nonzero', 'evenodd'];
 export const ROLES = ['outer', 'hole', 'open'];
 
+/**
+ * @internal t of a shape in-between, checked as the core checks it (core/src/check.hpp
+ * clampIntoDomain: 1e-12 of the domain's width outside is round-off), so that the messages name
+ * the method the caller used (svgPath, rings) rather than at().
+ */
+export function timeIn(fn, t, domain) {
+  const time = finite(fn, 't', t);
+  const [lo, hi] = domain, slack = 1e-12 * (hi - lo);
+  if (!(time >= lo - slack && time <= hi + slack)) throw new RangeError(`${fn}: t must lie in [${lo}, ${hi}] (got ${time})`);
+  return time;
+}
+
 /** @internal options.digits of the d output (1..17, default 8). */
 export function digitsOf(fn, opts) {
   const o = options(fn, opts, { digits: 8 });
@@ -67,10 +79,7 @@ export class MultiShapeInterpolator extends Owned {
 
   #points(fn, t, out) {
     const h = handleOf(this, fn);
-    const time = finite(fn, 't', t);
-    if (!(time >= this.domain[0] - 1e-12 * (this.domain[1] - this.domain[0]) &&
-          time <= this.domain[1] + 1e-12 * (this.domain[1] - this.domain[0])))
-      throw new RangeError(`${fn}: t must be in [${this.domain[0]}, ${this.domain[1]}] (got ${time})`);
+    const time = timeIn(fn, t, this.domain);
     return batchWithBuffers(h, fn, [], out, null, null, (_, o) => h.at(time, output(fn, o, 2 * this.vertexCount)));
   }
 

@@ -9,7 +9,7 @@ import { Owned, handleOf } from './owned.js';
 import { boolean, choice, describe, finite, integer, isTypedArray, numbers, options, output, toPoints } from './args.js';
 import { batchWithBuffers } from './heap.js';
 import { pathData, polygonPath } from './svgpath.js';
-import { FILL_RULES, ROLES, digitsOf, multiShapeInterpolator } from './shape_rings.js';
+import { FILL_RULES, ROLES, digitsOf, multiShapeInterpolator, timeIn } from './shape_rings.js';
 
 
 const SPLINES = ['linear', 'catmullRom', 'natural'];
@@ -186,8 +186,7 @@ export class ShapeInterpolator extends Owned {
   svgPath(t, opts) {
     const fn = 'ShapeInterpolator.svgPath';
     handleOf(this, fn);
-    finite(fn, 't', t);  // checked here so the messages name svgPath, not at()
-    if (!(t >= 0 && t <= 1)) throw new RangeError(`${fn}: t must be in [0, 1] (got ${t})`);
+    timeIn(fn, t, this.domain);
     const digits = digitsOf(fn, opts);
     return polygonPath(this.at(t), this.closed, digits);
   }
