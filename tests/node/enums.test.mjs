@@ -39,6 +39,9 @@ describe('enums by name', () => {
     }
     assert.throws(() => raw.smoothingKernel(2, 1, f64([0]), false), typeError(/^smoothingKernel: kernel must be one of 'box', 'tent', 'gaussian'/));
     assert.throws(() => raw.smoothingKernel('triangle', 1, f64([0]), false), rangeError(/^smoothingKernel: kernel must be one of .* \(got 'triangle'\)/));
+    assert.throws(() => raw.quatFromEuler(f64([0.1, 0.2, 0.3]), 5), typeError(/order must be one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX' \(got a number\)/));
+    assert.throws(() => raw.quaternionCurve(f64([0, 0, 0, 1, 0, 0, 1, 0]), 1, 0.5, false), typeError(/options\.method must be one of 'bezier', 'squad', 'catmullRom'/));
+    assert.throws(() => raw.morphInterpolateLines([[1, 1, 6, 1, 1, 2, 6, 2]], 0.5, 1), typeError(/options\.interpolation must be one of 'endpoints', 'centerAngleLength'/));
     // The names give what the codes gave: a tent of width 2 at 1 is 1/4 (height 1/w, halfway down).
     assert.ok(Math.abs(raw.smoothingKernel('tent', 2, f64([1]), false)[0] - 0.25) < 1e-15);
   });

@@ -76,13 +76,17 @@ val fromGrid(const MeshGrid& g) {
     return copyOut(v);
 }
 
-FeatureMorphOptions toOptions(double a, double b, double p, int mode, int interpolation, bool simd) {
+constexpr std::pair<const char*, LineMode> kModes[] = {{"absolute", LineMode::Absolute}, {"relative", LineMode::Relative}};
+constexpr std::pair<const char*, LineInterpolation> kInterpolations[] = {
+    {"endpoints", LineInterpolation::Endpoints}, {"centerAngleLength", LineInterpolation::CenterAngleLength}};
+
+FeatureMorphOptions toOptions(double a, double b, double p, const val& mode, const val& interpolation, bool simd) {
     FeatureMorphOptions o;
     o.a = a;
     o.b = b;
     o.p = p;
-    o.mode = static_cast<LineMode>(mode);                              // 0 absolute, 1 relative
-    o.interpolation = static_cast<LineInterpolation>(interpolation);  // 0 endpoints, 1 centre-angle-length
+    o.mode = enumArg(mode, "options.mode", kModes);
+    o.interpolation = enumArg(interpolation, "options.interpolation", kInterpolations);
     o.simd = simd;
     return o;
 }
@@ -137,7 +141,7 @@ val renderAll(M& m, double t, const val& outF, const val& outA, const val& outB)
 // ---- feature lines -------------------------------------------------------------------------
 
 JsFeatureMorph jsFeatureMorph(int width, int height, val dataA, val dataB, val lines, double a, double b, double p,
-                               int mode, int interpolation, bool simd) {
+                               val mode, val interpolation, bool simd) {
     return JsFeatureMorph(FeatureMorph(toImage(width, height, dataA), toImage(width, height, dataB), toLines(lines),
                                            toOptions(a, b, p, mode, interpolation, simd)));
 }
@@ -157,7 +161,7 @@ val featureRenderRows(JsFeatureMorph& self, double t, int y0, int y1, val out) {
     return bytesOut(buf.data(), n, out);
 }
 void featureSetLines(JsFeatureMorph& self, val lines) { self.value.setLines(toLines(lines)); }
-void featureSetOptions(JsFeatureMorph& self, double a, double b, double p, int mode, int interpolation, bool simd) {
+void featureSetOptions(JsFeatureMorph& self, double a, double b, double p, val mode, val interpolation, bool simd) {
     self.value.setOptions(toOptions(a, b, p, mode, interpolation, simd));
 }
 val featureLines(const JsFeatureMorph& self) { return fromLines(self.value.lines()); }
@@ -210,7 +214,7 @@ std::vector<LineKey> toLineKeys(val keyFrames, val keyLines, int pairsPerKey) {
 // framesA / framesB: JS arrays of byte arrays (one per frame, width x height each); keyFrames:
 // Float64Array of frame indices; keyLines: 8 numbers per pair, pairsPerKey pairs per key.
 JsSequenceMorph jsSequenceMorph(int width, int height, val framesA, val framesB, val keyFrames, val keyLines,
-                                 int pairsPerKey, double a, double b, double p, int mode, int interpolation, bool simd) {
+                                 int pairsPerKey, double a, double b, double p, val mode, val interpolation, bool simd) {
     std::vector<Image> fa, fb;
     for (std::size_t i = 0; i < lengthOf(framesA); ++i) fa.push_back(toImage(width, height, framesA[i]));
     for (std::size_t i = 0; i < lengthOf(framesB); ++i) fb.push_back(toImage(width, height, framesB[i]));
@@ -245,8 +249,8 @@ val jsSampleBilinear(int width, int height, val data, double x, double y) {
     for (int k = 0; k < 4; ++k) a.set(k, static_cast<double>(c[k]));
     return a;
 }
-val jsInterpolateLines(val lines, double t, int interpolation) {
-    return fromSegments(interpolateLines(toLines(lines), t, static_cast<LineInterpolation>(interpolation)));
+val jsInterpolateLines(val lines, double t, val interpolation) {
+    return fromSegments(interpolateLines(toLines(lines), t, enumArg(interpolation, "options.interpolation", kInterpolations)));
 }
 val jsLinesAtFrame(val keyFrames, val keyLines, int pairsPerKey, double f) {
     std::vector<LineKey> keys = toLineKeys(keyFrames, keyLines, pairsPerKey);

@@ -104,12 +104,18 @@ val jsToAxisAngle(const Quat& q) {
     return o;
 }
 
-// order: the index of the EulerOrder enumerator (XYZ, XZY, YXZ, YZX, ZXY, ZYX), checked in JS.
-Quat jsFromEuler(const glm::dvec3& angles, int order) {
-    return fromEuler(angles, static_cast<EulerOrder>(order));
+constexpr std::pair<const char*, EulerOrder> kOrders[] = {{"XYZ", EulerOrder::XYZ}, {"XZY", EulerOrder::XZY},
+                                                          {"YXZ", EulerOrder::YXZ}, {"YZX", EulerOrder::YZX},
+                                                          {"ZXY", EulerOrder::ZXY}, {"ZYX", EulerOrder::ZYX}};
+constexpr std::pair<const char*, QuaternionMethod> kMethods[] = {{"bezier", QuaternionMethod::Bezier},
+                                                                 {"squad", QuaternionMethod::Squad},
+                                                                 {"catmullRom", QuaternionMethod::CatmullRom}};
+
+Quat jsFromEuler(const glm::dvec3& angles, val order) {
+    return fromEuler(angles, enumArg(order, "order", kOrders));
 }
-glm::dvec3 jsToEuler(const Quat& q, int order) {
-    return toEuler(q, static_cast<EulerOrder>(order));
+glm::dvec3 jsToEuler(const Quat& q, val order) {
+    return toEuler(q, enumArg(order, "order", kOrders));
 }
 
 // Matrices cross as 9 numbers, row-major (r[3 i + j] = M(i, j)); glm is column-major m[j][i].
@@ -146,10 +152,9 @@ Quat jsPow(const Quat& q, double t) {
 
 // ---- QuaternionCurve -----------------------------------------------------------------------
 
-// method: 0 Bezier, 1 Squad, 2 CatmullRom (the QuaternionMethod order), checked in JS.
-JsQuaternionCurve makeQuaternionCurve(val keys, int method, double k, bool closed) {
+JsQuaternionCurve makeQuaternionCurve(val keys, val method, double k, bool closed) {
     QuaternionCurveOptions o;
-    o.method = static_cast<QuaternionMethod>(method);
+    o.method = enumArg(method, "options.method", kMethods);
     o.k = k;
     o.closed = closed;
     return JsQuaternionCurve(QuaternionCurve(quatList(keys), o));

@@ -8,7 +8,7 @@
 // 4 * width * height) to reuse one buffer per frame. Types are checked here; the rules
 // (same sizes, non-zero lines, grid topology, ...) are the core's and arrive as RangeErrors.
 import { Owned, handleOf } from './owned.js';
-import { boolean, choice, describe, finite, integer, isArrayOf, isFlatNumbers, isTypedArray, options, toPointArrays } from './args.js';
+import { boolean, choiceName, describe, finite, integer, isArrayOf, isFlatNumbers, isTypedArray, options, toPointArrays } from './args.js';
 
 // t of a morph: any number within +-1e150 (outside [0, 1] it extrapolates the lines and grids,
 // which are within +-1e150 too, so the products stay finite; the core's limit).
@@ -121,7 +121,7 @@ const gridOut = (cols, rows, flat) => ({ cols, rows, points: toPointArrays(flat,
 function featureOptions(fn, opts) {
   const o = options(fn, opts, FEATURE_DEFAULTS);
   return [finite(fn, 'options.a', o.a), finite(fn, 'options.b', o.b), finite(fn, 'options.p', o.p),
-    choice(fn, 'options.mode', o.mode, MODES), choice(fn, 'options.interpolation', o.interpolation, INTERPOLATIONS),
+    choiceName(fn, 'options.mode', o.mode, MODES), choiceName(fn, 'options.interpolation', o.interpolation, INTERPOLATIONS),
     boolean(fn, 'options.simd', o.simd)];
 }
 
@@ -354,7 +354,7 @@ export function morphApi(m) {
       const fn = 'interpolateLines';
       const l = toLinePairs(fn, 'lines', lines);
       const o = options(fn, opts, { interpolation: 'endpoints' });
-      return fromSegments(m.morphInterpolateLines(l, morphTime(fn, t), choice(fn, 'options.interpolation', o.interpolation, INTERPOLATIONS)));
+      return fromSegments(m.morphInterpolateLines(l, morphTime(fn, t), choiceName(fn, 'options.interpolation', o.interpolation, INTERPOLATIONS)));
     },
 
     linesAtFrame(keys, frame) {

@@ -6,13 +6,13 @@
 // the remaining value rules are the core's, whose errors arrive as RangeErrors.
 import { Owned, handleOf } from './owned.js';
 import { batchWithBuffers } from './heap.js';
-import { boolean, choice, describe, finite, integer, isFlatNumbers, numbers, options, output, vector } from './args.js';
+import { boolean, choice, choiceName, describe, finite, integer, isFlatNumbers, numbers, options, output, vector } from './args.js';
 
 /** How far |q| may be from 1 (the core's rule too). */
 export const UNIT_TOLERANCE = 1e-6;
 
-export const EULER_ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];  // index = EulerOrder
-const METHODS = ['bezier', 'squad', 'catmullRom'];  // index = QuaternionMethod
+export const EULER_ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];  // the bindings take these names
+const METHODS = ['bezier', 'squad', 'catmullRom'];
 
 /** A unit quaternion [x, y, z, w] as a plain array; |q| more than 1e-6 from 1 is a RangeError. */
 export function unitQuat(fn, name, q) {
@@ -120,7 +120,7 @@ export class QuaternionCurve extends Owned {
 
 // ib.quaternion: the operations on single quaternions.
 function quaternionNamespace(m) {
-  const order = (fn, o) => choice(fn, 'order', o, EULER_ORDERS);
+  const order = (fn, o) => choiceName(fn, 'order', o, EULER_ORDERS);
 
   return Object.freeze({
     identity: () => [0, 0, 0, 1],
@@ -264,7 +264,7 @@ export function quaternionApi(m) {
       const flat = quatKeys(fn, 'keys', keys);
       const k = finite(fn, 'options.k', o.k);
       const closed = boolean(fn, 'options.closed', o.closed);
-      return new QuaternionCurve(m.quaternionCurve(flat, method, k, closed), METHODS[method], k, closed);
+      return new QuaternionCurve(m.quaternionCurve(flat, METHODS[method], k, closed), METHODS[method], k, closed);
     },
   };
 }
