@@ -42,6 +42,8 @@ describe('enums by name', () => {
     assert.throws(() => raw.quatFromEuler(f64([0.1, 0.2, 0.3]), 5), typeError(/order must be one of 'XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX' \(got a number\)/));
     assert.throws(() => raw.quaternionCurve(f64([0, 0, 0, 1, 0, 0, 1, 0]), 1, 0.5, false), typeError(/options\.method must be one of 'bezier', 'squad', 'catmullRom'/));
     assert.throws(() => raw.morphInterpolateLines([[1, 1, 6, 1, 1, 2, 6, 2]], 0.5, 1), typeError(/options\.interpolation must be one of 'endpoints', 'centerAngleLength'/));
+    assert.throws(() => raw.shape3dSphereMap(f64([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]), new Uint32Array([0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3]), 1),
+      typeError(/options\.mapping must be one of 'auto', 'central', 'relaxation', 'split' \(got a number\)/));
     // The names give what the codes gave: a tent of width 2 at 1 is 1/4 (height 1/w, halfway down).
     assert.ok(Math.abs(raw.smoothingKernel('tent', 2, f64([1]), false)[0] - 0.25) < 1e-15);
   });

@@ -65,10 +65,14 @@ val makeCharacter(double height, int directions) {
     return meshOut(character(height, directions));
 }
 
-// mapping: 0 auto, 1 central, 2 relaxation, 3 split (the JS layer checks the names).
-SphereMapOptions mapOptions(int mapping) {
+constexpr std::pair<const char*, SphereMapping> kMappings[] = {{"auto", SphereMapping::Auto},
+                                                               {"central", SphereMapping::Central},
+                                                               {"relaxation", SphereMapping::Relaxation},
+                                                               {"split", SphereMapping::Split}};
+
+SphereMapOptions mapOptions(const val& mapping) {
     SphereMapOptions o;
-    o.mapping = static_cast<SphereMapping>(mapping);
+    o.mapping = enumArg(mapping, "options.mapping", kMappings);
     return o;
 }
 
@@ -81,7 +85,7 @@ const char* mappingName(SphereMapping m) {
     }
 }
 
-val mapSphere(val p, val t, int mapping) {
+val mapSphere(val p, val t, val mapping) {
     const SphereMap s = sphereMap(meshIn(p, t, "sphereMap: mesh"), mapOptions(mapping));
     val o = val::object();
     o.set("positions", positionsOut(s.positions));
@@ -174,7 +178,7 @@ val axialInfo(const JsAxial& h) {
     return o;
 }
 
-JsSphere makeSphere(val pa, val ta, val pb, val tb, int mapping) {
+JsSphere makeSphere(val pa, val ta, val pb, val tb, val mapping) {
     return JsSphere(SphereMapInterpolator(meshIn(pa, ta, "sphereMapInterpolator: meshA"),
                                           meshIn(pb, tb, "sphereMapInterpolator: meshB"), mapOptions(mapping)));
 }

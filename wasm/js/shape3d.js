@@ -5,7 +5,7 @@
 // meshArrays: a Mesh or plain { positions, triangles }); the core checks the values (closed,
 // star-shaped, genus 0) and its errors arrive as RangeErrors.
 import { Owned, handleOf } from './owned.js';
-import { boolean, choice, describe, finite, integer, isTypedArray, options, output, toPoints } from './args.js';
+import { boolean, choice, choiceName, describe, finite, integer, isTypedArray, options, output, toPoints } from './args.js';
 import { meshArrays } from './meshdata.js';
 import { batchWithBuffers } from './heap.js';
 
@@ -172,7 +172,7 @@ export function shape3dApi(m) {
       const fn = 'sphereMap';
       const o = options(fn, opts, { mapping: 'auto' });
       const a = mesh(fn, 'mesh', meshIn);
-      const r = m.shape3dSphereMap(a.positions, a.triangles, choice(fn, 'options.mapping', o.mapping, MAPPINGS));
+      const r = m.shape3dSphereMap(a.positions, a.triangles, choiceName(fn, 'options.mapping', o.mapping, MAPPINGS));
       return { positions: r.positions, center: Object.freeze(r.center), method: r.method, mapping: r.mapping };
     },
 
@@ -211,7 +211,7 @@ export function shape3dApi(m) {
     sphereMapInterpolator(meshA, meshB, opts) {
       const fn = 'sphereMapInterpolator';
       const o = options(fn, opts, { mapping: 'auto' });
-      const mp = choice(fn, 'options.mapping', o.mapping, MAPPINGS);
+      const mp = choiceName(fn, 'options.mapping', o.mapping, MAPPINGS);
       const a = mesh(fn, 'meshA', meshA), b = mesh(fn, 'meshB', meshB);
       return new SphereMapInterpolator(m.shape3dMakeSphere(a.positions, a.triangles, b.positions, b.triangles, mp));
     },
