@@ -44,7 +44,13 @@ command -v npm  >/dev/null 2>&1 || die "npm is not installed"
 # node_modules: the stamp is written after a successful install, so an interrupted install
 # or a newer package.json / lockfile triggers a fresh one.
 stamp=node_modules/.inbetween-setup-stamp
-if [ ! -f "$stamp" ] || [ package.json -nt "$stamp" ] || \
+if [ -L node_modules ]; then
+  # Shared with another checkout (a git worktree linking the main one's): npm ci here would
+  # empty that checkout's node_modules, so it is left alone; only a different lockfile is told.
+  shared="$(dirname "$(readlink -f node_modules)")"
+  [ -f "$shared/package-lock.json" ] && ! cmp -s package-lock.json "$shared/package-lock.json" \
+    && say "setup: WARNING node_modules is linked to $shared, whose package-lock.json differs; run npm ci there or unlink"
+elif [ ! -f "$stamp" ] || [ package.json -nt "$stamp" ] || \
    { [ -f package-lock.json ] && [ package-lock.json -nt "$stamp" ]; }; then
   # npm ci is exact and reproducible; fall back to npm install when there is no lockfile or
   # package.json was edited after it (locally; CI always uses npm ci and fails on a stale lock).
