@@ -16,14 +16,13 @@
 
 using namespace inbetween;
 using th::dvec3;
-using Catch::Contains;
+using th::has;
 
 namespace {
 
 const double kPi = 3.14159265358979323846;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Catch::Matchers::StdString::ContainsMatcher has(const std::string& s) { return Contains(s, Catch::CaseSensitive::No); }
 
 double qnorm(const Quat& q) { return std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z); }
 double qdist(const Quat& a, const Quat& b) {
@@ -127,6 +126,10 @@ double chordAngle(const QuaternionCurve& c, double u0, double u1, int steps) {
         prev = q;
     }
     return s;
+}
+
+QuaternionCurve curveWith(const std::vector<Quat>& keys, QuaternionMethod method, bool closed) {
+    return QuaternionCurve(keys, QuaternionCurveOptions{method, QuaternionCurveOptions{}.k, closed});
 }
 
 }  // namespace
@@ -474,10 +477,7 @@ TEST_CASE("QuaternionCurve: every method passes through its keys, open and close
     keys[2] = -keys[2];  // Fig. 51: the curve must flip it back
     for (auto m : {QuaternionMethod::Bezier, QuaternionMethod::Squad, QuaternionMethod::CatmullRom})
         for (bool closed : {false, true}) {
-            QuaternionCurveOptions o;
-            o.method = m;
-            o.closed = closed;
-            const QuaternionCurve c(keys, o);
+            const QuaternionCurve c = curveWith(keys, m, closed);
             REQUIRE(c.segments() == (closed ? 5 : 4));
             for (std::size_t i = 1; i < c.keys().size(); ++i)
                 CHECK(glm::dot(c.keys()[i - 1], c.keys()[i]) >= 0.0);
@@ -521,10 +521,7 @@ TEST_CASE("QuaternionCurve: angular velocity is right and continuous at interior
     const std::vector<Quat> keys = sampleKeys();
     for (auto m : {QuaternionMethod::Bezier, QuaternionMethod::Squad, QuaternionMethod::CatmullRom})
         for (bool closed : {false, true}) {
-            QuaternionCurveOptions o;
-            o.method = m;
-            o.closed = closed;
-            const QuaternionCurve c(keys, o);
+            const QuaternionCurve c = curveWith(keys, m, closed);
             INFO("method " << int(m) << " closed " << closed);
             // against an independent central difference of at()
             for (double u : {0.13, 0.5, 1.77, 2.31, 3.5}) CHECK_VEC_NEAR(c.angularVelocity(u), fdOmega(c, u), 1e-8);
@@ -583,11 +580,11 @@ TEST_CASE("QuaternionCurve: bad inputs throw naming the argument", "[quaternion]
     badK.k = kNaN;
     REQUIRE_THROWS_WITH(QuaternionCurve(keys, badK), has("QuaternionCurve: k must be"));
     const QuaternionCurve c(keys);
-    REQUIRE_THROWS_WITH(c.at(4.1), has("QuaternionCurve.at: u must be in [0, 4]"));
+    REQUIRE_THROWS_WITH(c.at(4.1), has("QuaternionCurve.at: u must lie in [0, 4]"));
     REQUIRE_THROWS_WITH(c.at(kNaN), has("u must be finite"));
     REQUIRE_NOTHROW(c.at(4.0 + 1e-13));
-    REQUIRE_THROWS_WITH(c.angularVelocity(-0.5), has("angularVelocity: u must be in"));
-    REQUIRE_THROWS_WITH(c.parameterAtFraction(1.5), has("parameterAtFraction: fraction must be in [0, 1]"));
+    REQUIRE_THROWS_WITH(c.angularVelocity(-0.5), has("angularVelocity: u must lie in [0, 4]"));
+    REQUIRE_THROWS_WITH(c.parameterAtFraction(1.5), has("parameterAtFraction: fraction must lie in [0, 1]"));
     REQUIRE_THROWS_WITH(c.controlPoints(4), has("controlPoints: segment"));
     std::vector<double> us = {0.0, 2.5, 4.0}, out(12);
     c.sample(us.data(), us.size(), out.data());

@@ -12,9 +12,11 @@ export function describe(v) {
   if (v === null || v === undefined) return String(v);
   if (Array.isArray(v)) return 'an array';
   if (ArrayBuffer.isView(v)) return `a ${v.constructor.name}`;
-  // This copy's Float64Buffers never get here: a buffer here belongs to another copy of the
-  // package, i.e. another module instance and heap.
-  if (typeof v === 'object' && v.constructor?.name === 'Float64Buffer') return 'a Float64Buffer of another inbetween module instance';
+  // A buffer of this copy carries heapBufferBrand; one of the same name without it comes from
+  // another copy of the package, i.e. another module instance and heap.
+  const name = typeof v === 'object' ? v.constructor?.name : undefined;
+  if (name === 'Float64Buffer' || name === 'Float32Buffer')
+    return v[heapBufferBrand] === true ? 'an object' : `a ${name} of another copy of the inbetween package (another module instance)`;
   return typeof v === 'object' ? 'an object' : `${typeof v} ${JSON.stringify(String(v))}`;
 }
 
@@ -124,6 +126,12 @@ export function choice(fn, name, v, choices) {
   const i = choices.indexOf(v);
   if (i < 0) throw new RangeError(`${fn}: ${name} must be one of ${list} (got '${v}')`);
   return i;
+}
+
+/** A string option among `choices`, as the string itself (the bindings take enums by name). */
+export function choiceName(fn, name, v, choices) {
+  choice(fn, name, v, choices);
+  return v;
 }
 
 /** A fixed-length vector of finite numbers as a plain array (TypeError / RangeError). */

@@ -5,7 +5,7 @@
 // meshArrays: a Mesh or plain { positions, triangles }); the core checks the values (closed,
 // star-shaped, genus 0) and its errors arrive as RangeErrors.
 import { Owned, handleOf } from './owned.js';
-import { boolean, choice, describe, finite, integer, isTypedArray, options, output, toPoints } from './args.js';
+import { boolean, choice, choiceName, describe, finite, integer, isTypedArray, options, output, toPoints } from './args.js';
 import { meshArrays } from './meshdata.js';
 import { batchWithBuffers } from './heap.js';
 
@@ -15,10 +15,11 @@ const deepFreeze = (o) => {
   return Object.freeze(o);
 };
 
-// t in [0, 1], checked here as both methods share one binding.
+// t in [0, 1], checked here as both methods share one binding: the core's domain rule (within
+// 1e-12 outside, round-off the core clamps; farther out refused), with this method's name.
 function unitTime(fn, t) {
   finite(fn, 't', t);
-  if (!(t >= 0 && t <= 1)) throw new RangeError(`${fn}: t must be a finite number in [0, 1] (got ${t})`);
+  if (!(t >= -1e-12 && t <= 1 + 1e-12)) throw new RangeError(`${fn}: t must lie in [0, 1] (got ${t})`);
   return t;
 }
 
@@ -46,7 +47,7 @@ class MeshInterpolator extends Owned {
     const fn = `${this.#name}.positionsAt`;
     const h = handleOf(this, fn);
     const time = unitTime(fn, t);
-    return batchWithBuffers(fn, [], out, null, null, (_, o) => h.positionsAt(time, output(fn, o, this.vertexCount * 3)));
+    return batchWithBuffers(h, fn, [], out, null, null, (_, o) => h.positionsAt(time, output(fn, o, this.vertexCount * 3)));
   }
 
   /** A copy of the in-between mesh's triangles (the same for every t). */
@@ -171,7 +172,7 @@ export function shape3dApi(m) {
       const fn = 'sphereMap';
       const o = options(fn, opts, { mapping: 'auto' });
       const a = mesh(fn, 'mesh', meshIn);
-      const r = m.shape3dSphereMap(a.positions, a.triangles, choice(fn, 'options.mapping', o.mapping, MAPPINGS));
+      const r = m.shape3dSphereMap(a.positions, a.triangles, choiceName(fn, 'options.mapping', o.mapping, MAPPINGS));
       return { positions: r.positions, center: Object.freeze(r.center), method: r.method, mapping: r.mapping };
     },
 
@@ -210,7 +211,7 @@ export function shape3dApi(m) {
     sphereMapInterpolator(meshA, meshB, opts) {
       const fn = 'sphereMapInterpolator';
       const o = options(fn, opts, { mapping: 'auto' });
-      const mp = choice(fn, 'options.mapping', o.mapping, MAPPINGS);
+      const mp = choiceName(fn, 'options.mapping', o.mapping, MAPPINGS);
       const a = mesh(fn, 'meshA', meshA), b = mesh(fn, 'meshB', meshB);
       return new SphereMapInterpolator(m.shape3dMakeSphere(a.positions, a.triangles, b.positions, b.triangles, mp));
     },
