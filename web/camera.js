@@ -625,6 +625,10 @@ async function main() {
   orbit = orbitControl(canvas, {
     camera: editorCamera, target: new THREE.Vector3(0, 1, 0), yaw: 0.5, pitch: 0.62, distance: 20,
     minDistance: 4, maxDistance: 60, onChange: () => loop.request(),
+    grabsTouch: (cx, cy) => {
+      const r = canvas.getBoundingClientRect();
+      return pick(cx - r.left, cy - r.top, true) !== null;  // a control point: drag it, do not scroll
+    },
   });
   document.getElementById('play').addEventListener('click', () => setPlaying(!clock.playing));
   const time = document.getElementById('time');

@@ -22,6 +22,7 @@ import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine } from './kit/status.js';
 import { frameLoop } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
+import { undoStack, undoButtons } from './kit/undo.js';
 import { WORLD, ROUND } from './kit/units.js';
 
 // ---- constants ----------------------------------------------------------------------
@@ -639,7 +640,27 @@ let dirty = true;
 function changed({ structural = true, writeUrl = true } = {}) {
   if (structural) dirty = true;
   if (writeUrl) url.write(urlState());
+  if (!handles?.dragging) undo?.commit();
   loop.request();
+}
+
+// Undo / Redo of the curve (points, tangents, family and its parameters).
+let undo = null;
+function setupUndo() {
+  const b = undoButtons();
+  document.getElementById('stage-tools').append(b.el);
+  undo = undoStack({
+    capture: () => ({ ...state, was: [] }),
+    restore: (snap) => {
+      Object.assign(state, snap);
+      handles?.select(null);
+      for (const c of controls) c.refresh();
+      updateControlVisibility();
+      changed();
+    },
+    undoButton: b.undo,
+    redoButton: b.redo,
+  });
 }
 
 const loop = frameLoop(renderNow);
@@ -843,8 +864,9 @@ async function main() {
     onDelete: removePoint,
     onSelect: () => loop.request(),
     onHover: () => loop.request(),
-    onDragEnd: () => { ghostDrag = null; url.flush(urlState()); },
+    onDragEnd: () => { ghostDrag = null; url.flush(urlState()); undo?.commit(); },
   });
+  setupUndo();
   window.__curves = {
     get state() { return JSON.parse(JSON.stringify(state)); },
     get model() { return model; },

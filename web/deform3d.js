@@ -624,6 +624,10 @@ async function main() {
   orbit = orbitControl(canvas, {
     camera, target: new THREE.Vector3(0, 0, 0), yaw: 0.65, pitch: 0.35, distance: 7.5,
     minDistance: 2, maxDistance: 30, onChange: () => loop.request(),
+    grabsTouch: (cx, cy) => {
+      const r = canvas.getBoundingClientRect();
+      return pick(cx - r.left, cy - r.top, true) !== null;  // a lattice point: drag it, do not scroll
+    },
   });
   document.getElementById('play').addEventListener('click', () => setPlaying(!clock.playing));
   const time = document.getElementById('time');

@@ -17,6 +17,7 @@ import { field, readState, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
 import { frameLoop, playClock } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
+import { undoStack, undoButtons } from './kit/undo.js';
 import { WORLD, ROUND } from './kit/units.js';
 
 // ---- constants ----------------------------------------------------------------------
@@ -492,7 +493,28 @@ const controls = [];
 function changed({ structural = true, writeUrl = true } = {}) {
   if (structural) dirty = true;
   if (writeUrl) url.write(urlState());
+  if (!handles?.dragging) undo?.commit();
   loop.request();
+}
+
+// Undo / Redo of the key shapes, pins and settings (not the time t).
+let undo = null;
+function setupUndo() {
+  const b = undoButtons();
+  document.getElementById('stage-tools').append(b.el);
+  undo = undoStack({
+    capture: () => ({ ...state, t: undefined }),
+    restore: (snap) => {
+      const t = state.t;
+      Object.assign(state, snap, { t });
+      handles?.select(null);
+      for (const c of controls) c.refresh();
+      rebuildEditKey();
+      changed();
+    },
+    undoButton: b.undo,
+    redoButton: b.redo,
+  });
 }
 
 const loop = frameLoop(renderNow);
@@ -626,8 +648,12 @@ async function main() {
     onDelete: remove,
     onSelect: () => loop.request(),
     onHover: () => loop.request(),
-    onDragEnd: () => url.flush(urlState()),
+    onDragEnd: () => {
+      url.flush(urlState());
+      undo?.commit();
+    },
   });
+  setupUndo();
   canvas.addEventListener('keydown', (ev) => {
     if (ev.key === ' ') {
       ev.preventDefault();

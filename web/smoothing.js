@@ -15,6 +15,7 @@ import { field } from './kit/urlstate.js';
 import { boot } from './kit/boot.js';
 import { createPage } from './kit/page.js';
 import { WORLD, ROUND } from './kit/units.js';
+import { PRESETS, fig62, noisySignal } from './smoothing/data.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -32,56 +33,6 @@ const COLORS = {
   areaB: 'rgba(43, 111, 117, 0.22)',
   grid: '#e9e7e0',
 };
-
-function mulberry32(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1) >>> 0;
-    t = ((t + Math.imul(t ^ (t >>> 7), t | 61)) >>> 0) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
-// Fig. 62-like: a wavy path with hand jitter.
-function fig62() {
-  const r = mulberry32(62);
-  const out = [];
-  for (let i = 0; i < 46; i++) {
-    const x = 10 + (140 * i) / 45;
-    const y = 52 - 24 * Math.sin(x / 22) + 7 * Math.sin(x / 9);
-    out.push([ROUND(x + (r() - 0.5) * 3), ROUND(y + (r() - 0.5) * 9)]);
-  }
-  return out;
-}
-function noisyLoop() {
-  const r = mulberry32(7);
-  const out = [];
-  for (let i = 0; i < 40; i++) {
-    const a = (2 * Math.PI * i) / 40;
-    const rad = 1 + 0.18 * Math.sin(3 * a) + (r() - 0.5) * 0.16;
-    out.push([ROUND(80 + 58 * rad * Math.cos(a)), ROUND(50 + 36 * rad * Math.sin(a))]);
-  }
-  return out;
-}
-function noisySignal() {
-  const r = mulberry32(69);
-  return Array.from({ length: 80 }, (_, i) => {
-    const v = 45 * Math.sin(i / 9) + (i >= 52 ? 30 : 0) + (r() - 0.5) * 28;
-    return [ROUND(Math.max(-95, Math.min(95, v)))];
-  });
-}
-function spike() { // one unit step of height 80 among zeros: shows the weights themselves
-  return Array.from({ length: 25 }, (_, i) => [i === 12 ? 80 : 0]);
-}
-
-const PRESETS = [
-  { label: 'Fig. 62 path', apply: () => ({ d: 'path', p: fig62(), closed: false }) },
-  { label: 'Noisy loop', apply: () => ({ d: 'path', p: noisyLoop(), closed: true }) },
-  { label: '1D signal', apply: () => ({ d: 'signal', s: noisySignal() }) },
-  { label: 'Single spike', apply: () => ({ d: 'signal', s: spike() }) },
-];
 
 const METHODS = [
   { value: 'linear', label: 'Linear averaging (EQ 59)' },
@@ -730,6 +681,8 @@ async function main() {
     // CSS pixels inside the stage canvas of a world point (path mode) / of (i, value) (signal mode).
     toScreen: (p) => (isPath() ? stageView.toScreen(p) : stageView.toScreen(p[0], p[1])),
     // CSS pixels inside the step canvas of sample j's abscissa (x) at the plot's middle (y).
+    // CSS pixels inside the step canvas of sample j's (abscissa, value) point.
+    stepPoint: (j) => stepsMap.toScreen(abscissa(j), dataValue(j)),
     stepScreen: (j) => {
       const [x] = stepsMap.toScreen(abscissa(j), 0);
       return [x, stepsMap.area.top + stepsMap.area.height / 2];

@@ -167,3 +167,58 @@ function close(actual, expected, tol, what) {
   assert.equal(a.length, e.length, what);
   for (let i = 0; i < a.length; i++) assert.ok(Math.abs(a[i] - e[i]) <= tol, `${what}[${i}]: ${a[i]} vs ${e[i]}`);
 }
+
+test('phone: a swipe over the canvas scrolls and keeps the data; Draw lets a finger draw; Undo takes the stroke back', async () => {
+  const { page, problems } = await openPage();
+  await page.setViewportSize({ width: 390, height: 844 });
+  await goto(page);
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 5 });
+  const touch = async (points) => {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: points[0][0], y: points[0][1] }] });
+    for (const [x, y] of points.slice(1)) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y }] });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  };
+  const s0 = await st(page);
+  const box = await page.locator('#stage').boundingBox();
+  const x0 = box.x + box.width / 2;
+  const y0 = box.y + box.height * 0.8;
+  await touch(Array.from({ length: 10 }, (_, k) => [x0, y0 - 12 * k]));
+  await page.waitForTimeout(300);
+  assert.ok((await page.evaluate(() => window.scrollY)) > 20, 'the page scrolled');
+  await settle(page);
+  assert.deepEqual(await st(page), s0, 'the swipe did not replace the data');
+  // With Draw on, the same finger draws a new path.
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await settle(page);
+  await page.click('#draw-lock');
+  assert.equal(await page.getAttribute('#draw-lock', 'aria-pressed'), 'true');
+  const b2 = await page.locator('#stage').boundingBox();
+  await touch(Array.from({ length: 12 }, (_, k) => [b2.x + 30 + 20 * k, b2.y + 40 + 6 * k]));
+  await settle(page);
+  const s1 = await st(page);
+  assert.ok(s1.p.length >= 5 && s1.p.length < s0.p.length, `a new path of ${s1.p.length} points`);
+  // One Undo takes the whole stroke back; Redo brings it again.
+  await page.click('button.undo');
+  await settle(page);
+  assert.deepEqual((await st(page)).p, s0.p);
+  await page.click('button.redo');
+  await settle(page);
+  assert.deepEqual((await st(page)).p, s1.p);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('the step view is drawn the canvas way up: a point lower on the canvas is lower in the plot', async () => {
+  const { page, problems } = await openPage();
+  // Two points: the second 40 units further down the canvas (larger y).
+  await goto(page, '?p=20,20;60,20;100,60;140,60&m=linear&it=0&c=y&i=0');
+  const y = await page.evaluate(() => {
+    const a = window.__smoothing.stepPoint(0);
+    const b = window.__smoothing.stepPoint(3);
+    return [a[1], b[1]];
+  });
+  assert.ok(y[1] > y[0] + 20, `sample 3 (y = 60) drawn below sample 0 (y = 20): ${y}`);
+  assert.deepEqual(problems, []);
+  await page.close();
+});

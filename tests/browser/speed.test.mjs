@@ -226,3 +226,74 @@ test('garbage in the URL falls back to the defaults without errors', async () =>
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+test('easing editing: cubic-bezier handles and typed text, gallery, compare, autoscale, readouts, linear() size, undo', async () => {
+  const { page, problems } = await openPage();
+  await gotoSpeed(page, '?e=cubicBezier');
+  const s0 = await pageState(page);
+  // Drag the first handle (x1, y1) on the s plot: up and to the right.
+  const box = await page.locator('#plot-s').boundingBox();
+  const h = await page.evaluate(() => window.__speed.bezierScreen(0));
+  assert.ok(h, 'the handles are drawn for cubic-bezier');
+  await page.mouse.move(box.x + h[0], box.y + h[1]);
+  await page.mouse.down();
+  for (let k = 1; k <= 6; k++) await page.mouse.move(box.x + h[0] + 5 * k, box.y + h[1] - 4 * k);
+  await page.mouse.up();
+  await settle(page);
+  const s1 = await pageState(page);
+  assert.ok(s1.x1 > s0.x1 + 0.05 && s1.y1 > s0.y1 + 0.05, `handle moved x1, y1: ${s1.x1}, ${s1.y1}`);
+  assert.equal(s1.t, s0.t, 'dragging a handle does not scrub time');
+  assert.equal(await page.inputValue('#bezier-text'), `cubic-bezier(${s1.x1}, ${s1.y1}, ${s1.x2}, ${s1.y2})`);
+  assert.equal(await page.inputValue('#out-bezier'), `cubic-bezier(${s1.x1}, ${s1.y1}, ${s1.x2}, ${s1.y2})`);
+  // Undo takes the whole drag back in one step.
+  await page.click('button.undo');
+  await settle(page);
+  assert.deepEqual(await pageState(page), s0);
+  // Typed text; a bad one says why in UI words and changes nothing.
+  await page.fill('#bezier-text', 'cubic-bezier(0.1, 0.7, 1, 0.1)');
+  await page.press('#bezier-text', 'Enter');
+  await settle(page);
+  const s2 = await pageState(page);
+  assert.deepEqual([s2.x1, s2.y1, s2.x2, s2.y2], [0.1, 0.7, 1, 0.1]);
+  await page.fill('#bezier-text', 'cubic-bezier(1.5, 0, 0, 1)');
+  await page.press('#bezier-text', 'Enter');
+  assert.match(await page.textContent('#bezier-error'), /between 0 and 1/);
+  assert.deepEqual(await pageState(page), s2);
+
+  // Gallery: one thumbnail per built-in ease; a click sets it. easeOutBack overshoots s = 1
+  // and every sample of it stays inside the autoscaled s plot.
+  const n = await page.locator('#gallery button').count();
+  const pennerCount = await page.evaluate(() => window.__speed.ib.pennerNames().length);
+  assert.equal(n, 9 + pennerCount, 'nine families and every Penner equation');
+  await page.click('#gallery button[data-ease="easeOutBack"]');
+  await settle(page);
+  const s3 = await pageState(page);
+  assert.equal(s3.e, 'penner');
+  assert.equal(s3.pn, 'easeOutBack');
+  assert.equal(await page.getAttribute('#gallery button[data-ease="easeOutBack"]', 'aria-pressed'), 'true');
+  const maxS = await page.evaluate(() => Math.max(...window.__speed.model.plots.s));
+  assert.ok(maxS > 1.05, `easeOutBack overshoots: ${maxS}`);
+  for (const w of ['s', 'v', 'a']) assert.equal(await page.evaluate((x) => window.__speed.insidePlot(x), w), 1, `${w} plot holds every sample`);
+  await page.click('#gallery button[data-ease="easeOutElastic"]');
+  await settle(page);
+  for (const w of ['s', 'v', 'a']) assert.equal(await page.evaluate((x) => window.__speed.insidePlot(x), w), 1, `elastic: ${w} plot holds every sample`);
+  // The read-outs sit beside the plots (HTML), naming the value at the cursor.
+  assert.match(await page.textContent('#readout-s'), /^s\(\d\.\d\d\) = -?\d/);
+  // Compare with another ease: its curves are computed and drawn dashed.
+  await page.selectOption('select[data-key="cmp"]', 'ease-in-out');
+  await settle(page);
+  const cmp = await page.evaluate(() => ({ s: window.__speed.model.plots.cmpS?.length, label: window.__speed.model.plots.cmpLabel }));
+  assert.equal(cmp.label, 'CSS ease-in-out');
+  assert.ok(cmp.s > 100);
+  // linear(): its size in characters is shown and is the text's length; fewer digits than
+  // the library's 6 significant ones.
+  const lin = await page.inputValue('#out-linear');
+  const info = await page.textContent('#linear-info');
+  const chars = Number(/(\d+) characters/.exec(info)[1]);
+  assert.equal(chars, lin.length);
+  const six = Number(/6 digits: (\d+)/.exec(info)[1]);
+  assert.ok(chars < six, `rounded linear() is shorter: ${chars} < ${six}`);
+  assert.ok(await page.evaluate((css) => CSS.supports('animation-timing-function', css), lin));
+  assert.deepEqual(problems, []);
+  await page.close();
+});

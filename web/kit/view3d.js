@@ -108,6 +108,7 @@ export function orbitControl(canvas, options) {
     accept = () => true,
     minDistance = 0.5,
     maxDistance = 200,
+    grabsTouch = () => false,
   } = options;
   const o = {
     yaw: options.yaw ?? 0.6,
@@ -117,7 +118,15 @@ export function orbitControl(canvas, options) {
   };
   const pointers = new Map(); // pointerId -> [x, y]
   let pinch = null;
-  canvas.style.touchAction = 'none';
+  // Touch: a one-finger vertical swipe scrolls the page (pan-y); sideways it turns the view;
+  // two fingers pinch to zoom and drag to tilt. A touch that starts on something the page
+  // drags itself (grabsTouch(clientX, clientY) -> true, e.g. a control point) is kept from
+  // scrolling.
+  canvas.style.touchAction = 'pan-y';
+  const touchStart = (ev) => {
+    if (ev.touches.length === 1 && grabsTouch(ev.touches[0].clientX, ev.touches[0].clientY)) ev.preventDefault();
+  };
+  canvas.addEventListener('touchstart', touchStart, { passive: false });
 
   function update() {
     o.pitch = Math.max(-1.5, Math.min(1.5, o.pitch));
@@ -157,6 +166,7 @@ export function orbitControl(canvas, options) {
       const [a, b] = [...pointers.values()];
       const d = Math.hypot(a[0] - b[0], a[1] - b[1]);
       if (d > 1) o.distance = pinch.distance * (pinch.d / d);
+      o.pitch += ((cur[1] - prev[1]) * 0.008) / 2;  // each finger moves the midpoint by half
     } else {
       o.yaw -= (cur[0] - prev[0]) * 0.008;
       o.pitch += (cur[1] - prev[1]) * 0.008;
@@ -189,6 +199,7 @@ export function orbitControl(canvas, options) {
     },
     get dragging() { return pointers.size > 0; },
     destroy() {
+      canvas.removeEventListener('touchstart', touchStart);
       canvas.removeEventListener('pointerdown', down);
       canvas.removeEventListener('pointermove', move);
       canvas.removeEventListener('pointerup', up);
