@@ -8,7 +8,7 @@
 // that doubles back shows the library's message; C++ objects do not leak.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReady, settle, statusText, canvasPixels, assertSamePixels, inkedShare } from './harness.mjs';
+import { useBrowser, waitForReady, settle, statusText, statusLineText, canvasPixels, assertSamePixels, inkedShare } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -149,6 +149,12 @@ test('polyline: touch drag, regions, drawing a stroke, bad input message', async
   // A deformed polyline that doubles back: the library's message, no crash.
   await gotoPage(page, '?m=polyline&pl=10,50;50,50;90,50&pd=10,50;50,50;20,50');
   assert.match(await statusText(page), /^error: PolylineDeformer\.deformed: newPolyline\[1\] turns back by 180 degrees/);
+  // The line the user reads is in the page's words: no function name, no code index; the
+  // library's message is in its Details line.
+  const line = await statusLineText(page);
+  assert.match(line, /^New polyline 2 turns back by 180 degrees/);
+  assert.doesNotMatch(line, /PolylineDeformer|\[\d+\]|\d\.\d{6}/);
+  assert.match(await page.textContent('#status details code'), /^PolylineDeformer\.deformed: /);
   // Garbage in the URL falls back to the defaults; a number out of its slider's range is
   // clamped to it; the address is rewritten and a notice names the parts.
   await gotoPage(page, '?m=sideways&nx=-3&ny=99&pl=1,2&fig=oops');

@@ -23,7 +23,7 @@ async function goto(page, search = '') {
 
 const model = (page) => page.evaluate(() => window.__deform3d.model);
 const st = (page) => page.evaluate(() => window.__deform3d.state);
-const statusOf = (page) => page.evaluate(() => ({ kind: document.getElementById('status').dataset.kind, text: document.getElementById('status').textContent }));
+const statusOf = (page) => page.evaluate(() => ({ kind: document.getElementById('status').dataset.kind, text: document.getElementById('status').dataset.message ?? document.getElementById('status').textContent }));
 
 test('renders; drag a control point; Reset lattice is the identity; no leaks', async () => {
   const { page, problems } = await openPage();

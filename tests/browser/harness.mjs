@@ -81,10 +81,17 @@ export async function waitForReadyOrError(page, flag) {
 export const settle = (page) =>
   page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
-// The #status element as "kind: text", or '' while it is hidden.
+// The #status element as "kind: text", or '' while it is hidden; for a library error the
+// text is the library's own message (its details line, kit/status.js), which the tests match.
 export const statusText = (page) => page.evaluate(() => {
   const el = document.getElementById('status');
-  return el.hidden ? '' : `${el.dataset.kind}: ${el.textContent}`;
+  return el.hidden ? '' : `${el.dataset.kind}: ${el.dataset.message ?? el.textContent}`;
+});
+
+// The #status line as the user reads it (without the details), or '' while it is hidden.
+export const statusLineText = (page) => page.evaluate(() => {
+  const el = document.getElementById('status');
+  return el.hidden ? '' : (el.querySelector('.status-text')?.textContent ?? el.textContent);
 });
 
 // The canvas with this id as a PNG data URL.

@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: MIT
 // kit/served.js: a classic (non-module) script, so that it runs even from file://, where the
 // pages' modules and the WebAssembly cannot load: it tells the visitor to serve the pages.
+// It also marks a touch-first device (html data-touch="1") before the page is drawn.
 (function () {
+  // Touch-first devices get touch hints (.touch-only) instead of keyboard ones (.keys-only).
+  if (window.matchMedia && (matchMedia('(pointer: coarse)').matches || matchMedia('(hover: none)').matches)) {
+    document.documentElement.dataset.touch = '1';
+  }
   if (location.protocol !== 'file:') return;
   function show() {
     var note = document.createElement('div');
