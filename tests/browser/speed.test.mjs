@@ -237,7 +237,7 @@ test('easing editing: cubic-bezier handles and typed text, gallery, compare, aut
   assert.ok(h, 'the handles are drawn for cubic-bezier');
   await page.mouse.move(box.x + h[0], box.y + h[1]);
   await page.mouse.down();
-  for (let k = 1; k <= 6; k++) await page.mouse.move(box.x + h[0] + 5 * k, box.y + h[1] - 4 * k);
+  for (let k = 1; k <= 8; k++) await page.mouse.move(box.x + h[0] + 8 * k, box.y + h[1] - 3 * k);
   await page.mouse.up();
   await settle(page);
   const s1 = await pageState(page);
