@@ -43,6 +43,15 @@ test('draws the default morph; t = 0 / 1 show the images; drawing a line pair; U
   assert.equal(m.method, 'lines');
   assert.equal(m.complete, 10);
   assert.equal(m.error, '');
+  // The first frame builds the morph: its time is labelled cold; the next frame's is not.
+  assert.equal(m.cold, true);
+  assert.match(await page.textContent('#subR'), /ms \(cold: includes building the morph\)$/);
+  await page.evaluate(() => window.__morph.setTime(0.4));
+  await settle(page);
+  assert.equal((await model(page)).cold, false);
+  assert.match(await page.textContent('#subR'), /^t = 0\.40 · [\d.]+ ms$/);
+  await page.evaluate(() => window.__morph.setTime(0.5));
+  await settle(page);
   const mid = await canvasPixels(page, 'result');
   // t = 0: the result is image A (the cat's green eye at (0.38, 0.5)); t = 1: image B.
   await page.evaluate(() => window.__morph.setTime(0));
