@@ -18,113 +18,16 @@ import { dragHandles } from './kit/handles.js';
 import { insertionIndex } from './kit/polygon.js';
 import { slider, select, toggle } from './kit/controls.js';
 import { plot } from './kit/plot.js';
-import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
+import { readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine } from './kit/status.js';
 import { frameLoop } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
 import { undoStack, undoButtons } from './kit/undo.js';
 import { WORLD, ROUND } from './kit/units.js';
 
-// ---- constants ----------------------------------------------------------------------
-
-const MAX_POINTS = 60;
-
-const FAMILIES = [
-  { value: 'catmullRom', label: 'Catmull-Rom' },
-  { value: 'cardinal', label: 'Cardinal' },
-  { value: 'kochanekBartels', label: 'Kochanek-Bartels (TCB)' },
-  { value: 'hermite', label: 'Hermite (tangent handles)' },
-  { value: 'naturalCubic', label: 'Natural cubic' },
-  { value: 'bezier', label: 'Bezier (piecewise cubic)' },
-  { value: 'bspline', label: 'B-spline' },
-];
-
-const ABOUT = {
-  catmullRom:
-    'Interpolating, local control. Barry-Goldman form with knot spacing |ΔP|^α: 0 uniform, ' +
-    '0.5 centripetal (no cusps), 1 chordal. Each segment is mapped to one unit of u, so for ' +
-    'α > 0 the joints are G1: same direction, different speed.',
-  cardinal:
-    'Interpolating, local control. Tangent (1 − tension)/2 · (P[i+1] − P[i−1]); tension 0 is ' +
-    'the uniform Catmull-Rom spline, 1 gives zero tangents. Joints are C1.',
-  kochanekBartels:
-    'Interpolating, local control. Tension tightens or slackens the curve at the keys, ' +
-    'continuity ≠ 0 gives different incoming and outgoing tangents (corners), bias shifts ' +
-    'the overshoot towards the next or the previous key.',
-  hermite:
-    'Interpolating, local control, tangents given by you: drag the square handle of a point ' +
-    '(it sits at P + T/3). New points get a Catmull-Rom tangent; Delete on a selected ' +
-    'handle resets it. One tangent per point makes the joints C1.',
-  naturalCubic:
-    'Interpolating, global control (Fig. 30b): one tridiagonal solve for all the tangents ' +
-    'makes every joint C2, with zero curvature at the ends (periodic when closed). Moving ' +
-    'one point moves the whole curve a little.',
-  bezier:
-    'Approximating: the curve passes through every third point (filled) and is pulled ' +
-    'towards the others (hollow). 3n + 1 points make n segments (3n when closed). Joints ' +
-    'are C0 unless the handles on either side line up (G1) or mirror each other (C1).',
-  bspline:
-    'Approximating, local control. Degree k joins its segments with C(k−1) continuity; ' +
-    'clamped knots make the curve start and end at the end points, closed makes it periodic.',
-};
-
-const CONTINUITY = [
-  { key: 'none', label: 'gap', color: '#c2413b' },
-  { key: 'C0', label: 'C0 position', color: '#d97a26' },
-  { key: 'G1', label: 'G1 direction', color: '#a88a12' },
-  { key: 'C1', label: 'C1 velocity', color: '#3f6fc1' },
-  { key: 'C2', label: 'C2 acceleration', color: '#2f8a57' },
-];
-const CONT_COLOR = Object.fromEntries(CONTINUITY.map((c) => [c.key, c.color]));
-
-const COLORS = {
-  curve: '#1d2430',
-  polygon: '#a3abb6',
-  point: '#ffffff',
-  pointStroke: '#1d2430',
-  selected: '#2b6f75',
-  tangent: '#b8612c',
-  compare: '#c2413b',
-  dotU: '#8a63c9',
-  dotS: '#2b8a8f',
-  grid: '#e9e7e0',
-};
-
-const DEFAULT_POINTS = [
-  [18, 72], [38, 26], [66, 18], [82, 52], [98, 84], [128, 80], [143, 34],
-];
-
-const inWorld = (p) => p[0] >= WORLD[0] && p[0] <= WORLD[2] && p[1] >= WORLD[1] && p[1] <= WORLD[3];
-
-function pointsField(def) {
-  const base = field.points(def, { minCount: 0, maxCount: MAX_POINTS, digits: 2 });
-  return { ...base, parse: (s) => { const v = base.parse(s); return v && v.every(inWorld) ? v : undefined; } };
-}
-
-const SCHEMA = {
-  f: field.choice('catmullRom', FAMILIES.map((f) => f.value)),
-  p: pointsField(DEFAULT_POINTS),
-  t: field.points([], { minCount: 0, maxCount: MAX_POINTS, lo: -1000, hi: 1000, digits: 2 }),
-  tension: field.number(0, { min: -1, max: 1 }),
-  alpha: field.number(0.5, { min: 0, max: 1 }),
-  T: field.number(0, { min: -1, max: 1 }),
-  C: field.number(0, { min: -1, max: 1 }),
-  B: field.number(0, { min: -1, max: 1 }),
-  degree: field.number(3, { min: 1, max: 7, integer: true }),
-  clamped: field.boolean(true),
-  closed: field.boolean(false),
-  n: field.number(13, { min: 2, max: 60, integer: true }),
-  du: field.boolean(true),
-  ds: field.boolean(true),
-  method: field.choice('adaptive', ['adaptive', 'forward']),
-  samples: field.number(20, { min: 1, max: 256, integer: true }),
-  // A second curve drawn dashed for comparison (Figs. 28, 30): another family through the
-  // same points (vs), and/or the curve before the last move of one point (was: i, x, y).
-  vs: field.choice('none', ['none', ...FAMILIES.filter((f) => f.value !== 'hermite').map((f) => f.value)]),
-  was: field.tuples([], { arity: 3, minCount: 0, maxCount: 1, digits: 2,
-    ranges: [[0, MAX_POINTS - 1], [WORLD[0], WORLD[2]], [WORLD[1], WORLD[3]]],
-    check: (rows) => rows.every((r) => Number.isInteger(r[0])) }),
-};
+import { MAX_POINTS, FAMILIES, ABOUT, CONTINUITY, CONT_COLOR, COLORS, SCHEMA } from './curves/schema.js';
+import { derivedTangent, pill } from './curves/draw.js';
+import { renderPanel, renderLegend } from './curves/panel.js';
 
 // ---- state --------------------------------------------------------------------------
 
@@ -139,30 +42,6 @@ let table = null;
 let model = null; // what the last build produced, for drawing
 let view = null;
 let plotCanvas = null;
-
-function derivedTangent(pts, i, closed) {
-  const n = pts.length;
-  if (n < 2) return [0, 0];
-  let a, b, k;
-  if (closed && n > 2) {
-    a = pts[(i - 1 + n) % n];
-    b = pts[(i + 1) % n];
-    k = 0.5;
-  } else if (i === 0) {
-    a = pts[0];
-    b = pts[1];
-    k = 1;
-  } else if (i === n - 1) {
-    a = pts[n - 2];
-    b = pts[n - 1];
-    k = 1;
-  } else {
-    a = pts[i - 1];
-    b = pts[i + 1];
-    k = 0.5;
-  }
-  return [ROUND(k * (b[0] - a[0])), ROUND(k * (b[1] - a[1]))];
-}
 
 function ensureTangents() {
   if (state.t.length !== state.p.length) {
@@ -357,23 +236,6 @@ function dotRow(ctx, pts, ders, offset, color, radius) {
   }
 }
 
-function pill(ctx, x, y, text, color, k = 1) {
-  ctx.font = `600 ${Math.round(11 * Math.max(0.85, k))}px system-ui, sans-serif`;
-  const w = ctx.measureText(text).width + 10 * k;
-  const h = 17 * k;
-  ctx.fillStyle = 'rgba(255,255,255,0.92)';
-  ctx.strokeStyle = color;
-  ctx.lineWidth = 1.25;
-  ctx.beginPath();
-  ctx.roundRect(x - w / 2, y - h / 2, w, h, 8);
-  ctx.fill();
-  ctx.stroke();
-  ctx.fillStyle = color;
-  ctx.textAlign = 'center';
-  ctx.textBaseline = 'middle';
-  ctx.fillText(text, x, y + 0.5);
-}
-
 function drawStage(ctx, { width, height }) {
   view = fitView(WORLD, width, height, 14);
   // Decorations shrink a little on small canvases (phones); hit radii do not.
@@ -566,70 +428,6 @@ function drawPlot(ctx, { width, height }) {
   });
 }
 
-// ---- the side panel -----------------------------------------------------------------
-
-const fmt = (v, d) => (Number.isFinite(v) ? v.toFixed(d) : String(v));
-const small = (v) => (Math.abs(v) < 1e-9 ? '0' : v.toExponential(1));
-
-function renderPanel() {
-  const stats = document.getElementById('stats');
-  const tableEl = document.getElementById('table');
-  const about = document.getElementById('table-about');
-  if (!model) {
-    stats.innerHTML = '<dt>total length</dt><dd>—</dd>';
-    tableEl.innerHTML = '';
-    about.textContent = '';
-  } else {
-    const e = model.entries;
-    const forward = state.method === 'forward';
-    const last = e.s.length ? e.s[e.s.length - 1] : 0;
-    stats.innerHTML =
-      `<dt>total length</dt><dd id="total-length">${fmt(model.length, 3)}</dd>` +
-      (forward ? `<dt>chord sum (last entry)</dt><dd>${fmt(last, 3)}</dd>` : '') +
-      `<dt>segments</dt><dd>${model.segments} (degree ${model.degree})</dd>` +
-      `<dt>table entries</dt><dd>${e.u.length}</dd>` +
-      `<dt>error estimate</dt><dd>${model.errorEstimate.toExponential(1)}</dd>` +
-      `<dt title="share of the length where u(s) comes from a certified polynomial piece">u(s) in O(1)</dt>` +
-      `<dd>${(100 * model.certifiedShare).toFixed(0)}% of s</dd>`;
-    const breaks = new Set(model.breaks.map((b) => b.toFixed(9)));
-    const limit = 400;
-    const rows = [];
-    const n = e.u.length;
-    const pick = n <= limit ? [...Array(n).keys()] : [...Array(limit / 2).keys(), -1, ...Array.from({ length: limit / 2 }, (_, k) => n - limit / 2 + k)];
-    for (const i of pick) {
-      if (i < 0) {
-        rows.push(`<tr><td colspan="4" style="text-align:center">… ${n - limit} more …</td></tr>`);
-        continue;
-      }
-      const u = e.u[i];
-      const s = e.s[i];
-      const third = forward
-        ? `<td class="${model.exact[i] - s > 1e-9 ? 'neg' : ''}">${small(model.exact[i] - s)}</td>`
-        : `<td>${fmt(model.length > 0 ? s / model.length : 0, 4)}</td>`;
-      rows.push(`<tr class="${breaks.has(u.toFixed(9)) ? 'joint' : ''}"><td>${i}</td><td>${fmt(u, 4)}</td><td>${fmt(s, 3)}</td>${third}</tr>`);
-    }
-    tableEl.innerHTML =
-      `<thead><tr><th>index</th><th>u</th><th>s</th><th>${forward ? 'exact − s' : 's / L'}</th></tr></thead>` +
-      `<tbody>${rows.join('')}</tbody>`;
-    about.textContent = forward
-      ? `Forward differences (Fig. 34): ${state.samples} equal steps of u, s summed from chord lengths, so every entry is a little short of the true length (column "exact − s", from table.distance(u)). Shaded rows are segment joints.`
-      : 'Adaptive Gauss-Legendre integration (Fig. 36): entries at the subdivision points, each s exact to the tolerance; steep parts of s(u) are where the curve moves fast. Shaded rows are segment joints.';
-  }
-  document.getElementById('live').textContent = ib ? `live C++ objects: ${ib.liveInstances()}` : '';
-  document.getElementById('compare-legend').style.display = model?.compare ? '' : 'none';
-}
-
-function renderLegend() {
-  const el = document.getElementById('legend');
-  el.innerHTML =
-    '<span class="group"><span class="group-title">Joints</span>' +
-    CONTINUITY.map((c) => `<span class="item" style="color:${c.color}"><span class="swatch ring"></span><span style="color:var(--muted)">${c.label}</span></span>`).join('') +
-    '</span><span class="group"><span class="group-title">Dots</span>' +
-    `<span class="item"><span class="swatch" style="background:${COLORS.dotU}"></span>equal steps of u</span>` +
-    `<span class="item"><span class="swatch" style="background:${COLORS.dotS}"></span>equal arc length</span></span>` +
-    `<span class="group" id="compare-legend"><span class="item"><span class="swatch" style="background:${COLORS.compare}"></span>dashed: comparison curve</span></span>`;
-}
-
 // ---- wiring ------------------------------------------------------------------------
 
 let stage = null;
@@ -670,7 +468,7 @@ function renderNow() {
   if (dirty) {
     dirty = false;
     build();
-    renderPanel();
+    renderPanel(model, state, ib);
     plotCanvas?.drawNow();
   }
   stage.drawNow();
