@@ -26,7 +26,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
-#include <sstream>
+#include <string>
 
 #include "check.hpp"
 
@@ -173,14 +173,20 @@ public:
         std::size_t pos = 0;
         while (pos <= body.size()) {
             const std::size_t comma = std::min(body.find(',', pos), body.size());
-            std::istringstream item(body.substr(pos, comma - pos));
-            std::string word;
             std::pair<double, std::vector<double>> e;
             bool first = true;
-            while (item >> word) {
+            // The item's words, split on spaces (what this file prints between them).
+            for (std::size_t w = pos; w < comma;) {
+                if (body[w] == ' ') {
+                    ++w;
+                    continue;
+                }
+                const std::size_t end = std::min(body.find(' ', w), comma);
+                const std::string word = body.substr(w, end - w);
                 if (first) e.first = std::strtod(word.c_str(), nullptr);
                 else e.second.push_back(std::strtod(word.c_str(), nullptr) / 100.0);  // "x%"
                 first = false;
+                w = end;
             }
             entries.push_back(e);
             pos = comma + 1;
@@ -345,16 +351,15 @@ CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
     auto attempt = [&](int digits) {
         Attempt A;
         const std::size_t n = raw.size();
-        std::ostringstream os;
-        os << "linear(";
+        std::string text = "linear(";
         for (std::size_t k = 0; k < n; ++k) {
-            if (k) os << ", ";
-            os << cssNumber(raw[k].s, digits);
+            if (k) text += ", ";
+            text += cssNumber(raw[k].s, digits);
             if (k != 0 && k + 1 != n)
-                os << " " << (isJump(raw[k].t) ? exactPercent(raw[k].t) : cssPercent(raw[k].t, digits)) << "%";
+                text += " " + (isJump(raw[k].t) ? exactPercent(raw[k].t) : cssPercent(raw[k].t, digits)) + "%";
         }
-        os << ")";
-        A.result.css = os.str();
+        text += ")";
+        A.result.css = text;
         const CssLinearFunction css(A.result.css);
         const std::vector<double>& T = css.inputs();
         const std::vector<double>& S = css.outputs();

@@ -16,29 +16,17 @@
 #include "inbetween/spring.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "check.hpp"
 
 namespace inbetween {
 
 using detail::fail;
+using detail::num;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::string num(double v) {
-    std::ostringstream os;
-    os.precision(15);
-    os << v;
-    if (std::stod(os.str()) != v) {
-        os.str("");
-        os.precision(17);
-        os << v;
-    }
-    return os.str();
-}
 
 // u with (1 + u) e^{-u} = 0.001 (u > 1): Newton on ln(1 + u) - u + ln(1000), which is concave
 // and decreasing there, so the iteration from the right converges monotonically.

@@ -222,6 +222,50 @@ describe('Float32 in and out', () => {
     }
   });
 
+  test('path frames: out holds the position, tangent, normal and binormal blocks', () => {
+    const helix = ib.catmullRom([[1, 0, 0], [0, 1, 0.5], [-1, 0, 1], [0, -1, 1.5], [1, 0, 2]]);
+    const us = f32([0, 0.3, 1.1, 2.5, 4]);
+    const n3 = 3 * us.length;
+    const blocks = ['position', 'tangent', 'normal', 'binormal'];
+    try {
+      for (const opts of [undefined, { method: 'rotationMinimizing' }, { method: 'centerOfInterest', center: [0, 0, 1] }]) {
+        const what = opts?.method ?? 'frenet';
+        const ref = ib.frames(helix, Float64Array.from(us), opts);
+        // The four arrays one after the other: what out must hold.
+        const flat = (r) => blocks.flatMap((key) => Array.from(r[key]));
+        // A call's blocks as one array: out itself when given (after checking the result's
+        // arrays are views of it), else the four arrays joined.
+        checkFloat32(`frames ${what}`, us, 4 * n3, (u, o) => {
+          const r = ib.frames(helix, u, opts, o);
+          assert.equal(r.closingTwist, ref.closingTwist);
+          assert.deepEqual(r.filled, ref.filled);
+          if (o === undefined) return Float64Array.from(flat(r));
+          const a = o.array ?? o;
+          blocks.forEach((key, k) => {
+            assert.equal(r[key].buffer, a.buffer, `${what}: ${key} is a view of out`);
+            assert.equal(r[key].byteOffset, a.byteOffset + k * n3 * a.BYTES_PER_ELEMENT, `${what}: ${key} is block ${k}`);
+            assert.equal(r[key].length, n3);
+          });
+          return o;
+        });
+        assert.deepEqual(flat(ref).length, 4 * n3);
+      }
+      throwsExactly(() => ib.frames(helix, us, undefined, new Float32Array(4 * n3 - 1)), RangeError, /^frames: out holds 59 numbers, needs 60$/);
+      throwsExactly(() => ib.frames(helix, us, undefined, [0]), TypeError, /^frames: out must be a Float64Array or a Float32Array \(got an array\)$/);
+      throwsExactly(() => ib.frames(helix, us, new Float32Array(4 * n3)), TypeError, /^frames: options must be an object \(got a Float32Array\); out is the last argument/);
+      throwsExactly(() => ib.frames(helix, us, { out: new Float32Array(4 * n3) }), TypeError, /^frames: out is not an option: pass it as the last argument$/);
+      const small = ib.float32Buffer(4 * n3 - 3);
+      try {
+        throwsExactly(() => ib.frames(helix, us, undefined, small), RangeError, /^frames: out holds 57 numbers, needs 60$/);
+      } finally {
+        small.dispose();
+      }
+      throwsExactly(() => ib.frames(helix, us, undefined, small), Error, /^frames: out is a disposed Float32Buffer$/);
+    } finally {
+      helix.dispose();
+    }
+  });
+
   test('Float32Buffer: contents, rounding, dispose', () => {
     const b = ib.float32Buffer([0.1, 2, -3.5]);
     assert.ok(b instanceof Float32Buffer);

@@ -16,6 +16,18 @@ const frArrays: Float64Array[] = [fr.position, fr.tangent, fr.normal, fr2.binorm
 const span: readonly [number, number] | undefined = fr.filled[0];
 const twist: number = fr.closingTwist;
 
+// out: the four arrays are views of it, of its element type.
+const out32 = new Float32Array(24);
+const fr32 = ib.frames(c, new Float32Array([0, 1]), undefined, out32);
+const posF32: Float32Array = fr32.position;
+const buf = ib.float64Buffer(24);
+const frBuf: Frames = ib.frames(c, [0, 1], fopts, buf);
+buf.dispose();
+// @ts-expect-error out is a typed array or a heap buffer, not an option
+ib.frames(c, [0], { out: out32 });
+// @ts-expect-error the views of a Float32Array out are Float32Arrays
+const notF64: Float64Array = fr32.normal;
+
 // @ts-expect-error unknown frame method
 ib.frames(c, [0], { method: 'bishop' });
 // @ts-expect-error frames need a Curve
@@ -23,4 +35,4 @@ ib.frames(q, [0]);
 c.dispose();
 q.dispose();
 
-export { frArrays, span, twist };
+export { frArrays, span, twist, posF32, frBuf, notF64 };

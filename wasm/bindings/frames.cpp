@@ -4,7 +4,9 @@
 // The JS layer (wasm/js/frames.js) has checked the options and hands over the method code,
 // fixed vectors as Float64Arrays of 3 (initialNormal: empty when not given) and the centre /
 // up paths as Curve handles or null. The result crosses as one object of interleaved
-// Float64Arrays (3 numbers per u) plus the filled spans and the closing twist.
+// Float64Arrays (3 numbers per u) plus the filled spans and the closing twist; with `out`
+// (a Float64Array or Float32Array of 12 numbers per u, checked in JS) the four blocks are
+// written into it instead.
 #include "common.hpp"
 
 #include "inbetween/frames.hpp"
@@ -21,7 +23,7 @@ glm::dvec3 vec3(const val& flat) {
 
 // method: 0 Frenet, 1 RotationMinimizing, 2 CenterOfInterest (the FrameMethod order).
 val jsFrames(const JsCurve& curve, val us, int method, val center, const JsCurve* centerPath,
-             val up, const JsCurve* upPath, val initialNormal, bool closeTwist, double bank) {
+             val up, const JsCurve* upPath, val initialNormal, bool closeTwist, double bank, val out) {
     FrameOptions o;
     o.method = static_cast<FrameMethod>(method);
     o.center = vec3(center);
@@ -49,10 +51,14 @@ val jsFrames(const JsCurve& curve, val us, int method, val center, const JsCurve
         }
     }
     val result = val::object();
-    result.set("position", copyOut(p, 3 * n));
-    result.set("tangent", copyOut(t, 3 * n));
-    result.set("normal", copyOut(nn, 3 * n));
-    result.set("binormal", copyOut(b, 3 * n));
+    if (out.isUndefined()) {
+        result.set("position", copyOut(p, 3 * n));
+        result.set("tangent", copyOut(t, 3 * n));
+        result.set("normal", copyOut(nn, 3 * n));
+        result.set("binormal", copyOut(b, 3 * n));
+    } else {
+        copyOut(p, 12 * n, out);  // the JS layer makes the four arrays views of its blocks
+    }
     val filled = val::array();
     int i = 0;
     for (const auto& span : r.filled) {

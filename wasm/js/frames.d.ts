@@ -2,7 +2,8 @@
 // Frames along a path (C++ inbetween/frames.hpp): Frenet (EQ 56), center of interest
 // (EQ 57-58) and rotation-minimizing frames.
 import type { Curve } from './curves.js';
-import type { NumbersInput } from './args.js';
+import type { BatchNumbers } from './args.js';
+import type { Float32Buffer, Float64Buffer } from './heap.js';
 import type { Vec3Input } from './quaternion.js';
 
 export type FrameMethod = 'frenet' | 'rotationMinimizing' | 'centerOfInterest';
@@ -41,7 +42,23 @@ export interface Frames {
   closingTwist: number;
 }
 
+/** Frames written into an `out` of type `A`: the four arrays are views of it. */
+export interface FramesIn<A extends Float64Array | Float32Array> extends Omit<Frames, 'position' | 'tangent' | 'normal' | 'binormal'> {
+  position: A;
+  tangent: A;
+  normal: A;
+  binormal: A;
+}
+
 export interface FramesApi {
   /** Frames of a 2D or 3D curve at every u (in its domain; non-decreasing for 'rotationMinimizing'). */
-  frames(curve: Curve, us: NumbersInput, options?: FramesOptions): Frames;
+  frames(curve: Curve, us: BatchNumbers, options?: FramesOptions): Frames;
+  /**
+   * The same, written into `out` (at least 12 numbers per u: the position, tangent, normal and
+   * binormal blocks one after the other); the result's four arrays are views of those blocks
+   * (of `out.array` for a heap buffer). A Float32 `out` gets each double rounded to float.
+   */
+  frames<Out extends Float64Array | Float32Array>(curve: Curve, us: BatchNumbers, options: FramesOptions | undefined, out: Out): FramesIn<Out>;
+  frames(curve: Curve, us: BatchNumbers, options: FramesOptions | undefined, out: Float64Buffer): Frames;
+  frames(curve: Curve, us: BatchNumbers, options: FramesOptions | undefined, out: Float32Buffer): FramesIn<Float32Array>;
 }
