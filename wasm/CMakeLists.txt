@@ -40,19 +40,37 @@ target_include_directories(inbetween_wasm PRIVATE ${PROJECT_SOURCE_DIR}/core/inc
 target_include_directories(inbetween_wasm SYSTEM PRIVATE ${glm_only})
 
 # Shared by compile and link: the two must agree.
-#   -O3          the kernels are the product; link-time -O3 also runs binaryen's optimizer.
 #   -msimd128    the kernels use SIMD128 (relaxed SIMD: LLVM 14 emits pre-standard opcodes that Node 20 rejects).
 #   -fwasm-exceptions  C++ errors become JS exceptions (InvalidArgument -> RangeError); needed
 #                at compile AND link time, or the link falls back to JS-based exceptions.
-set(wasm_common_flags -O3 -msimd128 -fwasm-exceptions)
+set(wasm_common_flags -msimd128 -fwasm-exceptions)
+# -Oz by default: set-up code, parsers, message formatting and the bindings (which only
+# marshal arguments) are most of the module and run once per object, not per sample.
 # -DNDEBUG: no assert() (GLM's index checks) and no __assert_fail message strings in the module.
-target_compile_options(inbetween_wasm PRIVATE ${wasm_common_flags} -Wall -Wextra -DNDEBUG)
-# The bindings only marshal arguments (the kernels are in core/src): -Oz, smaller code, no
-# measurable cost per call.
-file(GLOB binding_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/wasm/bindings/*.cpp)
-set_source_files_properties(${binding_sources} PROPERTIES COMPILE_OPTIONS -Oz)
+target_compile_options(inbetween_wasm PRIVATE ${wasm_common_flags} -Oz -Wall -Wextra -DNDEBUG)
+# -O3 for the sources whose loops run per sample, point, vertex or pixel (the rows of
+# `npm run bench`): at -Oz they run 2-15x slower (clang stops inlining and unrolling, and
+# V8's baseline tier, which runs a first call, inlines nothing itself). A source file holds
+# either hot loops or set-up (curves.cpp evaluates, curves_interpolating.cpp builds), so the
+# split is per file.
+set(wasm_kernel_sources
+  arclength arclength_table cubic_bezier_ease curves deform easing ffd frames morph
+  morph_feature morph_mesh quaternion shapes_interpolator shapes_time smoothing)
+list(TRANSFORM wasm_kernel_sources PREPEND ${PROJECT_SOURCE_DIR}/core/src/)
+list(TRANSFORM wasm_kernel_sources APPEND .cpp)
+foreach(f ${wasm_kernel_sources})
+  # A renamed or split file would silently fall back to -Oz.
+  if(NOT EXISTS ${f})
+    message(FATAL_ERROR "wasm/CMakeLists.txt: kernel source ${f} does not exist (update wasm_kernel_sources)")
+  endif()
+endforeach()
+set_source_files_properties(${wasm_kernel_sources} PROPERTIES COMPILE_OPTIONS -O3)
 
 target_link_options(inbetween_wasm PRIVATE ${wasm_common_flags}
+  # -O3 at link time: binaryen's optimizer on the linked module. -Oz there saves another
+  # 95 KB but inlines nothing across the module, and the first calls, which V8 runs in its
+  # baseline tier (no inlining of its own), got 2-4x slower (a first cubic-bezier ease).
+  -O3
   # Embind: the bindings are EMSCRIPTEN_BINDINGS blocks.
   --bind
   # Batch calls and meshes grow the heap as needed.
