@@ -13,8 +13,8 @@
 //   theta = j / count.
 // - The 1e-12 margin: a point on a face (round-off either way) must not flip between
 //   deformed and left alone.
-// Joins between lattices are in ffd_join.cpp, lattices used together (sequence, hierarchy,
-// key frames) in ffd_compose.cpp.
+// The batch kernels of deform() are in ffd_batch.cpp, joins between lattices in
+// ffd_join.cpp, lattices used together (sequence, hierarchy, key frames) in ffd_compose.cpp.
 #include "inbetween/ffd.hpp"
 
 #include <glm/geometric.hpp>
@@ -26,6 +26,7 @@
 #include <string>
 
 #include "check.hpp"
+#include "ffd_internal.hpp"
 
 namespace inbetween {
 
@@ -34,10 +35,9 @@ namespace {
 using glm::dvec3;
 using detail::fail;
 
-constexpr int kMaxDegree = 20;
+using namespace ffd_detail;  // kMargin, kMaxDegree, kTwoPi, spanIndex, solveFrame
+
 constexpr int kMaxDivisions = 64;
-constexpr double kMargin = 1e-12;
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 // One axis's basis at a coordinate: the degree + 1 non-zero values (and derivatives with
 // respect to the coordinate), for control points first .. first + degree (periodic: mod count).
@@ -46,15 +46,6 @@ struct AxisEval {
     double n[kMaxDegree + 1];
     double dn[kMaxDegree + 1];
 };
-
-// floor(x * spans) clamped to [0, spans - 1]: the span (or cell) a local coordinate falls in.
-// Clamped before the conversion to int, since a point far outside a small lattice gives a
-// product beyond int's range (NaN gives 0).
-inline int spanIndex(double x, int spans) {
-    const double s = std::floor(x * spans);
-    if (!(s >= 1.0)) return 0;
-    return s >= spans - 1 ? spans - 1 : static_cast<int>(s);
-}
 
 // Cox-de Boor triangle (the B-spline basis of degree d on knot span `span`, x in or near
 // [knots[span], knots[span + 1]]): n[0..d] = N_{span-d..span}. With `lower`, the degree d - 1
@@ -192,6 +183,37 @@ void buildPolynomials(Lattice::Axis& a) {
     }
 }
 
+// Classical Gram-Schmidt with one reorthogonalization pass: Q orthogonal to round-off while
+// the frame's condition number times epsilon stays below 1 (the volume check keeps it there).
+Lattice::Frame frameOf(const dvec3& s, const dvec3& t, const dvec3& u) {
+    Lattice::Frame f;
+    const double r00 = detail::robustLength(s);
+    f.q[0] = s / r00;
+    dvec3 v = t;
+    for (int pass = 0; pass < 2; ++pass) {
+        const double c = glm::dot(f.q[0], v);
+        v -= c * f.q[0];
+        f.r01 += c;
+    }
+    const double r11 = detail::robustLength(v);
+    f.q[1] = v / r11;
+    v = u;
+    for (int pass = 0; pass < 2; ++pass) {
+        const double c0 = glm::dot(f.q[0], v);
+        v -= c0 * f.q[0];
+        const double c1 = glm::dot(f.q[1], v);
+        v -= c1 * f.q[1];
+        f.r02 += c0;
+        f.r12 += c1;
+    }
+    const double r22 = detail::robustLength(v);
+    f.q[2] = v / r22;
+    f.inv[0] = 1.0 / r00;
+    f.inv[1] = 1.0 / r11;
+    f.inv[2] = 1.0 / r22;
+    return f;
+}
+
 }  // namespace
 
 // ---- Lattice -------------------------------------------------------------------------------
@@ -227,14 +249,24 @@ Lattice::Lattice(const LatticeOptions& o) : o_(o) {
         }
         buildPolynomials(axes_[a]);
     }
-    const double volume = glm::dot(o.s, glm::cross(o.t, o.u));
-    const double scale = glm::length(o.s) * glm::length(o.t) * glm::length(o.u);
-    if (!(std::fabs(volume) > 1e-12 * scale) || !(scale > 0.0) || !std::isfinite(volume))
-        fail(fn, ": s, t, u must span a volume (s . (t x u) = ", volume, ", |s||t||u| = ", scale, ")");
-    // EQ 67-69: the three denominators are the same triple product.
-    rows_[0] = glm::cross(o.t, o.u) / volume;
-    rows_[1] = glm::cross(o.u, o.s) / volume;
-    rows_[2] = glm::cross(o.s, o.t) / volume;
+    // The triple product in units of |s||t||u| (from unit vectors: no product of three
+    // lengths to underflow or overflow); 1 for orthogonal axes, 0 for coplanar ones.
+    const double ls = detail::robustLength(o.s), lt = detail::robustLength(o.t), lu = detail::robustLength(o.u);
+    if (!(ls > 0.0 && lt > 0.0 && lu > 0.0))
+        fail(fn, ": s, t, u must span a volume (|s| = ", ls, ", |t| = ", lt, ", |u| = ", lu, ")");
+    const dvec3 sh = o.s / ls, th = o.t / lt, uh = o.u / lu;
+    const double ratio = glm::dot(sh, glm::cross(th, uh));
+    if (!(std::fabs(ratio) > 1e-12))
+        fail(fn, ": s, t, u must span a volume (s . (t x u) / (|s||t||u|) = ", ratio, ")");
+    // EQ 67-69: the three denominators are the same triple product, ratio |s||t||u|.
+    rows_[0] = glm::cross(th, uh) / (ratio * ls);
+    rows_[1] = glm::cross(uh, sh) / (ratio * lt);
+    rows_[2] = glm::cross(sh, th) / (ratio * lu);
+    frame_ = frameOf(o.s, o.t, o.u);
+    for (int a = 0; a < 3; ++a)
+        if (!detail::finite(rows_[a]) || !detail::finite(frame_.q[a]) || !std::isfinite(frame_.inv[a]))
+            fail(fn, ": s, t, u are too short to invert in double precision (|s| = ", ls, ", |t| = ", lt,
+                 ", |u| = ", lu, ")");
 
     const int cl = axes_[0].count, cm = axes_[1].count, cn = axes_[2].count;
     rest_.resize(static_cast<std::size_t>(cl) * cm * cn);
@@ -345,10 +377,12 @@ void Lattice::reset() {
     updateCells(-1, 0, 0);
 }
 
-glm::dvec3 Lattice::localCoordinates(const glm::dvec3& x) const {
-    const dvec3 d = x - o_.origin;
-    const dvec3 l(glm::dot(rows_[0], d), glm::dot(rows_[1], d), glm::dot(rows_[2], d));
-    if (o_.kind == LatticeKind::Box) return l;
+namespace {
+
+// (s, t, u) or (r, theta, z) of x; Infinity for a point too far from a small lattice.
+dvec3 localOf(const Lattice::Frame& frame, const dvec3& origin, LatticeKind kind, const dvec3& x) {
+    const dvec3 l = solveFrame(frame, x - origin);
+    if (kind == LatticeKind::Box) return l;
     const double r = std::hypot(l.x, l.y);
     double th = r > 0.0 ? std::atan2(l.y, l.x) / kTwoPi : 0.0;
     if (th < 0.0) th += 1.0;
@@ -356,8 +390,18 @@ glm::dvec3 Lattice::localCoordinates(const glm::dvec3& x) const {
     return {r, th, l.z};
 }
 
+}  // namespace
+
+glm::dvec3 Lattice::localCoordinates(const glm::dvec3& x) const {
+    const dvec3 l = localOf(frame_, o_.origin, o_.kind, x);
+    if (!detail::finite(l))
+        fail("Lattice.localCoordinates: x is too far from the lattice for its local coordinates to be finite (got (",
+             x.x, ", ", x.y, ", ", x.z, "))");
+    return l;
+}
+
 bool Lattice::contains(const glm::dvec3& x) const {
-    const dvec3 l = localCoordinates(x);
+    const dvec3 l = localOf(frame_, o_.origin, o_.kind, x);  // Infinity / NaN: outside
     for (int a = 0; a < 3; ++a) {
         if (axes_[a].periodic) continue;
         if (!(l[a] >= -kMargin && l[a] <= 1.0 + kMargin)) return false;
@@ -387,6 +431,30 @@ inline dvec3 contract(const dvec3* P, int cm, int cn, const AxisEval* e, const i
     return acc;
 }
 
+// The cylinder's dF/dtheta: sum_i sum_j sum_k ns[i] nt'[j] nu[k] (D[i, j, k] - D[i, first j, k]).
+// The basis derivatives along theta sum to zero, so subtracting one offset per (i, k) leaves
+// the value unchanged; on the axis (i = 0, where the control points of a ring coincide at
+// rest and usually move together) the differences are exactly zero, so the term stays zero
+// there instead of carrying round-off that the 1 / r of the theta gradient would magnify.
+inline dvec3 thetaDerivative(const dvec3* P, int cm, int cn, const AxisEval* e, const int* deg, int around) {
+    dvec3 acc(0.0);
+    for (int a = 0; a <= deg[0]; ++a) {
+        const int i = e[0].first + a;
+        dvec3 ri(0.0);
+        const int j0 = ((e[1].first % around) + around) % around;
+        const dvec3* ref = P + (static_cast<std::size_t>(i) * cm + j0) * cn + e[2].first;
+        for (int b = 0; b <= deg[1]; ++b) {
+            const int j = (((e[1].first + b) % around) + around) % around;
+            const dvec3* row = P + (static_cast<std::size_t>(i) * cm + j) * cn + e[2].first;
+            dvec3 q(0.0);
+            for (int c = 0; c <= deg[2]; ++c) q += e[2].n[c] * (row[c] - ref[c]);
+            ri += e[1].dn[b] * q;
+        }
+        acc += e[0].n[a] * ri;
+    }
+    return acc;
+}
+
 }  // namespace
 
 glm::dvec3 Lattice::deform(const glm::dvec3& x) const {
@@ -395,216 +463,14 @@ glm::dvec3 Lattice::deform(const glm::dvec3& x) const {
     return out;
 }
 
-namespace {
-
-// The non-zero basis values at x from the per-span polynomials (Horner in the offset from
-// the span's start); returns the first control index (periodic: not yet wrapped). D > 0 fixes
-// the degree at compile time (the common cubic lattice unrolls), D = 0 reads it from the axis.
-template <int D>
-inline int weights(const Lattice::Axis& a, double x, double* w) {
-    const int d = D > 0 ? D : a.degree;
-    int sp = 0, first;
-    double tau;
-    if (a.periodic) {
-        const double y = x * a.count + 0.5 * (d + 1);
-        const double fl = std::floor(y);
-        first = static_cast<int>(fl) - d;
-        tau = y - fl;
-    } else {
-        sp = spanIndex(x, a.spans);
-        tau = x - a.knots[d + sp];
-        first = sp;
-    }
-    const double* c = a.coef.data() + static_cast<std::size_t>(sp) * (d + 1) * (d + 1);
-    for (int r = 0; r <= d; ++r) {
-        const double* cr = c + r * (d + 1);
-        double v = cr[d];
-        for (int p = d - 1; p >= 0; --p) v = v * tau + cr[p];
-        w[r] = v;
-    }
-    return first;
-}
-
-// Points in -> out through a box (D > 0: every axis of degree D) or, with periodic theta, a
-// cylinder (displacement form). Contracts k first, then j, then i.
-template <int D>
-std::size_t deformKernel(const Lattice::Axis* ax, const dvec3* P, const dvec3* rows, const dvec3& p0, bool keep,
-                  bool cyl, const double* in, double* out, std::size_t n) {
-    constexpr int kW = (D > 0 ? D : kMaxDegree) + 1;
-    const int d0 = D > 0 ? D : ax[0].degree, d1 = D > 0 ? D : ax[1].degree, d2 = D > 0 ? D : ax[2].degree;
-    const int cm = ax[1].count, cn = ax[2].count;
-    const dvec3 r0 = rows[0], r1 = rows[1], r2 = rows[2];
-    double w0[kW], w1[kW], w2[kW];
-    std::size_t bad = 0;  // 1 + the first point whose local coordinates are not finite
-    for (std::size_t p = 0; p < n; ++p) {
-        const dvec3 x(in[3 * p], in[3 * p + 1], in[3 * p + 2]);
-        const dvec3 dx = x - p0;
-        double l0 = glm::dot(r0, dx), l1 = glm::dot(r1, dx), l2 = glm::dot(r2, dx);
-        if (cyl) {
-            const double r = std::sqrt(l0 * l0 + l1 * l1);  // not hypot: slow in glibc, and l is O(1) inside
-            double th = r > 0.0 ? std::atan2(l1, l0) / kTwoPi : 0.0;
-            if (th < 0.0) th += 1.0;
-            l0 = r;
-            l1 = th;
-        }
-        bool inside = std::isfinite(l0) && std::isfinite(l1) && std::isfinite(l2);
-        if (!inside && bad == 0) bad = p + 1;
-        if (keep && !(l0 >= -kMargin && l0 <= 1.0 + kMargin && l2 >= -kMargin && l2 <= 1.0 + kMargin &&
-                      (cyl || (l1 >= -kMargin && l1 <= 1.0 + kMargin))))
-            inside = false;
-        dvec3 y = x;
-        if (inside) {
-            const int f0 = weights<D>(ax[0], l0, w0);
-            const int f1 = weights<D>(ax[1], l1, w1);
-            const int f2 = weights<D>(ax[2], l2, w2);
-            dvec3 acc(0.0);
-            for (int a = 0; a <= d0; ++a) {
-                dvec3 ri(0.0);
-                for (int b = 0; b <= d1; ++b) {
-                    int j = f1 + b;
-                    if (cyl) j = ((j % cm) + cm) % cm;
-                    const dvec3* row = P + (static_cast<std::size_t>(f0 + a) * cm + j) * cn + f2;
-                    dvec3 q = w2[0] * row[0];
-                    for (int c = 1; c <= d2; ++c) q += w2[c] * row[c];
-                    ri += w1[b] * q;
-                }
-                acc += w0[a] * ri;
-            }
-            y = cyl ? x + acc : acc;
-        }
-        out[3 * p] = y.x;
-        out[3 * p + 1] = y.y;
-        out[3 * p + 2] = y.z;
-    }
-    return bad;
-}
-
-// The power-form kernel (box, degree D on every axis): locate the cell, then Horner in tau2,
-// in tau1 and in tau0. Fixed trip counts over contiguous numbers, so the compiler vectorizes
-// them.
-template <int D>
-#if defined(__GNUC__)
-__attribute__((always_inline)) inline
-#endif
-std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const dvec3* rows, const dvec3& p0, bool keep,
-                 const double* in, double* out, std::size_t n) {
-    constexpr int N = D + 1, B = N * N * N * 3;
-    const int sp0 = ax[0].spans, sp1 = ax[1].spans, sp2 = ax[2].spans;
-    const double* k0 = ax[0].knots.data() + D;
-    const double* k1 = ax[1].knots.data() + D;
-    const double* k2 = ax[2].knots.data() + D;
-    const dvec3 r0 = rows[0], r1 = rows[1], r2 = rows[2];
-    std::size_t bad = 0;
-    for (std::size_t p = 0; p < n; ++p) {
-        const double x = in[3 * p], y = in[3 * p + 1], z = in[3 * p + 2];
-        const double dx = x - p0.x, dy = y - p0.y, dz = z - p0.z;
-        const double l0 = r0.x * dx + r0.y * dy + r0.z * dz;
-        const double l1 = r1.x * dx + r1.y * dy + r1.z * dz;
-        const double l2 = r2.x * dx + r2.y * dy + r2.z * dz;
-        const bool finite = std::isfinite(l0) && std::isfinite(l1) && std::isfinite(l2);
-        const bool inside = l0 >= -kMargin && l0 <= 1.0 + kMargin && l1 >= -kMargin && l1 <= 1.0 + kMargin &&
-                            l2 >= -kMargin && l2 <= 1.0 + kMargin;
-        if (!finite && bad == 0) bad = p + 1;
-        if (!finite || (keep && !inside)) {
-            out[3 * p] = x;
-            out[3 * p + 1] = y;
-            out[3 * p + 2] = z;
-            continue;
-        }
-        const int c0 = spanIndex(l0, sp0), c1 = spanIndex(l1, sp1), c2 = spanIndex(l2, sp2);
-        const double t0 = l0 - k0[c0], t1 = l1 - k1[c1], t2 = l2 - k2[c2];
-        const double* C = cells + ((static_cast<std::size_t>(c0) * sp1 + c1) * sp2 + c2) * B;
-        if constexpr (D == 3) {
-            // Estrin's scheme, a + b t + (c + d t) t^2, on every axis: the same multiply-adds as
-            // Horner but a dependency chain of 2 levels per axis instead of 3, so the core
-            // overlaps more of each point's work (the loop was latency-bound). j runs over the
-            // 12 contiguous (tau0 power, xyz) coefficients of each (tau2, tau1) power pair.
-            const double t0s = t0 * t0, t1s = t1 * t1, t2s = t2 * t2;
-            constexpr int R = 48, Q = 12;  // strides of the tau2 and tau1 powers
-            double g[12];
-            for (int j = 0; j < 12; ++j) {
-                const double* a = C + j;
-                const double h0 = (a[0] + a[R] * t2) + (a[2 * R] + a[3 * R] * t2) * t2s;
-                const double h1 = (a[Q] + a[R + Q] * t2) + (a[2 * R + Q] + a[3 * R + Q] * t2) * t2s;
-                const double h2 = (a[2 * Q] + a[R + 2 * Q] * t2) + (a[2 * R + 2 * Q] + a[3 * R + 2 * Q] * t2) * t2s;
-                const double h3 = (a[3 * Q] + a[R + 3 * Q] * t2) + (a[2 * R + 3 * Q] + a[3 * R + 3 * Q] * t2) * t2s;
-                g[j] = (h0 + h1 * t1) + (h2 + h3 * t1) * t1s;
-            }
-            for (int e = 0; e < 3; ++e) out[3 * p + e] = (g[e] + g[3 + e] * t0) + (g[6 + e] + g[9 + e] * t0) * t0s;
-            continue;
-        }
-        // Horner in tau2 for one power of tau1 at a time (n x 3 numbers), folded at once into
-        // the Horner in tau1: the working set stays in registers.
-        constexpr int NN3 = N * N * 3, N3 = N * 3;
-        double g[N3];
-        for (int e = 0; e < N3; ++e) g[e] = C[D * NN3 + D * N3 + e];
-        for (int r = D - 1; r >= 0; --r)
-            for (int e = 0; e < N3; ++e) g[e] = g[e] * t2 + C[r * NN3 + D * N3 + e];
-        for (int q = D - 1; q >= 0; --q) {
-            double hq[N3];
-            for (int e = 0; e < N3; ++e) hq[e] = C[D * NN3 + q * N3 + e];
-            for (int r = D - 1; r >= 0; --r)
-                for (int e = 0; e < N3; ++e) hq[e] = hq[e] * t2 + C[r * NN3 + q * N3 + e];
-            for (int e = 0; e < N3; ++e) g[e] = g[e] * t1 + hq[e];
-        }
-        double v[3] = {g[D * 3], g[D * 3 + 1], g[D * 3 + 2]};
-        for (int q = D - 1; q >= 0; --q)
-            for (int e = 0; e < 3; ++e) v[e] = v[e] * t0 + g[q * 3 + e];
-        out[3 * p] = v[0];
-        out[3 * p + 1] = v[1];
-        out[3 * p + 2] = v[2];
-    }
-    return bad;
-}
-
-// The tricubic kernel, compiled three times on x86-64 Linux with GCC: AVX-512 (x86-64-v4),
-// AVX2 + FMA (x86-64-v3) and the SSE2 baseline, the copy picked once at load time for the CPU
-// (an ifunc). 1M points here: 16 ms (v4), 24 ms (v3), 35 ms (baseline). Elsewhere, and in
-// WASM (SIMD128: two doubles, no fused multiply-add), one baseline copy.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#endif
-std::size_t powerKernel3(const Lattice::Axis* ax, const double* cells, const dvec3* rows, const dvec3& p0,
-                         bool keep, const double* in, double* out, std::size_t n) {
-    return powerKernel<3>(ax, cells, rows, p0, keep, in, out, n);
-}
-
-}  // namespace
-
-void Lattice::deform(const double* in, double* out, std::size_t n) const {
-    const bool keep = o_.outside == OutsidePoints::Keep;
-    std::size_t bad = 0;
-    if (fastDegree_ == 3) bad = powerKernel3(axes_.data(), cells_.data(), rows_, o_.origin, keep, in, out, n);
-    else if (fastDegree_ == 2) bad = powerKernel<2>(axes_.data(), cells_.data(), rows_, o_.origin, keep, in, out, n);
-    else if (fastDegree_ == 1) bad = powerKernel<1>(axes_.data(), cells_.data(), rows_, o_.origin, keep, in, out, n);
-    else {
-        const bool cyl = o_.kind == LatticeKind::Cylinder;
-        const dvec3* P = cyl ? offsets_.data() : points_.data();
-        const int d = axes_[0].degree;
-        const bool same = !cyl && axes_[1].degree == d && axes_[2].degree == d;
-        if (same && d == 3) bad = deformKernel<3>(axes_.data(), P, rows_, o_.origin, keep, false, in, out, n);
-        else if (same && d == 2) bad = deformKernel<2>(axes_.data(), P, rows_, o_.origin, keep, false, in, out, n);
-        else if (same && d == 1) bad = deformKernel<1>(axes_.data(), P, rows_, o_.origin, keep, false, in, out, n);
-        else bad = deformKernel<0>(axes_.data(), P, rows_, o_.origin, keep, cyl, in, out, n);
-    }
-    // Checked in the same pass (no second sweep over the input); out is then unspecified.
-    if (bad) fail("Lattice.deform: vertices[", bad - 1, "] must be finite (got a NaN, infinite or overflowing coordinate)");
-}
-
-std::vector<glm::dvec3> Lattice::deform(const std::vector<glm::dvec3>& points) const {
-    detail::requireFinitePoints(points, "Lattice.deform", "points");
-    std::vector<dvec3> out(points.size());
-    if (!points.empty()) deform(&points[0].x, &out[0].x, points.size());
-    return out;
-}
-
 glm::dmat3 Lattice::jacobian(const glm::dvec3& x) const {
     if (!detail::finite(x)) fail("Lattice.jacobian: x must have finite coordinates");
     const bool cyl = o_.kind == LatticeKind::Cylinder;
-    const dvec3 d = x - o_.origin;
-    const dvec3 lin(glm::dot(rows_[0], d), glm::dot(rows_[1], d), glm::dot(rows_[2], d));
-    const dvec3 l = localCoordinates(x);
+    const dvec3 lin = solveFrame(frame_, x - o_.origin);
+    const dvec3 l = localOf(frame_, o_.origin, o_.kind, x);
     if (o_.outside == OutsidePoints::Keep && !contains(x)) return glm::dmat3(1.0);
+    if (!detail::finite(l) || !detail::finite(lin))
+        fail("Lattice.jacobian: x is too far from the lattice for its local coordinates to be finite");
     const int deg[3] = {axes_[0].degree, axes_[1].degree, axes_[2].degree};
     const int counts[3] = {axes_[0].count, axes_[1].count, axes_[2].count};
     const bool periodic[3] = {false, cyl, false};
@@ -615,23 +481,42 @@ glm::dmat3 Lattice::jacobian(const glm::dvec3& x) const {
     for (int a = 0; a < 3; ++a) {
         const double* w[3] = {e[0].n, e[1].n, e[2].n};
         w[a] = e[a].dn;
-        dl[a] = contract(P, counts[1], counts[2], e, deg, counts, periodic, w);
+        dl[a] = cyl && a == 1 ? thetaDerivative(P, counts[1], counts[2], e, deg, counts[1])
+                              : contract(P, counts[1], counts[2], e, deg, counts, periodic, w);
     }
-    // Gradients of the local coordinates with respect to x.
-    dvec3 g[3] = {rows_[0], rows_[1], rows_[2]};
-    if (cyl) {
-        const double r = l.x;
-        if (r > 0.0) {
-            g[0] = (lin.x * rows_[0] + lin.y * rows_[1]) / r;
-            g[1] = (lin.x * rows_[1] - lin.y * rows_[0]) / (r * r * kTwoPi);
-        } else {
-            g[0] = rows_[0];  // one-sided along theta = 0
-            g[1] = dvec3(0.0);
-        }
+    const auto finiteResult = [](const glm::dmat3& J) {
+        for (int k = 0; k < 3; ++k)
+            if (!detail::finite(J[k])) fail("Lattice.jacobian: the derivative at x leaves the double range");
+        return J;
+    };
+    if (!cyl) {
+        glm::dmat3 J(0.0);
+        for (int a = 0; a < 3; ++a) J += glm::outerProduct(dl[a], rows_[a]);
+        return finiteResult(J);
     }
-    glm::dmat3 J = cyl ? glm::dmat3(1.0) : glm::dmat3(0.0);
-    for (int a = 0; a < 3; ++a) J += glm::outerProduct(dl[a], g[a]);
-    return J;
+    // Cylinder, x + D(r, theta, z): grad r = cos rows0 + sin rows1, grad theta = (cos rows1 -
+    // sin rows0) / (2 pi r). The cosine and sine are lin / r (bounded, no r^2 to underflow),
+    // and dD/dtheta is divided by 2 pi r before it multiplies anything: it vanishes like r on
+    // the axis when the axis control points agree, so the quotient stays finite even for a
+    // denormal r. When they were moved apart the deformation tears at the axis and its
+    // derivative grows like 1 / r; past the double range that is a refusal, not Infinity.
+    glm::dmat3 J(1.0);
+    J += glm::outerProduct(dl[2], rows_[2]);
+    const double r = l.x;
+    if (r > 0.0) {
+        const double c = lin.x / r, s = lin.y / r;
+        J += glm::outerProduct(dl[0], c * rows_[0] + s * rows_[1]);
+        const dvec3 rate = dl[1] / (kTwoPi * r);
+        const glm::dmat3 theta = glm::outerProduct(rate, c * rows_[1] - s * rows_[0]);
+        for (int k = 0; k < 3; ++k)
+            if (!detail::finite(rate) || !detail::finite(theta[k]))
+                fail("Lattice.jacobian: x is ", r, " (in lattice units) from the cylinder's axis, where the "
+                     "deformation's derivative is unbounded: the control points on the axis were moved apart");
+        J += theta;
+    } else {
+        J += glm::outerProduct(dl[0], rows_[0]);  // one-sided along theta = 0
+    }
+    return finiteResult(J);
 }
 
 Lattice Lattice::transformed(const glm::dmat4& m) const {

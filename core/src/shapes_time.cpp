@@ -44,7 +44,7 @@ std::vector<double> naturalMatrix(const std::vector<double>& T) {
 
 // w[j]: weight of key j at time t (already clamped into [T_0, T_{K-1}]).
 void splineWeights(const std::vector<double>& T, ShapeSpline mode, const std::vector<double>& G, double t,
-                   std::vector<double>& w) {
+                   std::vector<double>& w, const std::vector<char>* held) {
     const std::size_t K = T.size();
     w.assign(K, 0.0);
     if (K == 1) {
@@ -74,6 +74,7 @@ void splineWeights(const std::vector<double>& T, ShapeSpline mode, const std::ve
     w[i] += h00;
     w[i + 1] += h01;
     auto tangent = [&](std::size_t k, double c) {  // adds c * m_k
+        if (held && (*held)[k]) return;
         const std::size_t lo = k == 0 ? 0 : k - 1, hi = k == K - 1 ? K - 1 : k + 1;
         const double dt = T[hi] - T[lo];
         w[hi] += c / dt;
@@ -108,11 +109,7 @@ void checkSpline(ShapeSpline spline, const char* fn) {
 }
 
 double clampTime(const std::vector<double>& T, double t, const char* fn) {
-    const double t0 = T.front(), t1 = T.back();
-    const double slack = 1e-12 * (t1 - t0);
-    if (!std::isfinite(t)) fail(fn, ": t must be finite (got ", t, ")");
-    if (t < t0 - slack || t > t1 + slack) fail(fn, ": t must be in [", t0, ", ", t1, "] (got ", t, ")");
-    return std::min(t1, std::max(t0, t));
+    return clampIntoDomain(t, T.front(), T.back(), fn, "t");
 }
 
 }  // namespace inbetween::detail

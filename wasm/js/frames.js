@@ -10,7 +10,7 @@ import { Curve } from './curves.js';
 import { boolean, choice, describe, finite, instanceHandle, isTypedArray, numbers, options, output, vector } from './args.js';
 import { isHeapBuffer } from './heap.js';
 
-const METHODS = ['frenet', 'rotationMinimizing', 'centerOfInterest'];  // index = FrameMethod
+const METHODS = ['frenet', 'rotationMinimizing', 'centerOfInterest'];  // the binding takes these names
 const ONLY = {  // options that apply to one method only
   center: 'centerOfInterest', up: 'centerOfInterest',
   initialNormal: 'rotationMinimizing', closeTwist: 'rotationMinimizing', bank: 'rotationMinimizing',
@@ -59,7 +59,7 @@ export function framesApi(m) {
       if (heapOut && out.disposed) throw new Error(`${fn}: out is a disposed ${out.constructor.name}`);
       if (heapOut && out.length < 4 * n3) throw new RangeError(`${fn}: out holds ${out.length} numbers, needs ${4 * n3}`);
       const target = heapOut ? undefined : output(fn, out, 4 * n3);
-      const r = m.frames(c, u, method, center, centerPath, up, upPath, initialNormal, closeTwist, bank, target);
+      const r = m.frames(c, u, METHODS[method], center, centerPath, up, upPath, initialNormal, closeTwist, bank, target);
       if (heapOut) {
         // Written through a view made after the call (which may have grown the memory).
         const a = out.array;

@@ -37,6 +37,7 @@ export type * from './smoothing.js';
 export type * from './mesh.js';
 export type * from './surface.js';
 export type * from './shapes.js';
+export type * from './shape_rings.js';
 export type * from './deform.js';
 export type * from './ffd.js';
 export type * from './morph.js';
@@ -50,11 +51,14 @@ export { Motion } from './motion.js';
 export { QuaternionCurve } from './quaternion.js';
 export { GridDeformer, PolylineDeformer } from './deform.js';
 export { ShapeInterpolator } from './shapes.js';
+export { MultiShapeInterpolator } from './shape_rings.js';
 export { Mesh } from './mesh.js';
 export { Lattice, LatticeKeys } from './ffd.js';
 export { ImageMorph, FeatureMorph, MeshMorph, SequenceMorph } from './morph.js';
 export { StarInterpolator, AxialInterpolator, SphereMapInterpolator } from './shape3d.js';
 export { Float64Buffer, Float32Buffer } from './heap.js';
+export type * from './remote.js';
+export { loadWorker, transfer } from './remote.js';
 
 /** Options for `load()`; only the first call's options take effect. */
 export interface LoadOptions {
