@@ -26,7 +26,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
-#include <sstream>
+#include <string>
 
 #include "check.hpp"
 
@@ -173,14 +173,20 @@ public:
         std::size_t pos = 0;
         while (pos <= body.size()) {
             const std::size_t comma = std::min(body.find(',', pos), body.size());
-            std::istringstream item(body.substr(pos, comma - pos));
-            std::string word;
             std::pair<double, std::vector<double>> e;
             bool first = true;
-            while (item >> word) {
+            // The item's words, split on spaces (what this file prints between them).
+            for (std::size_t w = pos; w < comma;) {
+                if (body[w] == ' ') {
+                    ++w;
+                    continue;
+                }
+                const std::size_t end = std::min(body.find(' ', w), comma);
+                const std::string word = body.substr(w, end - w);
                 if (first) e.first = std::strtod(word.c_str(), nullptr);
                 else e.second.push_back(std::strtod(word.c_str(), nullptr) / 100.0);  // "x%"
                 first = false;
+                w = end;
             }
             entries.push_back(e);
             pos = comma + 1;
@@ -429,16 +435,15 @@ private:
 
     std::string print(int digits) const {
         const std::size_t n = raw_.size();
-        std::ostringstream os;
-        os << "linear(";
+        std::string text = "linear(";
         for (std::size_t k = 0; k < n; ++k) {
-            if (k) os << ", ";
-            os << cssNumber(raw_[k].s, digits);
+            if (k) text += ", ";
+            text += cssNumber(raw_[k].s, digits);
             if (k != 0 && k + 1 != n)
-                os << " " << (isJump(raw_[k].t) ? exactPercent(raw_[k].t) : cssPercent(raw_[k].t, digits)) << "%";
+                text += " " + (isJump(raw_[k].t) ? exactPercent(raw_[k].t) : cssPercent(raw_[k].t, digits)) + "%";
         }
-        os << ")";
-        return os.str();
+        text += ")";
+        return text;
     }
 
     const DistanceTime& ease_;

@@ -204,15 +204,29 @@ test('shapeInterpolator (several rings): errors name the function and argument',
   assert.throws(() => ib.shapeInterpolator([two, many]), /shapes\[1\] has 257 rings; at most 256/);
   assert.throws(() => ib.associateShapes([two, icons.dot]), /associateShapes: shapes\[0\] has 2 rings/);
   disposing(ib.shapeInterpolator([two, icons.dot]), (si) => {
-    assert.throws(() => si.at(2), (e) => e instanceof RangeError && /MultiShapeInterpolator.at: t must be in \[0, 1\]/.test(e.message));
-    assert.throws(() => si.svgPath(-1), /MultiShapeInterpolator.svgPath: t must be in/);
+    assert.throws(() => si.at(2), (e) => e instanceof RangeError && /MultiShapeInterpolator.at: t must lie in \[0, 1\]/.test(e.message));
+    assert.throws(() => si.svgPath(-1), /MultiShapeInterpolator.svgPath: t must lie in/);
     assert.throws(() => si.svgPath(0.5, { digits: 18 }), /options.digits must be in 1..17/);
     assert.throws(() => si.at(0.5, new Float64Array(3)), RangeError);
   });
   assert.throws(() => ib.ringRoles(two, { fillRule: 'x' }), RangeError);
+  // ringRoles' argument is `shape`: its errors name it (the JS checks and the core's).
+  const named = (re) => (e) => e instanceof RangeError && re.test(e.message);
+  assert.throws(() => ib.ringRoles([[[0, 0], [1, 0], [0, 1]], [[0, 0], [1, 0]]]), named(/^ringRoles: shape\[1\] needs at least 3 points/));
+  assert.throws(() => ib.ringRoles([[[0, 0], [0, 0], [0, 0]]]), named(/^ringRoles: shape\[0\] has zero length/));
+  assert.throws(() => ib.ringRoles([[[0, 0], [1, 0], [NaN, 1]]]), named(/^ringRoles: shape\[0\]\[2\]\[0\] must be finite/));
+  assert.throws(() => ib.ringRoles('M 0 0'), named(/^ringRoles: shape has no subpath with segments/));
+  assert.throws(() => ib.ringRoles({ rings: 5 }), (e) => e instanceof TypeError && /^ringRoles: shape\.rings must be an array/.test(e.message));
   assert.deepEqual(ib.ringRoles(icons.frame), ['outer', 'hole']);
   assert.deepEqual(ib.ringRoles(icons.sameWindingFrame), ['outer', 'outer']);
   assert.deepEqual(ib.ringRoles(icons.sameWindingFrame, { fillRule: 'evenodd' }), ['outer', 'hole']);
+  disposing(ib.shapeInterpolator([two, icons.dot]), (s) => {
+    // The tracks are the caller's copy: writing into their typed arrays changes no output.
+    const d = s.align(), path = s.svgPath(0.5);
+    for (const tr of s.tracks) for (const key of tr.keys) key.fill(1e6);
+    assert.deepEqual(s.align(), d);
+    assert.equal(s.svgPath(0.5), path);
+  });
   const si = ib.shapeInterpolator([two, icons.dot]);
   si.dispose();
   assert.throws(() => si.at(0), /has been disposed/);

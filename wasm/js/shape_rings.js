@@ -12,6 +12,18 @@ import { polygonPath } from './svgpath.js';
 export const FILL_RULES = ['nonzero', 'evenodd'];
 export const ROLES = ['outer', 'hole', 'open'];
 
+/**
+ * @internal t of a shape in-between, checked as the core checks it (core/src/check.hpp
+ * clampIntoDomain: 1e-12 of the domain's width outside is round-off), so that the messages name
+ * the method the caller used (svgPath, rings) rather than at().
+ */
+export function timeIn(fn, t, domain) {
+  const time = finite(fn, 't', t);
+  const [lo, hi] = domain, slack = 1e-12 * (hi - lo);
+  if (!(time >= lo - slack && time <= hi + slack)) throw new RangeError(`${fn}: t must lie in [${lo}, ${hi}] (got ${time})`);
+  return time;
+}
+
 /** @internal options.digits of the d output (1..17, default 8). */
 export function digitsOf(fn, opts) {
   const o = options(fn, opts, { digits: 8 });
@@ -41,7 +53,11 @@ function freezeTracks(raw, K) {
 }
 
 export class MultiShapeInterpolator extends Owned {
-  #tracks = null;  // copied out on first use (they hold every key on the common vertices)
+  // Copied out on first use (they hold every key on the common vertices): #own for svgPath and
+  // align, #given for the tracks getter, so a caller writing into a given track's typed
+  // arrays (typed arrays cannot be frozen) changes nothing this object draws.
+  #own = null;
+  #given = null;
 
   /** @internal Interpolators come from ib.shapeInterpolator(...). */
   constructor(handle, fillRule) {  // fillRule: its name
@@ -63,10 +79,7 @@ export class MultiShapeInterpolator extends Owned {
 
   #points(fn, t, out) {
     const h = handleOf(this, fn);
-    const time = finite(fn, 't', t);
-    if (!(time >= this.domain[0] - 1e-12 * (this.domain[1] - this.domain[0]) &&
-          time <= this.domain[1] + 1e-12 * (this.domain[1] - this.domain[0])))
-      throw new RangeError(`${fn}: t must be in [${this.domain[0]}, ${this.domain[1]}] (got ${time})`);
+    const time = timeIn(fn, t, this.domain);
     return batchWithBuffers(h, fn, [], out, null, null, (_, o) => h.at(time, output(fn, o, 2 * this.vertexCount)));
   }
 
@@ -76,8 +89,8 @@ export class MultiShapeInterpolator extends Owned {
 
   #tracksOf(fn) {
     const h = handleOf(this, fn);
-    this.#tracks ??= freezeTracks(h.tracks(), this.keyCount);
-    return this.#tracks;
+    this.#own ??= freezeTracks(h.tracks(), this.keyCount);
+    return this.#own;
   }
 
   /** The in-between's rings at time t: one Float64Array (x, y interleaved) per ring. */
@@ -107,7 +120,9 @@ export class MultiShapeInterpolator extends Owned {
 
   /** The tracks: one ring each, moving through every key. */
   get tracks() {
-    return this.#tracksOf('MultiShapeInterpolator.tracks');
+    const h = handleOf(this, 'MultiShapeInterpolator.tracks');
+    this.#given ??= freezeTracks(h.tracks(), this.keyCount);
+    return this.#given;
   }
 }
 
