@@ -6,6 +6,7 @@
 import assert from 'node:assert/strict';
 import { after, test } from 'node:test';
 import { loadWorker } from 'inbetween';
+import { MAX_REPLAYED_CHANGES } from '../../wasm/js/remote.js';
 import { ib, checkNoLeaks } from './helpers.mjs';
 
 checkNoLeaks();
@@ -46,6 +47,20 @@ test('Lattice.deform: the same bytes for 1, 2 and 3 threads, before and after ch
   await Promise.all(remotes.map((r) => r.dispose()));
   // A split call on a disposed object: the Error of a disposed local one.
   for (const r of remotes) await assert.rejects(r.deform(vertices), { message: 'Lattice.deform: this Lattice has been disposed' });
+});
+
+test('an object changed more often than MAX_REPLAYED_CHANGES before its first split call: still load()\'s bytes', async () => {
+  const L = ib.lattice({ divisions: [2, 2, 2] });
+  const remote = await pools[1].lattice({ divisions: [2, 2, 2] });
+  // Past the limit no worker gets a new copy (the log is dropped); the call runs whole.
+  for (let i = 0; i <= MAX_REPLAYED_CHANGES + 1; ++i) {
+    const p = [0.5 + 1e-4 * (i % 7), 0.5, 0.5 + 1e-4 * (i % 5)];
+    L.setControlPoint(1, 1, 1, p);
+    await remote.setControlPoint(1, 1, 1, p);
+  }
+  assert.deepEqual(await remote.deform(vertices), L.deform(vertices));
+  L.dispose();
+  await remote.dispose();
 });
 
 test('FeatureMorph.frame, Curve.points, Ease.sample, QuaternionCurve.sample: the same bytes for every pool size', async () => {

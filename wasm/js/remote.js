@@ -38,6 +38,8 @@ const LOAD_WORKER_DEFAULTS = { print: undefined, printErr: undefined, wasm: unde
 
 /** Workers a pool may have (each holds a WebAssembly instance of its own). */
 export const MAX_THREADS = 64;
+// Changes (set* / reset calls) kept per object to replay into copies made later.
+export const MAX_REPLAYED_CHANGES = 1024;
 
 // What of load()'s options can cross into a worker: hooks become messages back, URLs become
 // absolute strings (a relative one would resolve against the worker's script).
@@ -341,12 +343,27 @@ export async function loadWorker(opts = {}) {
     }
   }
 
+  // A change is kept for the copies still to be made: none once every worker holds one, and at
+  // most MAX_REPLAYED_CHANGES (an object changed every frame would otherwise grow without
+  // bound); past that the object stays in the workers it is in and its split calls run whole.
+  function recordChange(state, name, args) {
+    if (!state.recipe || state.ids.size >= threads) {
+      state.changes.length = 0;
+      return;
+    }
+    state.changes.push([name, kept(args, isProxy)]);
+    if (state.changes.length > MAX_REPLAYED_CHANGES) {
+      state.recipe = null;
+      state.changes.length = 0;
+    }
+  }
+
   async function callMethod(proxy, state, name, args, split) {
     const done = await splitCall(split, proxy, name, args);
     if (done) return done.value;
     if (changesObject(name) && threads > 1) {
       const value = await callIn(0, proxy, name, args);
-      state.changes.push([name, kept(args, isProxy)]);
+      recordChange(state, name, args);
       await Promise.all([...state.ids.keys()].filter((k) => k !== 0).map((k) => callIn(k, proxy, name, args)));
       return value;
     }
