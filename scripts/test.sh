@@ -11,7 +11,8 @@
 #             reported as warnings (moderate numbers unless INBETWEEN_FUZZ_NUMBERS=full); one
 #             target longer: `scripts/fuzz.sh curves 600` (tests/fuzz/README.md)
 #   wasm      scripts/build-wasm.sh (CMake, wasm/CMakeLists.txt) -> dist/inbetween.mjs
-#   types     tsc --noEmit --strict over the hand-written .d.ts and tests/types
+#   types     tsc --noEmit --strict over the hand-written .d.ts and tests/types; the size
+#             rules of scripts/code-size.mjs
 #   node      node --test tests/node/
 #   browser   node --test tests/browser/ (playwright-core + /usr/bin/chromium)
 #   pack      npm pack, install the tarball into an empty project, import it as a user;
@@ -151,6 +152,9 @@ types() {
     "$tsc" --noEmit --strict --module nodenext --moduleResolution nodenext --target es2022 \
       "${files[@]}"
   fi
+  # The size rules (no file over 700 lines, no function over 120 without a reason) for
+  # core, wasm, tests, bench and scripts; web/ is not held to them yet.
+  node scripts/code-size.mjs
 }
 
 node_suite() {

@@ -45,6 +45,8 @@ test('landing page lists the Curves demo and its link works', async () => {
   await page.close();
 });
 
+// long function: one page session walked in order, each step starting from the state the last
+// one left (splitting it would reload the page per step).
 test('drag, URL state, reload, keyboard, family switch, no leaks', async () => {
   const { page, problems } = await openPage();
   await gotoCurves(page);

@@ -45,6 +45,8 @@ test('landing page links the Speed demo', async () => {
   await page.close();
 });
 
+// long function: one page session walked in order, each step starting from the state the last
+// one left (splitting it would reload the page per step).
 test('plays, scrubs with one cursor, switches eases, exports linear(), URL round trip', async () => {
   const { page, problems } = await openPage();
   await gotoSpeed(page);

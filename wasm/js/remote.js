@@ -179,6 +179,8 @@ function kept(v, isProxy) {
  * `options.threads` (default: the hardware's threads) is the pool size for split.js's
  * methods; 1 is one worker. `close()` ends the workers.
  */
+// long function: the pool's state (workers, object states, replay logs) lives in this one
+// scope, shared by the proxies and API functions it returns; each helper inside is short.
 export async function loadWorker(opts = {}) {
   const [wireOptions, hooks] = workerOptions(opts);
   const threads = hooks.threads ?? Math.min(MAX_THREADS, await hardwareThreads());
