@@ -236,14 +236,28 @@ function dotRow(ctx, pts, ders, offset, color, radius) {
   }
 }
 
+// The stage, back to front: grid, control polygon, the comparison curve, the curve and its
+// dots, Hermite tangent handles, control points, joints.
 function drawStage(ctx, { width, height }) {
   view = fitView(WORLD, width, height, 14);
   // Decorations shrink a little on small canvases (phones); hit radii do not.
   const k = Math.max(0.7, Math.min(1, width / 760));
+  const pts = state.p;
+  const sel = handles ? handles.selected : null;
+  const hov = handles ? handles.hovered : null;
+  drawGrid(ctx);
+  drawControlPolygon(ctx, pts);
+  if (model?.compare) drawComparison(ctx, model.compare, pts, k);
+  if (model) drawCurve(ctx, k);
+  if (state.f === 'hermite' && state.t.length === pts.length) drawTangentHandles(ctx, pts, sel, hov, k);
+  drawControlPoints(ctx, pts, sel, hov, k);
+  if (model) drawJoints(ctx, k);
+}
+
+// A quiet dot grid every 10 units inside the world box, and the box.
+function drawGrid(ctx) {
   const [gx0, gy0] = view.toScreen([WORLD[0], WORLD[1]]);
   const [gx1, gy1] = view.toScreen([WORLD[2], WORLD[3]]);
-
-  // Background: a quiet dot grid every 10 units inside the world box.
   ctx.fillStyle = COLORS.grid;
   for (let x = WORLD[0]; x <= WORLD[2]; x += 10) {
     for (let y = WORLD[1]; y <= WORLD[3]; y += 10) {
@@ -254,13 +268,11 @@ function drawStage(ctx, { width, height }) {
   ctx.strokeStyle = COLORS.grid;
   ctx.lineWidth = 1;
   ctx.strokeRect(gx0 + 0.5, gy0 + 0.5, gx1 - gx0 - 1, gy1 - gy0 - 1);
+}
 
-  const pts = state.p;
-  const sel = handles ? handles.selected : null;
-  const hov = handles ? handles.hovered : null;
-
-  // Control polygon: the points the curve uses (closed if the curve is), then a fainter
-  // dotted tail through points a Bezier curve cannot use yet.
+// Control polygon: the points the curve uses (closed if the curve is), then a fainter
+// dotted tail through points a Bezier curve cannot use yet.
+function drawControlPolygon(ctx, pts) {
   const used = model ? model.pts.length : pts.length;
   const polyline = (from, to, close) => {
     ctx.beginPath();
@@ -285,81 +297,82 @@ function drawStage(ctx, { width, height }) {
     }
     ctx.setLineDash([]);
   }
+}
 
-  if (model?.compare) {
-    const c = model.compare;
+// The dashed comparison curve (another family through the same points, and/or the curve
+// before the last move of one point), and a ring where that point was.
+function drawComparison(ctx, c, pts, k) {
+  ctx.strokeStyle = COLORS.compare;
+  ctx.lineWidth = 1.8;
+  ctx.setLineDash([7, 5]);
+  ctx.beginPath();
+  for (let i = 0; i < c.length / 2; i++) {
+    const [x, y] = view.toScreen([c[2 * i], c[2 * i + 1]]);
+    if (i === 0) ctx.moveTo(x, y);
+    else ctx.lineTo(x, y);
+  }
+  ctx.stroke();
+  ctx.setLineDash([]);
+  if (state.was.length === 1 && state.was[0][0] < pts.length) {
+    const [x, y] = view.toScreen([state.was[0][1], state.was[0][2]]);
     ctx.strokeStyle = COLORS.compare;
-    ctx.lineWidth = 1.8;
-    ctx.setLineDash([7, 5]);
+    ctx.lineWidth = 1.5;
     ctx.beginPath();
-    for (let i = 0; i < c.length / 2; i++) {
-      const [x, y] = view.toScreen([c[2 * i], c[2 * i + 1]]);
-      if (i === 0) ctx.moveTo(x, y);
-      else ctx.lineTo(x, y);
-    }
+    ctx.arc(x, y, 5 * k, 0, 2 * Math.PI);
     ctx.stroke();
-    ctx.setLineDash([]);
-    if (state.was.length === 1 && state.was[0][0] < pts.length) {
-      const [x, y] = view.toScreen([state.was[0][1], state.was[0][2]]);
-      ctx.strokeStyle = COLORS.compare;
-      ctx.lineWidth = 1.5;
-      ctx.beginPath();
-      ctx.arc(x, y, 5 * k, 0, 2 * Math.PI);
-      ctx.stroke();
-    }
   }
+}
 
-  if (model) {
-    // The curve.
-    const s = model.samples;
-    ctx.strokeStyle = COLORS.curve;
-    ctx.lineWidth = 2.6;
-    ctx.lineJoin = 'round';
-    ctx.lineCap = 'round';
+// The curve, and (Fig. 31) equal steps of u on one side, equal arc length on the other.
+function drawCurve(ctx, k) {
+  const s = model.samples;
+  ctx.strokeStyle = COLORS.curve;
+  ctx.lineWidth = 2.6;
+  ctx.lineJoin = 'round';
+  ctx.lineCap = 'round';
+  ctx.beginPath();
+  for (let i = 0; i < s.length / 2; i++) {
+    const [x, y] = view.toScreen([s[2 * i], s[2 * i + 1]]);
+    if (i === 0) ctx.moveTo(x, y);
+    else ctx.lineTo(x, y);
+  }
+  ctx.stroke();
+  if (state.du) dotRow(ctx, model.uPts, model.uDer, 11 * k, COLORS.dotU, 3.6 * k);
+  if (state.ds) dotRow(ctx, model.sPts, model.sDer, -11 * k, COLORS.dotS, 3.6 * k);
+}
+
+// Hermite tangent handles: a line from each point to a square at a third of its tangent.
+function drawTangentHandles(ctx, pts, sel, hov, k) {
+  pts.forEach((p, i) => {
+    const t = state.t[i];
+    const [x, y] = view.toScreen(p);
+    const [hx, hy] = view.toScreen([p[0] + t[0] / 3, p[1] + t[1] / 3]);
+    ctx.strokeStyle = COLORS.tangent;
+    ctx.lineWidth = 1.5;
     ctx.beginPath();
-    for (let i = 0; i < s.length / 2; i++) {
-      const [x, y] = view.toScreen([s[2 * i], s[2 * i + 1]]);
-      if (i === 0) ctx.moveTo(x, y);
-      else ctx.lineTo(x, y);
-    }
+    ctx.moveTo(x, y);
+    ctx.lineTo(hx, hy);
     ctx.stroke();
-
-    // Fig. 31: equal steps of u on one side, equal arc length on the other.
-    if (state.du) dotRow(ctx, model.uPts, model.uDer, 11 * k, COLORS.dotU, 3.6 * k);
-    if (state.ds) dotRow(ctx, model.sPts, model.sDer, -11 * k, COLORS.dotS, 3.6 * k);
-  }
-
-  // Hermite tangent handles.
-  if (state.f === 'hermite' && state.t.length === pts.length) {
-    pts.forEach((p, i) => {
-      const t = state.t[i];
-      const [x, y] = view.toScreen(p);
-      const [hx, hy] = view.toScreen([p[0] + t[0] / 3, p[1] + t[1] / 3]);
-      ctx.strokeStyle = COLORS.tangent;
-      ctx.lineWidth = 1.5;
+    const id = `t${i}`;
+    const r = (id === sel ? 6 : 5) * k;
+    if (id === sel || id === hov) {
+      ctx.fillStyle = 'rgba(184,97,44,0.16)';
       ctx.beginPath();
-      ctx.moveTo(x, y);
-      ctx.lineTo(hx, hy);
-      ctx.stroke();
-      const id = `t${i}`;
-      const r = (id === sel ? 6 : 5) * k;
-      if (id === sel || id === hov) {
-        ctx.fillStyle = 'rgba(184,97,44,0.16)';
-        ctx.beginPath();
-        ctx.arc(hx, hy, 13, 0, 2 * Math.PI);
-        ctx.fill();
-      }
-      ctx.fillStyle = id === sel ? COLORS.tangent : '#fff';
-      ctx.strokeStyle = COLORS.tangent;
-      ctx.lineWidth = 1.75;
-      ctx.beginPath();
-      ctx.rect(hx - r, hy - r, 2 * r, 2 * r);
+      ctx.arc(hx, hy, 13, 0, 2 * Math.PI);
       ctx.fill();
-      ctx.stroke();
-    });
-  }
+    }
+    ctx.fillStyle = id === sel ? COLORS.tangent : '#fff';
+    ctx.strokeStyle = COLORS.tangent;
+    ctx.lineWidth = 1.75;
+    ctx.beginPath();
+    ctx.rect(hx - r, hy - r, 2 * r, 2 * r);
+    ctx.fill();
+    ctx.stroke();
+  });
+}
 
-  // Control points.
+// Control points (Bezier anchors filled dark), the selected one labelled.
+function drawControlPoints(ctx, pts, sel, hov, k) {
   pts.forEach((p, i) => {
     const [x, y] = view.toScreen(p);
     const id = `p${i}`;
@@ -386,20 +399,20 @@ function drawStage(ctx, { width, height }) {
       ctx.fillText(`P${i}`, x + 9, y - 7);
     }
   });
+}
 
-  // Joints with their continuity class (Fig. 29).
-  if (model) {
-    model.joints.forEach((j, idx) => {
-      const color = CONT_COLOR[j.continuity] || '#666';
-      const [x, y] = view.toScreen([model.jointPts[2 * idx], model.jointPts[2 * idx + 1]]);
-      ctx.strokeStyle = color;
-      ctx.lineWidth = 2.5 * k;
-      ctx.beginPath();
-      ctx.arc(x, y, 10 * k, 0, 2 * Math.PI);
-      ctx.stroke();
-      pill(ctx, x, y - 24 * k, j.continuity === 'none' ? 'gap' : j.continuity, color, k);
-    });
-  }
+// Joints with their continuity class (Fig. 29).
+function drawJoints(ctx, k) {
+  model.joints.forEach((j, idx) => {
+    const color = CONT_COLOR[j.continuity] || '#666';
+    const [x, y] = view.toScreen([model.jointPts[2 * idx], model.jointPts[2 * idx + 1]]);
+    ctx.strokeStyle = color;
+    ctx.lineWidth = 2.5 * k;
+    ctx.beginPath();
+    ctx.arc(x, y, 10 * k, 0, 2 * Math.PI);
+    ctx.stroke();
+    pill(ctx, x, y - 24 * k, j.continuity === 'none' ? 'gap' : j.continuity, color, k);
+  });
 }
 
 // The s(u) graph of the table.
