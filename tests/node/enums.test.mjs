@@ -59,4 +59,22 @@ describe('enums by name', () => {
       b.dispose();
     }
   });
+  test('arc-length, easing, warp and shape bindings take names too', () => {
+    // A number where a name belongs is a TypeError; an unknown name a RangeError; the names work.
+    assert.throws(() => raw.steps(4, 1), typeError(/^steps: jump must be one of 'start', 'end', 'none', 'both' \(got a number\)/));
+    assert.throws(() => raw.steps(4, 'middle'), rangeError(/^steps: jump must be one of .* \(got 'middle'\)/));
+    const s = raw.steps(4, 'start');
+    try {
+      assert.equal(s.at(0.1), 0.25, "steps(4, 'start') jumps at t = 0");
+    } finally {
+      s.delete();
+    }
+    const f1 = f64([0, 1]), v1 = f64([1, 1]), x1 = f64([0, 0]);
+    assert.throws(() => raw.distanceTimeFromVelocity(f1, v1, x1, 0, 'scale', {}), typeError(/options\.interpolation must be one of 'linear', 'spline' \(got a number\)/));
+    assert.throws(() => raw.distanceTimeFromVelocity(f1, v1, x1, 'linear', 2, {}), typeError(/options\.normalize must be one of 'none', 'scale', 'adjustEnd' \(got a number\)/));
+    const square = [f64([0, 0, 1, 0, 1, 1, 0, 1])];
+    assert.throws(() => raw.associateShapes(square.concat(square), [true, true], 0, false, false, 0), typeError(/options\.association must be one of 'auto', 'arcLength', 'index' \(got a number\)/));
+    assert.throws(() => raw.ringRoles(square, [true], 1), typeError(/options\.fillRule must be one of 'nonzero', 'evenodd' \(got a number\)/));
+    assert.deepEqual(Array.from(raw.ringRoles(square, [true], 'evenodd')), [0], 'one square: an outer ring');
+  });
 });

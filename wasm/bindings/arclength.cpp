@@ -33,10 +33,12 @@ double curveLength(const JsCurve& c, double u1, double u2, double tolerance) {
     return arcLength(c.value, u1, u2, integration(tolerance)).length;
 }
 
-// method: 0 adaptive, 1 forward differencing (the JS layer maps the names).
-JsTable makeTable(const JsCurve& c, int method, int samples, double tolerance) {
+constexpr std::pair<const char*, TableMethod> kMethods[] = {{"adaptive", TableMethod::Adaptive},
+                                                            {"forward", TableMethod::ForwardDifference}};
+
+JsTable makeTable(const JsCurve& c, val method, int samples, double tolerance) {
     ArcLengthTableOptions o;
-    o.method = method == 1 ? TableMethod::ForwardDifference : TableMethod::Adaptive;
+    o.method = enumArg(method, "options.method", kMethods);
     o.samples = samples;
     o.tolerance = tolerance;
     return JsTable(ArcLengthTable(c.value, o));

@@ -66,17 +66,19 @@ dvec3 vec3(const val& flat) {
 
 // ---- warp --------------------------------------------------------------------------------
 
-// metric: 0 hops, 1 euclidean, 2 edges (the WarpMetric order).
-WarpOptions warpOptions(int metric, int hops, double radius, double k) {
+constexpr std::pair<const char*, WarpMetric> kMetrics[] = {
+    {"hops", WarpMetric::Hops}, {"euclidean", WarpMetric::Euclidean}, {"edges", WarpMetric::Edges}};
+
+WarpOptions warpOptions(const val& metric, int hops, double radius, double k) {
     WarpOptions o;
-    o.metric = static_cast<WarpMetric>(metric);
+    o.metric = enumArg(metric, "options.metric", kMetrics);
     o.hops = hops;
     o.radius = radius;
     o.k = k;
     return o;
 }
 
-std::vector<double> weights(const val& positions, const val& triangles, int seed, int metric, int hops,
+std::vector<double> weights(const val& positions, const val& triangles, int seed, const val& metric, int hops,
                             double radius, double k) {
     if (seed < 0) throw InvalidArgument("warp: seed must be a vertex index >= 0 (got " + std::to_string(seed) + ")");
     if (triangles.isNull()) return warpWeights(points3(positions), static_cast<std::size_t>(seed), radius, k);
@@ -84,7 +86,7 @@ std::vector<double> weights(const val& positions, const val& triangles, int seed
                        warpOptions(metric, hops, radius, k));
 }
 
-val jsWarp(val positions, val triangles, int seed, val displacement, int metric, int hops, double radius,
+val jsWarp(val positions, val triangles, int seed, val displacement, val metric, int hops, double radius,
            double k, val out) {
     return guard([&] {
         const dvec3 d = vec3(displacement);
@@ -99,7 +101,7 @@ val jsWarp(val positions, val triangles, int seed, val displacement, int metric,
     });
 }
 
-val jsWarpWeights(val positions, val triangles, int seed, int metric, int hops, double radius, double k) {
+val jsWarpWeights(val positions, val triangles, int seed, const val& metric, int hops, double radius, double k) {
     return copyOut(weights(positions, triangles, seed, metric, hops, radius, k));
 }
 

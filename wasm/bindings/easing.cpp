@@ -33,11 +33,15 @@ JsEase makeCubicBezierEase(double x1, double y1, double x2, double y2) {
     return JsEase(cubicBezierEase(x1, y1, x2, y2));
 }
 
-// jump: 0 start, 1 end, 2 none, 3 both (the JS layer maps the names).
-JsEase makeSteps(int n, int jump) {
-    static constexpr StepJump jumps[] = {StepJump::Start, StepJump::End, StepJump::None,
-                                         StepJump::Both};
-    return JsEase(steps(n, jumps[jump >= 0 && jump < 4 ? jump : 1]));
+constexpr std::pair<const char*, StepJump> kJumps[] = {
+    {"start", StepJump::Start}, {"end", StepJump::End}, {"none", StepJump::None}, {"both", StepJump::Both}};
+constexpr std::pair<const char*, VelocityInterpolation> kVelocityInterpolations[] = {
+    {"linear", VelocityInterpolation::Linear}, {"spline", VelocityInterpolation::Spline}};
+constexpr std::pair<const char*, Normalize> kNormalize[] = {
+    {"none", Normalize::None}, {"scale", Normalize::Scale}, {"adjustEnd", Normalize::AdjustEnd}};
+
+JsEase makeSteps(int n, val jump) {
+    return JsEase(steps(n, enumArg(jump, "jump", kJumps)));
 }
 
 JsEase makePenner(val name) {
@@ -61,20 +65,16 @@ JsEase makeFromKeys(val ts, val ss, bool monotone) {
     return JsEase(distanceTimeFromKeys(keys, o));
 }
 
-// interpolation: 0 linear, 1 spline; normalize: 0 none, 1 scale, 2 adjustEnd. `fixed` holds
-// 0/1 per key. The normalization report is written into the JS object `report`.
-JsEase makeFromVelocity(val ts, val vs, val fixed, int interpolation, int normalize,
+// `fixed` holds 0/1 per key. The normalization report is written into the JS object `report`.
+JsEase makeFromVelocity(val ts, val vs, val fixed, val interpolation, val normalize,
                         val report) {
     const std::vector<double> t = toVector(ts), v = toVector(vs), f = toVector(fixed);
     std::vector<VelocityKey> keys(t.size());
     for (std::size_t i = 0; i < t.size(); ++i)
         keys[i] = {t[i], i < v.size() ? v[i] : 0.0, i < f.size() && f[i] != 0.0};
     VelocityOptions o;
-    o.interpolation =
-        interpolation == 1 ? VelocityInterpolation::Spline : VelocityInterpolation::Linear;
-    o.normalize = normalize == 0   ? Normalize::None
-                  : normalize == 2 ? Normalize::AdjustEnd
-                                   : Normalize::Scale;
+    o.interpolation = enumArg(interpolation, "options.interpolation", kVelocityInterpolations);
+    o.normalize = enumArg(normalize, "options.normalize", kNormalize);
     VelocityEase r = distanceTimeFromVelocity(keys, o);
     report.set("originalDistance", r.report.originalDistance);
     report.set("factor", r.report.factor);

@@ -6,6 +6,7 @@
 // matching array of arrays of closed flags, enums as integers (their C++ order). The core
 // checks the values. The interpolator is an Owned object; at(t) writes into a reused buffer.
 #include "common.hpp"
+#include "shape_names.hpp"
 
 #include "inbetween/shape_rings.hpp"
 
@@ -45,24 +46,24 @@ val ints(const std::vector<int>& v) {
     return val(emscripten::typed_memory_view(v.size(), v.data())).call<val>("slice");
 }
 
-JsRings makeRings(val keys, val closed, val times, int spline, int fillRule, int mode, bool rotate, bool reverse,
+JsRings makeRings(val keys, val closed, val times, val spline, val fillRule, val mode, bool rotate, bool reverse,
                   int samples) {
     MultiShapeOptions o;
     o.times = toVector(times);
-    o.spline = static_cast<ShapeSpline>(spline);     // 0 Linear, 1 CatmullRom, 2 Natural
-    o.fillRule = static_cast<FillRule>(fillRule);    // 0 NonZero, 1 EvenOdd
-    o.association.mode = static_cast<ShapeAssociationMode>(mode);  // 0 Auto, 1 ArcLength, 2 Index
+    o.spline = enumArg(spline, "options.spline", kSplines);
+    o.fillRule = enumArg(fillRule, "options.fillRule", kFillRules);
+    o.association.mode = enumArg(mode, "options.association", kAssociationModes);
     o.association.rotate = rotate;
     o.association.reverse = reverse;
     o.association.samples = samples;
     return JsRings(MultiShapeInterpolator(multiKeys(keys, closed), o));
 }
 
-val roles(val rings, val closed, int fillRule) {
+val roles(val rings, val closed, val fillRule) {
     val keys = val::array(), flags = val::array();
     keys.set(0, rings);
     flags.set(0, closed);
-    const std::vector<RingRole> r = ringRoles(multiKeys(keys, flags)[0], static_cast<FillRule>(fillRule));
+    const std::vector<RingRole> r = ringRoles(multiKeys(keys, flags)[0], enumArg(fillRule, "options.fillRule", kFillRules));
     std::vector<int> asInts(r.size());
     for (std::size_t i = 0; i < r.size(); ++i) asInts[i] = static_cast<int>(r[i]);
     return ints(asInts);

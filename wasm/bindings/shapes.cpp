@@ -7,6 +7,7 @@
 // indices, the key count of each path, then t x y per key). The core checks the values.
 // ShapeInterpolator is an Owned object; at(t) writes into a reused buffer and copies out.
 #include "common.hpp"
+#include "shape_names.hpp"
 
 #include "inbetween/shapes.hpp"
 
@@ -33,9 +34,9 @@ std::vector<KeyShape> keyShapes(const val& shapes, const val& closed) {
     return out;
 }
 
-AssociationOptions associationOptions(int mode, bool rotate, bool reverse, int samples) {
+AssociationOptions associationOptions(const val& mode, bool rotate, bool reverse, int samples) {
     AssociationOptions o;
-    o.mode = static_cast<ShapeAssociationMode>(mode);  // 0 Auto, 1 ArcLength, 2 Index
+    o.mode = enumArg(mode, "options.association", kAssociationModes);
     o.rotate = rotate;
     o.reverse = reverse;
     o.samples = samples;
@@ -73,15 +74,15 @@ val association(const ShapeAssociation& a) {
     return r;
 }
 
-val jsAssociate(val shapes, val closed, int mode, bool rotate, bool reverse, int samples) {
+val jsAssociate(val shapes, val closed, val mode, bool rotate, bool reverse, int samples) {
     return association(associateShapes(keyShapes(shapes, closed), associationOptions(mode, rotate, reverse, samples)));
 }
 
-JsInterpolator makeInterpolator(val shapes, val closed, val times, int spline, int mode, bool rotate, bool reverse,
+JsInterpolator makeInterpolator(val shapes, val closed, val times, val spline, val mode, bool rotate, bool reverse,
                                  int samples, double pinRadius) {
     ShapeInterpolatorOptions o;
     o.times = toVector(times);
-    o.spline = static_cast<ShapeSpline>(spline);  // 0 Linear, 1 CatmullRom, 2 Natural
+    o.spline = enumArg(spline, "options.spline", kSplines);
     o.association = associationOptions(mode, rotate, reverse, samples);
     o.pinRadius = pinRadius;
     return JsInterpolator(ShapeInterpolator(keyShapes(shapes, closed), o));

@@ -15,7 +15,7 @@ export function tableOptions(fn, opts) {
   const method = METHODS.indexOf(o.method);
   if (method < 0) throw new RangeError(`${fn}: options.method must be 'adaptive' or 'forward' (got '${o.method}')`);
   return {
-    method,
+    method: METHODS[method],
     samples: integer(fn, 'options.samples', o.samples),
     tolerance: finite(fn, 'options.tolerance', o.tolerance),
   };

@@ -204,7 +204,7 @@ export function deformApi(m) {
         throw new TypeError(`${fn}: bare points need options.radius with metric 'euclidean'; pass a mesh ({ positions, triangles }) for ${metric === 0 ? 'hops' : "metric 'edges'"}`);
       positions = pointsOfDim(fn, 'mesh', mesh, 3);
     }
-    return [positions, triangles, integer(fn, 'seed', seed, 0), metric, hops, radius, k];
+    return [positions, triangles, integer(fn, 'seed', seed, 0), METRICS[metric], hops, radius, k];
   }
 
   // A copy of the input's coordinates for Barr's deformations, into `out` when given; fn is

@@ -5,7 +5,7 @@
 // core's, whose errors arrive as RangeErrors naming the argument.
 import { Owned, handleOf } from './owned.js';
 import { batchWithBuffers } from './heap.js';
-import { boolean, choice, describe, finite, instanceHandle, integer, numbers, options, output } from './args.js';
+import { boolean, choiceName, describe, finite, instanceHandle, integer, numbers, options, output } from './args.js';
 
 const JUMPS = ['start', 'end', 'none', 'both'];  // index = the binding's StepJump code
 const INTERPOLATIONS = ['linear', 'spline'];
@@ -128,9 +128,9 @@ export function easingApi(m) {
       integer(fn, 'n', n);
       const list = "'start', 'end', 'none', 'both' (CSS 'jump-start' ... 'jump-both' too)";
       if (typeof jump !== 'string') throw new TypeError(`${fn}: jump must be one of ${list} (got ${describe(jump)})`);
-      const code = JUMPS.indexOf(jump.startsWith('jump-') ? jump.slice(5) : jump);
-      if (code < 0) throw new RangeError(`${fn}: jump must be one of ${list} (got '${jump}')`);
-      return make(m.steps(n, code));
+      const name = jump.startsWith('jump-') ? jump.slice(5) : jump;
+      if (!JUMPS.includes(name)) throw new RangeError(`${fn}: jump must be one of ${list} (got '${jump}')`);
+      return make(m.steps(n, name));
     },
 
     penner(name) {
@@ -153,8 +153,8 @@ export function easingApi(m) {
     distanceTimeFromVelocity(keys, opts) {
       const fn = 'distanceTimeFromVelocity';
       const o = options(fn, opts, { normalize: 'scale', interpolation: 'linear' });
-      const normalize = choice(fn, 'options.normalize', o.normalize, NORMALIZE);
-      const interpolation = choice(fn, 'options.interpolation', o.interpolation, INTERPOLATIONS);
+      const normalize = choiceName(fn, 'options.normalize', o.normalize, NORMALIZE);
+      const interpolation = choiceName(fn, 'options.interpolation', o.interpolation, INTERPOLATIONS);
       const { t, v, x } = keyColumns(fn, keys, 'v', 'fixed');
       const report = {};
       const handle = m.distanceTimeFromVelocity(t, v, x, interpolation, normalize, report);

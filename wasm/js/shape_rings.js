@@ -126,12 +126,12 @@ export class MultiShapeInterpolator extends Owned {
   }
 }
 
-/** @internal keys: per key { flats, closed }; spline and fillRule: indices (args.choice). */
+/** @internal keys: per key { flats, closed }; spline and fillRule: names (args.choiceName). */
 export function multiShapeInterpolator(m, keys, times, spline, fillRule, association) {
   const flats = keys.map((key) => key.flats), closed = keys.map((key) => key.closed);
   const handle = m.multiShapeInterpolator(flats, closed, times, spline, fillRule, ...association);
   try {
-    return new MultiShapeInterpolator(handle, FILL_RULES[fillRule]);
+    return new MultiShapeInterpolator(handle, fillRule);
   } catch (e) {
     handle.delete();
     throw e;

@@ -6,7 +6,7 @@
 // Types and option keys are checked here; the value rules (counts, NaN, mixing open and
 // closed, times increasing) are the core's, whose errors arrive as RangeErrors.
 import { Owned, handleOf } from './owned.js';
-import { boolean, choice, describe, finite, integer, isTypedArray, numbers, options, output, toPoints } from './args.js';
+import { boolean, choiceName, describe, finite, integer, isTypedArray, numbers, options, output, toPoints } from './args.js';
 import { batchWithBuffers } from './heap.js';
 import { pathData, polygonPath } from './svgpath.js';
 import { FILL_RULES, ROLES, digitsOf, multiShapeInterpolator, timeIn } from './shape_rings.js';
@@ -100,7 +100,7 @@ function polygonsOf(m, o) {
 
 function associationArgs(fn, o) {
   return [
-    choice(fn, 'options.association', o.association, MODES),
+    choiceName(fn, 'options.association', o.association, MODES),
     boolean(fn, 'options.rotate', o.rotate),
     boolean(fn, 'options.reverse', o.reverse),
     integer(fn, 'options.samples', o.samples, 0),
@@ -238,7 +238,7 @@ export function shapesApi(m) {
     ringRoles(shape, opts) {
       const fn = 'ringRoles';
       const o = options(fn, opts, { fillRule: 'nonzero', closed: true, flatness: 1e-3 });
-      const rule = choice(fn, 'options.fillRule', o.fillRule, FILL_RULES);
+      const rule = choiceName(fn, 'options.fillRule', o.fillRule, FILL_RULES);
       const key = keyRingsOf(fn, 'shape', shape, boolean(fn, 'options.closed', o.closed), polygonsOf(m, o));
       return Object.freeze(Array.from(m.ringRoles(key.flats, key.closed, rule), (r) => ROLES[r]));
     },
@@ -250,7 +250,7 @@ export function shapesApi(m) {
         fillRule: 'nonzero',
       });
       const keys = keyRings(fn, shapes, boolean(fn, 'options.closed', o.closed), polygonsOf(m, o));
-      const fillRule = choice(fn, 'options.fillRule', o.fillRule, FILL_RULES);
+      const fillRule = choiceName(fn, 'options.fillRule', o.fillRule, FILL_RULES);
       if (keys.some((key) => key.flats.length !== 1)) {
         if (o.pins !== undefined)
           throw new RangeError(`${fn}: options.pins needs keys of one ring each (pins name a vertex of the one ring)`);
@@ -258,14 +258,14 @@ export function shapesApi(m) {
         const times = o.times === undefined ? new Float64Array(0) : numbers(fn, 'options.times', o.times);
         if (o.times !== undefined && times.length === 0)
           throw new RangeError(`${fn}: options.times needs one time per key (${keys.length} keys, got 0)`);
-        return multiShapeInterpolator(m, keys, times, choice(fn, 'options.spline', o.spline, SPLINES), fillRule,
+        return multiShapeInterpolator(m, keys, times, choiceName(fn, 'options.spline', o.spline, SPLINES), fillRule,
           associationArgs(fn, o));
       }
       const s = singleRings(fn, keys);
       const times = o.times === undefined ? new Float64Array(0) : numbers(fn, 'options.times', o.times);
       if (o.times !== undefined && times.length === 0)
         throw new RangeError(`${fn}: options.times needs one time per key (${s.flats.length} keys, got 0)`);
-      const spline = choice(fn, 'options.spline', o.spline, SPLINES);
+      const spline = choiceName(fn, 'options.spline', o.spline, SPLINES);
       const assoc = associationArgs(fn, o);
       const pinRadius = finite(fn, 'options.pinRadius', o.pinRadius);
       const handle = m.shapeInterpolator(s.flats, s.closed, times, spline, ...assoc, pinRadius);
