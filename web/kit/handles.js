@@ -21,7 +21,37 @@
 // canvas adds a point. touchEditsAll() -> true (optional) makes every one-finger touch an
 // edit, for a mode the user switched on (drawing).
 
+const TAP_SLOP = 10;  // CSS px a touch may move and still be a tap
+
 export function dragHandles(canvas, options) {
+  // The shared state of the listeners below: the options (with defaults), the selected and
+  // hovered handle ids, the drag under way ({ id, pointerId, dx, dy }) and a touch on empty
+  // canvas that may become a tap ({ pointerId, x, y }).
+  const s = { canvas, o: withDefaults(options), selected: null, hovered: null, drag: null, tap: null };
+  if (!canvas.hasAttribute('tabindex')) canvas.tabIndex = 0;
+  canvas.style.touchAction = 'pan-y pinch-zoom';
+  const listeners = [
+    ['touchstart', (ev) => touchStart(s, ev), { passive: false }],
+    ['pointerdown', (ev) => press(s, ev)],
+    ['pointermove', (ev) => move(s, ev)],
+    ['pointerup', (ev) => release(s, ev)],
+    ['pointercancel', (ev) => release(s, ev)],
+    ['pointerleave', () => leave(s)],
+    ['keydown', (ev) => key(s, ev)],
+  ];
+  for (const [type, fn, opts] of listeners) canvas.addEventListener(type, fn, opts);
+  return {
+    get selected() { return s.selected; },
+    get hovered() { return s.hovered; },
+    get dragging() { return s.drag ? s.drag.id : null; },
+    select: (id) => select(s, id),
+    destroy() {
+      for (const [type, fn] of listeners) canvas.removeEventListener(type, fn);
+    },
+  };
+}
+
+function withDefaults(options) {
   const {
     handles,
     onAdd = () => null,
@@ -34,187 +64,163 @@ export function dragHandles(canvas, options) {
     hitRadius = 24,
     touchEditsAll = () => false,
   } = options;
-  let selected = null;
-  let hovered = null;
-  let drag = null; // { id, pointerId, dx, dy }
-  let tap = null;  // { pointerId, x, y }: a touch on empty canvas that may become a tap
-  const TAP_SLOP = 10;
+  return { handles, onAdd, onMove, onNudge, onDelete, onSelect, onHover, onDragEnd, hitRadius, touchEditsAll };
+}
 
-  if (!canvas.hasAttribute('tabindex')) canvas.tabIndex = 0;
-  canvas.style.touchAction = 'pan-y pinch-zoom';
+function local(canvas, ev) {
+  const r = canvas.getBoundingClientRect();
+  return [ev.clientX - r.left, ev.clientY - r.top];
+}
 
-  const local = (ev) => {
-    const r = canvas.getBoundingClientRect();
-    return [ev.clientX - r.left, ev.clientY - r.top];
-  };
-
-  function hit(x, y, radius) {
-    let best = null;
-    let bestD = radius;
-    const list = handles();
-    // Topmost last: iterate backwards so that ties go to the top one.
-    for (let i = list.length - 1; i >= 0; i--) {
-      const h = list[i];
-      const d = Math.hypot(h.x - x, h.y - y);
-      if (d < bestD) {
-        bestD = d;
-        best = h;
-      }
+// The handle nearest to (x, y) within radius, or null.
+function hit(s, x, y, radius) {
+  let best = null;
+  let bestD = radius;
+  const list = s.o.handles();
+  // Topmost last: iterate backwards so that ties go to the top one.
+  for (let i = list.length - 1; i >= 0; i--) {
+    const h = list[i];
+    const d = Math.hypot(h.x - x, h.y - y);
+    if (d < bestD) {
+      bestD = d;
+      best = h;
     }
-    return best;
   }
+  return best;
+}
 
-  function select(id) {
-    if (selected === id) return;
-    selected = id;
-    onSelect(id);
-  }
+function select(s, id) {
+  if (s.selected === id) return;
+  s.selected = id;
+  s.o.onSelect(id);
+}
 
-  function setHover(id) {
-    if (hovered === id) return;
-    hovered = id;
-    onHover(id);
-  }
+function setHover(s, id) {
+  if (s.hovered === id) return;
+  s.hovered = id;
+  s.o.onHover(id);
+}
 
-  // A touch that starts on a handle (or any touch while touchEditsAll()) edits: cancel its
-  // touchstart so the browser does not scroll; the pointer events that follow drag.
-  function touchStart(ev) {
-    if (ev.touches.length !== 1) return;
-    if (touchEditsAll()) {
-      ev.preventDefault();
-      return;
-    }
-    const t = ev.touches[0];
-    const r = canvas.getBoundingClientRect();
-    if (hit(t.clientX - r.left, t.clientY - r.top, Math.max(32, hitRadius))) ev.preventDefault();
-  }
-
-  function down(ev) {
-    if (ev.button !== undefined && ev.button !== 0) return;
-    if (drag) return;
-    const [x, y] = local(ev);
-    const touch = ev.pointerType === 'touch';
-    const radius = touch ? Math.max(32, hitRadius) : hitRadius;
-    let h = hit(x, y, radius);
-    if (!h && touch && !touchEditsAll()) {
-      tap = { pointerId: ev.pointerId, x, y };  // a tap adds on release; a swipe scrolls
-      return;
-    }
-    if (!h) {
-      const id = onAdd(x, y);
-      if (id === null || id === undefined) {
-        select(null);
-        return;
-      }
-      h = { id, x, y };
-    }
+// A touch that starts on a handle (or any touch while touchEditsAll()) edits: cancel its
+// touchstart so the browser does not scroll; the pointer events that follow drag.
+function touchStart(s, ev) {
+  if (ev.touches.length !== 1) return;
+  if (s.o.touchEditsAll()) {
     ev.preventDefault();
-    canvas.focus({ preventScroll: true });
-    select(h.id);
-    drag = { id: h.id, pointerId: ev.pointerId, dx: h.x - x, dy: h.y - y };
-    try {
-      canvas.setPointerCapture(ev.pointerId);
-    } catch {
-      /* synthetic events may have no active pointer */
-    }
-    canvas.style.cursor = 'grabbing';
+    return;
   }
+  const t = ev.touches[0];
+  const r = s.canvas.getBoundingClientRect();
+  if (hit(s, t.clientX - r.left, t.clientY - r.top, Math.max(32, s.o.hitRadius))) ev.preventDefault();
+}
 
-  function move(ev) {
-    const [x, y] = local(ev);
-    if (tap && ev.pointerId === tap.pointerId && Math.hypot(x - tap.x, y - tap.y) > TAP_SLOP) tap = null;
-    if (drag && ev.pointerId === drag.pointerId) {
-      ev.preventDefault();
-      onMove(drag.id, x + drag.dx, y + drag.dy);
+// pointerdown: grab the handle under the pointer, or add one (a touch on empty canvas waits
+// to see whether it is a tap).
+function press(s, ev) {
+  if (ev.button !== undefined && ev.button !== 0) return;
+  if (s.drag) return;
+  const { canvas, o } = s;
+  const [x, y] = local(canvas, ev);
+  const touch = ev.pointerType === 'touch';
+  const radius = touch ? Math.max(32, o.hitRadius) : o.hitRadius;
+  let h = hit(s, x, y, radius);
+  if (!h && touch && !o.touchEditsAll()) {
+    s.tap = { pointerId: ev.pointerId, x, y };  // a tap adds on release; a swipe scrolls
+    return;
+  }
+  if (!h) {
+    const id = o.onAdd(x, y);
+    if (id === null || id === undefined) {
+      select(s, null);
       return;
     }
-    if (ev.pointerType === 'touch') return;
-    const h = hit(x, y, hitRadius);
-    setHover(h ? h.id : null);
-    canvas.style.cursor = h ? 'grab' : 'crosshair';
+    h = { id, x, y };
   }
+  ev.preventDefault();
+  canvas.focus({ preventScroll: true });
+  select(s, h.id);
+  s.drag = { id: h.id, pointerId: ev.pointerId, dx: h.x - x, dy: h.y - y };
+  try {
+    canvas.setPointerCapture(ev.pointerId);
+  } catch {
+    /* synthetic events may have no active pointer */
+  }
+  canvas.style.cursor = 'grabbing';
+}
 
-  function up(ev) {
-    if (tap && ev.pointerId === tap.pointerId) {
-      const t = tap;
-      tap = null;
-      if (ev.type !== 'pointerup') return;  // cancelled: the browser scrolled
-      const id = onAdd(t.x, t.y);
-      if (id === null || id === undefined) {
-        select(null);
-        return;
-      }
-      select(id);
-      onDragEnd(id);
+// pointermove: drag, or (mouse and pen) hover.
+function move(s, ev) {
+  const [x, y] = local(s.canvas, ev);
+  const { tap, drag } = s;
+  if (tap && ev.pointerId === tap.pointerId && Math.hypot(x - tap.x, y - tap.y) > TAP_SLOP) s.tap = null;
+  if (drag && ev.pointerId === drag.pointerId) {
+    ev.preventDefault();
+    s.o.onMove(drag.id, x + drag.dx, y + drag.dy);
+    return;
+  }
+  if (ev.pointerType === 'touch') return;
+  const h = hit(s, x, y, s.o.hitRadius);
+  setHover(s, h ? h.id : null);
+  s.canvas.style.cursor = h ? 'grab' : 'crosshair';
+}
+
+// pointerup / pointercancel: a tap adds a point; a drag ends.
+function release(s, ev) {
+  const { o, tap, drag } = s;
+  if (tap && ev.pointerId === tap.pointerId) {
+    s.tap = null;
+    if (ev.type !== 'pointerup') return;  // cancelled: the browser scrolled
+    const id = o.onAdd(tap.x, tap.y);
+    if (id === null || id === undefined) {
+      select(s, null);
       return;
     }
-    if (!drag || ev.pointerId !== drag.pointerId) return;
-    const id = drag.id;
-    drag = null;
-    try {
-      canvas.releasePointerCapture(ev.pointerId);
-    } catch {
-      /* already released */
-    }
-    canvas.style.cursor = 'grab';
-    onDragEnd(id);
+    select(s, id);
+    o.onDragEnd(id);
+    return;
   }
-
-  function leave() {
-    if (!drag) setHover(null);
+  if (!drag || ev.pointerId !== drag.pointerId) return;
+  s.drag = null;
+  try {
+    s.canvas.releasePointerCapture(ev.pointerId);
+  } catch {
+    /* already released */
   }
+  s.canvas.style.cursor = 'grab';
+  o.onDragEnd(drag.id);
+}
 
-  function key(ev) {
-    if (ev.altKey || ev.ctrlKey || ev.metaKey) return;
-    const list = handles();
-    if (ev.key === '[' || ev.key === ']') {
-      if (!list.length) return;
-      let i = list.findIndex((h) => h.id === selected);
-      if (i < 0) i = ev.key === ']' ? -1 : 0;
-      i = (i + (ev.key === ']' ? 1 : -1) + list.length) % list.length;
-      select(list[i].id);
-      ev.preventDefault();
-      return;
-    }
-    if (ev.key === 'Escape') {
-      select(null);
-      return;
-    }
-    if (selected === null) return;
-    const step = ev.shiftKey ? 10 : 1;
-    const moves = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] };
-    if (moves[ev.key]) {
-      ev.preventDefault();
-      onNudge(selected, ...moves[ev.key]);
-    } else if (ev.key === 'Delete' || ev.key === 'Backspace') {
-      ev.preventDefault();
-      const id = selected;
-      select(null);
-      onDelete(id);
-    }
+function leave(s) {
+  if (!s.drag) setHover(s, null);
+}
+
+// keydown: [ ] step the selection, Escape clears it, arrows nudge, Delete removes.
+function key(s, ev) {
+  if (ev.altKey || ev.ctrlKey || ev.metaKey) return;
+  const list = s.o.handles();
+  if (ev.key === '[' || ev.key === ']') {
+    if (!list.length) return;
+    let i = list.findIndex((h) => h.id === s.selected);
+    if (i < 0) i = ev.key === ']' ? -1 : 0;
+    i = (i + (ev.key === ']' ? 1 : -1) + list.length) % list.length;
+    select(s, list[i].id);
+    ev.preventDefault();
+    return;
   }
-
-  canvas.addEventListener('touchstart', touchStart, { passive: false });
-  canvas.addEventListener('pointerdown', down);
-  canvas.addEventListener('pointermove', move);
-  canvas.addEventListener('pointerup', up);
-  canvas.addEventListener('pointercancel', up);
-  canvas.addEventListener('pointerleave', leave);
-  canvas.addEventListener('keydown', key);
-
-  return {
-    get selected() { return selected; },
-    get hovered() { return hovered; },
-    get dragging() { return drag ? drag.id : null; },
-    select,
-    destroy() {
-      canvas.removeEventListener('touchstart', touchStart);
-      canvas.removeEventListener('pointerdown', down);
-      canvas.removeEventListener('pointermove', move);
-      canvas.removeEventListener('pointerup', up);
-      canvas.removeEventListener('pointercancel', up);
-      canvas.removeEventListener('pointerleave', leave);
-      canvas.removeEventListener('keydown', key);
-    },
-  };
+  if (ev.key === 'Escape') {
+    select(s, null);
+    return;
+  }
+  if (s.selected === null) return;
+  const step = ev.shiftKey ? 10 : 1;
+  const moves = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] };
+  if (moves[ev.key]) {
+    ev.preventDefault();
+    s.o.onNudge(s.selected, ...moves[ev.key]);
+  } else if (ev.key === 'Delete' || ev.key === 'Backspace') {
+    ev.preventDefault();
+    const id = s.selected;
+    select(s, null);
+    s.o.onDelete(id);
+  }
 }

@@ -55,6 +55,26 @@ export function wireCopy(buttonId, textareaId, feedbackId) {
 export async function main() {
   renderLegend();
   buildControls();
+  wireButtons();
+  const { canvas, keysCanvas } = setupCanvases();
+  const booted = await boot({ status, load });
+  if (!booted) return;
+  app.ib = booted.ib;
+  setupHandles(canvas, keysCanvas);
+  setupUndo();
+  exposeForTests(canvas);
+  page.onDispose(disposeAll);
+  buildGallery(document.getElementById('gallery'), (entry) => {
+    if (state.src === 'pins') state.src = 'editor';
+    applyPreset(entry);
+    document.getElementById('stage').scrollIntoView?.({ block: 'nearest', behavior: 'smooth' });
+  });
+  app.onFrame = frame;
+  changed({ writeUrl: false });
+}
+
+// Reset, Play, the time slider, the Copy buttons and Space.
+function wireButtons() {
   document.getElementById('reset').addEventListener('click', reset);
   document.getElementById('play').addEventListener('click', () => setPlaying(!clock.playing));
   const timeSlider = document.getElementById('time');
@@ -66,7 +86,10 @@ export async function main() {
   wireCopy('copy-bezier', 'out-bezier', 'copied-bezier');
   wireCopy('copy-keyframes', 'out-keyframes', 'copied-keyframes');
   onSpace(() => setPlaying(!clock.playing));
+}
 
+// The path canvas, the s / v / a plots (scrubbable), the key editor and the mini previews.
+function setupCanvases() {
   const canvas = document.getElementById('stage');
   app.stage = setupCanvas(canvas, drawStage);
   app.plots = ['s', 'v', 'a'].map((w) => {
@@ -74,8 +97,8 @@ export async function main() {
     scrubbable(c, w);
     return setupCanvas(c, drawPlot(w));
   });
-  const kc = document.getElementById('keys');
-  app.keysCanvas = setupCanvas(kc, drawKeys);
+  const keysCanvas = document.getElementById('keys');
+  app.keysCanvas = setupCanvas(keysCanvas, drawKeys);
   const mini = document.getElementById('mini');
   new ResizeObserver(() => {
     layoutMini();
@@ -85,9 +108,11 @@ export async function main() {
     }
   }).observe(mini);
   layoutMini();
-  const booted = await boot({ status, load });
-  if (!booted) return;
-  app.ib = booted.ib;
+  return { canvas, keysCanvas };
+}
+
+// Dragging the path's points or pins, and the keys of the key editor.
+function setupHandles(canvas, keysCanvas) {
   app.handles = dragHandles(canvas, {
     handles: handleList,
     onAdd: addHandle,
@@ -101,7 +126,7 @@ export async function main() {
       app.undo.commit();
     },
   });
-  app.keyHandles = dragHandles(kc, {
+  app.keyHandles = dragHandles(keysCanvas, {
     handles: keyHandleList,
     onAdd: addKey,
     onMove: moveKey,
@@ -114,7 +139,10 @@ export async function main() {
     },
     hitRadius: 16,
   });
-  // Undo / Redo: everything the user set but the time cursor.
+}
+
+// Undo / Redo: everything the user set but the time cursor.
+function setupUndo() {
   app.undo = page.undo({
     capture: () => Object.fromEntries(Object.entries(state).filter(([k]) => k !== 't')),
     restore: (snap) => {
@@ -126,6 +154,10 @@ export async function main() {
     },
     into: document.getElementById('stage-tools'),
   });
+}
+
+// What the browser tests read and drive (page.expose).
+function exposeForTests(canvas) {
   page.expose({
     get model() { return app.model; },
     get undoSize() { return app.undo.size; },
@@ -173,14 +205,6 @@ export async function main() {
     position: (t) => app.motion?.position(t) ?? null,
     ib: app.ib,
   });
-  page.onDispose(disposeAll);
-  buildGallery(document.getElementById('gallery'), (entry) => {
-    if (state.src === 'pins') state.src = 'editor';
-    applyPreset(entry);
-    document.getElementById('stage').scrollIntoView?.({ block: 'nearest', behavior: 'smooth' });
-  });
-  app.onFrame = frame;
-  changed({ writeUrl: false });
 }
 
 main();
