@@ -4,7 +4,7 @@
 // MAX_FUNCTION_LINES lines unless a comment right above it says why (a line holding
 // "long function:" and the reason). C++ (.cpp, .hpp) and JavaScript (.js, .mjs).
 //
-//   node scripts/code-size.mjs [folder ...]     (default: core wasm tests bench scripts)
+//   node scripts/code-size.mjs [folder ...]     (default: core wasm web tests bench scripts)
 //
 // prints every file and function over the limits and exits 1 if any breaks a rule.
 //
@@ -20,7 +20,7 @@ import { fileURLToPath } from 'node:url';
 export const MAX_FILE_LINES = 700;
 export const MAX_FUNCTION_LINES = 120;
 export const REASON_MARK = 'long function:';
-export const DEFAULT_FOLDERS = ['core', 'wasm', 'tests', 'bench', 'scripts'];
+export const DEFAULT_FOLDERS = ['core', 'wasm', 'web', 'tests', 'bench', 'scripts'];
 const EXTENSIONS = new Set(['.cpp', '.hpp', '.js', '.mjs']);
 const SKIP_DIRS = new Set(['node_modules', 'data', 'corpus']);
 

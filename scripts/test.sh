@@ -152,8 +152,7 @@ types() {
     "$tsc" --noEmit --strict --module nodenext --moduleResolution nodenext --target es2022 \
       "${files[@]}"
   fi
-  # The size rules (no file over 700 lines, no function over 120 without a reason) for
-  # core, wasm, tests, bench and scripts; web/ is not held to them yet.
+  # The size rules: no file over 700 lines, no function over 120 without a reason.
   node scripts/code-size.mjs
 }
 
