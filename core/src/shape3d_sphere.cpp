@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "check.hpp"
+#include "constants.hpp"
 #include "inbetween/shape3d.hpp"
 #include "shape3d_internal.hpp"
 
@@ -16,7 +17,7 @@ using detail::fail;
 
 namespace {
 
-constexpr double kFourPi = 4.0 * 3.14159265358979323846;
+constexpr double kFourPi = 4.0 * detail::kPi;
 
 // Genus-0 meshes that are not star-shaped: start from the central projection about the
 // area centroid and relax on the sphere (Gauss-Seidel sweeps moving each vertex to the

@@ -17,16 +17,17 @@
 
 #include <cmath>
 
+#include "constants.hpp"
 #include "check.hpp"
 
 namespace inbetween {
 
 using detail::fail;
+using detail::kPi;
 using detail::num;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // u with (1 + u) e^{-u} = 0.001 (u > 1): Newton on ln(1 + u) - u + ln(1000), which is concave
 // and decreasing there, so the iteration from the right converges monotonically.

@@ -25,17 +25,18 @@
 #include <limits>
 #include <memory>
 
+#include "constants.hpp"
 #include "check.hpp"
 #include "svgpath_internal.hpp"
 
 namespace inbetween {
 
 using detail::fail;
+using detail::kPi;
 using glm::dvec2;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMaxLength = std::size_t(1) << 28;
 constexpr int kMaxArcPieces = 1024;
 
