@@ -8,7 +8,7 @@
 // that doubles back shows the library's message; C++ objects do not leak.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReady, settle, statusText, statusLineText, canvasPixels, assertSamePixels, inkedShare } from './harness.mjs';
+import { useBrowser, waitForReady, settle, statusText, statusLineText, canvasPixels, assertSamePixels, inkedShare, scrollAtRest } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -238,8 +238,7 @@ test('phone: a vertical swipe over the canvas scrolls, a touch on a vertex drags
   const sy = box.y + box.height * 0.8;
   const y0 = await page.evaluate(() => window.scrollY);
   await touch(Array.from({ length: 10 }, (_, k) => [sx, sy - 12 * k]));
-  await page.waitForTimeout(300);
-  const y1 = await page.evaluate(() => window.scrollY);
+  const y1 = await scrollAtRest(page, y0);
   assert.ok(y1 > y0 + 20, `the page scrolled (${y0} -> ${y1})`);
   await settle(page);
   assert.deepEqual(await pageState(page), s0, 'the swipe edited nothing');

@@ -127,6 +127,20 @@ export function assertSamePixels(a, b, what) {
   assert.fail(`${what}: canvas pixels differ (images in test-results/${name}-*.png)`);
 }
 
+// window.scrollY once a scroll that started from `from` has come to rest (a touch swipe
+// starts scrolling a little after its touches and keeps going with momentum after touchEnd):
+// moved away from `from` and unchanged over one `step` ms, or the last value after `max` ms.
+export async function scrollAtRest(page, from, { step = 100, max = 3000 } = {}) {
+  let y = await page.evaluate(() => window.scrollY);
+  for (let waited = 0; waited < max; waited += step) {
+    await page.waitForTimeout(step);
+    const next = await page.evaluate(() => window.scrollY);
+    if (next === y && next !== from) return y;
+    y = next;
+  }
+  return y;
+}
+
 // Frames drawn so far by the page's 3D views (kit/view3d.js lists them in window.__views3d).
 export const renders3d = (page) =>
   page.evaluate(() => (window.__views3d || []).reduce((n, v) => n + v.frames, 0));
