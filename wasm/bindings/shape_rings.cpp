@@ -6,7 +6,7 @@
 // matching array of arrays of closed flags, enums as integers (their C++ order). The core
 // checks the values. The interpolator is an Owned object; at(t) writes into a reused buffer.
 #include "common.hpp"
-#include "shape_names.hpp"
+#include "shape_io.hpp"
 
 #include "inbetween/shape_rings.hpp"
 
@@ -27,13 +27,7 @@ std::vector<MultiKeyShape> multiKeys(const val& keys, const val& closed) {
     for (std::size_t k = 0; k < K; ++k) {
         const val rings = keys[k], flags = closed[k];
         out[k].resize(lengthOf(rings));
-        for (std::size_t i = 0; i < out[k].size(); ++i) {
-            copyIn(rings[i], flat);
-            KeyShape& r = out[k][i];
-            r.closed = flags[i].as<bool>();
-            r.points.resize(flat.size() / 2);
-            for (std::size_t j = 0; j < r.points.size(); ++j) r.points[j] = glm::dvec2(flat[2 * j], flat[2 * j + 1]);
-        }
+        for (std::size_t i = 0; i < out[k].size(); ++i) out[k][i] = keyShapeIn(rings[i], flags[i].as<bool>(), flat);
     }
     return out;
 }

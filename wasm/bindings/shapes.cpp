@@ -7,7 +7,7 @@
 // indices, the key count of each path, then t x y per key). The core checks the values.
 // ShapeInterpolator is an Owned object; at(t) writes into a reused buffer and copies out.
 #include "common.hpp"
-#include "shape_names.hpp"
+#include "shape_io.hpp"
 
 #include "inbetween/shapes.hpp"
 
@@ -25,12 +25,7 @@ std::vector<KeyShape> keyShapes(const val& shapes, const val& closed) {
     const std::size_t K = lengthOf(shapes);
     std::vector<KeyShape> out(K);
     std::vector<double> flat;
-    for (std::size_t k = 0; k < K; ++k) {
-        copyIn(shapes[k], flat);
-        out[k].closed = closed[k].as<bool>();
-        out[k].points.resize(flat.size() / 2);
-        for (std::size_t i = 0; i < out[k].points.size(); ++i) out[k].points[i] = glm::dvec2(flat[2 * i], flat[2 * i + 1]);
-    }
+    for (std::size_t k = 0; k < K; ++k) out[k] = keyShapeIn(shapes[k], closed[k].as<bool>(), flat);
     return out;
 }
 
