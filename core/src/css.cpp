@@ -4,19 +4,24 @@
 // toCssLinear, step by step:
 // 1. Pieces. The ease is continuous between its discontinuities() (and the ends, where a jump
 //    is detected by comparing s(0) with s(0+) and s(1-) with s(1)). Each jump becomes a
-//    double stop (two stops at the same input, the CSS linear() way to jump); the limits are
+//    double stop (two stops at the same input, the CSS linear() way to jump), placed where
+//    the ease really changes within a few ulps of the reported place; the limits are
 //    evaluated 1e-11 inside the pieces.
-// 2. Greedy stops per piece: from the current stop t_a, the farthest t_b (tried whole, then by
-//    binary search) whose chord stays within 0.99 tolerance of s(t) at 64 samples in between,
-//    the worst of them refined by golden-section search. Every stop lies on the graph.
-// 3. Rounding: numbers are printed with 6 significant digits (percentages for the inputs);
-//    the printed stops are parsed back and their error measured: 64 samples per interval
-//    refined around the worst, a 4097-point grid, the midpoints between stops, the stops
-//    themselves and the points between each stop and its rounded input (where a rounded jump
-//    would show). Points within 1e-12 of a jump are skipped: the value at the jump itself is a
-//    convention. If the error exceeds the tolerance, more digits (up to 17); if 17 digits do
-//    not suffice, the failing intervals get a stop at their worst point and it starts again.
-//    maxError is the error measured for the stops that are returned.
+// 2. Greedy stops per piece: from the current stop t_a, the farthest t_b (to within 4 % of the
+//    step) whose chord stays within 0.99 tolerance of s(t) at 16 samples in between, the worst
+//    refined by golden-section search. The step is predicted from the last one (the chord
+//    error of a smooth ease grows as the step squared) inside a bracket that falls back to
+//    bisection, so a stop costs a few chord checks. Every stop lies on the graph.
+// 3. Rounding: the digits are predicted from a bound (each printed number moves by half a
+//    unit of its last digit, which must fit in the margin the chords left); the printed stops
+//    are parsed back and their error measured: 64 samples per interval refined around the
+//    worst, a 4097-point grid, the midpoints between stops, the stops themselves and the
+//    points between each stop and its rounded input (where a rounded jump would show). Points
+//    within 1e-12 of a jump are skipped: the value at the jump itself is a convention. It
+//    starts one digit below the prediction; a failing attempt stops at its first bad interval
+//    and the next has one more digit (up to 17); if 17 digits do not suffice, the failing
+//    intervals get a stop at their worst point and it starts again. maxError is the error
+//    measured for the stops that are returned. The cost is linear in the stop count.
 #include "inbetween/css.hpp"
 
 #include <algorithm>
@@ -53,8 +58,21 @@ std::string formatNumber(double v, int digits) {
         }
         return mant + "e" + std::to_string(e);
     }
-    std::snprintf(buf, sizeof buf, "%.*f", std::max(0, digits - 1 - e), v);
-    std::string s(buf);
+    std::string s;
+    if (e < digits) {
+        // Fixed notation from the same rounded digits ("%.*f" at digits - 1 - e decimals
+        // rounds at the same place): one conversion instead of two.
+        const bool negative = buf[0] == '-';
+        std::string mant;  // the significant digits, without the point
+        for (const char* c = buf + (negative ? 1 : 0); *c != 'e'; ++c)
+            if (*c != '.') mant += *c;
+        if (negative) s += '-';
+        if (e < 0) s += "0." + std::string(static_cast<std::size_t>(-e - 1), '0') + mant;
+        else s += mant.substr(0, static_cast<std::size_t>(e) + 1) + "." + mant.substr(static_cast<std::size_t>(e) + 1);
+    } else {
+        std::snprintf(buf, sizeof buf, "%.0f", v);  // every integer digit
+        s = buf;
+    }
     if (s.find('.') != std::string::npos) {
         while (s.back() == '0') s.pop_back();
         if (s.back() == '.') s.pop_back();
@@ -74,6 +92,7 @@ std::string exactNumber(double v) {
 
 struct Stop {
     double t, s;
+    double err = 0.0;  // the chord error from the stop before (unrounded); 0 at jumps
 };
 
 struct Worst {
@@ -102,7 +121,10 @@ Worst chordError(const std::function<double(double)>& f, double a, double fa, do
     const double g = 0.3819660112501051;
     double x1 = lo + g * (hi - lo), x2 = hi - g * (hi - lo);
     double e1 = err(x1), e2 = err(x2);
-    for (int it = 0; it < 40 && hi - lo > 1e-15; ++it) {
+    // Down to 1e-7 of the interval: the error is flat at its maximum (quadratic), so that
+    // leaves it off by ~1e-14 of itself.
+    const double stopWidth = std::max(1e-7 * (b - a), 1e-300);
+    for (int it = 0; it < 40 && hi - lo > stopWidth; ++it) {
         if (e1 > e2) {
             hi = x2;
             x2 = x1;
@@ -268,6 +290,24 @@ public:
         for (double x : d)
             if (std::isfinite(x) && x > breaks_.back() && x < 1.0) breaks_.push_back(x);
         breaks_.push_back(1.0);
+        for (std::size_t i = 1; i + 1 < breaks_.size(); ++i) breaks_[i] = jumpPlace(i);
+    }
+
+    // Where the ease really jumps near a reported discontinuity: k/n for steps(n) is rounded,
+    // and floor(t n) can change an ulp beside it. The first double within 8 ulps whose value
+    // is nearer the right-hand limit than the left one; the reported place if none is.
+    double jumpPlace(std::size_t i) const {
+        const double x = breaks_[i];
+        const double left = at(x - inset(i - 1, i)), right = at(x + inset(i, i + 1));
+        if (!(std::fabs(right - left) > 0.25 * tolerance_)) return x;
+        double t = x;
+        for (int k = 0; k < 8; ++k) t = std::nextafter(t, -1.0);
+        for (int k = 0; k <= 16; ++k, t = std::nextafter(t, 2.0)) {
+            if (!(t > breaks_[i - 1] && t < breaks_[i + 1])) continue;
+            const double v = at(t);
+            if (std::fabs(v - right) < std::fabs(v - left)) return t;
+        }
+        return x;
     }
 
     // linear() carries numbers of order 1: an ease whose values run far outside [0, 1] (a
@@ -312,11 +352,14 @@ public:
         for (const Stop& st : raw_)
             if (u.empty() || st.t != u.back().t || st.s != u.back().s) u.push_back(st);
         raw_.swap(u);
+        for (double j : jumps_) jumpText_.push_back(exactPercent(j));  // the same in every attempt
     }
 
     // 3. Print with `digits` digits, parse the printed text back as CSS does and measure it.
-    // Only the exact input of a jump is not measured (its value is a convention).
-    Attempt attempt(int digits) const {
+    // Only the exact input of a jump is not measured (its value is a convention). With
+    // `giveUpEarly` the measure stops at the first error above the tolerance (that attempt
+    // fails anyway; its maxError is then only a lower bound).
+    Attempt attempt(int digits, bool giveUpEarly) const {
         Attempt A;
         const std::size_t n = raw_.size();
         A.result.css = print(digits);
@@ -324,20 +367,32 @@ public:
         const std::vector<double>& T = css.inputs();
         const std::vector<double>& S = css.outputs();
         // Not measured: a jump's input, and where no text reads back as it exactly, the ulps
-        // between it and its printed input (the value there is the same convention).
+        // between it and its printed input (the value there is the same convention). In
+        // increasing order, as the stops are.
         std::vector<std::pair<double, double>> windows;
         for (std::size_t k = 0; k < n; ++k)
             if (isJump(raw_[k].t)) windows.emplace_back(std::min(raw_[k].t, T[k]), std::max(raw_[k].t, T[k]));
         auto measured = [&](double t) {
             if (!(t >= 0.0 && t <= 1.0)) return false;
-            for (const auto& [lo, hi] : windows)
-                if (t >= lo && t <= hi) return false;
+            // The last window starting at or before t.
+            auto w = std::upper_bound(windows.begin(), windows.end(), t,
+                                      [](double x, const std::pair<double, double>& win) { return x < win.first; });
+            for (int back = 0; back < 2 && w != windows.begin(); ++back) {
+                --w;
+                if (t >= w->first && t <= w->second) return false;
+            }
             return true;
         };
         auto err = [&](double t) { return std::fabs(at(t) - css(t)); };
         double maxErr = 0.0;
         auto probe = [&](double t) {
             if (measured(t)) maxErr = std::max(maxErr, err(t));
+        };
+        auto failed = [&] { return giveUpEarly && maxErr > tolerance_; };
+        auto finish = [&] {
+            for (std::size_t k = 0; k < n; ++k) A.result.stops.emplace_back(T[k], S[k]);
+            A.result.maxError = maxErr;
+            return A;
         };
         for (std::size_t k = 0; k + 1 < n; ++k) {
             if (!(T[k + 1] > T[k])) continue;
@@ -354,6 +409,7 @@ public:
                 probe(hi);
             }
             probe(0.5 * (T[k] + T[k + 1]));
+            if (failed()) return finish();
         }
         for (std::size_t k = 0; k < n; ++k) {
             probe(T[k]);
@@ -364,9 +420,38 @@ public:
             }
         }
         for (int i = 0; i <= 4096; ++i) probe(i / 4096.0);
-        for (std::size_t k = 0; k < n; ++k) A.result.stops.emplace_back(T[k], S[k]);
-        A.result.maxError = maxErr;
-        return A;
+        return finish();
+    }
+
+    // The digits that keep every printed chord within the tolerance by a bound on rounding:
+    // each stop moves by at most half a unit of its last printed digit, in s and (times the
+    // steeper adjacent chord's slope) in t, and that must fit in the margin its chords left
+    // (tolerance - their error). A first guess for the measure, which decides.
+    int predictedDigits() const {
+        const std::size_t n = raw_.size();
+        auto halfUnit = [](double v, int digits) {  // half a unit of the last of `digits` digits
+            return v == 0.0 ? 0.0 : 0.5 * std::pow(10.0, std::floor(std::log10(std::fabs(v))) - digits + 1);
+        };
+        auto slope = [&](std::size_t k) {  // of the chord from stop k to k + 1
+            const double dt = raw_[k + 1].t - raw_[k].t;
+            return dt > 0.0 ? std::fabs(raw_[k + 1].s - raw_[k].s) / dt : 0.0;
+        };
+        int need = 6;
+        for (std::size_t k = 0; k < n; ++k) {
+            const double errBefore = k > 0 ? raw_[k].err : 0.0, errAfter = k + 1 < n ? raw_[k + 1].err : 0.0;
+            const double margin = tolerance_ - std::max(errBefore, errAfter);
+            if (!(margin > 0.0)) return 17;
+            const double steep = std::max(k > 0 ? slope(k - 1) : 0.0, k + 1 < n ? slope(k) : 0.0);
+            const bool movesT = k != 0 && k + 1 != n && !isJump(raw_[k].t);  // the ends and jumps print exactly
+            while (need < 17) {
+                // cssNumber also flushes |s| below 0.5e-(digits + 2) to 0.
+                const double ds = std::max(halfUnit(raw_[k].s, need), 0.5 * std::pow(10.0, -(need + 2)));
+                const double dt = movesT ? halfUnit(100.0 * raw_[k].t, need) / 100.0 : 0.0;
+                if (ds + steep * dt <= margin) break;
+                ++need;
+            }
+        }
+        return need;
     }
 
     // 17 digits do not suffice: a stop at the worst point of each failing interval. False when
@@ -378,17 +463,29 @@ public:
             next.push_back(raw_[k]);
             for (; b < best.bad.size() && best.bad[b].interval == k; ++b) {
                 const double t = best.bad[b].w.t;
-                if (k + 1 < raw_.size() && t > raw_[k].t && t < raw_[k + 1].t) next.push_back({t, at(t)});
+                if (k + 1 < raw_.size() && t > raw_[k].t && t < raw_[k + 1].t && t > next.back().t)
+                    next.push_back({t, at(t), -1.0});
             }
         }
         if (next.size() == raw_.size()) return false;
         if (next.size() > kCssMaxStops) tooMany(next.size());
+        // The chord errors of the intervals on either side of each new stop.
+        auto f = [&](double t) { return at(t); };
+        auto chord = [&](std::size_t j) { return chordError(f, next[j - 1].t, next[j - 1].s, next[j].t, next[j].s).err; };
+        for (std::size_t j = 1; j < next.size(); ++j)
+            if (next[j].err < 0.0) {
+                next[j].err = chord(j);
+                if (j + 1 < next.size() && next[j + 1].err >= 0.0) next[j + 1].err = chord(j + 1);
+            }
         raw_.swap(next);
         return true;
     }
 
 private:
     static constexpr const char* kFn = "toCssLinear";
+    // Samples per chord while choosing stops (then refined at the worst): the measure of the
+    // printed text samples 64 and splits what this misses.
+    static constexpr int kGreedySamples = 16;
 
     // 1e-11 inside piece [breaks[i], breaks[j]].
     double inset(std::size_t i, std::size_t j) const { return std::min(1e-11, 0.25 * (breaks_[j] - breaks_[i])); }
@@ -403,35 +500,66 @@ private:
     }
 
     // The stops of piece [a, b] after raw_.back() (its left limit), up to (b, fb): from each
-    // stop the farthest next one whose chord keeps 0.99 tolerance.
+    // stop the farthest next one whose chord keeps 0.99 tolerance (to within 4 % of the
+    // step). The next step is predicted from the last one, the chord error of a smooth ease
+    // growing as the square of the step, and safeguarded by a bracket [ok, bad] that falls
+    // back to bisection: a handful of chord checks per stop, however many stops.
     void greedyPiece(double a, double b, double fb) {
         const double greedyTol = 0.99 * tolerance_;
         // f on the piece: the limits at its ends, s(t) inside.
         const double fa = raw_.back().s;
         auto f = [&](double t) { return t <= a ? fa : (t >= b ? fb : at(t)); };
         double ta = a, sa = fa;
+        double step = b - a;  // the guess: the whole piece first
         while (true) {
             if (raw_.size() > kCssMaxStops) tooMany(raw_.size());
-            if (chordError(f, ta, sa, b, fb).err <= greedyTol) {
-                raw_.push_back({b, fb});
+            double ok = ta, okErr = 0.0, bad = HUGE_VAL;
+            double t = std::min(ta + step, b);
+            for (int it = 0; it < 200; ++it) {
+                const double e = chordError(f, ta, sa, t, f(t), kGreedySamples).err;
+                if (e <= greedyTol) {
+                    ok = t;
+                    okErr = e;
+                    // Far enough: the whole rest of the piece, or an error near the target.
+                    if (t == b || e >= 0.92 * greedyTol) break;
+                } else {
+                    bad = t;
+                }
+                // Done when the bracket is within 4 % of the step (or a few ulps of t: a steep
+                // end, s ~ sqrt(t), needs its first stop within 1e-11 of it at tolerance 1e-6).
+                const double width = bad - ok;
+                if (bad < HUGE_VAL && (width <= 0.04 * (ok - ta) ||
+                                       width <= 4.0 * std::numeric_limits<double>::epsilon() * bad + 1e-300))
+                    break;
+                // Model: e ~ h^2, aim at 0.96 of the tolerance, at most 4x longer or 16x shorter.
+                const double h = t - ta;
+                double next = e > 0.0 ? h * std::sqrt(0.96 * greedyTol / e) : 4.0 * h;
+                next = ta + std::min(std::max(next, h / 16.0), 4.0 * h);
+                if (!(next > ok && next < bad)) next = bad == HUGE_VAL ? ta + 4.0 * (ok - ta) : 0.5 * (ok + bad);
+                t = std::min(next, b);
+                if (!(t > ok && t < bad)) break;  // nothing left between them
+            }
+            if (ok == b) {
+                raw_.push_back({b, fb, okErr});
                 return;
             }
-            // Binary search down to a few ulps of t: a steep end (s ~ sqrt(t)) needs its first
-            // stop within 1e-11 of it at tolerance 1e-6.
-            double lo = ta, hi = b;
-            while (hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(hi))) {
-                const double mid = 0.5 * (lo + hi);
-                if (chordError(f, ta, sa, mid, f(mid)).err <= greedyTol) lo = mid;
-                else hi = mid;
+            if (!(ok > ta)) {
+                // Forced progress by the smallest step tried; the measure splits if needed.
+                ok = bad;
+                okErr = chordError(f, ta, sa, ok, f(ok), kGreedySamples).err;
             }
-            if (!(lo > ta)) lo = hi;  // forced progress; the measure below splits if needed
-            ta = lo;
-            sa = f(lo);
-            raw_.push_back({ta, sa});
+            // The next guess: this step, corrected by the model towards the target error.
+            step = (ok - ta) * (okErr > 0.0 ? std::min(std::max(std::sqrt(0.96 * greedyTol / okErr), 0.25), 4.0) : 4.0);
+            ta = ok;
+            sa = f(ok);
+            raw_.push_back({ta, sa, okErr});
         }
     }
 
-    bool isJump(double t) const { return std::find(jumps_.begin(), jumps_.end(), t) != jumps_.end(); }
+    bool isJump(double t) const { return std::binary_search(jumps_.begin(), jumps_.end(), t); }  // jumps_ is sorted
+    const std::string& jumpText(double t) const {
+        return jumpText_[static_cast<std::size_t>(std::lower_bound(jumps_.begin(), jumps_.end(), t) - jumps_.begin())];
+    }
 
     std::string print(int digits) const {
         const std::size_t n = raw_.size();
@@ -440,7 +568,7 @@ private:
             if (k) text += ", ";
             text += cssNumber(raw_[k].s, digits);
             if (k != 0 && k + 1 != n)
-                text += " " + (isJump(raw_[k].t) ? exactPercent(raw_[k].t) : cssPercent(raw_[k].t, digits)) + "%";
+                text += " " + (isJump(raw_[k].t) ? jumpText(raw_[k].t) : cssPercent(raw_[k].t, digits)) + "%";
         }
         text += ")";
         return text;
@@ -449,7 +577,8 @@ private:
     const DistanceTime& ease_;
     const double tolerance_;
     std::vector<double> breaks_;  // piece ends
-    std::vector<double> jumps_;   // inputs where linear() has a double stop
+    std::vector<double> jumps_;   // inputs where linear() has a double stop, increasing
+    std::vector<std::string> jumpText_;  // exactPercent of each
     std::vector<Stop> raw_;       // the stops, unrounded
 };
 
@@ -465,11 +594,14 @@ CssLinear toCssLinear(const DistanceTime& ease, double tolerance) {
     ex.findPieces();
     ex.checkValues();
     ex.greedyStops();
-    // 3. Print, measure, and refine until the printed text keeps the bound.
+    // 3. Print, measure, and refine until the printed text keeps the bound: from one digit
+    // fewer than the rounding bound predicts (the bound is pessimistic; failing attempts stop
+    // at their first bad interval), more digits up to 17, and if 17 do not suffice a stop in
+    // each failing interval.
     LinearExport::Attempt best;
     for (int round = 0; round < 30; ++round) {
-        for (int digits = 6; digits <= 17; ++digits) {
-            LinearExport::Attempt A = ex.attempt(digits);
+        for (int digits = std::max(6, ex.predictedDigits() - 1); digits <= 17; ++digits) {
+            LinearExport::Attempt A = ex.attempt(digits, digits < 17);
             if (A.result.maxError <= tolerance) return A.result;
             if (digits == 17) best = std::move(A);
         }

@@ -5,6 +5,7 @@
 // times against the ease; an SVG path parser compared with the curve's Bezier control points.
 #include "helpers.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -73,9 +74,10 @@ std::vector<std::pair<double, double>> parseLinear(const std::string& css) {
 
 // The CSS linear() function of the parsed stops at t in [0, 1].
 double evalLinear(const std::vector<std::pair<double, double>>& st, double t) {
-    std::size_t k = 0;  // the last stop with input <= t
-    for (std::size_t i = 0; i < st.size(); ++i)
-        if (st[i].first <= t) k = i;
+    // The last stop with input <= t (inputs are non-decreasing; the first one is 0).
+    const auto after = std::upper_bound(st.begin(), st.end(), t,
+                                        [](double x, const std::pair<double, double>& p) { return x < p.first; });
+    const std::size_t k = after == st.begin() ? 0 : static_cast<std::size_t>(after - st.begin()) - 1;
     if (k + 1 >= st.size()) return st.back().second;
     const auto& a = st[k];
     const auto& b = st[k + 1];
@@ -98,6 +100,18 @@ double measure(const DistanceTime& e, const std::vector<std::pair<double, double
     for (int k = 0; k <= 40000; ++k) at(k / 40000.0);
     th::Rng r(11);
     for (int k = 0; k < 2000; ++k) at(r.uniform());
+    return m;
+}
+
+// measure() plus 7 evenly spaced times inside every printed interval: an export with many
+// stops has few of the uniform times in each.
+double measureEachInterval(const DistanceTime& e, const std::vector<std::pair<double, double>>& st) {
+    double m = measure(e, st);
+    for (std::size_t k = 0; k + 1 < st.size(); ++k)
+        for (int j = 1; j < 8; ++j) {
+            const double t = st[k].first + (st[k + 1].first - st[k].first) * j / 8.0;
+            if (t > st[k].first && t < st[k + 1].first) m = std::max(m, std::fabs(e.at(t) - evalLinear(st, t)));
+        }
     return m;
 }
 
@@ -202,6 +216,49 @@ TEST_CASE("toCssLinear: steps become double stops") {
         for (const auto& q : p7) found = found || std::fabs(q.first - k / 7.0) <= 2.0 * std::numeric_limits<double>::epsilon() * (k / 7.0);
         CHECK(found);
     }
+}
+
+TEST_CASE("toCssLinear: steps(n) for many n keep the bound (jumps where floor(t n) changes)") {
+    // k / n is rounded to a double, and floor(t n) can change an ulp beside it: linear()'s
+    // double stop must sit where the ease really jumps, or the ulps between are a whole step
+    // (1 / n) off. The test's measure skips only 1e-12 around each k / n.
+    for (int n : {10, 30, 100, 1000})
+        for (StepJump j : {StepJump::End, StepJump::Start}) {
+            const Ease e = steps(n, j);
+            const CssLinear r = toCssLinear(*e, 1e-3);
+            INFO("steps(" << n << ") stops " << r.stops.size());
+            CHECK(r.maxError <= 1e-3);
+            CHECK(measureEachInterval(*e, parseLinear(r.css)) <= 1e-3);
+            // Flat pieces, a double stop at each interior jump k / n; jump-end also jumps at
+            // t = 1 (s(1-) = (n-1)/n, s(1) = 1), jump-start at t = 0 where s(0) is already 1/n.
+            CHECK(r.stops.size() == static_cast<std::size_t>(j == StepJump::End ? 2 * n + 1 : 2 * n));
+        }
+}
+
+TEST_CASE("toCssLinear: a strong overshoot at tight tolerances keeps the bound, ~1/sqrt(tolerance) stops") {
+    // cubic-bezier(0, -7.6, 0.18, -7.6): s dips to about -5.5 and comes back steeply, with a
+    // vertical tangent at t = 0. Its export at 1e-7 has about 11000 stops (limit 20000).
+    const Ease e = cubicBezierEase(0.0, -7.6, 0.18, -7.6);
+    std::vector<std::size_t> counts;
+    for (double tol : {1e-4, 1e-5, 1e-7}) {
+        const CssLinear r = toCssLinear(*e, tol);
+        INFO("tolerance " << tol << " stops " << r.stops.size());
+        CHECK(r.maxError <= tol);
+        const auto st = parseLinear(r.css);
+        const double err = measureEachInterval(*e, st);
+        CHECK(err <= tol);
+        CHECK(r.maxError >= err - 1e-15);
+        counts.push_back(r.stops.size());
+    }
+    // A chord of width w errs by about w^2 |s''| / 8: the count grows as 1 / sqrt(tolerance),
+    // a factor 10 from 1e-5 to 1e-7 and sqrt(10) from 1e-4 to 1e-5 (away from the steep end,
+    // which adds a few stops per decade).
+    const double r75 = static_cast<double>(counts[2]) / static_cast<double>(counts[1]);
+    const double r54 = static_cast<double>(counts[1]) / static_cast<double>(counts[0]);
+    CHECK(r75 > 8.0);
+    CHECK(r75 < 12.0);
+    CHECK(r54 > 2.6);
+    CHECK(r54 < 3.8);
 }
 
 TEST_CASE("toCssLinear: limits") {

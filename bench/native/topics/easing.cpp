@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -213,6 +214,28 @@ int main(int argc, char** argv) {
                  ",\"errMax\":" + num(errMax) + ",\"errAtT\":" + num(errT) + ",\"errMaxGrid\":" + num(errGrid) +
                  ",\"atVsSample\":" + num(atErr) + ",\"refSum\":" + num(refSum) +
                  (self >= 0 ? ",\"refSelfCheck\":" + num(self) : std::string()) + "}");
+        }
+    }
+    // ---- 6. CSS linear() export near its limits (Node prints it beside wasm) ---------------
+    {
+        const ib::Ease ease = ib::cubicBezierEase(0, -7.6, 0.18, -7.6);
+        for (double tolerance : {1e-4, 1e-7}) {
+            auto once = [&] {
+                const auto t0 = std::chrono::steady_clock::now();
+                const ib::CssLinear r = ib::toCssLinear(*ease, tolerance);
+                sink = sink + r.maxError;
+                return std::make_pair(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
+                                      r.stops.size());
+            };
+            const auto [cold, stops] = once();
+            std::array<double, 3> warm{};
+            for (double& w : warm) w = once().first;
+            std::sort(warm.begin(), warm.end());
+            // Keyed by the tolerance's decimal exponent (overshoot:7 for 1e-7).
+            const int exponent = static_cast<int>(std::lround(-std::log10(tolerance)));
+            emit("{\"bench\":\"cssLinear\",\"key\":\"overshoot:" + std::to_string(exponent) +
+                 "\",\"impl\":\"native\",\"stops\":" + std::to_string(stops) + ",\"msCold\":" + num(cold) +
+                 ",\"msWarm\":" + num(warm[1]) + "}");
         }
     }
     if (out != stdout) std::fclose(out);

@@ -132,6 +132,9 @@ const LINEAR_CASES = [
   ['penner("easeOutBounce")', () => ib.penner('easeOutBounce')],
   ['cubic-bezier(0.42, 0, 0.58, 1)', () => ib.cubicBezierEase(0.42, 0, 0.58, 1)],
   ['cubic-bezier(1, 0, 0, 1)', () => ib.cubicBezierEase(1, 0, 0, 1)],
+  // A strong overshoot with a vertical tangent at 0: ~11000 stops at 1e-7 (limit 20000),
+  // the cost of an export near its limits.
+  ['cubic-bezier(0, -7.6, 0.18, -7.6)', () => ib.cubicBezierEase(0, -7.6, 0.18, -7.6), [1e-4, 1e-7], 'overshoot'],
 ];
 const LINEAR_TOLERANCES = [1e-2, 1e-3, 1e-4];
 const LINEAR_GRID = 200_000;
@@ -140,15 +143,23 @@ if (hasEase) {
   // compare with at(t) on 200,001 even t plus the midpoint of every piece.
   const grid = new Float64Array(LINEAR_GRID + 1);
   for (let i = 0; i <= LINEAR_GRID; i++) grid[i] = i / LINEAR_GRID;
-  for (const [label, make] of LINEAR_CASES) {
+  for (const [label, make, tolerances = LINEAR_TOLERANCES, nativeKey] of LINEAR_CASES) {
     const ease = make();
     const exact = grid.map((t) => ease.at(t));
-    for (const tolerance of LINEAR_TOLERANCES) {
-      const row = { label, tolerance };
+    for (const tolerance of tolerances) {
+      const row = { label, tolerance, native: nativeKey && native[`cssLinear:${nativeKey}:${Math.round(-Math.log10(tolerance))}`] };
       try {
+        // cold: the first export at this tolerance; warm: the median of 3 more.
         const t0 = performance.now();
         const r = ease.toCssLinear({ tolerance });
         row.ms = performance.now() - t0;
+        const warm = [];
+        for (let k = 0; k < 3; k++) {
+          const t1 = performance.now();
+          ease.toCssLinear({ tolerance });
+          warm.push(performance.now() - t1);
+        }
+        row.msWarm = warm.sort((a, b) => a - b)[1];
         row.stops = r.stops.length;
         row.reported = r.maxError;
         row.chars = r.css.length;
@@ -214,7 +225,7 @@ if (Object.values(A).some((r) => r.wasm && r.wasm.atVsSample !== 0)) say('   not
   fmtE(Math.max(...Object.values(A).map((r) => r.wasm?.atVsSample ?? 0))));
 say();
 say(`6. CSS linear() export: ease.toCssLinear({ tolerance }); measured = max |linear(t) - at(t)| with linear() parsed back from the css string, at ${(LINEAR_GRID + 1).toLocaleString('en')} even t + each piece's midpoint`);
-say(`  ${pad('', 34)} ${padL('tolerance', 9)} ${padL('stops', 6)} ${padL('reported', 9)} ${padL('measured', 9)} ${padL('(at t)', 8)} ${padL('chars', 6)} ${padL('ms', 6)}`);
+say(`  ${pad('', 34)} ${padL('tolerance', 9)} ${padL('stops', 6)} ${padL('reported', 9)} ${padL('measured', 9)} ${padL('(at t)', 8)} ${padL('chars', 6)} ${padL('ms cold', 8)} ${padL('ms warm', 8)}`);
 if (!results.cssLinear.length) say('  (not run)');
 for (const r of results.cssLinear) {
   if (r.error) { say(`  ${pad(r.label, 34)} ${padL(fmtE(r.tolerance), 9)}  failed: ${r.error}`); continue; }
@@ -222,7 +233,8 @@ for (const r of results.cssLinear) {
   if (r.parsedStops !== r.stops) flags.push(`css has ${r.parsedStops} stops`);
   if (r.measured > r.tolerance * (1 + 1e-6)) flags.push('ABOVE tolerance');
   if (r.measured > r.reported * 1.01 + 1e-12) flags.push('measured > reported');
-  say(`  ${pad(r.label, 34)} ${padL(fmtE(r.tolerance), 9)} ${padL(r.stops, 6)} ${padL(fmtE(r.reported), 9)} ${padL(fmtE(r.measured), 9)} ${padL(fmt(r.measuredAtT, 3), 8)} ${padL(r.chars, 6)} ${padL(fmt(r.ms, 2), 6)}${flags.length ? `  ${flags.join('; ')}` : ''}`);
+  say(`  ${pad(r.label, 34)} ${padL(fmtE(r.tolerance), 9)} ${padL(r.stops, 6)} ${padL(fmtE(r.reported), 9)} ${padL(fmtE(r.measured), 9)} ${padL(fmt(r.measuredAtT, 3), 8)} ${padL(r.chars, 6)} ${padL(fmt(r.ms, 2), 8)} ${padL(fmt(r.msWarm, 2), 8)}${flags.length ? `  ${flags.join('; ')}` : ''}`);
+  if (r.native) say(`  ${pad('  native toCssLinear', 34)} ${padL(fmtE(r.tolerance), 9)} ${padL(r.native.stops, 6)} ${padL('', 9)} ${padL('', 9)} ${padL('', 8)} ${padL('', 6)} ${padL(fmt(r.native.msCold, 2), 8)} ${padL(fmt(r.native.msWarm, 2), 8)}  wasm/native warm ${fmt(r.msWarm / r.native.msWarm, 2)}x`);
 }
 say();
 
