@@ -103,13 +103,22 @@ Curve::Curve(int dim, int degree, std::vector<double> breakpoints, std::vector<d
     }
 
     // Size scale: bounding-box diagonal of all Bezier control points (contains the curve).
+    // Within +-kMaxCurveControl, so that the diagonal and squared lengths of differences
+    // (speeds, tolerances) stay finite.
     dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-    for (int s = 0; s < segments(); ++s)
-        for (const auto& b : bezierControlPoints(s)) {
+    for (int s = 0; s < segments(); ++s) {
+        const std::vector<dvec3> control = bezierControlPoints(s);
+        for (std::size_t k = 0; k < control.size(); ++k) {
+            const dvec3& b = control[k];
+            for (int d = 0; d < 3; ++d)
+                if (!(std::fabs(b[d]) <= kMaxCurveControl))
+                    fail("Curve: coefficients must give Bezier control points within +-", kMaxCurveControlText,
+                         " (segment ", s, ", control point ", k, " has ", b[d], ")");
             lo = glm::min(lo, b);
             hi = glm::max(hi, b);
         }
-    scale_ = glm::length(hi - lo);
+    }
+    scale_ = detail::robustLength(hi - lo);
 }
 
 double Curve::checkParameter(double u, const char* what) const {
@@ -175,14 +184,28 @@ glm::dvec3 Curve::derivative(double u, int order) const {
     const int s = segmentAt(u);
     const double a = breaks_[s], h = breaks_[s + 1] - a;
     const double t = (checkParameter(u) - a) / h;
-    return evalLocal(s, t, order) / std::pow(h, order);
+    const dvec3 d = evalLocal(s, t, order) / std::pow(h, order);
+    if (!detail::finite(d)) derivativeOverflow(u, order, s);
+    return d;
+}
+
+void Curve::derivativeOverflow(double u, int order, int segment) const {
+    fail("Curve: the order-", order, " derivative at u = ", u, " exceeds the double range (segment ", segment, " is ",
+         breaks_[segment + 1] - breaks_[segment], " wide in u; derivatives scale as 1 / width^order)");
 }
 
 double Curve::curvature(double u) const {
     const dvec3 d1 = derivative(u, 1), d2 = derivative(u, 2);
-    const double speed = glm::length(d1);
-    if (speed <= 1e-300 || !(speed * speed * speed > 0.0)) return 0.0;
-    return glm::length(glm::cross(d1, d2)) / (speed * speed * speed);
+    // |d1 x d2| / |d1|^3 in the frame scaled by |d1| (scale-covariant): no overflow of the
+    // cross product or the cube for huge derivatives, no underflow for tiny ones.
+    const double speed = detail::robustLength(d1);
+    if (!(speed > 1e-300)) return 0.0;
+    const dvec3 unit = d1 / speed;
+    const double kappa = detail::robustLength(glm::cross(unit, d2)) / speed / speed;
+    if (!std::isfinite(kappa))
+        fail("Curve: the curvature at u = ", u, " exceeds the double range (|P'| = ", speed, ", |P''| = ",
+             detail::robustLength(d2), ")");
+    return kappa;
 }
 
 void Curve::points(const double* us, std::size_t n, double* out) const { derivatives(us, n, 0, out); }
@@ -297,6 +320,7 @@ void Curve::derivatives(const double* us, std::size_t n, int order, double* out)
         const int s = std::min(std::max(static_cast<int>(it - breaks_.begin()) - 1, 0), segs - 1);
         const double a = breaks_[s], h = breaks_[s + 1] - a;
         const dvec3 p = evalLocal(s, (u - a) / h, order) / std::pow(h, order);
+        if (!detail::finite(p)) derivativeOverflow(u, order, s);
         out[i * stride] = p.x;
         if (stride >= 2) out[i * stride + 1] = p.y;
         if (stride == 3) out[i * stride + 2] = p.z;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "check.hpp"
@@ -200,8 +201,16 @@ double bsplineBasis(const std::vector<double>& knots, int degree, int i, double 
     const int count = static_cast<int>(knots.size()) - degree - 1;  // number of basis functions
     if (i < 0 || i >= count) fail(fn, ": i must lie in [0, ", count - 1, "] (got ", i, ")");
     detail::requireFinite(t, fn, "t");
-    const int m = static_cast<int>(knots.size()) - 1;
     if (t < knots.front() || t > knots.back()) return 0.0;
+    // The basis does not change when knots and t are scaled together: near the double range
+    // (a difference of knots could overflow) evaluate them scaled by 1/4, which is exact
+    // (only knots below 1e-307 lose bits) and leaves every difference finite.
+    if (std::max(std::fabs(knots.front()), std::fabs(knots.back())) > 0.25 * std::numeric_limits<double>::max()) {
+        std::vector<double> scaled(knots);
+        for (double& k : scaled) k *= 0.25;
+        return bsplineBasis(scaled, degree, i, t * 0.25);
+    }
+    const int m = static_cast<int>(knots.size()) - 1;
     // The span holding t: half-open [t_s, t_s+1), except that the end of the domain
     // (t_count) and the last knot belong to the last non-empty span before them.
     const double end = knots[static_cast<std::size_t>(count)];
@@ -222,8 +231,10 @@ double bsplineBasis(const std::vector<double>& knots, int degree, int i, double 
             const int a = i + r;
             double v = 0.0;
             const double d0 = knots[a + k] - knots[a], d1 = knots[a + k + 1] - knots[a + 1];
-            if (d0 > 0.0) v += (t - knots[a]) / d0 * N[r];
-            if (d1 > 0.0) v += (knots[a + k + 1] - t) / d1 * N[r + 1];
+            // Only where the lower basis function is non-zero: t lies in its support there, so
+            // the ratio is in [0, 1] (elsewhere it can overflow, and Infinity * 0 is NaN).
+            if (d0 > 0.0 && N[r] != 0.0) v += (t - knots[a]) / d0 * N[r];
+            if (d1 > 0.0 && N[r + 1] != 0.0) v += (knots[a + k + 1] - t) / d1 * N[r + 1];
             N[r] = v;
         }
     return N[0];

@@ -46,15 +46,23 @@ dvec3 extended(const std::vector<dvec3>& p, long i, bool closed) {
 
 // Builds the Hermite curve through p with outgoing tangent out(i) at the start of segment i
 // and incoming tangent in(i+1) at its end.
+// fn names the factory: the tangents its options give must lie within +-kMaxCurveControl.
 template <class Out, class In>
-Curve hermiteFrom(const PointList& pts, bool closed, Out outgoing, In incoming) {
+Curve hermiteFrom(const char* fn, const PointList& pts, bool closed, Out outgoing, In incoming) {
     const auto& p = pts.points;
     const std::size_t n = p.size();
     const std::size_t segs = closed ? n : n - 1;
+    auto checked = [&](const dvec3& m, std::size_t i) {
+        for (int k = 0; k < 3; ++k)
+            if (!(std::fabs(m[k]) <= kMaxCurveControl))
+                fail(fn, ": the tangent at points[", i, "] (from the points and options) must lie within +-",
+                     kMaxCurveControlText, " (got ", m[k], "); options far from 0 scale the tangents");
+        return m;
+    };
     std::vector<dvec3> c;
     c.reserve(segs * 4);
     for (std::size_t i = 0; i < segs; ++i)
-        appendHermite(c, p[i], p[(i + 1) % n], outgoing(i), incoming((i + 1) % n, i));
+        appendHermite(c, p[i], p[(i + 1) % n], checked(outgoing(i), i), checked(incoming((i + 1) % n, i), (i + 1) % n));
     return Curve(pts.dim, 3, unitBreakpoints(segs), std::move(c), closed);
 }
 
@@ -71,7 +79,7 @@ Curve hermite(const PointList& points, const PointList& tangents, const HermiteO
         fail("hermite: tangents must have the dimension of points (", tangents.dim, " vs ", points.dim, ")");
     detail::requireCoordinates(tangents.points, "hermite", "tangents");
     const auto& m = tangents.points;
-    return hermiteFrom(points, opt.closed, [&](std::size_t i) { return m[i]; },
+    return hermiteFrom("hermite", points, opt.closed, [&](std::size_t i) { return m[i]; },
                        [&](std::size_t j, std::size_t) { return m[j]; });
 }
 
@@ -85,7 +93,7 @@ Curve cardinal(const PointList& points, const CardinalOptions& opt) {
         const long j = static_cast<long>(i);
         return k * (extended(p, j + 1, closed) - extended(p, j - 1, closed));
     };
-    return hermiteFrom(points, closed, tangent, [&](std::size_t j, std::size_t) { return tangent(j); });
+    return hermiteFrom("cardinal", points, closed, tangent, [&](std::size_t j, std::size_t) { return tangent(j); });
 }
 
 Curve kochanekBartels(const PointList& points, const KochanekBartelsOptions& opt) {
@@ -112,7 +120,7 @@ Curve kochanekBartels(const PointList& points, const KochanekBartelsOptions& opt
         chords(i, back, ahead);
         return (1 - t) * (1 + b) * (1 - c) / 2 * back + (1 - t) * (1 - b) * (1 + c) / 2 * ahead;
     };
-    return hermiteFrom(points, closed, outgoing, incoming);
+    return hermiteFrom("kochanekBartels", points, closed, outgoing, incoming);
 }
 
 Curve catmullRom(const PointList& points, const CatmullRomOptions& opt) {
@@ -149,7 +157,7 @@ Curve catmullRom(const PointList& points, const CatmullRomOptions& opt) {
     auto incoming = [&](std::size_t j, std::size_t seg) {
         return interval(static_cast<long>(seg)) * knotTangent(static_cast<long>(j));
     };
-    return hermiteFrom(points, closed, outgoing, incoming);
+    return hermiteFrom("catmullRom", points, closed, outgoing, incoming);
 }
 
 namespace {
@@ -205,7 +213,7 @@ Curve naturalCubic(const PointList& points, const NaturalCubicOptions& opt) {
         m.resize(n);
         for (std::size_t i = 0; i < n; ++i) m[i] = x[i] - factor * z[i];
     }
-    return hermiteFrom(points, opt.closed, [&](std::size_t i) { return m[i]; },
+    return hermiteFrom("naturalCubic", points, opt.closed, [&](std::size_t i) { return m[i]; },
                        [&](std::size_t j, std::size_t) { return m[j]; });
 }
 

@@ -36,15 +36,31 @@ using detail::fail;
 constexpr int kMaxHops = 1000000;
 constexpr int kMaxCells = 1024;
 
+// Positions and offsets: finite and within +-kMaxCoordinate (inbetween/limits.hpp), where
+// the squared lengths and cross products of the deformers stay far from overflow.
+bool inRange(dvec2 p) { return std::fabs(p.x) <= kMaxCoordinate && std::fabs(p.y) <= kMaxCoordinate; }
+
 void requireFinite2(dvec2 p, const char* fn, const char* arg) {
-    if (!(std::isfinite(p.x) && std::isfinite(p.y)))
-        fail(fn, ": ", arg, " must be finite (got (", p.x, ", ", p.y, "))");
+    if (!inRange(p))
+        fail(fn, ": ", arg, " must have finite coordinates within +-", kMaxCoordinateText, " (got (", p.x, ", ", p.y, "))");
 }
 
 void requireFinitePoints2(const std::vector<dvec2>& pts, const char* fn, const char* arg) {
     for (std::size_t i = 0; i < pts.size(); ++i)
-        if (!(std::isfinite(pts[i].x) && std::isfinite(pts[i].y)))
-            fail(fn, ": ", arg, "[", i, "] has a NaN or infinite coordinate");
+        if (!inRange(pts[i])) {
+            if (!(std::isfinite(pts[i].x) && std::isfinite(pts[i].y)))
+                fail(fn, ": ", arg, "[", i, "] has a NaN or infinite coordinate");
+            fail(fn, ": ", arg, "[", i, "] must have coordinates within +-", kMaxCoordinateText, " (got (", pts[i].x,
+                 ", ", pts[i].y, "))");
+        }
+}
+
+// What a deformation returns: finite, or the call throws (a taper profile or a bend rate can
+// scale coordinates beyond the double range).
+void requireDeformed(const std::vector<dvec3>& out, const char* fn) {
+    for (std::size_t i = 0; i < out.size(); ++i)
+        if (!detail::finite(out[i]))
+            fail(fn, ": the deformed vertices[", i, "] exceed the double range; the profile or rate scales them too far");
 }
 
 void requireFinite3(const dvec3& p, const char* fn, const char* arg) {
@@ -141,11 +157,17 @@ Frame2 polylineFrame(const std::vector<dvec2>& p, const char* fn, const char* ar
     return f;
 }
 
-// The two boundary-line points of segment j at offset d: A on vertex j's line, B on j + 1's.
-std::pair<dvec2, dvec2> chordAt(const std::vector<dvec2>& p, const Frame2& f, std::size_t j, double d) {
-    const dvec2 a = p[j] + (d / glm::dot(f.b[j], f.n[j])) * f.b[j];
-    const dvec2 b = p[j + 1] + (d / glm::dot(f.b[j + 1], f.n[j])) * f.b[j + 1];
-    return {a, b};
+// The chord of segment j at offset d, from A on vertex j's boundary line to B on j + 1's:
+// A - p[j] and B - A. B - A is built from the segment and the difference of the boundary
+// offsets, never as the difference of two far points (far from the polyline that cancels
+// catastrophically; with parallel boundaries it is the segment exactly).
+struct Chord {
+    dvec2 fromVertex;  // A - p[j]
+    dvec2 span;        // B - A
+};
+Chord chordAt(const std::vector<dvec2>& p, const Frame2& f, std::size_t j, double d) {
+    const dvec2 ua = f.b[j] / glm::dot(f.b[j], f.n[j]), ub = f.b[j + 1] / glm::dot(f.b[j + 1], f.n[j]);
+    return {d * ua, (p[j + 1] - p[j]) + d * (ub - ua)};
 }
 
 double segmentDistance(dvec2 q, dvec2 a, dvec2 t, double len) {
@@ -161,7 +183,7 @@ struct AxisFrame {
 
 AxisFrame checkAxis(const DeformAxis& ax, const char* fn) {
     requireFinite3(ax.axis, fn, "axis");
-    requireFinite3(ax.origin, fn, "origin");
+    detail::requireCoordinates(ax.origin, fn, "origin");
     // Any non-zero length, however small or large: only the direction counts.
     const double l = detail::robustLength(ax.axis);
     if (!(l > 0.0) || !std::isfinite(l)) fail(fn, ": axis must be a non-zero direction (got (", ax.axis.x, ", ",
@@ -300,7 +322,7 @@ dvec3 bendPoint(const dvec3& p, const BendFrame& f, const Bend& b) {
 }
 
 void checkVertices(const std::vector<dvec3>& v, const char* fn) {
-    detail::requireFinitePoints(v, fn, "vertices");
+    detail::requireCoordinates(v, fn, "vertices");
 }
 
 }  // namespace
@@ -375,7 +397,7 @@ std::vector<double> warpWeights(const Mesh& mesh, std::size_t seed, const WarpOp
 std::vector<double> warpWeights(const std::vector<dvec3>& points, std::size_t seed, double radius, double k) {
     constexpr const char* fn = "warp";
     detail::requireCount(points.size(), 1, fn, "points");
-    detail::requireFinitePoints(points, fn, "points");
+    detail::requireCoordinates(points, fn, "points");
     WarpOptions o;
     o.metric = WarpMetric::Euclidean;
     o.radius = radius;
@@ -386,13 +408,13 @@ std::vector<double> warpWeights(const std::vector<dvec3>& points, std::size_t se
 }
 
 std::vector<dvec3> warp(const Mesh& mesh, std::size_t seed, const dvec3& displacement, const WarpOptions& o) {
-    requireFinite3(displacement, "warp", "displacement");
+    detail::requireCoordinates(displacement, "warp", "displacement");
     return displaced(mesh.positions, warpWeights(mesh, seed, o), displacement);
 }
 
 std::vector<dvec3> warp(const std::vector<dvec3>& points, std::size_t seed, const dvec3& displacement,
                         double radius, double k) {
-    requireFinite3(displacement, "warp", "displacement");
+    detail::requireCoordinates(displacement, "warp", "displacement");
     return displaced(points, warpWeights(points, seed, radius, k), displacement);
 }
 
@@ -473,15 +495,31 @@ glm::dvec2 GridDeformer::apply(const Cell& c) const {
     return (1 - u) * (1 - v) * p00 + (1 - u) * v * p01 + u * (1 - v) * p10 + u * v * p11;
 }
 
+namespace {
+
+// A point far outside a small grid extrapolates by its distance in cell widths (1e150 / 1e-300
+// is not a double): such an image is refused, not returned as Infinity / NaN.
+void requireMapped(const std::vector<dvec2>& out, const char* fn, const char* arg) {
+    for (std::size_t i = 0; i < out.size(); ++i)
+        if (!(std::isfinite(out[i].x) && std::isfinite(out[i].y)))
+            fail(fn, ": ", arg, "[", i, "] lies so many cell widths outside the grid that its extrapolated image "
+                 "exceeds the double range");
+}
+
+}  // namespace
+
 glm::dvec2 GridDeformer::map(dvec2 p) const {
     requireFinite2(p, "GridDeformer.map", "p");
-    return apply(locate(p));
+    const dvec2 q = apply(locate(p));
+    requireMapped({q}, "GridDeformer.map", "p");
+    return q;
 }
 
 std::vector<glm::dvec2> GridDeformer::deform(const std::vector<dvec2>& points) const {
     requireFinitePoints2(points, "GridDeformer.deform", "points");
     std::vector<dvec2> out(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) out[i] = apply(locate(points[i]));
+    requireMapped(out, "GridDeformer.deform", "points");
     return out;
 }
 
@@ -495,6 +533,7 @@ void GridDeformer::embed(const std::vector<dvec2>& points) {
 std::vector<glm::dvec2> GridDeformer::deformed() const {
     std::vector<dvec2> out(embedded_.size());
     for (std::size_t i = 0; i < embedded_.size(); ++i) out[i] = apply(embedded_[i]);
+    requireMapped(out, "GridDeformer.deformed", "the embedded points");
     return out;
 }
 
@@ -540,10 +579,10 @@ std::vector<PolylineCoord> PolylineDeformer::locate(const std::vector<dvec2>& po
         PolylineCoord c;
         c.segment = static_cast<int>(j);
         c.offset = glm::dot(q - p[j], f.n[j]);
-        const auto [a, b] = chordAt(p, f, j, c.offset);
-        const double chord = glm::dot(b - a, f.t[j]);
+        const Chord ch = chordAt(p, f, j, c.offset);
+        const double chord = glm::dot(ch.span, f.t[j]);
         if (chord > 1e-9 * f.len[j]) {
-            c.along = glm::dot(q - a, f.t[j]) / chord;
+            c.along = glm::dot((q - p[j]) - ch.fromVertex, f.t[j]) / chord;
         } else {
             c.alongSegment = true;
             c.along = glm::dot(q - p[j], f.t[j]) / f.len[j];
@@ -572,9 +611,13 @@ std::vector<dvec2> remapPoints(const std::vector<dvec2>& rest, const std::vector
             out[k] = np[j] + c.along * f.len[j] * f.t[j] + c.offset * f.n[j];
             continue;
         }
-        const auto [a, b] = chordAt(np, f, j, c.offset);
-        out[k] = a + c.along * (b - a);
+        const Chord ch = chordAt(np, f, j, c.offset);
+        out[k] = np[j] + (ch.fromVertex + c.along * ch.span);
     }
+    for (std::size_t k = 0; k < out.size(); ++k)
+        if (!(std::isfinite(out[k].x) && std::isfinite(out[k].y)))
+            fail(fn, ": coords[", k, "] (along ", coords[k].along, ", offset ", coords[k].offset,
+                 ") maps beyond the double range");
     return out;
 }
 
@@ -611,6 +654,7 @@ std::vector<dvec3> taper(const std::vector<dvec3>& vertices, const Taper& t) {
     checkVertices(vertices, fn);
     std::vector<dvec3> out(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i) out[i] = taperPoint(vertices[i], f, prof);
+    requireDeformed(out, fn);
     return out;
 }
 
@@ -621,6 +665,7 @@ std::vector<dvec3> twist(const std::vector<dvec3>& vertices, const Twist& t) {
     checkVertices(vertices, fn);
     std::vector<dvec3> out(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i) out[i] = twistPoint(vertices[i], f, t.rate);
+    requireDeformed(out, fn);
     return out;
 }
 
@@ -630,6 +675,7 @@ std::vector<dvec3> bend(const std::vector<dvec3>& vertices, const Bend& b) {
     checkVertices(vertices, fn);
     std::vector<dvec3> out(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i) out[i] = bendPoint(vertices[i], f, b);
+    requireDeformed(out, fn);
     return out;
 }
 
@@ -686,6 +732,7 @@ std::vector<dvec3> GlobalDeformation::apply(const std::vector<dvec3>& vertices) 
             const BendFrame f = checkBend(b, name.c_str());
             for (dvec3& p : v) p = bendPoint(p, f, b);
         }
+        requireDeformed(v, name.c_str());
     }
     return v;
 }

@@ -82,7 +82,8 @@ Curve fromSvgPath(const std::string& d, int index, const SvgPathOptions& options
         p += sp.degrees[g];
     }
     for (const auto& q : sp.points)
-        if (!std::isfinite(q.x) || !std::isfinite(q.y)) fail(fn, ": d has a coordinate outside double range");
+        if (!(std::fabs(q.x) <= kMaxCoordinate && std::fabs(q.y) <= kMaxCoordinate))
+            fail(fn, ": d has a coordinate beyond +-", kMaxCoordinateText, " (got (", q.x, ", ", q.y, "))");
     return Curve(2, degree, std::move(breaks), std::move(coeffs), sp.closed);
 }
 

@@ -6,6 +6,7 @@
 // computed here); batch and single evaluation agree; the basis is a partition of unity.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "curve_input.hpp"
 #include "inbetween/fit.hpp"
@@ -15,7 +16,18 @@ using glm::dvec3;
 
 namespace {
 
-double len(const dvec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+// |v| scaled by its largest component: no underflow for 1e-300 vectors (a tolerance of
+// 1e-9 |p| must not become 0), no overflow for huge ones.
+// Below the normal range a result is exact only to its spacing (4.9e-324): an absolute floor
+// of a few dozen of those for every tolerance, which relative ones lose there.
+constexpr double kDenormalFloor = 64 * std::numeric_limits<double>::denorm_min();
+
+double len(const dvec3& v) {
+    const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+    if (!(m > 0.0) || !std::isfinite(m)) return m;
+    const dvec3 u = v / m;
+    return m * std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+}
 
 dvec3 deCasteljau(std::vector<dvec3> b, double t) {
     for (std::size_t r = 1; r < b.size(); ++r)
@@ -41,7 +53,7 @@ void checkCurve(fuzz::Input& in, const Curve& c, const fuzz::CurveInput& used) {
         const dvec3 p = c.point(u);
         FUZZ_CHECK(fuzz::finite(p));
         for (int d = 0; d < c.dim(); ++d) FUZZ_CHECK(batch[k * c.dim() + d] == p[d]);
-        const double tol = 1e-9 * (scale + len(p));
+        const double tol = 1e-9 * (scale + len(p)) + kDenormalFloor;
         if (hull) {
             FUZZ_CHECK(p.x >= lo.x - tol && p.x <= hi.x + tol);
             FUZZ_CHECK(p.y >= lo.y - tol && p.y <= hi.y + tol);
@@ -62,7 +74,7 @@ void checkCurve(fuzz::Input& in, const Curve& c, const fuzz::CurveInput& used) {
             double bscale = 0.0;
             for (const dvec3& q : b) bscale = std::max(bscale, len(q));
             // Bernstein and power forms agree to round-off amplified by the conversion.
-            FUZZ_CHECK(len(deCasteljau(b, t) - p) <= 1e-8 * (scale + bscale) * (1 << std::min(c.degree(), 20)));
+            FUZZ_CHECK(len(deCasteljau(b, t) - p) <= 1e-8 * (scale + bscale) * (1 << std::min(c.degree(), 20)) + kDenormalFloor);
         }
     }
 
@@ -72,13 +84,13 @@ void checkCurve(fuzz::Input& in, const Curve& c, const fuzz::CurveInput& used) {
         case fuzz::Family::KochanekBartels: case fuzz::Family::Natural:
             for (std::size_t i = 0; i < used.points.size() && i <= static_cast<std::size_t>(c.segments()); ++i) {
                 const dvec3 q = used.points.points[i];
-                FUZZ_CHECK(len(c.point(static_cast<double>(i)) - q) <= 1e-9 * (scale + len(q)));
+                FUZZ_CHECK(len(c.point(static_cast<double>(i)) - q) <= 1e-9 * (scale + len(q)) + kDenormalFloor);
             }
             break;
         case fuzz::Family::Bezier:
             for (int i = 0; i <= c.segments() && 3u * i < used.points.size(); ++i) {
                 const dvec3 q = used.points.points[3 * i];
-                FUZZ_CHECK(len(c.point(static_cast<double>(i)) - q) <= 1e-9 * (scale + len(q)));
+                FUZZ_CHECK(len(c.point(static_cast<double>(i)) - q) <= 1e-9 * (scale + len(q)) + kDenormalFloor);
             }
             break;
         default: break;
@@ -137,7 +149,7 @@ void fuzzFit(fuzz::Input& in) {
             const dvec3 p = r.curve.point(times[j]);
             FUZZ_CHECK(fuzz::finite(p));
             FUZZ_CHECK(std::fabs(len(p - positions.points[j]) - r.residuals[j]) <=
-                       1e-9 * (r.curve.sizeScale() + len(p)));
+                       1e-9 * (r.curve.sizeScale() + len(p)) + kDenormalFloor);
         }
     });
 }

@@ -170,7 +170,7 @@ TEST_CASE("warp rejects bad input with messages", "[deform]") {
     const Mesh m = planeGrid(1.0, 1.0, 2, 2);
     CHECK_THROWS_AS(warp(m, 9, dvec3(1, 0, 0)), InvalidArgument);
     CHECK_THROWS_WITH(warp(m, 9, dvec3(1, 0, 0)), has("warp: seed must be a vertex index < 9 (got 9)"));
-    CHECK_THROWS_WITH(warp(m, 0, dvec3(std::nan(""), 0, 0)), has("warp: displacement must be finite"));
+    CHECK_THROWS_WITH(warp(m, 0, dvec3(std::nan(""), 0, 0)), has("warp: displacement must have finite coordinates within +-1e150"));
     Mesh empty;
     empty.positions = {dvec3(0.0)};
     CHECK_THROWS_WITH(warp(empty, 0, dvec3(1, 0, 0)), has("triangles must hold at least one triangle"));
@@ -251,10 +251,10 @@ TEST_CASE("grid deformer rejects bad input with messages", "[deform]") {
     CHECK_THROWS_WITH(GridDeformer(dvec2(0), dvec2(0, 1), 2, 2), has("gridDeformer: size must be finite and > 0"));
     CHECK_THROWS_WITH(GridDeformer(dvec2(0), dvec2(1, 1), 0, 2), has("gridDeformer: cellsX must be an integer in 1..1024"));
     CHECK_THROWS_WITH(GridDeformer(dvec2(0), dvec2(1, 1), 2, 2000), has("cellsY must be an integer in 1..1024 (got 2000)"));
-    CHECK_THROWS_WITH(GridDeformer(dvec2(std::nan(""), 0), dvec2(1, 1), 2, 2), has("gridDeformer: origin must be finite"));
+    CHECK_THROWS_WITH(GridDeformer(dvec2(std::nan(""), 0), dvec2(1, 1), 2, 2), has("gridDeformer: origin must have finite coordinates within +-1e150"));
     GridDeformer g(dvec2(0), dvec2(1, 1), 2, 2);
     CHECK_THROWS_WITH(g.setVertex(3, 0, dvec2(0)), has("GridDeformer.setVertex: i must be an integer in 0..2 (got 3)"));
-    CHECK_THROWS_WITH(g.setVertex(0, 0, dvec2(INFINITY, 0)), has("GridDeformer.setVertex: p must be finite"));
+    CHECK_THROWS_WITH(g.setVertex(0, 0, dvec2(INFINITY, 0)), has("GridDeformer.setVertex: p must have finite coordinates within +-1e150"));
     CHECK_THROWS_WITH(g.setVertices(std::vector<dvec2>(8)), has("vertices must hold (cellsX + 1) (cellsY + 1) = 9 points (got 8)"));
     CHECK_THROWS_WITH(g.deform({dvec2(0), dvec2(NAN, 0)}), has("GridDeformer.deform: points[1] has a NaN"));
 }
@@ -511,7 +511,7 @@ TEST_CASE("global deformations reject bad input with messages", "[deform]") {
     CHECK_THROWS_WITH(twist(v, w), has("twist: rate must be finite"));
     w = Twist{};
     w.axis.origin = dvec3(NAN);
-    CHECK_THROWS_WITH(twist(v, w), has("twist: origin must be finite"));
+    CHECK_THROWS_WITH(twist(v, w), has("twist: origin must have finite coordinates within +-1e150"));
     Bend b;
     b.direction = dvec3(0, 2, 0);
     CHECK_THROWS_WITH(bend(v, b), has("bend: direction must not be parallel to the axis"));

@@ -13,6 +13,7 @@
 
 #include "inbetween/css.hpp"
 #include "inbetween/curves.hpp"
+#include "inbetween/deform.hpp"
 #include "inbetween/easing.hpp"
 #include "inbetween/ffd.hpp"
 #include "inbetween/fit.hpp"
@@ -357,4 +358,106 @@ TEST_CASE("fuzz: an extrapolating lattice refuses points whose image leaves the 
     // Near the lattice the extrapolated rest lattice is still the identity.
     const glm::dvec3 near = 1.5 * o.s + 0.25 * o.t - 0.5 * o.u;
     CHECK(glm::length(l.deform(near) - near) <= 1e-12 * glm::length(near));
+}
+
+TEST_CASE("fuzz: a Curve's control points stay within +-1e152, so its size scale is finite", "[fuzz][curves]") {
+    // fuzz_curves (full-range numbers): Curve's own constructor given a power coefficient of
+    // -1e308 (segment 0, t^1, y) reported sizeScale() = Infinity: the Bezier control points
+    // b_k = sum_j C(k, j) / C(n, j) c_j of that segment reach 1e308 and their box overflows.
+    std::vector<glm::dvec3> c(6, glm::dvec3(0.375, 1.5, 0.0));
+    c[1] = glm::dvec3(-0.375, -1e308, 0.0);
+    CHECK_THROWS_WITH(Curve(2, 5, {2.25, 3.765625}, c, false),
+                      Catch::Contains("Curve: coefficients must give Bezier control points within +-1e152"));
+    // Control points up to the limit: a finite diagonal. The box of (-1e152, -1e152, -1e152)
+    // .. (1e152, 1e152, 1e152) has the diagonal 2 sqrt(3) 1e152 (squares would overflow).
+    const Curve big(3, 1, {0.0, 1.0}, {glm::dvec3(-1e152), glm::dvec3(2e152)}, false);
+    CHECK(big.sizeScale() == Approx(2.0 * std::sqrt(3.0) * 1e152).epsilon(1e-15));
+    // A factory whose options scale the tangents beyond the range names itself.
+    const std::vector<double> flat{-1e150, 0, 1e150, 1e150, 1e150, -1e150};
+    CHECK_THROWS_WITH(cardinal(PointList(flat.data(), 3, 2), CardinalOptions{-1e3, false}),
+                      Catch::StartsWith("cardinal: the tangent at points["));
+    CHECK_NOTHROW(cardinal(PointList(flat.data(), 3, 2), CardinalOptions{0.0, false}));
+}
+
+TEST_CASE("fuzz: derivatives and curvature beyond the double range throw; curvature is scale-covariant", "[fuzz][curves]") {
+    // A segment 1e-300 wide in u: P'(u) = (P(1) - P(0)) / 1e-300 = 1e300, P'' ~ 1e600.
+    const Curve c(2, 2, {0.0, 1e-300}, {glm::dvec3(0.0), glm::dvec3(1.0, 0.0, 0.0), glm::dvec3(0.0, 1.0, 0.0)}, false);
+    CHECK(std::isfinite(c.derivative(0.5e-300, 1).x));
+    CHECK_THROWS_WITH(c.derivative(0.5e-300, 2), Catch::Contains("Curve: the order-2 derivative"));
+    std::vector<double> us{0.0}, out(2);
+    CHECK_THROWS_AS(c.derivatives(us.data(), 1, 2, out.data()), InvalidArgument);
+    // The parabola (t, t^2) has curvature 2 at t = 0; scaled by s in space its curvature is
+    // 2 / s, at s = 1e-140 and 1e140 too (the old |P' x P''| / |P'|^3 under- / overflowed).
+    for (double s : {1e-140, 1.0, 1e140}) {
+        const Curve p(2, 2, {0.0, 1.0}, {glm::dvec3(0.0), glm::dvec3(s, 0.0, 0.0), glm::dvec3(0.0, s, 0.0)}, false);
+        CHECK(p.curvature(0.0) == Approx(2.0 / s).epsilon(1e-14));
+    }
+}
+
+TEST_CASE("fuzz: the B-spline basis with knots near the double range stays in [0, 1]", "[fuzz][curves]") {
+    // fuzz_curves (full-range numbers): knots ending at DBL_MAX and t = DBL_MAX gave NaN for
+    // N_{0,1}: (t - knots[0]) / (knots[1] - knots[0]) overflowed, times the zero indicator.
+    const double mx = std::numeric_limits<double>::max();
+    const std::vector<double> k{-3.703125, -2.90625, -2.9062499989999999, 0.015625001000000083,
+                                2.2031250010000001, 4.3906250010000001, mx};
+    for (int degree = 0; degree <= 5; ++degree) {
+        double sum = 0.0;
+        for (int i = 0; i + degree + 1 < static_cast<int>(k.size()); ++i) {
+            const double n = bsplineBasis(k, degree, i, mx);
+            CHECK(n >= 0.0);
+            CHECK(n <= 1.0);
+            sum += n;
+        }
+        // At the last knot only the last basis function is non-zero (the end of the domain
+        // belongs to the last non-empty span): N is 1 there for degree 0.
+        if (degree == 0) CHECK(sum == 1.0);
+    }
+    // Knots spanning -DBL_MAX .. DBL_MAX (differences overflow): the same basis as the knots
+    // scaled by 1/4, the partition of unity holds.
+    const std::vector<double> wide{-mx, -0.5 * mx, 0.0, 0.5 * mx, mx};
+    CHECK(bsplineBasis(wide, 1, 1, 0.25 * mx) == Approx(0.5));
+    CHECK(bsplineBasis(wide, 1, 2, 0.25 * mx) == Approx(0.5));
+}
+
+TEST_CASE("fuzz: deformers refuse coordinates beyond +-1e150 and stay exact far from a polyline", "[fuzz][deform]") {
+    // fuzz_deform (full-range numbers): a polyline deformer given a point at (3.125, 1e308)
+    // did not reproduce it (squared lengths overflowed); Barr's twist at 1e300 lost the
+    // distance to its axis. Coordinates are now limited like every topic's.
+    const PolylineDeformer d({{-12.0, -11.0}, {0.0, 1.75}});
+    CHECK_THROWS_WITH(d.locate(glm::dvec2(1e308, 3.125)),
+                      Catch::Contains("PolylineDeformer.locate: points[0] must have coordinates within +-1e150"));
+    Twist w;
+    w.rate = 0.5;
+    CHECK_THROWS_WITH(twist({glm::dvec3(1e300, 0, 0)}, w), Catch::Contains("twist: vertices[0][0] must lie within +-1e150"));
+    // A taper profile can scale valid coordinates past the double range: refused, not Infinity.
+    Taper t;
+    t.profile = {{0.0, 1e300}};
+    CHECK_THROWS_WITH(taper({glm::dvec3(1e150, 0, 0)}, t), Catch::Contains("exceed the double range"));
+    // fuzz_deform: a point 2.5e24 from a 8578-long segment was rebuilt 3e8 off: its chord was
+    // the difference of two boundary-line points 2.5e24 out. The rest polyline rebuilds every
+    // point to round-off of its own size.
+    const PolylineDeformer far({{-8577.5058663786713, -12.0}, {0.99999999999999989, 4.9406564584124654e-324}});
+    const std::vector<glm::dvec2> pts{{-5824.7529411764699, 2.5422818455355938e+24}, {3.25, -12.0}, {-1e150, 1e150}};
+    const std::vector<glm::dvec2> back = far.remap(far.locate(pts), {{-8577.5058663786713, -12.0}, {0.99999999999999989, 4.9406564584124654e-324}});
+    for (std::size_t i = 0; i < pts.size(); ++i) CHECK(glm::length(back[i] - pts[i]) <= 1e-12 * (glm::length(pts[i]) + 1.0));
+}
+
+TEST_CASE("fuzz: a grid deformer refuses extrapolated images beyond the double range", "[fuzz][deform]") {
+    // fuzz_deform (full-range numbers): a 2 x 2 grid 2.2e-308 wide, extrapolating, mapped
+    // (1.75, -1.625) to NaN: the point lies 1.6e308 cell widths out.
+    const double tiny = 2.2250738585072014e-308;
+    GridDeformer g({tiny, tiny}, {tiny, tiny}, 2, 2, GridOutside::Extrapolate);
+    CHECK_THROWS_WITH(g.deform({{1.75, -1.625}}), Catch::Contains("GridDeformer.deform: points[0] lies so many cell widths"));
+    CHECK_THROWS_AS(g.map({1.75, -1.625}), InvalidArgument);
+    g.embed({{1.75, -1.625}});
+    CHECK_THROWS_AS(g.deformed(), InvalidArgument);
+    // Inside it is still the identity at rest, at that scale too (bilinear in the cell).
+    const glm::dvec2 in{1.5 * tiny, 1.25 * tiny};
+    CHECK(g.map(in) == in);
+    // Polyline coordinates given by hand that map beyond the double range are refused.
+    const PolylineDeformer d({{0.0, 0.0}, {1.0, 0.0}});
+    PolylineCoord c;
+    c.offset = 1e308;
+    c.along = 1e308;
+    CHECK_THROWS_WITH(d.remap({c}, {{0.0, 0.0}, {1e150, 0.0}}), Catch::Contains("maps beyond the double range"));
 }

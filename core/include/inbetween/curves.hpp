@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "inbetween/errors.hpp"
+#include "inbetween/limits.hpp"
 
 namespace inbetween {
 
@@ -63,6 +64,8 @@ public:
     // control points (Bernstein basis in t), kept for high degrees, where the power basis
     // loses all precision (its coefficients grow like 4^degree); evaluated by de Casteljau.
     enum class Basis { Power, Bezier };
+    // The Bezier control points of every segment must lie within +-kMaxCurveControl (1e152,
+    // inbetween/limits.hpp), or InvalidArgument.
     Curve(int dim, int degree, std::vector<double> breakpoints,
           std::vector<glm::dvec3> coefficients, bool closed, Basis basis = Basis::Power);
 
@@ -81,8 +84,12 @@ public:
 
     glm::dvec3 point(double u) const;
     // d^order P / du^order, order >= 0 (0 is the point itself; above the degree it is 0).
+    // Throws InvalidArgument where it exceeds the double range (it scales as 1 / width^order
+    // of the segment: a segment 1e-300 wide in u has no finite first derivative).
     glm::dvec3 derivative(double u, int order) const;
-    // Curvature |P' x P''| / |P'|^3; 0 where P' vanishes (documented fallback, not NaN).
+    // Curvature |P' x P''| / |P'|^3 (computed in a frame scaled by |P'|, so huge and tiny
+    // curves give finite answers); 0 where |P'| <= 1e-300 (documented fallback, not NaN);
+    // throws InvalidArgument where it exceeds the double range.
     double curvature(double u) const;
 
     // Batch evaluation: `out` receives n * dim() numbers, interleaved.
@@ -114,6 +121,7 @@ public:
 
 private:
     glm::dvec3 evalLocal(int segment, double t, int order) const;
+    [[noreturn]] void derivativeOverflow(double u, int order, int segment) const;
     Continuity joint(int left, int right, double relTolerance) const;
 
     int dim_;

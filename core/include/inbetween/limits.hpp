@@ -15,4 +15,10 @@ namespace inbetween {
 inline constexpr double kMaxCoordinate = 1e150;
 inline constexpr const char* kMaxCoordinateText = "1e150";  // as messages print it
 
+// A Curve's Bezier control points (and the tangents of the interpolating families) lie within
+// +-kMaxCurveControl: room for tangents a few times the size of points within kMaxCoordinate,
+// while squared lengths of control-point differences stay far from overflow.
+inline constexpr double kMaxCurveControl = 1e152;
+inline constexpr const char* kMaxCurveControlText = "1e152";
+
 }  // namespace inbetween
