@@ -67,9 +67,11 @@ target_link_options(inbetween_wasm PRIVATE ${wasm_common_flags}
   --emit-symbol-map
   # The core does no I/O.
   -sFILESYSTEM=0
-  # wasm/js/index.js resets the C stack after a failed call (a JS exception unwinding WASM
-  # frames does not pop them).
+  # Embind's JS invokers built on first call, each resetting the C stack after a failed call
+  # (a JS exception unwinding WASM frames does not pop them): wasm/glue/invokers.pre.js.
+  --pre-js ${CMAKE_CURRENT_SOURCE_DIR}/glue/invokers.pre.js
   -sEXPORTED_RUNTIME_METHODS=stackSave,stackRestore)
+set_property(TARGET inbetween_wasm APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glue/invokers.pre.js)
 
 # Debian's emcc runs its JS optimizer (at link time) with the machine's Node, which finds
 # Debian's acorn only through NODE_PATH.

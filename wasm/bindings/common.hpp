@@ -53,9 +53,9 @@ inline double* heapOut(double address) { return reinterpret_cast<double*>(static
 //   InvalidArgument and other std::logic_error   -> RangeError (the core's message)
 //   std::bad_alloc, std::length_error             -> RangeError: the request was too big
 //   any other exception                           -> RangeError naming the C++ type's what()
-// Throwing from inside WASM skips the C-stack pops of the frames it unwinds: wasm/js/index.js
-// saves the stack pointer before every call of a registered binding and puts it back after a
-// failed one (bindings register through IB_FUNCTION / IB_CLASS below, which records them).
+// Throwing from inside WASM skips the C-stack pops of the frames it unwinds: every Embind
+// invoker saves the stack pointer before a call and puts it back after a failed one
+// (wasm/glue/invokers.pre.js).
 // The message is copied out of the catch block first so the C++ exception is fully released
 // before the JS throw.
 std::string jsMessage(const char* who, const std::string& what);
@@ -107,7 +107,8 @@ E enumArg(const val& v, const char* arg, const std::pair<const char*, E> (&names
 // ---- registration --------------------------------------------------------------------------
 // Every binding goes through IB_FUNCTION(jsName, f) or IB_CLASS(T, jsName).method<&f>(name):
 // they wrap f in guard() (so no binding can forget it) and record the name in registered(),
-// which the JS layer reads (registeredBindings) to wrap exactly these with the stack restore.
+// which registeredBindings() lists (a test compares it with the module's exports, so no
+// binding escapes guard()).
 
 struct Registered {
     std::vector<std::string> functions;

@@ -64,7 +64,7 @@ int liveInstances() { return liveCount; }
 
 EMSCRIPTEN_BINDINGS(inbetween_registry) {
     using namespace inbetween::wasm;
-    // registeredBindings lists the others; it is not itself wrapped (it cannot fail).
+    // registeredBindings lists the others; it is not itself guarded (it cannot fail).
     emscripten::function("registeredBindings", &registeredBindings);
     IB_FUNCTION("liveInstances", liveInstances);
 }

@@ -56,6 +56,8 @@ async function instantiate(options) {
   }
   // dist/inbetween.mjs is the Emscripten glue (one file for Node and browsers); loader.js
   // compiles dist/inbetween.wasm (or options.wasm) alongside and hands it to the factory.
+  // The glue builds each binding's invoker on its first call and restores the C stack after
+  // a failed one (wasm/glue/invokers.pre.js).
   const glue = import('../../dist/inbetween.mjs').catch((e) => {
     throw new Error(`inbetween: cannot load dist/inbetween.mjs (build it with \`npm run build\`): ${e.message}`, { cause: e });
   });
@@ -64,7 +66,6 @@ async function instantiate(options) {
     ...(print && { print }),
     ...(printErr && { printErr }),
   });
-  restoreStackOnThrow(m);
   return Object.freeze({
     ...curvesApi(m),
     ...easingApi(m),
@@ -85,33 +86,4 @@ async function instantiate(options) {
     ...heapApi(m),
     liveInstances: () => m.liveInstances(),
   });
-}
-
-// A C++ error reaches JS as an exception thrown from inside WASM (wasm/bindings/common.hpp);
-// the WASM frames it unwinds never pop their share of the C stack (emcc 3.1.6 with
-// -fwasm-exceptions: 32-48 bytes per error, so the 5 MB stack would overflow after ~160k
-// caught errors). Each call of a binding saves the stack pointer and a failed one puts it back.
-// The bindings register through one macro that records each name (registeredBindings()), so
-// exactly what the module exports is wrapped, with no list kept here.
-function restoreStackOnThrow(m) {
-  const wrap = (f) => function (...args) {
-    const sp = m.stackSave();
-    try {
-      return f.apply(this, args);
-    } catch (e) {
-      m.stackRestore(sp);
-      throw e;
-    }
-  };
-  const { functions, methods } = m.registeredBindings();
-  for (const name of functions) {
-    if (typeof m[name] !== 'function') throw new Error(`inbetween: binding '${name}' is missing`);
-    m[name] = wrap(m[name]);
-  }
-  for (const qualified of methods) {
-    const [cls, name] = qualified.split('.');
-    const proto = m[cls]?.prototype;
-    if (typeof proto?.[name] !== 'function') throw new Error(`inbetween: bound method '${qualified}' is missing`);
-    proto[name] = wrap(proto[name]);
-  }
 }
