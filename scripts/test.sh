@@ -10,7 +10,7 @@
 #             explores INBETWEEN_FUZZ_SECONDS (default 20) each, two at a time, its findings
 #             reported as warnings (moderate numbers unless INBETWEEN_FUZZ_NUMBERS=full); one
 #             target longer: `scripts/fuzz.sh curves 600` (tests/fuzz/README.md)
-#   wasm      scripts/build-wasm.sh (CMake, wasm/CMakeLists.txt) -> dist/inbetween.mjs
+#   wasm      scripts/build-wasm.sh (CMake, wasm/CMakeLists.txt) -> dist/inbetween.mjs, .wasm, dist/js/
 #   types     tsc --noEmit --strict over the hand-written .d.ts and tests/types; the size
 #             rules of scripts/code-size.mjs
 #   node      node --test tests/node/
@@ -135,7 +135,10 @@ fuzz() {
 wasm() {
   [ -f scripts/build-wasm.sh ] || die "scripts/build-wasm.sh is missing"
   bash scripts/build-wasm.sh
-  [ -s dist/inbetween.mjs ] || die "scripts/build-wasm.sh did not produce dist/inbetween.mjs"
+  local f
+  for f in dist/inbetween.mjs dist/inbetween.wasm dist/js/index.js dist/js/worker.js; do
+    [ -s "$f" ] || die "scripts/build-wasm.sh did not produce $f"
+  done
 }
 
 types() {
@@ -177,14 +180,16 @@ pack() {
   say "packed $(basename "$tarball"):"
   sed 's/^/  /' "$dir/contents"
 
-  # Exactly what a user needs: the JS layer, its types, the glue, the .wasm, docs.
+  # Exactly what a user needs: the JS layer (bundled: the entry point; and its sources), its
+  # types, the glue, the .wasm, docs.
   local f
   for f in package/package.json package/README.md package/dist/inbetween.mjs \
-           package/dist/inbetween.wasm package/wasm/js/index.js package/wasm/js/index.d.ts; do
+           package/dist/inbetween.wasm package/dist/js/index.js package/dist/js/worker.js \
+           package/wasm/js/index.js package/wasm/js/index.d.ts; do
     grep -qx "$f" "$dir/contents" || die "tarball lacks $f"
   done
   local extra
-  extra="$(grep -Ev '^package/(package\.json|README\.md|LICENSE[^/]*|dist/inbetween\.(mjs|wasm)|wasm/js/.+)$' "$dir/contents" || true)"
+  extra="$(grep -Ev '^package/(package\.json|README\.md|LICENSE[^/]*|dist/inbetween\.(mjs|wasm)|dist/js/(index|worker)\.js|wasm/js/.+)$' "$dir/contents" || true)"
   [ -z "$extra" ] || die "tarball holds files a user does not need: $extra"
   # What a user downloads (goals: wasm <= 600 KB raw, 200 KB gzip; glue + JS <= 40 KB gzip).
   node scripts/sizes.mjs

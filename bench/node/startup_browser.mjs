@@ -1,6 +1,6 @@
 // bench/node/startup_browser.mjs: the browser half of topics/startup.mjs. Serves the
 // repository with scripts/serve.mjs (the .wasm cacheable, as the playground serves it), opens
-// a plain page that imports the package through an import map, and times in Chromium:
+// a plain page that imports the package (dist/js/index.js) through an import map, and times in Chromium:
 // import + load(), and the first (cold) and settled (warm) call of the morph frame and the
 // cubic-bezier ease. Visit 1 starts from an empty profile; visit 2 is the same page again in
 // the same profile after a pause, when Chromium may use its code cache for the .wasm (the
@@ -35,7 +35,7 @@ export async function browserStartup(kernelsSource, { visits = 2, pauseMs = 4000
   });
   const pageUrl = `${server.url}web/__startup-bench.html`;
   const html = `<!doctype html><meta charset="utf-8"><title>startup bench</title>
-<script type="importmap">{ "imports": { "inbetween": "/wasm/js/index.js" } }</script>
+<script type="importmap">{ "imports": { "inbetween": "/dist/js/index.js" } }</script>
 <script type="module">
 ${kernelsSource}
 const t0 = performance.now();

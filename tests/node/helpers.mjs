@@ -3,7 +3,11 @@
 import assert from 'node:assert/strict';
 import { after } from 'node:test';
 import { load } from 'inbetween';
+import { staleBundle } from '../../scripts/bundle-js.mjs';
 
+// 'inbetween' is the package's entry point, the bundle dist/js/index.js built from wasm/js/.
+const stale = staleBundle();
+if (stale) throw new Error(`tests/node: ${stale}`);
 export const ib = await load();
 
 // Every test file ends with as many live C++ objects as it started with.

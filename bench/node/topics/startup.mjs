@@ -2,10 +2,11 @@
 //   1. sizes: dist/inbetween.wasm, the glue and the JS layer, raw / gzip -9 / brotli -11
 //      (scripts/sizes.mjs), against the goals (wasm <= 600 KB raw, <= 200 KB gzip; glue + JS
 //      <= 40 KB gzip).
-//   2. load: `import` + `await load()` in a fresh Node process against WebAssembly.compile of
-//      the same bytes in another fresh process (V8 reuses a module compiled from the same
-//      bytes within one process); median of several processes. Goal: load() <= 2x compile
-//      and <= 60 ms.
+//   2. load: `import` + `await load()` of the package (dist/js/index.js) in a fresh Node
+//      process against WebAssembly.compile of the same bytes in another fresh process (V8
+//      reuses a module compiled from the same bytes within one process), and the same from
+//      the unbundled sources (wasm/js/index.js); median of several processes. Goal: load()
+//      <= 2x compile and <= 60 ms. The machine's load average is printed beside it.
 //   3. first call: per kernel, a fresh process loads the package, times the kernel's first
 //      call (cold: V8 runs new WebAssembly from its baseline compiler, Liftoff, and optimizes
 //      hot functions in the background) and then its settled time (warm). Goals: a first
@@ -19,15 +20,20 @@
 import { writeFileSync, mkdirSync, existsSync } from 'node:fs';
 import { dirname } from 'node:path';
 import { execFileSync } from 'node:child_process';
+import { loadavg } from 'node:os';
 
 import { option, quick } from '../common.mjs';
 import { sizes, formatSizes, GOALS } from '../../../scripts/sizes.mjs';
 
-const INDEX = new URL('../../../wasm/js/index.js', import.meta.url).href;
+// The package's entry point as a user imports it (dist/js/index.js, the bundled JS layer);
+// SOURCES is the unbundled module graph it is built from.
+const INDEX = import.meta.resolve('inbetween');
+const SOURCES = new URL('../../../wasm/js/index.js', import.meta.url).href;
 const WASM = new URL('../../../dist/inbetween.wasm', import.meta.url).href;
 const PROCESSES = quick ? 3 : 7;
 const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
 const ms = (x) => `${x.toFixed(x < 10 ? 2 : 1)} ms`;
+const loadAverage = () => loadavg()[0].toFixed(1);
 const json = { sizes: null, load: null, firstCall: {}, browser: null };
 
 // ---- 1. sizes ---------------------------------------------------------------------------
@@ -39,18 +45,20 @@ const node = (code) => JSON.parse(execFileSync(process.execPath, ['--input-type=
 const compileCode = `import { readFileSync } from 'node:fs';
   const b = readFileSync(new URL(${JSON.stringify(WASM)}));
   const t = performance.now(); await WebAssembly.compile(b); console.log(performance.now() - t);`;
-const loadCode = `const t = performance.now();
-  const { load } = await import(${JSON.stringify(INDEX)}); await load();
+const loadCode = (entry) => `const t = performance.now();
+  const { load } = await import(${JSON.stringify(entry)}); await load();
   console.log(performance.now() - t);`;
-const compiles = [], loads = [];
+const compiles = [], loads = [], sourceLoads = [];
 for (let i = 0; i < PROCESSES; i++) {
   compiles.push(node(compileCode));
-  loads.push(node(loadCode));
+  loads.push(node(loadCode(INDEX)));
+  sourceLoads.push(node(loadCode(SOURCES)));
 }
-json.load = { compileMs: median(compiles), loadMs: median(loads), processes: PROCESSES };
+json.load = { compileMs: median(compiles), loadMs: median(loads), sourcesLoadMs: median(sourceLoads), processes: PROCESSES };
 const ratio = json.load.loadMs / json.load.compileMs;
-console.log(`\n## startup: load() in Node (median of ${PROCESSES} fresh processes each)`);
-console.log(`import + await load()          ${ms(json.load.loadMs)}`);
+console.log(`\n## startup: load() in Node (median of ${PROCESSES} fresh processes each; load average ${loadAverage()})`);
+console.log(`import + await load()          ${ms(json.load.loadMs)}   (the package: dist/js/index.js)`);
+console.log(`  the same from wasm/js/       ${ms(json.load.sourcesLoadMs)}   (the unbundled sources)`);
 console.log(`WebAssembly.compile(bytes)     ${ms(json.load.compileMs)}`);
 console.log(`ratio ${ratio.toFixed(2)}  (goal: <= 2 and <= 60 ms: ${ratio <= 2 && json.load.loadMs <= 60 ? 'met' : 'missed'})`);
 
@@ -91,7 +99,7 @@ warm.sort((a, b) => a - b);
 console.log(JSON.stringify({ cold, warm: warm[7] }));`;
 
 const kernelNames = Object.keys(new Function(`${KERNELS}; return KERNELS;`)());
-console.log(`\n## startup: first call after load() in Node (median of ${PROCESSES} fresh processes)`);
+console.log(`\n## startup: first call after load() in Node (median of ${PROCESSES} fresh processes; load average ${loadAverage()})`);
 console.log('kernel                                        cold         warm      cold/warm');
 for (const name of kernelNames) {
   const runs = Array.from({ length: PROCESSES }, () => node(firstCallCode(name)));
