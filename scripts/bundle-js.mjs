@@ -35,6 +35,9 @@ export async function bundle() {
     format: 'esm',
     platform: 'neutral',
     target: 'es2022',
+    // Class and function names as written: error messages name the class (`this Ease has
+    // been disposed`), and esbuild would otherwise rename colliding ones (`_Ease`).
+    keepNames: true,
     write: false,
     logLevel: 'warning',
     plugins: [glueExternal],

@@ -3,7 +3,7 @@
 // exactly those of the copying path; misuse gets errors naming the call and the rule.
 import assert from 'node:assert/strict';
 import { describe, test } from 'node:test';
-import { Float64Buffer } from '../../wasm/js/index.js';
+import { Float64Buffer } from 'inbetween';
 import { ib, checkNoLeaks, disposing, range } from './helpers.mjs';
 
 checkNoLeaks();
@@ -195,10 +195,12 @@ describe('Lattice.deform with buffers', () => {
 });
 
 describe('buffers of another module instance', () => {
-  // A second URL of index.js is a second module record, so its load() instantiates a second
-  // WASM module (heap.js and the classes are shared): the case where a buffer's address would
-  // be read in the wrong heap.
+  // A second URL of the sources' index.js is a second module record, so its load()
+  // instantiates a second WASM module (heap.js and the classes are shared): the case where a
+  // buffer's address would be read in the wrong heap. (The package's entry point is one
+  // bundled module: a second copy of it has classes of its own.)
   test('a TypeError naming the call and argument; the buffer still works where it was made', async () => {
+    const ib = await (await import('../../wasm/js/index.js')).load();
     const { load } = await import(`../../wasm/js/index.js?instance=second`);
     const other = await load();
     assert.notEqual(other, ib);

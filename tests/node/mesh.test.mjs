@@ -5,7 +5,7 @@
 // the terrain's vertices, the duck-typed mesh data path, errors and lifetime.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { Mesh } from '../../wasm/js/mesh.js';
+import { Mesh } from 'inbetween';
 import { checkNoLeaks, ib } from './helpers.mjs';
 import { meshArrays } from '../../wasm/js/meshdata.js';
 
