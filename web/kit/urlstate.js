@@ -223,6 +223,16 @@ export function stateToSearch(state, schema) {
   return s ? `?${s}` : '';
 }
 
+// Listeners told about every state a page's URL writer is given (kit/code.js refreshes on it).
+const writeListeners = new Set();
+export function onStateWrite(fn) {
+  writeListeners.add(fn);
+  return () => writeListeners.delete(fn);
+}
+const notifyWrite = () => {
+  for (const fn of writeListeners) fn();
+};
+
 export function urlWriter(schema, delay = 200) {
   let timer = null;
   let latest = null;
@@ -246,10 +256,12 @@ export function urlWriter(schema, delay = 200) {
   };
   return {
     write(state) {
+      notifyWrite();
       latest = state;
       if (timer === null) timer = setTimeout(write, delay);
     },
     flush(state) {
+      if (state) notifyWrite();
       if (state) latest = state;
       if (timer !== null) clearTimeout(timer);
       write();

@@ -3,12 +3,14 @@
 import { load } from 'inbetween';
 import { boot } from '../kit/boot.js';
 import { setupCanvas } from '../kit/canvas.js';
+import { codePanel } from '../kit/code.js';
 import { copyField } from '../kit/copy.js';
 import { dragHandles } from '../kit/handles.js';
 import { onSpace } from '../kit/loop.js';
 import { app, changed, clock, loop, page, state, status, url } from './app.js';
 import { build, disposeAll } from './build.js';
 import { addHandle, addKey, deleteHandle, deleteKey, moveHandle, moveKey, nudgeHandle, nudgeKey, scrubbable, selectHandle } from './editing.js';
+import { code } from './code.js';
 import { buildGallery } from './gallery.js';
 import { applyPreset, buildControls, refreshControls, renderLegend, renderPanel, renderStatus, updateTimeUi } from './panel.js';
 import { bezierHandles, drawKeys, drawPlot, keyHandleList, keyRows, plotInfo } from './plots.js';
@@ -60,6 +62,7 @@ export async function main() {
   const booted = await boot({ status, load });
   if (!booted) return;
   app.ib = booted.ib;
+  codePanel(() => code(state));
   setupHandles(canvas, keysCanvas);
   setupUndo();
   exposeForTests(canvas);
