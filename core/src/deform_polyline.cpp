@@ -182,7 +182,13 @@ std::vector<glm::dvec2> PolylineDeformer::deform(const std::vector<dvec2>& point
     if (newPolyline.size() != polyline_.size())
         fail("PolylineDeformer.deform: newPolyline must have the rest polyline's ", polyline_.size(),
              " vertices (got ", newPolyline.size(), ")");
+    requireFinitePoints2(points, "PolylineDeformer.deform", "points");  // named as called, before locate
     return remapPoints(polyline_, locate(points), newPolyline, "PolylineDeformer.deform");
+}
+
+void PolylineDeformer::embed(const std::vector<dvec2>& points) {
+    requireFinitePoints2(points, "PolylineDeformer.embed", "points");
+    embedded_ = locate(points);
 }
 
 std::vector<glm::dvec2> PolylineDeformer::deformed(const std::vector<dvec2>& newPolyline) const {

@@ -350,7 +350,7 @@ std::size_t Lattice::index(int i, int j, int k) const {
 }
 
 void Lattice::setControlPoint(int i, int j, int k, const glm::dvec3& p) {
-    if (!detail::finite(p)) fail("Lattice.setControlPoint: p must have finite coordinates");
+    detail::requireCoordinates(p, "Lattice.setControlPoint", "p");
     const int c[3] = {i, j, k};
     const char* names[3] = {"i", "j", "k"};
     for (int a = 0; a < 3; ++a)
@@ -365,7 +365,7 @@ void Lattice::setControlPoint(int i, int j, int k, const glm::dvec3& p) {
 void Lattice::setControlPoints(const std::vector<glm::dvec3>& points) {
     if (points.size() != points_.size())
         fail("Lattice.setControlPoints: points must hold ", points_.size(), " control points (got ", points.size(), ")");
-    detail::requireFinitePoints(points, "Lattice.setControlPoints", "points");
+    ffd_detail::requireControlPoints(points, "Lattice.setControlPoints", "points");
     points_ = points;
     for (std::size_t i = 0; i < points_.size(); ++i) offsets_[i] = points_[i] - rest_[i];
     updateCells(-1, 0, 0);
@@ -536,9 +536,12 @@ Lattice Lattice::transformed(const glm::dmat4& m) const {
     o.s = L * o_.s;
     o.t = L * o_.t;
     o.u = L * o_.u;
+    detail::requireCoordinates(o.origin, fn, "the transformed origin");
+    for (const dvec3* axis : {&o.s, &o.t, &o.u}) detail::requireCoordinates(*axis, fn, "the transformed axes");
     Lattice out(o);
     std::vector<dvec3> pts(points_.size());
     for (std::size_t i = 0; i < pts.size(); ++i) pts[i] = dvec3(m * glm::dvec4(points_[i], 1.0));
+    ffd_detail::requireControlPoints(pts, fn, "the transformed control points");
     out.setControlPoints(pts);
     return out;
 }
@@ -547,6 +550,7 @@ Lattice Lattice::deformedBy(const Lattice& parent) const {
     Lattice out = *this;
     std::vector<dvec3> pts(points_.size());
     parent.deform(&points_[0].x, &pts[0].x, points_.size());
+    ffd_detail::requireControlPoints(pts, "Lattice.deformedBy", "the deformed control points");
     out.setControlPoints(pts);
     return out;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "ffd_internal.hpp"
 
 namespace inbetween {
 
@@ -111,6 +112,7 @@ Lattice LatticeKeys::at(double t) const {
         const dvec3 p0 = keys_[seg].controlPoints()[i], p1 = keys_[seg + 1].controlPoints()[i];
         pts[i] = h00 * p0 + h10 * h * tangent(seg, i) + h01 * p1 + h11 * h * tangent(seg + 1, i);
     }
+    ffd_detail::requireControlPoints(pts, "LatticeKeys.at", "the interpolated control points");
     Lattice out = keys_[0];
     out.setControlPoints(pts);
     return out;

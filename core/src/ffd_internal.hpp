@@ -5,13 +5,22 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <vector>
 
 #include "inbetween/ffd.hpp"
+
+#include "check.hpp"
 
 namespace inbetween {
 namespace ffd_detail {
 
 constexpr int kMaxDegree = 20;
+
+// Control points within +-kMaxCoordinate, like every position (fn names the caller: the
+// ones that compute control points, a transform, a join, a key blend, check them too).
+inline void requireControlPoints(const std::vector<glm::dvec3>& pts, const char* fn, const char* arg) {
+    detail::requireCoordinates(pts, fn, arg);
+}
 // A point on a face (round-off either way) must not flip between deformed and left alone.
 constexpr double kMargin = 1e-12;
 constexpr double kTwoPi = 6.283185307179586476925286766559;

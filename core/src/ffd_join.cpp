@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "check.hpp"
+#include "ffd_internal.hpp"
 
 namespace inbetween {
 
@@ -134,6 +135,7 @@ ContinuityReport joinLattices(Lattice& a, Lattice& b, const JoinOptions& o) {
                 pb[iQb] = Q;
             }
         }
+    ffd_detail::requireControlPoints(pb, "joinLattices", "b's joined control points");
     a.setControlPoints(pa);
     b.setControlPoints(pb);
     return measure(a, b, jg, o.samples);

@@ -141,15 +141,14 @@ void ShapeInterpolator::at(double t, glm::dvec2* out) const {
     const std::size_t m = pins_.size();
     if (m == 0) return;
     // Displacements the pins need, then kernel weights c with W c = d (W = L L^T).
-    std::vector<glm::dvec2> c(m);
+    std::vector<glm::dvec2> c(m), target(m, glm::dvec2(0.0));
     std::vector<double> pw;
     for (std::size_t p = 0; p < m; ++p) {
         const MovingPoint& q = pins_[p];
         const double tp = std::min(q.times.back(), std::max(q.times.front(), t));
         splineWeights(q.times, spline_, pinState_[p].weights, tp, pw);
-        glm::dvec2 target(0.0);
-        for (std::size_t j = 0; j < pw.size(); ++j) target += pw[j] * q.positions[j];
-        c[p] = target - out[q.index];
+        for (std::size_t j = 0; j < pw.size(); ++j) target[p] += pw[j] * q.positions[j];
+        c[p] = target[p] - out[q.index];
     }
     const double* L = cholesky_.data();
     for (std::size_t a = 0; a < m; ++a) {
@@ -162,5 +161,11 @@ void ShapeInterpolator::at(double t, glm::dvec2* out) const {
     }
     for (std::size_t p = 0; p < m; ++p)
         for (const auto& sw : pinState_[p].support) out[sw.first] += sw.second * c[p];
+    // W c = d meets every pin exactly, but in floating point each pinned vertex carries the
+    // round-off of the displacements it is summed from, which scale with the largest of them
+    // (a pin on a vertex 1e22 out perturbs a pin at 10 by ~1e6) and with the kernel matrix's
+    // condition (pins nearly coincident in arc length). The pinned vertices are set to their
+    // targets; the others keep the smooth field.
+    for (std::size_t p = 0; p < m; ++p) out[pins_[p].index] = target[p];
 }
 }  // namespace inbetween

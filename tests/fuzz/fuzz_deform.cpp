@@ -148,7 +148,8 @@ void fuzzGlobal(fuzz::Input& in) {
         for (std::size_t i = 0; i < v.size(); ++i) {
             FUZZ_CHECK(fuzz::finite(out[i]));
             const dvec3 p = v[i] - t->axis.origin, q = out[i] - t->axis.origin;
-            const double scale = glm::length(p) + 1.0;
+            // Round-off of the absolute coordinates: out[i] is about |origin| + |p| in size.
+            const double scale = glm::length(p) + glm::length(t->axis.origin) + 1.0;
             FUZZ_CHECK(std::fabs(glm::dot(p, a) - glm::dot(q, a)) <= 1e-9 * scale);
             FUZZ_CHECK(std::fabs(glm::length(p - glm::dot(p, a) * a) - glm::length(q - glm::dot(q, a) * a)) <=
                        1e-9 * scale);

@@ -84,9 +84,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 const std::vector<dvec2> at = si.at(t);
                 FUZZ_CHECK(fuzz::allFinite(at));
                 const dvec2 want = p.positions[j];
-                // Met to 1e-7 relative; shapes with near-coincident pinned vertices (1e-15 apart)
-                // miss by more: a known open finding (tests/fuzz/README.md), checked at 1e-3.
-                FUZZ_CHECK(glm::length(at[p.index] - want) <= 1e-3 * (1.0 + glm::length(want)));
+                // Met to round-off of the path's own keys, whatever the shapes' scale or how
+                // close the pins are (a pinned vertex is its target).
+                FUZZ_CHECK(glm::length(at[p.index] - want) <= 1e-12 * (1e-300 + glm::length(want)));
             }
         const std::size_t shape = in.choice(shapes.size() + 1), vertex = in.choice(30);
         fuzz::tries([&] { FUZZ_CHECK(si.commonIndex(shape, vertex) < n); });

@@ -20,6 +20,7 @@
 #include "inbetween/mesh.hpp"
 #include "inbetween/morph.hpp"
 #include "inbetween/quaternion.hpp"
+#include "inbetween/shapes.hpp"
 #include "inbetween/smoothing.hpp"
 #include "inbetween/surface.hpp"
 
@@ -460,4 +461,67 @@ TEST_CASE("fuzz: a grid deformer refuses extrapolated images beyond the double r
     c.offset = 1e308;
     c.along = 1e308;
     CHECK_THROWS_WITH(d.remap({c}, {{0.0, 0.0}, {1e150, 0.0}}), Catch::Contains("maps beyond the double range"));
+}
+
+TEST_CASE("fuzz: lattice control points lie within +-1e150 (a join's continuity report stays finite)", "[fuzz][ffd]") {
+    // fuzz_ffd (full-range numbers): a control point set to (-5.75, -6, 1e300) before
+    // joinLattices made the report's positionGap / derivativeJump non-finite (their squares
+    // overflow). Control points are positions: within +-1e150 like every topic's.
+    LatticeOptions o;
+    o.origin = {2.25, -12, -12};
+    Lattice a(o);
+    CHECK_THROWS_WITH(a.setControlPoint(0, 1, 1, glm::dvec3(-5.75, -6, 1e300)),
+                      Catch::Contains("Lattice.setControlPoint: p must have finite coordinates within +-1e150"));
+    std::vector<glm::dvec3> pts = a.controlPoints();
+    pts[3].z = -1e151;
+    CHECK_THROWS_WITH(a.setControlPoints(pts), Catch::Contains("Lattice.setControlPoints: points[3][2] must lie within +-1e150"));
+    // A transform that carries valid control points beyond the range names itself.
+    glm::dmat4 m(1.0);
+    m[3] = glm::dvec4(0.0, 0.0, 1e151, 1.0);  // translate by 1e151 in z
+    CHECK_THROWS_WITH(a.transformed(m), Catch::StartsWith("Lattice.transformed: the transformed origin"));
+    // At the limit the join's report is finite.
+    a.setControlPoint(0, 1, 1, glm::dvec3(-5.75, -6, 1e150));
+    LatticeOptions ob = o;
+    ob.origin = o.origin + o.s;
+    Lattice b(ob);
+    const ContinuityReport r = joinLattices(a, b, JoinOptions{});
+    CHECK(std::isfinite(r.positionGap));
+    CHECK(std::isfinite(r.derivativeJump));
+}
+
+TEST_CASE("fuzz: moving point constraints are met exactly, whatever the shapes' scale", "[fuzz][shapes]") {
+    // fuzz_shapes (full-range numbers): two open keys, one with a vertex at y = 8.1e22 and
+    // repeated vertices; pins on common vertices 2 and 3. Pin 3 missed its target by 1e6 and
+    // pin 2 (target y = -9.125) by 9.1: the displacements W^-1 d carry the round-off of the
+    // largest one (1e22) into every pinned vertex.
+    std::vector<KeyShape> shapes(2);
+    shapes[0].points = {{-5.5, -5.5}, {-5.5, -5.375}, {-5.5, -5.5}, {-4.5, -5.75}};
+    shapes[1].points = {{3.25, -5.5}, {-5.5, -5.5}, {-5.5, -5.5}, {-4.375, 8.1249999999999995e+22}};
+    ShapeInterpolatorOptions o;
+    o.times = {-47.123046875, -45.154296875};
+    o.spline = ShapeSpline::CatmullRom;
+    o.association.mode = ShapeAssociationMode::ArcLength;
+    o.association.rotate = true;
+    o.association.reverse = true;
+    o.pinRadius = 0.27225130890052357;
+    REQUIRE(static_cast<int>(ShapeSpline::CatmullRom) == 1);
+    REQUIRE(static_cast<int>(ShapeAssociationMode::ArcLength) == 1);
+    ShapeInterpolator si(shapes, o);
+    REQUIRE(si.vertexCount() == 6);
+    std::vector<MovingPoint> pins(2);
+    pins[0].index = 2;
+    pins[0].times = {-47.091796875, -47.060546875, -46.701171875};
+    pins[0].positions = {{-9.125, -9.125}, {-9.125, 1e-15}, {-5.75, 1e-15}};
+    pins[1].index = 3;
+    pins[1].times = {-46.763671875, -46.404296875, -46.044921875, -45.685546875};
+    pins[1].positions = std::vector<glm::dvec2>(4, glm::dvec2(-9.125, -9.125));
+    si.setPins(pins);
+    for (const MovingPoint& p : pins)
+        for (std::size_t j = 0; j < p.times.size(); ++j) {
+            const glm::dvec2 got = si.at(p.times[j])[p.index];
+            INFO("pin on vertex " << p.index << " at t = " << p.times[j]);
+            CHECK(glm::length(got - p.positions[j]) <= 1e-12 * glm::length(p.positions[j]));
+        }
+    // Between path keys the pinned vertex follows its path, the others stay finite.
+    for (const glm::dvec2& q : si.at(-46.5)) CHECK((std::isfinite(q.x) && std::isfinite(q.y)));
 }

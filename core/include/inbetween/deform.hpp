@@ -172,7 +172,7 @@ public:
     std::vector<glm::dvec2> deform(const std::vector<glm::dvec2>& points,
                                    const std::vector<glm::dvec2>& newPolyline) const;
 
-    void embed(const std::vector<glm::dvec2>& points) { embedded_ = locate(points); }
+    void embed(const std::vector<glm::dvec2>& points);
     std::size_t embeddedCount() const { return embedded_.size(); }
     std::vector<glm::dvec2> deformed(const std::vector<glm::dvec2>& newPolyline) const;
 
