@@ -17,6 +17,13 @@
 // src/embind/embind.js), hoisted in the factory's scope: reassigning it here replaces it for
 // every registration. A toolchain without that name fails here, loudly, on the first load.
 (function buildInvokersOnFirstCall() {
+  // Embind compiles an invoker's source with new_(Function, [...params, body]), and new_
+  // compiles a named wrapper function for any constructor first: Function.apply(null, args)
+  // is the same function for one compilation instead of two.
+  var newNow = new_;
+  new_ = function (constructor, argumentList) {
+    return constructor === Function ? Function.apply(null, argumentList) : newNow(constructor, argumentList);
+  };
   var craftNow = craftInvokerFunction;
   craftInvokerFunction = function (humanName, argTypes, classType, cppInvokerFunc, cppTargetFunc) {
     var invoker;
