@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 // SPDX-License-Identifier: MIT
 // scripts/bundle-js.mjs: the JS layer (wasm/js/*.js, ~30 modules) as one ES module,
-// dist/js/index.js, plus dist/js/worker.js for loadWorker(). The package's entry point is
+// dist/js/index.js, plus dist/js/worker.js for loadWorker() and dist/js/easing.js for the
+// subpath 'inbetween/easing' (wasm/js/easing-entry.js). The package's entry point is
 // the bundle: Node's ES module loader resolves, reads and compiles each file of a module
 // graph separately, which costs about as much as compiling the WebAssembly. Run by
 // scripts/build-wasm.sh (npm run build) with esbuild, a devDependency.
@@ -29,7 +30,7 @@ export async function bundle() {
   }
   const result = await esbuild.build({
     absWorkingDir: ROOT,
-    entryPoints: { index: 'wasm/js/index.js', worker: 'wasm/js/worker.js' },
+    entryPoints: { index: 'wasm/js/index.js', worker: 'wasm/js/worker.js', easing: 'wasm/js/easing-entry.js' },
     outdir: OUT,
     bundle: true,
     format: 'esm',
@@ -51,7 +52,7 @@ export async function bundle() {
 export function staleBundle() {
   const sources = readdirSync(join(ROOT, 'wasm/js')).filter((f) => f.endsWith('.js')).map((f) => join(ROOT, 'wasm/js', f));
   const newest = sources.reduce((a, f) => (statSync(f).mtimeMs > statSync(a).mtimeMs ? f : a));
-  for (const name of ['index.js', 'worker.js']) {
+  for (const name of ['index.js', 'worker.js', 'easing.js']) {
     let built;
     try {
       built = statSync(join(OUT, name)).mtimeMs;
@@ -69,7 +70,7 @@ export function staleBundle() {
 const glueExternal = {
   name: 'glue-external',
   setup(build) {
-    build.onResolve({ filter: /\/dist\/inbetween\.mjs$/ }, (args) => ({ path: args.path, external: true }));
+    build.onResolve({ filter: /\/dist\/inbetween(-[a-z]+)?\.mjs$/ }, (args) => ({ path: args.path, external: true }));
   },
 };
 

@@ -20,6 +20,7 @@ import { fileURLToPath } from 'node:url';
 
 const ROOT = resolve(fileURLToPath(new URL('..', import.meta.url)));
 const WASM = join(ROOT, 'dist/inbetween.wasm');
+const EASING_WASM = join(ROOT, 'dist/inbetween-easing.wasm');  // the subpath 'inbetween/easing'
 const GLUE = join(ROOT, 'dist/inbetween.mjs');
 const JS_DIR = join(ROOT, 'wasm/js');
 const SYMBOLS = join(ROOT, 'build-wasm/wasm/inbetween.mjs.symbols');
@@ -60,7 +61,7 @@ export async function sizes() {
   const glue = readFileSync(GLUE);
   const js = jsLayer();
   return { wasm: measure(wasm), glue: measure(glue), js: measure(js), glueAndJs: measure(Buffer.concat([glue, js])),
-    glueAndJsMinified: await minifiedBundle() };
+    glueAndJsMinified: await minifiedBundle(), easingWasm: existsSync(EASING_WASM) ? measure(readFileSync(EASING_WASM)) : null };
 }
 
 const kb = (n) => `${(n / 1000).toFixed(1)} KB`;
@@ -70,7 +71,8 @@ const glueMet = (s) => (s.glueAndJsMinified ?? s.glueAndJs).gzip <= GOALS.glueAn
 export function formatSizes(s) {
   const rows = [['dist/inbetween.wasm', s.wasm], ['dist/inbetween.mjs (glue)', s.glue],
     ['wasm/js/*.js (JS layer)', s.js], ['glue + JS layer', s.glueAndJs],
-    ...(s.glueAndJsMinified ? [['glue + JS, bundled + minified', s.glueAndJsMinified]] : [])];
+    ...(s.glueAndJsMinified ? [['glue + JS, bundled + minified', s.glueAndJsMinified]] : []),
+    ...(s.easingWasm ? [['dist/inbetween-easing.wasm', s.easingWasm]] : [])];
   const lines = ['size                          raw         gzip -9     brotli -11'];
   for (const [name, m] of rows) {
     lines.push(`${name.padEnd(30)}${kb(m.raw).padEnd(12)}${kb(m.gzip).padEnd(12)}${kb(m.brotli)}`);
@@ -79,6 +81,11 @@ export function formatSizes(s) {
     + `<= ${kb(GOALS.wasmGzip)} gzip (${s.wasm.gzip <= GOALS.wasmGzip ? 'met' : 'missed'}); `
     + `glue + JS <= ${kb(GOALS.glueAndJsGzip)} gzip (${glueMet(s) ? 'met' : 'missed'}`
     + `${s.glueAndJsMinified ? ', as a bundler ships it: minified' : ', as source'})`);
+  if (s.easingWasm) {
+    const met = s.easingWasm.raw <= GOALS.wasmRaw && s.easingWasm.gzip <= GOALS.wasmGzip;
+    lines.push(`subpath 'inbetween/easing' (dist/inbetween-easing.wasm): ${kb(s.easingWasm.raw)} raw, `
+      + `${kb(s.easingWasm.gzip)} gzip (the wasm goals: ${met ? 'met' : 'missed'})`);
+  }
   return lines.join('\n');
 }
 

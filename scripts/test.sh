@@ -136,7 +136,8 @@ wasm() {
   [ -f scripts/build-wasm.sh ] || die "scripts/build-wasm.sh is missing"
   bash scripts/build-wasm.sh
   local f
-  for f in dist/inbetween.mjs dist/inbetween.wasm dist/js/index.js dist/js/worker.js; do
+  for f in dist/inbetween.mjs dist/inbetween.wasm dist/inbetween-easing.mjs dist/inbetween-easing.wasm \
+           dist/js/index.js dist/js/worker.js dist/js/easing.js; do
     [ -s "$f" ] || die "scripts/build-wasm.sh did not produce $f"
   done
 }
@@ -185,11 +186,12 @@ pack() {
   local f
   for f in package/package.json package/README.md package/dist/inbetween.mjs \
            package/dist/inbetween.wasm package/dist/js/index.js package/dist/js/worker.js \
-           package/wasm/js/index.js package/wasm/js/index.d.ts; do
+           package/dist/inbetween-easing.mjs package/dist/inbetween-easing.wasm package/dist/js/easing.js \
+           package/wasm/js/index.js package/wasm/js/index.d.ts package/wasm/js/easing-entry.d.ts; do
     grep -qx "$f" "$dir/contents" || die "tarball lacks $f"
   done
   local extra
-  extra="$(grep -Ev '^package/(package\.json|README\.md|LICENSE[^/]*|dist/inbetween\.(mjs|wasm)|dist/js/(index|worker)\.js|wasm/js/.+)$' "$dir/contents" || true)"
+  extra="$(grep -Ev '^package/(package\.json|README\.md|LICENSE[^/]*|dist/inbetween(-easing)?\.(mjs|wasm)|dist/js/(index|worker|easing)\.js|wasm/js/.+)$' "$dir/contents" || true)"
   [ -z "$extra" ] || die "tarball holds files a user does not need: $extra"
   # What a user downloads (goals: wasm <= 600 KB raw, 200 KB gzip; glue + JS <= 40 KB gzip).
   node scripts/sizes.mjs
@@ -214,6 +216,13 @@ assert.ok(pts instanceof Float64Array, 'points() returns a Float64Array');
 assert.equal(pts.length, us.length * 2);
 assert.ok(Math.abs(pts[4] - 1) < 1e-9 && Math.abs(pts[5] - 2) < 1e-9, 'points() at u = 1');
 c.dispose();
+// The subpath: the eases with their own, smaller module; the same numbers as the full package.
+const { load: loadEasing } = await import('inbetween/easing');
+const eases = await loadEasing();
+const full = ib.cubicBezierEase(0.25, 0.1, 0.25, 1), own = eases.cubicBezierEase(0.25, 0.1, 0.25, 1);
+assert.deepEqual(Array.from(own.sample(us.map((u) => u / 3))), Array.from(full.sample(us.map((u) => u / 3))));
+full.dispose();
+own.dispose();
 console.log('pack smoke: ok');
 JS
   (cd "$app" && node smoke.mjs)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The WASM build: core/src/*.cpp + wasm/bindings/*.cpp -> dist/inbetween.wasm and its
-# Emscripten glue dist/inbetween.mjs (an ES module exporting the factory createInbetween);
+# Emscripten glue dist/inbetween.mjs (an ES module exporting the factory createInbetween), and
+# the eases alone -> dist/inbetween-easing.wasm + .mjs (the subpath 'inbetween/easing');
 # wasm/js/loader.js fetches or reads the .wasm and hands the compiled module to the factory.
 # Reached from the top-level CMakeLists.txt under Emscripten's toolchain:
 #
@@ -30,64 +31,92 @@ set(glm_only ${CMAKE_CURRENT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${glm_only})
 file(CREATE_LINK ${INBETWEEN_GLM_PARENT}/glm ${glm_only}/glm SYMBOLIC)
 
-file(GLOB wasm_sources CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/core/src/*.cpp
-  ${PROJECT_SOURCE_DIR}/wasm/bindings/*.cpp)
-
-add_executable(inbetween_wasm ${wasm_sources})
-set_target_properties(inbetween_wasm PROPERTIES OUTPUT_NAME inbetween SUFFIX .mjs)
-target_include_directories(inbetween_wasm PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
-target_include_directories(inbetween_wasm SYSTEM PRIVATE ${glm_only})
-
 # Shared by compile and link: the two must agree.
 #   -O3          the kernels are the product; link-time -O3 also runs binaryen's optimizer.
 #   -msimd128    the kernels use SIMD128 (relaxed SIMD: LLVM 14 emits pre-standard opcodes that Node 20 rejects).
 #   -fwasm-exceptions  C++ errors become JS exceptions (InvalidArgument -> RangeError); needed
 #                at compile AND link time, or the link falls back to JS-based exceptions.
 set(wasm_common_flags -O3 -msimd128 -fwasm-exceptions)
-# -DNDEBUG: no assert() (GLM's index checks) and no __assert_fail message strings in the module.
-target_compile_options(inbetween_wasm PRIVATE ${wasm_common_flags} -Wall -Wextra -DNDEBUG)
+
+# Two modules from the same objects:
+#   dist/inbetween.wasm         every topic (the package: 'inbetween')
+#   dist/inbetween-easing.wasm  the eases only (the subpath 'inbetween/easing')
+# The core is a static library, compiled once: each module's linker takes the objects its
+# bindings reach. The bindings are EMSCRIPTEN_BINDINGS blocks that nothing references (static
+# constructors register them), so each module lists its binding objects itself.
+file(GLOB core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/src/*.cpp)
+file(GLOB binding_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/wasm/bindings/*.cpp)
+set(easing_binding_sources
+  ${PROJECT_SOURCE_DIR}/wasm/bindings/easing.cpp
+  ${PROJECT_SOURCE_DIR}/wasm/bindings/heap.cpp
+  ${PROJECT_SOURCE_DIR}/wasm/bindings/registry.cpp)
+set(other_binding_sources ${binding_sources})
+list(REMOVE_ITEM other_binding_sources ${easing_binding_sources})
+
+add_library(inbetween_wasm_core STATIC ${core_sources})
+add_library(inbetween_wasm_easing_bindings OBJECT ${easing_binding_sources})
+add_library(inbetween_wasm_other_bindings OBJECT ${other_binding_sources})
+foreach(lib inbetween_wasm_core inbetween_wasm_easing_bindings inbetween_wasm_other_bindings)
+  target_include_directories(${lib} PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
+  target_include_directories(${lib} SYSTEM PRIVATE ${glm_only})
+  # -DNDEBUG: no assert() (GLM's index checks) and no __assert_fail message strings in the module.
+  target_compile_options(${lib} PRIVATE ${wasm_common_flags} -Wall -Wextra -DNDEBUG)
+endforeach()
 # The bindings only marshal arguments (the kernels are in core/src): -Oz, smaller code, no
 # measurable cost per call.
-file(GLOB binding_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/wasm/bindings/*.cpp)
 set_source_files_properties(${binding_sources} PROPERTIES COMPILE_OPTIONS -Oz)
 
-target_link_options(inbetween_wasm PRIVATE ${wasm_common_flags}
-  # Embind: the bindings are EMSCRIPTEN_BINDINGS blocks.
-  --bind
-  # Batch calls and meshes grow the heap as needed.
-  -sALLOW_MEMORY_GROWTH=1
-  # A factory function, createInbetween(), exported as an ES module (wasm/js/index.js imports it).
-  -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createInbetween
-  # ENVIRONMENT=web: one glue file for Node and browsers. emcc 3.1.6's node environment emits
-  # __dirname/require code that breaks an ES module in Node, and its web loader cannot read a
-  # file path: wasm/js/loader.js compiles the .wasm itself and passes instantiateWasm.
-  -sENVIRONMENT=web
-  # Function names for scripts/sizes.mjs --breakdown (a file beside the output, not shipped).
-  --emit-symbol-map
-  # The core does no I/O.
-  -sFILESYSTEM=0
-  # Embind's JS invokers built on first call, each resetting the C stack after a failed call
-  # (a JS exception unwinding WASM frames does not pop them): wasm/glue/invokers.pre.js.
-  --pre-js ${CMAKE_CURRENT_SOURCE_DIR}/glue/invokers.pre.js
-  -sEXPORTED_RUNTIME_METHODS=stackSave,stackRestore)
-set_property(TARGET inbetween_wasm APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glue/invokers.pre.js)
-
-# Debian's emcc runs its JS optimizer (at link time) with the machine's Node, which finds
-# Debian's acorn only through NODE_PATH.
-set_target_properties(inbetween_wasm PROPERTIES
-  CXX_LINKER_LAUNCHER "${CMAKE_COMMAND};-E;env;NODE_PATH=/usr/share/nodejs")
-
-# dist/ holds what the package ships. Copied there by rename, so a reader (a test running
-# meanwhile) never sees half a file.
+# dist/ holds what the package ships.
 set(dist ${PROJECT_SOURCE_DIR}/dist)
-set(built $<TARGET_FILE_DIR:inbetween_wasm>)
-add_custom_command(OUTPUT ${dist}/inbetween.mjs ${dist}/inbetween.wasm
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${dist}
-  COMMAND ${CMAKE_COMMAND} -E copy ${built}/inbetween.wasm ${dist}/inbetween.wasm.tmp
-  COMMAND ${CMAKE_COMMAND} -E copy ${built}/inbetween.mjs ${dist}/inbetween.mjs.tmp
-  COMMAND ${CMAKE_COMMAND} -E rename ${dist}/inbetween.wasm.tmp ${dist}/inbetween.wasm
-  COMMAND ${CMAKE_COMMAND} -E rename ${dist}/inbetween.mjs.tmp ${dist}/inbetween.mjs
-  DEPENDS inbetween_wasm
-  COMMENT "dist/inbetween.mjs + dist/inbetween.wasm")
-add_custom_target(inbetween_dist ALL DEPENDS ${dist}/inbetween.mjs ${dist}/inbetween.wasm)
+
+# inbetween_wasm_module(TARGET NAME FACTORY OBJECT_LIBRARIES...): links dist/NAME.wasm and its
+# glue dist/NAME.mjs, an ES module whose default export is the factory FACTORY().
+function(inbetween_wasm_module target name factory)
+  set(objects)
+  foreach(lib ${ARGN})
+    list(APPEND objects $<TARGET_OBJECTS:${lib}>)
+  endforeach()
+  add_executable(${target} ${objects})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name} SUFFIX .mjs LINKER_LANGUAGE CXX)
+  target_link_libraries(${target} PRIVATE inbetween_wasm_core)
+  target_link_options(${target} PRIVATE ${wasm_common_flags}
+    # Embind: the bindings are EMSCRIPTEN_BINDINGS blocks.
+    --bind
+    # Batch calls and meshes grow the heap as needed.
+    -sALLOW_MEMORY_GROWTH=1
+    # A factory function exported as an ES module (wasm/js/index.js imports it).
+    -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=${factory}
+    # ENVIRONMENT=web: one glue file for Node and browsers. emcc 3.1.6's node environment emits
+    # __dirname/require code that breaks an ES module in Node, and its web loader cannot read a
+    # file path: wasm/js/loader.js compiles the .wasm itself and passes instantiateWasm.
+    -sENVIRONMENT=web
+    # Function names for scripts/sizes.mjs --breakdown (a file beside the output, not shipped).
+    --emit-symbol-map
+    # The core does no I/O.
+    -sFILESYSTEM=0
+    # Embind's JS invokers built on first call, each resetting the C stack after a failed call
+    # (a JS exception unwinding WASM frames does not pop them): wasm/glue/invokers.pre.js.
+    --pre-js ${CMAKE_CURRENT_SOURCE_DIR}/glue/invokers.pre.js
+    -sEXPORTED_RUNTIME_METHODS=stackSave,stackRestore)
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glue/invokers.pre.js)
+  # Debian's emcc runs its JS optimizer (at link time) with the machine's Node, which finds
+  # Debian's acorn only through NODE_PATH.
+  set_target_properties(${target} PROPERTIES
+    CXX_LINKER_LAUNCHER "${CMAKE_COMMAND};-E;env;NODE_PATH=/usr/share/nodejs")
+  # Copied into dist/ by rename, so a reader (a test running meanwhile) never sees half a file.
+  set(built $<TARGET_FILE_DIR:${target}>)
+  add_custom_command(OUTPUT ${dist}/${name}.mjs ${dist}/${name}.wasm
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${dist}
+    COMMAND ${CMAKE_COMMAND} -E copy ${built}/${name}.wasm ${dist}/${name}.wasm.tmp
+    COMMAND ${CMAKE_COMMAND} -E copy ${built}/${name}.mjs ${dist}/${name}.mjs.tmp
+    COMMAND ${CMAKE_COMMAND} -E rename ${dist}/${name}.wasm.tmp ${dist}/${name}.wasm
+    COMMAND ${CMAKE_COMMAND} -E rename ${dist}/${name}.mjs.tmp ${dist}/${name}.mjs
+    DEPENDS ${target}
+    COMMENT "dist/${name}.mjs + dist/${name}.wasm")
+  add_custom_target(${target}_dist ALL DEPENDS ${dist}/${name}.mjs ${dist}/${name}.wasm)
+endfunction()
+
+inbetween_wasm_module(inbetween_wasm inbetween createInbetween
+  inbetween_wasm_easing_bindings inbetween_wasm_other_bindings)
+inbetween_wasm_module(inbetween_easing_wasm inbetween-easing createInbetweenEasing
+  inbetween_wasm_easing_bindings)

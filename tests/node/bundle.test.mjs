@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The package's entry point is dist/js/index.js, the JS layer (wasm/js/*.js) bundled into one
-// module by scripts/bundle-js.mjs, with dist/js/worker.js for loadWorker(). It must be what
-// the sources bundle to now, one module that loads only the glue, and give the same API as
-// the sources.
+// module by scripts/bundle-js.mjs, with dist/js/worker.js for loadWorker() and
+// dist/js/easing.js for the subpath 'inbetween/easing'. Each must be what the sources bundle
+// to now, one module that loads only its glue; index.js gives the same API as the sources.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -17,20 +17,20 @@ test("'inbetween' resolves to dist/js/index.js", () => {
 
 test('dist/js/ holds what the sources bundle to now (npm run build after editing wasm/js)', async () => {
   const fresh = await bundle();
-  assert.deepEqual(fresh.map((f) => f.path.split('/').pop()).sort(), ['index.js', 'worker.js']);
+  assert.deepEqual(fresh.map((f) => f.path.split('/').pop()).sort(), ['easing.js', 'index.js', 'worker.js']);
   for (const { path, contents } of fresh) {
     const built = readFileSync(path);
     assert.ok(Buffer.from(contents).equals(built), `${path} differs from a fresh bundle of wasm/js/: run npm run build`);
   }
 });
 
-test('each bundle is one module: no static imports; its one literal import() is the glue', () => {
-  for (const name of ['index.js', 'worker.js']) {
+test('each bundle is one module: no static imports; its one literal import() is its glue', () => {
+  for (const [name, glue] of [['index.js', 'inbetween.mjs'], ['worker.js', 'inbetween.mjs'], ['easing.js', 'inbetween-easing.mjs']]) {
     const text = readFileSync(fileURLToPath(new URL(name, DIST_JS)), 'utf8');
-    assert.doesNotMatch(text, /^\s*import\s*[\w{*'"]/m, `${name}: a static import`);
+    assert.doesNotMatch(text, /^\s*import\s*(['"{*]|[\w$]+\s*(,|from\b))/m, `${name}: a static import`);
     assert.doesNotMatch(text, /^\s*export\s+[^;]*\bfrom\s*['"]/m, `${name}: a re-export from another file`);
     const literal = [...text.matchAll(/\bimport\(\s*(['"`])([^'"`]*)\1\s*\)/g)].map((m) => m[2]);
-    assert.deepEqual([...new Set(literal)], ['../../dist/inbetween.mjs'], `${name}: literal import() specifiers`);
+    assert.deepEqual([...new Set(literal)], [`../../dist/${glue}`], `${name}: literal import() specifiers`);
   }
 });
 

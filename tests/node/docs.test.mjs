@@ -44,7 +44,7 @@ for (const [i, b] of blocks.entries()) {
   if (b.kind !== 'node' && b.kind !== 'node24') continue;
   const node24 = b.kind === 'node24';
   test(`${where(b)}: the \`\`\`${b.info} block runs as written${node24 && NODE_MAJOR < 24 ? ' (through TypeScript\'s downlevelling of `using` on this Node)' : ''}`, async () => {
-    assert.match(b.code, /from\s+'inbetween'/, `${where(b)}: a doc program imports the package as a user does (import { load } from 'inbetween')`);
+    assert.match(b.code, /from\s+'inbetween(\/easing)?'/, `${where(b)}: a doc program imports the package as a user does (import { load } from 'inbetween', or its subpath 'inbetween/easing')`);
     if (!node24)
       assert.ok(!USING.test(b.code), `${where(b)}: \`using\` is a SyntaxError before Node 24: write the dispose() form, or mark the block \`\`\`js node24 and put the dispose() form in a \`\`\`js block right after it`);
     await runModule(b, node24 && NODE_MAJOR < 24 ? await downlevel(b.code) : b.code);

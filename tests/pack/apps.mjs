@@ -6,6 +6,7 @@
 // headless Chromium (Debian's /usr/bin/chromium through playwright-core):
 //   esbuild      a two-line app bundled by esbuild (the .wasm imported as a file asset)
 //   vite         a two-line app built by vite (the .wasm found through new URL(..., import.meta.url))
+//   vite-easing  the same app on the subpath 'inbetween/easing': it must ship the eases' .wasm only
 //   importmap    a plain page importing the installed package through an import map
 //   worker       a module Web Worker that loads the package itself
 //   module       a worker handed a WebAssembly.Module compiled by the page: load({ wasm: module })
@@ -44,6 +45,10 @@ write('vite/main.js', `import { load } from 'inbetween';
 window.__result = load().then((ib) => ${PROBE});
 `);
 write('vite/index.html', page('<script type="module" src="./main.js"></script>'));
+write('vite-easing/main.js', `import { load } from 'inbetween/easing';
+window.__result = load().then((ib) => ${PROBE});
+`);
+write('vite-easing/index.html', page('<script type="module" src="./main.js"></script>'));
 write('importmap.html', page(`<script type="importmap">{ "imports": { "inbetween": "./node_modules/inbetween/wasm/js/index.js" } }</script>
 <script type="module">import { load } from 'inbetween'; window.__result = load().then((ib) => ${PROBE});</script>`));
 write('worker.js', `import { load } from './node_modules/inbetween/wasm/js/index.js';
@@ -67,11 +72,15 @@ await esbuild.build({ absWorkingDir: APP, entryPoints: ['esbuild/main.js'], bund
   loader: { '.wasm': 'file' }, outdir: 'out-esbuild', logLevel: 'warning' });
 copyFileSync(join(APP, 'vite/index.html'), join(APP, 'out-esbuild/index.html'));
 const esbuildMs = performance.now() - t;
-t = performance.now();
 const vite = await import('vite');
-await vite.build({ root: join(APP, 'vite'), base: './', configFile: false, logLevel: 'warn',
-  build: { outDir: join(APP, 'out-vite'), emptyOutDir: true } });
-const viteMs = performance.now() - t;
+const viteBuild = async (app) => {
+  const started = performance.now();
+  await vite.build({ root: join(APP, app), base: './', configFile: false, logLevel: 'warn',
+    build: { outDir: join(APP, `out-${app}`), emptyOutDir: true } });
+  return performance.now() - started;
+};
+const viteMs = await viteBuild('vite');
+const viteEasingMs = await viteBuild('vite-easing');
 
 function listing(dir) {
   const out = [];
@@ -85,11 +94,16 @@ function listing(dir) {
   walk(dir);
   return out;
 }
-for (const [name, ms] of [['out-esbuild', esbuildMs], ['out-vite', viteMs]]) {
+// Each app ships one .wasm, as its own file: the subpath app the eases' module, not the full one.
+const fullWasm = /(^|\/)inbetween(?!-easing)(-[\w-]+)?\.wasm$/, easingWasm = /(^|\/)inbetween-easing(-[\w-]+)?\.wasm$/;
+for (const [name, ms, wasmName] of [['out-esbuild', esbuildMs, fullWasm], ['out-vite', viteMs, fullWasm],
+  ['out-vite-easing', viteEasingMs, easingWasm]]) {
   const files = listing(join(APP, name));
   console.log(`${name} (built in ${(ms / 1000).toFixed(1)} s):`);
   for (const f of files) console.log(`  ${f.path.padEnd(40)} ${(f.raw / 1000).toFixed(1).padStart(8)} KB  ${(f.gzip / 1000).toFixed(1).padStart(7)} KB gzip`);
-  assert.equal(files.filter((f) => f.path.endsWith('.wasm')).length, 1, `${name} ships the .wasm once, as its own file`);
+  const wasms = files.filter((f) => f.path.endsWith('.wasm'));
+  assert.equal(wasms.length, 1, `${name} ships the .wasm once, as its own file`);
+  assert.match(wasms[0].path, wasmName, `${name} ships the module of its entry point`);
   assert.ok(!files.some((f) => f.path.endsWith('.js') && /[A-Za-z0-9+/]{10000}/.test(readFileSync(join(APP, name, f.path), 'latin1'))),
     `${name}: no wasm inlined as base64`);
 }
@@ -125,8 +139,8 @@ const browser = await chromium.launchPersistentContext(userDataDir, {
 });
 const failures = [];
 try {
-  for (const [name, path] of [['esbuild', 'out-esbuild/'], ['vite', 'out-vite/'], ['importmap', 'importmap.html'],
-    ['worker', 'worker.html'], ['module', 'module.html']]) {
+  for (const [name, path] of [['esbuild', 'out-esbuild/'], ['vite', 'out-vite/'], ['vite-easing', 'out-vite-easing/'],
+    ['importmap', 'importmap.html'], ['worker', 'worker.html'], ['module', 'module.html']]) {
     const p = await browser.newPage();
     const problems = [];
     const wasmFetches = [];

@@ -20,8 +20,7 @@ import { shape3dApi } from './shape3d.js';
 import { heapApi } from './heap.js';
 import { springApi } from './spring.js';
 import { svgPathApi } from './svgpath.js';
-import { compileWasm, instantiateModule } from './loader.js';
-import { options as checkedOptions, describe } from './args.js';
+import { moduleLoader } from './loader.js';
 
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
@@ -39,34 +38,13 @@ export { StarInterpolator, AxialInterpolator, SphereMapInterpolator } from './sh
 export { Float64Buffer, Float32Buffer } from './heap.js';
 export { loadWorker, transfer } from './remote.js';
 
-let ready;  // the one instantiation, shared by every load() call
-
-export async function load(options = {}) {
-  ready ??= instantiate(options).catch((e) => {
-    ready = undefined;  // a failed load may be retried
-    throw e;
-  });
-  return ready;
-}
-
-async function instantiate(options) {
-  const { print, printErr, wasm } = checkedOptions('load', options, { print: undefined, printErr: undefined, wasm: undefined });
-  for (const [name, hook] of [['print', print], ['printErr', printErr]]) {
-    if (hook !== undefined && typeof hook !== 'function') throw new TypeError(`load: options.${name} must be a function (got ${describe(hook)})`);
-  }
-  // dist/inbetween.mjs is the Emscripten glue (one file for Node and browsers); loader.js
-  // compiles dist/inbetween.wasm (or options.wasm) alongside and hands it to the factory.
-  // The glue builds each binding's invoker on its first call and restores the C stack after
-  // a failed one (wasm/glue/invokers.pre.js).
-  const glue = import('../../dist/inbetween.mjs').catch((e) => {
-    throw new Error(`inbetween: cannot load dist/inbetween.mjs (build it with \`npm run build\`): ${e.message}`, { cause: e });
-  });
-  const [{ default: createInbetween }, module] = await Promise.all([glue, compileWasm(wasm)]);
-  const m = await instantiateModule(createInbetween, module, {
-    ...(print && { print }),
-    ...(printErr && { printErr }),
-  });
-  return Object.freeze({
+// dist/inbetween.mjs is the Emscripten glue (one file for Node and browsers); loader.js
+// compiles dist/inbetween.wasm (or options.wasm) alongside and hands it to the factory.
+export const load = moduleLoader({
+  importGlue: () => import('../../dist/inbetween.mjs'),
+  glueName: 'dist/inbetween.mjs',
+  wasmUrl: new URL('../../dist/inbetween.wasm', import.meta.url),
+  api: (m) => ({
     ...curvesApi(m),
     ...easingApi(m),
     ...springApi(m),
@@ -85,5 +63,5 @@ async function instantiate(options) {
     ...shape3dApi(m),
     ...heapApi(m),
     liveInstances: () => m.liveInstances(),
-  });
-}
+  }),
+});

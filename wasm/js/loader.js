@@ -1,15 +1,16 @@
 // SPDX-License-Identifier: MIT
-// Finds and compiles the package's WebAssembly (dist/inbetween.wasm), then instantiates it
-// through the Emscripten factory (dist/inbetween.mjs). index.js's load() is the caller.
+// Finds and compiles a WebAssembly module of the package, then instantiates it through its
+// Emscripten factory. moduleLoader() makes the load() of an entry point: index.js (every
+// topic: dist/inbetween.wasm + dist/inbetween.mjs) and easing-entry.js (the subpath
+// 'inbetween/easing': dist/inbetween-easing.wasm + .mjs).
 //
-// The default location is written as `new URL('<literal>', import.meta.url)`: the form vite,
-// webpack 5 and rollup recognise, so a bundled app ships the .wasm as an asset. Browsers and
-// workers fetch it (streaming compilation, and Chromium keeps the compiled code in its code
-// cache between visits); Node, Deno and Bun read the file: URL from disk.
+// Each entry point writes its default location as `new URL('<literal>', import.meta.url)`:
+// the form vite, webpack 5 and rollup recognise, so a bundled app ships that .wasm (and only
+// that one) as an asset. Browsers and workers fetch it (streaming compilation, and Chromium
+// keeps the compiled code in its code cache between visits); Node, Deno and Bun read the
+// file: URL from disk.
 
-import { describe, isTypedArray } from './args.js';
-
-const DEFAULT_WASM_URL = new URL('../../dist/inbetween.wasm', import.meta.url);
+import { describe, isTypedArray, options as checkedOptions } from './args.js';
 
 const WHAT = 'a URL, a Response (or a promise of one), bytes (ArrayBuffer or a typed array) '
   + 'or a WebAssembly.Module';
@@ -40,7 +41,7 @@ async function fromResponse(response) {
   return WebAssembly.compile(await response.arrayBuffer());
 }
 
-async function fromUrl(url) {
+async function fromUrl(url, defaultUrl) {
   if (url.protocol === 'file:') {
     // A computed specifier: bundlers for the browser leave it alone, and it only runs where
     // file: URLs exist (Node, Deno, Bun).
@@ -50,7 +51,7 @@ async function fromUrl(url) {
     try {
       bytes = await readFile(url);
     } catch (e) {
-      const hint = url.href === DEFAULT_WASM_URL.href ? ' (build it with `npm run build`)' : '';
+      const hint = url.href === defaultUrl?.href ? ' (build it with `npm run build`)' : '';
       throw new Error(`load: cannot read the WebAssembly at ${url.href}${hint}: ${e.message}`, { cause: e });
     }
     return WebAssembly.compile(bytes);
@@ -64,9 +65,11 @@ async function fromUrl(url) {
   return fromResponse(response);
 }
 
-// options.wasm -> a compiled WebAssembly.Module. Argument errors are TypeErrors naming
-// load's options.wasm; a file that is missing or not WebAssembly rejects with the cause.
-export async function compileWasm(source = DEFAULT_WASM_URL) {
+// options.wasm (default: the entry point's own .wasm) -> a compiled WebAssembly.Module.
+// Argument errors are TypeErrors naming load's options.wasm; a file that is missing or not
+// WebAssembly rejects with the cause.
+export async function compileWasm(source, defaultUrl) {
+  if (source === undefined) return fromUrl(defaultUrl, defaultUrl);
   if (source instanceof WebAssembly.Module) return source;
   if (source instanceof URL) return fromUrl(source);
   if (typeof source === 'string') return fromUrl(toUrl(source));
@@ -103,4 +106,36 @@ export async function instantiateModule(createModule, module, moduleOptions) {
       return {};  // the exports arrive later, through receive()
     },
   })]);
+}
+
+// The load() of an entry point. Its first call instantiates the module and resolves to the
+// frozen API object api(m) builds; every later call returns the same promise, and a failed
+// load may be retried. importGlue() imports the Emscripten glue (glueName, for messages);
+// wasmUrl is the default .wasm.
+export function moduleLoader({ importGlue, glueName, wasmUrl, api }) {
+  let ready;
+  async function instantiate(options) {
+    const { print, printErr, wasm } = checkedOptions('load', options, { print: undefined, printErr: undefined, wasm: undefined });
+    for (const [name, hook] of [['print', print], ['printErr', printErr]]) {
+      if (hook !== undefined && typeof hook !== 'function') throw new TypeError(`load: options.${name} must be a function (got ${describe(hook)})`);
+    }
+    const glue = importGlue().catch((e) => {
+      throw new Error(`inbetween: cannot load ${glueName} (build it with \`npm run build\`): ${e.message}`, { cause: e });
+    });
+    // The glue builds each binding's invoker on its first call and restores the C stack after
+    // a failed one (wasm/glue/invokers.pre.js).
+    const [{ default: createModule }, module] = await Promise.all([glue, compileWasm(wasm, wasmUrl)]);
+    const m = await instantiateModule(createModule, module, {
+      ...(print && { print }),
+      ...(printErr && { printErr }),
+    });
+    return Object.freeze(api(m));
+  }
+  return async function load(options = {}) {
+    ready ??= instantiate(options).catch((e) => {
+      ready = undefined;
+      throw e;
+    });
+    return ready;
+  };
 }

@@ -6,7 +6,8 @@
 //      process against WebAssembly.compile of the same bytes in another fresh process (V8
 //      reuses a module compiled from the same bytes within one process), and the same from
 //      the unbundled sources (wasm/js/index.js); median of several processes. Goal: load()
-//      <= 2x compile and <= 60 ms. The machine's load average is printed beside it.
+//      <= 2x compile and <= 60 ms. The same for the subpath 'inbetween/easing' (its own,
+//      smaller .wasm). The machine's load average is printed beside it.
 //   3. first call: per kernel, a fresh process loads the package, times the kernel's first
 //      call (cold: V8 runs new WebAssembly from its baseline compiler, Liftoff, and optimizes
 //      hot functions in the background) and then its settled time (warm). Goals: a first
@@ -29,6 +30,9 @@ import { sizes, formatSizes, GOALS } from '../../../scripts/sizes.mjs';
 // SOURCES is the unbundled module graph it is built from.
 const INDEX = import.meta.resolve('inbetween');
 const SOURCES = new URL('../../../wasm/js/index.js', import.meta.url).href;
+// The subpath 'inbetween/easing' with its own module.
+const EASING = import.meta.resolve('inbetween/easing');
+const EASING_WASM = new URL('../../../dist/inbetween-easing.wasm', import.meta.url).href;
 const WASM = new URL('../../../dist/inbetween.wasm', import.meta.url).href;
 const PROCESSES = quick ? 3 : 7;
 const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
@@ -42,25 +46,31 @@ console.log('## startup: sizes\n' + formatSizes(json.sizes));
 
 // ---- 2. load() against compile ----------------------------------------------------------
 const node = (code) => JSON.parse(execFileSync(process.execPath, ['--input-type=module', '-e', code]).toString());
-const compileCode = `import { readFileSync } from 'node:fs';
-  const b = readFileSync(new URL(${JSON.stringify(WASM)}));
+const compileCode = (wasm) => `import { readFileSync } from 'node:fs';
+  const b = readFileSync(new URL(${JSON.stringify(wasm)}));
   const t = performance.now(); await WebAssembly.compile(b); console.log(performance.now() - t);`;
 const loadCode = (entry) => `const t = performance.now();
   const { load } = await import(${JSON.stringify(entry)}); await load();
   console.log(performance.now() - t);`;
-const compiles = [], loads = [], sourceLoads = [];
+const compiles = [], loads = [], sourceLoads = [], easingCompiles = [], easingLoads = [];
 for (let i = 0; i < PROCESSES; i++) {
-  compiles.push(node(compileCode));
+  compiles.push(node(compileCode(WASM)));
   loads.push(node(loadCode(INDEX)));
   sourceLoads.push(node(loadCode(SOURCES)));
+  easingCompiles.push(node(compileCode(EASING_WASM)));
+  easingLoads.push(node(loadCode(EASING)));
 }
-json.load = { compileMs: median(compiles), loadMs: median(loads), sourcesLoadMs: median(sourceLoads), processes: PROCESSES };
+json.load = { compileMs: median(compiles), loadMs: median(loads), sourcesLoadMs: median(sourceLoads),
+  easing: { compileMs: median(easingCompiles), loadMs: median(easingLoads) }, processes: PROCESSES };
 const ratio = json.load.loadMs / json.load.compileMs;
 console.log(`\n## startup: load() in Node (median of ${PROCESSES} fresh processes each; load average ${loadAverage()})`);
 console.log(`import + await load()          ${ms(json.load.loadMs)}   (the package: dist/js/index.js)`);
 console.log(`  the same from wasm/js/       ${ms(json.load.sourcesLoadMs)}   (the unbundled sources)`);
 console.log(`WebAssembly.compile(bytes)     ${ms(json.load.compileMs)}`);
 console.log(`ratio ${ratio.toFixed(2)}  (goal: <= 2 and <= 60 ms: ${ratio <= 2 && json.load.loadMs <= 60 ? 'met' : 'missed'})`);
+const e = json.load.easing, easingRatio = e.loadMs / e.compileMs;
+console.log(`subpath 'inbetween/easing': import + await load() ${ms(e.loadMs)}, WebAssembly.compile of its .wasm ${ms(e.compileMs)}, `
+  + `ratio ${easingRatio.toFixed(2)} (${easingRatio <= 2 && e.loadMs <= 60 ? 'met' : 'missed'})`);
 
 // ---- 3. first call, per kernel ----------------------------------------------------------
 // Each kernel: set-up (not timed), then run() timed. The same source runs in the browser.
