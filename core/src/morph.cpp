@@ -141,15 +141,21 @@ std::vector<LinePair> SequenceMorph::linesAt(int i) const {
     return linesAtFrame(keys_, i);
 }
 
-void SequenceMorph::frame(int i, double t, std::uint8_t* out) {
-    const char* fn = "SequenceMorph.frame";
+FeatureMorph& SequenceMorph::morphAt(int i, double t, const char* fn) {
     if (i < 0 || i >= frames()) fail(fn, ": i must be in [0, ", frames() - 1, "] (got ", i, ")");
     requireT(t, fn);
     if (current_ != i || !morph_) {
         morph_ = std::make_unique<FeatureMorph>(a_[i], b_[i], linesAtFrame(keys_, i), options_);
         current_ = i;
     }
-    morph_->frame(t, out);
+    return *morph_;
+}
+void SequenceMorph::frame(int i, double t, std::uint8_t* out) { morphAt(i, t, "SequenceMorph.frame").frame(t, out); }
+void SequenceMorph::frameRows(int i, double t, int y0, int y1, std::uint8_t* out) {
+    const char* fn = "SequenceMorph.frameRows";
+    if (!(y0 >= 0 && y0 < y1 && y1 <= height()))
+        fail(fn, ": rows must satisfy 0 <= y0 < y1 <= height = ", height(), " (got ", y0, ", ", y1, ")");
+    morphAt(i, t, fn).frameRows(t, y0, y1, out);
 }
 Image SequenceMorph::frame(int i, double t) {
     return renderedImage(width(), height(), [&](std::uint8_t* o) { frame(i, t, o); });

@@ -498,4 +498,12 @@ TEST_CASE("sequenceMorph: frame i of A with frame i of B, lines key-framed (Fig.
     odd[2] = noiseImage(24, 21, 1);
     CHECK_THROWS_WITH(SequenceMorph(fa, odd, {k0}), has("framesB[2] is 24 x 21 but framesA[0] is 24 x 20"));
     CHECK_THROWS_WITH(s.frame(5), has("SequenceMorph.frame: i must be in [0, 4] (got 5)"));
+    // frameRows: a band of rows is those rows of the frame (another frame index in between).
+    const Image full = s.frame(2);
+    std::vector<std::uint8_t> band(4u * 24 * 9);
+    s.frameRows(3, 0.7, 0, 9, band.data());
+    s.frameRows(2, 0.5, 6, 15, band.data());
+    CHECK(std::equal(band.begin(), band.end(), full.data.begin() + 4 * 24 * 6));
+    CHECK_THROWS_WITH(s.frameRows(2, 0.5, 6, 21, band.data()), has("SequenceMorph.frameRows: rows must satisfy 0 <= y0 < y1 <= height = 20 (got 6, 21)"));
+    CHECK_THROWS_WITH(s.frameRows(5, 0.5, 0, 2, band.data()), has("SequenceMorph.frameRows: i must be in [0, 4] (got 5)"));
 }

@@ -5,7 +5,7 @@
 // load()'s API throws for the whole call.
 import assert from 'node:assert/strict';
 import { after, test } from 'node:test';
-import { loadWorker } from 'inbetween';
+import { loadWorker, transfer } from 'inbetween';
 import { MAX_REPLAYED_CHANGES } from '../../wasm/js/remote.js';
 import { ib, checkNoLeaks } from './helpers.mjs';
 
@@ -106,6 +106,97 @@ test('slerpBatch (an API function): the same bytes for every pool size', async (
   try { ib.slerpBatch(q1s, q2s.subarray(4), ts); } catch (e) { error = e; }
   assert.ok(error instanceof RangeError, String(error));
   for (const w of pools) await assert.rejects(w.slerpBatch(q1s, q2s.subarray(4), ts), (e) => e.constructor === error.constructor && e.message === error.message);
+});
+
+test('SequenceMorph.frameRows: bands of rows joined are frame()\'s bytes; rows are checked', () => {
+  const size = 64;
+  const img = (k) => ({ width: size, height: size, data: Uint8ClampedArray.from({ length: 4 * size * size }, (_, i) => (i * k + (i >> 7)) & 255) });
+  const seg = (x0, y0, x1, y1) => [[x0, y0], [x1, y1]];
+  const keys = [{ frame: 0, lines: [[seg(5, 5, 50, 10), seg(8, 6, 52, 20)]] }, { frame: 2, lines: [[seg(10, 40, 40, 50), seg(12, 30, 45, 55)]] }];
+  const s = ib.sequenceMorph([img(3), img(5), img(7)], [img(11), img(13), img(17)], keys);
+  for (const [i, t] of [[1, undefined], [2, 0.3]]) {
+    const whole = s.frame(i, t).data;
+    const top = s.frameRows(i, t, 0, 23), bottom = s.frameRows(i, t, 23, size);
+    assert.deepEqual([top.y0, top.height, bottom.y0, bottom.height, top.width], [0, 23, 23, size - 23, size]);
+    const joined = new Uint8ClampedArray(whole.length);
+    joined.set(top.data);
+    joined.set(bottom.data, top.data.length);
+    assert.deepEqual(joined, whole, `frame ${i}`);
+  }
+  assert.throws(() => s.frameRows(1, undefined, 5, 5), { name: 'RangeError', message: 'SequenceMorph.frameRows: rows must satisfy 0 <= y0 < y1 <= height = 64 (got 5, 5)' });
+  assert.throws(() => s.frameRows(3, undefined, 0, 5), { name: 'RangeError', message: /^SequenceMorph\.frameRows: i must be in \[0, 2\] \(got 3\)/ });
+  assert.throws(() => s.frameRows(1, Number.NaN, 0, 5), { name: 'RangeError', message: /^SequenceMorph\.frameRows: t/ });
+  s.dispose();
+});
+
+test('SequenceMorph.frame, crossDissolve, GridDeformer / PolylineDeformer.deform, taper / twist / bend / deformChain: the same bytes for every pool size', async () => {
+  const size = 128;
+  const img = (k) => ({ width: size, height: size, data: Uint8ClampedArray.from({ length: 4 * size * size }, (_, i) => (i * k + (i >> 8)) & 255) });
+  const seg = (x0, y0, x1, y1) => [[x0, y0], [x1, y1]];
+  const keys = [{ frame: 0, lines: [[seg(5, 5, 80, 10), seg(8, 6, 82, 30)]] }, { frame: 1, lines: [[seg(10, 60, 70, 80), seg(12, 50, 75, 85)]] }];
+  const seq = ib.sequenceMorph([img(3), img(5)], [img(7), img(11)], keys);
+  const points = ramp(2 * N, (i) => ((i * 7919) % 10007) / 10007 * 4 - 0.5);
+  const grid = ib.gridDeformer({ cells: [3, 2], outside: 'extrapolate' });
+  grid.setVertex(1, 1, [0.45, 0.6]);
+  const line = [[0, 0], [2, 0.5], [3, 2], [5, 2.5]];
+  const bent = [[0, 1], [2, 1.2], [3.5, 3], [5, 2]];
+  const poly = ib.polylineDeformer(line);
+  const steps = [{ type: 'twist', rate: 1.3 }, { type: 'bend', rate: 0.7, center: 0.2, region: [-0.3, 0.6] }, { type: 'taper', profile: [[0, 1], [1, 0.4]] }];
+  const expected = {
+    seq: seq.frame(1), seqT: seq.frame(0, 0.4), dissolve: ib.crossDissolve(img(3), img(5), 0.35),
+    grid: grid.deform(points), poly: poly.deform(points, bent),
+    taper: ib.taper(vertices, { profile: [[0, 1], [1, 0.3]] }), twist: ib.twist(vertices, { rate: 2.1 }),
+    bend: ib.bend(vertices, { rate: 0.8, region: [0.1, 0.7] }), chain: ib.deformChain(vertices, steps),
+  };
+  for (const [k, w] of pools.entries()) {
+    const [rs, rg, rp] = await Promise.all([w.sequenceMorph([img(3), img(5)], [img(7), img(11)], keys),
+      w.gridDeformer({ cells: [3, 2], outside: 'extrapolate' }), w.polylineDeformer(line)]);
+    await rg.setVertex(1, 1, [0.45, 0.6]);
+    const got = {
+      seq: await rs.frame(1), seqT: await rs.frame(0, 0.4), dissolve: await w.crossDissolve(img(3), img(5), 0.35),
+      grid: await rg.deform(points), poly: await rp.deform(points, bent),
+      taper: await w.taper(vertices, { profile: [[0, 1], [1, 0.3]] }), twist: await w.twist(vertices, { rate: 2.1 }),
+      bend: await w.bend(vertices, { rate: 0.8, region: [0.1, 0.7] }), chain: await w.deformChain(vertices, steps),
+    };
+    for (const name of Object.keys(expected)) assert.deepEqual(got[name], expected[name], `${name}, ${k + 1} threads`);
+    await Promise.all([rs, rg, rp].map((o) => o.dispose()));
+  }
+  // A bad point in the last part: load()'s error for the whole call.
+  const bad = points.slice();
+  bad[2 * N - 3] = Number.NaN;
+  let error;
+  try { grid.deform(bad); } catch (e) { error = e; }
+  assert.ok(error instanceof RangeError, String(error));
+  const rg = await pools[2].gridDeformer({ cells: [3, 2], outside: 'extrapolate' });
+  await assert.rejects(rg.deform(bad), (e) => e.constructor === RangeError && e.message === error.message);
+  await rg.dispose();
+  for (const o of [seq, grid, poly]) o.dispose();
+});
+
+test('shared memory (Node): split results are written in place into shared memory; concurrent calls reusing staged inputs keep their own items', async () => {
+  const pool = pools[1];
+  const e = ib.cubicBezierEase(0.3, 0.1, 0.2, 1);
+  const re = await pool.cubicBezierEase(0.3, 0.1, 0.2, 1);
+  const got = await re.sample(ts);
+  assert.ok(got.buffer instanceof SharedArrayBuffer, 'a split result lives in shared memory');
+  assert.deepEqual(got, e.sample(ts));
+  // A shared `out` is filled where it is (the call returns it); a shared input is read where it is.
+  const sharedTs = new Float64Array(new SharedArrayBuffer(8 * N));
+  sharedTs.set(ts.map((t) => 1 - t));
+  const out = new Float64Array(new SharedArrayBuffer(8 * N));
+  const filled = await re.sample(sharedTs, out);
+  assert.equal(filled.buffer, out.buffer);
+  assert.deepEqual(out, e.sample(sharedTs));
+  // Many calls in flight at once, each with other items: each gets its own results (a staged
+  // buffer is reused only after the call holding it is done).
+  const inputs = Array.from({ length: 6 }, (_, k) => ts.map((t) => (t * (k + 1)) % 1));
+  const results = await Promise.all(inputs.map((x) => re.sample(x)));
+  results.forEach((r, k) => assert.deepEqual(r, e.sample(inputs[k]), `call ${k}`));
+  // The caller's array is copied, never moved or changed.
+  assert.equal(ts.length, N);
+  assert.ok(transfer(new Float64Array(2), [new SharedArrayBuffer(16)]), 'transfer() accepts shared memory (kept, not moved)');
+  e.dispose();
+  await re.dispose();
 });
 
 test('threads is checked: an integer 1..64', async () => {

@@ -115,7 +115,7 @@ test('transfer() moves input buffers; results arrive in buffers of their own', a
   assert.equal(frameOut.byteLength, 0);
   assert.deepEqual(frame, m.frame(0.4));
   assert.throws(() => transfer(1, []), TypeError);
-  assert.throws(() => transfer({}, [new Uint8Array(2)]), { name: 'TypeError', message: /list\[0\] must be an ArrayBuffer/ });
+  assert.throws(() => transfer({}, [new Uint8Array(2)]), { name: 'TypeError', message: /list\[0\] must be an ArrayBuffer or a SharedArrayBuffer/ });
   m.dispose();
   c.dispose();
   await rm.dispose();

@@ -229,6 +229,15 @@ val sequenceRender(JsSequenceMorph& self, int i, double t, bool defaultT, val ou
         mm.frame(i, tt, buf);
     });
 }
+val sequenceRenderRows(JsSequenceMorph& self, int i, double t, bool defaultT, int y0, int y1, val out) {
+    SequenceMorph& m = self.value;
+    const double tt = defaultT ? (m.frames() > 1 ? static_cast<double>(i) / (m.frames() - 1) : 0.0) : t;
+    const int rows = std::max(y1 - y0, 0);
+    const std::size_t n = 4u * static_cast<std::size_t>(m.width()) * static_cast<std::size_t>(rows);
+    std::vector<std::uint8_t>& buf = frameBuffer(n);
+    m.frameRows(i, tt, y0, y1, buf.data());
+    return bytesOut(buf.data(), n, out);
+}
 val sequenceLinesAt(const JsSequenceMorph& self, int i) { return fromLines(self.value.linesAt(i)); }
 int sequenceFrames(const JsSequenceMorph& self) { return self.value.frames(); }
 int sequenceWidth(const JsSequenceMorph& self) { return self.value.width(); }
@@ -285,6 +294,7 @@ EMSCRIPTEN_BINDINGS(inbetween_morph) {
         .method<&meshRows>("rows");
     IB_CLASS(JsSequenceMorph, "SequenceMorph")
         .method<&sequenceRender>("render", "frame")
+        .method<&sequenceRenderRows>("renderRows", "frameRows")
         .method<&sequenceLinesAt>("linesAt")
         .method<&sequenceFrames>("frames")
         .method<&sequenceWidth>("width")

@@ -121,6 +121,11 @@ export declare class SequenceMorph implements Disposable {
   readonly height: number;
   /** Frame i of A morphed with frame i of B at t (default i / (frames - 1)). */
   frame(i: number, t?: number, out?: Uint8ClampedArray): MorphFrame;
+  /**
+   * Rows [y0, y1) of frame(i, t) (0 <= y0 < y1 <= height; t undefined: the default): rows are
+   * independent, so workers can share a frame.
+   */
+  frameRows(i: number, t: number | undefined, y0: number, y1: number, out?: Uint8ClampedArray): MorphFrame & { y0: number };
   /** The line pairs at frame i (interpolated between the keys). */
   linesAt(i: number): { a: [[number, number], [number, number]]; b: [[number, number], [number, number]] }[];
   dispose(): void;

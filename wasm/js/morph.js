@@ -262,6 +262,24 @@ export class SequenceMorph extends Owned {
     return frameOf(this.width, this.height, h.render(i, t ?? 0, t === undefined, o));
   }
 
+  /**
+   * Rows [y0, y1) of frame(i, t) as { width, height: y1 - y0, y0, data }: rows are
+   * independent, so workers (each with its own sequence) can share a frame.
+   */
+  frameRows(i, t, y0, y1, out) {
+    const fn = 'SequenceMorph.frameRows';
+    const h = handleOf(this, fn);
+    integer(fn, 'i', i);
+    if (t !== undefined) morphTime(fn, t);
+    integer(fn, 'y0', y0);
+    integer(fn, 'y1', y1);
+    // Checked here too, before the output buffer is sized from them.
+    if (!(y0 >= 0 && y0 < y1 && y1 <= this.height))
+      throw new RangeError(`${fn}: rows must satisfy 0 <= y0 < y1 <= height = ${this.height} (got ${y0}, ${y1})`);
+    const o = outArray(fn, out, 4 * this.width * (y1 - y0));
+    return { ...frameOf(this.width, y1 - y0, h.renderRows(i, t ?? 0, t === undefined, y0, y1, o)), y0 };
+  }
+
   /** The line pairs key-framed at frame i. */
   linesAt(i) {
     const fn = 'SequenceMorph.linesAt';

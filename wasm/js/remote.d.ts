@@ -66,8 +66,12 @@ export type InbetweenWorker = {
 export interface LoadWorkerOptions extends LoadOptions {
   /**
    * Workers in the pool, 1..64 (default: the hardware's threads, at most 64). The split methods
-   * (docs/threads.md: Lattice.deform, FeatureMorph.frame, Curve.points, Ease.sample,
-   * QuaternionCurve.sample) cut big calls into one part per worker; the same bytes for every size.
+   * (docs/threads.md: Lattice.deform, FeatureMorph.frame, SequenceMorph.frame, Curve.points,
+   * Ease.sample, QuaternionCurve.sample, GridDeformer.deform, PolylineDeformer.deform, and the
+   * API's slerpBatch, taper, twist, bend, deformChain, crossDissolve) cut big calls into one part
+   * per worker; the same bytes for every size. Where shared memory can be posted (Node; a
+   * cross-origin isolated page) their Float64Array results live on a SharedArrayBuffer,
+   * written in place by the workers (a frame's data is always an ordinary array).
    */
   threads?: number;
 }
@@ -81,6 +85,7 @@ export function loadWorker(options?: LoadWorkerOptions): Promise<InbetweenWorker
 
 /**
  * Marks an argument so that `list`'s ArrayBuffers move to the worker instead of being copied
- * (the caller's views of them become empty). Returns `value`. Results always move back.
+ * (the caller's views of them become empty); a SharedArrayBuffer in `list` stays (posting
+ * shares it). Returns `value`. Results always move back.
  */
-export function transfer<T extends object>(value: T, list: ArrayBuffer[]): T;
+export function transfer<T extends object>(value: T, list: (ArrayBuffer | SharedArrayBuffer)[]): T;

@@ -13,22 +13,26 @@
 import { options as checkedOptions, describe, integer } from './args.js';
 import { disposeSymbol } from './owned.js';
 import { REF, errorFromWire, isPlainObject, nodeModule, post } from './wire.js';
-import { API_SPLITS, SPLITS, changesObject } from './split.js';
+import { API_SPLITS, SPLITS, canShare, changesObject } from './split.js';
 
 const transfers = new WeakMap();  // an argument -> the buffers to transfer with it
 
 /**
  * Marks `value` (an argument of a loadWorker call) so that `list`'s ArrayBuffers move to the
- * worker instead of being copied; the caller's views of them become empty. Returns `value`.
+ * worker instead of being copied; the caller's views of them become empty. A SharedArrayBuffer
+ * in `list` is accepted and stays (posting shares it). Returns `value`.
  */
 export function transfer(value, list) {
   if (value === null || typeof value !== 'object')
     throw new TypeError(`transfer: value must be an object or a typed array (got ${describe(value)})`);
   if (!Array.isArray(list)) throw new TypeError(`transfer: list must be an array of ArrayBuffers (got ${describe(list)})`);
+  const shared = (b) => typeof SharedArrayBuffer === 'function' && b instanceof SharedArrayBuffer;
   list.forEach((b, i) => {
-    if (!(b instanceof ArrayBuffer)) throw new TypeError(`transfer: list[${i}] must be an ArrayBuffer (got ${describe(b)})`);
+    if (!(b instanceof ArrayBuffer) && !shared(b))
+      throw new TypeError(`transfer: list[${i}] must be an ArrayBuffer or a SharedArrayBuffer (got ${describe(b)})`);
   });
-  transfers.set(value, list);
+  // Shared memory is never moved: posting it shares it.
+  transfers.set(value, list.filter((b) => !shared(b)));
   return value;
 }
 
@@ -159,6 +163,16 @@ async function openChannel(wireOptions, hooks, decode) {
   return channel;
 }
 
+// A typed array argument as it is posted: a copy in a buffer of its own, transferred (one
+// memcpy; Node's structured clone of a large array costs ~10x that), or the array itself
+// when it lives in shared memory (posting shares it) or is a DataView.
+function ownCopy(v, list) {
+  if (!(v.buffer instanceof ArrayBuffer) || v instanceof DataView || v.byteLength === 0) return v;
+  const own = v.slice();
+  list.add(own.buffer);
+  return own;
+}
+
 // A copy of call arguments kept to replay them in another worker: arrays and typed arrays
 // copied (the caller may reuse or transfer them), proxies kept as they are.
 function kept(v, isProxy) {
@@ -184,6 +198,7 @@ function kept(v, isProxy) {
 export async function loadWorker(opts = {}) {
   const [wireOptions, hooks] = workerOptions(opts);
   const threads = hooks.threads ?? Math.min(MAX_THREADS, await hardwareThreads());
+  const shared = canShare();
   const channels = [];  // promises of the pool's workers, started when first needed
   const states = new WeakMap();  // proxy -> { ids: Map(worker -> id), recipe, changes }
   const isProxy = (v) => states.has(v);
@@ -207,7 +222,7 @@ export async function loadWorker(opts = {}) {
     const marked = transfers.get(v);
     if (marked) for (const b of marked) list.add(b);
     if (isProxy(v)) return { [REF]: ids.get(v) };
-    if (ArrayBuffer.isView(v)) return v;
+    if (ArrayBuffer.isView(v)) return marked || list.has(v.buffer) ? v : ownCopy(v, list);
     if (Array.isArray(v)) {
       let out = v;
       for (let i = 0; i < v.length; i++) {
@@ -333,16 +348,17 @@ export async function loadWorker(opts = {}) {
   // A split call (split.js) on target (a proxy, or null: the API object), or null if the call
   // does not split.
   async function splitCall(split, target, name, args) {
-    const plan = split && threads > 1 && proxiesIn(args).size === 0 ? split(args, target, threads) : null;
+    const plan = split && threads > 1 && proxiesIn(args).size === 0 ? split(args, target, threads, shared) : null;
     if (!plan) return null;
-    try {
-      const results = await Promise.all(plan.parts.map((part, k) => callIn(k, target, plan.method ?? name, part.args, part.transfer)));
-      return { value: plan.join(results) };
-    } catch (e) {
-      if (closed) throw e;
-      // The whole call in one worker: the error names the argument as load()'s would.
-      return { value: await made(target, name, args) };
-    }
+    // Every part settles before the staged inputs are given back (a failed part must not free
+    // what the others still read).
+    const settled = await Promise.allSettled(plan.parts.map((part, k) => callIn(k, target, plan.method ?? name, part.args, part.transfer)));
+    plan.release?.();
+    const failed = settled.find((r) => r.status === 'rejected');
+    if (!failed) return { value: plan.join(settled.map((r) => r.value)) };
+    if (closed) throw failed.reason;
+    // The whole call in one worker: the error names the argument as load()'s would.
+    return { value: await made(target, name, args) };
   }
 
   // A change is kept for the copies still to be made: none once every worker holds one, and at

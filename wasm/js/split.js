@@ -29,11 +29,66 @@ function joinArrays(parts) {
   return out;
 }
 
+/**
+ * Whether split calls can share memory with the workers: SharedArrayBuffer exists and can be
+ * posted (Node; in a browser only on a cross-origin isolated page).
+ */
+export const canShare = () => typeof SharedArrayBuffer === 'function' && globalThis.crossOriginIsolated !== false;
+
+const isShared = (a) => typeof SharedArrayBuffer === 'function' && a.buffer instanceof SharedArrayBuffer;
+
+/** Bytes of idle staging buffers kept for later split calls (see stage()). */
+export const MAX_STAGED_BYTES = 128 * 1024 * 1024;
+
+// Idle shared buffers for the items of split calls, reused: a fresh buffer costs a page fault
+// per page on its first write, which on a virtual machine can cost more than the copy itself.
+const idle = [];
+
+// An idle shared buffer of at least `bytes` (or a new one), held by one call: `held` collects
+// the buffers to give back when the call ends.
+function acquire(bytes, held) {
+  let best = -1;
+  idle.forEach((b, i) => {
+    if (b.byteLength >= bytes && (best < 0 || b.byteLength < idle[best].byteLength)) best = i;
+  });
+  const buffer = best >= 0 ? idle.splice(best, 1)[0] : new SharedArrayBuffer(bytes);
+  held.push(buffer);
+  return buffer;
+}
+
+// A shared copy of `a` for one call: `a` itself if it is shared memory already.
+function stage(a, held) {
+  if (isShared(a)) return a;
+  const s = new a.constructor(acquire(a.byteLength, held), 0, a.length);
+  s.set(a);
+  return s;
+}
+
+// The buffers of a finished call back to the idle ones, the largest kept first.
+function unstage(held) {
+  idle.push(...held);
+  idle.sort((x, y) => y.byteLength - x.byteLength);
+  let total = 0;
+  for (let i = 0; i < idle.length; i++) {
+    total += idle[i].byteLength;
+    if (total > MAX_STAGED_BYTES) idle.splice(i--, 1);
+  }
+}
+
+// The arguments of one part: args up to outAt with the items' slices, then `out` if given.
+function partArgs(args, outAt, arrays, slices, out) {
+  const a = args.slice(0, outAt);
+  while (a.length < outAt) a.push(undefined);
+  arrays.forEach(([at], j) => { a[at] = slices[j]; });
+  if (out !== undefined) a[outAt] = out;
+  return a;
+}
+
 // A batch call f(..., items, ..., out?): the arguments at `arrays` ([index, numbers per item]
 // each) are typed arrays of the same n items, the result `outStride(target)` numbers per item;
 // `out` (if any) the argument at `outAt`, accepted when it is a Float64Array of the result's
 // length.
-const batch = (arrays, outAt, outStride) => (args, target, workers) => {
+const batch = (arrays, outAt, outStride) => (args, target, workers, shared) => {
   let n = -1;
   for (const [at, stride] of arrays) {
     const a = args[at];
@@ -44,48 +99,112 @@ const batch = (arrays, outAt, outStride) => (args, target, workers) => {
   const parts = Math.min(workers, Math.floor(n / MIN_ITEMS_PER_PART));
   if (parts < 2) return null;
   const out = args[outAt];
-  if (out !== undefined && !(out instanceof Float64Array && out.length === n * outStride(target))) return null;
+  const per = outStride(target);
+  if (out !== undefined && !(out instanceof Float64Array && out.length === n * per)) return null;
+  if (shared) {
+    // Every worker reads its items from one shared copy and writes its results straight into
+    // one shared output (the caller's `out` when that is shared memory itself): no join.
+    const held = [];
+    const ins = arrays.map(([at]) => stage(args[at], held));
+    const result = out !== undefined && isShared(out) ? out : new Float64Array(new SharedArrayBuffer(8 * n * per));
+    return {
+      parts: ranges(n, parts).map(([b, e]) => ({
+        args: partArgs(args, outAt, arrays, ins.map((a, j) => a.subarray(b * arrays[j][1], e * arrays[j][1])),
+          result.subarray(b * per, e * per)),
+        transfer: [],
+      })),
+      join: () => result,
+      release: () => unstage(held),
+    };
+  }
   return {
     // Each part's items copied into buffers of their own, moved to its worker (a view of the
     // caller's array would post the whole array behind it).
     parts: ranges(n, parts).map(([b, e]) => {
-      const a = args.slice(0, outAt);
-      for (const [at, stride] of arrays) a[at] = args[at].slice(b * stride, e * stride);
-      return { args: a, transfer: arrays.map(([at]) => a[at].buffer) };
+      const slices = arrays.map(([at, stride]) => args[at].slice(b * stride, e * stride));
+      return { args: partArgs(args, outAt, arrays, slices), transfer: slices.map((a) => a.buffer) };
     }),
     join: joinArrays,
   };
 };
 
-// FeatureMorph.frame(t, out?): bands of rows through frameRows(t, y0, y1).
-function featureFrame(args, target, workers) {
-  const [t, out] = args;
+// A frame call frame(..., out?) of an object with width and height: bands of rows through
+// frameRows(...rowArgs(args), y0, y1), `out` (if any) the argument at outAt. With shared memory
+// the bands are written into one shared frame, copied once into the result: an ImageData
+// cannot hold shared memory, so a frame's data is always an ordinary Uint8ClampedArray.
+const frameBands = (outAt, accepts, rowArgs) => (args, target, workers, shared) => {
   const { width, height } = target;
   const parts = Math.min(workers, Math.floor((width * height) / MIN_ITEMS_PER_PART), height);
-  if (parts < 2 || typeof t !== 'number') return null;
+  if (parts < 2 || !accepts(args)) return null;
+  const out = args[outAt];
   if (out !== undefined && !(out instanceof Uint8ClampedArray && out.length === 4 * width * height)) return null;
+  const bands = ranges(height, parts);
+  if (shared) {
+    const held = [];
+    const frame = new Uint8ClampedArray(acquire(4 * width * height, held), 0, 4 * width * height);
+    return {
+      method: 'frameRows',
+      parts: bands.map(([y0, y1]) => ({ args: [...rowArgs(args), y0, y1, frame.subarray(4 * width * y0, 4 * width * y1)], transfer: [] })),
+      join: () => ({ width, height, data: frame.slice() }),
+      release: () => unstage(held),
+    };
+  }
   return {
     method: 'frameRows',
-    parts: ranges(height, parts).map(([y0, y1]) => ({ args: [t, y0, y1], transfer: [] })),
+    parts: bands.map(([y0, y1]) => ({ args: [...rowArgs(args), y0, y1], transfer: [] })),
     join: (frames) => ({ width, height, data: joinArrays(frames.map((f) => f.data)) }),
+  };
+};
+
+const isImage = (v) => v !== null && typeof v === 'object' && Number.isInteger(v.width) && Number.isInteger(v.height) &&
+  v.width > 0 && v.height > 0 && v.data instanceof Uint8ClampedArray && v.data.length === 4 * v.width * v.height;
+
+// crossDissolve(imageA, imageB, t): bands of rows of both images (each pixel is dissolved on
+// its own), joined into a new frame.
+function dissolve(args, target, workers, shared) {
+  const [a, b, t] = args;
+  if (args.length !== 3 || !isImage(a) || !isImage(b) || a.width !== b.width || a.height !== b.height || typeof t !== 'number') return null;
+  const { width, height } = a;
+  const parts = Math.min(workers, Math.floor((width * height) / MIN_ITEMS_PER_PART), height);
+  if (parts < 2) return null;
+  const held = [];
+  const [da, db] = shared ? [stage(a.data, held), stage(b.data, held)] : [a.data, b.data];
+  const band = (data, y0, y1) => (shared ? data.subarray(4 * width * y0, 4 * width * y1) : data.slice(4 * width * y0, 4 * width * y1));
+  return {
+    parts: ranges(height, parts).map(([y0, y1]) => {
+      const pa = { width, height: y1 - y0, data: band(da, y0, y1) }, pb = { width, height: y1 - y0, data: band(db, y0, y1) };
+      return { args: [pa, pb, t], transfer: shared ? [] : [pa.data.buffer, pb.data.buffer] };
+    }),
+    join: (frames) => ({ width, height, data: joinArrays(frames.map((f) => f.data)) }),
+    release: () => unstage(held),
   };
 }
 
 /**
- * 'Class.method' -> (args, target, workers) -> null, or { method?, parts: [{ args, transfer }], join }:
- * the parts call `method` (default: the same one) on each worker's copy of the object.
+ * 'Class.method' -> (args, target, workers, shared) -> null, or
+ * { method?, parts: [{ args, transfer }], join, release? }: the parts call `method` (default:
+ * the same one) on each worker's copy of the object; release(), if any, runs when they are done.
+ * `shared`: the parts may be given shared memory (canShare()).
  */
 export const SPLITS = {
   'Lattice.deform': batch([[0, 3]], 2, () => 3),
   'Curve.points': batch([[0, 1]], 1, (c) => c.dim),
   'Ease.sample': batch([[0, 1]], 1, () => 1),
   'QuaternionCurve.sample': batch([[0, 1]], 1, () => 4),
-  'FeatureMorph.frame': featureFrame,
+  'FeatureMorph.frame': frameBands(1, ([t]) => typeof t === 'number', ([t]) => [t]),
+  'SequenceMorph.frame': frameBands(2, ([i, t]) => Number.isInteger(i) && (t === undefined || typeof t === 'number'), ([i, t]) => [i, t]),
+  'GridDeformer.deform': batch([[0, 2]], 1, () => 2),
+  'PolylineDeformer.deform': batch([[0, 2]], 2, () => 2),
 };
 
 /** The API's own split functions (run by each worker's API object: no copies to make). */
 export const API_SPLITS = {
   slerpBatch: batch([[0, 4], [1, 4], [2, 1]], 3, () => 4),
+  taper: batch([[0, 3]], 2, () => 3),
+  twist: batch([[0, 3]], 2, () => 3),
+  bend: batch([[0, 3]], 2, () => 3),
+  deformChain: batch([[0, 3]], 2, () => 3),
+  crossDissolve: dissolve,
 };
 
 /** Methods that change their object: a copy in another worker gets them too. */

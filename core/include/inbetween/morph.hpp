@@ -231,6 +231,9 @@ public:
     // Frame i (0 <= i < frames()) of A morphed with frame i of B at t (default i / (n - 1),
     // 0 for a single frame).
     void frame(int i, double t, std::uint8_t* out);
+    // Rows [y0, y1) of frame(i, t) into out (4 * width * (y1 - y0) bytes): rows are
+    // independent, as FeatureMorph::frameRows's.
+    void frameRows(int i, double t, int y0, int y1, std::uint8_t* out);
     Image frame(int i);
     Image frame(int i, double t);
 
@@ -238,6 +241,7 @@ private:
     std::vector<Image> a_, b_;
     std::vector<LineKey> keys_;
     FeatureMorphOptions options_;
+    FeatureMorph& morphAt(int i, double t, const char* fn);  // checks i and t
     std::unique_ptr<FeatureMorph> morph_;  // rebuilt per frame index (images change)
     int current_ = -1;
 };
