@@ -16,11 +16,12 @@
 // decides (starKernel, the mesh's Euler characteristic). A pair that still fails (a URL)
 // keeps the last good in-between on screen and says why. State is in the URL.
 import * as THREE from 'three';
-import { load } from 'inbetween';
+import { load, loadWorker } from 'inbetween';
 import { setupView3d, renderViewport, labelledViewport, orbitControl, disposeObject } from './kit/view3d.js';
 import { slider, select, toggle } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
+import { workerApi, latest, progress, track } from './kit/offthread.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -76,7 +77,10 @@ const url = urlWriter(SCHEMA, 250);
 const status = statusLine(document.getElementById('status'));
 
 let ib = null;
-let interp = null;       // the current interpolator (disposed before the next is built)
+// The builds (object meshes, their traits, the interpolator) and the in-between's positions
+// run in a worker: the interpolator is a proxy of one held there.
+const worker = workerApi(loadWorker);
+let interp = null;       // the current interpolator (a worker proxy; disposed when replaced)
 let model = null;        // what the panel and the tests read
 let objects = null;      // { a, b }: plain meshes of the chosen objects
 let view = null;
@@ -89,6 +93,8 @@ let needsGeometry = true; // the in-between's positions are behind state.t or th
 let pending = false;
 let shownPair = null;     // { a, b, m } of the interpolator on screen
 let traits = {};          // object name -> { starShaped, genus0 } (see objectTraits)
+let positionsInFlight = false;  // one positionsAt request at a time; the newest t follows it
+let builtOnce = false;    // the first build (or its failure) is done: the page is ready
 
 // ---- scene --------------------------------------------------------------------------
 
@@ -121,32 +127,34 @@ sphereScene.add(sphereGroup);
 
 // ---- objects ------------------------------------------------------------------------
 
-// A plain { positions, triangles } copy of a generator's mesh (owned Meshes are disposed).
-function plain(m) {
+// A plain { positions, triangles } copy of a generator's mesh made in the worker (its
+// fields arrive as copies; the mesh there is disposed).
+async function plain(made) {
+  const m = await made;
   const out = { positions: Float64Array.from(m.positions), triangles: Uint32Array.from(m.triangles) };
-  if (typeof m.dispose === 'function') m.dispose();
+  if (typeof m.dispose === 'function') await m.dispose();
   return out;
 }
 
-function makeObject(name) {
+function makeObject(name, w) {
   switch (name) {
-    case 'cube': return plain(ib.cube({ size: 1.4, subdivisions: 4 }));
-    case 'sphere': return plain(ib.uvSphere({ radius: 0.9, segments: 32, rings: 16 }));
-    case 'star': return plain(ib.starShape({ radius: 0.6, spikes: 6, spike: 0.8, directions: 642 }));
-    case 'spiky': return plain(ib.starShape({ radius: 0.55, spikes: 14, spike: 1.0, directions: 2562 }));
-    case 'character': return plain(ib.character({ height: 2, directions: 2562 }));
-    case 'vase': return plain(ib.vase({ height: 2, segments: 48, stacks: 48 }));
-    case 'cylinder': return plain(ib.cylinder({ radius: 0.5, height: 1.8, segments: 32, stacks: 6 }));
-    case 'bent': return bentTube();
-    case 'torus': return plain(ib.torus({ majorRadius: 0.7, minorRadius: 0.25, radial: 32, tubular: 16 }));
+    case 'cube': return plain(w.cube({ size: 1.4, subdivisions: 4 }));
+    case 'sphere': return plain(w.uvSphere({ radius: 0.9, segments: 32, rings: 16 }));
+    case 'star': return plain(w.starShape({ radius: 0.6, spikes: 6, spike: 0.8, directions: 642 }));
+    case 'spiky': return plain(w.starShape({ radius: 0.55, spikes: 14, spike: 1.0, directions: 2562 }));
+    case 'character': return plain(w.character({ height: 2, directions: 2562 }));
+    case 'vase': return plain(w.vase({ height: 2, segments: 48, stacks: 48 }));
+    case 'cylinder': return plain(w.cylinder({ radius: 0.5, height: 1.8, segments: 32, stacks: 6 }));
+    case 'bent': return bentTube(w);
+    case 'torus': return plain(w.torus({ majorRadius: 0.7, minorRadius: 0.25, radial: 32, tubular: 16 }));
     default: throw new RangeError(`unknown object ${name}`);
   }
 }
 
 // A thick C: a capped cylinder bent through 270 degrees (not star-shaped, and spherical
 // relaxation cannot untangle it: the sphere method maps it by the front/back split).
-function bentTube() {
-  const m = plain(ib.cylinder({ radius: 0.22, height: 4, segments: 24, stacks: 40 }));
+async function bentTube(w) {
+  const m = await plain(w.cylinder({ radius: 0.22, height: 4, segments: 24, stacks: 40 }));
   const p = m.positions;
   for (let i = 0; i < p.length; i += 3) {
     const a = (p[i + 1] / 4) * 1.5 * Math.PI, r = 0.75 + p[i];
@@ -157,18 +165,18 @@ function bentTube() {
 }
 
 function disposeInterp() {
-  interp?.dispose();
+  interp?.dispose().catch(() => {});
   interp = null;
 }
 
 // What each method needs of an object, from the library: star-shaped (a kernel point sees
 // the whole surface) and genus 0 (closed, manifold, one piece, Euler characteristic 2).
-function objectTraits(name, data) {
+async function objectTraits(name, data, w) {
   if (traits[name]) return traits[name];
-  const kernel = ib.starKernel(data);
-  const mesh = ib.mesh(data.positions, data.triangles);
-  const topo = mesh.topology();
-  mesh.dispose();
+  const kernel = await w.starKernel(data);
+  const mesh = await w.mesh(data.positions, data.triangles);
+  const topo = await mesh.topology();
+  await mesh.dispose();
   const genus0 = topo.closed && topo.manifold && topo.components === 1 && topo.eulerCharacteristic === 2;
   traits[name] = { starShaped: kernel.starShaped, genus0 };
   return traits[name];
@@ -251,13 +259,14 @@ function edgeLines(tris, pos, color, scale) {
   return new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color }));
 }
 
-function buildSphereView() {
+// sphere: { merged, maps } of a sphere-map interpolator (fetched with it), or null.
+function buildSphereView(sphere) {
   disposeObject(sphereGroup);
   sphereScene.remove(sphereGroup);
   sphereGroup = new THREE.Group();
   sphereScene.add(sphereGroup);
-  if (!(interp && state.m === 'sphere')) return;
-  const merged = interp.merged();
+  if (!sphere) return;
+  const { merged, maps } = sphere;
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.Float32BufferAttribute(Float32Array.from(merged.positions), 3));
   g.setIndex(new THREE.BufferAttribute(merged.triangles, 1));
@@ -266,46 +275,80 @@ function buildSphereView() {
     color: 0xf4f1ea, roughness: 0.9, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
   })));
   sphereGroup.add(new THREE.Mesh(g, new THREE.MeshBasicMaterial({ color: 0x9aa3ad, wireframe: true, transparent: true, opacity: 0.45 })));
-  const maps = interp.sphereMaps();
   sphereGroup.add(edgeLines(objects.a.triangles, maps.a, COLOR_A, 1.003));
   sphereGroup.add(edgeLines(objects.b.triangles, maps.b, COLOR_B, 1.004));
 }
 
-function build() {
-  needsBuild = false;
-  needsGeometry = true;
-  status.clear();
+// Everything the library computes for one choice of objects and method, in the worker:
+// { objects, next (the interpolator proxy, or null), problem, sphere, triangles, ms }. A newer
+// request overtakes it (kit/offthread.js): it stops between steps, and what it made is dropped.
+async function buildInWorker(choice, stale) {
+  const w = await worker();
   const t0 = performance.now();
-  let next = null;
-  let problem = null;
+  let next = null, problem = null, sphere = null, triangles = null, objects = null;
   try {
-    objects = { a: makeObject(state.a), b: makeObject(state.b) };
-    for (const o of OBJECTS) objectTraits(o.value, o.value === state.a ? objects.a : o.value === state.b ? objects.b : makeObject(o.value));
-    setKeyMesh('a', objects.a, COLOR_A);
-    setKeyMesh('b', objects.b, COLOR_B);
-    problem = pairProblem(state.m, state.smap, state.a, state.b);
-    if (!problem) {
-      if (state.m === 'star') next = ib.starInterpolator(objects.a, objects.b, { directions: state.dir });
-      else if (state.m === 'axial') next = ib.axialInterpolator(objects.a, objects.b, { slices: state.sl, rays: state.ry, sampling: state.smp });
-      else next = ib.sphereMapInterpolator(objects.a, objects.b, { mapping: state.smap });
+    objects = { a: await makeObject(choice.a, w), b: await makeObject(choice.b, w) };
+    for (const o of OBJECTS) {
+      if (stale()) return { objects, next: null, stale: true };
+      const data = o.value === choice.a ? objects.a : o.value === choice.b ? objects.b : traits[o.value] ? null : await makeObject(o.value, w);
+      if (data) await objectTraits(o.value, data, w);
+    }
+    problem = pairProblem(choice.m, choice.smap, choice.a, choice.b);
+    if (!problem && !stale()) {
+      if (choice.m === 'star') next = await w.starInterpolator(objects.a, objects.b, { directions: choice.dir });
+      else if (choice.m === 'axial') next = await w.axialInterpolator(objects.a, objects.b, { slices: choice.sl, rays: choice.ry, sampling: choice.smp });
+      else next = await w.sphereMapInterpolator(objects.a, objects.b, { mapping: choice.smap });
+      triangles = await next.triangles();
+      if (choice.m === 'sphere') sphere = { merged: await next.merged(), maps: await next.sphereMaps() };
     }
   } catch (err) {
-    next?.dispose();
+    next?.dispose().catch(() => {});
     next = null;
     problem = `This method could not morph these objects. Details: ${describeError(err)}`;
+  }
+  return { objects, next, problem, sphere, triangles, ms: performance.now() - t0 };
+}
+
+const buildProgress = progress(status, 'Building the in-between in a worker');
+const requestBuild = latest(buildInWorker, { drop: (r) => r?.next?.dispose().catch(() => {}) });
+
+function build() {
+  needsBuild = false;
+  const choice = { a: state.a, b: state.b, m: state.m, smap: state.smap, dir: state.dir, sl: state.sl, ry: state.ry, smp: state.smp };
+  buildProgress.show();
+  requestBuild(choice).then((r) => {
+    if (r === undefined) return;  // overtaken by a newer request
+    buildProgress.hide();
+    showBuild(choice, r);
+  }, (err) => {
+    buildProgress.hide();
+    status.error(err);
+  }).finally(() => {
+    builtOnce = true;
+    schedule();
+  });
+}
+
+// A finished build on screen: the key objects, and the in-between if there is one.
+function showBuild(choice, { objects: made, next, problem, sphere, triangles, ms }) {
+  needsGeometry = true;
+  if (made?.a && made?.b) {
+    objects = made;
+    setKeyMesh('a', objects.a, COLOR_A);
+    setKeyMesh('b', objects.b, COLOR_B);
   }
   markImpossible();
   if (!next) {
     // The last good in-between stays on screen; the panel says what it shows.
     status.error(interp ? `${problem} Still showing the last good in-between (A: ${shownPair.a}, B: ${shownPair.b}).` : problem);
     renderStats();
-    document.getElementById('live').textContent = `live C++ objects: ${ib.liveInstances()}`;
+    showLive();
     return;
   }
-  const ms = performance.now() - t0;
+  status.clear();
   disposeInterp();
   interp = next;
-  shownPair = { a: state.a, b: state.b, m: state.m };
+  shownPair = { a: choice.a, b: choice.b, m: choice.m };
   if (solid) {
     scene.remove(solid, wire);
     geometry.dispose();
@@ -315,38 +358,57 @@ function build() {
   const position = new THREE.BufferAttribute(new Float32Array(interp.vertexCount * 3), 3);
   position.setUsage(THREE.DynamicDrawUsage);
   geometry.setAttribute('position', position);
-  geometry.setIndex(new THREE.BufferAttribute(interp.triangles(), 1));
+  geometry.setIndex(new THREE.BufferAttribute(triangles, 1));
   solid = new THREE.Mesh(geometry, solidMaterial);
   wire = new THREE.Mesh(geometry, wireMaterial);
+  solid.visible = wire.visible = false;  // until its first positions arrive
   scene.add(solid, wire);
   model = {
-    method: state.m,
+    method: choice.m,
     pair: { ...shownPair },
     vertexCount: interp.vertexCount,
     triangleCount: interp.triangleCount,
     buildMs: ms,
-    ...(state.m === 'sphere' ? {
+    ...(choice.m === 'sphere' ? {
       intersections: interp.intersections, steinerPoints: interp.steinerPoints, perturbation: interp.perturbation,
       mappingA: interp.mappingA, mappingB: interp.mappingB,
     } : {}),
-    ...(state.m === 'star' ? { kernelA: interp.kernelA, kernelB: interp.kernelB } : {}),
+    ...(choice.m === 'star' ? { kernelA: interp.kernelA, kernelB: interp.kernelB } : {}),
   };
-  buildSphereView();
+  buildSphereView(sphere);
   renderStats();
-  document.getElementById('live').textContent = `live C++ objects: ${ib.liveInstances()}`;
+  showLive();
 }
 
-// Positions and normals at state.t, into the same buffers (only when t or the mesh changed).
+// Live C++ objects on this thread and in the worker.
+function showLive() {
+  worker().then((w) => w.liveInstances()).then((n) => {
+    document.getElementById('live').textContent = `live C++ objects: ${ib.liveInstances() + n} (${n} in the worker)`;
+  }, () => {});
+}
+
+// Positions and normals at state.t, from the worker into the same buffers (only when t or
+// the mesh changed; one request at a time, the newest t after it).
 function updateGeometry() {
-  if (wire) wire.visible = state.wf;
-  if (!interp || !needsGeometry) return;
+  if (wire) wire.visible = state.wf && solid.visible;
+  if (!interp || !needsGeometry || positionsInFlight) return;
   needsGeometry = false;
-  const attr = geometry.getAttribute('position');
-  interp.positionsAt(state.t, attr.array);  // straight into three.js's Float32Array
-  attr.needsUpdate = true;
-  geometry.computeVertexNormals();
-  geometry.computeBoundingSphere();
-  solidMaterial.color.copy(COLOR_A).lerp(COLOR_B, state.t);
+  positionsInFlight = true;
+  const shown = interp, t = state.t, g = geometry;
+  track(shown.positionsAt(t)).then((p) => {
+    if (shown !== interp) return;
+    const attr = g.getAttribute('position');
+    attr.array.set(p);
+    attr.needsUpdate = true;
+    g.computeVertexNormals();
+    g.computeBoundingSphere();
+    solidMaterial.color.copy(COLOR_A).lerp(COLOR_B, t);
+    solid.visible = true;
+    wire.visible = state.wf;
+  }, () => {}).finally(() => {
+    positionsInFlight = false;
+    schedule();
+  });
 }
 
 function renderStats() {
@@ -417,7 +479,8 @@ function frame(now) {
   document.getElementById('time-out').textContent = `t ${state.t.toFixed(3)}`;
   if (!pairShownDiffers()) document.getElementById('sub-left').textContent = `t = ${state.t.toFixed(2)}`;
   if (playing) schedule();
-  if (!document.body.dataset.ready) {
+  // Ready once the first build is on screen (or has failed).
+  if (builtOnce && !document.body.dataset.ready) {
     document.body.dataset.ready = 'true';
     window.__shape3dReady = true;
   }
@@ -556,7 +619,7 @@ async function main() {
     pause: () => setPlaying(false),
     setTime: (t) => setTime(t),
     // The in-between mesh's positions at the current t (a plain array, for tests).
-    positions: () => (interp ? Array.from(interp.positionsAt(state.t)) : null),
+    positions: async () => (interp ? Array.from(await interp.positionsAt(state.t)) : null),
     // Why the method / object option cannot be chosen now ('' when it can): the tooltip.
     optionTitle: (key, value) => controls.byKey[key].el.querySelector(`option[value="${value}"]`).title,
     optionDisabled: (key, value) => controls.byKey[key].el.querySelector(`option[value="${value}"]`).disabled,
@@ -566,7 +629,7 @@ async function main() {
     cells: () => { const r = canvas.getBoundingClientRect(); return layout(r.width, r.height); },
     status: () => status.text,
     webgl2: () => view.gl instanceof WebGL2RenderingContext,
-    liveInstances: () => ib.liveInstances(),
+    liveInstances: async () => ib.liveInstances() + await (await worker()).liveInstances(),
     flushUrl: () => url.flush(state),
   };
   window.addEventListener('pagehide', () => {

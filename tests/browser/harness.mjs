@@ -80,9 +80,16 @@ export async function waitForReadyOrError(page, flag) {
   assert.equal(await page.evaluate(() => document.body.dataset.ready), 'true', `page failed: ${status}`);
 }
 
-// Two animation frames: every scheduled render has run.
-export const settle = (page) =>
-  page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+// Two animation frames: every scheduled render has run; on a page whose builds run in a
+// worker (web/kit/offthread.js), after those builds and the frames they schedule.
+export const settle = (page) => page.evaluate(async () => {
+  const frames = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+  await frames();
+  for (let i = 0; i < 100 && window.__offThreadBusy; i++) {
+    await window.__offThreadIdle();
+    await frames();
+  }
+});
 
 // The #status element as "kind: text", or '' while it is hidden; for a library error the
 // text is the library's own message (its details line, kit/status.js), which the tests match.
