@@ -9,12 +9,13 @@
 // surface and the cutting plane as a translucent quad, and lists why each walk ended.
 // Points are stored as (x, z); y is the mesh's height there. State is in the URL.
 import * as THREE from 'three';
-import { load } from 'inbetween';
+import { load, loadWorker } from 'inbetween';
 import { setupView3d, orbitControl, tube, disposeObject, bakeLambert } from './kit/view3d.js';
 import { slider, toggle } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
 import { frameLoop } from './kit/loop.js';
+import { workerApi, latest, progress } from './kit/offthread.js';
 import { boot, markReady } from './kit/boot.js';
 
 // ---- constants ----------------------------------------------------------------------
@@ -51,13 +52,17 @@ const url = urlWriter(SCHEMA, 250);
 const status = statusLine(document.getElementById('status'));
 
 let ib = null;
-let terrain = null;       // the Mesh
-let terrainKey = '';
+// The terrain and its paths are computed in a worker (the page keeps drawing meanwhile).
+const worker = workerApi(loadWorker);
+let held = null;          // { key, mesh (a worker proxy), normals, faceNormals }: the worker's terrain
+let terrain = null;       // the terrain on screen: held's, once its model is shown
+let terrainKey = '';      // the key of the terrain on screen
 let model = null;         // { from, to, drop, plane, down } of the last build
 let view = null;
 let orbit = null;
 let controls = [];
 let dirty = true;
+let builtOnce = false;
 const loop = frameLoop(frame);
 
 // ---- the scene ------------------------------------------------------------------------
@@ -115,20 +120,33 @@ function ramp(t) {
 // ---- model ------------------------------------------------------------------------------
 
 function disposeTerrain() {
-  terrain?.dispose();
-  terrain = null;
+  held?.mesh.dispose().catch(() => {});
+  held = terrain = null;
   terrainKey = '';
 }
 
-function buildTerrain() {
-  const key = `${state.seed}/${state.res}/${state.h}/${state.oct}`;
-  if (key === terrainKey && terrain) return;
-  disposeTerrain();
-  terrain = ib.terrain({ size: SIZE, resolution: state.res, seed: state.seed, height: state.h, octaves: state.oct });
-  terrain.prepare();  // the spatial index, once per terrain
-  terrainKey = key;
-  const p = terrain.positions;
-  const normals = terrain.vertexNormals();
+const terrainKeyOf = (c) => `${c.seed}/${c.res}/${c.h}/${c.oct}`;
+
+// The worker's terrain for choice c: the one held while its parameters stay, else a new one
+// (with its spatial index and normals, made once per terrain).
+async function terrainFor(c) {
+  const key = terrainKeyOf(c);
+  if (held?.key === key) return held;
+  const w = await worker();
+  held?.mesh.dispose().catch(() => {});
+  held = null;
+  const mesh = await w.terrain({ size: SIZE, resolution: c.res, seed: c.seed, height: c.h, octaves: c.oct });
+  await mesh.prepare();
+  held = { key, res: c.res, seed: c.seed, h: c.h, oct: c.oct, mesh, normals: await mesh.vertexNormals(), faceNormals: await mesh.faceNormals() };
+  return held;
+}
+
+// The terrain on screen: its geometry, shaded by height.
+function showTerrain(t) {
+  terrain = t;
+  terrainKey = t.key;
+  const p = t.mesh.positions;
+  const normals = t.normals;
   let lo = Infinity, hi = -Infinity;
   for (let i = 1; i < p.length; i += 3) { lo = Math.min(lo, p[i]); hi = Math.max(hi, p[i]); }
   const colors = new Float32Array(p.length);
@@ -137,30 +155,30 @@ function buildTerrain() {
   g.setAttribute('position', new THREE.Float32BufferAttribute(p, 3));
   g.setAttribute('normal', new THREE.Float32BufferAttribute(normals, 3));
   g.setAttribute('color', new THREE.Float32BufferAttribute(bakeLambert(normals, colors, LIGHTS), 3));
-  g.setIndex(new THREE.BufferAttribute(terrain.triangles, 1));
+  g.setIndex(new THREE.BufferAttribute(t.mesh.triangles, 1));
   g.computeBoundingSphere();
   terrainObj.geometry.dispose();
   terrainObj.geometry = g;
   wire.geometry.dispose();
-  wire.geometry = state.res <= 128 ? new THREE.WireframeGeometry(g) : new THREE.BufferGeometry();
+  wire.geometry = t.res <= 128 ? new THREE.WireframeGeometry(g) : new THREE.BufferGeometry();
 }
 
 // The mesh's own height at (x, z): the grid cell's triangle, interpolated linearly (the
 // terrain's triangles are (v00, v01, v10) and (v10, v01, v11) per cell). Outside the square:
 // the smooth height function, so the library reports the point as off the mesh.
-function meshHeight(x, z) {
-  const n = state.res, hcell = SIZE / n;
+function meshHeight(x, z, t = terrain) {
+  const n = t.res, hcell = SIZE / n;
   const u = (x + SIZE / 2) / hcell, w = (z + SIZE / 2) / hcell;
   if (!(u >= 0 && u <= n && w >= 0 && w <= n))
-    return ib.terrainHeight({ size: SIZE, resolution: n, seed: state.seed, height: state.h, octaves: state.oct }, x, z);
+    return ib.terrainHeight({ size: SIZE, resolution: n, seed: t.seed, height: t.h, octaves: t.oct }, x, z);
   const i = Math.min(n - 1, Math.floor(u)), j = Math.min(n - 1, Math.floor(w));
-  const fu = u - i, fw = w - j, p = terrain.positions, row = n + 1;
+  const fu = u - i, fw = w - j, p = t.mesh.positions, row = n + 1;
   const y = (a, b) => p[3 * ((j + b) * row + i + a) + 1];
   if (fu + fw <= 1) return y(0, 0) + fu * (y(1, 0) - y(0, 0)) + fw * (y(0, 1) - y(0, 0));
   return y(1, 1) + (1 - fu) * (y(0, 1) - y(1, 1)) + (1 - fw) * (y(1, 0) - y(1, 1));
 }
 
-const at = ([x, z]) => [x, meshHeight(x, z), z];
+const at = ([x, z], t = terrain) => [x, meshHeight(x, z, t), z];
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 const unit = (a) => { const l = Math.hypot(...a); return l > 0 ? a.map((v) => v / l) : a; };
@@ -171,36 +189,61 @@ function rotate(v, k, angle) {
   return [0, 1, 2].map((i) => v[i] * c + kv[i] * s + k[i] * d * (1 - c));
 }
 
-function build() {
-  model = null;
-  status.clear();
-  buildTerrain();
-  const from = at(state.a[0]), to = at(state.b[0]), drop = at(state.d[0]);
+// The terrain and both paths for choice c, in the worker: { terrain, model }.
+async function modelInWorker(c, stale) {
+  const t = await terrainFor(c);
+  if (stale()) return { terrain: t, model: null };
+  const from = at(c.a, t), to = at(c.b, t), drop = at(c.d, t);
   const m = { from, to, drop, plane: null, down: null, errors: [] };
+  const w = await worker();
   try {
     let opts;
-    if (state.tilt !== 0) {
+    if (c.tilt !== 0) {
       // the library's default plane first, then its normal turned about the from-to line
-      const base = ib.surfacePath(terrain, from, to, { maxSteps: 1 });
-      opts = { normal: rotate(base.plane.normal, unit(sub(to, from)), (state.tilt * Math.PI) / 180) };
+      const base = await w.surfacePath(t.mesh, from, to, { maxSteps: 1 });
+      opts = { normal: rotate(base.plane.normal, unit(sub(to, from)), (c.tilt * Math.PI) / 180) };
     }
-    m.plane = ib.surfacePath(terrain, from, to, opts);
+    m.plane = await w.surfacePath(t.mesh, from, to, opts);
   } catch (err) {
     m.errors.push(describeError(err));
   }
   try {
-    m.down = ib.downhillPath(terrain, drop);
+    m.down = await w.downhillPath(t.mesh, drop);
   } catch (err) {
     m.errors.push(describeError(err));
   }
-  if (m.errors.length) status.error(m.errors.join(' · '));
-  model = m;
+  return { terrain: t, model: m };
+}
+
+const buildProgress = progress(status, 'Computing the terrain and its paths in a worker');
+const requestModel = latest(modelInWorker);
+
+function build() {
+  const c = { seed: state.seed, res: state.res, h: state.h, oct: state.oct, a: state.a[0], b: state.b[0], d: state.d[0], tilt: state.tilt };
+  buildProgress.show();
+  requestModel(c).then((r) => {
+    if (r === undefined) return;  // overtaken by a newer request
+    buildProgress.hide();
+    if (r.terrain.key !== terrainKey) showTerrain(r.terrain);
+    model = r.model;
+    status.clear();
+    if (model.errors.length) status.error(model.errors.join(' · '));
+    updateGeometry();
+    panelDirty = true;
+    loop.request();
+  }, (err) => {
+    buildProgress.hide();
+    status.error(describeError(err));
+  }).finally(() => {
+    builtOnce = true;
+    loop.request();
+  });
 }
 
 // ---- geometry -----------------------------------------------------------------------------
 
 function liftedPoints(r) {
-  const fn = terrainFaceNormals ??= terrain.faceNormals();
+  const fn = terrain.faceNormals;
   const out = [];
   for (let i = 0; i < r.points.length / 3; i++) {
     const f = r.faces[i];
@@ -208,14 +251,12 @@ function liftedPoints(r) {
   }
   return out;
 }
-let terrainFaceNormals = null;
 
 function updateGeometry() {
   for (const c of [...pathGroup.children]) {
     pathGroup.remove(c);
     disposeObject(c);
   }
-  terrainFaceNormals = null;
   quad.visible = false;
   quadEdge.visible = false;
   if (!model) return;
@@ -288,8 +329,10 @@ function renderPanel() {
   document.getElementById('down-stats').innerHTML = stats(d) +
     (d ? `<dt>drop</dt><dd>${(d.points[1] - d.points[d.points.length - 2]).toFixed(3)}</dd>` : '');
   document.getElementById('view-sub').textContent = terrain
-    ? `${terrain.triangleCount.toLocaleString('en')} triangles · seed ${state.seed}` : '';
-  document.getElementById('live').textContent = `live C++ objects: ${ib.liveInstances()}`;
+    ? `${terrain.mesh.triangleCount.toLocaleString('en')} triangles · seed ${terrain.seed}` : '';
+  worker().then((w) => w.liveInstances()).then((n) => {
+    document.getElementById('live').textContent = `live C++ objects: ${ib.liveInstances() + n} (${n} in the worker)`;
+  }, () => {});
 }
 
 function renderLegend() {
@@ -380,19 +423,14 @@ function changed({ rebuild = true } = {}) {
 function frame() {
   if (dirty) {
     dirty = false;
-    try {
-      build();
-    } catch (err) {
-      status.error(describeError(err));
-    }
-    updateGeometry();
+    build();
   }
   if (panelDirty) {
     panelDirty = false;
     renderPanel();
   }
   view.drawNow();
-  markReady('__surfaceReady');
+  if (builtOnce) markReady('__surfaceReady');  // once the first model is on screen (or failed)
 }
 
 function draw(renderer, { width, height }) {
@@ -445,7 +483,7 @@ async function main() {
     terrainPoint: (x, z) => (terrain ? at([x, z]) : null),
     status: () => ({ text: status.text, kind: status.kind }),
     webgl2: () => view.gl instanceof WebGL2RenderingContext,
-    liveInstances: () => ib.liveInstances(),
+    liveInstances: async () => ib.liveInstances() + await (await worker()).liveInstances(),
     flushUrl: () => url.flush(state),
   };
   window.addEventListener('pagehide', () => {

@@ -4,6 +4,8 @@
 // class with the same message; objects stay in the worker until dispose(); transfer() moves
 // buffers instead of copying them.
 import assert from 'node:assert/strict';
+import { setFlagsFromString } from 'node:v8';
+import { runInNewContext } from 'node:vm';
 import { after, test } from 'node:test';
 import { loadWorker, transfer } from 'inbetween';
 import { ib, checkNoLeaks } from './helpers.mjs';
@@ -130,6 +132,23 @@ test('heap buffers live in the worker: set(), array and slice()', async () => {
   assert.deepEqual(await b.slice(1, 3), new Float64Array([2, 3]));
   await b.dispose();
   await assert.rejects(b.array, { message: 'Float64Buffer.array: this Float64Buffer has been disposed' });
+});
+
+test('an object that comes back again (Mesh.prepare returns its mesh) is the same proxy: collecting the returned value frees nothing', async () => {
+  const m = await w.terrain({ size: 4, resolution: 8 });
+  const live = await w.liveInstances();
+  assert.equal(await m.prepare(), m, 'the same proxy, not a second one for the same object');
+  for (let i = 0; i < 3; i++) await m.prepare();
+  // Were there other proxies, their collection would free the mesh in the worker.
+  setFlagsFromString('--expose-gc');
+  const gc = runInNewContext('gc');
+  gc();
+  await new Promise((r) => setTimeout(r, 50));
+  gc();
+  await new Promise((r) => setTimeout(r, 50));
+  assert.equal(await w.liveInstances(), live);
+  assert.equal((await m.vertexNormals()).length, m.positions.length);
+  await m.dispose();
 });
 
 test('options: load()\'s, checked the same way; close() ends the worker', async () => {

@@ -202,9 +202,16 @@ export async function loadWorker(opts = {}) {
   const channels = [];  // promises of the pool's workers, started when first needed
   const states = new WeakMap();  // proxy -> { ids: Map(worker -> id), recipe, changes }
   const isProxy = (v) => states.has(v);
+  // Per worker, id -> a WeakRef of its proxy: an object that comes back again (a method
+  // returning `this`) is the same proxy, so one garbage-collected proxy cannot free an object
+  // another still uses.
+  const proxies = [];
   const released = typeof FinalizationRegistry === 'function'
     ? new FinalizationRegistry(({ ids }) => {
-      for (const [k, id] of ids) channels[k]?.then((c) => c.release(id), () => {});
+      for (const [k, id] of ids) {
+        if (proxies[k]?.get(id)?.deref() === undefined) proxies[k]?.delete(id);
+        channels[k]?.then((c) => c.release(id), () => {});
+      }
     })
     : null;
   let closed = null;
@@ -291,6 +298,15 @@ export async function loadWorker(opts = {}) {
 
   function proxyOf(desc, k) {
     const id = desc[REF];
+    proxies[k] ??= new Map();
+    const known = proxies[k].get(id)?.deref();
+    if (known) return known;
+    const proxy = makeProxy(desc, k, id);
+    if (typeof WeakRef === 'function') proxies[k].set(id, new WeakRef(proxy));
+    return proxy;
+  }
+
+  function makeProxy(desc, k, id) {
     let disposed = false;
     const proxy = Object.create(null);
     const state = { ids: new Map([[k, id]]), copies: new Map(), recipe: null, changes: [] };

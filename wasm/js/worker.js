@@ -17,6 +17,7 @@ const inBrowser = typeof WorkerGlobalScope === 'function' && globalThis instance
 let port = inBrowser ? globalThis : null;
 
 const held = new Map();  // id -> object (its C++ state lives in this worker's WASM heap)
+const idOf = new WeakMap();  // object -> its id: an object returned again (a method's `this`) keeps it
 let nextId = 1;
 let api;
 
@@ -41,8 +42,12 @@ function shapeOf(proto) {
 // An object the caller cannot receive by copy (it owns C++ state, or has methods): kept here,
 // described to the caller by id, class name, methods, getters and a copy of its own fields.
 function hold(obj) {
-  const id = nextId++;
-  held.set(id, obj);
+  let id = idOf.get(obj);
+  if (id === undefined) {
+    id = nextId++;
+    held.set(id, obj);
+    idOf.set(obj, id);
+  }
   const fields = {};
   for (const [k, v] of Object.entries(obj)) if (typeof v !== 'function') fields[k] = arraysCopied(encode(v));
   return { [REF]: id, className: obj.constructor?.name ?? 'Object', ...shapeOf(Object.getPrototypeOf(obj)), fields };
@@ -108,6 +113,7 @@ function onMessage(msg) {
   if (msg.op === 'release') {
     const obj = held.get(msg.target);
     held.delete(msg.target);
+    if (obj !== undefined) idOf.delete(obj);
     if (typeof obj?.dispose === 'function') obj.dispose();
     return;
   }
