@@ -14,8 +14,7 @@
 // selected tangent handle resets it to that derived tangent.
 import { load } from 'inbetween';
 import { setupCanvas, fitView } from './kit/canvas.js';
-import { dragHandles } from './kit/handles.js';
-import { insertionIndex } from './kit/polygon.js';
+import { editor2d } from './kit/editor2d.js';
 import { slider, select, toggle } from './kit/controls.js';
 import { plot } from './kit/plot.js';
 import { readState, defaults, urlWriter } from './kit/urlstate.js';
@@ -199,22 +198,6 @@ function build() {
 }
 
 // ---- drawing --------------------------------------------------------------------------
-
-function handleList() {
-  if (!view) return [];
-  const out = state.p.map((p, i) => {
-    const [x, y] = view.toScreen(p);
-    return { id: `p${i}`, x, y };
-  });
-  if (state.f === 'hermite' && state.t.length === state.p.length) {
-    state.p.forEach((p, i) => {
-      const t = state.t[i];
-      const [x, y] = view.toScreen([p[0] + t[0] / 3, p[1] + t[1] / 3]);
-      out.push({ id: `t${i}`, x, y });
-    });
-  }
-  return out;
-}
 
 function dotRow(ctx, pts, ders, offset, color, radius) {
   const n = pts.length / 2;
@@ -566,82 +549,64 @@ function buildControls() {
   updateControlVisibility();
 }
 
-function pointIndex(id) {
-  return { kind: id[0], i: Number(id.slice(1)) };
-}
-
 const clampWorld = (p) => [
   ROUND(Math.min(WORLD[2], Math.max(WORLD[0], p[0]))),
   ROUND(Math.min(WORLD[3], Math.max(WORLD[1], p[1]))),
 ];
-
-function addPoint(x, y) {
-  if (state.p.length >= MAX_POINTS) {
-    status.warn(`At most ${MAX_POINTS} points; delete one first.`);
-    return null;
-  }
-  const w = clampWorld(view.toWorld(x, y));
-  const pts = state.p;
-  const scr = pts.map((p) => view.toScreen(p));
-  const at = insertionIndex(scr, [x, y], state.closed);
-  const hadTangents = state.t.length === pts.length && pts.length > 0;
-  pts.splice(at, 0, w);
-  state.was = []; // its index would name another point
-  if (hadTangents) state.t.splice(at, 0, derivedTangent(pts, at, state.closed));
-  else if (state.f === 'hermite') ensureTangents();
-  changed();
-  return `p${at}`;
-}
 
 // With the "before the last move" toggle on, the first move of a drag keeps the point's
 // old place in state.was.
 const ghost = { on: state.was.length > 0 };
 let ghostDrag = null;
 
-function movePoint(id, x, y) {
-  const { kind, i } = pointIndex(id);
-  if (kind === 'p' && i < state.p.length) {
-    if (ghost.on && ghostDrag !== id) {
-      ghostDrag = id;
-      state.was = [[i, ...state.p[i]]];
-    }
-    state.p[i] = clampWorld(view.toWorld(x, y));
-  } else if (kind === 't' && i < state.t.length) {
-    const [wx, wy] = view.toWorld(x, y);
-    const p = state.p[i];
-    state.t[i] = [ROUND(3 * (wx - p[0])), ROUND(3 * (wy - p[1]))];
-  } else {
-    return;
-  }
-  changed();
+const hasTangents = () => state.f === 'hermite' && state.t.length === state.p.length;
+
+// The editor's two lists: the control points, and (Hermite) the tangent handles at
+// P + T/3, which set T = 3 (H - P); Delete on a tangent handle resets it to Catmull-Rom's.
+function editorLists() {
+  return [
+    {
+      prefix: 'p',
+      points: () => state.p,
+      closed: () => state.closed,
+      clamp: clampWorld,
+      max: MAX_POINTS,
+      onFull: () => status.warn(`At most ${MAX_POINTS} points; delete one first.`),
+    },
+    {
+      prefix: 't',
+      points: () => state.t,
+      active: hasTangents,
+      canAdd: () => false,
+      get: (t, i) => [state.p[i][0] + t[0] / 3, state.p[i][1] + t[1] / 3],
+      set: (t, h, i) => [ROUND(3 * (h[0] - state.p[i][0])), ROUND(3 * (h[1] - state.p[i][1]))],
+      minStep: 0.1 / 3,
+      remove: (ts, i) => {
+        ts[i] = derivedTangent(state.p, i, state.closed);
+        return true;
+      },
+    },
+  ];
 }
 
-function nudge(id, dx, dy) {
-  const { kind, i } = pointIndex(id);
-  const k = 1 / view.scale;
-  const step = (v, d) => (d === 0 ? v : ROUND(v + Math.sign(d) * Math.max(0.1, Math.abs(d) * k)));
-  if (kind === 'p' && i < state.p.length) {
-    const p = state.p[i];
-    state.p[i] = clampWorld([step(p[0], dx), step(p[1], dy)]);
-  } else if (kind === 't' && i < state.t.length) {
-    const t = state.t[i];
-    state.t[i] = [step(t[0], 3 * dx), step(t[1], 3 * dy)];
-  } else {
-    return;
-  }
-  changed();
+function willChange(kind, id) {
+  if (kind !== 'move' || id[0] !== 'p' || !ghost.on || ghostDrag === id) return;
+  ghostDrag = id;
+  state.was = [[Number(id.slice(1)), ...state.p[Number(id.slice(1))]]];
 }
 
-function removePoint(id) {
-  const { kind, i } = pointIndex(id);
-  if (kind === 't') {
-    if (i < state.t.length) state.t[i] = derivedTangent(state.p, i, state.closed);
-  } else if (i < state.p.length) {
-    state.p.splice(i, 1);
+// After an edit: a point added or deleted renumbers the points (the dashed "before" curve
+// would name another one) and takes its tangent along.
+function edited(kind, id) {
+  const i = Number(id.slice(1));
+  if (id[0] === 'p' && kind === 'add') {
+    state.was = [];
+    if (state.t.length === state.p.length - 1 && state.t.length > 0) {
+      state.t.splice(i, 0, derivedTangent(state.p, i, state.closed));
+    } else if (state.f === 'hermite') ensureTangents();
+  } else if (id[0] === 'p' && kind === 'delete') {
     state.was = [];
     if (state.t.length === state.p.length + 1) state.t.splice(i, 1);
-  } else {
-    return;
   }
   changed();
 }
@@ -667,17 +632,17 @@ async function main() {
   const booted = await boot({ status, load });
   if (!booted) return;
   ib = booted.ib;
-  handles = dragHandles(canvas, {
-    handles: handleList,
-    onAdd: addPoint,
-    onMove: movePoint,
-    onNudge: nudge,
-    onDelete: removePoint,
+  setupUndo();
+  handles = editor2d(canvas, {
+    view: () => view,
+    lists: editorLists(),
+    willChange,
+    onChange: edited,
     onSelect: () => loop.request(),
     onHover: () => loop.request(),
-    onDragEnd: () => { ghostDrag = null; url.flush(urlState()); undo?.commit(); },
+    onDragEnd: () => { ghostDrag = null; url.flush(urlState()); },
+    undo,
   });
-  setupUndo();
   window.__curves = {
     get state() { return JSON.parse(JSON.stringify(state)); },
     get model() { return model; },

@@ -11,7 +11,7 @@
 // INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReady, settle, statusText, canvasPixels, assertSamePixels } from './harness.mjs';
+import { useBrowser, waitForReady, settle, statusText, canvasPixels, assertSamePixels, scrollAtRest, touchScreen } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -169,6 +169,122 @@ test('drag, URL state, reload, keyboard, family switch, no leaks', async () => {
 
   const live2 = await page.evaluate(() => window.__curves.liveInstances());
   assert.ok(live2 <= 2, `live instances after all edits: ${live2}`);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('Hermite tangent handles: drag sets T = 3 (H - P), Delete resets it; a new point gets a tangent; the dashed before-move', async () => {
+  const { page, problems } = await openPage();
+  await gotoCurves(page, '?f=hermite');
+  const s0 = await pageState(page);
+  assert.equal(s0.t.length, s0.p.length, 'every point has a tangent');
+  const scale = await page.evaluate(() => window.__curves.scale);
+  // The square handle of point 1 sits at P + T/3; drag it 30 px right.
+  const p1 = s0.p[1];
+  const t1 = s0.t[1];
+  const [hx, hy] = await screenOf(page, [p1[0] + t1[0] / 3, p1[1] + t1[1] / 3]);
+  await page.mouse.move(hx, hy);
+  await page.mouse.down();
+  for (let k = 1; k <= 6; k++) await page.mouse.move(hx + 5 * k, hy);
+  await page.mouse.up();
+  await settle(page);
+  const s1 = await pageState(page);
+  assert.deepEqual(s1.p, s0.p, 'the points stay');
+  assert.ok(Math.abs(s1.t[1][0] - (t1[0] + (3 * 30) / scale)) < 0.2, `T1 x: ${t1[0]} -> ${s1.t[1][0]} (scale ${scale})`);
+  assert.ok(Math.abs(s1.t[1][1] - t1[1]) < 0.2, `T1 y: ${t1[1]} -> ${s1.t[1][1]}`);
+  // The dragged handle is selected: an arrow press turns T by 3 x one pixel (at least 0.1).
+  await page.keyboard.press('ArrowRight');
+  await settle(page);
+  const s2 = await pageState(page);
+  assert.ok(Math.abs(s2.t[1][0] - s1.t[1][0] - Math.max(0.1, 3 / scale)) < 0.11, `nudge: ${s1.t[1][0]} -> ${s2.t[1][0]}`);
+  // Delete on a tangent handle gives back the derived (Catmull-Rom) tangent, not a removal.
+  await page.keyboard.press('Delete');
+  await settle(page);
+  const s3 = await pageState(page);
+  assert.equal(s3.p.length, s0.p.length);
+  assert.deepEqual(s3.t[1], t1, 'Delete resets T1');
+  // A click on empty canvas adds a point and a tangent with it.
+  const [ex, ey] = await screenOf(page, [150, 8]);
+  await page.mouse.click(ex, ey);
+  await settle(page);
+  const s4 = await pageState(page);
+  assert.equal(s4.p.length, s0.p.length + 1);
+  assert.equal(s4.t.length, s4.p.length, 'the new point has a tangent');
+  // Undo takes the point and its tangent away again.
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  assert.deepEqual((await pageState(page)).t, s3.t);
+
+  // "Dashed: before the last move": a drag of point 2 records where it was.
+  await page.check('input[data-key="on"]');
+  const [px, py] = await screenOf(page, s0.p[2]);
+  await page.mouse.move(px, py);
+  await page.mouse.down();
+  for (let k = 1; k <= 5; k++) await page.mouse.move(px, py + 4 * k);
+  await page.mouse.up();
+  await settle(page);
+  const s5 = await pageState(page);
+  assert.deepEqual(s5.was, [[2, ...s0.p[2]]], `was: ${JSON.stringify(s5.was)}`);
+  assert.ok(s5.p[2][1] > s0.p[2][1] + 10 / scale, 'point 2 moved down');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+// An empty spot of the stage: viewport position at least `margin` px from every point.
+async function emptySpot(page, margin = 60) {
+  return page.evaluate((m) => {
+    const c = window.__curves;
+    const r = document.getElementById('stage').getBoundingClientRect();
+    const pts = c.state.p.map((p) => c.toScreen(p));
+    for (let y = r.height - 20; y > 20; y -= 10) {
+      for (let x = 20; x < r.width - 20; x += 10) {
+        if (pts.every(([px, py]) => Math.hypot(px - x, py - y) > m)) return [r.left + x, r.top + y];
+      }
+    }
+    return null;
+  }, margin);
+}
+
+test('phone: a swipe over the canvas scrolls, a touch on a point drags it, a tap adds one, Undo', async () => {
+  const { page, problems } = await openPage();
+  await page.setViewportSize({ width: 390, height: 844 });
+  await gotoCurves(page);
+  const touch = await touchScreen(page);
+  const s0 = await pageState(page);
+  const spot = await emptySpot(page);
+  assert.ok(spot, 'the stage has an empty spot');
+  const y0 = await page.evaluate(() => window.scrollY);
+  await touch(Array.from({ length: 10 }, (_, k) => [spot[0], spot[1] - 12 * k]));
+  const y1 = await scrollAtRest(page, y0);
+  assert.ok(y1 > y0 + 20, `the page scrolled (${y0} -> ${y1})`);
+  await settle(page);
+  assert.deepEqual(await pageState(page), s0, 'the swipe edited nothing');
+
+  // A touch that starts on point 1 drags it, even straight up, without scrolling.
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await settle(page);
+  const [hx, hy] = await screenOf(page, s0.p[1]);
+  await touch(Array.from({ length: 8 }, (_, k) => [hx, hy - 4 * k]));
+  await settle(page);
+  const s1 = await pageState(page);
+  const scale = await page.evaluate(() => window.__curves.scale);
+  assert.ok(Math.abs(s1.p[1][1] - (s0.p[1][1] - 28 / scale)) < 0.3, `point 1 dragged up: ${s0.p[1]} -> ${s1.p[1]}`);
+  assert.equal(await page.evaluate(() => window.scrollY), 0, 'the drag did not scroll');
+
+  // A tap on empty canvas adds a point; the Undo button takes it away, Redo brings it back.
+  const tap = await emptySpot(page);
+  await touch([tap]);
+  await settle(page);
+  assert.equal((await pageState(page)).p.length, s0.p.length + 1, 'the tap added a point');
+  await page.click('button.undo');
+  await settle(page);
+  assert.deepEqual((await pageState(page)).p, s1.p, 'Undo removes the tapped point');
+  await page.click('button.undo');
+  await settle(page);
+  assert.deepEqual((await pageState(page)).p, s0.p, 'Undo puts point 1 back');
+  await page.click('button.redo');
+  await settle(page);
+  assert.deepEqual((await pageState(page)).p, s1.p, 'Redo moves it again');
   assert.deepEqual(problems, []);
   await page.close();
 });

@@ -141,6 +141,21 @@ export async function scrollAtRest(page, from, { step = 100, max = 3000 } = {}) 
   return y;
 }
 
+// A one-finger touch driver for a page (CDP touch emulation, as a phone sends touches):
+// returns touch(points), which presses at points[0], moves through the rest and lifts.
+// Points are viewport CSS pixels; a single point is a tap.
+export async function touchScreen(page) {
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 5 });
+  return async (points) => {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: points[0][0], y: points[0][1] }] });
+    for (const [x, y] of points.slice(1)) {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y }] });
+    }
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  };
+}
+
 // Frames drawn so far by the page's 3D views (kit/view3d.js lists them in window.__views3d).
 export const renders3d = (page) =>
   page.evaluate(() => (window.__views3d || []).reduce((n, v) => n + v.frames, 0));

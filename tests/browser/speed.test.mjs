@@ -15,7 +15,7 @@
 // INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReady, settle, statusText, canvasPixels, assertSamePixels } from './harness.mjs';
+import { useBrowser, waitForReady, settle, statusText, canvasPixels, assertSamePixels, scrollAtRest, touchScreen } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -204,6 +204,118 @@ test('plays, scrubs with one cursor, switches eases, exports linear(), URL round
   await settle(page);
   assert.deepEqual(await pageState(page), initial);
   assert.equal(new URL(page.url()).search, '');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+// Viewport position of key i in the key editor.
+async function keyAt(page, i) {
+  const box = await page.locator('#keys').boundingBox();
+  const [x, y] = await page.evaluate((k) => window.__speed.keyScreen(k), i);
+  return [box.x + x, box.y + y];
+}
+
+test('key editor: velocity end keys stay at t = 0 and 1 and are never deleted; keys stay in t order; arrows nudge', async () => {
+  const { page, problems } = await openPage();
+  await gotoSpeed(page, '?e=velocity');
+  await page.locator('#keys').scrollIntoViewIfNeeded();
+  const s0 = await pageState(page);
+  const n = s0.vk.length;
+  // Drag the first key right and up: its t stays 0, its v follows.
+  const [x0, y0] = await keyAt(page, 0);
+  await page.mouse.move(x0, y0);
+  await page.mouse.down();
+  for (let k = 1; k <= 5; k++) await page.mouse.move(x0 + 10 * k, y0 - 6 * k);
+  await page.mouse.up();
+  await settle(page);
+  const s1 = await pageState(page);
+  assert.equal(s1.vk[0][0], 0, 'the first key stays at t = 0');
+  assert.ok(s1.vk[0][1] > s0.vk[0][1], `its v rose: ${s0.vk[0][1]} -> ${s1.vk[0][1]}`);
+  // Delete on it does nothing; the keyboard selection is that key.
+  await page.keyboard.press('Delete');
+  await settle(page);
+  assert.equal((await pageState(page)).vk.length, n, 'an end key is never deleted');
+  // Key 1 dragged far right stops 0.01 before key 2.
+  const [x1, y1] = await keyAt(page, 1);
+  await page.mouse.move(x1, y1);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(x1 + 60 * k, y1);
+  await page.mouse.up();
+  await settle(page);
+  const s2 = await pageState(page);
+  assert.ok(Math.abs(s2.vk[1][0] - (s2.vk[2][0] - 0.01)) < 1e-9, `key 1 at ${s2.vk[1][0]}, key 2 at ${s2.vk[2][0]}`);
+  // ArrowLeft moves it back by one pixel of t (at least 0.001).
+  await page.keyboard.press('ArrowLeft');
+  await settle(page);
+  const s3 = await pageState(page);
+  assert.ok(s3.vk[1][0] < s2.vk[1][0] && s3.vk[1][0] > s2.vk[1][0] - 0.02, `nudged: ${s2.vk[1][0]} -> ${s3.vk[1][0]}`);
+  assert.equal(s3.vk[1][1], s2.vk[1][1]);
+  // A click between keys 0 and 1 adds a key there, in t order.
+  const [a] = await keyAt(page, 0);
+  const [b] = await keyAt(page, 1);
+  const box = await page.locator('#keys').boundingBox();
+  await page.mouse.click((a + b) / 2, box.y + box.height / 2);
+  await settle(page);
+  const s4 = await pageState(page);
+  assert.equal(s4.vk.length, n + 1);
+  const ts = s4.vk.map((r) => r[0]);
+  assert.deepEqual(ts, [...ts].sort((p, q) => p - q), `keys in t order: ${ts}`);
+  assert.ok(ts[1] > 0 && ts[1] < s3.vk[1][0], `the new key is key 1: ${ts}`);
+  // Deleting it (selected by the click) gives the keys back.
+  await page.keyboard.press('Delete');
+  await settle(page);
+  assert.deepEqual((await pageState(page)).vk, s3.vk);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('phone: swipes over the path and the key editor scroll, a touch on a key drags it, a tap adds one', async () => {
+  const { page, problems } = await openPage();
+  await page.setViewportSize({ width: 390, height: 844 });
+  await gotoSpeed(page, '?e=velocity');
+  const touch = await touchScreen(page);
+  const s0 = await pageState(page);
+  // The path canvas: a swipe from its top-left corner (no point there) scrolls.
+  const stage = await page.locator('#stage').boundingBox();
+  const y0 = await page.evaluate(() => window.scrollY);
+  await touch(Array.from({ length: 10 }, (_, k) => [stage.x + 12, stage.y + stage.height - 12 - 10 * k]));
+  const y1 = await scrollAtRest(page, y0);
+  assert.ok(y1 > y0 + 20, `a swipe over the path scrolled (${y0} -> ${y1})`);
+  await settle(page);
+  assert.deepEqual(await pageState(page), s0, 'the swipe edited nothing');
+
+  // The key editor: a swipe from below the curve, away from the keys, scrolls.
+  await page.locator('#keys').scrollIntoViewIfNeeded();
+  await settle(page);
+  const keys = await page.locator('#keys').boundingBox();
+  const [k1x] = await keyAt(page, 1);
+  const [k2x] = await keyAt(page, 2);
+  const sx = (k1x + k2x) / 2;
+  const y2 = await page.evaluate(() => window.scrollY);
+  await touch(Array.from({ length: 8 }, (_, k) => [sx, keys.y + keys.height - 30 - 8 * k]));
+  const y3 = await scrollAtRest(page, y2);
+  assert.ok(y3 > y2 + 20, `a swipe over the keys scrolled (${y2} -> ${y3})`);
+  await settle(page);
+  assert.deepEqual(await pageState(page), s0, 'the swipe edited no key');
+
+  // A touch on key 1 drags it up, without scrolling.
+  const [hx, hy] = await keyAt(page, 1);
+  const y4 = await page.evaluate(() => window.scrollY);
+  await touch(Array.from({ length: 6 }, (_, k) => [hx, hy - 5 * k]));
+  await settle(page);
+  const s1 = await pageState(page);
+  assert.ok(s1.vk[1][1] > s0.vk[1][1], `key 1 dragged up: ${s0.vk[1]} -> ${s1.vk[1]}`);
+  assert.equal(await page.evaluate(() => window.scrollY), y4, 'the drag did not scroll');
+  // A tap between keys 1 and 2 adds a key.
+  const [a] = await keyAt(page, 1);
+  const [b] = await keyAt(page, 2);
+  const kb = await page.locator('#keys').boundingBox();
+  await touch([[(a + b) / 2, kb.y + kb.height - 40]]);
+  await settle(page);
+  assert.equal((await pageState(page)).vk.length, s0.vk.length + 1, 'the tap added a key');
+  await page.click('button.undo');
+  await settle(page);
+  assert.deepEqual((await pageState(page)).vk, s1.vk, 'Undo takes the key away');
   assert.deepEqual(problems, []);
   await page.close();
 });

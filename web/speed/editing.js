@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 // speed/editing.js: editing: path points, pins, keys, and scrubbing the plots.
-import { insertionIndex } from '../kit/polygon.js';
 import { R3, ROUND, WORLD } from '../kit/units.js';
 import { app, changed, clock, controls, loop, state, status, url } from './app.js';
 import { bezierHandles, keyRows, plotInfo } from './plots.js';
@@ -14,56 +13,31 @@ export const clampWorld = (p) => [
   ROUND(Math.min(WORLD[3], Math.max(WORLD[1], p[1]))),
 ];
 
-export function addHandle(x, y) {
-  const w = clampWorld(app.view.toWorld(x, y));
-  if (state.src === 'pins') {
-    if (state.pins.length >= MAX_POINTS) return null;
-    state.pins.push([state.pt, w[0], w[1]]);
-    changed();
-    return `q${state.pins.length - 1}`;
-  }
-  if (state.p.length >= MAX_POINTS) {
-    status.warn(`At most ${MAX_POINTS} points; delete one first.`);
-    return null;
-  }
-  const pts = state.p;
-  const scr = pts.map((p) => app.view.toScreen(p));
-  const at = insertionIndex(scr, [x, y], state.closed);
-  pts.splice(at, 0, w);
-  changed();
-  return `p${at}`;
-}
-
-export function moveHandle(id, x, y) {
-  const i = Number(id.slice(1));
-  const w = clampWorld(app.view.toWorld(x, y));
-  if (id[0] === 'p' && i < state.p.length) state.p[i] = w;
-  else if (id[0] === 'q' && i < state.pins.length) state.pins[i] = [state.pins[i][0], w[0], w[1]];
-  else return;
-  changed();
-}
-
-export function nudgeHandle(id, dx, dy) {
-  const i = Number(id.slice(1));
-  const list = id[0] === 'p' ? state.p : state.pins;
-  if (i >= list.length) return;
-  const k = 1 / app.view.scale;
-  const step = (v, d) => (d === 0 ? v : ROUND(v + Math.sign(d) * Math.max(0.1, Math.abs(d) * k)));
-  if (id[0] === 'p') state.p[i] = clampWorld([step(state.p[i][0], dx), step(state.p[i][1], dy)]);
-  else {
-    const [t, x, y] = state.pins[i];
-    const w = clampWorld([step(x, dx), step(y, dy)]);
-    state.pins[i] = [t, w[0], w[1]];
-  }
-  changed();
-}
-
-export function deleteHandle(id) {
-  const i = Number(id.slice(1));
-  if (id[0] === 'p' && i < state.p.length) state.p.splice(i, 1);
-  else if (id[0] === 'q' && i < state.pins.length) state.pins.splice(i, 1);
-  else return;
-  changed();
+// The path canvas's lists: the editor's points, or the position-time pins (t, x, y) placed
+// at the Pin time slider's t.
+export function pathLists() {
+  return [
+    {
+      prefix: 'p',
+      points: () => state.p,
+      active: () => state.src !== 'pins',
+      closed: () => state.closed,
+      clamp: clampWorld,
+      max: MAX_POINTS,
+      onFull: () => status.warn(`At most ${MAX_POINTS} points; delete one first.`),
+    },
+    {
+      prefix: 'q',
+      points: () => state.pins,
+      active: () => state.src === 'pins',
+      insert: 'end',
+      get: (row) => [row[1], row[2]],
+      set: (row, p) => [row[0], p[0], p[1]],
+      newRow: (p) => [state.pt, p[0], p[1]],
+      clamp: clampWorld,
+      max: MAX_POINTS,
+    },
+  ];
 }
 
 export function selectHandle(id) {
@@ -92,56 +66,42 @@ export function clampKeyValue(v) {
   return state.e === 'velocity' ? Math.min(6, Math.max(-3, v)) : Math.min(2, Math.max(-1, v));
 }
 
-export function setKeys(rows) {
-  if (state.e === 'velocity') state.vk = rows;
-  else state.dk = rows;
+// The key editor's view: (t, value) of the plot drawn last.
+export function keysView() {
+  const info = app.keysInfo;
+  if (!info) return null;
+  return { toScreen: ([t, v]) => info.toScreen(t, v), toWorld: (x, y) => info.toData(x, y) };
 }
 
-export function addKey(x, y) {
-  if (!app.keysInfo) return null;
-  const rows = keyRows().map((r) => r.slice());
-  if (rows.length >= MAX_KEYS) return null;
-  const [t, v] = app.keysInfo.toData(x, y);
+// A new key goes where its t sorts, strictly inside (0, 1) and 0.01 from every other key.
+function keyInsertion(rows, [t]) {
   if (!(t > 0 && t < 1)) return null;
   const tt = R3(t);
   if (rows.some((r) => Math.abs(r[0] - tt) < 0.01)) return null;
-  let at = rows.findIndex((r) => r[0] > tt);
-  if (at < 0) at = rows.length;
-  rows.splice(at, 0, [tt, R3(clampKeyValue(v))]);
-  setKeys(rows);
-  changed();
-  return `k${at}`;
+  const at = rows.findIndex((r) => r[0] > tt);
+  return at < 0 ? rows.length : at;
 }
 
-export function moveKey(id, x, y) {
-  if (!app.keysInfo) return;
-  const i = Number(id.slice(1));
-  const rows = keyRows().map((r) => r.slice());
-  if (i >= rows.length) return;
-  const [t, v] = app.keysInfo.toData(x, y);
-  const [lo, hi] = keyLimits(rows, i);
-  rows[i] = [R3(Math.min(hi, Math.max(lo, t))), R3(clampKeyValue(v))];
-  setKeys(rows);
-  changed();
-}
-
-export function nudgeKey(id, dx, dy) {
-  const i = Number(id.slice(1));
-  const rows = keyRows();
-  if (i >= rows.length || !app.keysInfo) return;
-  const [x, y] = app.keysInfo.toScreen(rows[i][0], rows[i][1]);
-  moveKey(id, x + dx, y + dy);
-}
-
-export function deleteKey(id) {
-  const i = Number(id.slice(1));
-  const rows = keyRows().map((r) => r.slice());
-  const vel = state.e === 'velocity';
-  if (rows.length <= 2 || i >= rows.length) return;
-  if (vel && (i === 0 || i === rows.length - 1)) return;
-  rows.splice(i, 1);
-  setKeys(rows);
-  changed();
+// The key editor's list: distance keys (t, s) or velocity keys (t, v) whose end keys stay at
+// t = 0 and 1 and are never deleted; at least two keys.
+export function keyLists() {
+  return [{
+    prefix: 'k',
+    points: keyRows,
+    insert: keyInsertion,
+    max: MAX_KEYS,
+    minStep: 0.001,
+    clamp: ([t, v], i, rows) => {
+      const [lo, hi] = keyLimits(rows, i);
+      return [R3(Math.min(hi, Math.max(lo, t))), R3(clampKeyValue(v))];
+    },
+    remove: (rows, i) => {
+      if (rows.length <= 2) return false;
+      if (state.e === 'velocity' && (i === 0 || i === rows.length - 1)) return false;
+      rows.splice(i, 1);
+      return true;
+    },
+  }];
 }
 
 // ---- plots: scrubbing -----------------------------------------------------------------------

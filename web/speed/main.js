@@ -4,15 +4,15 @@ import { load } from 'inbetween';
 import { boot } from '../kit/boot.js';
 import { setupCanvas } from '../kit/canvas.js';
 import { copyField } from '../kit/copy.js';
-import { dragHandles } from '../kit/handles.js';
+import { editor2d } from '../kit/editor2d.js';
 import { onSpace } from '../kit/loop.js';
 import { app, changed, clock, loop, page, state, status, url } from './app.js';
 import { build, disposeAll } from './build.js';
-import { addHandle, addKey, deleteHandle, deleteKey, moveHandle, moveKey, nudgeHandle, nudgeKey, scrubbable, selectHandle } from './editing.js';
+import { keyLists, keysView, pathLists, scrubbable, selectHandle } from './editing.js';
 import { buildGallery } from './gallery.js';
 import { applyPreset, buildControls, refreshControls, renderLegend, renderPanel, renderStatus, updateTimeUi } from './panel.js';
-import { bezierHandles, drawKeys, drawPlot, keyHandleList, keyRows, plotInfo } from './plots.js';
-import { drawStage, handleList } from './stage.js';
+import { bezierHandles, drawKeys, drawPlot, keyRows, plotInfo } from './plots.js';
+import { drawStage } from './stage.js';
 import { layoutMini, previewGap, rebuildAnimations, renderExports, setPlaying, setTime, updatePreviews } from './time.js';
 
 export function frame(now) {
@@ -60,8 +60,8 @@ export async function main() {
   const booted = await boot({ status, load });
   if (!booted) return;
   app.ib = booted.ib;
-  setupHandles(canvas, keysCanvas);
   setupUndo();
+  setupHandles(canvas, keysCanvas);
   exposeForTests(canvas);
   page.onDispose(disposeAll);
   buildGallery(document.getElementById('gallery'), (entry) => {
@@ -113,30 +113,24 @@ function setupCanvases() {
 
 // Dragging the path's points or pins, and the keys of the key editor.
 function setupHandles(canvas, keysCanvas) {
-  app.handles = dragHandles(canvas, {
-    handles: handleList,
-    onAdd: addHandle,
-    onMove: moveHandle,
-    onNudge: nudgeHandle,
-    onDelete: deleteHandle,
+  const edited = () => changed();
+  const flush = () => url.flush(state);
+  app.handles = editor2d(canvas, {
+    view: () => app.view,
+    lists: pathLists(),
+    onChange: edited,
     onSelect: selectHandle,
     onHover: () => loop.request(),
-    onDragEnd: () => {
-      url.flush(state);
-      app.undo.commit();
-    },
+    onDragEnd: flush,
+    undo: app.undo,
   });
-  app.keyHandles = dragHandles(keysCanvas, {
-    handles: keyHandleList,
-    onAdd: addKey,
-    onMove: moveKey,
-    onNudge: nudgeKey,
-    onDelete: deleteKey,
+  app.keyHandles = editor2d(keysCanvas, {
+    view: keysView,
+    lists: keyLists(),
+    onChange: edited,
     onSelect: () => app.keysCanvas.redraw(),
-    onDragEnd: () => {
-      url.flush(state);
-      app.undo.commit();
-    },
+    onDragEnd: flush,
+    undo: app.undo,
     hitRadius: 16,
   });
 }

@@ -221,11 +221,3 @@ export function drawKeys(ctx, { width, height }) {
     ctx.stroke();
   });
 }
-
-export function keyHandleList() {
-  if (!app.keysInfo) return [];
-  return keyRows().map(([t, v], i) => {
-    const [x, y] = app.keysInfo.toScreen(t, v);
-    return { id: `k${i}`, x, y };
-  });
-}

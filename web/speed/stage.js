@@ -7,20 +7,6 @@ import { COLORS } from './schema.js';
 
 // ---- drawing: the path -----------------------------------------------------------------
 
-export function handleList() {
-  if (!app.view) return [];
-  if (state.src === 'pins') {
-    return state.pins.map(([, x, y], i) => {
-      const [sx, sy] = app.view.toScreen([x, y]);
-      return { id: `q${i}`, x: sx, y: sy };
-    });
-  }
-  return state.p.map((p, i) => {
-    const [x, y] = app.view.toScreen(p);
-    return { id: `p${i}`, x, y };
-  });
-}
-
 export function label(ctx, x, y, text, color, align = 'left') {
   ctx.font = '600 11px system-ui, sans-serif';
   ctx.textAlign = align;
