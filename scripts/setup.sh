@@ -48,8 +48,9 @@ if [ -L node_modules ]; then
   # Shared with another checkout (a git worktree linking the main one's): npm ci here would
   # empty that checkout's node_modules, so it is left alone; only a different lockfile is told.
   shared="$(dirname "$(readlink -f node_modules)")"
-  [ -f "$shared/package-lock.json" ] && ! cmp -s package-lock.json "$shared/package-lock.json" \
-    && say "setup: WARNING node_modules is linked to $shared, whose package-lock.json differs; run npm ci there or unlink"
+  if [ -f "$shared/package-lock.json" ] && ! cmp -s package-lock.json "$shared/package-lock.json"; then
+    say "setup: WARNING node_modules is linked to $shared, whose package-lock.json differs; run npm ci there or unlink"
+  fi
 elif [ ! -f "$stamp" ] || [ package.json -nt "$stamp" ] || \
    { [ -f package-lock.json ] && [ package-lock.json -nt "$stamp" ]; }; then
   # npm ci is exact and reproducible; fall back to npm install when there is no lockfile or
