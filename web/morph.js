@@ -12,7 +12,10 @@ import { slider, select } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
 import { R3 } from './kit/units.js';
+import { isTouchDevice } from './kit/page.js';
+import { undoStack, undoButtons } from './kit/undo.js';
 import { drawCat, drawFox, drawnImage, coverImage } from './morph/images.js';
+import { editPointer } from './morph/editor.js';
 
 // ---- state ---------------------------------------------------------------------------------
 
@@ -71,6 +74,9 @@ let lastMs = 0;
 let lastCold = false;  // the last frame's time includes building the morph (or the first call)
 let framesDrawn = 0;
 let lastError = '';
+const touchFirst = isTouchDevice();
+let undo = null;  // the undo stack of the lines and grids (kit/undo.js)
+let drawLock = false;  // touch: a finger draws lines only while the Draw button is on
 
 function linesFromState(L) {
   return L.map((r) => ({ a: [[r[0], r[1]], [r[2], r[3]]], b: [[r[4], r[5]], [r[6], r[7]]] }));
@@ -245,100 +251,22 @@ function render() {
 
 // ---- editors -------------------------------------------------------------------------------
 
+// What the editor canvases edit (morph/editor.js).
+const editing = {
+  mode: () => state.m,
+  pairs: () => pairs,
+  grid: () => grids && { A: grids.A, B: grids.B, cols: state.gc, rows: state.gr },
+  select: (i) => { sel = i; },
+  drawLock: () => drawLock,
+  redraw: () => drawEditors(),
+  changed: () => changed(),
+  commit: () => undo?.commit(),
+};
+
 function setupEditor(id, which) {
   const canvas = document.getElementById(id);
-  const ctx = canvas.getContext('2d');
-  const v = { canvas, ctx, which };
-  views[id] = v;
-  const toNorm = (ev) => {
-    const r = canvas.getBoundingClientRect();
-    return [clamp01((ev.clientX - r.left) / r.width), clamp01((ev.clientY - r.top) / r.height)];
-  };
-  const scale = () => canvas.getBoundingClientRect().width || 1;
-  let drag = null;
-  canvas.addEventListener('pointerdown', (ev) => {
-    if (ev.button !== 0) return;
-    canvas.focus();
-    const p = toNorm(ev), tol = (ev.pointerType === 'touch' ? 22 : 12) / scale();
-    canvas.setPointerCapture(ev.pointerId);
-    if (state.m === 'mesh') {
-      const pts = grids[which];
-      let best = -1, bd = tol;
-      pts.forEach((q, i) => {
-        const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
-        if (d < bd) { bd = d; best = i; }
-      });
-      if (best >= 0) drag = { kind: 'grid', i: best };
-      return;
-    }
-    // Lines: an endpoint, a segment's body, or a new segment.
-    let hit = null;
-    pairs.forEach((pr, i) => {
-      const s = pr[which === 'A' ? 'a' : 'b'];
-      if (!s) return;
-      for (let e = 0; e < 2; e++) {
-        const d = Math.hypot(s[e][0] - p[0], s[e][1] - p[1]);
-        if (d < tol && (!hit || d < hit.d)) hit = { kind: 'end', i, e, d };
-      }
-    });
-    if (!hit)
-      pairs.forEach((pr, i) => {
-        const s = pr[which === 'A' ? 'a' : 'b'];
-        if (!s || hit) return;
-        if (distToSeg(p, s[0], s[1]) < tol * 0.7) hit = { kind: 'body', i, from: p, orig: s.map((q) => [...q]) };
-      });
-    if (hit) {
-      sel = hit.i;
-      drag = hit;
-    } else {
-      const key = which === 'A' ? 'a' : 'b', other = which === 'A' ? 'b' : 'a';
-      let i = pairs.findIndex((pr) => !pr[key] && pr[other]);
-      if (i < 0) {
-        pairs.push({ a: null, b: null });
-        i = pairs.length - 1;
-      }
-      pairs[i][key] = [[...p], [...p]];
-      sel = i;
-      drag = { kind: 'new', i, key, start: p };
-    }
-    drawEditors();
-  });
-  canvas.addEventListener('pointermove', (ev) => {
-    if (!drag) return;
-    const p = toNorm(ev);
-    if (drag.kind === 'grid') {
-      const pts = grids[which], c = state.gc, r = state.gr;
-      const i = Math.floor(drag.i / c), j = drag.i % c;
-      const q = pts[drag.i];
-      if (j > 0 && j < c - 1) q[0] = p[0];  // border points slide along their border
-      if (i > 0 && i < r - 1) q[1] = p[1];
-    } else {
-      const key = which === 'A' ? 'a' : 'b';
-      const s = pairs[drag.i][drag.key ?? key];
-      if (drag.kind === 'new') s[1] = p;
-      else if (drag.kind === 'end') s[drag.e] = p;
-      else {
-        const dx = p[0] - drag.from[0], dy = p[1] - drag.from[1];
-        for (let e = 0; e < 2; e++) s[e] = [clamp01(drag.orig[e][0] + dx), clamp01(drag.orig[e][1] + dy)];
-      }
-    }
-    changed();
-  });
-  const end = () => {
-    if (!drag) return;
-    if (drag.kind === 'new') {
-      const s = pairs[drag.i][drag.key];
-      if (Math.hypot(s[1][0] - s[0][0], s[1][1] - s[0][1]) * scale() < 4) {  // a click, not a line
-        pairs[drag.i][drag.key] = null;
-        if (!pairs[drag.i].a && !pairs[drag.i].b) pairs.splice(drag.i, 1);
-        sel = -1;
-      }
-    }
-    drag = null;
-    changed();
-  };
-  canvas.addEventListener('pointerup', end);
-  canvas.addEventListener('pointercancel', end);
+  views[id] = { canvas, ctx: canvas.getContext('2d'), which };
+  editPointer(canvas, which, editing);
   canvas.addEventListener('keydown', (ev) => {
     if ((ev.key === 'Delete' || ev.key === 'Backspace') && sel >= 0 && state.m === 'lines') {
       deleteSelected();
@@ -357,12 +285,6 @@ function setupEditor(id, which) {
     const file = ev.dataTransfer?.files?.[0];
     if (file) loadFile(which, file);
   });
-}
-
-function distToSeg(p, a, b) {
-  const vx = b[0] - a[0], vy = b[1] - a[1], l2 = vx * vx + vy * vy;
-  const u = l2 > 0 ? Math.min(1, Math.max(0, ((p[0] - a[0]) * vx + (p[1] - a[1]) * vy) / l2)) : 0;
-  return Math.hypot(p[0] - a[0] - u * vx, p[1] - a[1] - u * vy);
 }
 
 const imageCanvases = {};
@@ -488,9 +410,10 @@ function buildControls() {
   document.getElementById('reset-grid').addEventListener('click', () => {
     grids = { A: regular(state.gc, state.gr), B: regular(state.gc, state.gr) };
     changed();
+    undo?.commit();
   });
   document.getElementById('delete-line').addEventListener('click', deleteSelected);
-  document.getElementById('clear-lines').addEventListener('click', () => { pairs = []; sel = -1; changed(); });
+  document.getElementById('clear-lines').addEventListener('click', () => { pairs = []; sel = -1; changed(); undo?.commit(); });
   document.getElementById('default-images').addEventListener('click', () => {
     images.custom.A = images.custom.B = null;
     makeImages();
@@ -510,6 +433,7 @@ function buildControls() {
     for (const c of controls) c.refresh();
     makeImages();
     changed();
+    undo?.commit();
   });
   document.getElementById('export-png').addEventListener('click', exportPng);
   document.getElementById('export-webm').addEventListener('click', exportWebm);
@@ -523,6 +447,7 @@ function deleteSelected() {
   pairs.splice(sel, 1);
   sel = -1;
   changed();
+  undo?.commit();
 }
 
 async function loadFile(which, file) {
@@ -623,13 +548,50 @@ function changed({ render: doRender = true } = {}) {
   document.getElementById('sec-mesh').hidden = state.m !== 'mesh';
   document.getElementById('about').textContent = ABOUT[state.m];
   document.getElementById('hint').innerHTML = state.m === 'lines'
-    ? 'Drag in <b>A</b> to draw a feature line, then drag its match in <b>B</b> (the dashed hint shows the one waiting). Drag an endpoint or a line to move it; <kbd>Delete</kbd> removes the selected pair; <kbd>Space</kbd> plays. Drop image files on A or B.'
-    : 'Drag a grid point in <b>A</b> or <b>B</b> (border points slide along the border). Rows must stay left-to-right and columns top-to-bottom. <kbd>Space</kbd> plays. Drop image files on A or B.';
+    ? (touchFirst
+      ? 'Tap in <b>A</b> to add a feature line (or turn on <b>Draw</b> and drag one), then its match in <b>B</b> (the dashed hint shows the one waiting). Drag an endpoint or a line to move it; a swipe elsewhere scrolls.'
+      : 'Drag in <b>A</b> to draw a feature line, then drag its match in <b>B</b> (the dashed hint shows the one waiting). Drag an endpoint or a line to move it; <kbd>Delete</kbd> removes the selected pair; <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes; <kbd>Space</kbd> plays. Drop image files on A or B.')
+    : (touchFirst
+      ? 'Drag a grid point in <b>A</b> or <b>B</b> (border points slide along the border); a swipe elsewhere scrolls. Rows must stay left-to-right and columns top-to-bottom.'
+      : 'Drag a grid point in <b>A</b> or <b>B</b> (border points slide along the border). Rows must stay left-to-right and columns top-to-bottom. <kbd>Ctrl</kbd>+<kbd>Z</kbd> undoes; <kbd>Space</kbd> plays. Drop image files on A or B.');
+  document.getElementById('draw-lock').hidden = state.m !== 'lines';
   syncTime();
   drawEditors();
   if (doRender) render();
   if (!playing) url.write(state);
   document.getElementById('live').textContent = `live C++ objects: ${ib ? ib.liveInstances() : 0}`;
+}
+
+// ---- undo and the touch draw lock --------------------------------------------------------
+
+// Undo / Redo of the edits: the line pairs (pending halves too) and both grids with their
+// size. Ctrl/Cmd+Z, Ctrl+Shift+Z / Ctrl+Y and the buttons beside Play.
+function setupUndo() {
+  const b = undoButtons();
+  document.getElementById('edit-tools').append(b.el);
+  undo = undoStack({
+    capture: () => ({ pairs, grids, gc: state.gc, gr: state.gr }),
+    restore: (snap) => {
+      if (snap.gc !== state.gc || snap.gr !== state.gr) disposeMorph();
+      pairs = snap.pairs;
+      grids = snap.grids;
+      state.gc = snap.gc;
+      state.gr = snap.gr;
+      sel = -1;
+      for (const c of controls) c.refresh();
+      changed();
+    },
+    undoButton: b.undo,
+    redoButton: b.redo,
+  });
+}
+
+function setDrawLock(on) {
+  drawLock = on;
+  const b = document.getElementById('draw-lock');
+  b.setAttribute('aria-pressed', String(on));
+  b.classList.toggle('primary', on);
+  b.textContent = on ? 'Drawing: on' : 'Draw';
 }
 
 // ---- start ---------------------------------------------------------------------------------
@@ -656,6 +618,8 @@ async function main() {
   buildControls();
   makeImages();
   grids = gridsFromState();
+  setupUndo();
+  document.getElementById('draw-lock').addEventListener('click', () => setDrawLock(!drawLock));
   timeInput().addEventListener('input', () => {
     state.t = Number(timeInput().value);
     if (playing) setPlaying(false);
@@ -688,6 +652,9 @@ window.__morph = {
   lastExport: null,
   liveInstances: () => ib.liveInstances(),
   flushUrl: () => url.flush(state),
+  get undoSize() { return undo ? undo.size : 0; },
+  get drawLock() { return drawLock; },
+  setDrawLock,
 };
 
 main();

@@ -134,14 +134,26 @@ export function assertSamePixels(a, b, what) {
   assert.fail(`${what}: canvas pixels differ (images in test-results/${name}-*.png)`);
 }
 
-// window.scrollY once a scroll that started from `from` has come to rest (a touch swipe
+// How far a swipe has scrolled: window.scrollY plus the scrollTop of the .stage elements (on
+// phones the stage is sticky and scrolls inside its 62vh first, kit/kit.css; a swipe over it
+// scrolls the stage until its end, then the page).
+export const scrollOffset = (page) => page.evaluate(() =>
+  window.scrollY + [...document.querySelectorAll('.stage')].reduce((sum, el) => sum + el.scrollTop, 0));
+
+// Scrolls the page and the stages back to the top.
+export const scrollHome = (page) => page.evaluate(() => {
+  for (const el of document.querySelectorAll('.stage')) el.scrollTop = 0;
+  window.scrollTo(0, 0);
+});
+
+// scrollOffset(page) once a scroll that started from `from` has come to rest (a touch swipe
 // starts scrolling a little after its touches and keeps going with momentum after touchEnd):
 // moved away from `from` and unchanged over one `step` ms, or the last value after `max` ms.
 export async function scrollAtRest(page, from, { step = 100, max = 3000 } = {}) {
-  let y = await page.evaluate(() => window.scrollY);
+  let y = await scrollOffset(page);
   for (let waited = 0; waited < max; waited += step) {
     await page.waitForTimeout(step);
-    const next = await page.evaluate(() => window.scrollY);
+    const next = await scrollOffset(page);
     if (next === y && next !== from) return y;
     y = next;
   }

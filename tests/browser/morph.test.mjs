@@ -6,12 +6,14 @@
 // adds a matched pair (and the URL); the mesh mode from the URL, dragging a grid point;
 // a zero-length line from the URL shows the library's message; PNG and WebM export download;
 // a user image through the file picker;
-// Play moves t; Reset; live C++ objects stay bounded.
+// Play moves t; Reset; live C++ objects stay bounded; undo / redo of line and grid edits
+// (Ctrl+Z, Ctrl+Shift+Z, the buttons); on a phone (CDP touch) a swipe over an editor scrolls,
+// a touch on an endpoint or a grid point drags it, a tap adds a line, Draw lets a finger draw.
 //
 // Needs dist/inbetween.mjs with the morph API and /usr/bin/chromium.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReadyOrError, settle, canvasPixels, inkedShare, statusText } from './harness.mjs';
+import { useBrowser, waitForReadyOrError, settle, canvasPixels, inkedShare, statusText, scrollAtRest, scrollOffset, scrollHome, touchScreen } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -165,6 +167,178 @@ test('bad input shows the library message; export; play; reset', async () => {
   assert.equal((await st(page)).t, 0.5);
   assert.equal((await model(page)).complete, 10);
   assert.ok((await page.evaluate(() => window.__morph.liveInstances())) <= 1);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('undo / redo: line pairs, Delete, grid drags and the grid size (keys and buttons)', async () => {
+  const { page, problems } = await openPage();
+  await goto(page);
+  const L0 = (await st(page)).L;
+  await dragIn(page, 'A', [0.1, 0.9], [0.2, 0.95]);
+  await dragIn(page, 'B', [0.12, 0.88], [0.25, 0.93]);
+  assert.equal((await model(page)).complete, 11);
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  let m = await model(page);
+  assert.deepEqual([m.pairs, m.pending], [11, 1], 'Ctrl+Z takes the match in B away');
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  assert.deepEqual((await st(page)).L, L0, 'Ctrl+Z again: the lines as loaded');
+  assert.equal((await model(page)).pairs, 10);
+  await page.keyboard.press('Control+Shift+z');
+  await page.keyboard.press('Control+Shift+z');
+  await settle(page);
+  assert.equal((await model(page)).complete, 11, 'Ctrl+Shift+Z twice redoes both');
+  // Dragging an endpoint is one step.
+  const L1 = (await st(page)).L;
+  await dragIn(page, 'A', [L0[2][0], L0[2][1]], [L0[2][0], L0[2][1] - 0.1]);
+  assert.ok((await st(page)).L[2][1] < L0[2][1] - 0.05, 'endpoint dragged');
+  await page.click('button.undo');
+  await settle(page);
+  assert.deepEqual((await st(page)).L, L1, 'the Undo button puts the endpoint back');
+  // Delete selected is undoable.
+  await page.click('button.redo');
+  const L2 = (await st(page)).L[2];
+  await dragIn(page, 'A', [L2[0], L2[1]], [L2[0], L2[1]]);  // a click on its start selects pair 3
+  await page.click('#delete-line');
+  await settle(page);
+  assert.equal((await model(page)).pairs, 10);
+  await page.click('button.undo');
+  await settle(page);
+  assert.equal((await model(page)).pairs, 11, 'Undo brings the deleted pair back');
+
+  // Mesh: a grid drag, then a new grid size, each one step.
+  await page.selectOption('select[data-key="m"]', 'mesh');
+  await settle(page);
+  const g0 = (await model(page)).grid;
+  const q = g0.A[6];
+  await dragIn(page, 'A', q, [q[0] + 0.06, q[1] + 0.04]);
+  assert.ok(Math.abs((await model(page)).grid.A[6][0] - (q[0] + 0.06)) < 0.01, 'grid point dragged');
+  const size0 = await page.evaluate(() => window.__morph.undoSize);
+  await page.evaluate(() => {
+    const r = document.querySelector('input[data-key="gc"]');
+    r.value = '7';
+    r.dispatchEvent(new Event('input', { bubbles: true }));
+    r.dispatchEvent(new Event('change', { bubbles: true }));
+  });
+  await page.waitForFunction(() => window.__morph.state.gc === 7 && window.__morph.model.grid.A.length === 35);
+  await page.waitForFunction((n) => window.__morph.undoSize === n + 1, size0);  // the slider's change commits after its event
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  assert.equal((await st(page)).gc, 5, 'Ctrl+Z: the grid size back to 5');
+  assert.equal(await page.inputValue('input[data-key="gc"]'), '5', 'and its slider');
+  assert.ok(Math.abs((await model(page)).grid.A[6][0] - (q[0] + 0.06)) < 0.01, 'with the dragged point');
+  assert.equal((await model(page)).error, '');
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  assert.deepEqual((await model(page)).grid, g0, 'Ctrl+Z: the grid before the drag');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+// A normalized point of editor `which` at least `px` CSS pixels from every line of its image
+// (the page's own lines), scanning from the bottom left.
+async function emptySpot(page, which, px = 40) {
+  return page.evaluate(([w, m]) => {
+    const key = w === 'A' ? 0 : 4;
+    const width = document.getElementById(`edit${w}`).getBoundingClientRect().width;
+    const segs = window.__morph.state.L.map((r) => [[r[key], r[key + 1]], [r[key + 2], r[key + 3]]]);
+    const dist = (p, [a, b]) => {
+      const vx = b[0] - a[0], vy = b[1] - a[1], l2 = vx * vx + vy * vy;
+      const u = l2 > 0 ? Math.min(1, Math.max(0, ((p[0] - a[0]) * vx + (p[1] - a[1]) * vy) / l2)) : 0;
+      return Math.hypot(p[0] - a[0] - u * vx, p[1] - a[1] - u * vy);
+    };
+    for (let y = 0.95; y > 0.05; y -= 0.05) {
+      for (let x = 0.1; x < 0.9; x += 0.05) {
+        if (segs.every((sg) => dist([x, y], sg) * width > m)) return [x, y];
+      }
+    }
+    return null;
+  }, [which, px]);
+}
+const screenIn = (page, which, p) => page.evaluate(([w, q]) => window.__morph.toScreen(w, q), [which, p]);
+const scrolled = scrollOffset;
+
+test('phone: a swipe over an editor scrolls, a touch on an endpoint drags, a tap adds a line, Draw draws; grid points drag', async () => {
+  const { page, problems } = await openPage();
+  await page.setViewportSize({ width: 390, height: 844 });
+  await goto(page);
+  const touch = await touchScreen(page);
+  const s0 = await st(page);
+  const spot = await emptySpot(page, 'A');
+  assert.ok(spot, 'editor A has an empty spot');
+  const [sx, sy] = await screenIn(page, 'A', spot);
+  const y0 = await scrolled(page);
+  await touch(Array.from({ length: 10 }, (_, k) => [sx, sy - 12 * k]));
+  const y1 = await scrollAtRest(page, y0);
+  assert.ok(y1 > y0 + 20, `the page scrolled (${y0} -> ${y1})`);
+  await settle(page);
+  assert.deepEqual(await st(page), s0, 'the swipe edited nothing');
+  assert.equal((await model(page)).pairs, 10);
+
+  // A touch on the start of line 3 (the nose) in A drags it up, without scrolling.
+  await scrollHome(page);
+  await settle(page);
+  const width = await page.evaluate(() => document.getElementById('editA').getBoundingClientRect().width);
+  const [hx, hy] = await screenIn(page, 'A', [s0.L[2][0], s0.L[2][1]]);
+  await touch(Array.from({ length: 6 }, (_, k) => [hx, hy - 4 * k]));
+  await settle(page);
+  const s1 = await st(page);
+  assert.ok(Math.abs(s1.L[2][1] - (s0.L[2][1] - 20 / width)) < 0.01, `endpoint dragged up: ${s0.L[2][1]} -> ${s1.L[2][1]}`);
+  assert.equal(s1.L[2][0], s0.L[2][0]);
+  assert.equal(await scrolled(page), 0, 'the drag did not scroll');
+
+  // A tap in A adds a line centred there, a tap in B its match; Undo takes the match away.
+  const tapA = await emptySpot(page, 'A');
+  await touch([await screenIn(page, 'A', tapA)]);
+  await settle(page);
+  let m = await model(page);
+  assert.deepEqual([m.pairs, m.pending], [11, 1], 'the tap in A added a line');
+  const tapB = await emptySpot(page, 'B');
+  await touch([await screenIn(page, 'B', tapB)]);
+  await settle(page);
+  const s2 = await st(page);
+  assert.equal(s2.L.length, 11, 'the tap in B matched it');
+  const added = s2.L[10];
+  assert.ok(Math.abs((added[0] + added[2]) / 2 - tapA[0]) < 0.01 && Math.abs(added[1] - tapA[1]) < 0.01, `centred on the tap: ${added}`);
+  assert.ok(Math.abs(added[2] - added[0] - 0.12) < 0.002, `0.12 long: ${added}`);
+  await page.click('button.undo');
+  await settle(page);
+  m = await model(page);
+  assert.deepEqual([m.pairs, m.pending], [11, 1], 'Undo: the match is gone');
+
+  // Draw on: a finger stroke over empty canvas draws the match in B instead of scrolling.
+  await page.click('#draw-lock');
+  assert.equal(await page.getAttribute('#draw-lock', 'aria-pressed'), 'true');
+  await scrollHome(page);
+  await settle(page);
+  const [bx, by] = await screenIn(page, 'B', tapB);
+  await touch(Array.from({ length: 8 }, (_, k) => [bx + 3 * k, by - 6 * k]));
+  await settle(page);
+  assert.equal((await model(page)).complete, 11, 'the stroke drew the match');
+  assert.equal(await scrolled(page), 0, 'drawing did not scroll');
+  await page.click('#draw-lock');
+
+  // Mesh: a swipe from a cell's middle scrolls, a touch on grid point 6 drags it.
+  await page.selectOption('select[data-key="m"]', 'mesh');
+  await settle(page);
+  const g0 = (await model(page)).grid;
+  const [cx, cy] = await screenIn(page, 'A', [0.125, 0.375]);
+  const y2 = await scrolled(page);
+  await touch(Array.from({ length: 10 }, (_, k) => [cx, cy - 12 * k]));
+  const y3 = await scrollAtRest(page, y2);
+  assert.ok(y3 > y2 + 20, `mesh: the page scrolled (${y2} -> ${y3})`);
+  await settle(page);
+  assert.deepEqual((await model(page)).grid, g0, 'the swipe moved no grid point');
+  await scrollHome(page);
+  await settle(page);
+  const [gx, gy] = await screenIn(page, 'A', g0.A[6]);
+  await touch(Array.from({ length: 6 }, (_, k) => [gx + 4 * k, gy]));
+  await settle(page);
+  const g1 = (await model(page)).grid;
+  assert.ok(Math.abs(g1.A[6][0] - (g0.A[6][0] + 20 / width)) < 0.01, `grid point dragged: ${g0.A[6]} -> ${g1.A[6]}`);
+  assert.equal(await scrolled(page), 0);
   assert.deepEqual(problems, []);
   await page.close();
 });

@@ -10,7 +10,7 @@
 // Needs dist/inbetween.mjs with the smoothing API and /usr/bin/chromium.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReadyOrError, settle, canvasPixels, inkedShare, statusText, scrollAtRest } from './harness.mjs';
+import { useBrowser, waitForReadyOrError, settle, canvasPixels, inkedShare, statusText, scrollAtRest, scrollOffset } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -184,16 +184,11 @@ test('phone: a swipe over the canvas scrolls and keeps the data; Draw lets a fin
   const x0 = box.x + box.width / 2;
   const y0 = box.y + box.height * 0.8;
   const swipe = Array.from({ length: 10 }, (_, k) => [x0, y0 - 12 * k]);
-  // In headless Chromium the first CDP-touch swipe over this canvas does not scroll (later ones
-  // do; Deform 2D's first does): one swipe first, which must not edit either (s0 below).
-  await touch(swipe);
-  await scrollAtRest(page, -1, { max: 500 });
-  await page.evaluate(() => window.scrollTo(0, 0));
-  await settle(page);
-  const scroll0 = await page.evaluate(() => window.scrollY);
+  // The phone's sticky stage scrolls inside its 62vh first (then the page): both count.
+  const scroll0 = await scrollOffset(page);
   await touch(swipe);
   const scrolled = await scrollAtRest(page, scroll0);
-  assert.ok(scrolled > 20, `the page scrolled (to ${scrolled})`);
+  assert.ok(scrolled > scroll0 + 20, `the swipe scrolled (${scroll0} -> ${scrolled})`);
   await settle(page);
   assert.deepEqual(await st(page), s0, 'the swipe did not replace the data');
   // With Draw on, the same finger draws a new path.

@@ -20,6 +20,9 @@
 // the page does not scroll), and a tap (press and release within 10 px, no scroll) on empty
 // canvas adds a point. touchEditsAll() -> true (optional) makes every one-finger touch an
 // edit, for a mode the user switched on (drawing).
+//
+// touchGate(canvas, { hits, editsAll }) is the touch rule alone, for a canvas with its own
+// pointer handling.
 
 const TAP_SLOP = 10;  // CSS px a touch may move and still be a tap
 
@@ -29,9 +32,11 @@ export function dragHandles(canvas, options) {
   // canvas that may become a tap ({ pointerId, x, y }).
   const s = { canvas, o: withDefaults(options), selected: null, hovered: null, drag: null, tap: null };
   if (!canvas.hasAttribute('tabindex')) canvas.tabIndex = 0;
-  canvas.style.touchAction = 'pan-y pinch-zoom';
+  const gate = touchGate(canvas, {
+    editsAll: () => s.o.touchEditsAll(),
+    hits: (x, y) => !!hit(s, x, y, Math.max(32, s.o.hitRadius)),
+  });
   const listeners = [
-    ['touchstart', (ev) => touchStart(s, ev), { passive: false }],
     ['pointerdown', (ev) => press(s, ev)],
     ['pointermove', (ev) => move(s, ev)],
     ['pointerup', (ev) => release(s, ev)],
@@ -46,6 +51,7 @@ export function dragHandles(canvas, options) {
     get dragging() { return s.drag ? s.drag.id : null; },
     select: (id) => select(s, id),
     destroy() {
+      gate.destroy();
       for (const [type, fn] of listeners) canvas.removeEventListener(type, fn);
     },
   };
@@ -101,17 +107,26 @@ function setHover(s, id) {
   s.o.onHover(id);
 }
 
-// A touch that starts on a handle (or any touch while touchEditsAll()) edits: cancel its
-// touchstart so the browser does not scroll; the pointer events that follow drag.
-function touchStart(s, ev) {
-  if (ev.touches.length !== 1) return;
-  if (s.o.touchEditsAll()) {
-    ev.preventDefault();
-    return;
-  }
-  const t = ev.touches[0];
-  const r = s.canvas.getBoundingClientRect();
-  if (hit(s, t.clientX - r.left, t.clientY - r.top, Math.max(32, s.o.hitRadius))) ev.preventDefault();
+// touchGate(canvas, { hits(x, y) -> bool, editsAll() -> bool }): the touch rule of an editor
+// canvas that does its own pointer handling. A one-finger swipe scrolls the page (touch-action
+// pan-y pinch-zoom) unless it starts where hits(x, y) (CSS px inside the canvas) says there is
+// something to drag, or editsAll() (a drawing mode the user switched on): then its touchstart
+// is cancelled, so the browser does not scroll and the pointer events that follow edit.
+// Returns { destroy() }.
+export function touchGate(canvas, { hits, editsAll = () => false }) {
+  canvas.style.touchAction = 'pan-y pinch-zoom';
+  const onTouch = (ev) => {
+    if (ev.touches.length !== 1) return;
+    if (editsAll()) {
+      ev.preventDefault();
+      return;
+    }
+    const t = ev.touches[0];
+    const r = canvas.getBoundingClientRect();
+    if (hits(t.clientX - r.left, t.clientY - r.top)) ev.preventDefault();
+  };
+  canvas.addEventListener('touchstart', onTouch, { passive: false });
+  return { destroy: () => canvas.removeEventListener('touchstart', onTouch) };
 }
 
 // pointerdown: grab the handle under the pointer, or add one (a touch on empty canvas waits
