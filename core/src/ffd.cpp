@@ -476,8 +476,13 @@ glm::dmat3 Lattice::jacobian(const glm::dvec3& x) const {
     const bool periodic[3] = {false, cyl, false};
     AxisEval e[3];
     for (int a = 0; a < 3; ++a) evalAxis(axes_[a], l[a], e[a], true);
-    const dvec3* P = cyl ? offsets_.data() : points_.data();
-    dvec3 dl[3];  // dF/d(local coordinate a)
+    // Displacement form for both kinds, F(x) = x + D(x): the rest lattice reproduces x exactly
+    // (linear precision, extrapolated too), so J = I + sum_a dD/dl_a (x) grad l_a. Far outside
+    // an extrapolating lattice the basis derivatives are huge with alternating signs; summed
+    // over the absolute control points they cancel catastrophically, over the offsets only
+    // what was moved contributes (at rest J is I exactly).
+    const dvec3* P = offsets_.data();
+    dvec3 dl[3];  // dD/d(local coordinate a)
     for (int a = 0; a < 3; ++a) {
         const double* w[3] = {e[0].n, e[1].n, e[2].n};
         w[a] = e[a].dn;
@@ -490,7 +495,7 @@ glm::dmat3 Lattice::jacobian(const glm::dvec3& x) const {
         return J;
     };
     if (!cyl) {
-        glm::dmat3 J(0.0);
+        glm::dmat3 J(1.0);
         for (int a = 0; a < 3; ++a) J += glm::outerProduct(dl[a], rows_[a]);
         return finiteResult(J);
     }

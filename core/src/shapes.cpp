@@ -409,9 +409,13 @@ void detail::validateKeyShapes(const std::vector<KeyShape>& shapes, const char* 
         if (s.points.size() < need)
             fail(fn, ": shapes[", k, "] needs at least ", need, " points as ", s.closed ? "a closed" : "an open",
                  " shape (got ", s.points.size(), ")");
-        for (std::size_t i = 0; i < s.points.size(); ++i)
+        for (std::size_t i = 0; i < s.points.size(); ++i) {
             if (!std::isfinite(s.points[i].x) || !std::isfinite(s.points[i].y))
                 fail(fn, ": shapes[", k, "].points[", i, "] has a NaN or infinite coordinate");
+            if (!(std::fabs(s.points[i].x) <= kMaxCoordinate && std::fabs(s.points[i].y) <= kMaxCoordinate))
+                fail(fn, ": shapes[", k, "].points[", i, "] must have coordinates within +-", kMaxCoordinateText,
+                     " (got (", s.points[i].x, ", ", s.points[i].y, "))");
+        }
     }
 }
 

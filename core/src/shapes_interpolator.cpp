@@ -78,9 +78,13 @@ void ShapeInterpolator::setPins(const std::vector<MovingPoint>& pins) {
             fail(fn, ": pins[", p, "] has ", q.times.size(), " times but ", q.positions.size(), " positions");
         const std::string arg = "pins[" + std::to_string(p) + "].times";
         checkTimes(q.times, fn, arg.c_str());
-        for (std::size_t j = 0; j < q.positions.size(); ++j)
+        for (std::size_t j = 0; j < q.positions.size(); ++j) {
             if (!std::isfinite(q.positions[j].x) || !std::isfinite(q.positions[j].y))
                 fail(fn, ": pins[", p, "].positions[", j, "] has a NaN or infinite coordinate");
+            if (!(std::fabs(q.positions[j].x) <= kMaxCoordinate && std::fabs(q.positions[j].y) <= kMaxCoordinate))
+                fail(fn, ": pins[", p, "].positions[", j, "] must have coordinates within +-", kMaxCoordinateText,
+                     " (got (", q.positions[j].x, ", ", q.positions[j].y, "))");
+        }
     }
     const std::size_t m = pins.size();
     auto dist = [&](std::size_t i, std::size_t j) {

@@ -10,9 +10,33 @@
 
 namespace inbetween::detail {
 
+namespace {
+
+// The weights do not change when the key times and t are scaled together. Times spanning
+// less than 2^-500 (steps of a few denormals) or more than 2^500 are evaluated scaled by a
+// power of 2 to a span near 1 (exact), where h^2 and 1 / h^2 stay finite; a span beyond
+// the double range is first scaled by 1/4. Returns the exponent, 0 for every other span.
+int timeScale(const std::vector<double>& T) {
+    const double span = T.back() - T.front();
+    if (!std::isfinite(span)) return -2;
+    if (!(span > 0.0) || (span > 0x1p-500 && span < 0x1p500)) return 0;
+    return -std::ilogb(span);
+}
+
+// x 2^e for each value (ldexp: 2^e itself may not be a double, 2^1071 for denormal steps).
+std::vector<double> scaled(const std::vector<double>& T, int e) {
+    std::vector<double> out(T);
+    for (double& x : out) x = std::ldexp(x, e);
+    return out;
+}
+
+}  // namespace
+
 // Natural cubic spline through (T_i, y_i): the second derivatives are M = G y (G is K x K,
-// row-major); G's column j solves the tridiagonal system for the unit data e_j.
+// row-major); G's column j solves the tridiagonal system for the unit data e_j. For the
+// times of timeScale(T) (G has units of 1 / time^2; splineWeights scales the same way).
 std::vector<double> naturalMatrix(const std::vector<double>& T) {
+    if (T.size() >= 2 && timeScale(T) != 0) return naturalMatrix(scaled(T, timeScale(T)));
     const std::size_t K = T.size();
     std::vector<double> G(K * K, 0.0);
     if (K < 3) return G;
@@ -45,6 +69,11 @@ std::vector<double> naturalMatrix(const std::vector<double>& T) {
 // w[j]: weight of key j at time t (already clamped into [T_0, T_{K-1}]).
 void splineWeights(const std::vector<double>& T, ShapeSpline mode, const std::vector<double>& G, double t,
                    std::vector<double>& w, const std::vector<char>* held) {
+    if (T.size() >= 2 && timeScale(T) != 0) {
+        const int e = timeScale(T);
+        splineWeights(scaled(T, e), mode, G, std::ldexp(t, e), w, held);
+        return;
+    }
     const std::size_t K = T.size();
     w.assign(K, 0.0);
     if (K == 1) {

@@ -56,6 +56,11 @@ void checkLattice(fuzz::Input& in, Lattice& l, bool atRest = true) {
         FUZZ_CHECK(fuzz::finite(q) && fuzz::finite(l.localCoordinates(p)));
         if (atRest && (l.contains(p) || o.outside == OutsidePoints::Keep))
             FUZZ_CHECK(glm::length(q - p) <= 1e-9 * (scale + glm::length(p)));
+        // Control points exactly at rest: the Jacobian is the identity exactly, however far
+        // out an extrapolating lattice is evaluated (the displacement form has nothing to
+        // cancel), or refused.
+        if (l.controlPoints() == l.restPoints())
+            fuzz::tries([&] { FUZZ_CHECK(l.jacobian(p) == glm::dmat3(1.0)); });
     }
     // Move control points, then deform: finite, and the batch agrees.
     const auto counts = l.counts();
@@ -72,12 +77,11 @@ void checkLattice(fuzz::Input& in, Lattice& l, bool atRest = true) {
     for (std::size_t i = 0; i < pts.size(); ++i) {
         const dvec3 q = l.deform(pts[i]);
         FUZZ_CHECK(q.x == out[3 * i] && q.y == out[3 * i + 1] && q.z == out[3 * i + 2]);
-        // Outside with Extrapolate the tensor-product Jacobian cancels catastrophically (NaN far
-        // out: a known open finding, tests/fuzz/README.md); checked inside.
-        if (l.contains(pts[i])) {
+        // Finite (or refused: far out the extrapolated derivative can leave the double range).
+        fuzz::tries([&] {
             const glm::dmat3 J = l.jacobian(pts[i]);
             for (int c = 0; c < 3; ++c) FUZZ_CHECK(fuzz::finite(J[c]));
-        }
+        });
         FUZZ_CHECK(l.contains(pts[i]) || o.outside == OutsidePoints::Extrapolate || q == pts[i]);
     }
 }

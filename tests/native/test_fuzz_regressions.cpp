@@ -525,3 +525,76 @@ TEST_CASE("fuzz: moving point constraints are met exactly, whatever the shapes' 
     // Between path keys the pinned vertex follows its path, the others stay finite.
     for (const glm::dvec2& q : si.at(-46.5)) CHECK((std::isfinite(q.x) && std::isfinite(q.y)));
 }
+
+TEST_CASE("fuzz: Jacobians far outside an extrapolating lattice keep their precision", "[fuzz][ffd]") {
+    // fuzz_ffd (full-range numbers): 1e9 lattice widths out, the Jacobian summed the basis
+    // derivatives (~1e18, alternating signs) over the absolute control points: entries of the
+    // rest lattice's Jacobian, exactly I, came out off by orders of magnitude. It is summed
+    // over the offsets from the rest lattice now (F = x + D, the rest lattice reproduces x).
+    LatticeOptions o;
+    o.origin = {3.0, -2.0, 5.0};
+    o.s = {2.0, 0.0, 0.0};
+    o.t = {0.0, 2.0, 0.0};
+    o.u = {0.0, 0.0, 2.0};
+    o.divisions = {3, 3, 3};
+    o.degree = {3, 3, 3};  // one Bernstein cubic per axis
+    o.outside = OutsidePoints::Extrapolate;
+    Lattice l(o);
+    const glm::dvec3 far = o.origin + 1e9 * o.s + 0.5 * o.t + 0.25 * o.u;
+    CHECK(l.jacobian(far) == glm::dmat3(1.0));
+    // One control point, (0, 0, 0), moved by delta: D(x) = delta B0(s) B0(t) B0(u) with
+    // B0(x) = (1 - x)^3 in local coordinates (x - origin) / 2, so
+    // J = I + delta (grad of B0 B0 B0), grad = (B0'(s) B0(t) B0(u), B0(s) B0'(t) B0(u), ...) / 2.
+    const glm::dvec3 delta(1e-3, -2e-3, 0.5e-3);
+    l.setControlPoint(0, 0, 0, l.controlPoint(0, 0, 0) + delta);
+    auto b0 = [](double x) { return (1 - x) * (1 - x) * (1 - x); };
+    auto d0 = [](double x) { return -3 * (1 - x) * (1 - x); };
+    const double s = 1e9, t = 0.5, u = 0.25;
+    const glm::dvec3 grad(d0(s) * b0(t) * b0(u) / 2, b0(s) * d0(t) * b0(u) / 2, b0(s) * b0(t) * d0(u) / 2);
+    const glm::dmat3 want = glm::dmat3(1.0) + glm::outerProduct(delta, grad);
+    const glm::dmat3 got = l.jacobian(far);
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) CHECK(std::fabs(got[c][r] - want[c][r]) <= 1e-9 * std::fabs(want[c][r]) + 1e-9);
+}
+
+TEST_CASE("fuzz: shape key times a few denormals apart, and pins beyond +-1e150", "[fuzz][shapes]") {
+    // fuzz_shapes (full-range numbers): 4 keys at times 2, 3, 4, 5 x 4.9e-324 missed their own
+    // keys at their key times (natural spline: h^2 underflowed to 0 against 1 / h^2 = Infinity).
+    // The weights are the same for times scaled together: such spans are evaluated scaled by a
+    // power of 2 (exact), so the in-between at each key time is that key, as for times 2..5.
+    const double d = std::numeric_limits<double>::denorm_min();
+    std::vector<KeyShape> shapes(4);
+    for (int k = 0; k < 4; ++k) shapes[k].points = {{0.0, 0.0}, {1.0 + k, 0.0}, {1.0, 2.0 + k}, {-1.0, 1e15}};
+    for (ShapeSpline spline : {ShapeSpline::Natural, ShapeSpline::CatmullRom, ShapeSpline::Linear}) {
+        ShapeInterpolatorOptions tiny, unit;
+        tiny.spline = unit.spline = spline;
+        tiny.times = {2 * d, 3 * d, 4 * d, 5 * d};
+        unit.times = {2, 3, 4, 5};
+        const ShapeInterpolator a(shapes, tiny), b(shapes, unit);
+        for (int k = 0; k < 4; ++k) {
+            const std::vector<glm::dvec2> p = a.at(tiny.times[k]), q = b.at(unit.times[k]);
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                CHECK(p[i] == q[i]);  // the same weights exactly
+                CHECK(p[i] == a.association().keys[k][i]);
+            }
+        }
+        // Between keys too (times are whole multiples of d there): 2.5 d is not a double, but
+        // with keys at 2, 3, 4, 5 x (2 d), time 5 d is time 2.5 of the unit keys.
+        ShapeInterpolatorOptions even = tiny;
+        even.times = {4 * d, 6 * d, 8 * d, 10 * d};
+        const ShapeInterpolator c(shapes, even);
+        const std::vector<glm::dvec2> p = c.at(5 * d), q = b.at(2.5);
+        for (std::size_t i = 0; i < p.size(); ++i) CHECK(p[i] == q[i]);
+    }
+    // fuzz_shapes: a pin position of -1e308 made every in-between NaN; pin positions and key
+    // points are positions, within +-1e150.
+    ShapeInterpolator si(shapes, {});
+    MovingPoint pin;
+    pin.index = 0;
+    pin.times = {0.0};
+    pin.positions = {{-1e308, -12.0}};
+    CHECK_THROWS_WITH(si.setPins({pin}), Catch::Contains("pins[0].positions[0] must have coordinates within +-1e150"));
+    std::vector<KeyShape> huge = shapes;
+    huge[1].points[2].y = 1e151;
+    CHECK_THROWS_WITH(ShapeInterpolator(huge, {}), Catch::Contains("shapes[1].points[2] must have coordinates within +-1e150"));
+}
