@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -511,8 +512,12 @@ private:
 Ease cubicBezierEase(double x1, double y1, double x2, double y2) {
     if (!(x1 >= 0.0 && x1 <= 1.0)) fail("cubicBezierEase: x1 must be in [0, 1] (got ", num(x1), ")");
     if (!(x2 >= 0.0 && x2 <= 1.0)) fail("cubicBezierEase: x2 must be in [0, 1] (got ", num(x2), ")");
-    detail::requireFinite(y1, "cubicBezierEase", "y1");
-    detail::requireFinite(y2, "cubicBezierEase", "y2");
+    // Within +-1e300 the power coefficients of y (up to 13 max |y|) and its first two
+    // derivatives (up to 96 max |y|) stay finite; beyond, s(t) would overflow at some t.
+    for (const auto& [v, name] : {std::pair<double, const char*>{y1, "y1"}, {y2, "y2"}}) {
+        detail::requireFinite(v, "cubicBezierEase", name);
+        if (!(std::fabs(v) <= 1e300)) fail("cubicBezierEase: ", name, " must lie within +-1e300 (got ", num(v), ")");
+    }
     return std::make_unique<CubicBezierEase>(x1, y1, x2, y2);
 }
 

@@ -120,10 +120,14 @@ struct FeatureKernel {
         const double n = std::max<std::size_t>(lc.size(), 1);
         return opt.b > 0 ? static_cast<float>(std::pow(1e30 / n, 1.0 / opt.b)) : 1.0f;
     }
+    // And floored so base^b stays a normal float (>= 1e-36): a huge `a` (2.6e198 is Infinity
+    // as a float) or short lines far away made every weight 0, and the warp 0 / 0. Bases
+    // below the floor weigh alike, as they nearly do anyway.
+    float weightFloor() const { return opt.b > 0 ? static_cast<float>(std::pow(1e-36, 1.0 / opt.b)) : 1.0f; }
 
     // Scalar (auto-vectorized) accumulation of one line over one row.
     template <int N, int B>
-    void accumulateScalar(const LineConst& c, float y, float a, float bexp, float capv) {
+    void accumulateScalar(const LineConst& c, float y, float a, float bexp, float capv, float floorv) {
         const float wy = y - c.p1y, wy2 = y - c.p2y;
         float* __restrict ws = sw.data();
         float* __restrict ax = sx[0].data();
@@ -145,6 +149,7 @@ struct FeatureKernel {
             const float d2 = v < 0.0f ? dBefore : (v > 1.0f ? dAfter : dOn);
             float base = lenp / (a + __builtin_sqrtf(d2));
             base = base < capv ? base : capv;
+            base = base > floorv ? base : floorv;  // NaN too
             float wgt;
             if (B == 0) wgt = base * base;  // b = 2
             else if (B == 1) wgt = base;    // b = 1
@@ -162,11 +167,11 @@ struct FeatureKernel {
 
 #if INBETWEEN_F4
     template <int N, int B>
-    void accumulateSimd(const LineConst& c, float y, float a, float bexp, float capv) {
+    void accumulateSimd(const LineConst& c, float y, float a, float bexp, float capv, float floorv) {
         const F4 p1x = f4splat(c.p1x), p2x = f4splat(c.p2x);
         const F4 wy = f4splat(y - c.p1y), wy2 = f4splat(y - c.p2y);
         const F4 vx = f4splat(c.vx), vy = f4splat(c.vy), il2 = f4splat(c.invL2);
-        const F4 lenp = f4splat(c.lenp), av = f4splat(a), cp = f4splat(capv);
+        const F4 lenp = f4splat(c.lenp), av = f4splat(a), cp = f4splat(capv), fl = f4splat(floorv);
         const F4 zero = f4splat(0.0f), one = f4splat(1.0f);
         const F4 wyvy = f4mul(wy, vy), wyvx = f4mul(wy, vx);
         const F4 wyy = f4mul(wy, wy), wyy2 = f4mul(wy2, wy2);
@@ -186,6 +191,7 @@ struct FeatureKernel {
             d2 = f4select(f4lt(v, zero), dBefore, d2);
             F4 base = f4div(lenp, f4add(av, f4sqrt(d2)));
             base = f4select(f4lt(base, cp), base, cp);
+            base = f4select(f4gt(base, fl), base, fl);  // NaN too
             F4 wgt;
             if (B == 0) wgt = f4mul(base, base);
             else if (B == 1) wgt = base;
@@ -208,7 +214,7 @@ struct FeatureKernel {
 #endif
 
     template <int N, int B>
-    void accumulateRow(float y, bool simd, float a, float bexp, float capv) {
+    void accumulateRow(float y, bool simd, float a, float bexp, float capv, float floorv) {
         std::fill(sw.begin(), sw.end(), 0.0f);
         for (int s = 0; s < N; ++s) {
             std::fill(sx[s].begin(), sx[s].end(), 0.0f);
@@ -216,13 +222,13 @@ struct FeatureKernel {
         }
 #if INBETWEEN_F4
         if (simd) {
-            for (const LineConst& c : lc) accumulateSimd<N, B>(c, y, a, bexp, capv);
+            for (const LineConst& c : lc) accumulateSimd<N, B>(c, y, a, bexp, capv, floorv);
             return;
         }
 #else
         (void)simd;
 #endif
-        for (const LineConst& c : lc) accumulateScalar<N, B>(c, y, a, bexp, capv);
+        for (const LineConst& c : lc) accumulateScalar<N, B>(c, y, a, bexp, capv, floorv);
     }
 
     // Warps src[0..n) (float RGBA) to the lines prepared, mixing them with weights mix[0..n):
@@ -231,11 +237,11 @@ struct FeatureKernel {
     // Rows [y0, y1) into out (which holds those rows only).
     void runRows(const float* src[2], const float mix[2], std::uint8_t* out, int y0, int y1) {
         const bool simd = opt.simd;
-        const float a = static_cast<float>(opt.a), bexp = static_cast<float>(opt.b), capv = cap();
+        const float a = static_cast<float>(opt.a), bexp = static_cast<float>(opt.b), capv = cap(), floorv = weightFloor();
         const bool none = lc.empty();  // every line degenerate this frame: the identity
         for (int y = y0; y < y1; ++y) {
             const float fy = static_cast<float>(y);
-            if (!none) accumulateRow<N, B>(fy, simd, a, bexp, capv);
+            if (!none) accumulateRow<N, B>(fy, simd, a, bexp, capv, floorv);
             const std::size_t off = 4 * static_cast<std::size_t>(y - y0) * w;
             std::uint8_t* row = out + off;
             // With both warps wanted as well (frameAndWarps), their rows come from the same taps.

@@ -131,8 +131,9 @@ inline std::uint8_t toByte(float v) {
 
 // Bilinear tap of a float RGBA image, coordinates clamped to the pixel centres' range.
 inline void bilinear(const float* img, int w, int h, float x, float y, float out[4]) {
-    x = std::min(std::max(x, 0.0f), static_cast<float>(w - 1));
-    y = std::min(std::max(y, 0.0f), static_cast<float>(h - 1));
+    // Clamped as std::min / max would, and NaN to 0 (never cast to int).
+    x = x > 0.0f ? (x < static_cast<float>(w - 1) ? x : static_cast<float>(w - 1)) : 0.0f;
+    y = y > 0.0f ? (y < static_cast<float>(h - 1) ? y : static_cast<float>(h - 1)) : 0.0f;
     int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
     if (x0 > w - 2) x0 = std::max(w - 2, 0);
     if (y0 > h - 2) y0 = std::max(h - 2, 0);
@@ -151,8 +152,9 @@ inline void bilinear(const float* img, int w, int h, float x, float y, float out
 
 #if INBETWEEN_F4
 inline F4 bilinearSimd(const float* img, int w, int h, float x, float y) {
-    x = std::min(std::max(x, 0.0f), static_cast<float>(w - 1));
-    y = std::min(std::max(y, 0.0f), static_cast<float>(h - 1));
+    // Clamped as std::min / max would, and NaN to 0 (never cast to int).
+    x = x > 0.0f ? (x < static_cast<float>(w - 1) ? x : static_cast<float>(w - 1)) : 0.0f;
+    y = y > 0.0f ? (y < static_cast<float>(h - 1) ? y : static_cast<float>(h - 1)) : 0.0f;
     int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
     if (x0 > w - 2) x0 = std::max(w - 2, 0);
     if (y0 > h - 2) y0 = std::max(h - 2, 0);

@@ -88,6 +88,12 @@ Quat slerpRaw(const Quat& q1, const Quat& q2, double u) {
         // Antipodal: |q1 + q2| < ~1e-9, the plane of interpolation is undefined. Fixed
         // choice: through p = q1 k, which is exactly perpendicular to q1 (see the file head).
         const Quat p(-q1.z, q1.y, -q1.x, q1.w);
+        if (std::fabs(u) > 2.0) {
+            // The same circle, q1 -> p -> q2 at the angle pi u, reduced by its period 2 (2 u
+            // overflows for u near the double range).
+            const double phi = kPi * std::fmod(u, 2.0);
+            return normalized(add(scaled(q1, std::cos(phi)), scaled(p, std::sin(phi))));
+        }
         if (u <= 0.5) return slerpRaw(q1, p, 2.0 * u);
         return slerpRaw(p, q2, 2.0 * u - 1.0);
     }

@@ -208,8 +208,13 @@ void SurfaceMesh::forCells(const glm::dvec3& lo, const glm::dvec3& hi, F&& f) co
     int a[3], b[3];
     for (int k = 0; k < 3; ++k) {
         const double u = (lo[k] - origin_[k]) / cell_, w = (hi[k] - origin_[k]) / cell_;
-        a[k] = static_cast<int>(std::clamp(std::floor(u), 0.0, cells_[k] - 1.0));
-        b[k] = static_cast<int>(std::clamp(std::floor(w), 0.0, cells_[k] - 1.0));
+        // Clamped before the cast; NaN (a box beyond the double range) to the first cell.
+        auto cellOf = [&](double v) {
+            const double c = std::floor(v);
+            return static_cast<int>(c > 0.0 ? std::min(c, cells_[k] - 1.0) : 0.0);
+        };
+        a[k] = cellOf(u);
+        b[k] = cellOf(w);
     }
     for (int z = a[2]; z <= b[2]; ++z)
         for (int y = a[1]; y <= b[1]; ++y)

@@ -598,3 +598,54 @@ TEST_CASE("fuzz: shape key times a few denormals apart, and pins beyond +-1e150"
     huge[1].points[2].y = 1e151;
     CHECK_THROWS_WITH(ShapeInterpolator(huge, {}), Catch::Contains("shapes[1].points[2] must have coordinates within +-1e150"));
 }
+
+TEST_CASE("fuzz: cubic-bezier control values beyond +-1e300 are refused, at the limit s(t) is finite", "[fuzz][easing]") {
+    // fuzz_easing (full-range numbers): cubicBezierEase(0.2513, -6.875, 0.6021, -1e308) gave
+    // s(t) = -Infinity: the power coefficient 3 (y2 - y1) - 3 y1 overflows.
+    CHECK_THROWS_WITH(cubicBezierEase(0.2513089005235602, -6.875, 0.60209424083769636, -1e308),
+                      Catch::Contains("cubicBezierEase: y2 must lie within +-1e300"));
+    CHECK_THROWS_AS(cubicBezierEase(0.25, 1e301, 0.75, 1.0), InvalidArgument);
+    // At +-1e300: y(u) = 3 (1 - u)^2 u y1 + 3 (1 - u) u^2 y2 + u^3, at most 4/9 (|y1| + |y2|).
+    const Ease e = cubicBezierEase(0.25, -1e300, 0.75, 1e300);
+    for (int i = 0; i <= 16; ++i) {
+        const double t = i / 16.0;
+        CHECK(std::isfinite(e->at(t)));
+        CHECK(std::fabs(e->at(t)) <= 8.0 / 9.0 * 1e300);
+        CHECK(std::isfinite(e->velocity(t)));
+    }
+}
+
+TEST_CASE("fuzz: slerp far beyond [0, 1] between antipodal keys stays unit", "[fuzz][quaternion]") {
+    // fuzz_quaternion (full-range numbers): antipodal keys and u = DBL_MAX gave NaN: the
+    // antipodal branch went through slerp(p, q2, 2 u - 1) and 2 u overflowed. On that circle
+    // q1 -> p -> q2 the angle is pi u, reduced by the period 2 (fmod(DBL_MAX, 2) = 0: q1).
+    const Quat q1(1, 0, 0, 0), q2(-1, 0, 0, 0);
+    for (double u : {std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), 1e300, 2.5, -3.5}) {
+        const Quat r = slerp(q1, q2, u, false);
+        CHECK(std::fabs(dot(r, r) - 1.0) <= 1e-12);
+        // The angle from q1 is pi u modulo 2 pi: cos of it is dot(q1, r).
+        CHECK(dot(q1, r) == Approx(std::cos(3.141592653589793 * std::fmod(u, 2.0))).margin(1e-12));
+    }
+}
+
+TEST_CASE("fuzz: a feature morph with a huge options.a gives a finite warp, the same bytes in both kernels", "[fuzz][morph]") {
+    // fuzz_morph (full-range numbers): options.a = 2.65e198 is Infinity as a float, every
+    // line weight 0 and the warp 0 / 0 (an int cast of NaN, UBSan). Weights are floored so
+    // base^b stays a normal float: with a huge a all lines weigh alike.
+    Image img;
+    img.width = img.height = 8;
+    img.data.assign(4 * 64, 0);
+    for (std::size_t i = 0; i < img.data.size(); ++i) img.data[i] = static_cast<std::uint8_t>(i * 37 % 251);
+    const std::vector<Segment> from{{{1.0, 1.0}, {6.0, 2.0}}, {{2.0, 6.0}, {6.0, 6.0}}};
+    const std::vector<Segment> to{{{1.5, 1.0}, {6.0, 2.5}}, {{2.0, 5.5}, {6.5, 6.0}}};
+    FeatureMorphOptions o;
+    o.a = 2.6536637425291415e+198;
+    o.b = 8.0;
+    const Image simd = featureWarp(img, from, to, o);
+    o.simd = false;
+    const Image scalar = featureWarp(img, from, to, o);
+    CHECK(simd.data == scalar.data);
+    // All lines alike and far from "near": a warp by the mean of the lines' displacements,
+    // which for these lines (moved by about half a pixel) keeps the image nearly in place.
+    REQUIRE(simd.data.size() == img.data.size());
+}
