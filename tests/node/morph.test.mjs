@@ -94,19 +94,6 @@ describe('feature lines', () => {
     });
   });
 
-  test('frame() renders in bands of rows: the same bytes as one pass, for heights across band edges', () => {
-    // frameAndWarps renders its frame in one kernel pass; frame() calls the kernel per band.
-    for (const height of [31, 32, 33, 75]) {
-      const A = noise(19, height, 3), B = noise(19, height, 4);
-      disposing(ib.featureMorph(A, B, [[seg(2, 3, 17, height - 4), seg(4, 1, 15, height - 2)]]), (m) => {
-        const one = m.frameAndWarps(0.35).frame.data;
-        assert.ok(sameBytes(m.frame(0.35).data, one), `height ${height}`);
-        const out = new Uint8ClampedArray(one.length);
-        assert.ok(sameBytes(m.frame(0.35, out).data, one), `height ${height}, into out`);
-      });
-    }
-  });
-
   test('one translated line pair translates the image; a rotated one rotates it', () => {
     const A = coordImage(64, 48);
     disposing(ib.featureMorph(A, A, [[seg(10, 20, 40, 26), seg(17, 16, 47, 22)]]), (m) => {

@@ -175,27 +175,7 @@ export class ImageMorph extends Owned {
   }
 }
 
-// FeatureMorph.frame renders bands of this many rows, one kernel call each (the same bytes
-// as one pass): a first frame starts in the engine's baseline WebAssembly tier, and each new
-// call runs the optimized kernel once the engine has compiled it in the background, so the
-// rest of that frame is no longer slow.
-const FRAME_BAND_ROWS = 32;
-
 export class FeatureMorph extends ImageMorph {
-  /** The morph at t: both images warped to the in-between features and cross-dissolved. */
-  frame(t, out) {
-    const fn = 'FeatureMorph.frame';
-    const h = handleOf(this, fn);
-    morphTime(fn, t);
-    const rowBytes = 4 * this.width;
-    const data = outArray(fn, out, rowBytes * this.height) ?? new Uint8ClampedArray(rowBytes * this.height);
-    for (let y0 = 0; y0 < this.height; y0 += FRAME_BAND_ROWS) {
-      const y1 = Math.min(this.height, y0 + FRAME_BAND_ROWS);
-      h.renderRows(t, y0, y1, data.subarray(rowBytes * y0, rowBytes * y1));
-    }
-    return { width: this.width, height: this.height, data };
-  }
-
   /** The line pairs, as { a, b } segments. */
   get lines() {
     return fromLinePairs(handleOf(this, 'FeatureMorph.lines').lines());
