@@ -1,15 +1,13 @@
 // SPDX-License-Identifier: MIT
 // camera.js: the Camera path demo (method text EQ 56-58, Figs. 58-61).
 //
-// The user edits a 3D path (Catmull-Rom or B-spline through / near control points that are
-// dragged over a ground plane, Shift-drag for height); the page asks the package for frames
-// along it (`ib.frames(curve, us, { method })`): Frenet, rotation-minimizing or center of
-// interest (a draggable point looked at). Tripods show the frames (tangent blue, normal
-// green, binormal red); the spans where the Frenet frame is undefined (straight runs,
-// inflections) are drawn orange on the path. The second view looks through a camera that
-// rides the path: forward, up and right are the frame's tangent, normal and binormal, which
-// for the center of interest are the view direction, the camera's up and its right (its
-// subtitle and the legend say which). State is in the URL.
+// The user edits a 3D path (Catmull-Rom or B-spline of points dragged over a ground plane,
+// Shift-drag for height); the page asks for frames along it (`ib.frames(curve, us, { method })`):
+// Frenet, rotation-minimizing or center of interest (a draggable point looked at). Tripods
+// show the frames (tangent blue, normal green, binormal red); the spans where the Frenet frame
+// is undefined (straight runs, inflections) are drawn orange on the path. The second view
+// looks through a camera riding the path: forward, up, right = the frame's tangent, normal,
+// binormal (center of interest: view direction, up, right; the subtitle says which). URL state.
 import * as THREE from 'three';
 import { load } from 'inbetween';
 import { setupView3d, renderViewport, orbitControl, makeLines, setLine, tube, disposeObject, bakeLambert } from './kit/view3d.js';
@@ -19,6 +17,7 @@ import { statusLine } from './kit/status.js';
 import { frameLoop, playClock, onSpace } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
 import { R3 } from './kit/units.js';
+import { codeCard } from './camera/code.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -648,6 +647,7 @@ async function main() {
   });
   if (!booted) return;
   ({ ib, views: [editorView, throughView] } = booted);
+  codeCard(state, { samples: SAMPLES });
   setupEditing(canvas);
   orbit = orbitControl(canvas, {
     camera: editorCamera, target: new THREE.Vector3(0, 1, 0), yaw: 0.5, pitch: 0.62, distance: 20,

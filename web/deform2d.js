@@ -20,6 +20,8 @@ import { describeError } from './kit/status.js';
 import { boot } from './kit/boot.js';
 import { createPage } from './kit/page.js';
 import { WORLD, ROUND } from './kit/units.js';
+import { codePanel } from './kit/code.js';
+import { code } from './deform2d/code.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -649,6 +651,7 @@ async function main() {
     get undoSize() { return undo.size; },
   });
   page.onDispose(disposeAll);
+  codePanel(() => code(state, { step: STEP, origin: GRID_ORIGIN, size: GRID_SIZE }));
   changed({ writeUrl: false });
 }
 

@@ -19,6 +19,8 @@ import { frameLoop, playClock, onSpace } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
 import { R3 } from './kit/units.js';
 import { makeMesh, bounds, barr, latticeOptions, edges } from './deform3d/geometry.js';
+import { codePanel } from './kit/code.js';
+import { code } from './deform3d/code.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -574,6 +576,7 @@ async function main() {
   });
   if (!booted) return;
   ({ ib, views: view } = booted);
+  codePanel(() => code(state, { frame: model?.frame }));
   buildControls();
   setupEditing(canvas);
   orbit = orbitControl(canvas, {

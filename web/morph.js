@@ -13,6 +13,8 @@ import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
 import { R3 } from './kit/units.js';
 import { drawCat, drawFox, drawnImage, coverImage } from './morph/images.js';
+import { codePanel } from './kit/code.js';
+import { code } from './morph/code.js';
 
 // ---- state ---------------------------------------------------------------------------------
 
@@ -655,6 +657,7 @@ async function main() {
   }
   buildControls();
   makeImages();
+  codePanel(() => code(state, { lines: featureLines(), grids: grids && { A: grids.A.map(px), B: grids.B.map(px) } }));
   grids = gridsFromState();
   timeInput().addEventListener('input', () => {
     state.t = Number(timeInput().value);
@@ -684,6 +687,7 @@ window.__morph = {
     return [r.left + x * r.width, r.top + y * r.height];
   },
   pixel(id, x, y) { return Array.from(views[id].ctx.getImageData(x, y, 1, 1).data); },
+  bytes: (which) => Array.from(which === 'result' ? buffers.result ?? views.result.ctx.getImageData(0, 0, state.size, state.size).data : images[which].data),
   exportWebm,
   lastExport: null,
   liveInstances: () => ib.liveInstances(),

@@ -21,6 +21,8 @@ import { statusLine } from './kit/status.js';
 import { frameLoop, playClock, onSpace } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
 import { R3 } from './kit/units.js';
+import { codePanel } from './kit/code.js';
+import { code } from './orientation/code.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -623,6 +625,7 @@ async function main() {
   if (!booted) return;
   ({ ib, views: view } = booted);
   setupTrackball(canvas);
+  codePanel(() => code(state));
   orbit = orbitControl(canvas, {
     camera, yaw: 0.65, pitch: 0.42, distance: 4.1, minDistance: 2.2, maxDistance: 12,
     accept: (ev) => ev.button === 2 || ev.shiftKey,

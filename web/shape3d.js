@@ -21,6 +21,8 @@ import { setupView3d, renderViewport, labelledViewport, orbitControl, disposeObj
 import { slider, select, toggle } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
+import { codePanel } from './kit/code.js';
+import { code } from './shape3d/code.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -527,6 +529,7 @@ async function main() {
     document.body.dataset.ready = 'error';
     return;
   }
+  codePanel(() => code(state));
   if (typeof ib.sphereMapInterpolator !== 'function') {
     status.error('This build of the inbetween package has no shape3d API yet (rebuild dist/ with npm run build).');
     document.body.dataset.ready = 'error';

@@ -19,6 +19,8 @@ import { frameLoop, playClock } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
 import { undoStack, undoButtons } from './kit/undo.js';
 import { WORLD, ROUND } from './kit/units.js';
+import { codePanel } from './kit/code.js';
+import { code } from './shapes/code.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -608,6 +610,7 @@ async function main() {
   renderLegend();
   buildControls();
   document.getElementById('reset').addEventListener('click', reset);
+  codePanel(() => code(state, { pins: si ? pinList(si.vertexCount) : [] }));
   document.getElementById('play').addEventListener('click', () => setPlaying(!clock.playing));
   document.getElementById('clear-pins').addEventListener('click', () => { state.pins = []; changed(); });
   document.getElementById('clear-key').addEventListener('click', () => {

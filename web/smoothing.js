@@ -16,6 +16,8 @@ import { boot } from './kit/boot.js';
 import { createPage } from './kit/page.js';
 import { WORLD, ROUND } from './kit/units.js';
 import { PRESETS, fig62, noisySignal } from './smoothing/data.js';
+import { codePanel } from './kit/code.js';
+import { code } from './smoothing/code.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -689,6 +691,7 @@ async function main() {
     },
     liveInstances: () => ib.liveInstances(),
   });
+  codePanel(() => code(state));
   changed({ writeUrl: false });
   page.ready();
 }

@@ -16,6 +16,8 @@ import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
 import { frameLoop } from './kit/loop.js';
 import { boot, markReady } from './kit/boot.js';
+import { codePanel } from './kit/code.js';
+import { code } from './surface/code.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -422,6 +424,7 @@ async function main() {
   });
   if (!booted) return;
   ({ ib, views: view } = booted);
+  codePanel(() => code(state, { size: SIZE, model }));
   setupPicking(canvas);
   orbit = orbitControl(canvas, {
     camera, target: new THREE.Vector3(0, -0.3, 0), yaw: 0.35, pitch: 0.78, distance: 15.5,

@@ -25,11 +25,18 @@ mkdirSync(join(dir, 'node_modules'));
 symlinkSync(ROOT, join(dir, 'node_modules', 'inbetween'), 'dir');
 after(() => rmSync(dir, { recursive: true, force: true }));
 
+// One folder per snippet (beside the snippet: its own modules, such as Morph's images.js).
 let serial = 0;
-// Runs the snippet as an ES module and returns the bindings it defines (names), with what it
-// printed (console.log is collected while the module runs).
-async function runSnippet(text, names) {
-  const file = join(dir, `snippet-${++serial}.mjs`);
+const nextFolder = () => {
+  const sub = join(dir, `snippet-${++serial}`);
+  mkdirSync(sub);
+  return sub;
+};
+
+// Runs the snippet as an ES module in folder and returns the bindings it defines (names),
+// with what it printed (console.log is collected while the module runs).
+async function runSnippet(folder, text, names) {
+  const file = join(folder, 'snippet.mjs');
   writeFileSync(file, `${text}\nexport { ${names.join(', ')} };\n`);
   const printed = [];
   const log = console.log;
@@ -40,6 +47,12 @@ async function runSnippet(text, names) {
   } finally {
     console.log = log;
   }
+}
+
+// The Morph snippet's `import { A, B } from './images.js'`: the page's own two images.
+function writeImages(folder, { size, A, B }) {
+  const img = (bytes) => `{ width: ${size}, height: ${size}, data: Uint8ClampedArray.from(${JSON.stringify(bytes)}) }`;
+  writeFileSync(join(folder, 'images.js'), `export const A = ${img(A)};\nexport const B = ${img(B)};\n`);
 }
 
 // Every number of got within tol (relative to max(1, |want|)) of want, recursively.
@@ -62,8 +75,11 @@ export function assertClose(got, want, tol, where) {
   assert.deepEqual(got, want, where);
 }
 
+// INBETWEEN_CODE_PAGES=curves,speed runs those pages only.
+const only = process.env.INBETWEEN_CODE_PAGES?.split(',');
+
 describe('this state as code', () => {
-  for (const spec of CODE_PAGES) {
+  for (const spec of CODE_PAGES.filter((p) => !only || only.includes(p.path.replace('.html', '')))) {
     for (const state of spec.states) {
       test(`${spec.path}${state}: the code runs and computes what the page shows`, async () => {
         const { page, problems } = await browser.openPage();
@@ -74,9 +90,12 @@ describe('this state as code', () => {
           await settle(page);
           await page.click('#code-panel summary');
           const text = await page.locator('#code-panel textarea').inputValue();
-          assert.match(text, /^import \{ load \} from 'inbetween';\n\nconst ib = await load\(\);\n/);
+          assert.match(text, /^import \{ load \} from 'inbetween';\n/);
+          assert.match(text, /\nconst ib = await load\(\);\n/);
           const shown = await page.evaluate(spec.page);
-          const { m, printed } = await runSnippet(text, spec.names);
+          const folder = nextFolder();
+          if (spec.images) writeImages(folder, await spec.images(page));
+          const { m, printed } = await runSnippet(folder, text, spec.names);
           const computed = await spec.node(m, shown);
           assertClose(computed, shown.want ?? shown, spec.tol ?? 1e-9, spec.path);
           assert.ok(printed.length > 0, 'the snippet prints its results');

@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: MIT
+// shapes/code.js: the Shapes page's state as package calls (kit/code.js). The snippet defines
+// `si` (the shape interpolator), `t` and `frame` (the in-between at t, x, y interleaved);
+// tests/browser/code.test.mjs runs it against the page.
+import { lit, num, program } from '../kit/code.js';
+
+// pins: the page's pin paths ({ index, path: [[t, x, y], ...] }) for the current vertex count.
+export function code(s, { pins }) {
+  const keys = Array.from({ length: s.nk }, (_, k) => s[`k${k}`]);
+  const opts = { closed: s.cl, spline: s.sp, association: s.as, rotate: s.rot, reverse: s.rev, pinRadius: s.pr };
+  const lines = [`// ${s.nk} key shapes (vertex lists; their counts may differ)`, `const keys = ${lit(keys)};`,
+    `const si = ib.shapeInterpolator(keys, ${lit(opts, '')});`];
+  if (pins.length) lines.push('// pinned vertices: each follows its path of (t, x, y) keys', `si.setPins(${lit(pins)});`);
+  lines.push("console.log(si.vertexCount, 'common vertices', si.correspondence().cost);", '',
+    `const t = ${num(s.t)};`, 'const frame = si.at(t); // x0, y0, x1, y1, ...');
+  return program(lines);
+}
