@@ -89,6 +89,8 @@ describe('this state as code', () => {
           if (spec.prepare) await spec.prepare(page);
           await settle(page);
           await page.click('#code-panel summary');
+          // the card fills its text on the details' toggle event (a task after the click)
+          await page.waitForFunction(() => document.querySelector('#code-panel textarea').value !== '');
           const text = await page.locator('#code-panel textarea').inputValue();
           assert.match(text, /^import \{ load \} from 'inbetween';\n/);
           assert.match(text, /\nconst ib = await load\(\);\n/);
