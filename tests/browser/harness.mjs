@@ -80,9 +80,16 @@ export async function waitForReadyOrError(page, flag) {
   assert.equal(await page.evaluate(() => document.body.dataset.ready), 'true', `page failed: ${status}`);
 }
 
-// Two animation frames: every scheduled render has run.
-export const settle = (page) =>
-  page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+// Two animation frames: every scheduled render has run; on a page whose builds run in a
+// worker (web/kit/offthread.js), after those builds and the frames they schedule.
+export const settle = (page) => page.evaluate(async () => {
+  const frames = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+  await frames();
+  for (let i = 0; i < 100 && window.__offThreadBusy; i++) {
+    await window.__offThreadIdle();
+    await frames();
+  }
+});
 
 // The #status element as "kind: text", or '' while it is hidden; for a library error the
 // text is the library's own message (its details line, kit/status.js), which the tests match.
@@ -127,18 +134,45 @@ export function assertSamePixels(a, b, what) {
   assert.fail(`${what}: canvas pixels differ (images in test-results/${name}-*.png)`);
 }
 
-// window.scrollY once a scroll that started from `from` has come to rest (a touch swipe
+// How far a swipe has scrolled: window.scrollY plus the scrollTop of the .stage elements (on
+// phones the stage is sticky and scrolls inside its 62vh first, kit/kit.css; a swipe over it
+// scrolls the stage until its end, then the page).
+export const scrollOffset = (page) => page.evaluate(() =>
+  window.scrollY + [...document.querySelectorAll('.stage')].reduce((sum, el) => sum + el.scrollTop, 0));
+
+// Scrolls the page and the stages back to the top.
+export const scrollHome = (page) => page.evaluate(() => {
+  for (const el of document.querySelectorAll('.stage')) el.scrollTop = 0;
+  window.scrollTo(0, 0);
+});
+
+// scrollOffset(page) once a scroll that started from `from` has come to rest (a touch swipe
 // starts scrolling a little after its touches and keeps going with momentum after touchEnd):
 // moved away from `from` and unchanged over one `step` ms, or the last value after `max` ms.
 export async function scrollAtRest(page, from, { step = 100, max = 3000 } = {}) {
-  let y = await page.evaluate(() => window.scrollY);
+  let y = await scrollOffset(page);
   for (let waited = 0; waited < max; waited += step) {
     await page.waitForTimeout(step);
-    const next = await page.evaluate(() => window.scrollY);
+    const next = await scrollOffset(page);
     if (next === y && next !== from) return y;
     y = next;
   }
   return y;
+}
+
+// A one-finger touch driver for a page (CDP touch emulation, as a phone sends touches):
+// returns touch(points), which presses at points[0], moves through the rest and lifts.
+// Points are viewport CSS pixels; a single point is a tap.
+export async function touchScreen(page) {
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 5 });
+  return async (points) => {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: points[0][0], y: points[0][1] }] });
+    for (const [x, y] of points.slice(1)) {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y }] });
+    }
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  };
 }
 
 // Frames drawn so far by the page's 3D views (kit/view3d.js lists them in window.__views3d).
