@@ -52,6 +52,8 @@ void checkIterations(const char* fn, int iterations) {
         fail(fn, ": iterations must be an integer in [0, ", kMaxIterations, "] (got ", iterations, ")");
 }
 
+constexpr double kMaxSmoothingTime = 1e100;
+
 // times: one per point, finite, strictly increasing with a double strictly between neighbours;
 // period (closed only) longer than the span. Returns the period to use (closed), 0 otherwise.
 double checkTimes(const char* fn, const std::vector<double>& times, std::size_t count, bool closed,
@@ -66,6 +68,10 @@ double checkTimes(const char* fn, const std::vector<double>& times, std::size_t 
         fail(fn, ": times has ", times.size(), " entries, expected one per point (", count, ")");
     for (std::size_t i = 0; i < count; ++i) {
         if (!std::isfinite(times[i])) fail(fn, ": times[", i, "] must be finite (got ", times[i], ")");
+        // Within +-1e100: cubic Lagrange weights multiply three time differences (and closed
+        // data wraps times by turns of the period), which stays finite there.
+        if (!(std::fabs(times[i]) <= kMaxSmoothingTime))
+            fail(fn, ": times[", i, "] must lie within +-1e100 (got ", times[i], ")");
         if (i > 0 && !(times[i] > times[i - 1]))
             fail(fn, ": times must be strictly increasing (times[", i, "] = ", times[i], " after ", times[i - 1], ")");
         // The step between two samples ends at their midpoint (makeSteps): it must lie strictly
@@ -83,6 +89,7 @@ double checkTimes(const char* fn, const std::vector<double>& times, std::size_t 
         return 0.0;
     }
     if (period == 0.0) return span * static_cast<double>(count) / static_cast<double>(count - 1);
+    if (!(std::fabs(period) <= kMaxSmoothingTime)) fail(fn, ": period must lie within +-1e100 (got ", period, ")");
     if (!(period > span))
         fail(fn, ": period must exceed times[last] - times[0] = ", span, " (got ", period, ")");
     return period;
@@ -415,6 +422,12 @@ void smoothCubic(const double* data, std::size_t count, int dim, double* out, co
         }
         prev.swap(next);
     }
+    // Lagrange weights at very uneven times (10 next to 1e100) are huge, and the data they
+    // extrapolate can leave the double range: refused, not returned as Infinity.
+    for (std::size_t i = 0; i < m; ++i)
+        if (!std::isfinite(prev[i]))
+            fail(fn, ": the smoothed points[", i / d, "] exceed the double range (times spaced too unevenly for "
+                 "the data's size)");
     std::copy(prev.begin(), prev.end(), out);
 }
 

@@ -649,3 +649,26 @@ TEST_CASE("fuzz: a feature morph with a huge options.a gives a finite warp, the 
     // which for these lines (moved by about half a pixel) keeps the image nearly in place.
     REQUIRE(simd.data.size() == img.data.size());
 }
+
+TEST_CASE("fuzz: smoothing times and periods within +-1e100", "[fuzz][smoothing]") {
+    // fuzz_smoothing (full-range numbers): closed smoothing with times 10.625, 11.5625,
+    // 14.390625, DBL_MAX returned non-finite values: the default period span * n / (n - 1)
+    // overflowed, and so did the wrapped times. Times are limited like coordinates.
+    CubicSmoothing o;
+    o.closed = true;
+    o.times = {10.625, 11.5625, 14.390625, 20.0, std::numeric_limits<double>::max()};
+    const std::vector<double> data{-12, 1.025e24, 8.25e23, -1.1375e14, 2.5};
+    CHECK_THROWS_WITH(smoothCubic(data, o), Catch::Contains("times[4] must lie within +-1e100"));
+    // Within the range but 1e100 next to 10: the closed stencils extrapolate the data by
+    // weights ~1e300, which is refused rather than returned as Infinity.
+    o.times.back() = 1e100;
+    CHECK_THROWS_WITH(smoothCubic(data, o), Catch::Contains("exceed the double range"));
+    o.times.back() = 1e6;
+    for (double v : smoothCubic(data, o)) CHECK(std::isfinite(v));
+    o.period = 1e101;
+    CHECK_THROWS_WITH(smoothCubic(data, o), Catch::Contains("period must lie within +-1e100"));
+    ConvolutionSmoothing c;
+    c.closed = true;
+    c.times = o.times;
+    for (double v : smoothConvolve(data, c)) CHECK(std::isfinite(v));
+}
