@@ -151,7 +151,7 @@ const rods = [COLORS.tangent, COLORS.normal, COLORS.binormal].map((c) => {
 });
 // The control-point handles and their ground shadows: two instanced meshes (two draw calls
 // for all of them), the selected handle coloured per instance.
-const handles = new THREE.InstancedMesh(new THREE.SphereGeometry(0.26, 20, 14),
+const handles = new THREE.InstancedMesh(new THREE.SphereGeometry(0.26, 16, 10),
   new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.35 }), MAX_POINTS);
 const shadows = new THREE.InstancedMesh(new THREE.CircleGeometry(0.24, 20).rotateX(-Math.PI / 2),
   new THREE.MeshBasicMaterial({ color: 0x98a2b0, transparent: true, opacity: 0.45 }), MAX_POINTS);

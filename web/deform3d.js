@@ -112,7 +112,8 @@ const latticeLines = makeLines('segments', { vertexColors: false, color: COLORS.
 scene.add(latticeLines);
 const restLines = makeLines('segments', { vertexColors: false, color: COLORS.rest, opacity: 0.45 });
 scene.add(restLines);
-const handleGeom = new THREE.SphereGeometry(1, 14, 10);
+// 12 x 8 facets: a handle is a dozen pixels across, where more would only add triangles.
+const handleGeom = new THREE.SphereGeometry(1, 12, 8);
 const handleMat = new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.35 });
 let handles = new THREE.InstancedMesh(handleGeom, handleMat, 1);
 scene.add(handles);

@@ -225,27 +225,53 @@ function setKeyMesh(which, data, color) {
   keyScenes[which].add(keyMeshes[which]);
 }
 
-function edgeLines(tris, pos, color, scale) {
+// Each edge of a triangle list once, as vertex index pairs [a0, b0, a1, b1, ...].
+function uniqueEdges(tris) {
   const seen = new Set();
-  const pts = [];
+  const edges = [];
   for (let i = 0; i < tris.length; i += 3)
     for (let k = 0; k < 3; k++) {
       const a = tris[i + k], b = tris[i + (k + 1) % 3];
       const key = a < b ? a * 4294967296 + b : b * 4294967296 + a;
       if (seen.has(key)) continue;
       seen.add(key);
-      // Drawn as the great arc it is on the sphere (a chord would dip under the surface).
-      const pa = [pos[3 * a], pos[3 * a + 1], pos[3 * a + 2]], pb = [pos[3 * b], pos[3 * b + 1], pos[3 * b + 2]];
-      const n = Math.max(1, Math.ceil(Math.hypot(pa[0] - pb[0], pa[1] - pb[1], pa[2] - pb[2]) / 0.03));
-      let prev = pa;
-      for (let j = 1; j <= n; j++) {
-        const q = pa.map((v, c) => v + (pb[c] - v) * (j / n));
-        const l = Math.hypot(...q);
-        const cur = q.map((v) => v / l);
-        pts.push(prev[0] * scale, prev[1] * scale, prev[2] * scale, cur[0] * scale, cur[1] * scale, cur[2] * scale);
-        prev = cur;
-      }
+      edges.push(a, b);
     }
+  return edges;
+}
+
+// The merged mesh's edges as chords (they are its triangles' sides), each once: a wireframe
+// material would draw every inner edge twice.
+function chordLines(tris, pos, color, opacity) {
+  const edges = uniqueEdges(tris);
+  const pts = new Float32Array(3 * edges.length);
+  edges.forEach((v, i) => pts.set([pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]], 3 * i));
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.BufferAttribute(pts, 3));
+  return new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color, transparent: true, opacity }));
+}
+
+// An object's edges on its sphere map, drawn as the great arcs they are (a chord would dip
+// under the surface), in pieces of at most ARC_STEP: a chord of length L on a sphere of
+// radius r sags by about r L^2 / 8 (0.0008 here), less than the 0.003 the arcs float above
+// the unit sphere and than the 0.001 between A's and B's arcs, so B stays drawn over A.
+const ARC_STEP = 0.08;
+function edgeLines(tris, pos, color, scale) {
+  const edges = uniqueEdges(tris);
+  const pts = [];
+  for (let e = 0; e < edges.length; e += 2) {
+    const a = edges[e], b = edges[e + 1];
+    const pa = [pos[3 * a], pos[3 * a + 1], pos[3 * a + 2]], pb = [pos[3 * b], pos[3 * b + 1], pos[3 * b + 2]];
+    const n = Math.max(1, Math.ceil(Math.hypot(pa[0] - pb[0], pa[1] - pb[1], pa[2] - pb[2]) / ARC_STEP));
+    let prev = pa;
+    for (let j = 1; j <= n; j++) {
+      const q = pa.map((v, c) => v + (pb[c] - v) * (j / n));
+      const l = Math.hypot(...q);
+      const cur = q.map((v) => v / l);
+      pts.push(prev[0] * scale, prev[1] * scale, prev[2] * scale, cur[0] * scale, cur[1] * scale, cur[2] * scale);
+      prev = cur;
+    }
+  }
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.Float32BufferAttribute(pts, 3));
   return new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color }));
@@ -265,7 +291,7 @@ function buildSphereView() {
   sphereGroup.add(new THREE.Mesh(g, new THREE.MeshStandardMaterial({
     color: 0xf4f1ea, roughness: 0.9, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
   })));
-  sphereGroup.add(new THREE.Mesh(g, new THREE.MeshBasicMaterial({ color: 0x9aa3ad, wireframe: true, transparent: true, opacity: 0.45 })));
+  sphereGroup.add(chordLines(merged.triangles, merged.positions, 0x9aa3ad, 0.45));
   const maps = interp.sphereMaps();
   sphereGroup.add(edgeLines(objects.a.triangles, maps.a, COLOR_A, 1.003));
   sphereGroup.add(edgeLines(objects.b.triangles, maps.b, COLOR_B, 1.004));

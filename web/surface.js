@@ -75,11 +75,10 @@ const camera = new THREE.PerspectiveCamera(40, 16 / 10, 0.1, 200);
 
 // The terrain's lighting is baked into its vertex colours (the lights do not move): no
 // lighting per pixel for the largest thing on screen.
-const terrainObj = new THREE.Mesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial({ vertexColors: true }));
+const terrainMaterial = new THREE.MeshBasicMaterial({ vertexColors: true });
+const grid = terrainGrid(terrainMaterial);
+const terrainObj = new THREE.Mesh(new THREE.BufferGeometry(), terrainMaterial);
 scene.add(terrainObj);
-const wire = new THREE.LineSegments(new THREE.BufferGeometry(),
-  new THREE.LineBasicMaterial({ color: 0x1d2430, transparent: true, opacity: 0.07, depthWrite: false }));
-scene.add(wire);
 const pathGroup = new THREE.Group();
 scene.add(pathGroup);
 const quad = new THREE.Mesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial({
@@ -97,6 +96,35 @@ for (const p of PICKS) {
   m.renderOrder = 2;
   markers[p.key] = m;
   scene.add(m);
+}
+
+// The terrain's triangle edges (grid rows u, columns w, and each cell's diagonal u + w, see
+// meshHeight) drawn by the terrain's own fragment shader as faint one-pixel lines: the look of
+// a 7 % opaque wireframe over the surface, without ~28k line primitives (a software rasterizer
+// pays for each). The mix happens after the output colour conversion, as blending would.
+function terrainGrid(material) {
+  const uniforms = {
+    gridScale: { value: 1 },
+    gridOffset: { value: SIZE / 2 },
+    gridAlpha: { value: 0 },
+    gridColor: { value: new THREE.Vector3(0x1d / 255, 0x24 / 255, 0x30 / 255) },  // #1d2430 as sRGB
+  };
+  material.onBeforeCompile = (shader) => {
+    Object.assign(shader.uniforms, uniforms);
+    shader.vertexShader = shader.vertexShader
+      .replace('#include <common>', '#include <common>\nuniform float gridScale;\nuniform float gridOffset;\nvarying vec2 vGrid;')
+      .replace('#include <begin_vertex>', '#include <begin_vertex>\nvGrid = (position.xz + gridOffset) * gridScale;');
+    shader.fragmentShader = shader.fragmentShader
+      .replace('#include <common>', `#include <common>
+uniform float gridAlpha;
+uniform vec3 gridColor;
+varying vec2 vGrid;
+float gridLine(float f) { return max(0.0, 1.0 - abs(fract(f - 0.5) - 0.5) / max(fwidth(f), 1e-6)); }`)
+      .replace('#include <colorspace_fragment>', `#include <colorspace_fragment>
+float onGrid = max(max(gridLine(vGrid.x), gridLine(vGrid.y)), gridLine(vGrid.x + vGrid.y));
+gl_FragColor.rgb = mix(gl_FragColor.rgb, gridColor, gridAlpha * onGrid);`);
+  };
+  return uniforms;
 }
 
 // Height colour ramp: deep teal, meadow green, olive, sand, near white.
@@ -141,8 +169,8 @@ function buildTerrain() {
   g.computeBoundingSphere();
   terrainObj.geometry.dispose();
   terrainObj.geometry = g;
-  wire.geometry.dispose();
-  wire.geometry = state.res <= 128 ? new THREE.WireframeGeometry(g) : new THREE.BufferGeometry();
+  grid.gridScale.value = state.res / SIZE;
+  grid.gridAlpha.value = state.res <= 128 ? 0.07 : 0;  // finer grids would only darken the surface
 }
 
 // The mesh's own height at (x, z): the grid cell's triangle, interpolated linearly (the

@@ -8,8 +8,9 @@
 //
 // setupView3d(canvas, draw, { background }) -> { renderer, gl, width, height, dpr, frames,
 //   redraw(), drawNow(), destroy() }
-//   A WebGLRenderer on `canvas` (antialiased), its drawing buffer kept at CSS size x
-//   devicePixelRatio; draw(renderer, { width, height, dpr }) renders one frame (CSS pixels).
+//   A WebGLRenderer on `canvas` (multisampled below 2 device pixels per CSS pixel), its
+//   drawing buffer kept at CSS size x pixelRatio() (devicePixelRatio, at most 2);
+//   draw(renderer, { width, height, dpr }) renders one frame (CSS pixels).
 //   Pages draw only when something changed (redraw() coalesces requests into one animation
 //   frame); `frames` counts the frames drawn. The drawing buffer is preserved (so that
 //   toDataURL reads the last frame) only when window.__inbetweenTest is true, as the browser
@@ -35,9 +36,17 @@
 //   viewer).
 import * as THREE from 'three';
 
+// The drawing buffer's pixels per CSS pixel: devicePixelRatio up to MAX_PIXEL_RATIO (a 3x
+// phone screen draws 2.25 times fewer pixels, which it cannot tell apart at arm's length).
+export const MAX_PIXEL_RATIO = 2;
+export const pixelRatio = () => Math.min(MAX_PIXEL_RATIO, window.devicePixelRatio || 1);
+// Multisampling only on screens of fewer than 2 device pixels per CSS pixel: on denser ones
+// an edge's steps are too fine to see, and the samples would multiply the fill cost.
+export const wantsAntialias = () => pixelRatio() < 2;
+
 export function setupView3d(canvas, draw, { background = 0xfdfdfb } = {}) {
   const preserveDrawingBuffer = window.__inbetweenTest === true;
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer });
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: wantsAntialias(), preserveDrawingBuffer });
   renderer.setClearColor(background, 1);
   renderer.outputColorSpace = THREE.SRGBColorSpace;
   let width = 1;
@@ -48,7 +57,7 @@ export function setupView3d(canvas, draw, { background = 0xfdfdfb } = {}) {
 
   function resize() {
     const rect = canvas.getBoundingClientRect();
-    dpr = window.devicePixelRatio || 1;
+    dpr = pixelRatio();
     width = Math.max(1, rect.width);
     height = Math.max(1, rect.height);
     renderer.setPixelRatio(dpr);
@@ -294,10 +303,11 @@ function writeAttribute(g, name, values) {
 }
 
 // tube(points, radius, color): a thin tube through a dense polyline [[x, y, z], ...], for
-// paths that must be thicker than WebGL's one-pixel lines.
+// paths that must be thicker than WebGL's one-pixel lines; one ring per polyline point (the
+// polyline is the path's resolution already).
 export function tube(points, radius, color, { segments = 6, closed = false } = {}) {
   const curve = new THREE.CatmullRomCurve3(points.map((p) => new THREE.Vector3(...p)), closed, 'centripetal');
-  const geom = new THREE.TubeGeometry(curve, Math.max(2, points.length * 2), radius, segments, closed);
+  const geom = new THREE.TubeGeometry(curve, Math.max(2, points.length - (closed ? 0 : 1)), radius, segments, closed);
   const mat = new THREE.MeshStandardMaterial({ color, roughness: 0.6, metalness: 0 });
   return new THREE.Mesh(geom, mat);
 }

@@ -25,7 +25,7 @@ export function makePlane() {
 }
 
 // The guide sphere: its great circles and latitude rings as one set of line segments (one
-// draw call, colours per vertex) and a faint shell.
+// draw call, colours per vertex) and a faint shell behind them.
 export function makeSphereGuide() {
   const g = new THREE.Group();
   const pos = [];
@@ -58,8 +58,13 @@ export function makeSphereGuide() {
   const lines = makeLines('segments');
   setLine(lines, pos, col);
   g.add(lines);
-  const shell = new THREE.Mesh(new THREE.SphereGeometry(1, 40, 24),
-    new THREE.MeshBasicMaterial({ color: 0xdbe3ea, transparent: true, opacity: 0.16, depthWrite: false }));
+  // The faint shell: the disc a 16 % #dbe3ea veil over the background #fdfdfb would give,
+  // drawn opaque behind everything (the far side of a sphere of radius 1.01, outside the
+  // traces at 1.004 even where its facets dip) and after the opaque props, so it fills only
+  // the pixels they leave: no blended layer over the whole disc in each view.
+  const shell = new THREE.Mesh(new THREE.SphereGeometry(1.01, 40, 24),
+    new THREE.MeshBasicMaterial({ color: new THREE.Color().setRGB(248 / 255, 249 / 255, 248 / 255, THREE.SRGBColorSpace), side: THREE.BackSide }));
+  shell.renderOrder = 1;
   g.add(shell);
   return g;
 }
