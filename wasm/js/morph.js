@@ -175,7 +175,27 @@ export class ImageMorph extends Owned {
   }
 }
 
+// FeatureMorph.frame renders bands of this many rows, one kernel call each (the same bytes
+// as one pass): a first frame starts in the engine's baseline WebAssembly tier, and each new
+// call runs the optimized kernel once the engine has compiled it in the background, so the
+// rest of that frame is no longer slow.
+const FRAME_BAND_ROWS = 32;
+
 export class FeatureMorph extends ImageMorph {
+  /** The morph at t: both images warped to the in-between features and cross-dissolved. */
+  frame(t, out) {
+    const fn = 'FeatureMorph.frame';
+    const h = handleOf(this, fn);
+    morphTime(fn, t);
+    const rowBytes = 4 * this.width;
+    const data = outArray(fn, out, rowBytes * this.height) ?? new Uint8ClampedArray(rowBytes * this.height);
+    for (let y0 = 0; y0 < this.height; y0 += FRAME_BAND_ROWS) {
+      const y1 = Math.min(this.height, y0 + FRAME_BAND_ROWS);
+      h.renderRows(t, y0, y1, data.subarray(rowBytes * y0, rowBytes * y1));
+    }
+    return { width: this.width, height: this.height, data };
+  }
+
   /** The line pairs, as { a, b } segments. */
   get lines() {
     return fromLinePairs(handleOf(this, 'FeatureMorph.lines').lines());
@@ -260,6 +280,24 @@ export class SequenceMorph extends Owned {
     if (t !== undefined) morphTime(fn, t);
     const o = outArray(fn, out, 4 * this.width * this.height);
     return frameOf(this.width, this.height, h.render(i, t ?? 0, t === undefined, o));
+  }
+
+  /**
+   * Rows [y0, y1) of frame(i, t) as { width, height: y1 - y0, y0, data }: rows are
+   * independent, so workers (each with its own sequence) can share a frame.
+   */
+  frameRows(i, t, y0, y1, out) {
+    const fn = 'SequenceMorph.frameRows';
+    const h = handleOf(this, fn);
+    integer(fn, 'i', i);
+    if (t !== undefined) morphTime(fn, t);
+    integer(fn, 'y0', y0);
+    integer(fn, 'y1', y1);
+    // Checked here too, before the output buffer is sized from them.
+    if (!(y0 >= 0 && y0 < y1 && y1 <= this.height))
+      throw new RangeError(`${fn}: rows must satisfy 0 <= y0 < y1 <= height = ${this.height} (got ${y0}, ${y1})`);
+    const o = outArray(fn, out, 4 * this.width * (y1 - y0));
+    return { ...frameOf(this.width, y1 - y0, h.renderRows(i, t ?? 0, t === undefined, y0, y1, o)), y0 };
   }
 
   /** The line pairs key-framed at frame i. */

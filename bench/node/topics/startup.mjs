@@ -2,10 +2,12 @@
 //   1. sizes: dist/inbetween.wasm, the glue and the JS layer, raw / gzip -9 / brotli -11
 //      (scripts/sizes.mjs), against the goals (wasm <= 600 KB raw, <= 200 KB gzip; glue + JS
 //      <= 40 KB gzip).
-//   2. load: `import` + `await load()` in a fresh Node process against WebAssembly.compile of
-//      the same bytes in another fresh process (V8 reuses a module compiled from the same
-//      bytes within one process); median of several processes. Goal: load() <= 2x compile
-//      and <= 60 ms.
+//   2. load: `import` + `await load()` of the package (dist/js/index.js) in a fresh Node
+//      process against WebAssembly.compile of the same bytes in another fresh process (V8
+//      reuses a module compiled from the same bytes within one process), and the same from
+//      the unbundled sources (wasm/js/index.js); median of several processes. Goal: load()
+//      <= 2x compile and <= 60 ms. The same for the subpath 'inbetween/easing' (its own,
+//      smaller .wasm). The machine's load average is printed beside it.
 //   3. first call: per kernel, a fresh process loads the package, times the kernel's first
 //      call (cold: V8 runs new WebAssembly from its baseline compiler, Liftoff, and optimizes
 //      hot functions in the background) and then its settled time (warm). Goals: a first
@@ -19,15 +21,23 @@
 import { writeFileSync, mkdirSync, existsSync } from 'node:fs';
 import { dirname } from 'node:path';
 import { execFileSync } from 'node:child_process';
+import { loadavg } from 'node:os';
 
 import { option, quick } from '../common.mjs';
 import { sizes, formatSizes, GOALS } from '../../../scripts/sizes.mjs';
 
-const INDEX = new URL('../../../wasm/js/index.js', import.meta.url).href;
+// The package's entry point as a user imports it (dist/js/index.js, the bundled JS layer);
+// SOURCES is the unbundled module graph it is built from.
+const INDEX = import.meta.resolve('inbetween');
+const SOURCES = new URL('../../../wasm/js/index.js', import.meta.url).href;
+// The subpath 'inbetween/easing' with its own module.
+const EASING = import.meta.resolve('inbetween/easing');
+const EASING_WASM = new URL('../../../dist/inbetween-easing.wasm', import.meta.url).href;
 const WASM = new URL('../../../dist/inbetween.wasm', import.meta.url).href;
 const PROCESSES = quick ? 3 : 7;
 const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
 const ms = (x) => `${x.toFixed(x < 10 ? 2 : 1)} ms`;
+const loadAverage = () => loadavg()[0].toFixed(1);
 const json = { sizes: null, load: null, firstCall: {}, browser: null };
 
 // ---- 1. sizes ---------------------------------------------------------------------------
@@ -36,23 +46,31 @@ console.log('## startup: sizes\n' + formatSizes(json.sizes));
 
 // ---- 2. load() against compile ----------------------------------------------------------
 const node = (code) => JSON.parse(execFileSync(process.execPath, ['--input-type=module', '-e', code]).toString());
-const compileCode = `import { readFileSync } from 'node:fs';
-  const b = readFileSync(new URL(${JSON.stringify(WASM)}));
+const compileCode = (wasm) => `import { readFileSync } from 'node:fs';
+  const b = readFileSync(new URL(${JSON.stringify(wasm)}));
   const t = performance.now(); await WebAssembly.compile(b); console.log(performance.now() - t);`;
-const loadCode = `const t = performance.now();
-  const { load } = await import(${JSON.stringify(INDEX)}); await load();
+const loadCode = (entry) => `const t = performance.now();
+  const { load } = await import(${JSON.stringify(entry)}); await load();
   console.log(performance.now() - t);`;
-const compiles = [], loads = [];
+const compiles = [], loads = [], sourceLoads = [], easingCompiles = [], easingLoads = [];
 for (let i = 0; i < PROCESSES; i++) {
-  compiles.push(node(compileCode));
-  loads.push(node(loadCode));
+  compiles.push(node(compileCode(WASM)));
+  loads.push(node(loadCode(INDEX)));
+  sourceLoads.push(node(loadCode(SOURCES)));
+  easingCompiles.push(node(compileCode(EASING_WASM)));
+  easingLoads.push(node(loadCode(EASING)));
 }
-json.load = { compileMs: median(compiles), loadMs: median(loads), processes: PROCESSES };
+json.load = { compileMs: median(compiles), loadMs: median(loads), sourcesLoadMs: median(sourceLoads),
+  easing: { compileMs: median(easingCompiles), loadMs: median(easingLoads) }, processes: PROCESSES };
 const ratio = json.load.loadMs / json.load.compileMs;
-console.log(`\n## startup: load() in Node (median of ${PROCESSES} fresh processes each)`);
-console.log(`import + await load()          ${ms(json.load.loadMs)}`);
+console.log(`\n## startup: load() in Node (median of ${PROCESSES} fresh processes each; load average ${loadAverage()})`);
+console.log(`import + await load()          ${ms(json.load.loadMs)}   (the package: dist/js/index.js)`);
+console.log(`  the same from wasm/js/       ${ms(json.load.sourcesLoadMs)}   (the unbundled sources)`);
 console.log(`WebAssembly.compile(bytes)     ${ms(json.load.compileMs)}`);
 console.log(`ratio ${ratio.toFixed(2)}  (goal: <= 2 and <= 60 ms: ${ratio <= 2 && json.load.loadMs <= 60 ? 'met' : 'missed'})`);
+const e = json.load.easing, easingRatio = e.loadMs / e.compileMs;
+console.log(`subpath 'inbetween/easing': import + await load() ${ms(e.loadMs)}, WebAssembly.compile of its .wasm ${ms(e.compileMs)}, `
+  + `ratio ${easingRatio.toFixed(2)} (${easingRatio <= 2 && e.loadMs <= 60 ? 'met' : 'missed'})`);
 
 // ---- 3. first call, per kernel ----------------------------------------------------------
 // Each kernel: set-up (not timed), then run() timed. The same source runs in the browser.
@@ -91,7 +109,7 @@ warm.sort((a, b) => a - b);
 console.log(JSON.stringify({ cold, warm: warm[7] }));`;
 
 const kernelNames = Object.keys(new Function(`${KERNELS}; return KERNELS;`)());
-console.log(`\n## startup: first call after load() in Node (median of ${PROCESSES} fresh processes)`);
+console.log(`\n## startup: first call after load() in Node (median of ${PROCESSES} fresh processes; load average ${loadAverage()})`);
 console.log('kernel                                        cold         warm      cold/warm');
 for (const name of kernelNames) {
   const runs = Array.from({ length: PROCESSES }, () => node(firstCallCode(name)));
