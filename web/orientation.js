@@ -14,8 +14,8 @@ import { load } from 'inbetween';
 import { setupCanvas } from './kit/canvas.js';
 import { setupView3d, renderViewport, labelledViewport, orbitControl, arcball, arcballRotation, makeLines, setLine } from './kit/view3d.js';
 import { makePlane, makeSphereGuide } from './orientation/models.js';
+import { angularSpeedPlot } from './orientation/speedplot.js';
 import { slider, select, toggle } from './kit/controls.js';
-import { plot } from './kit/plot.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine } from './kit/status.js';
 import { frameLoop, playClock, onSpace } from './kit/loop.js';
@@ -79,7 +79,7 @@ let model = null;
 let dirty = true;
 let view = null;
 let speedCanvas = null;
-let speedPlot = null;
+const speedPlot = angularSpeedPlot(METHODS);
 let controls = [];
 let keyControls = [];
 
@@ -286,30 +286,8 @@ function drawViews(renderer, { width, height }) {
 
 // ---- the angular speed plot ---------------------------------------------------------------
 
-function drawSpeed(ctx, { width, height }) {
-  if (!model) return;
-  const segs = model.segs;
-  let ymax = 0;
-  for (const m of METHODS) for (const y of model.speed[m.key].ys) if (Number.isFinite(y)) ymax = Math.max(ymax, y);
-  ymax = Math.max(0.5, Math.min(ymax * 1.08, 40));
-  const vlines = [];
-  for (let i = 1; i < segs; i++) vlines.push({ x: i, color: '#d6d3ca', dash: [2, 3] });
-  vlines.push({ x: state.u * segs, color: '#1d2430', dash: [] });
-  speedPlot = plot(ctx, { x: 0, y: 0, width, height }, {
-    xRange: [0, segs],
-    yRange: [0, ymax],
-    xLabel: 'u (keys at integers)',
-    yLabel: '|ω|  rad per unit u',
-    xTicks: Array.from({ length: segs + 1 }, (_, i) => i),
-    vlines,
-    series: METHODS.map((m) => ({
-      xs: model.speed[m.key].xs,
-      ys: model.speed[m.key].ys,
-      color: m.color,
-      width: m.key === 'euler' ? 1.4 : 2,
-      dash: m.key === 'squad' ? [6, 3] : [],
-    })),
-  });
+function drawSpeed(ctx, size) {
+  if (model) speedPlot.draw(ctx, size, model, state.u);
 }
 
 // ---- panel ---------------------------------------------------------------------------------
@@ -643,7 +621,7 @@ async function main() {
   const sc = document.getElementById('speed');
   let scrub = null;
   const scrubTo = (ev) => {
-    if (!speedPlot || !model) return;
+    if (!speedPlot.drawn || !model) return;
     const r = sc.getBoundingClientRect();
     const [x] = speedPlot.toData(ev.clientX - r.left, ev.clientY - r.top);
     setTime(x / model.segs);

@@ -12,8 +12,9 @@
 //           (the camera changes each frame: the page re-renders without rebuilding its model)
 //   draws   WebGL draw calls per drawn frame
 // and, right after each page, a bare scene: the same number of canvases at the same CSS
-// sizes, each a WebGLRenderer with the pages' options (antialias) drawing one lit, rotating
-// torus knot on every animation frame. ratio = page fps / bare fps (goal >= 0.8).
+// sizes, each a WebGLRenderer with the pages' options (kit/view3d.js: multisampled below 2
+// device pixels per CSS pixel, pixel ratio at most 2) drawing one lit, rotating torus knot on
+// every animation frame. ratio = page fps / bare fps (goal >= 0.8).
 //
 // A frame counts when a draw call ran since the previous animation frame; the counters wrap
 // the WebGL2 draw functions before any page script runs. Headless Chromium paces animation
@@ -65,8 +66,10 @@ const views = sizes.map(([w, h]) => {
   canvas.style.width = w + 'px';
   canvas.style.height = h + 'px';
   document.body.append(canvas);
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
-  renderer.setPixelRatio(window.devicePixelRatio);
+  // The pages' renderer options (kit/view3d.js): pixel ratio at most 2, multisampled below 2.
+  const ratio = Math.min(2, window.devicePixelRatio || 1);
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: ratio < 2 });
+  renderer.setPixelRatio(ratio);
   renderer.setSize(w, h, false);
   renderer.setClearColor(0xfdfdfb, 1);
   const scene = new THREE.Scene();
