@@ -12,11 +12,12 @@
 import * as THREE from 'three';
 import { load } from 'inbetween';
 import { setupView3d, renderViewport, orbitControl, makeLines, setLine, disposeObject } from './kit/view3d.js';
+import { drag3d, screenOf } from './kit/drag3d.js';
 import { slider, select, toggle } from './kit/controls.js';
-import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
-import { statusLine } from './kit/status.js';
+import { field } from './kit/urlstate.js';
+import { createPage } from './kit/page.js';
 import { frameLoop, playClock, onSpace } from './kit/loop.js';
-import { boot, markReady } from './kit/boot.js';
+import { boot } from './kit/boot.js';
 import { R3 } from './kit/units.js';
 import { makeMesh, bounds, barr, latticeOptions, edges } from './deform3d/geometry.js';
 
@@ -75,9 +76,10 @@ const SCHEMA = {
 
 // ---- state --------------------------------------------------------------------------
 
-const state = readState(SCHEMA);
-const url = urlWriter(SCHEMA, 250);
-const status = statusLine(document.getElementById('status'));
+const page = createPage({ schema: SCHEMA, hook: '__deform3dReady', name: '__deform3d' });
+const state = page.state;
+const url = page.url;
+const status = page.status;
 
 let ib = null;
 let view = null;
@@ -89,6 +91,7 @@ let model = null;         // { base, barr, triangles, frame, counts, rest }
 let shown = null;         // what is drawn: { positions, control }
 let dirty = { mesh: true, lattice: true };
 let selected = null;      // [i, j, k] or null
+let undo = null;          // the undo stack of the lattice edits
 let lastDeformMs = 0;
 
 // ---- the scene ------------------------------------------------------------------------
@@ -288,44 +291,9 @@ const ABOUT = {
 
 // ---- editing -----------------------------------------------------------------------------
 
-function screenOf(p, width, height) {
-  const v = new THREE.Vector3(p[0], p[1], p[2]).project(camera);
-  return [((v.x + 1) / 2) * width, ((1 - v.y) / 2) * height, v.z];
-}
-
 function controlOf(ijk) {
   const n = lattice.index(...ijk);
   return Array.from(shown.control.subarray(3 * n, 3 * n + 3));
-}
-
-function pick(x, y, touch) {
-  if (!shown || !lattice) return null;
-  const r = view.canvas.getBoundingClientRect();
-  let best = null;
-  let bestD = touch ? 32 : 22;
-  let bestZ = Infinity;
-  const [a, b, c] = model.counts;
-  for (let i = 0; i < a; i++)
-    for (let j = 0; j < b; j++)
-      for (let k = 0; k < c; k++) {
-        const p = controlOf([i, j, k]);
-        const [sx, sy, sz] = screenOf(p, r.width, r.height);
-        if (sz > 1) continue;
-        const d = Math.hypot(sx - x, sy - y);
-        if (d < bestD - 2 || (d < bestD + 2 && sz < bestZ)) {
-          bestD = Math.min(bestD, d);
-          bestZ = sz;
-          best = [i, j, k];
-        }
-      }
-  return best;
-}
-
-function rayAt(x, y) {
-  const r = view.canvas.getBoundingClientRect();
-  const ray = new THREE.Raycaster();
-  ray.setFromCamera(new THREE.Vector2((x / r.width) * 2 - 1, 1 - (y / r.height) * 2), camera);
-  return ray.ray;
 }
 
 function setEdit(ijk, p) {
@@ -338,75 +306,71 @@ function setEdit(ijk, p) {
   lattice.setControlPoint(...ijk, [0, 1, 2].map((c) => model.rest[3 * n + c] + off[c]));
 }
 
+// The lattice's control points as handles: ids "i,j,k", dragged in the plane through the
+// point that faces the camera (kit/drag3d.js); a press on empty space orbits.
+function latticeHandles() {
+  if (!shown || !lattice) return [];
+  const out = [];
+  const [a, b, c] = model.counts;
+  for (let i = 0; i < a; i++)
+    for (let j = 0; j < b; j++)
+      for (let k = 0; k < c; k++) out.push({ id: `${i},${j},${k}`, position: controlOf([i, j, k]) });
+  return out;
+}
+const ijkOf = (id) => id.split(',').map(Number);
+
 function setupEditing(canvas) {
-  let drag = null;
-  const local = (ev) => {
-    const r = canvas.getBoundingClientRect();
-    return [ev.clientX - r.left, ev.clientY - r.top];
-  };
-  canvas.addEventListener('pointerdown', (ev) => {
-    if (ev.button !== 0 || drag || !lattice) return;
-    const [x, y] = local(ev);
-    const id = pick(x, y, ev.pointerType === 'touch');
-    if (id === null) return;  // the orbit control takes it
-    ev.preventDefault();
-    ev.stopImmediatePropagation();
-    canvas.focus({ preventScroll: true });
-    if (state.anim) {
-      status.info('Choose Animation: None to edit the lattice.');
-      return;
-    }
-    selected = id;
-    const p = new THREE.Vector3(...controlOf(id));
-    const normal = camera.getWorldDirection(new THREE.Vector3());
-    const plane = new THREE.Plane().setFromNormalAndCoplanarPoint(normal, p);
-    const hit = rayAt(x, y).intersectPlane(plane, new THREE.Vector3());
-    drag = { id, pointerId: ev.pointerId, plane, offset: hit ? p.clone().sub(hit) : new THREE.Vector3() };
-    try {
-      canvas.setPointerCapture(ev.pointerId);
-    } catch {
-      /* synthetic events */
-    }
-    canvas.style.cursor = 'grabbing';
-    changed({ redraw: true, writeUrl: false });
-  }, { capture: true });
-  canvas.addEventListener('pointermove', (ev) => {
-    const [x, y] = local(ev);
-    if (!drag) {
-      if (ev.pointerType !== 'touch' && !orbit?.dragging) canvas.style.cursor = pick(x, y, false) !== null ? 'pointer' : 'grab';
-      return;
-    }
-    if (ev.pointerId !== drag.pointerId) return;
-    ev.preventDefault();
-    ev.stopImmediatePropagation();
-    const hit = rayAt(x, y).intersectPlane(drag.plane, new THREE.Vector3());
-    if (!hit) return;
-    hit.add(drag.offset);
-    try {
-      setEdit(drag.id, hit.toArray());
-      status.clear();
-    } catch (err) {
-      status.error(err);
-    }
-    changed({ redraw: true });
-  }, { capture: true });
-  const end = (ev) => {
-    if (!drag || ev.pointerId !== drag.pointerId) return;
-    drag = null;
-    canvas.style.cursor = 'grab';
-    url.write(state);
-    loop.request();
-  };
-  canvas.addEventListener('pointerup', end, { capture: true });
-  canvas.addEventListener('pointercancel', end, { capture: true });
+  const editor = drag3d(canvas, {
+    camera,
+    handles: latticeHandles,
+    enabled: () => !!lattice,
+    onPress(id) {
+      if (state.anim) {
+        status.info('Choose Animation: None to edit the lattice.');
+        return false;
+      }
+      selected = ijkOf(id);
+      changed({ redraw: true, writeUrl: false });
+      return true;
+    },
+    onDrag(id, point) {
+      try {
+        setEdit(ijkOf(id), point);
+        status.clear();
+      } catch (err) {
+        status.error(err);
+      }
+      changed({ redraw: true });
+    },
+    onRelease() {
+      url.write(state);
+      undo?.commit();
+      loop.request();
+    },
+  });
   canvas.addEventListener('keydown', (ev) => {
     if (ev.key === 'Escape') resetLattice();
   });
+  return editor;
 }
 
 function resetLattice() {
   state.cp = [];
   selected = null;
+  changed({ structural: true });
+  undo?.commit();
+}
+
+// What undo steps through: the lattice edits with the lattice they are on (a change of kind
+// or divisions clears the edits, and undoing it brings both back).
+const EDITED = ['cp', 'kind', 'div', 'deg', 'around', 'out'];
+const latticeEdit = () => Object.fromEntries(EDITED.map((k) => [k, state[k]]));
+function restoreEdit(s) {
+  setPlaying(false);
+  Object.assign(state, s);
+  selected = null;
+  for (const c of controls) c.refresh();
+  updateVisibility();
   changed({ structural: true });
 }
 
@@ -414,7 +378,10 @@ function resetLattice() {
 
 function buildControls() {
   const mBox = document.getElementById('mesh-controls');
-  const structural = () => changed({ structural: true });
+  const structural = () => {
+    changed({ structural: true });
+    undo?.commit();
+  };
   const meshSel = select(state, 'mesh', { label: 'Mesh', options: MESHES, onChange: () => changed({ mesh: true }) });
   const res = slider(state, 'res', { label: 'Resolution', min: 4, max: 64, step: 1, onChange: () => changed({ mesh: true }) });
   const taper = slider(state, 'taper', { label: 'Taper (top scale 1 - taper)', min: -0.9, max: 0.9, step: 0.05, format: (v) => v.toFixed(2), onChange: structural });
@@ -547,7 +514,7 @@ function frame(now) {
   if (document.activeElement !== slider || clock.playing) slider.value = state.t;
   document.getElementById('time-out').textContent = `t ${state.t.toFixed(2)}`;
   if (clock.playing) loop.request();
-  markReady('__deform3dReady');
+  page.ready();
 }
 
 function draw(renderer, { width, height }) {
@@ -556,7 +523,7 @@ function draw(renderer, { width, height }) {
 
 function reset() {
   setPlaying(false);
-  Object.assign(state, defaults(SCHEMA));
+  Object.assign(state, page.defaults());
   state.cp = defaultEdit();
   selected = null;
   for (const c of controls) c.refresh();
@@ -564,6 +531,7 @@ function reset() {
   orbit.set({ yaw: 0.65, pitch: 0.35, distance: 7.5 });
   url.flush(state);
   changed({ mesh: true, writeUrl: false });
+  undo?.commit();
 }
 
 // ---- start -------------------------------------------------------------------------------
@@ -576,14 +544,11 @@ async function main() {
   if (!booted) return;
   ({ ib, views: view } = booted);
   buildControls();
-  setupEditing(canvas);
+  const editor = setupEditing(canvas);
   orbit = orbitControl(canvas, {
     camera, target: new THREE.Vector3(0, 0, 0), yaw: 0.65, pitch: 0.35, distance: 7.5,
     minDistance: 2, maxDistance: 30, onChange: () => loop.request(),
-    grabsTouch: (cx, cy) => {
-      const r = canvas.getBoundingClientRect();
-      return pick(cx - r.left, cy - r.top, true) !== null;  // a lattice point: drag it, do not scroll
-    },
+    grabsTouch: editor.grabsTouch,  // a lattice point: drag it, do not scroll
   });
   document.getElementById('play').addEventListener('click', () => setPlaying(!clock.playing));
   const time = document.getElementById('time');
@@ -598,8 +563,8 @@ async function main() {
   document.getElementById('reset-lattice').addEventListener('click', resetLattice);
   document.getElementById('reset').addEventListener('click', reset);
   onSpace(() => setPlaying(!clock.playing));
-  window.__deform3d = {
-    get state() { return JSON.parse(JSON.stringify(state)); },
+  undo = page.undo({ capture: latticeEdit, restore: restoreEdit, into: document.getElementById('lattice-tools') });
+  page.expose({
     get model() {
       if (!model || !lattice || !shown) return null;
       return {
@@ -622,7 +587,7 @@ async function main() {
     // Page position of control point (i, j, k) as drawn.
     handleScreen(i, j, k) {
       const r = canvas.getBoundingClientRect();
-      const [x, y] = screenOf(controlOf([i, j, k]), r.width, r.height);
+      const [x, y] = screenOf(controlOf([i, j, k]), camera, r.width, r.height);
       return [r.left + x, r.top + y];
     },
     controlPoint: (i, j, k) => controlOf([i, j, k]),
@@ -636,12 +601,9 @@ async function main() {
     },
     webgl2: () => view.gl instanceof WebGL2RenderingContext,
     liveInstances: () => ib.liveInstances(),
-    flushUrl: () => url.flush(state),
-  };
-  window.addEventListener('pagehide', () => {
-    url.flush(state);
-    disposeLattice();
+    get undoSize() { return undo.size; },
   });
+  page.onDispose(disposeLattice);
   changed({ mesh: true, writeUrl: false });
 }
 

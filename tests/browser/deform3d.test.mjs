@@ -6,7 +6,8 @@
 // pixels) and Reset lattice brings the mesh back to rest (identity); the URL state builds a
 // cylindrical lattice; the three animations move the picture (and the key-framed one is at
 // rest at t = 0 and at the edit at t = 0.5); a degree above the divisions shows the
-// library's message; garbage in the URL falls back; live C++ objects stay bounded.
+// library's message; garbage in the URL falls back; live C++ objects stay bounded; undo /
+// redo (Ctrl+Z, Ctrl+Shift+Z, the buttons) of drags, Reset lattice and lattice changes.
 //
 // Needs dist/inbetween.mjs with the FFD and mesh APIs and /usr/bin/chromium.
 import { test } from 'node:test';
@@ -77,6 +78,46 @@ test('renders; drag a control point; Reset lattice is the identity; no leaks', a
     await settle(page);
   }
   assert.equal(await page.evaluate(() => window.__deform3d.liveInstances()), live0);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('undo / redo: a drag, Reset lattice and a change of divisions step back and forth (keys and buttons)', async () => {
+  const { page, problems } = await openPage();
+  await goto(page);
+  const cp0 = (await st(page)).cp;
+  const p0 = await page.evaluate(() => window.__deform3d.controlPoint(2, 3, 2));
+  const [x, y] = await page.evaluate(() => window.__deform3d.handleScreen(2, 3, 2));
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let k = 1; k <= 6; k++) await page.mouse.move(x, y - 12 * k);
+  await page.mouse.up();
+  await settle(page);
+  const cp1 = (await st(page)).cp;
+  assert.notDeepEqual(cp1, cp0, 'the drag edited the lattice');
+  assert.equal(await page.evaluate(() => window.__deform3d.undoSize), 1, 'one drag is one step');
+  // Ctrl+Z on the page (the view focused by the drag): the point is back where it was.
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  assert.deepEqual((await st(page)).cp, cp0);
+  assert.deepEqual(await page.evaluate(() => window.__deform3d.controlPoint(2, 3, 2)), p0, 'the drawn lattice follows');
+  await page.keyboard.press('Control+Shift+z');
+  await settle(page);
+  assert.deepEqual((await st(page)).cp, cp1, 'redo');
+  // Reset lattice and a change of divisions (which clears the edits) are steps too.
+  await page.click('#reset-lattice');
+  await settle(page);
+  assert.deepEqual((await st(page)).cp, []);
+  await page.selectOption('select[data-key="div"]', '2');
+  await settle(page);
+  assert.deepEqual((await model(page)).counts, [3, 3, 3]);
+  await page.click('#lattice-tools button.undo');
+  await settle(page);
+  assert.deepEqual((await model(page)).counts, [4, 4, 4], 'undo brings the divisions back');
+  await page.click('#lattice-tools button.undo');
+  await settle(page);
+  assert.deepEqual((await st(page)).cp, cp1, 'and then the edit Reset lattice cleared');
+  assert.equal(await page.locator('#lattice-tools button.redo').isDisabled(), false);
   assert.deepEqual(problems, []);
   await page.close();
 });
