@@ -15,6 +15,8 @@ import { R3 } from './kit/units.js';
 import { isTouchDevice } from './kit/page.js';
 import { undoStack, undoButtons } from './kit/undo.js';
 import { drawCat, drawFox, drawnImage, coverImage } from './morph/images.js';
+import { codePanel } from './kit/code.js';
+import { code } from './morph/code.js';
 import { editPointer } from './morph/editor.js';
 
 // ---- state ---------------------------------------------------------------------------------
@@ -617,6 +619,7 @@ async function main() {
   }
   buildControls();
   makeImages();
+  codePanel(() => code(state, { lines: featureLines(), grids: grids && { A: grids.A.map(px), B: grids.B.map(px) } }));
   grids = gridsFromState();
   setupUndo();
   document.getElementById('draw-lock').addEventListener('click', () => setDrawLock(!drawLock));
@@ -648,6 +651,7 @@ window.__morph = {
     return [r.left + x * r.width, r.top + y * r.height];
   },
   pixel(id, x, y) { return Array.from(views[id].ctx.getImageData(x, y, 1, 1).data); },
+  bytes: (which) => Array.from(which === 'result' ? buffers.result ?? views.result.ctx.getImageData(0, 0, state.size, state.size).data : images[which].data),
   exportWebm,
   lastExport: null,
   liveInstances: () => ib.liveInstances(),

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Deformations (inbetween/deform.hpp): warping (Fig. 82, EQ 64), 2D grid deformation
-// (EQ 65), polyline deformation (Figs. 87-89) and Barr's taper, twist and bend (EQ 66).
+// (EQ 65) and Barr's taper, twist and bend (EQ 66); the polyline deformer (Figs. 87-89) is
+// in deform_polyline.cpp.
 //
 // Decisions where the header leaves room:
 // - Warp by hops: breadth-first over MeshTopology::vertexNeighbours, so i is the fewest
@@ -8,9 +9,7 @@
 //   Vertices at x >= 1 (i = n + 1 hops, d >= r) have S = 0 and do not move.
 // - Grid: a point exactly on the far edge of the grid belongs to the last cell (u or v = 1),
 //   so the whole closed rectangle is inside.
-// - Polyline: "nearest segment" is the Euclidean distance to the closed segment. The chord
-//   between the two boundary lines at offset d counts as reversed when it is shorter than
-//   1e-9 of the segment's length.
+// - Polyline: deform_polyline.cpp.
 // - Bend: the bend direction is made perpendicular to the axis (Gram-Schmidt); a direction
 //   within 1e-9 (relative) of the axis is rejected.
 #include "inbetween/deform.hpp"
@@ -24,6 +23,7 @@
 #include <string>
 
 #include "check.hpp"
+#include "deform_internal.hpp"
 
 namespace inbetween {
 
@@ -32,19 +32,18 @@ namespace {
 using glm::dvec2;
 using glm::dvec3;
 using detail::fail;
+using deform_detail::requireFinite2;
+using deform_detail::requireFinitePoints2;
 
 constexpr int kMaxHops = 1000000;
 constexpr int kMaxCells = 1024;
 
-void requireFinite2(dvec2 p, const char* fn, const char* arg) {
-    if (!(std::isfinite(p.x) && std::isfinite(p.y)))
-        fail(fn, ": ", arg, " must be finite (got (", p.x, ", ", p.y, "))");
-}
-
-void requireFinitePoints2(const std::vector<dvec2>& pts, const char* fn, const char* arg) {
-    for (std::size_t i = 0; i < pts.size(); ++i)
-        if (!(std::isfinite(pts[i].x) && std::isfinite(pts[i].y)))
-            fail(fn, ": ", arg, "[", i, "] has a NaN or infinite coordinate");
+// What a deformation returns: finite, or the call throws (a taper profile or a bend rate can
+// scale coordinates beyond the double range).
+void requireDeformed(const std::vector<dvec3>& out, const char* fn) {
+    for (std::size_t i = 0; i < out.size(); ++i)
+        if (!detail::finite(out[i]))
+            fail(fn, ": the deformed vertices[", i, "] exceed the double range; the profile or rate scales them too far");
 }
 
 void requireFinite3(const dvec3& p, const char* fn, const char* arg) {
@@ -96,63 +95,6 @@ void checkCells(int nx, int ny, const char* fn) {
     if (ny < 1 || ny > kMaxCells) fail(fn, ": cellsY must be an integer in 1..", kMaxCells, " (got ", ny, ")");
 }
 
-// ---- polyline ------------------------------------------------------------------------------
-
-struct Frame2 {
-    std::vector<dvec2> t, n;   // per segment: unit tangent, left normal
-    std::vector<double> len;   // per segment
-    std::vector<dvec2> b, m;   // per vertex: boundary direction, its forward normal
-};
-
-// Segment and boundary-line geometry of a polyline, checked.
-Frame2 polylineFrame(const std::vector<dvec2>& p, const char* fn, const char* arg) {
-    if (p.size() < 2) fail(fn, ": ", arg, " needs at least 2 vertices (got ", p.size(), ")");
-    requireFinitePoints2(p, fn, arg);
-    Frame2 f;
-    const std::size_t s = p.size() - 1;
-    f.t.resize(s);
-    f.n.resize(s);
-    f.len.resize(s);
-    double scale = 0.0;
-    for (const dvec2& q : p) scale = std::max({scale, std::abs(q.x), std::abs(q.y)});
-    for (std::size_t j = 0; j < s; ++j) {
-        const dvec2 d = p[j + 1] - p[j];
-        const double l = glm::length(d);
-        if (!(l > 1e-12 * std::max(scale, 1e-300)))
-            fail(fn, ": ", arg, "[", j, "] and [", j + 1, "] must be distinct vertices (got (", p[j].x, ", ",
-                 p[j].y, ") twice)");
-        f.len[j] = l;
-        f.t[j] = d / l;
-        f.n[j] = dvec2(-f.t[j].y, f.t[j].x);
-    }
-    f.b.resize(p.size());
-    f.m.resize(p.size());
-    f.b[0] = f.n[0];
-    f.m[0] = f.t[0];
-    f.b[s] = f.n[s - 1];
-    f.m[s] = f.t[s - 1];
-    for (std::size_t i = 1; i < s; ++i) {
-        if (glm::dot(f.t[i - 1], f.t[i]) <= -1.0 + 1e-12)
-            fail(fn, ": ", arg, "[", i, "] turns back by 180 degrees (segments ", i - 1, " and ", i,
-                 " are opposite), so it has no bisector");
-        f.b[i] = glm::normalize(f.n[i - 1] + f.n[i]);
-        f.m[i] = glm::normalize(f.t[i - 1] + f.t[i]);
-    }
-    return f;
-}
-
-// The two boundary-line points of segment j at offset d: A on vertex j's line, B on j + 1's.
-std::pair<dvec2, dvec2> chordAt(const std::vector<dvec2>& p, const Frame2& f, std::size_t j, double d) {
-    const dvec2 a = p[j] + (d / glm::dot(f.b[j], f.n[j])) * f.b[j];
-    const dvec2 b = p[j + 1] + (d / glm::dot(f.b[j + 1], f.n[j])) * f.b[j + 1];
-    return {a, b};
-}
-
-double segmentDistance(dvec2 q, dvec2 a, dvec2 t, double len) {
-    const double s = std::clamp(glm::dot(q - a, t), 0.0, len);
-    return glm::length(q - (a + s * t));
-}
-
 // ---- global deformations -------------------------------------------------------------------
 
 struct AxisFrame {
@@ -161,7 +103,7 @@ struct AxisFrame {
 
 AxisFrame checkAxis(const DeformAxis& ax, const char* fn) {
     requireFinite3(ax.axis, fn, "axis");
-    requireFinite3(ax.origin, fn, "origin");
+    detail::requireCoordinates(ax.origin, fn, "origin");
     // Any non-zero length, however small or large: only the direction counts.
     const double l = detail::robustLength(ax.axis);
     if (!(l > 0.0) || !std::isfinite(l)) fail(fn, ": axis must be a non-zero direction (got (", ax.axis.x, ", ",
@@ -300,7 +242,7 @@ dvec3 bendPoint(const dvec3& p, const BendFrame& f, const Bend& b) {
 }
 
 void checkVertices(const std::vector<dvec3>& v, const char* fn) {
-    detail::requireFinitePoints(v, fn, "vertices");
+    detail::requireCoordinates(v, fn, "vertices");
 }
 
 }  // namespace
@@ -375,7 +317,7 @@ std::vector<double> warpWeights(const Mesh& mesh, std::size_t seed, const WarpOp
 std::vector<double> warpWeights(const std::vector<dvec3>& points, std::size_t seed, double radius, double k) {
     constexpr const char* fn = "warp";
     detail::requireCount(points.size(), 1, fn, "points");
-    detail::requireFinitePoints(points, fn, "points");
+    detail::requireCoordinates(points, fn, "points");
     WarpOptions o;
     o.metric = WarpMetric::Euclidean;
     o.radius = radius;
@@ -386,13 +328,13 @@ std::vector<double> warpWeights(const std::vector<dvec3>& points, std::size_t se
 }
 
 std::vector<dvec3> warp(const Mesh& mesh, std::size_t seed, const dvec3& displacement, const WarpOptions& o) {
-    requireFinite3(displacement, "warp", "displacement");
+    detail::requireCoordinates(displacement, "warp", "displacement");
     return displaced(mesh.positions, warpWeights(mesh, seed, o), displacement);
 }
 
 std::vector<dvec3> warp(const std::vector<dvec3>& points, std::size_t seed, const dvec3& displacement,
                         double radius, double k) {
-    requireFinite3(displacement, "warp", "displacement");
+    detail::requireCoordinates(displacement, "warp", "displacement");
     return displaced(points, warpWeights(points, seed, radius, k), displacement);
 }
 
@@ -473,15 +415,31 @@ glm::dvec2 GridDeformer::apply(const Cell& c) const {
     return (1 - u) * (1 - v) * p00 + (1 - u) * v * p01 + u * (1 - v) * p10 + u * v * p11;
 }
 
+namespace {
+
+// A point far outside a small grid extrapolates by its distance in cell widths (1e150 / 1e-300
+// is not a double): such an image is refused, not returned as Infinity / NaN.
+void requireMapped(const std::vector<dvec2>& out, const char* fn, const char* arg) {
+    for (std::size_t i = 0; i < out.size(); ++i)
+        if (!(std::isfinite(out[i].x) && std::isfinite(out[i].y)))
+            fail(fn, ": ", arg, "[", i, "] lies so many cell widths outside the grid that its extrapolated image "
+                 "exceeds the double range");
+}
+
+}  // namespace
+
 glm::dvec2 GridDeformer::map(dvec2 p) const {
     requireFinite2(p, "GridDeformer.map", "p");
-    return apply(locate(p));
+    const dvec2 q = apply(locate(p));
+    requireMapped({q}, "GridDeformer.map", "p");
+    return q;
 }
 
 std::vector<glm::dvec2> GridDeformer::deform(const std::vector<dvec2>& points) const {
     requireFinitePoints2(points, "GridDeformer.deform", "points");
     std::vector<dvec2> out(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) out[i] = apply(locate(points[i]));
+    requireMapped(out, "GridDeformer.deform", "points");
     return out;
 }
 
@@ -495,106 +453,8 @@ void GridDeformer::embed(const std::vector<dvec2>& points) {
 std::vector<glm::dvec2> GridDeformer::deformed() const {
     std::vector<dvec2> out(embedded_.size());
     for (std::size_t i = 0; i < embedded_.size(); ++i) out[i] = apply(embedded_[i]);
+    requireMapped(out, "GridDeformer.deformed", "the embedded points");
     return out;
-}
-
-// ---- polyline ------------------------------------------------------------------------------
-
-PolylineDeformer::PolylineDeformer(std::vector<dvec2> polyline) : polyline_(std::move(polyline)) {
-    polylineFrame(polyline_, "polylineDeformer", "polyline");
-}
-
-std::vector<glm::dvec2> PolylineDeformer::boundaries() const {
-    return polylineFrame(polyline_, "PolylineDeformer.boundaries", "polyline").b;
-}
-
-PolylineCoord PolylineDeformer::locate(dvec2 q) const {
-    return locate(std::vector<dvec2>{q}).front();
-}
-
-std::vector<PolylineCoord> PolylineDeformer::locate(const std::vector<dvec2>& points) const {
-    constexpr const char* fn = "PolylineDeformer.locate";
-    requireFinitePoints2(points, fn, "points");
-    const auto& p = polyline_;
-    const Frame2 f = polylineFrame(p, fn, "polyline");
-    const std::size_t segs = p.size() - 1;
-    std::vector<PolylineCoord> out(points.size());
-    for (std::size_t k = 0; k < points.size(); ++k) {
-        const dvec2 q = points[k];
-        std::size_t best = segs, nearest = 0;
-        double bestDist = std::numeric_limits<double>::infinity(), nearestDist = bestDist;
-        for (std::size_t j = 0; j < segs; ++j) {
-            const double dist = segmentDistance(q, p[j], f.t[j], f.len[j]);
-            if (dist < nearestDist) {
-                nearestDist = dist;
-                nearest = j;
-            }
-            const bool afterStart = j == 0 || glm::dot(q - p[j], f.m[j]) >= 0.0;
-            const bool beforeEnd = j + 1 == segs || glm::dot(q - p[j + 1], f.m[j + 1]) <= 0.0;
-            if (afterStart && beforeEnd && dist < bestDist) {
-                bestDist = dist;
-                best = j;
-            }
-        }
-        const std::size_t j = best < segs ? best : nearest;
-        PolylineCoord c;
-        c.segment = static_cast<int>(j);
-        c.offset = glm::dot(q - p[j], f.n[j]);
-        const auto [a, b] = chordAt(p, f, j, c.offset);
-        const double chord = glm::dot(b - a, f.t[j]);
-        if (chord > 1e-9 * f.len[j]) {
-            c.along = glm::dot(q - a, f.t[j]) / chord;
-        } else {
-            c.alongSegment = true;
-            c.along = glm::dot(q - p[j], f.t[j]) / f.len[j];
-        }
-        out[k] = c;
-    }
-    return out;
-}
-
-namespace {
-
-// Fig. 89: points rebuilt from their coordinates against np; fn names the caller.
-std::vector<dvec2> remapPoints(const std::vector<dvec2>& rest, const std::vector<PolylineCoord>& coords,
-                               const std::vector<dvec2>& np, const char* fn) {
-    if (np.size() != rest.size())
-        fail(fn, ": newPolyline must have the rest polyline's ", rest.size(), " vertices (got ", np.size(), ")");
-    const Frame2 f = polylineFrame(np, fn, "newPolyline");
-    const int segs = static_cast<int>(np.size()) - 1;
-    std::vector<dvec2> out(coords.size());
-    for (std::size_t k = 0; k < coords.size(); ++k) {
-        const PolylineCoord& c = coords[k];
-        if (c.segment < 0 || c.segment >= segs || !std::isfinite(c.along) || !std::isfinite(c.offset))
-            fail(fn, ": coords[", k, "] must have a segment in 0..", segs - 1, " and finite along and offset");
-        const std::size_t j = static_cast<std::size_t>(c.segment);
-        if (c.alongSegment) {
-            out[k] = np[j] + c.along * f.len[j] * f.t[j] + c.offset * f.n[j];
-            continue;
-        }
-        const auto [a, b] = chordAt(np, f, j, c.offset);
-        out[k] = a + c.along * (b - a);
-    }
-    return out;
-}
-
-}  // namespace
-
-std::vector<glm::dvec2> PolylineDeformer::remap(const std::vector<PolylineCoord>& coords,
-                                                const std::vector<dvec2>& np) const {
-    return remapPoints(polyline_, coords, np, "PolylineDeformer.remap");
-}
-
-std::vector<glm::dvec2> PolylineDeformer::deform(const std::vector<dvec2>& points,
-                                                 const std::vector<dvec2>& newPolyline) const {
-    if (newPolyline.size() != polyline_.size())
-        fail("PolylineDeformer.deform: newPolyline must have the rest polyline's ", polyline_.size(),
-             " vertices (got ", newPolyline.size(), ")");
-    return remapPoints(polyline_, locate(points), newPolyline, "PolylineDeformer.deform");
-}
-
-std::vector<glm::dvec2> PolylineDeformer::deformed(const std::vector<dvec2>& newPolyline) const {
-    return remapPoints(polyline_, embedded_, newPolyline, "PolylineDeformer.deformed");
 }
 
 // ---- global deformations -------------------------------------------------------------------
@@ -611,6 +471,7 @@ std::vector<dvec3> taper(const std::vector<dvec3>& vertices, const Taper& t) {
     checkVertices(vertices, fn);
     std::vector<dvec3> out(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i) out[i] = taperPoint(vertices[i], f, prof);
+    requireDeformed(out, fn);
     return out;
 }
 
@@ -621,6 +482,7 @@ std::vector<dvec3> twist(const std::vector<dvec3>& vertices, const Twist& t) {
     checkVertices(vertices, fn);
     std::vector<dvec3> out(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i) out[i] = twistPoint(vertices[i], f, t.rate);
+    requireDeformed(out, fn);
     return out;
 }
 
@@ -630,6 +492,7 @@ std::vector<dvec3> bend(const std::vector<dvec3>& vertices, const Bend& b) {
     checkVertices(vertices, fn);
     std::vector<dvec3> out(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i) out[i] = bendPoint(vertices[i], f, b);
+    requireDeformed(out, fn);
     return out;
 }
 
@@ -686,6 +549,7 @@ std::vector<dvec3> GlobalDeformation::apply(const std::vector<dvec3>& vertices) 
             const BendFrame f = checkBend(b, name.c_str());
             for (dvec3& p : v) p = bendPoint(p, f, b);
         }
+        requireDeformed(v, name.c_str());
     }
     return v;
 }
