@@ -12,10 +12,11 @@ import * as THREE from 'three';
 import { load } from 'inbetween';
 import { setupView3d, renderViewport, orbitControl, makeLines, setLine, tube, disposeObject, bakeLambert } from './kit/view3d.js';
 import { slider, select, toggle } from './kit/controls.js';
-import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
-import { statusLine } from './kit/status.js';
+import { field } from './kit/urlstate.js';
+import { createPage } from './kit/page.js';
+import { drag3d, screenOf, horizontalPlane, verticalPlane } from './kit/drag3d.js';
 import { frameLoop, playClock, onSpace } from './kit/loop.js';
-import { boot, markReady } from './kit/boot.js';
+import { boot } from './kit/boot.js';
 import { R3 } from './kit/units.js';
 import { codeCard } from './camera/code.js';
 
@@ -77,10 +78,11 @@ const SCHEMA = {
 
 // ---- state --------------------------------------------------------------------------
 
-const state = readState(SCHEMA);
+const page = createPage({ schema: SCHEMA, hook: '__cameraReady', name: '__camera' });
+const state = page.state;
 if (state.sel >= state.p.length) state.sel = -1;
-const url = urlWriter(SCHEMA, 250);
-const status = statusLine(document.getElementById('status'));
+const url = page.url;
+const status = page.status;
 
 let ib = null;
 let curve = null;
@@ -91,6 +93,7 @@ let throughView = null;
 let orbit = null;
 let controls = [];
 let heightControl = null;
+let undo = null;          // the undo stack of the path edits
 
 // ---- the scene ------------------------------------------------------------------------
 
@@ -359,37 +362,6 @@ function drawThrough(renderer, { width, height }) {
 
 // ---- editing in the view ---------------------------------------------------------------------
 
-function screenOf(p, width, height) {
-  const v = new THREE.Vector3(...p).project(editorCamera);
-  return [((v.x + 1) / 2) * width, ((1 - v.y) / 2) * height, v.z];
-}
-
-function pick(x, y, touch) {
-  const r = editorView.canvas.getBoundingClientRect();
-  const radius = touch ? 32 : 22;
-  let best = null;
-  let bestD = radius;
-  const list = state.p.map((p, i) => ({ id: i, p }));
-  if (state.m === 'centerOfInterest') list.push({ id: 'c', p: state.c[0] });
-  for (const h of list) {
-    const [sx, sy, sz] = screenOf(h.p, r.width, r.height);
-    if (sz > 1) continue;
-    const d = Math.hypot(sx - x, sy - y);
-    if (d < bestD) {
-      bestD = d;
-      best = h.id;
-    }
-  }
-  return best;
-}
-
-function rayAt(x, y) {
-  const r = editorView.canvas.getBoundingClientRect();
-  const ray = new THREE.Raycaster();
-  ray.setFromCamera(new THREE.Vector2((x / r.width) * 2 - 1, 1 - (y / r.height) * 2), editorCamera);
-  return ray.ray;
-}
-
 const getPoint = (id) => (id === 'c' ? state.c[0] : state.p[id]);
 function setPoint(id, p) {
   const q = [R2(Math.max(-EXTENT, Math.min(EXTENT, p[0]))), R2(Math.max(0, Math.min(MAX_H, p[1]))), R2(Math.max(-EXTENT, Math.min(EXTENT, p[2])))];
@@ -397,73 +369,35 @@ function setPoint(id, p) {
   else state.p[id] = q;
 }
 
+// The control points (ids 0, 1, ...) and the centre of interest ('c') as handles
+// (kit/drag3d.js): dragged over the horizontal plane at their height, or with Shift up and
+// down in the vertical plane facing the camera; a press on empty space orbits.
+function pathHandles() {
+  const list = state.p.map((p, i) => ({ id: i, position: p }));
+  if (state.m === 'centerOfInterest') list.push({ id: 'c', position: state.c[0] });
+  return list;
+}
+
 function setupEditing(canvas) {
-  let drag = null;
-  const local = (ev) => {
-    const r = canvas.getBoundingClientRect();
-    return [ev.clientX - r.left, ev.clientY - r.top];
-  };
-  canvas.addEventListener('pointerdown', (ev) => {
-    if (!model && !curve && !state.p.length) return;
-    if (ev.button !== 0 || drag) return;
-    const [x, y] = local(ev);
-    const id = pick(x, y, ev.pointerType === 'touch');
-    if (id === null) return; // the orbit control takes it
-    ev.preventDefault();
-    ev.stopImmediatePropagation();
-    canvas.focus({ preventScroll: true });
-    if (id !== 'c') selectPoint(id);
-    const p = getPoint(id);
-    const ray = rayAt(x, y);
-    // Grab offset on the horizontal plane through the point.
-    const plane = new THREE.Plane(new THREE.Vector3(0, 1, 0), -p[1]);
-    const hitP = ray.intersectPlane(plane, new THREE.Vector3());
-    drag = { id, pointerId: ev.pointerId, offset: hitP ? new THREE.Vector3(...p).sub(hitP) : new THREE.Vector3(), startY: y, startH: p[1], vertical: ev.shiftKey };
-    try {
-      canvas.setPointerCapture(ev.pointerId);
-    } catch {
-      /* synthetic events */
-    }
-    canvas.style.cursor = 'grabbing';
-  }, { capture: true });
-  canvas.addEventListener('pointermove', (ev) => {
-    const [x, y] = local(ev);
-    if (!drag) {
-      if (ev.pointerType !== 'touch' && !orbit?.dragging) canvas.style.cursor = pick(x, y, false) !== null ? 'pointer' : 'grab';
-      return;
-    }
-    if (ev.pointerId !== drag.pointerId) return;
-    ev.preventDefault();
-    ev.stopImmediatePropagation();
-    const p = getPoint(drag.id);
-    if (drag.vertical || ev.shiftKey) {
-      // Height: along the vertical plane through the point that faces the camera.
-      const n = new THREE.Vector3().subVectors(editorCamera.position, new THREE.Vector3(...p));
-      n.y = 0;
-      if (n.lengthSq() < 1e-9) n.set(0, 0, 1);
-      n.normalize();
-      const plane = new THREE.Plane().setFromNormalAndCoplanarPoint(n, new THREE.Vector3(...p));
-      const hit = rayAt(x, y).intersectPlane(plane, new THREE.Vector3());
-      if (hit) setPoint(drag.id, [p[0], hit.y, p[2]]);
-    } else {
-      const plane = new THREE.Plane(new THREE.Vector3(0, 1, 0), -p[1]);
-      const hit = rayAt(x, y).intersectPlane(plane, new THREE.Vector3());
-      if (hit) {
-        hit.add(drag.offset);
-        setPoint(drag.id, [hit.x, p[1], hit.z]);
-      }
-    }
-    heightControl?.refresh();
-    changed({ structural: true });
-  }, { capture: true });
-  const end = (ev) => {
-    if (!drag || ev.pointerId !== drag.pointerId) return;
-    drag = null;
-    canvas.style.cursor = 'grab';
-    url.flush(state);
-  };
-  canvas.addEventListener('pointerup', end, { capture: true });
-  canvas.addEventListener('pointercancel', end, { capture: true });
+  const editor = drag3d(canvas, {
+    camera: editorCamera,
+    handles: pathHandles,
+    enabled: () => !!(model || curve || state.p.length),
+    plane: (p, ev, cam) => (ev.shiftKey ? verticalPlane(p, ev, cam) : horizontalPlane(p)),
+    onPress(id) {
+      if (id !== 'c') selectPoint(id);
+    },
+    onDrag(id, hit, ev) {
+      const p = getPoint(id);
+      setPoint(id, ev.shiftKey ? [p[0], hit[1], p[2]] : [hit[0], p[1], hit[2]]);
+      heightControl?.refresh();
+      changed({ structural: true });
+    },
+    onRelease() {
+      url.flush(state);
+      undo?.commit();
+    },
+  });
   canvas.addEventListener('keydown', (ev) => {
     const n = state.p.length;
     if (ev.key === '[' || ev.key === ']') {
@@ -477,6 +411,7 @@ function setupEditing(canvas) {
       selectPoint(-1);
     }
   });
+  return editor;
 }
 
 function selectPoint(i) {
@@ -494,6 +429,7 @@ function addPoint() {
   const q = b ? a.map((v, j) => R2((v + b[j]) / 2)) : [R2(Math.max(-EXTENT, Math.min(EXTENT, a[0] + 2))), a[1], a[2]];
   state.p.splice(i + 1, 0, q);
   selectPoint(i + 1);
+  undo?.commit();
 }
 
 function removePoint() {
@@ -504,6 +440,18 @@ function removePoint() {
   const i = state.sel >= 0 ? state.sel : state.p.length - 1;
   state.p.splice(i, 1);
   selectPoint(-1);
+  undo?.commit();
+}
+
+// What undo steps through: the path (points, centre of interest, curve, closed).
+const EDITED = ['p', 'c', 'f', 'closed'];
+const pathEdit = () => Object.fromEntries(EDITED.map((k) => [k, state[k]]));
+function restorePath(s) {
+  Object.assign(state, s);
+  if (state.sel >= state.p.length) state.sel = -1;
+  for (const c of controls) c.refresh();
+  updateVisibility();
+  changed({ structural: true });
 }
 
 // ---- panel ---------------------------------------------------------------------------------
@@ -522,14 +470,14 @@ function buildControls() {
   const f = select(state, 'f', {
     label: 'Curve',
     options: [{ value: 'catmullRom', label: 'Catmull-Rom (centripetal), through the points' }, { value: 'bspline', label: 'Cubic B-spline, near the points' }],
-    onChange: () => changed({ structural: true }),
+    onChange: () => { changed({ structural: true }); undo?.commit(); },
   });
-  const closed = toggle(state, 'closed', { label: 'Closed', onChange: () => { updateVisibility(); changed({ structural: true }); } });
+  const closed = toggle(state, 'closed', { label: 'Closed', onChange: () => { updateVisibility(); changed({ structural: true }); undo?.commit(); } });
   const hState = {
     get h() { return state.sel >= 0 ? state.p[state.sel][1] : 0; },
     set h(v) { if (state.sel >= 0) state.p[state.sel][1] = v; },
   };
-  heightControl = slider(hState, 'h', { label: 'Height of the selected point', min: 0, max: MAX_H, step: 0.05, format: (v) => v.toFixed(2), onChange: () => changed({ structural: true }) });
+  heightControl = slider(hState, 'h', { label: 'Height of the selected point', min: 0, max: MAX_H, step: 0.05, format: (v) => v.toFixed(2), onChange: () => { changed({ structural: true }); undo?.commit(); } });
   heightControl.el.querySelector('input').dataset.key = 'height';
   pBox.append(f.el, closed.el, heightControl.el);
   controls = [m, bank, twist, n, len, dur, f, closed, heightControl];
@@ -622,17 +570,18 @@ function frame(now) {
     document.getElementById('time-out').textContent = `u ${(u0 + state.u * (u1 - u0)).toFixed(2)} / ${u1.toFixed(0)}`;
   }
   if (clock.playing) loop.request();
-  markReady('__cameraReady');
+  page.ready();
 }
 
 function reset() {
   setPlaying(false);
-  Object.assign(state, defaults(SCHEMA));
+  Object.assign(state, page.defaults());
   for (const c of controls) c.refresh();
   updateVisibility();
   orbit.set({ yaw: 0.5, pitch: 0.62, distance: 20 });
   url.flush(state);
   changed({ structural: true, writeUrl: false });
+  undo?.commit();
 }
 
 // ---- start -------------------------------------------------------------------------------
@@ -648,14 +597,11 @@ async function main() {
   if (!booted) return;
   ({ ib, views: [editorView, throughView] } = booted);
   codeCard(state, { samples: SAMPLES });
-  setupEditing(canvas);
+  const editor = setupEditing(canvas);
   orbit = orbitControl(canvas, {
     camera: editorCamera, target: new THREE.Vector3(0, 1, 0), yaw: 0.5, pitch: 0.62, distance: 20,
     minDistance: 4, maxDistance: 60, onChange: () => loop.request(),
-    grabsTouch: (cx, cy) => {
-      const r = canvas.getBoundingClientRect();
-      return pick(cx - r.left, cy - r.top, true) !== null;  // a control point: drag it, do not scroll
-    },
+    grabsTouch: editor.grabsTouch,  // a control point: drag it, do not scroll
   });
   document.getElementById('play').addEventListener('click', () => setPlaying(!clock.playing));
   const time = document.getElementById('time');
@@ -667,8 +613,8 @@ async function main() {
   document.getElementById('remove-point').addEventListener('click', removePoint);
   document.getElementById('reset').addEventListener('click', reset);
   onSpace(() => setPlaying(!clock.playing));
-  window.__camera = {
-    get state() { return JSON.parse(JSON.stringify(state)); },
+  undo = page.undo({ capture: pathEdit, restore: restorePath, into: document.getElementById('point-tools') });
+  page.expose({
     get model() {
       if (!model) return null;
       return { filled: model.filled, length: model.length, method: state.m, samples: model.us.length };
@@ -680,19 +626,16 @@ async function main() {
     // Page position of control point i (or 'c', the centre of interest) in the editor view.
     handleScreen(id) {
       const r = canvas.getBoundingClientRect();
-      const [x, y] = screenOf(getPoint(id), r.width, r.height);
+      const [x, y] = screenOf(getPoint(id), editorCamera, r.width, r.height);
       return [r.left + x, r.top + y];
     },
     cameraPosition: () => rideCamera.position.toArray(),
     cameraForward: () => rideCamera.getWorldDirection(new THREE.Vector3()).toArray(),
     webgl2: () => editorView.gl instanceof WebGL2RenderingContext && throughView.gl instanceof WebGL2RenderingContext,
     liveInstances: () => ib.liveInstances(),
-    flushUrl: () => url.flush(state),
-  };
-  window.addEventListener('pagehide', () => {
-    url.flush(state);
-    disposeCurve();
+    get undoSize() { return undo.size; },
   });
+  page.onDispose(disposeCurve);
   dirty = true;
   loop.request();
 }

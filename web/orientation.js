@@ -16,10 +16,10 @@ import { setupView3d, renderViewport, labelledViewport, orbitControl, arcball, a
 import { makePlane, makeSphereGuide } from './orientation/models.js';
 import { angularSpeedPlot } from './orientation/speedplot.js';
 import { slider, select, toggle } from './kit/controls.js';
-import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
-import { statusLine } from './kit/status.js';
+import { field } from './kit/urlstate.js';
+import { createPage } from './kit/page.js';
 import { frameLoop, playClock, onSpace } from './kit/loop.js';
-import { boot, markReady } from './kit/boot.js';
+import { boot } from './kit/boot.js';
 import { R3 } from './kit/units.js';
 import { codePanel } from './kit/code.js';
 import { code } from './orientation/code.js';
@@ -65,9 +65,11 @@ const SCHEMA = {
 
 // ---- state --------------------------------------------------------------------------
 
-const state = readState(SCHEMA);
-const url = urlWriter(SCHEMA, 250);
-const status = statusLine(document.getElementById('status'));
+const page = createPage({ schema: SCHEMA, hook: '__orientationReady', name: '__orientation' });
+const state = page.state;
+const url = page.url;
+const status = page.status;
+let undo = null;  // the undo stack of the key edits
 
 function clampState() {
   if (state.sel >= state.k.length) state.sel = state.k.length - 1;
@@ -390,7 +392,10 @@ function buildControls() {
     Object.defineProperty(obj, 'v', { get: () => proxy.value, set: (v) => { proxy.value = v; } });
     return slider(obj, 'v', {
       label, min, max, step: 0.5, format: (v) => `${v.toFixed(1)}°`,
-      onChange: () => changed({ structural: true }),
+      onChange: () => {
+        changed({ structural: true });
+        undo?.commit();
+      },
     });
   };
   keyControls = [kc(0, 'Yaw (about y)', -180, 180), kc(1, 'Pitch (about x)', -90, 90), kc(2, 'Roll (about z)', -180, 180)];
@@ -424,6 +429,7 @@ function buildControls() {
     onChange: () => {
       renderKeys();
       changed({ structural: true });
+      undo?.commit();
     },
   });
   const fix = toggle(state, 'fix', { label: 'Slerp uses closer() (shortest arc)', onChange: () => changed({ structural: true }) });
@@ -481,6 +487,7 @@ function setupTrackball(canvas) {
     drag = null;
     canvas.style.cursor = '';
     url.flush(state);
+    undo?.commit();
   };
   canvas.addEventListener('pointerup', end, { capture: true });
   canvas.addEventListener('pointercancel', end, { capture: true });
@@ -545,7 +552,7 @@ function frame(now) {
   const segs = model ? model.segs : 1;
   document.getElementById('time-out').textContent = `u ${(state.u * segs).toFixed(2)} / ${segs}`;
   if (clock.playing) loop.request();
-  markReady('__orientationReady');
+  page.ready();
 }
 
 // ---- keys: add, remove, reset ------------------------------------------------------------
@@ -561,6 +568,7 @@ function addKey() {
   state.sel = i + 1;
   renderKeys();
   changed({ structural: true });
+  undo?.commit();
 }
 
 function removeKey() {
@@ -572,16 +580,28 @@ function removeKey() {
   state.sel = Math.min(i, state.k.length - 1);
   renderKeys();
   changed({ structural: true });
+  undo?.commit();
 }
 
 function reset() {
   setPlaying(false);
-  Object.assign(state, defaults(SCHEMA));
+  Object.assign(state, page.defaults());
   for (const c of controls) c.refresh();
   orbit.set({ yaw: 0.65, pitch: 0.42, distance: 4.1 });
   renderKeys();
   url.flush(state);
   changed({ structural: true, writeUrl: false });
+  undo?.commit();
+}
+
+// What undo steps through: the keys and the negated one.
+const keysEdit = () => ({ k: state.k, neg: state.neg });
+function restoreKeys(s) {
+  Object.assign(state, s);
+  state.sel = Math.min(state.sel, state.k.length - 1);
+  for (const c of [...controls, ...keyControls]) c.refresh();
+  renderKeys();
+  changed({ structural: true });
 }
 
 // ---- start -------------------------------------------------------------------------------
@@ -639,8 +659,8 @@ async function main() {
   sc.addEventListener('pointerup', () => { scrub = null; });
   sc.addEventListener('pointercancel', () => { scrub = null; });
 
-  window.__orientation = {
-    get state() { return JSON.parse(JSON.stringify(state)); },
+  undo = page.undo({ capture: keysEdit, restore: restoreKeys, into: document.getElementById('key-tools') });
+  page.expose({
     get model() {
       if (!model) return null;
       return {
@@ -663,12 +683,9 @@ async function main() {
     },
     webgl2: () => view.gl instanceof WebGL2RenderingContext,
     liveInstances: () => ib.liveInstances(),
-    flushUrl: () => url.flush(state),
-  };
-  window.addEventListener('pagehide', () => {
-    url.flush(state);
-    disposeCurves();
+    get undoSize() { return undo.size; },
   });
+  page.onDispose(disposeCurves);
   dirty = true;
   loop.request();
 }

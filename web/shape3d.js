@@ -19,8 +19,9 @@ import * as THREE from 'three';
 import { load, loadWorker } from 'inbetween';
 import { setupView3d, renderViewport, labelledViewport, orbitControl, disposeObject } from './kit/view3d.js';
 import { slider, select, toggle } from './kit/controls.js';
-import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
-import { statusLine, describeError } from './kit/status.js';
+import { field } from './kit/urlstate.js';
+import { describeError } from './kit/status.js';
+import { createPage } from './kit/page.js';
 import { codePanel } from './kit/code.js';
 import { code } from './shape3d/code.js';
 import { workerApi, latest, progress, track } from './kit/offthread.js';
@@ -74,9 +75,10 @@ const SCHEMA = {
 
 // ---- state --------------------------------------------------------------------------
 
-const state = readState(SCHEMA);
-const url = urlWriter(SCHEMA, 250);
-const status = statusLine(document.getElementById('status'));
+const page = createPage({ schema: SCHEMA, hook: '__shape3dReady', name: '__shape3d' });
+const state = page.state;
+const url = page.url;
+const status = page.status;
 
 let ib = null;
 // The builds (object meshes, their traits, the interpolator) and the in-between's positions
@@ -508,10 +510,7 @@ function frame(now) {
   if (!pairShownDiffers()) document.getElementById('sub-left').textContent = `t = ${state.t.toFixed(2)}`;
   if (playing) schedule();
   // Ready once the first build is on screen (or has failed).
-  if (builtOnce && !document.body.dataset.ready) {
-    document.body.dataset.ready = 'true';
-    window.__shape3dReady = true;
-  }
+  if (builtOnce) page.ready();
 }
 
 const pairShownDiffers = () => !!shownPair && (shownPair.a !== state.a || shownPair.b !== state.b || shownPair.m !== state.m);
@@ -593,7 +592,7 @@ function buildControls() {
 
 function reset() {
   setPlaying(false);
-  Object.assign(state, defaults(SCHEMA));
+  Object.assign(state, page.defaults());
   for (const c of controls) c.refresh();
   url.flush(state);
   changed({ rebuild: true, writeUrl: false });
@@ -640,8 +639,7 @@ async function main() {
     ev.preventDefault();
     setPlaying(!playing);
   });
-  window.__shape3d = {
-    get state() { return JSON.parse(JSON.stringify(state)); },
+  page.expose({
     get model() { return model ? JSON.parse(JSON.stringify(model)) : null; },
     get playing() { return playing; },
     play: () => setPlaying(true),
@@ -659,12 +657,8 @@ async function main() {
     status: () => status.text,
     webgl2: () => view.gl instanceof WebGL2RenderingContext,
     liveInstances: async () => ib.liveInstances() + await (await worker()).liveInstances(),
-    flushUrl: () => url.flush(state),
-  };
-  window.addEventListener('pagehide', () => {
-    url.flush(state);
-    disposeInterp();
   });
+  page.onDispose(disposeInterp);
   schedule();
 }
 

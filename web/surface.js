@@ -12,11 +12,12 @@ import * as THREE from 'three';
 import { load, loadWorker } from 'inbetween';
 import { setupView3d, orbitControl, tube, disposeObject, bakeLambert } from './kit/view3d.js';
 import { slider, toggle } from './kit/controls.js';
-import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
-import { statusLine, describeError } from './kit/status.js';
+import { field } from './kit/urlstate.js';
+import { describeError } from './kit/status.js';
+import { createPage } from './kit/page.js';
 import { frameLoop } from './kit/loop.js';
 import { workerApi, latest, progress } from './kit/offthread.js';
-import { boot, markReady } from './kit/boot.js';
+import { boot } from './kit/boot.js';
 import { codePanel } from './kit/code.js';
 import { code } from './surface/code.js';
 
@@ -49,9 +50,10 @@ const SCHEMA = {
 
 // ---- state --------------------------------------------------------------------------
 
-const state = readState(SCHEMA);
-const url = urlWriter(SCHEMA, 250);
-const status = statusLine(document.getElementById('status'));
+const page = createPage({ schema: SCHEMA, hook: '__surfaceReady', name: '__surface' });
+const state = page.state;
+const url = page.url;
+const status = page.status;
 
 let ib = null;
 // The terrain and its paths are computed in a worker (the page keeps drawing meanwhile).
@@ -412,6 +414,15 @@ function place(key, x, z) {
   const order = ['a', 'b', 'd'];
   state.pick = order[(order.indexOf(key) + 1) % 3];
   changed();
+  undo?.commit();
+}
+
+// What undo steps through: the three placed points.
+let undo = null;
+const pointsEdit = () => ({ a: state.a, b: state.b, d: state.d });
+function restorePoints(s) {
+  Object.assign(state, s);
+  changed();
 }
 
 function setupPicking(canvas) {
@@ -460,7 +471,7 @@ function frame() {
     renderPanel();
   }
   view.drawNow();
-  if (builtOnce) markReady('__surfaceReady');  // once the first model is on screen (or failed)
+  if (builtOnce) page.ready();  // once the first model is on screen (or failed)
 }
 
 function draw(renderer, { width, height }) {
@@ -472,11 +483,12 @@ function draw(renderer, { width, height }) {
 }
 
 function reset() {
-  Object.assign(state, defaults(SCHEMA));
+  Object.assign(state, page.defaults());
   for (const c of controls) c.refresh();
   orbit.set({ yaw: 0.35, pitch: 0.78, distance: 15.5 });
   url.flush(state);
   changed();
+  undo?.commit();
 }
 
 // ---- start -------------------------------------------------------------------------------
@@ -497,8 +509,8 @@ async function main() {
     minDistance: 3, maxDistance: 50, onChange: () => loop.request(),
   });
   document.getElementById('reset').addEventListener('click', reset);
-  window.__surface = {
-    get state() { return JSON.parse(JSON.stringify(state)); },
+  undo = page.undo({ capture: pointsEdit, restore: restorePoints, into: document.getElementById('point-tools') });
+  page.expose({
     get model() {
       if (!model) return null;
       const pick = (r) => r && { reason: r.reason, count: r.points.length / 3, length: r.length, steps: r.steps,
@@ -515,12 +527,9 @@ async function main() {
     status: () => ({ text: status.text, kind: status.kind }),
     webgl2: () => view.gl instanceof WebGL2RenderingContext,
     liveInstances: async () => ib.liveInstances() + await (await worker()).liveInstances(),
-    flushUrl: () => url.flush(state),
-  };
-  window.addEventListener('pagehide', () => {
-    url.flush(state);
-    disposeTerrain();
+    get undoSize() { return undo.size; },
   });
+  page.onDispose(disposeTerrain);
   dirty = true;
   loop.request();
 }

@@ -5,7 +5,8 @@
 // background; switching the frame method changes the tripods (pixels) and the view through
 // the camera; dragging a control point on the ground and the height slider move it and change
 // the picture; Play moves the camera; the Frenet undefined spans are reported; URL round
-// trip; a garbage URL falls back; Reset; no leaks.
+// trip; a garbage URL falls back; Reset; no leaks; undo / redo of drags (ground and Shift
+// vertical) and Add point by Ctrl+Z, Ctrl+Shift+Z and the buttons.
 //
 // Needs dist/inbetween.mjs with the frames API and /usr/bin/chromium. Set
 // INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/, node_modules/three).
@@ -105,6 +106,51 @@ test('drag a point, height slider, play, URL round trip, Reset, no leaks', async
   await page.click('#reset');
   await settle(page);
   assert.deepEqual(await st(page), s0);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('undo / redo of the path: a drag, a Shift-drag up, Add point (keys and buttons)', async () => {
+  const { page, problems } = await openPage();
+  await goto(page);
+  const s0 = await st(page);
+  const drag = async (id, dx, dy, shift = false) => {
+    const [x, y] = await page.evaluate((i) => window.__camera.handleScreen(i), id);
+    if (shift) await page.keyboard.down('Shift');
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    for (let k = 1; k <= 8; k++) await page.mouse.move(x + dx * k, y + dy * k);
+    await page.mouse.up();
+    if (shift) await page.keyboard.up('Shift');
+    await settle(page);
+  };
+  await drag(5, -5, 3);
+  const s1 = await st(page);
+  assert.notDeepEqual(s1.p[5], s0.p[5], 'the ground drag moved point 5');
+  assert.equal(s1.p[5][1], s0.p[5][1], 'at its height');
+  // Shift-drag upwards: the vertical plane, the height grows, x and z stay.
+  await drag(5, 0, -8, true);
+  const s2 = await st(page);
+  assert.ok(s2.p[5][1] > s1.p[5][1] + 0.5, `Shift-drag raised the point: ${s1.p[5]} -> ${s2.p[5]}`);
+  assert.deepEqual([s2.p[5][0], s2.p[5][2]], [s1.p[5][0], s1.p[5][2]]);
+  await page.click('#add-point');
+  await settle(page);
+  assert.equal((await st(page)).p.length, s0.p.length + 1);
+  assert.equal(await page.evaluate(() => window.__camera.undoSize), 3, 'a step per drag and one for Add point');
+
+  await page.click('#point-tools button.undo');
+  await settle(page);
+  assert.deepEqual((await st(page)).p, s2.p, 'undo Add point');
+  await page.locator('#editor').focus();
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  assert.deepEqual((await st(page)).p, s1.p, 'undo the Shift-drag');
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  assert.deepEqual((await st(page)).p, s0.p, 'undo the drag: the path as opened');
+  await page.keyboard.press('Control+Shift+z');
+  await settle(page);
+  assert.deepEqual((await st(page)).p, s1.p, 'redo');
   assert.deepEqual(problems, []);
   await page.close();
 });

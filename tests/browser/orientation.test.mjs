@@ -5,7 +5,8 @@
 // background; the four methods are present and the angular-speed plot has data (finite,
 // positive, piecewise constant for slerp); a trackball drag and a slider change the key and
 // the picture; Play moves the objects; negating a key without closer() sends piecewise slerp
-// the long way (negative dot shown); URL round trip; a garbage URL falls back; no leaks.
+// the long way (negative dot shown); URL round trip; a garbage URL falls back; no leaks;
+// undo / redo of key edits (slider, trackball, Add key) by Ctrl+Z, Ctrl+Y and the buttons.
 //
 // Needs dist/inbetween.mjs with the quaternion API and /usr/bin/chromium. Set
 // INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/, node_modules/three).
@@ -117,6 +118,46 @@ test('trackball drag, sliders, play, q/-q flip, URL round trip, no leaks', async
   await page.click('#reset');
   await settle(page);
   assert.deepEqual(await st(page), s0);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('undo / redo of the keys: a slider, a trackball drag, Add key (keys and buttons)', async () => {
+  const { page, problems } = await openPage();
+  await goto(page);
+  const k0 = (await st(page)).k;
+  await page.locator('input[data-key="roll"]').fill('-120');
+  await settle(page);
+  const k1 = (await st(page)).k;
+  assert.equal(k1[(await st(page)).sel][2], -120);
+  // A trackball drag across the first view turns the selected key.
+  const [cx, cy] = await page.evaluate(() => window.__orientation.viewCenter(0));
+  await page.mouse.move(cx - 30, cy);
+  await page.mouse.down();
+  for (let k = 1; k <= 6; k++) await page.mouse.move(cx - 30 + 10 * k, cy + 4 * k);
+  await page.mouse.up();
+  await settle(page);
+  const k2 = (await st(page)).k;
+  assert.notDeepEqual(k2, k1, 'the drag turned the key');
+  await page.click('#add-key');
+  await settle(page);
+  assert.equal((await st(page)).k.length, k0.length + 1);
+  assert.equal(await page.evaluate(() => window.__orientation.undoSize), 3, 'one step each');
+
+  await page.click('#key-tools button.undo');
+  await settle(page);
+  assert.deepEqual((await st(page)).k, k2, 'undo Add key');
+  await page.locator('#views').focus();
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  assert.deepEqual((await st(page)).k, k1, 'undo the drag');
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  assert.deepEqual((await st(page)).k, k0, 'undo the slider: the keys as opened');
+  assert.equal(await page.locator('input[data-key="roll"]').inputValue(), String(k0[(await st(page)).sel][2]), 'the slider shows the restored key');
+  await page.keyboard.press('Control+y');
+  await settle(page);
+  assert.deepEqual((await st(page)).k, k1, 'redo');
   assert.deepEqual(problems, []);
   await page.close();
 });

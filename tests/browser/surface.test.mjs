@@ -6,7 +6,7 @@
 // state and the library's path agree) and the picture changes; the plane path ends at the
 // end point and the downhill path never climbs; URL state round trip (seed, tilt, points);
 // a point outside the terrain in the URL shows the library's "off the mesh" message; Reset;
-// no leaked C++ objects.
+// no leaked C++ objects; undo / redo of the placed points (button, Ctrl+Z, Ctrl+Shift+Z).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { useBrowser, waitForReadyOrError, settle, canvasPixels, inkedShare, statusText, assertIdle } from './harness.mjs';
@@ -24,6 +24,7 @@ const st = (page) => page.evaluate(() => window.__surface.state);
 test('draws the terrain and both paths; a click places the start; reasons shown', async () => {
   const { page, problems } = await openPage();
   await goto(page);
+  const s0 = await st(page);
   assert.equal(await page.evaluate(() => window.__surface.webgl2()), true);
   assert.ok((await inkedShare(page, 'view')) > 0.3, 'terrain drawn');
   const m = await model(page);
@@ -64,6 +65,19 @@ test('draws the terrain and both paths; a click places the start; reasons shown'
   await settle(page);
   const d = (await st(page)).d[0];
   assert.ok(Math.abs(d[0] + 2) < 0.06 && Math.abs(d[1] - 1) < 0.06, `drop placed at ${JSON.stringify(d)}`);
+  // Undo / redo the placements: the button, then Ctrl+Z and Ctrl+Shift+Z.
+  assert.equal(await page.evaluate(() => window.__surface.undoSize), 2, 'a step per placed point');
+  await page.click('#point-tools button.undo');
+  await settle(page);
+  assert.deepEqual((await st(page)).d, s.d, 'the drop is back where it was');
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  assert.deepEqual((await st(page)).a, s0.a, 'and the start');
+  const from = (await model(page)).from;
+  assert.ok(Math.abs(from[0] - s0.a[0][0]) < 1e-9 && Math.abs(from[2] - s0.a[0][1]) < 1e-9, `the paths start there again: ${from}`);
+  await page.keyboard.press('Control+Shift+z');
+  await settle(page);
+  assert.deepEqual((await st(page)).a, s.a, 'redo');
   assert.equal(await statusText(page), '');
   assert.deepEqual(problems, []);
   await page.close();
