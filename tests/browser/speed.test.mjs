@@ -320,6 +320,30 @@ test('phone: swipes over the path and the key editor scroll, a touch on a key dr
   await page.close();
 });
 
+// Selects whose box is narrower than their longest option's text (the select's own font, as
+// a canvas measures it) plus its padding and 16 px for the arrow: those cut an option off.
+const clippedSelects = (page) => page.evaluate(() => {
+  const c = document.createElement('canvas').getContext('2d');
+  return [...document.querySelectorAll('select')].filter((s) => s.offsetParent).flatMap((s) => {
+    const cs = getComputedStyle(s);
+    c.font = `${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+    const text = Math.max(...[...s.options].map((o) => c.measureText(o.textContent).width));
+    const need = text + parseFloat(cs.paddingLeft) + parseFloat(cs.paddingRight) + 16;
+    return s.clientWidth < need ? [`${s.dataset.key}: ${s.clientWidth} px < ${Math.ceil(need)} px`] : [];
+  });
+});
+
+test('no select cuts its options off (Keyframes among them), desktop and phone', async () => {
+  const { page, problems } = await openPage();
+  for (const [width, height] of [[1280, 800], [961, 800], [390, 844]]) {
+    await page.setViewportSize({ width, height });
+    await gotoSpeed(page, '?e=velocity');
+    assert.deepEqual(await clippedSelects(page), [], `at ${width} x ${height}`);
+  }
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
 test('garbage in the URL falls back to the defaults without errors', async () => {
   const { page, problems } = await openPage();
   await gotoSpeed(page);
