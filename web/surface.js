@@ -12,11 +12,12 @@ import * as THREE from 'three';
 import { load, loadWorker } from 'inbetween';
 import { setupView3d, orbitControl, tube, disposeObject, bakeLambert } from './kit/view3d.js';
 import { slider, toggle } from './kit/controls.js';
-import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
-import { statusLine, describeError } from './kit/status.js';
+import { field } from './kit/urlstate.js';
+import { describeError } from './kit/status.js';
+import { createPage } from './kit/page.js';
 import { frameLoop } from './kit/loop.js';
 import { workerApi, latest, progress } from './kit/offthread.js';
-import { boot, markReady } from './kit/boot.js';
+import { boot } from './kit/boot.js';
 import { codePanel } from './kit/code.js';
 import { code } from './surface/code.js';
 
@@ -49,9 +50,10 @@ const SCHEMA = {
 
 // ---- state --------------------------------------------------------------------------
 
-const state = readState(SCHEMA);
-const url = urlWriter(SCHEMA, 250);
-const status = statusLine(document.getElementById('status'));
+const page = createPage({ schema: SCHEMA, hook: '__surfaceReady', name: '__surface' });
+const state = page.state;
+const url = page.url;
+const status = page.status;
 
 let ib = null;
 // The terrain and its paths are computed in a worker (the page keeps drawing meanwhile).
@@ -82,11 +84,10 @@ const camera = new THREE.PerspectiveCamera(40, 16 / 10, 0.1, 200);
 
 // The terrain's lighting is baked into its vertex colours (the lights do not move): no
 // lighting per pixel for the largest thing on screen.
-const terrainObj = new THREE.Mesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial({ vertexColors: true }));
+const terrainMaterial = new THREE.MeshBasicMaterial({ vertexColors: true });
+const grid = terrainGrid(terrainMaterial);
+const terrainObj = new THREE.Mesh(new THREE.BufferGeometry(), terrainMaterial);
 scene.add(terrainObj);
-const wire = new THREE.LineSegments(new THREE.BufferGeometry(),
-  new THREE.LineBasicMaterial({ color: 0x1d2430, transparent: true, opacity: 0.07, depthWrite: false }));
-scene.add(wire);
 const pathGroup = new THREE.Group();
 scene.add(pathGroup);
 const quad = new THREE.Mesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial({
@@ -104,6 +105,35 @@ for (const p of PICKS) {
   m.renderOrder = 2;
   markers[p.key] = m;
   scene.add(m);
+}
+
+// The terrain's triangle edges (grid rows u, columns w, and each cell's diagonal u + w, see
+// meshHeight) drawn by the terrain's own fragment shader as faint one-pixel lines: the look of
+// a 7 % opaque wireframe over the surface, without ~28k line primitives (a software rasterizer
+// pays for each). The mix happens after the output colour conversion, as blending would.
+function terrainGrid(material) {
+  const uniforms = {
+    gridScale: { value: 1 },
+    gridOffset: { value: SIZE / 2 },
+    gridAlpha: { value: 0 },
+    gridColor: { value: new THREE.Vector3(0x1d / 255, 0x24 / 255, 0x30 / 255) },  // #1d2430 as sRGB
+  };
+  material.onBeforeCompile = (shader) => {
+    Object.assign(shader.uniforms, uniforms);
+    shader.vertexShader = shader.vertexShader
+      .replace('#include <common>', '#include <common>\nuniform float gridScale;\nuniform float gridOffset;\nvarying vec2 vGrid;')
+      .replace('#include <begin_vertex>', '#include <begin_vertex>\nvGrid = (position.xz + gridOffset) * gridScale;');
+    shader.fragmentShader = shader.fragmentShader
+      .replace('#include <common>', `#include <common>
+uniform float gridAlpha;
+uniform vec3 gridColor;
+varying vec2 vGrid;
+float gridLine(float f) { return max(0.0, 1.0 - abs(fract(f - 0.5) - 0.5) / max(fwidth(f), 1e-6)); }`)
+      .replace('#include <colorspace_fragment>', `#include <colorspace_fragment>
+float onGrid = max(max(gridLine(vGrid.x), gridLine(vGrid.y)), gridLine(vGrid.x + vGrid.y));
+gl_FragColor.rgb = mix(gl_FragColor.rgb, gridColor, gridAlpha * onGrid);`);
+  };
+  return uniforms;
 }
 
 // Height colour ramp: deep teal, meadow green, olive, sand, near white.
@@ -161,8 +191,8 @@ function showTerrain(t) {
   g.computeBoundingSphere();
   terrainObj.geometry.dispose();
   terrainObj.geometry = g;
-  wire.geometry.dispose();
-  wire.geometry = t.res <= 128 ? new THREE.WireframeGeometry(g) : new THREE.BufferGeometry();
+  grid.gridScale.value = t.res / SIZE;
+  grid.gridAlpha.value = t.res <= 128 ? 0.07 : 0;  // finer grids would only darken the surface
 }
 
 // The mesh's own height at (x, z): the grid cell's triangle, interpolated linearly (the
@@ -384,6 +414,15 @@ function place(key, x, z) {
   const order = ['a', 'b', 'd'];
   state.pick = order[(order.indexOf(key) + 1) % 3];
   changed();
+  undo?.commit();
+}
+
+// What undo steps through: the three placed points.
+let undo = null;
+const pointsEdit = () => ({ a: state.a, b: state.b, d: state.d });
+function restorePoints(s) {
+  Object.assign(state, s);
+  changed();
 }
 
 function setupPicking(canvas) {
@@ -432,7 +471,7 @@ function frame() {
     renderPanel();
   }
   view.drawNow();
-  if (builtOnce) markReady('__surfaceReady');  // once the first model is on screen (or failed)
+  if (builtOnce) page.ready();  // once the first model is on screen (or failed)
 }
 
 function draw(renderer, { width, height }) {
@@ -444,11 +483,12 @@ function draw(renderer, { width, height }) {
 }
 
 function reset() {
-  Object.assign(state, defaults(SCHEMA));
+  Object.assign(state, page.defaults());
   for (const c of controls) c.refresh();
   orbit.set({ yaw: 0.35, pitch: 0.78, distance: 15.5 });
   url.flush(state);
   changed();
+  undo?.commit();
 }
 
 // ---- start -------------------------------------------------------------------------------
@@ -469,8 +509,8 @@ async function main() {
     minDistance: 3, maxDistance: 50, onChange: () => loop.request(),
   });
   document.getElementById('reset').addEventListener('click', reset);
-  window.__surface = {
-    get state() { return JSON.parse(JSON.stringify(state)); },
+  undo = page.undo({ capture: pointsEdit, restore: restorePoints, into: document.getElementById('point-tools') });
+  page.expose({
     get model() {
       if (!model) return null;
       const pick = (r) => r && { reason: r.reason, count: r.points.length / 3, length: r.length, steps: r.steps,
@@ -487,12 +527,9 @@ async function main() {
     status: () => ({ text: status.text, kind: status.kind }),
     webgl2: () => view.gl instanceof WebGL2RenderingContext,
     liveInstances: async () => ib.liveInstances() + await (await worker()).liveInstances(),
-    flushUrl: () => url.flush(state),
-  };
-  window.addEventListener('pagehide', () => {
-    url.flush(state);
-    disposeTerrain();
+    get undoSize() { return undo.size; },
   });
+  page.onDispose(disposeTerrain);
   dirty = true;
   loop.request();
 }
