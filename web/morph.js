@@ -7,12 +7,15 @@
 // points in either image). The t slider / Play drive A warped, B warped and the dissolved
 // result side by side; a frame exports as PNG, the whole morph as WebM (MediaRecorder).
 // Coordinates in the URL are normalized to [0, 1] so they survive a change of working size.
-import { load } from 'inbetween';
+import { load, loadWorker } from 'inbetween';
 import { slider, select } from './kit/controls.js';
 import { field, readState, defaults, urlWriter } from './kit/urlstate.js';
 import { statusLine, describeError } from './kit/status.js';
 import { R3 } from './kit/units.js';
 import { drawCat, drawFox, drawnImage, coverImage } from './morph/images.js';
+import { idle } from './kit/offthread.js';
+import { poolMorph } from './morph/pool.js';
+import { download, recordWebm, webmType } from './morph/export.js';
 
 // ---- state ---------------------------------------------------------------------------------
 
@@ -39,7 +42,7 @@ const SCHEMA = {
   p: field.number(0.5, { min: 0, max: 1, digits: 2 }),
   mode: field.choice('absolute', ['absolute', 'relative']),
   interp: field.choice('endpoints', ['endpoints', 'centerAngleLength']),
-  size: field.numberChoice(256, [128, 256, 384, 512]),
+  size: field.numberChoice(256, [128, 256, 384, 512, 1024]),
   L: field.tuples(DEFAULT_LINES, { arity: 8, minCount: 0, maxCount: 40, digits: 3, ranges: Array(8).fill(unit) }),
   gc: field.number(5, { min: 2, max: 12, integer: true }),
   gr: field.number(5, { min: 2, max: 12, integer: true }),
@@ -66,6 +69,9 @@ let sel = -1;
 let grids = null;
 const images = { A: null, B: null, custom: { A: null, B: null } };  // ImageData at state.size
 let morph = null;  // { kind, obj } for the current images
+// From this working size on (~55 ms a frame on one core) a worker pool draws (morph/pool.js).
+const POOL_SIZE = 1024;
+const morphPool = poolMorph(loadWorker);
 let playing = false;
 let lastMs = 0;
 let lastCold = false;  // the last frame's time includes building the morph (or the first call)
@@ -80,7 +86,6 @@ const clamp01 = (v) => Math.min(1, Math.max(0, v));
 function syncLinesToState() {
   state.L = pairs.filter((p) => p.a && p.b).map((p) => [...p.a[0], ...p.a[1], ...p.b[0], ...p.b[1]].map(R3));
 }
-
 
 function makeImages() {
   const s = state.size;
@@ -159,6 +164,7 @@ function syncGridsToState() {
 function disposeMorph() {
   morph?.obj.dispose();
   morph = null;
+  morphPool.forget();
 }
 
 const px = (pt) => [pt[0] * (state.size - 1), pt[1] * (state.size - 1)];
@@ -184,6 +190,10 @@ function putFrame(id, data) {
 
 function render() {
   if (!images.A) return;
+  if (state.size >= POOL_SIZE) {
+    renderInPool();
+    return;
+  }
   const t = state.t, n = 4 * state.size * state.size;
   const out = (id) => {
     if (!buffers[id] || buffers[id].length !== n) buffers[id] = new Uint8ClampedArray(n);
@@ -241,6 +251,27 @@ function render() {
   // of the next frames.
   document.getElementById('subR').textContent = `t = ${t.toFixed(2)} · ${lastMs.toFixed(1)} ms` +
     (built ? ' (cold: includes building the morph)' : '');
+}
+
+function renderInPool() {
+  const job = { m: state.m, t: state.t, A: images.A, B: images.B, lines: featureLines(), opts: featureOptions(), ga: grids && gridOf(grids.A),
+    gb: grids && gridOf(grids.B), withWarps: !playing && !recording, firstFrame: framesDrawn === 0 };
+  morphPool.frame(job).then((r) => {
+    if (r === undefined) return;  // overtaken before it started
+    lastError = '';
+    for (const [id, data] of [['result', r.frame], ['warpA', r.warpA], ['warpB', r.warpB]]) if (data) putFrame(id, data);
+    [lastMs, lastCold] = [r.ms, r.built];
+    framesDrawn++;
+    if (r.dissolve) status.info('No complete line pair yet: drag a line in A, then its match in B (the result is a plain cross-dissolve).');
+    else if (!recording) status.clear();
+    const n = morphPool.threads, how = job.m === 'lines' ? `${n} thread${n > 1 ? 's' : ''}` : 'in a worker';
+    document.getElementById('subR').textContent = `t = ${job.t.toFixed(2)} · ${r.ms.toFixed(1)} ms · ${how}` +
+      (r.built ? ' (cold: includes building the morph)' : '');
+  }, (err) => {
+    lastError = describeError(err);
+    status.error(err);
+    if (/lines/.test(lastError)) morphPool.forget('lines');
+  });
 }
 
 // ---- editors -------------------------------------------------------------------------------
@@ -537,16 +568,6 @@ async function loadFile(which, file) {
   }
 }
 
-function download(blob, name) {
-  const a = document.createElement('a');
-  a.href = URL.createObjectURL(blob);
-  a.download = name;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(a.href), 5000);
-}
-
 function exportPng() {
   views.result.canvas.toBlob((b) => b && download(b, `morph-t${state.t.toFixed(2)}.png`), 'image/png');
 }
@@ -554,37 +575,20 @@ function exportPng() {
 let recording = false;
 async function exportWebm() {
   if (typeof MediaRecorder !== 'function' || recording) return;
-  const canvas = views.result.canvas;
-  const type = ['video/webm;codecs=vp9', 'video/webm;codecs=vp8', 'video/webm'].find((t) => MediaRecorder.isTypeSupported(t));
-  if (!type) {
-    status.warn('This browser cannot record WebM.');
-    return;
-  }
+  if (!webmType()) return status.warn('This browser cannot record WebM.');
   recording = true;
   setPlaying(false);
-  const stream = canvas.captureStream(30);
-  const rec = new MediaRecorder(stream, { mimeType: type });
-  const chunks = [];
-  rec.ondataavailable = (e) => e.data.size && chunks.push(e.data);
-  const done = new Promise((r) => { rec.onstop = r; });
-  rec.start();
-  const t0 = performance.now(), dur = state.dur * 1000;
-  await new Promise((resolve) => {
-    const step = () => {
-      const u = Math.min(1, (performance.now() - t0) / dur);
-      state.t = u;
-      syncTime();
-      render();
-      if (u < 1) requestAnimationFrame(step);
-      else resolve();
-    };
-    requestAnimationFrame(step);
-  });
-  rec.stop();
-  await done;
+  const drawAt = (u) => {
+    state.t = u;
+    syncTime();
+    render();
+    return state.size >= POOL_SIZE ? idle() : undefined;  // a pool's frame: drawn when it arrives
+  };
+  const r = await recordWebm(views.result.canvas, state.dur, drawAt, (u) => status.info(`Recording WebM … ${Math.round(u * 100)} %`));
   recording = false;
-  download(new Blob(chunks, { type: 'video/webm' }), 'morph.webm');
-  window.__morph.lastExport = { type, bytes: chunks.reduce((s, c) => s + c.size, 0) };
+  status.clear();
+  download(r.blob, 'morph.webm');
+  window.__morph.lastExport = { type: r.type, bytes: r.bytes };
 }
 
 const timeInput = () => document.getElementById('time');
@@ -677,7 +681,8 @@ window.__morph = {
   get playing() { return playing; },
   play: () => setPlaying(true),
   pause: () => setPlaying(false),
-  setTime(t) { state.t = t; changed(); },
+  // Resolves once the frame at t is drawn (the pool draws it asynchronously).
+  setTime(t) { state.t = t; changed(); return idle(); },
   // Page position of a normalized point in editor 'A' or 'B'.
   toScreen(which, [x, y]) {
     const r = document.getElementById(`edit${which}`).getBoundingClientRect();
@@ -686,7 +691,8 @@ window.__morph = {
   pixel(id, x, y) { return Array.from(views[id].ctx.getImageData(x, y, 1, 1).data); },
   exportWebm,
   lastExport: null,
-  liveInstances: () => ib.liveInstances(),
+  liveInstances: async () => ib.liveInstances() + await morphPool.liveInstances(),
+  threads: morphPool.threads,
   flushUrl: () => url.flush(state),
 };
 

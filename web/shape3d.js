@@ -95,6 +95,7 @@ let shownPair = null;     // { a, b, m } of the interpolator on screen
 let traits = {};          // object name -> { starShaped, genus0 } (see objectTraits)
 let positionsInFlight = false;  // one positionsAt request at a time; the newest t follows it
 let builtOnce = false;    // the first build (or its failure) is done: the page is ready
+let drawWanted = true;    // the next frame draws (a frame that only starts a build does not)
 
 // ---- scene --------------------------------------------------------------------------
 
@@ -330,7 +331,12 @@ function build() {
 }
 
 // A finished build on screen: the key objects, and the in-between if there is one.
-function showBuild(choice, { objects: made, next, problem, sphere, triangles, ms }) {
+function showBuild(choice, r) {
+  const t0 = performance.now();
+  applyBuild(choice, r);
+  if (model) model.showMs = performance.now() - t0;
+}
+function applyBuild(choice, { objects: made, next, problem, sphere, triangles, ms }) {
   needsGeometry = true;
   if (made?.a && made?.b) {
     objects = made;
@@ -473,7 +479,8 @@ function frame(now) {
   }
   if (needsBuild) build();
   updateGeometry();
-  view.drawNow();
+  if (drawWanted || playing) view.drawNow();
+  drawWanted = false;
   const time = document.getElementById('time');
   if (document.activeElement !== time || playing) time.value = state.t;
   document.getElementById('time-out').textContent = `t ${state.t.toFixed(3)}`;
@@ -488,7 +495,9 @@ function frame(now) {
 
 const pairShownDiffers = () => !!shownPair && (shownPair.a !== state.a || shownPair.b !== state.b || shownPair.m !== state.m);
 
-function schedule() {
+// draw: false for a frame that only starts a build (the picture changes when it arrives).
+function schedule({ draw = true } = {}) {
+  if (draw) drawWanted = true;
   if (pending) return;
   pending = true;
   requestAnimationFrame(frame);
@@ -498,7 +507,7 @@ function changed({ rebuild = false, writeUrl = true } = {}) {
   if (rebuild) needsBuild = true;
   updateVisibility();
   if (writeUrl) url.write(state);
-  schedule();
+  schedule({ draw: !rebuild });
 }
 
 function setPlaying(on) {

@@ -9,17 +9,25 @@
 //   dropped (drop(value): dispose what it made) and its caller gets `undefined`. `work`
 //   gets (args..., stale), where stale() says whether a newer request exists: a build of
 //   several steps checks it between steps and stops early (a worker call itself cannot be
-//   interrupted).
+//   interrupted). With keepOvertaken, an overtaken build's value is still returned (an
+//   animation's frame: the newest finished one is shown, or frames asked for faster than
+//   they are made would never be).
 // - progress(status, label): a status line that counts the seconds of a running build
 //   ("label ... 1.2 s", or "label ... 3 of 8 · 1.2 s" with step(done, total)).
 // - track(promise): other worker requests a page makes (a frame's positions) count as busy too.
-// - window.__offThreadIdle(): resolves when nothing tracked is running or waiting (for tests).
+// - window.__offThreadIdle(): resolves when nothing tracked is running or waiting;
+//   window.__offThreadLog: { start, end } times of the last 200 tracked requests (for tests).
 
 const running = new Set();  // promises of builds in flight, on every page's latest()
+const log = [];  // { start, end } (performance.now()) of the last 200 of them, for tests
 let idleWaiters = [];
 
 /** Counts `promise` as work in flight until it settles (see idle()); returns it. */
 export function track(promise) {
+  const entry = { start: performance.now(), end: null };
+  log.push(entry);
+  if (log.length > 200) log.shift();
+  promise.finally(() => { entry.end = performance.now(); }).catch(() => {});
   running.add(promise);
   promise.finally(() => {
     running.delete(promise);
@@ -36,6 +44,7 @@ export function idle() {
   return running.size === 0 ? Promise.resolve() : new Promise((r) => idleWaiters.push(r));
 }
 window.__offThreadIdle = idle;
+window.__offThreadLog = log;
 Object.defineProperty(window, '__offThreadBusy', { get: () => running.size > 0, configurable: true });
 
 /** The worker API of loadWorker(options), started on the first call and shared after it. */
@@ -45,7 +54,7 @@ export function workerApi(loadWorker, options) {
 }
 
 /** See the file comment: the newest request wins; overtaken results go to drop(). */
-export function latest(work, { drop = () => {} } = {}) {
+export function latest(work, { drop = () => {}, keepOvertaken = false } = {}) {
   let newest = 0;
   let chain = Promise.resolve();
   return (...args) => {
@@ -54,7 +63,7 @@ export function latest(work, { drop = () => {} } = {}) {
     const job = chain.then(async () => {
       if (stale()) return undefined;  // overtaken before it started
       const value = await work(...args, stale);
-      if (stale()) {
+      if (stale() && !keepOvertaken) {
         drop(value);
         return undefined;
       }
