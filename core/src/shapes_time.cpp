@@ -119,6 +119,15 @@ void checkTimes(const std::vector<double>& T, const char* fn, const char* arg) {
         if (i > 0 && !(T[i] > T[i - 1]))
             fail(fn, ": ", arg, " must be strictly increasing (", arg, "[", i, "] = ", T[i], " after ", T[i - 1], ")");
     }
+    // Steps below 1e-100 of the span (two keys a denormal apart in a span of pi): the natural
+    // spline's weights scale as span^2 / step^2, beyond the double range. Halves first: the
+    // span of times near +-DBL_MAX is not a double.
+    if (T.size() < 2) return;
+    const double minStep = (0.5 * T.back() - 0.5 * T.front()) * 2e-100;
+    for (std::size_t i = 1; i < T.size(); ++i)
+        if (!(T[i] - T[i - 1] >= minStep))
+            fail(fn, ": ", arg, "[", i, "] = ", T[i], " is closer to ", arg, "[", i - 1, "] = ", T[i - 1],
+                 " than 1e-100 of the times' span");
 }
 
 std::vector<double> keyTimes(const std::vector<double>& given, std::size_t K, const char* fn) {

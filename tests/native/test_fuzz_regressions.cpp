@@ -586,6 +586,17 @@ TEST_CASE("fuzz: shape key times a few denormals apart, and pins beyond +-1e150"
         const std::vector<glm::dvec2> p = c.at(5 * d), q = b.at(2.5);
         for (std::size_t i = 0; i < p.size(); ++i) CHECK(p[i] == q[i]);
     }
+    // fuzz_shapes (full-range numbers): key times 2 d, 3 d, pi (d the smallest denormal): the
+    // natural spline's weights scale as span^2 / step^2 and came out NaN at the first key.
+    // Steps below 1e-100 of the span are refused.
+    ShapeInterpolatorOptions mixed;
+    mixed.spline = ShapeSpline::Natural;
+    mixed.times = {2 * d, 3 * d, 3.1415926535897931, 4.0};
+    CHECK_THROWS_WITH(ShapeInterpolator(shapes, mixed), Catch::Contains("options.times[1]") && Catch::Contains("than 1e-100 of the times' span"));
+    mixed.times = {0.0, 1e-90, 3.1415926535897931, 4.0};  // 2.5e-91 of the span: kept, finite
+    const ShapeInterpolator kept(shapes, mixed);
+    for (int k = 0; k < 4; ++k)
+        for (const glm::dvec2& q : kept.at(mixed.times[k])) CHECK((std::isfinite(q.x) && std::isfinite(q.y)));
     // fuzz_shapes: a pin position of -1e308 made every in-between NaN; pin positions and key
     // points are positions, within +-1e150.
     ShapeInterpolator si(shapes, {});
