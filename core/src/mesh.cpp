@@ -143,7 +143,7 @@ double triangleArea(const Mesh& mesh, std::size_t triangle) {
         if (t[k] >= mesh.positions.size())
             fail("triangleArea: triangles[", triangle, "] has index ", t[k], " (only ", mesh.positions.size(),
                  " positions)");
-    return 0.5 * glm::length(rawNormal(mesh, t));
+    return 0.5 * detail::robustLength(rawNormal(mesh, t));  // |cross| of 1e150-sized edges: squares overflow
 }
 
 std::array<glm::dvec3, 2> bounds(const Mesh& mesh) {

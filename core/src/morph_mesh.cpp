@@ -171,8 +171,12 @@ void checkGrid(const MeshGrid& g, const char* fn, const char* arg) {
     const std::size_t n = static_cast<std::size_t>(g.cols) * g.rows;
     if (g.points.size() != n)
         fail(fn, ": ", arg, " has ", g.points.size(), " points, cols x rows = ", g.cols, " x ", g.rows, " needs ", n);
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n; ++i) {
         if (!finite2(g.points[i])) fail(fn, ": ", arg, ".points[", i, "] has a NaN or infinite coordinate");
+        if (!(std::fabs(g.points[i].x) <= kMaxCoordinate && std::fabs(g.points[i].y) <= kMaxCoordinate))
+            fail(fn, ": ", arg, ".points[", i, "] must have coordinates within +-", kMaxCoordinateText, " (got (",
+                 g.points[i].x, ", ", g.points[i].y, "))");
+    }
     for (int r = 0; r < g.rows; ++r)
         for (int c = 1; c < g.cols; ++c)
             if (!(g.points[r * g.cols + c].x > g.points[r * g.cols + c - 1].x))

@@ -683,3 +683,33 @@ TEST_CASE("fuzz: smoothing times and periods within +-1e100", "[fuzz][smoothing]
     c.times = o.times;
     for (double v : smoothConvolve(data, c)) CHECK(std::isfinite(v));
 }
+
+TEST_CASE("fuzz: triangle areas of meshes near the coordinate limit are finite", "[fuzz][mesh]") {
+    // fuzz_mesh (full-range numbers): uvSphere(2.2e130, 3, 2) had triangleArea = Infinity:
+    // the cross product of its edges is ~1e260 per component and its squared length overflows.
+    const Mesh m = uvSphere(2.2181357552966519e+130, 3, 2);
+    double total = 0.0;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        const double a = triangleArea(m, t);
+        CHECK(std::isfinite(a));
+        CHECK(a >= 0.0);
+        total += a;
+    }
+    // Scale-covariant: the same mesh at radius 1 has the areas divided by r^2.
+    const Mesh unit = uvSphere(1.0, 3, 2);
+    double unitTotal = 0.0;
+    for (std::size_t t = 0; t < unit.triangles.size(); ++t) unitTotal += triangleArea(unit, t);
+    const double r = 2.2181357552966519e+130;
+    CHECK(total / r / r == Approx(unitTotal).epsilon(1e-12));
+}
+
+TEST_CASE("fuzz: mesh-morph grid points lie within +-1e150", "[fuzz][morph]") {
+    // fuzz_morph (full-range numbers): a regular grid with one point moved to y = -1e308 gave
+    // non-finite interpolateGrid points (1e308 times (1 - t) + ... overflows for |t| > 1).
+    MeshGrid a = regularGrid(8, 8, 3, 3), b = a;
+    b.points[4].y = -1e308;
+    CHECK_THROWS_WITH(interpolateGrid(a, b, -2.0), Catch::Contains("interpolateGrid: b.points[4] must have coordinates within +-1e150"));
+    b.points[4].y = 3.5;  // moved within the grid's order: fine, and at t = 0.5 half-way
+    const MeshGrid mid = interpolateGrid(a, b, 0.5);
+    CHECK(mid.points[4].y == Approx(0.5 * (a.points[4].y + 3.5)));
+}
