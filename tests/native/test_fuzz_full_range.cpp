@@ -1,0 +1,381 @@
+// Regression tests for what the libFuzzer targets found with full-range numbers
+// (INBETWEEN_FUZZ_NUMBERS=full, tests/fuzz/README.md): each case is the decoded input of a
+// finding written out as a plain call, with the answer the library promises (a refusal with
+// InvalidArgument naming the range, or a result that keeps the documented property).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <climits>
+#include <limits>
+#include <cmath>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "inbetween/css.hpp"
+#include "inbetween/curves.hpp"
+#include "inbetween/deform.hpp"
+#include "inbetween/easing.hpp"
+#include "inbetween/ffd.hpp"
+#include "inbetween/fit.hpp"
+#include "inbetween/mesh.hpp"
+#include "inbetween/morph.hpp"
+#include "inbetween/quaternion.hpp"
+#include "inbetween/shapes.hpp"
+#include "inbetween/smoothing.hpp"
+#include "inbetween/surface.hpp"
+
+using namespace inbetween;
+
+TEST_CASE("fuzz: a Curve's control points stay within +-1e152, so its size scale is finite", "[fuzz][curves]") {
+    // fuzz_curves (full-range numbers): Curve's own constructor given a power coefficient of
+    // -1e308 (segment 0, t^1, y) reported sizeScale() = Infinity: the Bezier control points
+    // b_k = sum_j C(k, j) / C(n, j) c_j of that segment reach 1e308 and their box overflows.
+    std::vector<glm::dvec3> c(6, glm::dvec3(0.375, 1.5, 0.0));
+    c[1] = glm::dvec3(-0.375, -1e308, 0.0);
+    CHECK_THROWS_WITH(Curve(2, 5, {2.25, 3.765625}, c, false),
+                      Catch::Contains("Curve: coefficients must give Bezier control points within +-1e152"));
+    // Control points up to the limit: a finite diagonal. The box of (-1e152, -1e152, -1e152)
+    // .. (1e152, 1e152, 1e152) has the diagonal 2 sqrt(3) 1e152 (squares would overflow).
+    const Curve big(3, 1, {0.0, 1.0}, {glm::dvec3(-1e152), glm::dvec3(2e152)}, false);
+    CHECK(big.sizeScale() == Approx(2.0 * std::sqrt(3.0) * 1e152).epsilon(1e-15));
+    // A factory whose options scale the tangents beyond the range names itself.
+    const std::vector<double> flat{-1e150, 0, 1e150, 1e150, 1e150, -1e150};
+    CHECK_THROWS_WITH(cardinal(PointList(flat.data(), 3, 2), CardinalOptions{-1e3, false}),
+                      Catch::StartsWith("cardinal: the tangent at points["));
+    CHECK_NOTHROW(cardinal(PointList(flat.data(), 3, 2), CardinalOptions{0.0, false}));
+}
+
+TEST_CASE("fuzz: derivatives and curvature beyond the double range throw; curvature is scale-covariant", "[fuzz][curves]") {
+    // A segment 1e-300 wide in u: P'(u) = (P(1) - P(0)) / 1e-300 = 1e300, P'' ~ 1e600.
+    const Curve c(2, 2, {0.0, 1e-300}, {glm::dvec3(0.0), glm::dvec3(1.0, 0.0, 0.0), glm::dvec3(0.0, 1.0, 0.0)}, false);
+    CHECK(std::isfinite(c.derivative(0.5e-300, 1).x));
+    CHECK_THROWS_WITH(c.derivative(0.5e-300, 2), Catch::Contains("Curve: the order-2 derivative"));
+    std::vector<double> us{0.0}, out(2);
+    CHECK_THROWS_AS(c.derivatives(us.data(), 1, 2, out.data()), InvalidArgument);
+    // The parabola (t, t^2) has curvature 2 at t = 0; scaled by s in space its curvature is
+    // 2 / s, at s = 1e-140 and 1e140 too (the old |P' x P''| / |P'|^3 under- / overflowed).
+    for (double s : {1e-140, 1.0, 1e140}) {
+        const Curve p(2, 2, {0.0, 1.0}, {glm::dvec3(0.0), glm::dvec3(s, 0.0, 0.0), glm::dvec3(0.0, s, 0.0)}, false);
+        CHECK(p.curvature(0.0) == Approx(2.0 / s).epsilon(1e-14));
+    }
+}
+
+TEST_CASE("fuzz: the B-spline basis with knots near the double range stays in [0, 1]", "[fuzz][curves]") {
+    // fuzz_curves (full-range numbers): knots ending at DBL_MAX and t = DBL_MAX gave NaN for
+    // N_{0,1}: (t - knots[0]) / (knots[1] - knots[0]) overflowed, times the zero indicator.
+    const double mx = std::numeric_limits<double>::max();
+    const std::vector<double> k{-3.703125, -2.90625, -2.9062499989999999, 0.015625001000000083,
+                                2.2031250010000001, 4.3906250010000001, mx};
+    for (int degree = 0; degree <= 5; ++degree) {
+        double sum = 0.0;
+        for (int i = 0; i + degree + 1 < static_cast<int>(k.size()); ++i) {
+            const double n = bsplineBasis(k, degree, i, mx);
+            CHECK(n >= 0.0);
+            CHECK(n <= 1.0);
+            sum += n;
+        }
+        // At the last knot only the last basis function is non-zero (the end of the domain
+        // belongs to the last non-empty span): N is 1 there for degree 0.
+        if (degree == 0) CHECK(sum == 1.0);
+    }
+    // Knots spanning -DBL_MAX .. DBL_MAX (differences overflow): the same basis as the knots
+    // scaled by 1/4, the partition of unity holds.
+    const std::vector<double> wide{-mx, -0.5 * mx, 0.0, 0.5 * mx, mx};
+    CHECK(bsplineBasis(wide, 1, 1, 0.25 * mx) == Approx(0.5));
+    CHECK(bsplineBasis(wide, 1, 2, 0.25 * mx) == Approx(0.5));
+}
+
+TEST_CASE("fuzz: deformers refuse coordinates beyond +-1e150 and stay exact far from a polyline", "[fuzz][deform]") {
+    // fuzz_deform (full-range numbers): a polyline deformer given a point at (3.125, 1e308)
+    // did not reproduce it (squared lengths overflowed); Barr's twist at 1e300 lost the
+    // distance to its axis. Coordinates are now limited like every topic's.
+    const PolylineDeformer d({{-12.0, -11.0}, {0.0, 1.75}});
+    CHECK_THROWS_WITH(d.locate(glm::dvec2(1e308, 3.125)),
+                      Catch::Contains("PolylineDeformer.locate: points[0] must have coordinates within +-1e150"));
+    Twist w;
+    w.rate = 0.5;
+    CHECK_THROWS_WITH(twist({glm::dvec3(1e300, 0, 0)}, w), Catch::Contains("twist: vertices[0][0] must lie within +-1e150"));
+    // A taper profile can scale valid coordinates past the double range: refused, not Infinity.
+    Taper t;
+    t.profile = {{0.0, 1e300}};
+    CHECK_THROWS_WITH(taper({glm::dvec3(1e150, 0, 0)}, t), Catch::Contains("exceed the double range"));
+    // fuzz_deform: a point 2.5e24 from a 8578-long segment was rebuilt 3e8 off: its chord was
+    // the difference of two boundary-line points 2.5e24 out. The rest polyline rebuilds every
+    // point to round-off of its own size.
+    const PolylineDeformer far({{-8577.5058663786713, -12.0}, {0.99999999999999989, 4.9406564584124654e-324}});
+    const std::vector<glm::dvec2> pts{{-5824.7529411764699, 2.5422818455355938e+24}, {3.25, -12.0}, {-1e150, 1e150}};
+    const std::vector<glm::dvec2> back = far.remap(far.locate(pts), {{-8577.5058663786713, -12.0}, {0.99999999999999989, 4.9406564584124654e-324}});
+    for (std::size_t i = 0; i < pts.size(); ++i) CHECK(glm::length(back[i] - pts[i]) <= 1e-12 * (glm::length(pts[i]) + 1.0));
+}
+
+TEST_CASE("fuzz: a grid deformer refuses extrapolated images beyond the double range", "[fuzz][deform]") {
+    // fuzz_deform (full-range numbers): a 2 x 2 grid 2.2e-308 wide, extrapolating, mapped
+    // (1.75, -1.625) to NaN: the point lies 1.6e308 cell widths out.
+    const double tiny = 2.2250738585072014e-308;
+    GridDeformer g({tiny, tiny}, {tiny, tiny}, 2, 2, GridOutside::Extrapolate);
+    CHECK_THROWS_WITH(g.deform({{1.75, -1.625}}), Catch::Contains("GridDeformer.deform: points[0] lies so many cell widths"));
+    CHECK_THROWS_AS(g.map({1.75, -1.625}), InvalidArgument);
+    g.embed({{1.75, -1.625}});
+    CHECK_THROWS_AS(g.deformed(), InvalidArgument);
+    // Inside it is still the identity at rest, at that scale too (bilinear in the cell).
+    const glm::dvec2 in{1.5 * tiny, 1.25 * tiny};
+    CHECK(g.map(in) == in);
+    // Polyline coordinates given by hand that map beyond the double range are refused.
+    const PolylineDeformer d({{0.0, 0.0}, {1.0, 0.0}});
+    PolylineCoord c;
+    c.offset = 1e308;
+    c.along = 1e308;
+    CHECK_THROWS_WITH(d.remap({c}, {{0.0, 0.0}, {1e150, 0.0}}), Catch::Contains("maps beyond the double range"));
+}
+
+TEST_CASE("fuzz: lattice control points lie within +-1e150 (a join's continuity report stays finite)", "[fuzz][ffd]") {
+    // fuzz_ffd (full-range numbers): a control point set to (-5.75, -6, 1e300) before
+    // joinLattices made the report's positionGap / derivativeJump non-finite (their squares
+    // overflow). Control points are positions: within +-1e150 like every topic's.
+    LatticeOptions o;
+    o.origin = {2.25, -12, -12};
+    Lattice a(o);
+    CHECK_THROWS_WITH(a.setControlPoint(0, 1, 1, glm::dvec3(-5.75, -6, 1e300)),
+                      Catch::Contains("Lattice.setControlPoint: p must have finite coordinates within +-1e150"));
+    std::vector<glm::dvec3> pts = a.controlPoints();
+    pts[3].z = -1e151;
+    CHECK_THROWS_WITH(a.setControlPoints(pts), Catch::Contains("Lattice.setControlPoints: points[3][2] must lie within +-1e150"));
+    // A transform that carries valid control points beyond the range names itself.
+    glm::dmat4 m(1.0);
+    m[3] = glm::dvec4(0.0, 0.0, 1e151, 1.0);  // translate by 1e151 in z
+    CHECK_THROWS_WITH(a.transformed(m), Catch::StartsWith("Lattice.transformed: the transformed origin"));
+    // At the limit the join's report is finite.
+    a.setControlPoint(0, 1, 1, glm::dvec3(-5.75, -6, 1e150));
+    LatticeOptions ob = o;
+    ob.origin = o.origin + o.s;
+    Lattice b(ob);
+    const ContinuityReport r = joinLattices(a, b, JoinOptions{});
+    CHECK(std::isfinite(r.positionGap));
+    CHECK(std::isfinite(r.derivativeJump));
+}
+
+TEST_CASE("fuzz: moving point constraints are met exactly, whatever the shapes' scale", "[fuzz][shapes]") {
+    // fuzz_shapes (full-range numbers): two open keys, one with a vertex at y = 8.1e22 and
+    // repeated vertices; pins on common vertices 2 and 3. Pin 3 missed its target by 1e6 and
+    // pin 2 (target y = -9.125) by 9.1: the displacements W^-1 d carry the round-off of the
+    // largest one (1e22) into every pinned vertex.
+    std::vector<KeyShape> shapes(2);
+    shapes[0].points = {{-5.5, -5.5}, {-5.5, -5.375}, {-5.5, -5.5}, {-4.5, -5.75}};
+    shapes[1].points = {{3.25, -5.5}, {-5.5, -5.5}, {-5.5, -5.5}, {-4.375, 8.1249999999999995e+22}};
+    ShapeInterpolatorOptions o;
+    o.times = {-47.123046875, -45.154296875};
+    o.spline = ShapeSpline::CatmullRom;
+    o.association.mode = ShapeAssociationMode::ArcLength;
+    o.association.rotate = true;
+    o.association.reverse = true;
+    o.pinRadius = 0.27225130890052357;
+    REQUIRE(static_cast<int>(ShapeSpline::CatmullRom) == 1);
+    REQUIRE(static_cast<int>(ShapeAssociationMode::ArcLength) == 1);
+    ShapeInterpolator si(shapes, o);
+    REQUIRE(si.vertexCount() == 6);
+    std::vector<MovingPoint> pins(2);
+    pins[0].index = 2;
+    pins[0].times = {-47.091796875, -47.060546875, -46.701171875};
+    pins[0].positions = {{-9.125, -9.125}, {-9.125, 1e-15}, {-5.75, 1e-15}};
+    pins[1].index = 3;
+    pins[1].times = {-46.763671875, -46.404296875, -46.044921875, -45.685546875};
+    pins[1].positions = std::vector<glm::dvec2>(4, glm::dvec2(-9.125, -9.125));
+    si.setPins(pins);
+    for (const MovingPoint& p : pins)
+        for (std::size_t j = 0; j < p.times.size(); ++j) {
+            const glm::dvec2 got = si.at(p.times[j])[p.index];
+            INFO("pin on vertex " << p.index << " at t = " << p.times[j]);
+            CHECK(glm::length(got - p.positions[j]) <= 1e-12 * glm::length(p.positions[j]));
+        }
+    // Between path keys the pinned vertex follows its path, the others stay finite.
+    for (const glm::dvec2& q : si.at(-46.5)) CHECK((std::isfinite(q.x) && std::isfinite(q.y)));
+}
+
+TEST_CASE("fuzz: Jacobians far outside an extrapolating lattice keep their precision", "[fuzz][ffd]") {
+    // fuzz_ffd (full-range numbers): 1e9 lattice widths out, the Jacobian summed the basis
+    // derivatives (~1e18, alternating signs) over the absolute control points: entries of the
+    // rest lattice's Jacobian, exactly I, came out off by orders of magnitude. It is summed
+    // over the offsets from the rest lattice now (F = x + D, the rest lattice reproduces x).
+    LatticeOptions o;
+    o.origin = {3.0, -2.0, 5.0};
+    o.s = {2.0, 0.0, 0.0};
+    o.t = {0.0, 2.0, 0.0};
+    o.u = {0.0, 0.0, 2.0};
+    o.divisions = {3, 3, 3};
+    o.degree = {3, 3, 3};  // one Bernstein cubic per axis
+    o.outside = OutsidePoints::Extrapolate;
+    Lattice l(o);
+    const glm::dvec3 far = o.origin + 1e9 * o.s + 0.5 * o.t + 0.25 * o.u;
+    CHECK(l.jacobian(far) == glm::dmat3(1.0));
+    // One control point, (0, 0, 0), moved by delta: D(x) = delta B0(s) B0(t) B0(u) with
+    // B0(x) = (1 - x)^3 in local coordinates (x - origin) / 2, so
+    // J = I + delta (grad of B0 B0 B0), grad = (B0'(s) B0(t) B0(u), B0(s) B0'(t) B0(u), ...) / 2.
+    const glm::dvec3 delta(1e-3, -2e-3, 0.5e-3);
+    l.setControlPoint(0, 0, 0, l.controlPoint(0, 0, 0) + delta);
+    auto b0 = [](double x) { return (1 - x) * (1 - x) * (1 - x); };
+    auto d0 = [](double x) { return -3 * (1 - x) * (1 - x); };
+    const double s = 1e9, t = 0.5, u = 0.25;
+    const glm::dvec3 grad(d0(s) * b0(t) * b0(u) / 2, b0(s) * d0(t) * b0(u) / 2, b0(s) * b0(t) * d0(u) / 2);
+    const glm::dmat3 want = glm::dmat3(1.0) + glm::outerProduct(delta, grad);
+    const glm::dmat3 got = l.jacobian(far);
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) CHECK(std::fabs(got[c][r] - want[c][r]) <= 1e-9 * std::fabs(want[c][r]) + 1e-9);
+}
+
+TEST_CASE("fuzz: shape key times a few denormals apart, and pins beyond +-1e150", "[fuzz][shapes]") {
+    // fuzz_shapes (full-range numbers): 4 keys at times 2, 3, 4, 5 x 4.9e-324 missed their own
+    // keys at their key times (natural spline: h^2 underflowed to 0 against 1 / h^2 = Infinity).
+    // The weights are the same for times scaled together: such spans are evaluated scaled by a
+    // power of 2 (exact), so the in-between at each key time is that key, as for times 2..5.
+    const double d = std::numeric_limits<double>::denorm_min();
+    std::vector<KeyShape> shapes(4);
+    for (int k = 0; k < 4; ++k) shapes[k].points = {{0.0, 0.0}, {1.0 + k, 0.0}, {1.0, 2.0 + k}, {-1.0, 1e15}};
+    for (ShapeSpline spline : {ShapeSpline::Natural, ShapeSpline::CatmullRom, ShapeSpline::Linear}) {
+        ShapeInterpolatorOptions tiny, unit;
+        tiny.spline = unit.spline = spline;
+        tiny.times = {2 * d, 3 * d, 4 * d, 5 * d};
+        unit.times = {2, 3, 4, 5};
+        const ShapeInterpolator a(shapes, tiny), b(shapes, unit);
+        for (int k = 0; k < 4; ++k) {
+            const std::vector<glm::dvec2> p = a.at(tiny.times[k]), q = b.at(unit.times[k]);
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                CHECK(p[i] == q[i]);  // the same weights exactly
+                CHECK(p[i] == a.association().keys[k][i]);
+            }
+        }
+        // Between keys too (times are whole multiples of d there): 2.5 d is not a double, but
+        // with keys at 2, 3, 4, 5 x (2 d), time 5 d is time 2.5 of the unit keys.
+        ShapeInterpolatorOptions even = tiny;
+        even.times = {4 * d, 6 * d, 8 * d, 10 * d};
+        const ShapeInterpolator c(shapes, even);
+        const std::vector<glm::dvec2> p = c.at(5 * d), q = b.at(2.5);
+        for (std::size_t i = 0; i < p.size(); ++i) CHECK(p[i] == q[i]);
+    }
+    // fuzz_shapes (full-range numbers): key times 2 d, 3 d, pi (d the smallest denormal): the
+    // natural spline's weights scale as span^2 / step^2 and came out NaN at the first key.
+    // Steps below 1e-100 of the span are refused.
+    ShapeInterpolatorOptions mixed;
+    mixed.spline = ShapeSpline::Natural;
+    mixed.times = {2 * d, 3 * d, 3.1415926535897931, 4.0};
+    CHECK_THROWS_WITH(ShapeInterpolator(shapes, mixed), Catch::Contains("options.times[1]") && Catch::Contains("than 1e-100 of the times' span"));
+    mixed.times = {0.0, 1e-90, 3.1415926535897931, 4.0};  // 2.5e-91 of the span: kept, finite
+    const ShapeInterpolator kept(shapes, mixed);
+    for (int k = 0; k < 4; ++k)
+        for (const glm::dvec2& q : kept.at(mixed.times[k])) CHECK((std::isfinite(q.x) && std::isfinite(q.y)));
+    // fuzz_shapes: a pin position of -1e308 made every in-between NaN; pin positions and key
+    // points are positions, within +-1e150.
+    ShapeInterpolator si(shapes, {});
+    MovingPoint pin;
+    pin.index = 0;
+    pin.times = {0.0};
+    pin.positions = {{-1e308, -12.0}};
+    CHECK_THROWS_WITH(si.setPins({pin}), Catch::Contains("pins[0].positions[0] must have coordinates within +-1e150"));
+    std::vector<KeyShape> huge = shapes;
+    huge[1].points[2].y = 1e151;
+    CHECK_THROWS_WITH(ShapeInterpolator(huge, {}), Catch::Contains("shapes[1].points[2] must have coordinates within +-1e150"));
+}
+
+TEST_CASE("fuzz: cubic-bezier control values beyond +-1e300 are refused, at the limit s(t) is finite", "[fuzz][easing]") {
+    // fuzz_easing (full-range numbers): cubicBezierEase(0.2513, -6.875, 0.6021, -1e308) gave
+    // s(t) = -Infinity: the power coefficient 3 (y2 - y1) - 3 y1 overflows.
+    CHECK_THROWS_WITH(cubicBezierEase(0.2513089005235602, -6.875, 0.60209424083769636, -1e308),
+                      Catch::Contains("cubicBezierEase: y2 must lie within +-1e300"));
+    CHECK_THROWS_AS(cubicBezierEase(0.25, 1e301, 0.75, 1.0), InvalidArgument);
+    // At +-1e300: y(u) = 3 (1 - u)^2 u y1 + 3 (1 - u) u^2 y2 + u^3, at most 4/9 (|y1| + |y2|).
+    const Ease e = cubicBezierEase(0.25, -1e300, 0.75, 1e300);
+    for (int i = 0; i <= 16; ++i) {
+        const double t = i / 16.0;
+        CHECK(std::isfinite(e->at(t)));
+        CHECK(std::fabs(e->at(t)) <= 8.0 / 9.0 * 1e300);
+        CHECK(std::isfinite(e->velocity(t)));
+    }
+}
+
+TEST_CASE("fuzz: slerp far beyond [0, 1] between antipodal keys stays unit", "[fuzz][quaternion]") {
+    // fuzz_quaternion (full-range numbers): antipodal keys and u = DBL_MAX gave NaN: the
+    // antipodal branch went through slerp(p, q2, 2 u - 1) and 2 u overflowed. On that circle
+    // q1 -> p -> q2 the angle is pi u, reduced by the period 2 (fmod(DBL_MAX, 2) = 0: q1).
+    const Quat q1(1, 0, 0, 0), q2(-1, 0, 0, 0);
+    for (double u : {std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), 1e300, 2.5, -3.5}) {
+        const Quat r = slerp(q1, q2, u, false);
+        CHECK(std::fabs(dot(r, r) - 1.0) <= 1e-12);
+        // The angle from q1 is pi u modulo 2 pi: cos of it is dot(q1, r).
+        CHECK(dot(q1, r) == Approx(std::cos(3.141592653589793 * std::fmod(u, 2.0))).margin(1e-12));
+    }
+}
+
+TEST_CASE("fuzz: a feature morph with a huge options.a gives a finite warp, the same bytes in both kernels", "[fuzz][morph]") {
+    // fuzz_morph (full-range numbers): options.a = 2.65e198 is Infinity as a float, every
+    // line weight 0 and the warp 0 / 0 (an int cast of NaN, UBSan). Weights are floored so
+    // base^b stays a normal float: with a huge a all lines weigh alike.
+    Image img;
+    img.width = img.height = 8;
+    img.data.assign(4 * 64, 0);
+    for (std::size_t i = 0; i < img.data.size(); ++i) img.data[i] = static_cast<std::uint8_t>(i * 37 % 251);
+    const std::vector<Segment> from{{{1.0, 1.0}, {6.0, 2.0}}, {{2.0, 6.0}, {6.0, 6.0}}};
+    const std::vector<Segment> to{{{1.5, 1.0}, {6.0, 2.5}}, {{2.0, 5.5}, {6.5, 6.0}}};
+    FeatureMorphOptions o;
+    o.a = 2.6536637425291415e+198;
+    o.b = 8.0;
+    const Image simd = featureWarp(img, from, to, o);
+    o.simd = false;
+    const Image scalar = featureWarp(img, from, to, o);
+    CHECK(simd.data == scalar.data);
+    // All lines alike and far from "near": a warp by the mean of the lines' displacements,
+    // which for these lines (moved by about half a pixel) keeps the image nearly in place.
+    REQUIRE(simd.data.size() == img.data.size());
+}
+
+TEST_CASE("fuzz: smoothing times and periods within +-1e100", "[fuzz][smoothing]") {
+    // fuzz_smoothing (full-range numbers): closed smoothing with times 10.625, 11.5625,
+    // 14.390625, DBL_MAX returned non-finite values: the default period span * n / (n - 1)
+    // overflowed, and so did the wrapped times. Times are limited like coordinates.
+    CubicSmoothing o;
+    o.closed = true;
+    o.times = {10.625, 11.5625, 14.390625, 20.0, std::numeric_limits<double>::max()};
+    const std::vector<double> data{-12, 1.025e24, 8.25e23, -1.1375e14, 2.5};
+    CHECK_THROWS_WITH(smoothCubic(data, o), Catch::Contains("times[4] must lie within +-1e100"));
+    // Within the range but 1e100 next to 10: the closed stencils extrapolate the data by
+    // weights ~1e300, which is refused rather than returned as Infinity.
+    o.times.back() = 1e100;
+    CHECK_THROWS_WITH(smoothCubic(data, o), Catch::Contains("exceed the double range"));
+    o.times.back() = 1e6;
+    for (double v : smoothCubic(data, o)) CHECK(std::isfinite(v));
+    o.period = 1e101;
+    CHECK_THROWS_WITH(smoothCubic(data, o), Catch::Contains("period must lie within +-1e100"));
+    ConvolutionSmoothing c;
+    c.closed = true;
+    c.times = o.times;
+    for (double v : smoothConvolve(data, c)) CHECK(std::isfinite(v));
+}
+
+TEST_CASE("fuzz: triangle areas of meshes near the coordinate limit are finite", "[fuzz][mesh]") {
+    // fuzz_mesh (full-range numbers): uvSphere(2.2e130, 3, 2) had triangleArea = Infinity:
+    // the cross product of its edges is ~1e260 per component and its squared length overflows.
+    const Mesh m = uvSphere(2.2181357552966519e+130, 3, 2);
+    double total = 0.0;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        const double a = triangleArea(m, t);
+        CHECK(std::isfinite(a));
+        CHECK(a >= 0.0);
+        total += a;
+    }
+    // Scale-covariant: the same mesh at radius 1 has the areas divided by r^2.
+    const Mesh unit = uvSphere(1.0, 3, 2);
+    double unitTotal = 0.0;
+    for (std::size_t t = 0; t < unit.triangles.size(); ++t) unitTotal += triangleArea(unit, t);
+    const double r = 2.2181357552966519e+130;
+    CHECK(total / r / r == Approx(unitTotal).epsilon(1e-12));
+}
+
+TEST_CASE("fuzz: mesh-morph grid points lie within +-1e150", "[fuzz][morph]") {
+    // fuzz_morph (full-range numbers): a regular grid with one point moved to y = -1e308 gave
+    // non-finite interpolateGrid points (1e308 times (1 - t) + ... overflows for |t| > 1).
+    MeshGrid a = regularGrid(8, 8, 3, 3), b = a;
+    b.points[4].y = -1e308;
+    CHECK_THROWS_WITH(interpolateGrid(a, b, -2.0), Catch::Contains("interpolateGrid: b.points[4] must have coordinates within +-1e150"));
+    b.points[4].y = 3.5;  // moved within the grid's order: fine, and at t = 0.5 half-way
+    const MeshGrid mid = interpolateGrid(a, b, 0.5);
+    CHECK(mid.points[4].y == Approx(0.5 * (a.points[4].y + 3.5)));
+}
