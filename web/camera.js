@@ -127,11 +127,11 @@ const landmarkGroup = new THREE.Group();
   [[0, 0, -8.5], [3, 0.7, 0.7], 0xa88a12], [[-0.5, 0, 8.5], [0.7, 2, 0.7], 0xd1493f],
   [[9, 0, 0], [0.7, 1.8, 2.4], 0x3a9a4c], [[-9, 0, -1], [0.7, 2.2, 0.7], 0x5f6b7a],
 ].forEach(([p, s, c]) => {
-  const m = new THREE.Mesh(new THREE.BoxGeometry(...s), new THREE.MeshStandardMaterial({ color: c, roughness: 0.7 }));
+  const m = new THREE.Mesh(new THREE.BoxGeometry(...s), new THREE.MeshLambertMaterial({ color: c }));
   m.position.set(p[0], s[1] / 2, p[2]);
   landmarkGroup.add(m);
 });
-const cone = new THREE.Mesh(new THREE.ConeGeometry(0.7, 1.8, 24), new THREE.MeshStandardMaterial({ color: 0xe7e4dc, roughness: 0.6 }));
+const cone = new THREE.Mesh(new THREE.ConeGeometry(0.7, 1.8, 24), new THREE.MeshLambertMaterial({ color: 0xe7e4dc }));
 cone.position.set(2.5, 0.9, 0.5);
 landmarkGroup.add(cone);
 scene.add(landmarkGroup);
@@ -145,7 +145,7 @@ const drops = makeLines('segments', { vertexColors: false, color: 0xb9bec6, opac
 editorOnly.add(drops);
 const rodGeom = new THREE.CylinderGeometry(0.022, 0.022, 1, 6);
 const rods = [COLORS.tangent, COLORS.normal, COLORS.binormal].map((c) => {
-  const r = new THREE.InstancedMesh(rodGeom, new THREE.MeshStandardMaterial({ color: c, roughness: 0.5 }), 3 * 121);
+  const r = new THREE.InstancedMesh(rodGeom, new THREE.MeshLambertMaterial({ color: c }), 3 * 121);
   r.count = 0;
   r.frustumCulled = false;
   editorOnly.add(r);
@@ -154,12 +154,12 @@ const rods = [COLORS.tangent, COLORS.normal, COLORS.binormal].map((c) => {
 // The control-point handles and their ground shadows: two instanced meshes (two draw calls
 // for all of them), the selected handle coloured per instance.
 const handles = new THREE.InstancedMesh(new THREE.SphereGeometry(0.26, 16, 10),
-  new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.35 }), MAX_POINTS);
+  new THREE.MeshLambertMaterial({ color: 0xffffff }), MAX_POINTS);
 const shadows = new THREE.InstancedMesh(new THREE.CircleGeometry(0.24, 20).rotateX(-Math.PI / 2),
   new THREE.MeshBasicMaterial({ color: 0x98a2b0, transparent: true, opacity: 0.45 }), MAX_POINTS);
 handles.count = shadows.count = 0;
 editorOnly.add(handles, shadows);
-const centerHandle = new THREE.Mesh(new THREE.SphereGeometry(0.28, 24, 16), new THREE.MeshStandardMaterial({ color: COLORS.center, roughness: 0.4 }));
+const centerHandle = new THREE.Mesh(new THREE.SphereGeometry(0.28, 24, 16), new THREE.MeshLambertMaterial({ color: COLORS.center }));
 editorOnly.add(centerHandle);
 const lookLine = makeLines('segments', { vertexColors: false, color: COLORS.center, opacity: 0.7 });
 editorOnly.add(lookLine);
@@ -175,7 +175,7 @@ const glyph = new THREE.Group();
     -0.12, h + 0.04, -d, 0, h + 0.16, -d, 0, h + 0.16, -d, 0.12, h + 0.04, -d];
   const l = makeLines('segments', { vertexColors: false, color: 0x1d2430 });
   setLine(l, pts);
-  const body = new THREE.Mesh(new THREE.BoxGeometry(0.22, 0.22, 0.3), new THREE.MeshStandardMaterial({ color: 0x1d2430, roughness: 0.5 }));
+  const body = new THREE.Mesh(new THREE.BoxGeometry(0.22, 0.22, 0.3), new THREE.MeshLambertMaterial({ color: 0x1d2430 }));
   body.position.z = 0.15;
   glyph.add(l, body);
   glyph.scale.setScalar(1.4);
@@ -295,7 +295,7 @@ function updateGeometry() {
     const jb = Math.min(SAMPLES, Math.ceil(((b - u0) / (u1 - u0)) * SAMPLES));
     const span = pts.slice(ja, Math.max(jb, ja + 1) + 1);
     if (span.length < 2) {
-      const m = new THREE.Mesh(new THREE.SphereGeometry(0.14, 16, 10), new THREE.MeshStandardMaterial({ color: COLORS.filled }));
+      const m = new THREE.Mesh(new THREE.SphereGeometry(0.14, 16, 10), new THREE.MeshLambertMaterial({ color: COLORS.filled }));
       m.position.set(...pts[ja]);
       pathMeshes.add(m);
     } else {

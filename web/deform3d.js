@@ -108,7 +108,7 @@ grid.position.y = -1.6;
 scene.add(grid);
 
 const meshGeom = new THREE.BufferGeometry();
-const meshMat = new THREE.MeshStandardMaterial({ color: COLORS.mesh, roughness: 0.55, metalness: 0.05, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
+const meshMat = new THREE.MeshLambertMaterial({ color: COLORS.mesh, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
 const meshObj = new THREE.Mesh(meshGeom, meshMat);
 scene.add(meshObj);
 const wireObj = new THREE.Mesh(meshGeom, new THREE.MeshBasicMaterial({ color: COLORS.wire, wireframe: true, transparent: true, opacity: 0.35 }));
@@ -119,7 +119,7 @@ const restLines = makeLines('segments', { vertexColors: false, color: COLORS.res
 scene.add(restLines);
 // 12 x 8 facets: a handle is a dozen pixels across, where more would only add triangles.
 const handleGeom = new THREE.SphereGeometry(1, 12, 8);
-const handleMat = new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.35 });
+const handleMat = new THREE.MeshLambertMaterial({ color: 0xffffff });
 let handles = new THREE.InstancedMesh(handleGeom, handleMat, 1);
 scene.add(handles);
 const camera = new THREE.PerspectiveCamera(38, 1, 0.05, 100);

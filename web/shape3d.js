@@ -118,8 +118,8 @@ lights(keyScenes.b);
 const keyMeshes = { a: null, b: null };
 const camera = new THREE.PerspectiveCamera(38, 1, 0.05, 100);
 
-const solidMaterial = new THREE.MeshStandardMaterial({
-  color: 0xffffff, roughness: 0.55, metalness: 0.05, side: THREE.DoubleSide,
+const solidMaterial = new THREE.MeshLambertMaterial({
+  color: 0xffffff, side: THREE.DoubleSide,
   polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
 });
 const wireMaterial = new THREE.MeshBasicMaterial({ color: 0x1d2430, wireframe: true, transparent: true, opacity: 0.35 });
@@ -233,7 +233,7 @@ function setKeyMesh(which, data, color) {
   g.setAttribute('position', new THREE.Float32BufferAttribute(Float32Array.from(data.positions), 3));
   g.setIndex(new THREE.BufferAttribute(data.triangles, 1));
   g.computeVertexNormals();
-  keyMeshes[which] = new THREE.Mesh(g, new THREE.MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.05, side: THREE.DoubleSide }));
+  keyMeshes[which] = new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color, side: THREE.DoubleSide }));
   keyScenes[which].add(keyMeshes[which]);
 }
 
@@ -301,8 +301,8 @@ function buildSphereView(sphere) {
   g.setAttribute('position', new THREE.Float32BufferAttribute(Float32Array.from(merged.positions), 3));
   g.setIndex(new THREE.BufferAttribute(merged.triangles, 1));
   g.computeVertexNormals();
-  sphereGroup.add(new THREE.Mesh(g, new THREE.MeshStandardMaterial({
-    color: 0xf4f1ea, roughness: 0.9, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
+  sphereGroup.add(new THREE.Mesh(g, new THREE.MeshLambertMaterial({
+    color: 0xf4f1ea, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
   })));
   sphereGroup.add(chordLines(merged.triangles, merged.positions, 0x9aa3ad, 0.45));
   sphereGroup.add(edgeLines(objects.a.triangles, maps.a, COLOR_A, 1.003));

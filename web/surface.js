@@ -98,8 +98,8 @@ const quadEdge = new THREE.LineLoop(new THREE.BufferGeometry(), new THREE.LineBa
 scene.add(quadEdge);
 const markers = {};
 for (const p of PICKS) {
-  const m = new THREE.Mesh(new THREE.SphereGeometry(0.12, 20, 14), new THREE.MeshStandardMaterial({ color: p.color, roughness: 0.4 }));
-  const stem = new THREE.Mesh(new THREE.CylinderGeometry(0.018, 0.018, 0.6, 8), new THREE.MeshStandardMaterial({ color: p.color }));
+  const m = new THREE.Mesh(new THREE.SphereGeometry(0.12, 20, 14), new THREE.MeshLambertMaterial({ color: p.color }));
+  const stem = new THREE.Mesh(new THREE.CylinderGeometry(0.018, 0.018, 0.6, 8), new THREE.MeshLambertMaterial({ color: p.color }));
   stem.position.y = -0.3;
   m.add(stem);
   m.renderOrder = 2;
@@ -305,7 +305,7 @@ function updateGeometry() {
   addPath(model.down, COLORS.down);
   if (model.down && model.down.points.length >= 3) {
     const e = model.down.points.slice(-3);
-    const ring = new THREE.Mesh(new THREE.SphereGeometry(0.08, 16, 12), new THREE.MeshStandardMaterial({ color: COLORS.down }));
+    const ring = new THREE.Mesh(new THREE.SphereGeometry(0.08, 16, 12), new THREE.MeshLambertMaterial({ color: COLORS.down }));
     ring.position.set(e[0], e[1] + 0.04, e[2]);
     pathGroup.add(ring);
   }

@@ -7,12 +7,13 @@
 // cylindrical lattice; the three animations move the picture (and the key-framed one is at
 // rest at t = 0 and at the edit at t = 0.5); a degree above the divisions shows the
 // library's message; garbage in the URL falls back; live C++ objects stay bounded; undo /
-// redo (Ctrl+Z, Ctrl+Shift+Z, the buttons) of drags, Reset lattice and lattice changes.
+// redo (Ctrl+Z, Ctrl+Shift+Z, the buttons) of drags, Reset lattice and lattice changes; on a
+// phone (CDP touch) a finger on a lattice point drags it and a swipe elsewhere scrolls.
 //
 // Needs dist/inbetween.mjs with the FFD and mesh APIs and /usr/bin/chromium.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReady, waitForReadyOrError, settle, canvasPixels, inkedShare, assertIdle } from './harness.mjs';
+import { useBrowser, waitForReady, waitForReadyOrError, settle, canvasPixels, inkedShare, assertIdle, touchScreen, scrollAtRest, scrollOffset, scrollHome } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -118,6 +119,33 @@ test('undo / redo: a drag, Reset lattice and a change of divisions step back and
   await settle(page);
   assert.deepEqual((await st(page)).cp, cp1, 'and then the edit Reset lattice cleared');
   assert.equal(await page.locator('#lattice-tools button.redo').isDisabled(), false);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('phone: a touch on a lattice point drags it without scrolling; a swipe elsewhere scrolls and edits nothing', async () => {
+  const { page, problems } = await openPage();
+  await page.setViewportSize({ width: 390, height: 844 });
+  await goto(page);
+  const touch = await touchScreen(page);
+  const p0 = await page.evaluate(() => window.__deform3d.controlPoint(2, 3, 2));
+  const [hx, hy] = await page.evaluate(() => window.__deform3d.handleScreen(2, 3, 2));
+  await touch(Array.from({ length: 8 }, (_, k) => [hx, hy - 5 * k]));
+  await settle(page);
+  const p1 = await page.evaluate(() => window.__deform3d.controlPoint(2, 3, 2));
+  assert.ok(p1[1] - p0[1] > 0.1, `the finger dragged the point up: ${p0} -> ${p1}`);
+  assert.equal(await scrollOffset(page), 0, 'the drag did not scroll');
+  assert.equal(await page.evaluate(() => window.__deform3d.undoSize), 1, 'the drag is one undo step');
+  const s1 = await page.evaluate(() => window.__deform3d.state);
+  // A swipe up from the view's empty bottom corner scrolls the page.
+  await scrollHome(page);
+  const box = await page.locator('#view').boundingBox();
+  const [sx, sy] = [box.x + 12, box.y + box.height - 12];
+  await touch(Array.from({ length: 10 }, (_, k) => [sx, sy - 14 * k]));
+  const y1 = await scrollAtRest(page, 0);
+  assert.ok(y1 > 20, `the page scrolled (0 -> ${y1})`);
+  await settle(page);
+  assert.deepEqual(await page.evaluate(() => window.__deform3d.state), s1, 'the swipe edited nothing');
   assert.deepEqual(problems, []);
   await page.close();
 });

@@ -308,7 +308,7 @@ function writeAttribute(g, name, values) {
 export function tube(points, radius, color, { segments = 6, closed = false } = {}) {
   const curve = new THREE.CatmullRomCurve3(points.map((p) => new THREE.Vector3(...p)), closed, 'centripetal');
   const geom = new THREE.TubeGeometry(curve, Math.max(2, points.length - (closed ? 0 : 1)), radius, segments, closed);
-  const mat = new THREE.MeshStandardMaterial({ color, roughness: 0.6, metalness: 0 });
+  const mat = new THREE.MeshLambertMaterial({ color });
   return new THREE.Mesh(geom, mat);
 }
 
@@ -347,14 +347,15 @@ export function mergeParts(parts) {
 }
 
 // bakeLambert(normals, albedo, { hemisphere, sun }) -> Float32Array of linear RGB per vertex:
-// the diffuse light a MeshStandardMaterial (metalness 0, high roughness) reflects under a
-// HemisphereLight and a DirectionalLight that do not move, for a MeshBasicMaterial with
-// vertex colours. Static surfaces (terrain, ground) then cost no lighting per pixel, which is
-// most of a frame in a software renderer. three.js's physical units: a light of intensity I
-// gives albedo * I * max(0, n . l) / pi; the hemisphere light mixes ground and sky colours by
-// (n . up + 1) / 2. albedo: one [r, g, b] (linear) or a flat array per vertex.
-// hemisphere: { sky, ground, intensity }, sun: { direction: [x, y, z] towards the light,
-// color, intensity } (colours as THREE.Color inputs, sRGB hex as three.js reads them).
+// the diffuse light a MeshLambertMaterial (as a MeshStandardMaterial of metalness 0 and high
+// roughness) reflects under a HemisphereLight and a DirectionalLight that do not move, for a
+// MeshBasicMaterial with vertex colours. Static surfaces (terrain, ground) then cost no
+// lighting per pixel, which is most of a frame in a software renderer. three.js's physical
+// units: a light of intensity I gives albedo * I * max(0, n . l) / pi; the hemisphere light
+// mixes ground and sky colours by (n . up + 1) / 2. albedo: one [r, g, b] (linear) or a flat
+// array per vertex. hemisphere: { sky, ground, intensity }, sun: { direction: [x, y, z]
+// towards the light, color, intensity } (colours as THREE.Color inputs, sRGB hex as three.js
+// reads them).
 export function bakeLambert(normals, albedo, { hemisphere, sun }) {
   const n = normals.length / 3;
   const out = new Float32Array(3 * n);

@@ -19,7 +19,7 @@ export function makePlane() {
     part(new THREE.BoxGeometry(0.035, 0.3, 0.2), 0x3a9a4c, { pos: [0, 0.17, -0.36] }),
     part(new THREE.BoxGeometry(0.44, 0.03, 0.14), 0xe7e4dc, { pos: [0, 0.02, -0.38] }),
   ]);
-  const g = new THREE.Mesh(geom, new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.55, metalness: 0.05, flatShading: true }));
+  const g = new THREE.Mesh(geom, new THREE.MeshLambertMaterial({ vertexColors: true, flatShading: true }));
   g.scale.setScalar(0.92);
   return g;
 }
