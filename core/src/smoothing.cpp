@@ -23,6 +23,7 @@
 #include <utility>
 
 #include "check.hpp"
+#include "constants.hpp"
 
 namespace inbetween {
 
@@ -143,6 +144,41 @@ struct Kernel {
         return 0.0;
     }
 
+    // The kernel's mass over [a, b] (a <= b), computed from the interval itself rather than as
+    // G(b) - G(a): a kernel far wider than the steps (width 1e24 over unit steps) puts every
+    // G(edge) on the same double, and the difference would be 0 for every step (0 / 0).
+    double area(double a, double b) const {
+        const double lo = std::max(a, -s), hi = std::min(b, s);
+        if (!(hi > lo)) return 0.0;
+        switch (type) {
+            case SmoothingKernel::Box: return (hi - lo) / (2.0 * s);
+            case SmoothingKernel::Tent: {
+                // (s + u) / s^2 left of 0, (s - u) / s^2 right of it, integrated piecewise
+                double m = 0.0;
+                if (lo < 0.0) {
+                    const double l = lo, h = std::min(hi, 0.0);
+                    m += (h - l) * ((s + l) + (s + h)) / (2.0 * s * s);
+                }
+                if (hi > 0.0) {
+                    const double l = std::max(lo, 0.0), h = hi;
+                    m += (h - l) * ((s - l) + (s - h)) / (2.0 * s * s);
+                }
+                return m;
+            }
+            case SmoothingKernel::Gaussian: {
+                const double c = 3.0 / (s * std::sqrt(2.0));
+                const double za = c * lo, zb = c * hi, h = zb - za;
+                if (h > 1e-2) return 0.5 * (std::erf(zb) - std::erf(za)) / kErf3;
+                // Narrow in z: 3-point Gauss-Legendre of (2 / sqrt(pi)) exp(-t^2), error ~ h^7.
+                const double mid = 0.5 * (za + zb), r = 0.5 * h * std::sqrt(0.6);
+                const double f = (5.0 * std::exp(-(mid - r) * (mid - r)) + 8.0 * std::exp(-mid * mid) +
+                                  5.0 * std::exp(-(mid + r) * (mid + r))) / 9.0;
+                return 0.5 * (h * f / std::sqrt(detail::kPi)) / kErf3;
+            }
+        }
+        return 0.0;
+    }
+
     double value(double u) const {
         if (!(std::fabs(u) <= s)) return 0.0;
         switch (type) {
@@ -214,8 +250,8 @@ Steps makeSteps(std::size_t n, const std::vector<double>& times, bool closed, do
 
 // Emits (j, area) for every piece of the (extended) step function under the kernel centred
 // on sample i: the data's own steps, their periodic or mirrored copies, and the clamped
-// tails. Areas are G differences, so they are >= 0 and telescope to 1 (shrink: to the part
-// inside the data, renormalized by the caller).
+// tails. Areas are the kernel's mass over each piece (Kernel::area), >= 0 and summing to 1 up
+// to round-off (shrink: to the part inside the data); the caller divides by their sum.
 template <class Emit>
 void sampleAreas(const Steps& st, const Kernel& k, SmoothingEdges edges, bool closed, std::size_t i, Emit&& emit) {
     const std::size_t n = st.n;
@@ -225,11 +261,9 @@ void sampleAreas(const Steps& st, const Kernel& k, SmoothingEdges edges, bool cl
         const double lo = x - s - o, hi = x + s - o;
         if (hi <= st.A || lo >= st.B) return;
         std::size_t j = st.stepAfter(lo);
-        double gPrev = k.integral(st.edge(j) + o - x);
         for (; j < n && st.edge(j) < hi; ++j) {
-            const double g = k.integral(st.edge(j + 1) + o - x);
-            if (g > gPrev) emit(j, g - gPrev);
-            gPrev = g;
+            const double a = k.area(st.edge(j) + o - x, st.edge(j + 1) + o - x);
+            if (a > 0.0) emit(j, a);
         }
     };
     // The data mirrored about B, then shifted by o: step j covers [2B + o - e_{j+1}, 2B + o - e_j].
@@ -238,11 +272,9 @@ void sampleAreas(const Steps& st, const Kernel& k, SmoothingEdges edges, bool cl
         const double lo = c - x - s, hi = c - x + s;  // window in the data's own coordinate
         if (hi <= st.A || lo >= st.B) return;
         std::size_t j = st.stepAfter(lo);
-        double gPrev = k.integral(c - st.edge(j) - x);
         for (; j < n && st.edge(j) < hi; ++j) {
-            const double g = k.integral(c - st.edge(j + 1) - x);
-            if (gPrev > g) emit(j, gPrev - g);
-            gPrev = g;
+            const double a = k.area(c - st.edge(j + 1) - x, c - st.edge(j) - x);
+            if (a > 0.0) emit(j, a);
         }
     };
     if (closed) {
@@ -479,7 +511,7 @@ void smoothConvolve(const double* data, std::size_t count, int dim, double* out,
         double sum = 0.0;
         for (std::size_t t = 0; t <= 2 * K; ++t) {
             const double off = static_cast<double>(t) - Kd;
-            w[t] = k.integral(off + 0.5) - k.integral(off - 0.5);
+            w[t] = k.area(off - 0.5, off + 0.5);
             sum += w[t];
         }
         for (double& v : w) v /= sum;

@@ -332,17 +332,19 @@ SurfacePath surfacePath(const SurfaceMesh& sm, const glm::dvec3& from, const glm
 
     SurfacePath path;
     path.planePoint = p0;
-    const double dl = glm::length(d);
+    // Scaled lengths: points 1e-308 apart (a mesh of denormal size) have a non-zero distance
+    // whose square underflows to 0, and the plane would get no normal.
+    const double dl = detail::robustLength(d);
     Plane pl{dvec3(0.0), p0};
     if (options.normal) {
         const dvec3 g = *options.normal;
         requireFiniteVec(g, fn, "options.normal");
-        const double gl = glm::length(g);
+        const double gl = detail::robustLength(g);
         if (!(gl > 0.0)) fail(fn, ": options.normal must be non-zero (got (0, 0, 0))");
         const dvec3 n = dl > 0.0 ? g - glm::dot(g, d / dl) * (d / dl) : g;
-        if (!(glm::length(n) > 1e-9 * gl))
+        if (!(detail::robustLength(n) > 1e-9 * gl))
             fail(fn, ": options.normal must not be parallel to to - from (the plane must hold both points)");
-        pl.n = glm::normalize(n);
+        pl.n = detail::robustNormalize(n);
     } else if (dl > 0.0) {
         const dvec3& nA = sm.faceNormals()[A.triangle];
         const dvec3& nB = sm.faceNormals()[B.triangle];
@@ -350,10 +352,18 @@ SurfacePath surfacePath(const SurfaceMesh& sm, const glm::dvec3& from, const glm
         for (const dvec3& c : {nA + nB, nA, nB, leastAlignedAxis(u)}) {
             const dvec3 n = glm::cross(u, c);
             if (glm::length(n) > 1e-6 * glm::length(c)) {
-                pl.n = glm::normalize(n);
+                pl.n = detail::robustNormalize(n);
                 break;
             }
         }
+    }
+    if (pl.n == dvec3(0.0)) {
+        // from and to located at the same point (closer than the closest-point round-off of
+        // the mesh's size): any plane through it holds the one-point path; the normal stays
+        // unit, perpendicular to the face normal so the plane still cuts the surface.
+        const dvec3& nA = sm.faceNormals()[A.triangle];
+        const dvec3 n = glm::cross(nA, leastAlignedAxis(nA));
+        pl.n = detail::robustLength(n) > 0.0 ? detail::robustNormalize(n) : dvec3(1.0, 0.0, 0.0);
     }
     path.planeNormal = pl.n;
     if (dl <= merge) {  // from == to

@@ -379,3 +379,64 @@ TEST_CASE("fuzz: mesh-morph grid points lie within +-1e150", "[fuzz][morph]") {
     const MeshGrid mid = interpolateGrid(a, b, 0.5);
     CHECK(mid.points[4].y == Approx(0.5 * (a.points[4].y + 3.5)));
 }
+
+TEST_CASE("fuzz: convolution with a kernel far wider than the steps gives finite weights", "[fuzz][smoothing]") {
+    // fuzz_smoothing (full-range numbers): three uniform samples, a box of width 1.025e24,
+    // shrink edges returned NaN: every step's weight was G(e_j+1) - G(e_j) of the kernel's
+    // integral, and G(0.5) and G(-0.5) round to the same double when the width is 1e24
+    // (0 / 0 after the shrink renormalization). The weights are now each step's own mass.
+    const std::vector<double> data{-11.875, -7.125, 1.025e24};
+    const double mean = (data[0] + data[1] + data[2]) / 3.0;
+    for (SmoothingKernel kernel : {SmoothingKernel::Box, SmoothingKernel::Tent, SmoothingKernel::Gaussian}) {
+        ConvolutionSmoothing o;
+        o.kernel = kernel;
+        o.width = 1.025e24;
+        o.edges = SmoothingEdges::Shrink;
+        // Shrink keeps the part of the kernel over the data: the three unit steps sit within
+        // 2.5 of its centre, where every kernel is flat to ~1e-24, so each weight is 1 / 3
+        // and every output is the data's mean.
+        const std::vector<double> out = smoothConvolve(data, o);
+        for (double v : out) CHECK(v == Approx(mean).epsilon(1e-12));
+        for (std::size_t i = 0; i < 3; ++i) {
+            const StepWeights w = convolutionWeights(3, i, o);
+            REQUIRE(w.weights.size() == 3);
+            for (double x : w.weights) CHECK(x == Approx(1.0 / 3.0).epsilon(1e-12));
+        }
+        // Clamp: the two clamped tails hold all but ~1e-24 of the mass, half on each side,
+        // so every output is the average of the end samples.
+        o.edges = SmoothingEdges::Clamp;
+        for (double v : smoothConvolve(data, o)) CHECK(v == Approx(0.5 * (data[0] + data[2])).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("fuzz: a plane path on a mesh of denormal size keeps a unit plane normal", "[fuzz][surface]") {
+    // fuzz_surface (full-range numbers): a 6 x 2 grid 2.2e-308 across with two vertices moved,
+    // one to (-0.797, -3, -3), so the mesh's size is 4.3. from and to, 1.3e-308 apart, both
+    // locate at vertex 0 (closest points are exact to ~1e-12 of the mesh's size), and the
+    // path is that one point; its planeNormal was (0, 0, 0).
+    const double a = 1.1125369292536007e-308, b = 7.4169128616906746e-309, c = 3.7084564308453373e-309;
+    std::vector<glm::dvec3> pos;
+    for (double z : {-a, 0.0, a})
+        for (double x : {-a, -b, -c, 0.0, c, b, a}) pos.emplace_back(x, 0.0, z);
+    pos[16] = glm::dvec3(-0.796875, -3.0, -3.0);
+    pos[18] = glm::dvec3(-a, 0.0, -a);
+    std::vector<Triangle> tris;
+    for (std::uint32_t r = 0; r < 2; ++r)
+        for (std::uint32_t k = 0; k < 6; ++k) {
+            const std::uint32_t v = r * 7 + k;
+            tris.push_back({v, v + 7, v + 1});
+            tris.push_back({v + 1, v + 7, v + 8});
+        }
+    const SurfaceMesh sm(makeMesh(pos, tris));
+    const glm::dvec3 from(1.6989001973767897e-309, 0.0, 5.4461886327335961e-309);
+    const glm::dvec3 to(-1.110595329028027e-308, 0.0, -1.1125369292536007e-308);
+    SurfacePathOptions o;
+    o.tolerance = 0.004712041884816754;
+    const SurfacePath p = surfacePath(sm, from, to, o);
+    REQUIRE(p.points.size() == 1);
+    CHECK(glm::length(p.points[0] - from) <= 1e-12 * sm.size());
+    // One point: any plane through it holds the path; the normal must still be unit, and it
+    // holds the face normal there (here the grid's +-y), so the plane cuts the surface.
+    CHECK(glm::length(p.planeNormal) == Approx(1.0).epsilon(1e-12));
+    CHECK(std::fabs(p.planeNormal.y) <= 1e-12);
+}

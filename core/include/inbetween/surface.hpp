@@ -105,7 +105,9 @@ struct SurfacePath {
     PathEnd end = PathEnd::MaxSteps;
     std::size_t steps = 0;                // faces entered (plane) / moves made (downhill)
     double length = 0.0;                  // polyline length
-    glm::dvec3 planePoint{0.0}, planeNormal{0.0};  // plane path: the cutting plane (unit normal)
+    // plane path: the cutting plane (unit normal; when from and to locate at the same point,
+    // a one-point path, any plane through it: options.normal, or one holding the face normal)
+    glm::dvec3 planePoint{0.0}, planeNormal{0.0};
 };
 
 struct SurfacePathOptions {
