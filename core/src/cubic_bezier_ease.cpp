@@ -10,6 +10,7 @@
 #include <cmath>
 #include <utility>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -60,6 +61,7 @@ public:
         }
         xt_[0] = 0.0;
         xt_[kTable] = 1.0;
+        xtSorted_ = std::is_sorted(xt_, xt_ + kTable + 1);
         initShifted();
         buildGradedTable();
     }
@@ -235,6 +237,13 @@ private:
         const DD D = mul(add(mul(add(mul(p.a, u0), p.b), u0), p.c), u0);          // x(u0)
         return {u0, p.a.hi + p.a.lo, B.hi + B.lo, std::max(0.0, C.hi + C.lo), D.hi, D.lo};
     }
+    // 2^e for a normal exponent, from its bits (std::ldexp is a libm call in WASM).
+    static double powerOfTwo(int e) {
+        const std::uint64_t bits = static_cast<std::uint64_t>(1023 + e) << 52;
+        double v;
+        std::memcpy(&v, &bits, sizeof v);
+        return v;
+    }
     void buildGradedTable() {
         double u0 = 0.0, least = dx(0.0);
         if (dx(1.0) < least) { u0 = 1.0; least = dx(1.0); }
@@ -266,8 +275,10 @@ private:
         const double tEnd[2] = {twoEnds ? 0.5 : 1.0, twoEnds ? 0.5 : 0.0};
         const double rEnd[2] = {twoEnds ? 0.5 : 1.0 - D, twoEnds ? 0.5 : D};
         auto interval = [&](int side, int o, int j, double& lo, double& h, double& L) {
-            h = std::ldexp(1.0, o - kOct + 1 - kSubBits);
-            lo = std::ldexp(1.0 + static_cast<double>(j) / kSub, o - kOct + 1);
+            // scale = 2^(o - 21) exactly, so lo and h are the exact binary fractions
+            const double scale = powerOfTwo(o - kOct + 1);
+            h = scale * (1.0 / kSub);
+            lo = (1.0 + static_cast<double>(j) / kSub) * scale;
             L = std::min(1.0, (rEnd[side] - lo) / h);  // < 1: the half's part of [0, 1] ends inside
             return lo < rEnd[side];
         };
@@ -277,6 +288,7 @@ private:
             // w and dw/ds (s = (|r| - lo) / h) at |r| = rho, or at the half's end if atEnd; an
             // interval's upper node is the next one's lower node (kept, not solved again)
             double lastRho = -1.0, lastW = 0.0, lastD = 0.0;
+            int hint = bracketOf(centre[side]);
             auto node = [&](double rho, bool atEnd, double h, double& w, double& m) {
                 double d;
                 if (!atEnd && rho == lastRho) {
@@ -284,7 +296,7 @@ private:
                     d = lastD;
                 } else {
                     const double t = atEnd ? tEnd[side] : centre[side] + sg * rho;
-                    w = robustSolve(std::min(1.0, std::max(0.0, t))) - gu0_;
+                    w = solveNear(std::min(1.0, std::max(0.0, t)), hint) - gu0_;
                     d = (gA3_ * w + gB2_) * w + gC_;
                     if (!atEnd) { lastRho = rho; lastW = w; lastD = d; }
                 }
@@ -310,7 +322,8 @@ private:
                 }
         }
         // Checked once all entries are in: a check point reads only its own entry.
-        for (int side = 0; side < 2; ++side)
+        for (int side = 0; side < 2; ++side) {
+            int hint = bracketOf(centre[side]);
             for (int o = 1; o < kOct - 1; ++o)
                 for (int j = 0; j < kSub; ++j) {
                     const int k = side * kSide + o * kSub + j;
@@ -321,10 +334,11 @@ private:
                         const double t = centre[side] + (side == 0 ? 1.0 : -1.0) * (lo + 0.25 * q * L * h);
                         if (!(t > 0.0 && t < 1.0)) continue;
                         const double uf = fastU(splat(t))[0];
-                        ok = std::fabs(y(uf) - y(robustSolve(t))) <= tol;
+                        ok = std::fabs(y(uf) - y(solveNear(t, hint))) <= tol;
                     }
                     if (!ok) table_[k].c[0] = table_[k].c[1] = table_[k].c[2] = table_[k].c[3] = kNaN;
                 }
+        }
     }
 
     // ---- inflection form (x1 near 1, x2 near 0) -------------------------------------------
@@ -395,8 +409,26 @@ private:
     double solve(double t) const {
         if (t <= 0.0) return 0.0;
         if (t >= 1.0) return 1.0;
-        const double* up = std::upper_bound(xt_ + 1, xt_ + kTable, t);
-        const int i = static_cast<int>(up - xt_) - 1;  // xt_[i] <= t < xt_[i + 1]
+        return solveIn(t, bracketOf(t));  // xt_[i] <= t < xt_[i + 1]
+    }
+    // solve(t) for the table build, whose t run monotonically along each half: the bracket is
+    // found by walking from the previous one (hint), the same index upper_bound gives when xt_
+    // is sorted (it is unless rounding breaks it near x' = 0; then the binary search is used).
+    double solveNear(double t, int& hint) const {
+        if (shifted_) return solveShifted(t);
+        if (!xtSorted_) return solve(t);
+        if (t <= 0.0) return 0.0;
+        if (t >= 1.0) return 1.0;
+        int i = hint;
+        while (i + 1 < kTable && !(t < xt_[i + 1])) ++i;
+        while (i > 0 && t < xt_[i]) --i;
+        hint = i;
+        return solveIn(t, i);
+    }
+    int bracketOf(double t) const {
+        return static_cast<int>(std::upper_bound(xt_ + 1, xt_ + kTable, t) - xt_) - 1;
+    }
+    double solveIn(double t, int i) const {
         constexpr double h = 1.0 / kTable;
         double lo = i * h, hi = (i + 1) * h, u = 0.5 * (lo + hi);
         const double span = xt_[i + 1] - xt_[i];
@@ -500,7 +532,7 @@ private:
     double x1_, y1_, x2_, y2_;
     double ax_, bx_, cx_, ay_, by_, cy_;
     double xt_[kTable + 1], dxt_[kTable + 1];
-    bool shifted_ = false;
+    bool shifted_ = false, xtSorted_ = false;
     double su0_ = 0.5, sA_ = 0.0, sB_ = 0.0, sC_ = 0.0, sDhi_ = 0.0, sDlo_ = 0.0;
     double gu0_ = 0.0, gA_ = 0.0, gB_ = 0.0, gC_ = 0.0, gA3_ = 0.0, gB2_ = 0.0, gDhi_ = 0.0, gDlo_ = 0.0;
     bool twoEnds_ = false;
