@@ -5,7 +5,7 @@
 // Embind builds one JS invoker per bound function, method and constructor
 // (craftInvokerFunction: source text compiled with `new Function`), all of them while the
 // module starts: about 270 of them, a third of load()'s time. Most programs call a handful.
-// Each invoker is now built on its first call, by a small stand-in that keeps it afterwards.
+// Each invoker is built on its first call, by a small stand-in that keeps it afterwards.
 //
 // The stand-in also puts the C stack pointer back when a call throws: a C++ error reaches JS
 // as an exception thrown from inside WebAssembly (wasm/bindings/common.hpp), and the frames

@@ -141,7 +141,7 @@ export interface EasingApi {
   easeSineConstant(options?: EaseSineConstantOptions): Ease;
   /** EQ 46-47: constant acceleration on [0, t1], constant velocity v0 = 2 / (t2 - t1 + 1), constant deceleration on [t2, 1]. */
   easeConstantAcceleration(options?: EaseConstantAccelerationOptions): Ease;
-  /** CSS `cubic-bezier(x1, y1, x2, y2)`: x1, x2 in [0, 1], y1, y2 any finite value. */
+  /** CSS `cubic-bezier(x1, y1, x2, y2)`: x1, x2 in [0, 1], y1, y2 within +-1e300. */
   cubicBezierEase(x1: number, y1: number, x2: number, y2: number): Ease;
   /** CSS `steps(n, jump)`: n >= 1 (n >= 2 for 'none'); jump default 'end'. */
   steps(n: number, jump?: StepJump): Ease;

@@ -118,7 +118,7 @@ export interface StoredPin {
 }
 
 export interface ShapeInterpolatorOptions extends AssociationOptions {
-  /** One time per key, strictly increasing. Default `k / (K - 1)`: 0 to 1. */
+  /** One time per key, strictly increasing (steps at least 1e-100 of the span). Default `k / (K - 1)`: 0 to 1. */
   times?: NumbersInput;
   /** Default `'catmullRom'`. */
   spline?: ShapeSpline;
