@@ -27,6 +27,9 @@ import { WORLD, ROUND } from './kit/units.js';
 import { MAX_POINTS, FAMILIES, ABOUT, CONTINUITY, CONT_COLOR, COLORS, SCHEMA } from './curves/schema.js';
 import { derivedTangent, pill } from './curves/draw.js';
 import { renderPanel, renderLegend } from './curves/panel.js';
+import { buildExtraControls, computeExtras, drawBasis, drawExtras, extrasReadout } from './curves/extras.js';
+import { codePanel } from './kit/code.js';
+import { code } from './curves/code.js';
 
 // ---- state --------------------------------------------------------------------------
 
@@ -41,6 +44,7 @@ let table = null;
 let model = null; // what the last build produced, for drawing
 let view = null;
 let plotCanvas = null;
+let basisCanvas = null;
 
 function ensureTangents() {
   if (state.t.length !== state.p.length) {
@@ -190,6 +194,7 @@ function build() {
       certifiedShare: table.certifiedShare,
       tolerance: table.tolerance, segments: curve.segments, degree: curve.degree,
     };
+    model.extras = computeExtras(ib, curve, state, pts);
   } catch (err) {
     disposeAll();
     model = null;
@@ -235,6 +240,7 @@ function drawStage(ctx, { width, height }) {
   if (state.f === 'hermite' && state.t.length === pts.length) drawTangentHandles(ctx, pts, sel, hov, k);
   drawControlPoints(ctx, pts, sel, hov, k);
   if (model) drawJoints(ctx, k);
+  if (model) drawExtras(ctx, (p) => view.toScreen(p), model.extras, state, k);
 }
 
 // A quiet dot grid every 10 units inside the world box, and the box.
@@ -466,6 +472,9 @@ function renderNow() {
     build();
     renderPanel(model, state, ib);
     plotCanvas?.drawNow();
+    document.getElementById('basis-wrap').hidden = !(state.basis && model?.extras?.basis);
+    basisCanvas?.drawNow();
+    extrasReadout(document.getElementById('point-readout'), model?.extras, state);
   }
   stage.drawNow();
   markReady('__curvesReady');
@@ -482,6 +491,7 @@ function updateControlVisibility() {
     degree: f === 'bspline',
     clamped: f === 'bspline',
     samples: state.method === 'forward',
+    cs: state.comb,
   };
   for (const c of controls) {
     if (c.key in vis) c.show(vis[c.key]);
@@ -545,6 +555,10 @@ function buildControls() {
     ],
     onChange,
   }));
+  buildExtraControls(document.getElementById('point-controls'), state, make, (key) => {
+    if (key === 'comb') updateControlVisibility();
+    changed();
+  });
   make(tab, slider(state, 'samples', { label: 'Samples (steps of u)', min: 1, max: 256, step: 1, onChange }));
   updateControlVisibility();
 }
@@ -628,11 +642,13 @@ async function main() {
   const canvas = document.getElementById('stage');
   stage = setupCanvas(canvas, drawStage);
   plotCanvas = setupCanvas(document.getElementById('plot'), drawPlot);
+  basisCanvas = setupCanvas(document.getElementById('basis'), (ctx, size) => drawBasis(ctx, size, model?.extras, model?.domain));
   if (state.f === 'hermite') ensureTangents();
   const booted = await boot({ status, load });
   if (!booted) return;
   ib = booted.ib;
   setupUndo();
+  codePanel(() => code(state));
   handles = editor2d(canvas, {
     view: () => view,
     lists: editorLists(),

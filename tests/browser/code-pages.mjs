@@ -3,11 +3,38 @@
 // file itself). Each entry: the page, its ready flag, the states (query strings: the default
 // and one given by the URL), the bindings its snippet defines (web/NAME/code.js), `page` (run
 // in the browser: { ...inputs, want } from the page's test hook) and `node(m, shown)` (run on
-// the snippet's bindings m at the page's inputs; returns what must equal `want`).
+// the snippet's bindings m at the page's inputs; returns what must equal `want`), `optional`
+// bindings the snippet defines in some states only.
 
 const flat = (a) => Array.from(a);
 
 export const CODE_PAGES = [
+  {
+    path: 'curves.html',
+    ready: '__curvesReady',
+    states: ['', '?f=bspline&degree=4&clamped=0&n=21&method=forward&samples=40', '?f=hermite&closed=1&tv=1&at=0.6',
+      '?f=bezier&p=10,10;40,80;80,10;100,50;120,90;150,60;140,20;90,40&vs=catmullRom', '?f=kochanekBartels&T=0.4&C=-0.5&B=0.3&was=2,60,60'],
+    names: ['curve', 'table', 'dotsU', 'dotsS'],
+    page: () => {
+      const m = window.__curves.model;
+      return { want: { samples: Array.from(m.samples), length: m.length, dotsU: Array.from(m.uPts), dotsS: Array.from(m.sPts),
+        compare: m.compare ? Array.from(m.compare) : null } };
+    },
+    optional: ['compare'],
+    node: (m) => {
+      const br = flat(m.curve.breakpoints());
+      const us = [];
+      for (let i = 0; i + 1 < br.length; i++) for (let k = 0; k < 48; k++) us.push(br[i] + ((br[i + 1] - br[i]) * k) / 48);
+      us.push(br[br.length - 1]);
+      let compare = null;
+      if (m.compare) {
+        const [c0, c1] = m.compare.domain;
+        const n = 48 * m.compare.segments;
+        compare = flat(m.compare.points(Array.from({ length: n + 1 }, (_, i) => (i === n ? c1 : c0 + ((c1 - c0) * i) / n))));
+      }
+      return { samples: flat(m.curve.points(us)), length: m.table.length, dotsU: flat(m.dotsU), dotsS: flat(m.dotsS), compare };
+    },
+  },
   {
     path: 'speed.html',
     ready: '__speedReady',

@@ -97,7 +97,9 @@ describe('this state as code', () => {
           const shown = await page.evaluate(spec.page);
           const folder = nextFolder();
           if (spec.images) writeImages(folder, await spec.images(page));
-          const { m, printed } = await runSnippet(folder, text, spec.names);
+          // optional bindings: those the snippet defines in this state (Curves' dashed `compare`)
+          const names = [...spec.names, ...(spec.optional ?? []).filter((n) => new RegExp(`\\bconst ${n}\\b`).test(text))];
+          const { m, printed } = await runSnippet(folder, text, names);
           const computed = await spec.node(m, shown);
           assertClose(computed, shown.want ?? shown, spec.tol ?? 1e-9, spec.path);
           assert.ok(printed.length > 0, 'the snippet prints its results');

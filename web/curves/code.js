@@ -44,6 +44,13 @@ export function code(s) {
     'const dotsU = curve.points(us); // x0, y0, x1, y1, ...',
     `const dotsS = table.spacedPoints(${s.n});`,
     "console.log('length', table.length, 'joints', curve.continuity());");
+  if (s.tv || s.comb || s.dc || s.basis) {
+    lines.push('', `// at the point u (${num(s.at)} of the domain): the vectors, the curvature, de Casteljau's segment`,
+      `const u = u0 + (u1 - u0) * ${num(s.at)};`,
+      "console.log('P', curve.point(u), \"P'\", curve.derivative(u, 1), \"P''\", curve.derivative(u, 2), 'curvature', curve.curvature(u));",
+      'const segment = curve.segmentAt(u); // its Bezier control points and the local t of u',
+      'console.log(curve.segment(segment).bezier, curve.localParameter(u, segment));');
+  }
   const moved = s.was.length === 1 && s.was[0][0] < use ? s.was[0] : null;
   if (s.vs !== 'none' || moved) {
     const f = s.vs === 'none' ? s.f : s.vs;

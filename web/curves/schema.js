@@ -97,6 +97,14 @@ export const SCHEMA = {
   // A second curve drawn dashed for comparison (Figs. 28, 30): another family through the
   // same points (vs), and/or the curve before the last move of one point (was: i, x, y).
   vs: field.choice('none', ['none', ...FAMILIES.filter((f) => f.value !== 'hermite').map((f) => f.value)]),
+  // The teaching extras at a point (curves/extras.js): u as a share of the domain, tangent and
+  // acceleration vectors, curvature comb and its scale, de Casteljau, basis functions.
+  at: field.number(0.35, { min: 0, max: 1, digits: 3 }),
+  tv: field.boolean(false),
+  comb: field.boolean(false),
+  cs: field.number(300, { min: 20, max: 2000, step: 10 }),
+  dc: field.boolean(false),
+  basis: field.boolean(false),
   was: field.tuples([], { arity: 3, minCount: 0, maxCount: 1, digits: 2,
     ranges: [[0, MAX_POINTS - 1], [WORLD[0], WORLD[2]], [WORLD[1], WORLD[3]]],
     check: (rows) => rows.every((r) => Number.isInteger(r[0])) }),
