@@ -10,9 +10,33 @@
 
 namespace inbetween::detail {
 
+namespace {
+
+// The weights do not change when the key times and t are scaled together. Times spanning
+// less than 2^-500 (steps of a few denormals) or more than 2^500 are evaluated scaled by a
+// power of 2 to a span near 1 (exact), where h^2 and 1 / h^2 stay finite; a span beyond
+// the double range is first scaled by 1/4. Returns the exponent, 0 for every other span.
+int timeScale(const std::vector<double>& T) {
+    const double span = T.back() - T.front();
+    if (!std::isfinite(span)) return -2;
+    if (!(span > 0.0) || (span > 0x1p-500 && span < 0x1p500)) return 0;
+    return -std::ilogb(span);
+}
+
+// x 2^e for each value (ldexp: 2^e itself may not be a double, 2^1071 for denormal steps).
+std::vector<double> scaled(const std::vector<double>& T, int e) {
+    std::vector<double> out(T);
+    for (double& x : out) x = std::ldexp(x, e);
+    return out;
+}
+
+}  // namespace
+
 // Natural cubic spline through (T_i, y_i): the second derivatives are M = G y (G is K x K,
-// row-major); G's column j solves the tridiagonal system for the unit data e_j.
+// row-major); G's column j solves the tridiagonal system for the unit data e_j. For the
+// times of timeScale(T) (G has units of 1 / time^2; splineWeights scales the same way).
 std::vector<double> naturalMatrix(const std::vector<double>& T) {
+    if (T.size() >= 2 && timeScale(T) != 0) return naturalMatrix(scaled(T, timeScale(T)));
     const std::size_t K = T.size();
     std::vector<double> G(K * K, 0.0);
     if (K < 3) return G;
@@ -45,6 +69,11 @@ std::vector<double> naturalMatrix(const std::vector<double>& T) {
 // w[j]: weight of key j at time t (already clamped into [T_0, T_{K-1}]).
 void splineWeights(const std::vector<double>& T, ShapeSpline mode, const std::vector<double>& G, double t,
                    std::vector<double>& w, const std::vector<char>* held) {
+    if (T.size() >= 2 && timeScale(T) != 0) {
+        const int e = timeScale(T);
+        splineWeights(scaled(T, e), mode, G, std::ldexp(t, e), w, held);
+        return;
+    }
     const std::size_t K = T.size();
     w.assign(K, 0.0);
     if (K == 1) {
@@ -90,6 +119,15 @@ void checkTimes(const std::vector<double>& T, const char* fn, const char* arg) {
         if (i > 0 && !(T[i] > T[i - 1]))
             fail(fn, ": ", arg, " must be strictly increasing (", arg, "[", i, "] = ", T[i], " after ", T[i - 1], ")");
     }
+    // Steps below 1e-100 of the span (two keys a denormal apart in a span of pi): the natural
+    // spline's weights scale as span^2 / step^2, beyond the double range. Halves first: the
+    // span of times near +-DBL_MAX is not a double.
+    if (T.size() < 2) return;
+    const double minStep = (0.5 * T.back() - 0.5 * T.front()) * 2e-100;
+    for (std::size_t i = 1; i < T.size(); ++i)
+        if (!(T[i] - T[i - 1] >= minStep))
+            fail(fn, ": ", arg, "[", i, "] = ", T[i], " is closer to ", arg, "[", i - 1, "] = ", T[i - 1],
+                 " than 1e-100 of the times' span");
 }
 
 std::vector<double> keyTimes(const std::vector<double>& given, std::size_t K, const char* fn) {
