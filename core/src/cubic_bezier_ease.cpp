@@ -330,11 +330,19 @@ private:
                     double lo, h, L;
                     if (!built[k] || !interval(side, o, j, lo, h, L)) continue;
                     bool ok = true;
-                    for (int q = 1; q <= 3 && ok; ++q) {
-                        const double t = centre[side] + (side == 0 ? 1.0 : -1.0) * (lo + 0.25 * q * L * h);
+                    double tq[3], uf[3];
+                    for (int q = 1; q <= 3; ++q)
+                        tq[q - 1] = centre[side] + (side == 0 ? 1.0 : -1.0) * (lo + 0.25 * q * L * h);
+                    // the fast answers two at a time (the lanes are independent: each is what
+                    // fastU(splat(t)) gives); a point outside (0, 1) is computed but not used
+                    const Lane2 u01 = fastU(Lane2{tq[0], tq[1]});
+                    uf[0] = u01[0];
+                    uf[1] = u01[1];
+                    uf[2] = fastU(splat(tq[2]))[0];
+                    for (int q = 0; q < 3 && ok; ++q) {
+                        const double t = tq[q];
                         if (!(t > 0.0 && t < 1.0)) continue;
-                        const double uf = fastU(splat(t))[0];
-                        ok = std::fabs(y(uf) - y(solveNear(t, hint))) <= tol;
+                        ok = std::fabs(y(uf[q]) - y(solveNear(t, hint))) <= tol;
                     }
                     if (!ok) table_[k].c[0] = table_[k].c[1] = table_[k].c[2] = table_[k].c[3] = kNaN;
                 }
