@@ -98,11 +98,19 @@ void sharpMinima(const Speed& sp, int s, double a, double b, Cut&& cut) {
         }
         return;
     }
+    // g's sign changes do not depend on the curve's scale: P' scaled by one power of 2
+    // (exact) keeps g's coefficients and the discriminant below far from overflow.
+    double big = 0.0;
+    for (int i = 0; i <= n; ++i) big = std::max({big, std::fabs(d[i].x), std::fabs(d[i].y), std::fabs(d[i].z)});
+    const int shift = big > 0.0 && std::isfinite(big) ? -std::ilogb(big) : 0;
+    SmallVec<dvec3, 8> ds;
+    ds.resize(static_cast<std::size_t>(n + 1));
+    for (int i = 0; i <= n; ++i) ds[i] = dvec3(std::ldexp(d[i].x, shift), std::ldexp(d[i].y, shift), std::ldexp(d[i].z, shift));
     SmallVec<double, 16> g;  // P'.P'' has degree 2n - 1
     g.resize(static_cast<std::size_t>(2 * n));
     for (int k = 0; k < 2 * n; ++k) g[k] = 0.0;
     for (int i = 0; i <= n; ++i)
-        for (int j = 1; j <= n; ++j) g[i + j - 1] += j * glm::dot(d[i], d[j]);
+        for (int j = 1; j <= n; ++j) g[i + j - 1] += j * glm::dot(ds[i], ds[j]);
     auto eval = [&](double t) {
         double r = 0.0;
         for (std::size_t k = g.size(); k-- > 0;) r = r * t + g[k];

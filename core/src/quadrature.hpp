@@ -69,30 +69,33 @@ struct Speed {
     // |P'| / |P''|, the width of the speed's boundary layer; elsewhere it is larger.
     double layer(int s, double t) const {
         const dvec3* c = coeffs + static_cast<std::size_t>(s) * (degree + 1);
-        double C, B, A;  // q(t + x) ~ C + B x + A x^2
+        dvec3 v, d, e;  // P', P'' and half the third derivative at t
         if (bezier) {
-            const dvec3 v = bezier->localDerivative(s, t, 1), d = bezier->localDerivative(s, t, 2),
-                        e = 0.5 * bezier->localDerivative(s, t, 3);
-            C = glm::dot(v, v);
-            B = 2.0 * glm::dot(v, d);
-            A = glm::dot(d, d) + 2.0 * glm::dot(v, e);
-        } else if (planar && degree == 2) {  // cubic curves in the plane: P' = c0 + c1 t + c2 t^2
-            const double vx = (c[2].x * t + c[1].x) * t + c[0].x, vy = (c[2].y * t + c[1].y) * t + c[0].y;
-            const double dx = 2.0 * c[2].x * t + c[1].x, dy = 2.0 * c[2].y * t + c[1].y;
-            C = vx * vx + vy * vy;
-            B = 2.0 * (vx * dx + vy * dy);
-            A = dx * dx + dy * dy + 2.0 * (vx * c[2].x + vy * c[2].y);
+            v = bezier->localDerivative(s, t, 1);
+            d = bezier->localDerivative(s, t, 2);
+            e = 0.5 * bezier->localDerivative(s, t, 3);
         } else {
-            dvec3 v = c[degree], d(0.0), e(0.0);  // P', P'' and half the third derivative
+            v = c[degree];
+            d = e = dvec3(0.0);
             for (int k = degree - 1; k >= 0; --k) {
                 e = e * t + d;
                 d = d * t + v;
                 v = v * t + c[k];
             }
-            C = glm::dot(v, v);
-            B = 2.0 * glm::dot(v, d);
-            A = glm::dot(d, d) + 2.0 * glm::dot(v, e);
         }
+        // The root distance is scale-free: scale v, d, e by one power of 2 (exact) so that
+        // C * A and B * B below cannot overflow for coordinates near the double range.
+        const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z), std::fabs(d.x), std::fabs(d.y),
+                                   std::fabs(d.z), std::fabs(e.x), std::fabs(e.y), std::fabs(e.z)});
+        if (m > 0.0 && std::isfinite(m)) {
+            const int k = -std::ilogb(m);
+            v = dvec3(std::ldexp(v.x, k), std::ldexp(v.y, k), std::ldexp(v.z, k));
+            d = dvec3(std::ldexp(d.x, k), std::ldexp(d.y, k), std::ldexp(d.z, k));
+            e = dvec3(std::ldexp(e.x, k), std::ldexp(e.y, k), std::ldexp(e.z, k));
+        }
+        const double C = glm::dot(v, v);  // q(t + x) ~ C + B x + A x^2
+        const double B = 2.0 * glm::dot(v, d);
+        const double A = glm::dot(d, d) + 2.0 * glm::dot(v, e);
         const double inf = std::numeric_limits<double>::infinity();
         if (C == 0.0) return 0.0;
         if (A == 0.0) return B != 0.0 ? std::fabs(C / B) : inf;

@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include "inbetween/arclength.hpp"
 #include "inbetween/css.hpp"
 #include "inbetween/curves.hpp"
 #include "inbetween/deform.hpp"
@@ -439,4 +440,30 @@ TEST_CASE("fuzz: a plane path on a mesh of denormal size keeps a unit plane norm
     // holds the face normal there (here the grid's +-y), so the plane cuts the surface.
     CHECK(glm::length(p.planeNormal) == Approx(1.0).epsilon(1e-12));
     CHECK(std::fabs(p.planeNormal.y) <= 1e-12);
+}
+
+TEST_CASE("fuzz: an arc-length table is scale-covariant up to coordinates near the control limit", "[fuzz][arclength]") {
+    // fuzz_arclength (full-range numbers): a closed Kochanek-Bartels curve with one key at
+    // y = -1.5e82 ran its adaptive table to the evaluation budget (2^21 entries, seconds): the
+    // boundary-layer estimate formed |P'|^2 |P''|^2 ~ 1e330, which overflowed to NaN, and a
+    // NaN layer never lets a panel be accepted. Scaling every point by a power of 2 is exact,
+    // so the table must have the same entries with lengths scaled by that power.
+    const double scale = std::ldexp(1.0, 272);  // 2^272 ~ 7.6e81
+    auto keys = [](double f) {
+        std::vector<glm::dvec3> p(23, glm::dvec3(-12.0 * f));
+        p[0] = glm::dvec3(-4.75 * f, -1.5177e82 / std::ldexp(1.0, 272) * f, -12.0 * f);
+        return PointList(p);
+    };
+    KochanekBartelsOptions o;
+    o.tension = o.continuity = o.bias = -1.5;
+    o.closed = true;
+    const ArcLengthTable small(kochanekBartels(keys(1.0), o), ArcLengthTableOptions{TableMethod::Adaptive, 256, 1e-3});
+    const ArcLengthTable huge(kochanekBartels(keys(scale), o), ArcLengthTableOptions{TableMethod::Adaptive, 256, 1e-3});
+    REQUIRE(small.entries().size() < 1000);
+    REQUIRE(huge.entries().size() == small.entries().size());
+    CHECK(huge.length() / scale == Approx(small.length()).epsilon(1e-12));
+    for (std::size_t i = 0; i < small.entries().size(); ++i) {
+        CHECK(huge.entries()[i].u == Approx(small.entries()[i].u).epsilon(1e-12));
+        CHECK(huge.entries()[i].s / scale == Approx(small.entries()[i].s).epsilon(1e-12).margin(1e-12 * small.length()));
+    }
 }
