@@ -52,13 +52,16 @@ export function drag3d(canvas, { camera, handles, plane = viewPlane, onPress = (
 
   function pick(x, y, touch) {
     const r = canvas.getBoundingClientRect();
+    const radius = touch ? PICK_RADIUS.touch : PICK_RADIUS.mouse;
     let best = null;
-    let bestD = touch ? PICK_RADIUS.touch : PICK_RADIUS.mouse;
+    let bestD = Infinity;
     let bestZ = Infinity;
     for (const h of handles()) {
       const [sx, sy, sz] = screenOf(h.position, camera, r.width, r.height);
       if (sz > 1) continue;  // behind the camera
       const d = Math.hypot(sx - x, sy - y);
+      if (!(d < radius)) continue;
+      // Within 2 px of the best so far, the nearer to the camera wins.
       if (d < bestD - 2 || (d < bestD + 2 && sz < bestZ)) {
         bestD = Math.min(bestD, d);
         bestZ = sz;
