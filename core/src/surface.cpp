@@ -315,26 +315,10 @@ dvec3 leastAlignedAxis(const dvec3& d) {
     return {0, 0, 1};
 }
 
-}  // namespace
-
-SurfacePath surfacePath(const SurfaceMesh& sm, const glm::dvec3& from, const glm::dvec3& to,
-                        const SurfacePathOptions& options) {
-    const char* fn = "surfacePath";
-    requireFiniteVec(from, fn, "from");
-    requireFiniteVec(to, fn, "to");
-    requireTolerance(options.tolerance, fn);
-    const double tol = options.tolerance * sm.size();
-    const double merge = 1e-12 * sm.size();
-    const SurfaceHit A = locate(sm, from, tol, fn, "from");
-    const SurfaceHit B = locate(sm, to, tol, fn, "to");
-    const dvec3 p0 = A.point, p1 = B.point;
-    const dvec3 d = p1 - p0;
-
-    SurfacePath path;
-    path.planePoint = p0;
-    // Scaled lengths: points 1e-308 apart (a mesh of denormal size) have a non-zero distance
-    // whose square underflows to 0, and the plane would get no normal.
-    const double dl = detail::robustLength(d);
+// The cutting plane through p0 (and p1 = p0 + d, |d| = dl): options.normal made
+// perpendicular to d, else the plane holding d and the face normals at both ends.
+Plane cuttingPlane(const SurfaceMesh& sm, const SurfaceHit& A, const SurfaceHit& B, const dvec3& p0, const dvec3& d,
+                   double dl, const SurfacePathOptions& options, const char* fn) {
     Plane pl{dvec3(0.0), p0};
     if (options.normal) {
         const dvec3 g = *options.normal;
@@ -365,6 +349,30 @@ SurfacePath surfacePath(const SurfaceMesh& sm, const glm::dvec3& from, const glm
         const dvec3 n = glm::cross(nA, leastAlignedAxis(nA));
         pl.n = detail::robustLength(n) > 0.0 ? detail::robustNormalize(n) : dvec3(1.0, 0.0, 0.0);
     }
+    return pl;
+}
+
+}  // namespace
+
+SurfacePath surfacePath(const SurfaceMesh& sm, const glm::dvec3& from, const glm::dvec3& to,
+                        const SurfacePathOptions& options) {
+    const char* fn = "surfacePath";
+    requireFiniteVec(from, fn, "from");
+    requireFiniteVec(to, fn, "to");
+    requireTolerance(options.tolerance, fn);
+    const double tol = options.tolerance * sm.size();
+    const double merge = 1e-12 * sm.size();
+    const SurfaceHit A = locate(sm, from, tol, fn, "from");
+    const SurfaceHit B = locate(sm, to, tol, fn, "to");
+    const dvec3 p0 = A.point, p1 = B.point;
+    const dvec3 d = p1 - p0;
+
+    SurfacePath path;
+    path.planePoint = p0;
+    // Scaled lengths: points 1e-308 apart (a mesh of denormal size) have a non-zero distance
+    // whose square underflows to 0, and the plane would get no normal.
+    const double dl = detail::robustLength(d);
+    const Plane pl = cuttingPlane(sm, A, B, p0, d, dl, options, fn);
     path.planeNormal = pl.n;
     if (dl <= merge) {  // from == to
         pushPoint(path, p0, A.triangle, -1.0);
