@@ -140,6 +140,20 @@ void ArcLengthTable::integrateDomain(double tolerance, Build& build) {
 // failing either check is split; the inverse alone is given up after 6 splits (next to
 // a stop u(s) has a square-root shape), and those intervals start Newton from a Hermite
 // guess instead.
+namespace {
+
+// Sum of |coefficients| of segment s's P' (local t in [0, 1]): the scale of the round-off in
+// one evaluation of |P'|, which cancellation can leave far above |P'| itself.
+double speedScale(const quadrature::Speed& speed, int s) {
+    if (speed.bezier) return 0.0;
+    const glm::dvec3* c = speed.coeffs + static_cast<std::size_t>(s) * (speed.degree + 1);
+    double sum = 0.0;
+    for (int k = 0; k <= speed.degree; ++k) sum += std::fabs(c[k].x) + std::fabs(c[k].y) + std::fabs(c[k].z);
+    return sum;
+}
+
+}  // namespace
+
 void ArcLengthTable::buildNodeIntervals(const Build& build) {
     const auto& br = curve_.breakpoints();
     const Speed& speed = build.speed;
@@ -172,7 +186,8 @@ void ArcLengthTable::buildNodeIntervals(const Build& build) {
         // compared (~eps of the interval's length for either).
         double size = 0.0;
         for (double c : q) size += std::fabs(c);
-        const double budget = std::max(0.25 * absTol_ * std::max(half * 2 * h / width, 1e-3), 64.0 * eps * size);
+        const double budget = std::max({0.25 * absTol_ * std::max(half * 2 * h / width, 1e-3), 64.0 * eps * size,
+                                        64.0 * eps * speedScale(speed, iv.s) * 2.0 * half});
         bool ok = true;
         for (double y : {-0.75, -0.4, -0.1, 0.2, 0.55, 0.85}) {
             const double exact = speed.gauss(iv.s, iv.a, mid + half * y);
