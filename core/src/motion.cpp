@@ -52,6 +52,12 @@ dvec3 unitTangent(const Curve& c, double u, const dvec3& d1) {
     return dvec3(0.0);
 }
 
+// v * k with exact zeros kept: an ease with a vertical tangent has an infinite velocity at
+// that t, and 0 * Infinity would turn the axes the motion does not move along into NaN.
+dvec3 along(const dvec3& v, double k) {
+    return {v.x == 0.0 ? 0.0 : v.x * k, v.y == 0.0 ? 0.0 : v.y * k, v.z == 0.0 ? 0.0 : v.z * k};
+}
+
 // The ease asks for a distance outside the path (beyond round-off): the object rests there.
 bool resting(double s, double L) {
     const double slack = detail::kDomainSlack * L;
@@ -90,7 +96,7 @@ glm::dvec3 Motion::velocity(double t) const {
     if (resting(s, L)) return dvec3(0.0);  // at an end, the ease outside [0, 1] (see top)
     const Curve& c = table_.curve();
     const double u = table_.parameter(s);
-    return unitTangent(c, u, c.derivative(u, 1)) * (L * ease_->velocity(t));
+    return along(unitTangent(c, u, c.derivative(u, 1)), L * ease_->velocity(t));
 }
 
 double Motion::speed(double t) const { return glm::length(velocity(t)); }
@@ -104,11 +110,11 @@ glm::dvec3 Motion::acceleration(double t) const {
     const dvec3 d1 = c.derivative(u, 1);
     const dvec3 T = unitTangent(c, u, d1);
     const double v = L * ease_->velocity(t);
-    dvec3 a = T * (L * ease_->acceleration(t));
+    dvec3 a = along(T, L * ease_->acceleration(t));
     const double sp = glm::length(d1);
     if (sp > stallSpeed(c)) {
         const dvec3 d2 = c.derivative(u, 2);
-        a += (v * v / (sp * sp)) * (d2 - T * glm::dot(T, d2));
+        a += along(d2 - T * glm::dot(T, d2), v * v / (sp * sp));
     }
     return a;
 }

@@ -20,6 +20,7 @@
 #include "inbetween/ffd.hpp"
 #include "inbetween/fit.hpp"
 #include "inbetween/mesh.hpp"
+#include "inbetween/motion.hpp"
 #include "inbetween/morph.hpp"
 #include "inbetween/quaternion.hpp"
 #include "inbetween/shapes.hpp"
@@ -466,4 +467,24 @@ TEST_CASE("fuzz: an arc-length table is scale-covariant up to coordinates near t
         CHECK(huge.entries()[i].u == Approx(small.entries()[i].u).epsilon(1e-12));
         CHECK(huge.entries()[i].s / scale == Approx(small.entries()[i].s).epsilon(1e-12).margin(1e-12 * small.length()));
     }
+}
+
+TEST_CASE("fuzz: a motion under an ease with a vertical tangent has no NaN velocity", "[fuzz][arclength]") {
+    // fuzz_arclength (full-range numbers): cubic-bezier(0, -12, 0, -12) has x'(0) = 0, so its
+    // velocity at t = 0 is -Infinity; the motion's velocity was T * v and 0 * Infinity made the
+    // axes a straight path does not move along NaN. Along the x axis they must stay exactly 0.
+    const Curve line = bezier(std::vector<glm::dvec3>{glm::dvec3(0.0), glm::dvec3(1.0, 0.0, 0.0), glm::dvec3(2.0, 0.0, 0.0),
+                                                         glm::dvec3(3.0, 0.0, 0.0)});
+    const Ease ease = cubicBezierEase(0.0, -12.0, 0.0, -12.0);
+    const Motion m(line, *ease);
+    for (double t : {0.0, 1e-300, 0.5}) {
+        const glm::dvec3 v = m.velocity(t), a = m.acceleration(t);
+        CHECK_FALSE(std::isnan(v.x));
+        CHECK_FALSE(std::isnan(a.x));
+        CHECK(v.y == 0.0);
+        CHECK(v.z == 0.0);
+        CHECK(a.y == 0.0);
+        CHECK(a.z == 0.0);
+    }
+    CHECK(std::isinf(m.velocity(0.0).x));
 }
