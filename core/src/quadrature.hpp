@@ -87,7 +87,7 @@ struct Speed {
         // C * A and B * B below cannot overflow for coordinates near the double range.
         const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z), std::fabs(d.x), std::fabs(d.y),
                                    std::fabs(d.z), std::fabs(e.x), std::fabs(e.y), std::fabs(e.z)});
-        if (m > 0.0 && std::isfinite(m)) {
+        if (m > 0.0 && std::isfinite(m) && !(m > 0x1p-200 && m < 0x1p200)) {  // else the same bits
             const int k = -std::ilogb(m);
             v = dvec3(std::ldexp(v.x, k), std::ldexp(v.y, k), std::ldexp(v.z, k));
             d = dvec3(std::ldexp(d.x, k), std::ldexp(d.y, k), std::ldexp(d.z, k));

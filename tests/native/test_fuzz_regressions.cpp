@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Regression tests for what the libFuzzer targets (tests/fuzz) found: each case is the
 // decoded input of a finding written out as a plain call, with the answer the library
 // promises (a refusal with InvalidArgument, or a result that keeps the documented property).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Springs (spring.hpp). The closed form is compared with a classical RK4 integration of
 // m x'' + c x' + k (x - 1) = 0 with a tiny step (compensated sums, so round-off does not
 // pile up), the settling time with a dense scan from far out, the perceptual mapping with the

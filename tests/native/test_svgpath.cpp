@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SVG path data (svgpath.hpp). Expected values are worked out by hand from the SVG grammar
 // (reflections, relative coordinates, implicit repeats), numbers are compared with strtod,
 // arcs are checked against circles and ellipses found independently here (a circumcircle

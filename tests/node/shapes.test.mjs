@@ -199,6 +199,8 @@ describe('shapeInterpolator', () => {
     throwsExactly(() => si.setPins([{ index: 1e6, path: [[0, 0, 0]] }]), RangeError, /pins\[0\].index must be </);
     throwsExactly(() => si.setPins([{ vertex: 99, path: [[0, 0, 0]] }]), RangeError, /vertex must be a vertex of shapes\[0\]/);
     throwsExactly(() => si.setPins([{ index: 1, path: [[0, 0]] }]), RangeError, /pins\[0\].path\[0\] must be \[t, x, y\]/);
+    throwsExactly(() => si.setPins([{ index: 1, path: [[0, 0, 0], [1, 1e151, 0]] }]), RangeError,
+      /ShapeInterpolator.setPins: pins\[0\].path\[1\] x must lie within \+-1e150 \(got 1e\+151\)/);
     throwsExactly(() => si.setPins([{ index: 1 }]), TypeError, /pins\[0\].path must be an array/);
     // A rejected constructor with pins leaks nothing (checkNoLeaks counts).
     throwsExactly(() => ib.shapeInterpolator([a, b], { closed: true, pins: [{ index: -1, path: [] }] }), RangeError, /pins\[0\].index must be >= 0/);

@@ -149,7 +149,7 @@ function pinArrays(fn, pins, resolve) {
       } else {
         throw new TypeError(`${fn}: ${kn} must be [t, x, y] or { t, x, y } (got ${describe(key)})`);
       }
-      return [finite(fn, `${kn} t`, t), finite(fn, `${kn} x`, x), finite(fn, `${kn} y`, y)];
+      return [finite(fn, `${kn} t`, t), pinCoordinate(fn, `${kn} x`, x), pinCoordinate(fn, `${kn} y`, y)];
     });
     idx[i] = index;
     counts[i] = path.length;
@@ -281,4 +281,12 @@ export function shapesApi(m) {
       return si;
     },
   };
+}
+
+// The core keeps pin positions within +-1e150 (docs/shapes.md); checked here so the message
+// names the caller's path key, not the binding's field.
+function pinCoordinate(fn, name, v) {
+  const x = finite(fn, name, v);
+  if (Math.abs(x) > 1e150) throw new RangeError(`${fn}: ${name} must lie within +-1e150 (got ${x})`);
+  return x;
 }
