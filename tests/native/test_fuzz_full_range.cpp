@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Regression tests for what the libFuzzer targets found with full-range numbers
 // (INBETWEEN_FUZZ_NUMBERS=full, tests/fuzz/README.md): each case is the decoded input of a
 // finding written out as a plain call, with the answer the library promises (a refusal with
@@ -55,7 +56,7 @@ TEST_CASE("fuzz: derivatives and curvature beyond the double range throw; curvat
     std::vector<double> us{0.0}, out(2);
     CHECK_THROWS_AS(c.derivatives(us.data(), 1, 2, out.data()), InvalidArgument);
     // The parabola (t, t^2) has curvature 2 at t = 0; scaled by s in space its curvature is
-    // 2 / s, at s = 1e-140 and 1e140 too (the old |P' x P''| / |P'|^3 under- / overflowed).
+    // 2 / s, at s = 1e-140 and 1e140 too (|P' x P''| / |P'|^3 as written under- / overflows there).
     for (double s : {1e-140, 1.0, 1e140}) {
         const Curve p(2, 2, {0.0, 1.0}, {glm::dvec3(0.0), glm::dvec3(s, 0.0, 0.0), glm::dvec3(0.0, s, 0.0)}, false);
         CHECK(p.curvature(0.0) == Approx(2.0 / s).epsilon(1e-14));
@@ -90,7 +91,7 @@ TEST_CASE("fuzz: the B-spline basis with knots near the double range stays in [0
 TEST_CASE("fuzz: deformers refuse coordinates beyond +-1e150 and stay exact far from a polyline", "[fuzz][deform]") {
     // fuzz_deform (full-range numbers): a polyline deformer given a point at (3.125, 1e308)
     // did not reproduce it (squared lengths overflowed); Barr's twist at 1e300 lost the
-    // distance to its axis. Coordinates are now limited like every topic's.
+    // distance to its axis. Coordinates are limited like every topic's.
     const PolylineDeformer d({{-12.0, -11.0}, {0.0, 1.75}});
     CHECK_THROWS_WITH(d.locate(glm::dvec2(1e308, 3.125)),
                       Catch::Contains("PolylineDeformer.locate: points[0] must have coordinates within +-1e150"));
@@ -197,7 +198,7 @@ TEST_CASE("fuzz: Jacobians far outside an extrapolating lattice keep their preci
     // fuzz_ffd (full-range numbers): 1e9 lattice widths out, the Jacobian summed the basis
     // derivatives (~1e18, alternating signs) over the absolute control points: entries of the
     // rest lattice's Jacobian, exactly I, came out off by orders of magnitude. It is summed
-    // over the offsets from the rest lattice now (F = x + D, the rest lattice reproduces x).
+    // over the offsets from the rest lattice (F = x + D, the rest lattice reproduces x).
     LatticeOptions o;
     o.origin = {3.0, -2.0, 5.0};
     o.s = {2.0, 0.0, 0.0};
@@ -323,9 +324,17 @@ TEST_CASE("fuzz: a feature morph with a huge options.a gives a finite warp, the 
     o.simd = false;
     const Image scalar = featureWarp(img, from, to, o);
     CHECK(simd.data == scalar.data);
-    // All lines alike and far from "near": a warp by the mean of the lines' displacements,
-    // which for these lines (moved by about half a pixel) keeps the image nearly in place.
-    REQUIRE(simd.data.size() == img.data.size());
+    // Every weight is floored alike, so the warp is the plain mean of the lines' mappings:
+    // the warp with b = 0 (every weight base^0 = 1), to the rounding of a byte.
+    FeatureMorphOptions equal;
+    equal.b = 0.0;
+    const Image mean = featureWarp(img, from, to, equal);
+    REQUIRE(mean.data.size() == simd.data.size());
+    int worst = 0;
+    for (std::size_t i = 0; i < mean.data.size(); ++i) worst = std::max(worst, std::abs(int(simd.data[i]) - int(mean.data[i])));
+    CHECK(worst <= 1);
+    // (The default weights, near lines counting more, give another warp of these lines.)
+    CHECK(featureWarp(img, from, to, FeatureMorphOptions{}).data != mean.data);
 }
 
 TEST_CASE("fuzz: smoothing times and periods within +-1e100", "[fuzz][smoothing]") {
@@ -385,7 +394,7 @@ TEST_CASE("fuzz: convolution with a kernel far wider than the steps gives finite
     // fuzz_smoothing (full-range numbers): three uniform samples, a box of width 1.025e24,
     // shrink edges returned NaN: every step's weight was G(e_j+1) - G(e_j) of the kernel's
     // integral, and G(0.5) and G(-0.5) round to the same double when the width is 1e24
-    // (0 / 0 after the shrink renormalization). The weights are now each step's own mass.
+    // (0 / 0 after the shrink renormalization). The weights are each step's own mass.
     const std::vector<double> data{-11.875, -7.125, 1.025e24};
     const double mean = (data[0] + data[1] + data[2]) / 3.0;
     for (SmoothingKernel kernel : {SmoothingKernel::Box, SmoothingKernel::Tent, SmoothingKernel::Gaussian}) {
