@@ -14,6 +14,7 @@
 // selected tangent handle resets it to that derived tangent.
 import { load } from 'inbetween';
 import { setupCanvas, fitView } from './kit/canvas.js';
+import { strokeCurve, pointHandle } from './kit/draw2d.js';
 import { editor2d } from './kit/editor2d.js';
 import { slider, select, toggle } from './kit/controls.js';
 import { plot } from './kit/plot.js';
@@ -314,18 +315,7 @@ function drawComparison(ctx, c, pts, k) {
 
 // The curve, and (Fig. 31) equal steps of u on one side, equal arc length on the other.
 function drawCurve(ctx, k) {
-  const s = model.samples;
-  ctx.strokeStyle = COLORS.curve;
-  ctx.lineWidth = 2.6;
-  ctx.lineJoin = 'round';
-  ctx.lineCap = 'round';
-  ctx.beginPath();
-  for (let i = 0; i < s.length / 2; i++) {
-    const [x, y] = view.toScreen([s[2 * i], s[2 * i + 1]]);
-    if (i === 0) ctx.moveTo(x, y);
-    else ctx.lineTo(x, y);
-  }
-  ctx.stroke();
+  strokeCurve(ctx, model.samples, (p) => view.toScreen(p), COLORS.curve);
   if (state.du) dotRow(ctx, model.uPts, model.uDer, 11 * k, COLORS.dotU, 3.6 * k);
   if (state.ds) dotRow(ctx, model.sPts, model.sDer, -11 * k, COLORS.dotS, 3.6 * k);
 }
@@ -366,20 +356,14 @@ function drawControlPoints(ctx, pts, sel, hov, k) {
     const [x, y] = view.toScreen(p);
     const id = `p${i}`;
     const unused = model ? i >= model.pts.length : false;
-    if (id === sel || id === hov) {
-      ctx.fillStyle = id === sel ? 'rgba(43,111,117,0.18)' : 'rgba(29,36,48,0.08)';
-      ctx.beginPath();
-      ctx.arc(x, y, 15, 0, 2 * Math.PI);
-      ctx.fill();
-    }
     const anchor = state.f !== 'bezier' || i % 3 === 0;
-    ctx.lineWidth = 1.8;
-    ctx.strokeStyle = unused ? COLORS.polygon : id === sel ? COLORS.selected : COLORS.pointStroke;
-    ctx.fillStyle = id === sel ? COLORS.selected : state.f === 'bezier' && anchor && !unused ? COLORS.pointStroke : COLORS.point;
-    ctx.beginPath();
-    ctx.arc(x, y, (anchor ? 6 : 5) * k, 0, 2 * Math.PI);
-    ctx.fill();
-    ctx.stroke();
+    pointHandle(ctx, x, y, {
+      selected: id === sel,
+      hovered: id === hov,
+      radius: (anchor ? 6 : 5) * k,
+      stroke: unused ? COLORS.polygon : id === sel ? COLORS.selected : COLORS.pointStroke,
+      fill: id === sel ? COLORS.selected : state.f === 'bezier' && anchor && !unused ? COLORS.pointStroke : COLORS.point,
+    });
     if (id === sel) {
       ctx.font = '600 11px system-ui, sans-serif';
       ctx.fillStyle = COLORS.selected;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // speed/stage.js: drawing the path canvas: control polygon or pins, time ticks, fit residuals, the object and its velocity.
 import { fitView } from '../kit/canvas.js';
+import { strokeCurve, pointHandle } from '../kit/draw2d.js';
 import { WORLD } from '../kit/units.js';
 import { app, state } from './app.js';
 import { COLORS } from './schema.js';
@@ -112,17 +113,7 @@ function drawFitPolygon(ctx, c) {
 
 // The path through its samples (s: x, y pairs).
 function drawPath(ctx, s) {
-  ctx.strokeStyle = COLORS.curve;
-  ctx.lineWidth = 2.6;
-  ctx.lineJoin = 'round';
-  ctx.lineCap = 'round';
-  ctx.beginPath();
-  for (let i = 0; i < s.length / 2; i++) {
-    const [x, y] = app.view.toScreen([s[2 * i], s[2 * i + 1]]);
-    if (i === 0) ctx.moveTo(x, y);
-    else ctx.lineTo(x, y);
-  }
-  ctx.stroke();
+  strokeCurve(ctx, s, (p) => app.view.toScreen(p), COLORS.curve);
 }
 
 // Ticks at equal steps of time (Fig. 40): close together where the object is slow.
@@ -175,20 +166,14 @@ function drawControlPoints(ctx, m, sel, hov, k) {
     const [x, y] = app.view.toScreen(p);
     const id = `p${i}`;
     const unused = m && m.usedPoints ? i >= m.usedPoints : false;
-    if (id === sel || id === hov) {
-      ctx.fillStyle = id === sel ? 'rgba(43,111,117,0.18)' : 'rgba(29,36,48,0.08)';
-      ctx.beginPath();
-      ctx.arc(x, y, 15, 0, 2 * Math.PI);
-      ctx.fill();
-    }
     const anchor = state.pf !== 'bezier' || i % 3 === 0;
-    ctx.lineWidth = 1.8;
-    ctx.strokeStyle = unused ? COLORS.polygon : id === sel ? COLORS.selected : COLORS.pointStroke;
-    ctx.fillStyle = id === sel ? COLORS.selected : COLORS.point;
-    ctx.beginPath();
-    ctx.arc(x, y, (anchor ? 6 : 5) * k, 0, 2 * Math.PI);
-    ctx.fill();
-    ctx.stroke();
+    pointHandle(ctx, x, y, {
+      selected: id === sel,
+      hovered: id === hov,
+      radius: (anchor ? 6 : 5) * k,
+      stroke: unused ? COLORS.polygon : id === sel ? COLORS.selected : COLORS.pointStroke,
+      fill: id === sel ? COLORS.selected : COLORS.point,
+    });
   });
 }
 
