@@ -8,7 +8,8 @@
 //
 // setupView3d(canvas, draw, { background }) -> { renderer, gl, width, height, dpr, frames,
 //   redraw(), drawNow(), destroy() }
-//   A WebGLRenderer on `canvas` (multisampled below 2 device pixels per CSS pixel), its
+//   A WebGLRenderer on `canvas` (multisampled below 2 device pixels per CSS pixel, unless
+//   the renderer is a software one: wantsAntialias()), its
 //   drawing buffer kept at CSS size x pixelRatio() (devicePixelRatio, at most 2);
 //   draw(renderer, { width, height, dpr }) renders one frame (CSS pixels).
 //   Pages draw only when something changed (redraw() coalesces requests into one animation
@@ -40,9 +41,29 @@ import * as THREE from 'three';
 // phone screen draws 2.25 times fewer pixels, which it cannot tell apart at arm's length).
 export const MAX_PIXEL_RATIO = 2;
 export const pixelRatio = () => Math.min(MAX_PIXEL_RATIO, window.devicePixelRatio || 1);
-// Multisampling only on screens of fewer than 2 device pixels per CSS pixel: on denser ones
-// an edge's steps are too fine to see, and the samples would multiply the fill cost.
-export const wantsAntialias = () => pixelRatio() < 2;
+// Multisampling only on screens of fewer than 2 device pixels per CSS pixel (on denser ones
+// an edge's steps are too fine to see, and the samples would multiply the fill cost), and
+// never in a software renderer (softwareRendering()): there the four samples cost four to
+// five times the frame, and the page's thread waits for the frame when it is committed.
+export const wantsAntialias = () => pixelRatio() < 2 && !softwareRendering();
+
+// Renderers that shade every pixel on the CPU: Chromium's SwiftShader (a machine without a
+// usable GPU, or one on the GPU block list), Mesa's llvmpipe / softpipe, Windows' Basic Render
+// Driver, Apple's software renderer.
+export const SOFTWARE_RENDERER = /swiftshader|llvmpipe|softpipe|basic render|software/i;
+let software;
+// softwareRendering() -> true when WebGL2 here is a software renderer, by the unmasked renderer
+// name (WEBGL_debug_renderer_info) of a throwaway context, asked once per page; false when
+// the browser does not say (failIfMajorPerformanceCaveat does not catch SwiftShader on ANGLE).
+export function softwareRendering() {
+  if (software === undefined) {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    const info = gl?.getExtension('WEBGL_debug_renderer_info');
+    software = Boolean(info && SOFTWARE_RENDERER.test(String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL))));
+    gl?.getExtension('WEBGL_lose_context')?.loseContext();
+  }
+  return software;
+}
 
 export function setupView3d(canvas, draw, { background = 0xfdfdfb } = {}) {
   const preserveDrawingBuffer = window.__inbetweenTest === true;

@@ -13,8 +13,8 @@
 //   draws   WebGL draw calls per drawn frame
 // and, right after each page, a bare scene: the same number of canvases at the same CSS
 // sizes, each a WebGLRenderer with the pages' options (kit/view3d.js: multisampled below 2
-// device pixels per CSS pixel, pixel ratio at most 2) drawing one lit, rotating torus knot on
-// every animation frame. ratio = page fps / bare fps (goal >= 0.8).
+// device pixels per CSS pixel unless the renderer is a software one, pixel ratio at most 2)
+// drawing one lit, rotating torus knot on every animation frame. ratio = page fps / bare fps (goal >= 0.8).
 //
 // A frame counts when a draw call ran since the previous animation frame; the counters wrap
 // the WebGL2 draw functions before any page script runs. Headless Chromium paces animation
@@ -60,15 +60,17 @@ const BARE = `<!doctype html><meta charset="utf-8"><title>bare three.js scene</t
 <script type="importmap">{ "imports": { "three": "/node_modules/three/build/three.module.js" } }</script>
 <script type="module">
 import * as THREE from 'three';
+import { wantsAntialias } from '/web/kit/view3d.js';
 const sizes = new URLSearchParams(location.search).get('s').split(',').map((s) => s.split('x').map(Number));
 const views = sizes.map(([w, h]) => {
   const canvas = document.createElement('canvas');
   canvas.style.width = w + 'px';
   canvas.style.height = h + 'px';
   document.body.append(canvas);
-  // The pages' renderer options (kit/view3d.js): pixel ratio at most 2, multisampled below 2.
+  // The pages' renderer options (kit/view3d.js): pixel ratio at most 2, multisampled below 2
+  // unless the renderer is a software one.
   const ratio = Math.min(2, window.devicePixelRatio || 1);
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: ratio < 2 });
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: wantsAntialias() });
   renderer.setPixelRatio(ratio);
   renderer.setSize(w, h, false);
   renderer.setClearColor(0xfdfdfb, 1);
