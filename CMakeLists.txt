@@ -38,6 +38,9 @@ target_include_directories(inbetween_core PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_include_directories(inbetween_core SYSTEM PUBLIC $<BUILD_INTERFACE:${GLM_INCLUDE_DIR}>)
 target_compile_options(inbetween_core PRIVATE -Wall -Wextra -Wpedantic)
+# The pool behind set_thread_count (core/src/parallel.cpp) runs std::threads.
+find_package(Threads REQUIRED)
+target_link_libraries(inbetween_core PUBLIC Threads::Threads)
 
 # ---- header check: each public header compiles on its own (-Wall -Wextra -Wpedantic
 # -Werror, C++17) and declares inbetween::InvalidArgument, which its functions throw ----

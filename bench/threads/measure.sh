@@ -15,7 +15,7 @@ glm=$(dirname "$(dirname "$(find /usr/include /usr/local/include -maxdepth 2 -na
 if [ ! -f "$out/probe.js" ] || [ bench/threads/pthreads_probe.cpp -nt "$out/probe.js" ]; then
   NODE_PATH=/usr/share/nodejs em++ -std=c++17 -O3 -msimd128 -fwasm-exceptions -pthread -DNDEBUG \
     -Icore/include -isystem "$out/include" \
-    bench/threads/pthreads_probe.cpp core/src/ffd.cpp core/src/ffd_batch.cpp core/src/morph.cpp core/src/morph_feature.cpp \
+    bench/threads/pthreads_probe.cpp core/src/ffd.cpp core/src/ffd_batch.cpp core/src/morph.cpp core/src/morph_feature.cpp core/src/parallel.cpp \
     -sPTHREAD_POOL_SIZE=2 -sINITIAL_MEMORY=268435456 -sENVIRONMENT=node,worker -sEXIT_RUNTIME=1 \
     -o "$out/probe.js"
 fi

@@ -4,6 +4,7 @@
 
 #include "inbetween/errors.hpp"
 #include "inbetween/limits.hpp"
+#include "inbetween/parallel.hpp"
 #include "inbetween/curves.hpp"
 #include "inbetween/arclength.hpp"
 #include "inbetween/easing.hpp"
