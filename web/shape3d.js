@@ -24,7 +24,7 @@ import { describeError } from './kit/status.js';
 import { createPage } from './kit/page.js';
 import { codePanel } from './kit/code.js';
 import { code } from './shape3d/code.js';
-import { workerApi, latest, progress, track } from './kit/offthread.js';
+import { workerApi, latest, progress, track, nextTask } from './kit/offthread.js';
 
 // ---- constants ----------------------------------------------------------------------
 
@@ -231,26 +231,34 @@ function setKeyMesh(which, data, color) {
     keyMeshes[which].material.dispose();
   }
   const g = new THREE.BufferGeometry();
-  g.setAttribute('position', new THREE.Float32BufferAttribute(Float32Array.from(data.positions), 3));
+  g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(data.positions), 3));
   g.setIndex(new THREE.BufferAttribute(data.triangles, 1));
   g.computeVertexNormals();
   keyMeshes[which] = new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color, side: THREE.DoubleSide }));
   keyScenes[which].add(keyMeshes[which]);
 }
 
-// Each edge of a triangle list once, as vertex index pairs [a0, b0, a1, b1, ...].
+// Each edge of a triangle list once, as vertex index pairs [a0, b0, a1, b1, ...] in the order
+// of (smaller, larger) index: every side's key a * base + b (exact in a double), sorted, once.
 function uniqueEdges(tris) {
-  const seen = new Set();
-  const edges = [];
+  let base = 1;
+  for (let i = 0; i < tris.length; i++) if (tris[i] >= base) base = tris[i] + 1;
+  const keys = new Float64Array(tris.length);
   for (let i = 0; i < tris.length; i += 3)
     for (let k = 0; k < 3; k++) {
       const a = tris[i + k], b = tris[i + (k + 1) % 3];
-      const key = a < b ? a * 4294967296 + b : b * 4294967296 + a;
-      if (seen.has(key)) continue;
-      seen.add(key);
-      edges.push(a, b);
+      keys[i + k] = a < b ? a * base + b : b * base + a;
     }
-  return edges;
+  keys.sort();
+  const edges = new Uint32Array(2 * keys.length);
+  let n = 0;
+  for (let i = 0; i < keys.length; i++) {
+    if (i > 0 && keys[i] === keys[i - 1]) continue;
+    const a = Math.floor(keys[i] / base);
+    edges[n++] = a;
+    edges[n++] = keys[i] - a * base;
+  }
+  return edges.subarray(0, n);
 }
 
 // The merged mesh's edges as chords (they are its triangles' sides), each once: a wireframe
@@ -258,7 +266,12 @@ function uniqueEdges(tris) {
 function chordLines(tris, pos, color, opacity) {
   const edges = uniqueEdges(tris);
   const pts = new Float32Array(3 * edges.length);
-  edges.forEach((v, i) => pts.set([pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]], 3 * i));
+  for (let i = 0; i < edges.length; i++) {
+    const v = 3 * edges[i];
+    pts[3 * i] = pos[v];
+    pts[3 * i + 1] = pos[v + 1];
+    pts[3 * i + 2] = pos[v + 2];
+  }
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.BufferAttribute(pts, 3));
   return new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color, transparent: true, opacity }));
@@ -271,22 +284,31 @@ function chordLines(tris, pos, color, opacity) {
 const ARC_STEP = 0.08;
 function edgeLines(tris, pos, color, scale) {
   const edges = uniqueEdges(tris);
-  const pts = [];
+  const pieces = new Uint32Array(edges.length / 2);
+  let total = 0;
   for (let e = 0; e < edges.length; e += 2) {
-    const a = edges[e], b = edges[e + 1];
-    const pa = [pos[3 * a], pos[3 * a + 1], pos[3 * a + 2]], pb = [pos[3 * b], pos[3 * b + 1], pos[3 * b + 2]];
-    const n = Math.max(1, Math.ceil(Math.hypot(pa[0] - pb[0], pa[1] - pb[1], pa[2] - pb[2]) / ARC_STEP));
-    let prev = pa;
+    const a = 3 * edges[e], b = 3 * edges[e + 1];
+    const len = Math.hypot(pos[a] - pos[b], pos[a + 1] - pos[b + 1], pos[a + 2] - pos[b + 2]);
+    pieces[e / 2] = Math.max(1, Math.ceil(len / ARC_STEP));
+    total += pieces[e / 2];
+  }
+  // Each piece is a segment from the previous point on the arc to the next one.
+  const pts = new Float32Array(6 * total);
+  let o = 0;
+  for (let e = 0; e < edges.length; e += 2) {
+    const a = 3 * edges[e], b = 3 * edges[e + 1], n = pieces[e / 2];
+    let px = pos[a] * scale, py = pos[a + 1] * scale, pz = pos[a + 2] * scale;
     for (let j = 1; j <= n; j++) {
-      const q = pa.map((v, c) => v + (pb[c] - v) * (j / n));
-      const l = Math.hypot(...q);
-      const cur = q.map((v) => v / l);
-      pts.push(prev[0] * scale, prev[1] * scale, prev[2] * scale, cur[0] * scale, cur[1] * scale, cur[2] * scale);
-      prev = cur;
+      const f = j / n;
+      const qx = pos[a] + (pos[b] - pos[a]) * f, qy = pos[a + 1] + (pos[b + 1] - pos[a + 1]) * f, qz = pos[a + 2] + (pos[b + 2] - pos[a + 2]) * f;
+      const k = scale / Math.hypot(qx, qy, qz);
+      pts[o++] = px; pts[o++] = py; pts[o++] = pz;
+      px = qx * k; py = qy * k; pz = qz * k;
+      pts[o++] = px; pts[o++] = py; pts[o++] = pz;
     }
   }
   const g = new THREE.BufferGeometry();
-  g.setAttribute('position', new THREE.Float32BufferAttribute(pts, 3));
+  g.setAttribute('position', new THREE.BufferAttribute(pts, 3));
   return new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color }));
 }
 
@@ -299,7 +321,7 @@ function buildSphereView(sphere) {
   if (!sphere) return;
   const { merged, maps } = sphere;
   const g = new THREE.BufferGeometry();
-  g.setAttribute('position', new THREE.Float32BufferAttribute(Float32Array.from(merged.positions), 3));
+  g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(merged.positions), 3));
   g.setIndex(new THREE.BufferAttribute(merged.triangles, 1));
   g.computeVertexNormals();
   sphereGroup.add(new THREE.Mesh(g, new THREE.MeshLambertMaterial({
@@ -411,7 +433,19 @@ function applyBuild(choice, { objects: made, next, problem, sphere, triangles, m
     } : {}),
     ...(choice.m === 'star' ? { kernelA: interp.kernelA, kernelB: interp.kernelB } : {}),
   };
-  buildSphereView(sphere);
+  // The merged topology's view (its mesh and the objects' edges on their sphere maps) in a
+  // task of its own: the in-between is drawn first, and neither step is one long task.
+  buildSphereView(null);
+  if (sphere) {
+    const shown = interp;
+    track(nextTask().then(() => {
+      if (interp !== shown) return;
+      const t0 = performance.now();
+      buildSphereView(sphere);
+      if (model) model.showMs += performance.now() - t0;
+      schedule();
+    }));
+  }
   renderStats();
   showLive();
 }

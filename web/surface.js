@@ -16,7 +16,7 @@ import { field } from './kit/urlstate.js';
 import { describeError } from './kit/status.js';
 import { createPage } from './kit/page.js';
 import { frameLoop } from './kit/loop.js';
-import { workerApi, latest, progress } from './kit/offthread.js';
+import { workerApi, latest, progress, track, nextTask } from './kit/offthread.js';
 import { boot } from './kit/boot.js';
 import { codePanel } from './kit/code.js';
 import { code } from './surface/code.js';
@@ -138,15 +138,13 @@ gl_FragColor.rgb = mix(gl_FragColor.rgb, gridColor, gridAlpha * onGrid);`);
 
 // Height colour ramp: deep teal, meadow green, olive, sand, near white.
 const RAMP = [[0.0, [0.16, 0.42, 0.45]], [0.3, [0.36, 0.6, 0.38]], [0.55, [0.62, 0.66, 0.4]], [0.8, [0.8, 0.72, 0.55]], [1.0, [0.96, 0.95, 0.92]]];
-function ramp(t) {
-  for (let i = 1; i < RAMP.length; i++) {
-    if (t <= RAMP[i][0]) {
-      const [t0, c0] = RAMP[i - 1], [t1, c1] = RAMP[i];
-      const s = (t - t0) / (t1 - t0);
-      return c0.map((v, k) => v + (c1[k] - v) * s);
-    }
-  }
-  return RAMP[RAMP.length - 1][1];
+// The ramp's colour at t in [0, 1], written to out[at..at+2].
+function ramp(t, out, at) {
+  let i = 1;
+  while (i < RAMP.length - 1 && t > RAMP[i][0]) i++;
+  const [t0, c0] = RAMP[i - 1], [t1, c1] = RAMP[i];
+  const s = Math.min(1, Math.max(0, (t - t0) / (t1 - t0)));
+  for (let k = 0; k < 3; k++) out[at + k] = c0[k] + (c1[k] - c0[k]) * s;
 }
 
 // ---- model ------------------------------------------------------------------------------
@@ -173,22 +171,35 @@ async function terrainFor(c) {
   return held;
 }
 
-// The terrain on screen: its geometry, shaded by height.
-function showTerrain(t) {
-  terrain = t;
-  terrainKey = t.key;
+// Vertices coloured per task: a 256 x 256 terrain (66,049 vertices) in five tasks.
+const COLOR_SLICE = 16384;
+
+// The terrain on screen: its geometry, shaded by height; the colours are computed in slices,
+// a task each (kit/offthread.js nextTask), so the page keeps drawing frames meanwhile.
+async function showTerrain(t) {
   const p = t.mesh.positions;
   const normals = t.normals;
   let lo = Infinity, hi = -Infinity;
   for (let i = 1; i < p.length; i += 3) { lo = Math.min(lo, p[i]); hi = Math.max(hi, p[i]); }
-  const colors = new Float32Array(p.length);
-  for (let i = 0; i < p.length; i += 3) colors.set(ramp((p[i + 1] - lo) / (hi - lo || 1)), i);
+  const lit = new Float32Array(p.length);
+  for (let v0 = 0; v0 < p.length / 3; v0 += COLOR_SLICE) {
+    const a = 3 * v0, b = Math.min(p.length, 3 * (v0 + COLOR_SLICE));
+    const colors = new Float32Array(b - a);
+    for (let i = a; i < b; i += 3) ramp((p[i + 1] - lo) / (hi - lo || 1), colors, i - a);
+    lit.set(bakeLambert(normals.subarray(a, b), colors, LIGHTS), a);
+    await nextTask();
+  }
+  terrain = t;
+  terrainKey = t.key;
+  // Positions and the baked colours only: the material is unlit, and a software renderer
+  // pays for every byte uploaded (a 256 x 256 terrain's normals are 0.8 MB).
   const g = new THREE.BufferGeometry();
-  g.setAttribute('position', new THREE.Float32BufferAttribute(p, 3));
-  g.setAttribute('normal', new THREE.Float32BufferAttribute(normals, 3));
-  g.setAttribute('color', new THREE.Float32BufferAttribute(bakeLambert(normals, colors, LIGHTS), 3));
+  g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(p), 3));
+  g.setAttribute('color', new THREE.BufferAttribute(lit, 3));
   g.setIndex(new THREE.BufferAttribute(t.mesh.triangles, 1));
-  g.computeBoundingSphere();
+  // The terrain spans the SIZE x SIZE square and heights lo..hi: the sphere around that box
+  // holds it (a loop over 66k vertices would find a slightly smaller one).
+  g.boundingSphere = new THREE.Sphere(new THREE.Vector3(0, (lo + hi) / 2, 0), Math.hypot(SIZE / 2, SIZE / 2, (hi - lo) / 2));
   terrainObj.geometry.dispose();
   terrainObj.geometry = g;
   grid.gridScale.value = t.res / SIZE;
@@ -254,15 +265,12 @@ function build() {
   const c = { seed: state.seed, res: state.res, h: state.h, oct: state.oct, a: state.a[0], b: state.b[0], d: state.d[0], tilt: state.tilt };
   buildProgress.show();
   requestModel(c).then((r) => {
-    if (r === undefined) return;  // overtaken by a newer request
-    buildProgress.hide();
-    if (r.terrain.key !== terrainKey) showTerrain(r.terrain);
-    model = r.model;
-    status.clear();
-    if (model.errors.length) status.error(model.errors.join(' · '));
-    updateGeometry();
-    panelDirty = true;
-    loop.request();
+    if (r === undefined) return undefined;  // overtaken by a newer request
+    const id = ++newestResult;
+    // One result goes on screen at a time, in tasks of its own; one that a newer result
+    // overtook meanwhile is skipped.
+    shown = shown.then(() => (id === newestResult ? show(r) : undefined));
+    return track(shown);
   }, (err) => {
     buildProgress.hide();
     status.error(describeError(err));
@@ -270,6 +278,23 @@ function build() {
     builtOnce = true;
     loop.request();
   });
+}
+
+let shown = Promise.resolve();
+let newestResult = 0;
+async function show(r) {
+  try {
+    if (r.terrain.key !== terrainKey) await showTerrain(r.terrain);
+    buildProgress.hide();
+    model = r.model;
+    status.clear();
+    if (model.errors.length) status.error(model.errors.join(' · '));
+    updateGeometry();
+    panelDirty = true;
+    loop.request();
+  } catch (err) {
+    status.error(describeError(err));
+  }
 }
 
 // ---- geometry -----------------------------------------------------------------------------

@@ -15,6 +15,9 @@
 // - progress(status, label): a status line that counts the seconds of a running build
 //   ("label ... 1.2 s", or "label ... 3 of 8 · 1.2 s" with step(done, total)).
 // - track(promise): other worker requests a page makes (a frame's positions) count as busy too.
+// - nextTask(): resolves in a task of its own (scheduler.yield(), or a MessageChannel
+//   message), for putting a large result on screen in steps: the page can draw and answer
+//   input between them, and no step makes one long task of the whole.
 // - window.__offThreadIdle(): resolves when nothing tracked is running or waiting;
 //   window.__offThreadLog: { start, end } times of the last 200 tracked requests (for tests).
 
@@ -37,6 +40,19 @@ export function track(promise) {
     }
   }).catch(() => {});
   return promise;
+}
+
+/** Resolves in a new task (see the file comment). */
+export function nextTask() {
+  if (typeof scheduler !== 'undefined' && typeof scheduler.yield === 'function') return scheduler.yield();
+  return new Promise((resolve) => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => {
+      channel.port1.close();
+      resolve();
+    };
+    channel.port2.postMessage(null);
+  });
 }
 
 /** Resolves when no build of any latest() is running or waiting. */

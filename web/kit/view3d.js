@@ -323,14 +323,80 @@ function writeAttribute(g, name, values) {
   attr.needsUpdate = true;
 }
 
-// tube(points, radius, color): a thin tube through a dense polyline [[x, y, z], ...], for
-// paths that must be thicker than WebGL's one-pixel lines; one ring per polyline point (the
-// polyline is the path's resolution already).
+// tube(points, radius, color, { segments, closed }): a thin tube through a dense polyline
+// [[x, y, z], ...], for paths that must be thicker than WebGL's one-pixel lines: one ring of
+// `segments` vertices per polyline point (the polyline is the path's resolution already),
+// each ring turned along the path by parallel transport (no twist about the path; a closed
+// path's leftover twist is spread evenly over its rings so the last meets the first). Built
+// in one pass into typed arrays: a path of a thousand points costs well under a millisecond.
 export function tube(points, radius, color, { segments = 6, closed = false } = {}) {
-  const curve = new THREE.CatmullRomCurve3(points.map((p) => new THREE.Vector3(...p)), closed, 'centripetal');
-  const geom = new THREE.TubeGeometry(curve, Math.max(2, points.length - (closed ? 0 : 1)), radius, segments, closed);
-  const mat = new THREE.MeshLambertMaterial({ color });
-  return new THREE.Mesh(geom, mat);
+  const n = points.length;
+  const geom = new THREE.BufferGeometry();
+  const mesh = new THREE.Mesh(geom, new THREE.MeshLambertMaterial({ color }));
+  if (n < 2) return mesh;
+  const at = (i) => points[closed ? (i + n) % n : Math.max(0, Math.min(n - 1, i))];
+  const tangents = new Float64Array(3 * n);
+  for (let i = 0; i < n; i++) {
+    const a = at(i - 1), b = at(i + 1);
+    let tx = b[0] - a[0], ty = b[1] - a[1], tz = b[2] - a[2];
+    const l = Math.hypot(tx, ty, tz) || 1;
+    tangents.set([tx / l, ty / l, tz / l], 3 * i);
+  }
+  // The first ring's normal: the world axis least along the first tangent, made perpendicular.
+  const t0 = tangents.subarray(0, 3);
+  const axis = [0, 1, 2].reduce((m, k) => (Math.abs(t0[k]) < Math.abs(t0[m]) ? k : m), 0);
+  let nx = axis === 0 ? 1 : 0, ny = axis === 1 ? 1 : 0, nz = axis === 2 ? 1 : 0;
+  const normals = new Float64Array(3 * n);
+  for (let i = 0; i < n; i++) {
+    const tx = tangents[3 * i], ty = tangents[3 * i + 1], tz = tangents[3 * i + 2];
+    const d = nx * tx + ny * ty + nz * tz;
+    nx -= d * tx; ny -= d * ty; nz -= d * tz;
+    const l = Math.hypot(nx, ny, nz) || 1;
+    nx /= l; ny /= l; nz /= l;
+    normals[3 * i] = nx; normals[3 * i + 1] = ny; normals[3 * i + 2] = nz;
+  }
+  // Closed: the angle from the transported normal back to the first one, about the tangent.
+  let twist = 0;
+  if (closed) {
+    const [ax, ay, az] = normals.subarray(0, 3), tx = t0[0], ty = t0[1], tz = t0[2];
+    const bx = ty * az - tz * ay, by = tz * ax - tx * az, bz = tx * ay - ty * ax;
+    twist = Math.atan2(nx * bx + ny * by + nz * bz, nx * ax + ny * ay + nz * az);
+  }
+  const position = new Float32Array(3 * n * segments);
+  const normal = new Float32Array(3 * n * segments);
+  for (let i = 0; i < n; i++) {
+    const tx = tangents[3 * i], ty = tangents[3 * i + 1], tz = tangents[3 * i + 2];
+    const ux = normals[3 * i], uy = normals[3 * i + 1], uz = normals[3 * i + 2];
+    const vx = ty * uz - tz * uy, vy = tz * ux - tx * uz, vz = tx * uy - ty * ux;  // t x u
+    const p = points[i];
+    const turn = closed ? (-twist * i) / n : 0;
+    for (let j = 0; j < segments; j++) {
+      const angle = (2 * Math.PI * j) / segments + turn;
+      const c = Math.cos(angle), s = Math.sin(angle);
+      const dx = c * ux + s * vx, dy = c * uy + s * vy, dz = c * uz + s * vz;
+      const o = 3 * (i * segments + j);
+      normal[o] = dx; normal[o + 1] = dy; normal[o + 2] = dz;
+      position[o] = p[0] + radius * dx; position[o + 1] = p[1] + radius * dy; position[o + 2] = p[2] + radius * dz;
+    }
+  }
+  // Quads between consecutive rings, wound so that their front faces look outwards.
+  const rings = closed ? n : n - 1;
+  const index = new Uint32Array(6 * rings * segments);
+  let k = 0;
+  for (let i = 0; i < rings; i++) {
+    const i1 = (i + 1) % n;
+    for (let j = 0; j < segments; j++) {
+      const j1 = (j + 1) % segments;
+      const a = i * segments + j, b = i1 * segments + j, c = i1 * segments + j1, d = i * segments + j1;
+      index[k++] = a; index[k++] = d; index[k++] = b;
+      index[k++] = b; index[k++] = d; index[k++] = c;
+    }
+  }
+  geom.setAttribute('position', new THREE.BufferAttribute(position, 3));
+  geom.setAttribute('normal', new THREE.BufferAttribute(normal, 3));
+  geom.setIndex(new THREE.BufferAttribute(index, 1));
+  geom.computeBoundingSphere();
+  return mesh;
 }
 
 // Frees the geometry and material of obj and its children.
@@ -380,20 +446,20 @@ export function mergeParts(parts) {
 export function bakeLambert(normals, albedo, { hemisphere, sun }) {
   const n = normals.length / 3;
   const out = new Float32Array(3 * n);
-  const sky = new THREE.Color(hemisphere.sky).multiplyScalar(hemisphere.intensity);
-  const ground = new THREE.Color(hemisphere.ground).multiplyScalar(hemisphere.intensity);
-  const sunColor = new THREE.Color(sun.color).multiplyScalar(sun.intensity);
+  const rgb = (c) => [c.r, c.g, c.b];
+  const sky = rgb(new THREE.Color(hemisphere.sky).multiplyScalar(hemisphere.intensity));
+  const ground = rgb(new THREE.Color(hemisphere.ground).multiplyScalar(hemisphere.intensity));
+  const sunColor = rgb(new THREE.Color(sun.color).multiplyScalar(sun.intensity));
   const l = new THREE.Vector3(...sun.direction).normalize();
   const perVertex = albedo.length === 3 * n && n > 1;
-  for (let i = 0; i < n; i++) {
-    const nx = normals[3 * i], ny = normals[3 * i + 1], nz = normals[3 * i + 2];
+  for (let i = 0; i < 3 * n; i += 3) {
+    const nx = normals[i], ny = normals[i + 1], nz = normals[i + 2];
     const w = 0.5 * ny + 0.5;
     const d = Math.max(0, nx * l.x + ny * l.y + nz * l.z);
     for (let c = 0; c < 3; c++) {
-      const key = ['r', 'g', 'b'][c];
-      const light = ground[key] + (sky[key] - ground[key]) * w + sunColor[key] * d;
-      const a = perVertex ? albedo[3 * i + c] : albedo[c];
-      out[3 * i + c] = (a * light) / Math.PI;
+      const light = ground[c] + (sky[c] - ground[c]) * w + sunColor[c] * d;
+      const a = perVertex ? albedo[i + c] : albedo[c];
+      out[i + c] = (a * light) / Math.PI;
     }
   }
   return out;
