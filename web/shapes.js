@@ -7,8 +7,11 @@
 // the keys with their original (filled) and inserted (hollow) vertices, the correspondence
 // lines between consecutive keys, and the in-between at time t (scrub or play). Pin mode
 // adds moving point constraints (Fig. 80): a pinned vertex follows the path through its
-// (t, x, y) keys, its neighbours follow smoothly. All state is in the query string.
-import { load } from 'inbetween';
+// (t, x, y) keys, its neighbours follow smoothly. *Vertices per key* resamples every key to
+// thousands of vertices at equal arc length along its outline. Every build (resampling,
+// association, pins, pin paths) and every in-between runs in a worker (kit/offthread.js): the
+// page keeps drawing the last good result while a build runs. All state is in the query string.
+import { load, loadWorker, transfer } from 'inbetween';
 import { setupCanvas, fitView } from './kit/canvas.js';
 import { dragHandles } from './kit/handles.js';
 import { insertionIndex } from './kit/polygon.js';
@@ -21,60 +24,29 @@ import { undoStack, undoButtons } from './kit/undo.js';
 import { WORLD, ROUND } from './kit/units.js';
 import { codePanel } from './kit/code.js';
 import { code } from './shapes/code.js';
+import { workerApi, progress, track } from './kit/offthread.js';
+import { PRESETS } from './shapes/presets.js';
+import { shapeBuilder, pinList } from './shapes/build.js';
 
 // ---- constants ----------------------------------------------------------------------
 
 const MAX_VERTICES = 120;
+// Vertices per key: 0 keeps the drawn vertices; else every key is resampled to that many.
+const RESAMPLE = [0, 1000, 5000, 20000, 50000];
+// Drawing a long outline costs the page's thread more than the eye can tell apart: at most
+// this many of its vertices are drawn (every k-th), at most MAX_LINES correspondence lines,
+// and vertex dots only up to MAX_DOTS vertices.
+const MAX_DRAWN = 1500;
+const MAX_LINES = 240;
+const MAX_DOTS = 600;
+// A build that ends sooner shows no progress line (no flicker while dragging).
+const PROGRESS_DELAY_MS = 150;
 const KEY_COLORS = ['#2563eb', '#d97706', '#059669', '#9333ea'];
 const COLORS = {
   bg: '#fdfdfb', grid: '#e6e3da', line: 'rgba(95, 107, 122, 0.45)', ink: '#1d2430',
   fill: 'rgba(43, 111, 117, 0.13)', pin: '#b8612c', trail: 'rgba(184, 97, 44, 0.55)',
 };
 
-function ring(n, cx, cy, rx, ry, phase = 0, wobble = () => 1) {
-  return Array.from({ length: n }, (_, i) => {
-    const a = phase + (2 * Math.PI * i) / n;
-    const r = wobble(a);
-    return [ROUND(cx + rx * r * Math.cos(a)), ROUND(cy + ry * r * Math.sin(a))];
-  });
-}
-const star = (cx, cy, r) => Array.from({ length: 10 }, (_, i) => {
-  const a = -Math.PI / 2 + (Math.PI * i) / 5, rr = i % 2 ? r * 0.45 : r;
-  return [ROUND(cx + rr * Math.cos(a)), ROUND(cy + rr * Math.sin(a))];
-});
-
-const PRESETS = {
-  squareCircle: {
-    label: 'Square → circle (4 vs 24)', closed: true,
-    keys: [[[20, 30], [60, 30], [60, 70], [20, 70]], ring(24, 115, 50, 26, 26, 0.4)],
-  },
-  starBlob: {
-    label: 'Star → blob (10 vs 17)', closed: true,
-    keys: [star(42, 50, 30), ring(17, 115, 52, 28, 22, 1.0, (a) => 1 + 0.22 * Math.cos(3 * a))],
-  },
-  egg: {
-    label: 'Egg splatting on a wall (Fig. 78)', closed: true,
-    keys: [
-      ring(20, 40, 50, 14, 19, -Math.PI / 2, (a) => 1 + 0.12 * Math.sin(a)),
-      ring(14, 104, 50, 12, 18, -Math.PI / 2),
-      ring(30, 140, 50, 7, 36, -Math.PI / 2, (a) => 1 + 0.12 * Math.cos(5 * a)),
-    ],
-  },
-  threeKeys: {
-    label: 'Triangle → square → hexagon', closed: true,
-    keys: [ring(3, 28, 52, 22, 22, -Math.PI / 2), ring(4, 80, 50, 22, 22, Math.PI / 4), ring(6, 132, 50, 22, 22, 0)],
-  },
-  open: {
-    label: 'Open curves: wave → arc (9 vs 5)', closed: false,
-    keys: [
-      Array.from({ length: 9 }, (_, i) => [ROUND(12 + 8 * i), ROUND(35 + 12 * Math.sin(i * 0.9))]),
-      Array.from({ length: 5 }, (_, i) => {
-        const a = Math.PI * (1 - i / 4);
-        return [ROUND(120 + 28 * Math.cos(a)), ROUND(78 - 34 * Math.sin(a))];
-      }),
-    ],
-  },
-};
 const PRESET_NAMES = Object.keys(PRESETS);
 
 const SPLINES = [
@@ -106,6 +78,7 @@ const SCHEMA = {
   pr: field.number(0.15, { min: 0.01, max: 1, digits: 3 }),
   pins: field.tuples([], { arity: 4, maxCount: 40, ranges: [[0, 100000], [0, 1], [-50, 250], [-50, 250]], digits: 3 }),
   ek: field.number(0, { min: 0, max: 3, integer: true }),
+  vk: field.choice('0', RESAMPLE.map(String)),
 };
 // The preset-dependent keys (nk, cl, k0..k3) default to the preset's values: absent from the
 // URL means "as the preset", and they are written only when they differ from it.
@@ -141,106 +114,128 @@ const status = statusLine(document.getElementById('status'));
 // ---- model ----------------------------------------------------------------------------
 
 let ib = null;
-let si = null;          // the ShapeInterpolator
-let corr = null;        // its correspondence()
-let frame = null;       // Float64Array: the in-between at state.t
-let trails = [];        // per pin: the pinned vertex's positions over t
+// The last good build (from the worker): { si (a proxy of the ShapeInterpolator held there),
+// corr (its correspondence()), pins (si.pins), trails (per pin: its vertex's positions over
+// t), counts (drawn vertices per key), resampled (vertices per key, or 0), ms, ... }.
+let shown = null;
+let frame = null;       // Float64Array: shown.si's in-between at frameT
+let frameT = NaN;
+let frameOf = null;     // the si that frame belongs to
+let spare = null;       // the buffer the next in-between is written into (moved to the worker and back)
+let framesInFlight = false;
 let view = fitView(WORLD, 800, 500);
 let stage = null;
 let handles = null;
 const clock = playClock({ durationMs: () => state.dur * 1000 });
-let setupMs = 0;
 let frameUs = 0;
 let dirty = true;
-const model = { vertexCount: 0, counts: [], inserted: [], cost: [], alignment: [], error: '' };
+let builtOnce = false;  // the first build (or its failure) is done: the page is ready
+const model = { vertexCount: 0, counts: [], resampled: 0, inserted: [], cost: [], alignment: [], buildMs: 0, error: '' };
+// One worker: nothing this page calls is split across a pool (docs/threads.md).
+const worker = workerApi(loadWorker, { threads: 1 });
 
 const keys = () => Array.from({ length: state.nk }, (_, k) => state[`k${k}`]);
 
-// Pins in the state are rows (index, t, x, y); rows with the same index form one path.
-function pinList(N) {
-  const by = new Map();
-  for (const [i, t, x, y] of state.pins) {
-    if (i >= N) continue;
-    if (!by.has(i)) by.set(i, []);
-    by.get(i).push([t, x, y]);
-  }
-  return [...by].map(([index, path]) => ({
-    index,
-    path: path.sort((a, b) => a[0] - b[0]).filter((k, j, arr) => j === 0 || k[0] > arr[j - 1][0]),
-  }));
-}
+const buildProgress = progress(status, 'Building the in-between in a worker', { delayMs: PROGRESS_DELAY_MS });
+const builder = shapeBuilder({ worker, progress: buildProgress });
 
-function disposeAll() {
-  si?.dispose();
-  si = null;
-  corr = null;
-}
-
+// Asks the worker for a build of the current state; the newest request wins, and the last
+// good build stays on screen until it arrives.
 function build() {
-  disposeAll();
-  status.clear();
-  model.error = '';
-  const ks = keys();
-  const need = state.cl ? 3 : 2;
-  const short = ks.findIndex((p) => p.length < need);
-  if (short >= 0) {
-    model.error = `Key ${short + 1} has ${ks[short].length} vertices: a ${state.cl ? 'closed' : 'open'} shape needs at least ${need}. Click to add vertices.`;
-    status.warn(model.error);
-    frame = null;
-    return;
-  }
-  try {
-    const t0 = performance.now();
-    si = ib.shapeInterpolator(ks, {
-      closed: state.cl, spline: state.sp, association: state.as, rotate: state.rot, reverse: state.rev,
-      pinRadius: state.pr,
-    });
-    setupMs = performance.now() - t0;
-    corr = si.correspondence();
-    const pins = pinList(si.vertexCount);
-    const dropped = state.pins.filter(([i]) => i >= si.vertexCount).length;
-    si.setPins(pins);
-    if (dropped) status.warn(`${dropped} pin key(s) refer to vertices beyond the ${si.vertexCount} common vertices and are ignored.`);
-  } catch (err) {
-    disposeAll();
-    model.error = describeError(err);
+  const choice = {
+    keys: keys().map((p) => p.map((q) => [...q])), nk: state.nk, cl: state.cl, vk: Number(state.vk),
+    sp: state.sp, as: state.as, rot: state.rot, rev: state.rev, pr: state.pr,
+    pins: state.pins.map((r) => [...r]), t: state.t,
+  };
+  buildProgress.show();
+  builder.request(choice).then((r) => {
+    if (r === undefined) return;  // overtaken by a newer request
+    buildProgress.hide();
+    if (!r.si) {
+      model.error = r.error ? describeError(r.error) : r.warn;
+      if (r.error) status.error(r.error);
+      else status.warn(r.warn);
+      setShown(null);
+      return;
+    }
+    model.error = '';
+    if (r.warn) status.warn(r.warn);
+    else status.clear();
+    setShown(r);
+  }, (err) => {
+    buildProgress.hide();
     status.error(err);
-    frame = null;
-    return;
-  }
+  }).finally(() => {
+    builtOnce = true;
+    loop.request();
+  });
+}
+
+// How many of a key's common vertices were inserted (original index -1).
+function insertedCount(original) {
+  let n = 0;
+  for (let i = 0; i < original.length; i++) if (original[i] < 0) n++;
+  return n;
+}
+
+// Puts build r on screen (null: nothing to show) and frees the one it replaces.
+function setShown(r) {
+  shown?.si.dispose().catch(() => {});
+  shown = r;
+  frame = r ? r.frame : null;
+  frameT = r ? r.t : NaN;
+  frameOf = r ? r.si : null;
+  spare = null;
+  if (!r) return;
+  const { si, corr } = r;
   model.vertexCount = si.vertexCount;
-  model.counts = ks.map((p) => p.length);
-  model.inserted = corr.original.map((o) => o.filter((j) => j < 0).length);
+  model.counts = r.counts;
+  model.resampled = r.resampled;
+  model.inserted = corr.original.map(insertedCount);
   model.cost = Array.from(corr.cost);
   model.alignment = corr.alignment.map((a) => ({ ...a }));
-  frame = new Float64Array(2 * si.vertexCount);
-  trails = si.pins.map(() => new Float64Array(2 * 101));
-  if (si.pins.length) {
-    const buf = new Float64Array(2 * si.vertexCount);
-    for (let j = 0; j <= 100; j++) {
-      si.at(j / 100, buf);
-      si.pins.forEach((p, q) => {
-        trails[q][2 * j] = buf[2 * p.index];
-        trails[q][2 * j + 1] = buf[2 * p.index + 1];
-      });
-    }
-  }
+  model.buildMs = r.ms;
+  r.entry.outcome = 'shown';
+  showLive();
 }
 
+// The in-between at state.t, from the worker (one request at a time; the newest t after it).
 function evaluate() {
-  if (!si || !frame) return;
+  if (!shown || framesInFlight || (frameOf === shown.si && frameT === state.t)) return;
+  const { si } = shown, t = state.t;
+  const out = spare?.length === 2 * si.vertexCount ? spare : new Float64Array(2 * si.vertexCount);
+  spare = null;
+  framesInFlight = true;
   const t0 = performance.now();
-  si.at(state.t, frame);
-  frameUs = (performance.now() - t0) * 1000;
+  track(si.at(t, transfer(out, [out.buffer]))).then((p) => {
+    if (si !== shown?.si) return;
+    if (frameOf === si) spare = frame;
+    frame = p;
+    frameT = t;
+    frameOf = si;
+    frameUs = (performance.now() - t0) * 1000;
+  }, () => {}).finally(() => {
+    framesInFlight = false;
+    loop.request();
+  });
+}
+
+// Live C++ objects on this thread and in the worker.
+function showLive() {
+  worker().then((w) => w.liveInstances()).then((n) => {
+    document.getElementById('live').textContent = `live C++ objects: ${ib.liveInstances() + n} (${n} in the worker)`;
+  }, () => {});
 }
 
 // ---- drawing --------------------------------------------------------------------------
 
+// Draws at most MAX_DRAWN of the vertices (every k-th, the last one always).
 function path(ctx, flatOrPts, closed) {
   const get = ArrayBuffer.isView(flatOrPts) ? (i) => [flatOrPts[2 * i], flatOrPts[2 * i + 1]] : (i) => flatOrPts[i];
   const n = ArrayBuffer.isView(flatOrPts) ? flatOrPts.length / 2 : flatOrPts.length;
+  const step = Math.ceil(n / MAX_DRAWN);
   ctx.beginPath();
-  for (let i = 0; i < n; i++) {
+  for (let i = 0; i < n; i = i === n - 1 ? n : Math.min(i + step, n - 1)) {
     const [x, y] = view.toScreen(get(i));
     if (i === 0) ctx.moveTo(x, y);
     else ctx.lineTo(x, y);
@@ -260,14 +255,17 @@ function drawStage(ctx, { width, height }) {
     }
   const ks = keys();
   const sel = handles?.selected ?? null;
+  const corr = shown?.corr;
 
-  // Correspondence lines between consecutive keys (Fig. 124's association).
+  // Correspondence lines between consecutive keys (Fig. 124's association); at most
+  // MAX_LINES of them, evenly spread.
   if (corr && state.ln) {
     ctx.strokeStyle = COLORS.line;
     ctx.lineWidth = 1;
     ctx.beginPath();
+    const step = Math.ceil(corr.count / MAX_LINES);
     for (let k = 0; k + 1 < corr.keys.length; k++)
-      for (let i = 0; i < corr.count; i++) {
+      for (let i = 0; i < corr.count; i += step) {
         const [ax, ay] = view.toScreen([corr.keys[k][2 * i], corr.keys[k][2 * i + 1]]);
         const [bx, by] = view.toScreen([corr.keys[k + 1][2 * i], corr.keys[k + 1][2 * i + 1]]);
         ctx.moveTo(ax, ay);
@@ -276,7 +274,9 @@ function drawStage(ctx, { width, height }) {
     ctx.stroke();
   }
 
-  // Key shapes: outline, original vertices filled, inserted ones hollow; vertex 0 marked.
+  // Key shapes: outline, original vertices filled, inserted ones hollow (for keys as drawn, of
+  // up to MAX_DOTS common vertices); vertex 0 marked.
+  const hollow = corr && !shown.resampled && corr.count <= MAX_DOTS;
   if (state.sk)
     ks.forEach((pts, k) => {
       const color = KEY_COLORS[k];
@@ -286,7 +286,7 @@ function drawStage(ctx, { width, height }) {
       path(ctx, pts, state.cl);
       ctx.stroke();
       ctx.globalAlpha = 1;
-      if (corr)
+      if (hollow && k < corr.keys.length)
         for (let i = 0; i < corr.count; i++) {
           if (corr.original[k][i] >= 0) continue;
           const [x, y] = view.toScreen([corr.keys[k][2 * i], corr.keys[k][2 * i + 1]]);
@@ -325,15 +325,16 @@ function drawStage(ctx, { width, height }) {
     ctx.lineJoin = 'round';
     ctx.stroke();
     ctx.fillStyle = COLORS.ink;
-    for (let i = 0; i < frame.length / 2; i++) {
+    for (let i = 0; i < frame.length / 2 && frame.length <= 2 * MAX_DOTS; i++) {
       const [x, y] = view.toScreen([frame[2 * i], frame[2 * i + 1]]);
       ctx.fillRect(x - 1.5, y - 1.5, 3, 3);
     }
   }
 
   // Pins: the pinned vertex's path over t, its keys (squares), where it is now.
-  if (si && frame) {
-    si.pins.forEach((p, q) => {
+  if (shown && frame) {
+    const { si, trails } = shown;
+    shown.pins.forEach((p, q) => {
       ctx.strokeStyle = COLORS.trail;
       ctx.setLineDash([5, 4]);
       ctx.lineWidth = 1.5;
@@ -366,27 +367,28 @@ function drawStage(ctx, { width, height }) {
 function renderPanel() {
   const stats = document.getElementById('stats');
   const rows = [];
-  if (si) {
+  const corr = shown?.corr;
+  if (shown) {
     rows.push(['common vertices', String(model.vertexCount)]);
-    model.counts.forEach((n, k) => rows.push([`key ${k + 1}`, `${n} + ${model.inserted[k]} inserted`]));
+    model.counts.forEach((n, k) => rows.push([`key ${k + 1}`,
+      `${n}${model.resampled ? ` drawn, ${model.resampled} resampled` : ''} + ${model.inserted[k]} inserted`]));
     model.alignment.forEach((a, k) => {
       if (k > 0) rows.push([`key ${k + 1} start`, `s = ${a.offset.toFixed(3)}${a.reversed ? ', reversed' : ''}`]);
     });
     model.cost.forEach((c, k) => rows.push([`cost ${k + 1}→${k + 2}`, c.toFixed(2)]));
-    rows.push(['set-up', `${setupMs.toFixed(2)} ms`]);
-    rows.push(['at(t)', `${frameUs.toFixed(0)} µs`]);
+    rows.push(['build (worker)', `${model.buildMs.toFixed(1)} ms`]);
+    rows.push(['at(t) (worker)', `${(frameUs / 1000).toFixed(1)} ms`]);
   }
   stats.innerHTML = rows.map(([a, b]) => `<dt>${a}</dt><dd>${b}</dd>`).join('');
   document.getElementById('key-about').textContent = corr
     ? (corr.byIndex
-      ? 'Equal vertex counts: vertex i goes with vertex σ(i), the cyclic shift and direction that move least (Fig. 77).'
+      ? 'Equal vertex counts: vertex i goes with vertex σ(i), the cyclic shift and direction that move least (Fig. 77). '
       : 'Different counts: each key gets the union of every key\'s normalized arc-length breakpoints (hollow: inserted), the original vertices stay (Fig. 124). ')
       + (state.cl ? 'The start of each ring is found by FFT cross-correlation.' : '')
     : '';
   document.getElementById('pin-about').textContent =
-    `${state.pins.length} pin key(s) on ${si ? si.pins.length : 0} vertex(es). A pinned vertex follows the spline through its (t, x, y) keys; `
+    `${state.pins.length} pin key(s) on ${shown ? shown.pins.length : 0} vertex(es). A pinned vertex follows the spline through its (t, x, y) keys; `
     + `the neighbours within ${state.pr} of the shape's length follow smoothly (Wendland kernel).`;
-  document.getElementById('live').textContent = ib ? `live C++ objects: ${ib.liveInstances()}` : '';
   document.getElementById('play').textContent = clock.playing ? 'Pause' : 'Play';
 }
 
@@ -410,8 +412,8 @@ function handleList() {
       const [x, y] = view.toScreen(p);
       out.push({ id: `k${k}:${j}`, x, y });
     }));
-  if (si) state.pins.forEach(([i, , px, py], r) => {
-    if (i >= si.vertexCount) return;
+  if (shown) state.pins.forEach(([i, , px, py], r) => {
+    if (i >= shown.si.vertexCount) return;
     const [x, y] = view.toScreen([px, py]);
     out.push({ id: `p${r}`, x, y });
   });
@@ -534,7 +536,7 @@ function renderNow(now) {
   evaluate();
   renderPanel();
   stage.drawNow();
-  markReady('__shapesReady');
+  if (builtOnce) markReady('__shapesReady');
   if (clock.playing) loop.request();
 }
 
@@ -578,6 +580,10 @@ function buildControls() {
   keyHost.append(editKeyHost);
   rebuildEditKey();
   add(keyHost, toggle(state, 'cl', { label: 'Closed rings', onChange: () => changed() }));
+  add(keyHost, select(state, 'vk', {
+    label: 'Vertices per key', options: RESAMPLE.map((n) => ({ value: String(n), label: n ? `${n.toLocaleString('en')} (resampled)` : 'As drawn' })),
+    onChange: () => changed(),
+  }));
   add(keyHost, select(state, 'as', { label: 'Association', options: MODES, onChange: () => changed() }));
   add(keyHost, toggle(state, 'rot', { label: 'Search the start vertex', onChange: () => changed() }));
   add(keyHost, toggle(state, 'rev', { label: 'Try the reversed direction', onChange: () => changed() }));
@@ -610,7 +616,7 @@ async function main() {
   renderLegend();
   buildControls();
   document.getElementById('reset').addEventListener('click', reset);
-  codePanel(() => code(state, { pins: si ? pinList(si.vertexCount) : [] }));
+  codePanel(() => code(state, { pins: shown ? pinList(shown.si.vertexCount, state.pins) : [] }));
   document.getElementById('play').addEventListener('click', () => setPlaying(!clock.playing));
   document.getElementById('clear-pins').addEventListener('click', () => { state.pins = []; changed(); });
   document.getElementById('clear-key').addEventListener('click', () => {
@@ -676,13 +682,20 @@ async function main() {
     vertexScreen: (k, j) => view.toScreen(state[`k${k}`][j]),
     inBetweenScreen: (i) => (frame ? view.toScreen([frame[2 * i], frame[2 * i + 1]]) : null),
     inBetween: () => (frame ? Array.from(frame) : null),
-    correspondence: () => (corr ? { count: corr.count, keys: corr.keys.map((k) => Array.from(k)), original: corr.original.map((o) => Array.from(o)) } : null),
-    liveInstances: () => ib.liveInstances(),
+    correspondence: () => {
+      const c = shown?.corr;
+      return c ? { count: c.count, keys: c.keys.map((k) => Array.from(k)), original: c.original.map((o) => Array.from(o)) } : null;
+    },
+    // The keys the shown build interpolates (flat x, y): the drawn ones or their resamplings.
+    get builds() { return JSON.parse(JSON.stringify(builder.log)); },
+    keysUsed: () => (shown ? shown.keys.map((k) => Array.from(k)) : null),
+    // On this thread and in the worker (a promise).
+    liveInstances: async () => ib.liveInstances() + await (await worker()).liveInstances(),
     flushUrl: () => url.flush(urlState()),
   };
   window.addEventListener('pagehide', () => {
     url.flush(urlState());
-    disposeAll();
+    setShown(null);
   });
   changed({ writeUrl: false });
 }

@@ -129,7 +129,7 @@ export const CODE_PAGES = [
   {
     path: 'shapes.html',
     ready: '__shapesReady',
-    states: ['', '?t=0.27&sp=linear&rot=0', '?pins=3,0,40,40;3,0.5,90,20;3,1,60,60&t=0.6'],
+    states: ['', '?t=0.27&sp=linear&rot=0', '?pins=3,0,40,40;3,0.5,90,20;3,1,60,60&t=0.6', '?pre=open&vk=1000&t=0.35', '?pre=egg&vk=5000&t=0.8'],
     names: ['si', 't', 'frame'],
     page: () => ({ want: { vertexCount: window.__shapes.model.vertexCount, frame: window.__shapes.inBetween() } }),
     node: (m) => ({ vertexCount: m.si.vertexCount, frame: flat(m.frame) }),

@@ -1,61 +1,90 @@
 // SPDX-License-Identifier: MIT
 // tests/browser/offthread.test.mjs: the playground's heavy builds run in workers
 // (web/kit/offthread.js): while Shape 3D builds a sphere-map morph, Surface a 256 x 256 terrain
-// and its paths, and Morph plays 1024 x 1024 frames on the worker pool, the page
-// keeps drawing frames; a newer request overtakes an older one (only the newest build is
-// shown). The long tasks (> 50 ms, PerformanceObserver 'longtask') are printed beside the same
-// work done on the page's thread.
+// and its paths, Shapes resamples three keys to 50 000 vertices each and associates them, and
+// Morph plays 1024 x 1024 frames on the worker pool, the page keeps drawing frames; a newer
+// request overtakes an older one (only the newest build is shown). The long tasks (> 50 ms,
+// PerformanceObserver 'longtask') are printed beside the same work done on the page's thread;
+// for Shapes (2D drawing only) none may begin while the build runs, and the page-thread build
+// gives the same numbers.
 //
 // Needs dist/inbetween.wasm (scripts/build-wasm.sh) and /usr/bin/chromium.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { availableParallelism, loadavg } from 'node:os';
 import { useBrowser, waitForReadyOrError, settle } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
-// Starts counting long tasks and animation frames on the page (window.__watch).
-const watch = (page) => page.evaluate(() => {
-  const w = { long: [], frames: 0, t0: performance.now(), running: true, logFrom: window.__offThreadLog.length };
+// Long animation frames (PerformanceObserver 'long-animation-frame') as [start, duration,
+// script, name]: script is the longest script the frame ran (one callback, event handler or
+// promise continuation of the page's code, its own duration), name its invoker and function:
+// what a long task was made of.
+const frameEntry = (e) => {
+  const top = (e.scripts ?? []).reduce((a, x) => (!a || x.duration > a.duration ? x : a), null);
+  return [e.startTime, e.duration, top ? top.duration : 0, top ? `${top.invoker} ${top.sourceFunctionName}`.trim() : ''];
+};
+
+// Starts counting long tasks, long animation frames and animation frames on the page
+// (window.__watch).
+const watch = (page) => page.evaluate((entrySrc) => {
+  const entry = (0, eval)(entrySrc);
+  const w = { long: [], loaf: [], frames: 0, t0: performance.now(), running: true, logFrom: window.__offThreadLog.length };
   w.observer = new PerformanceObserver((list) => {
     for (const e of list.getEntries()) if (e.startTime >= w.t0) w.long.push([e.startTime, e.duration]);
   });
   w.observer.observe({ type: 'longtask' });
+  w.frameObserver = new PerformanceObserver((list) => {
+    for (const e of list.getEntries()) if (e.startTime >= w.t0) w.loaf.push(entry(e));
+  });
+  w.frameObserver.observe({ type: 'long-animation-frame' });
   const tick = () => { w.frames++; if (w.running) requestAnimationFrame(tick); };
   requestAnimationFrame(tick);
   window.__watch = w;
-});
+}, frameEntry.toString());
 // Stops it: { long: [[start, duration], ...] (ms from the start), inFlight: the long tasks
-// that began while a worker request was running (kit/offthread.js's log), frames, ms }.
+// that began while a worker request was running (kit/offthread.js's log), loaf / loafInFlight:
+// the long animation frames ([start, duration, longest script]), frames, ms }.
 const stop = (page) => page.evaluate(() => {
   const w = window.__watch;
   w.running = false;
   w.observer.disconnect();
+  w.frameObserver.disconnect();
   const jobs = window.__offThreadLog.slice(w.logFrom);
-  const inFlight = w.long.filter(([s]) => jobs.some((j) => s >= j.start && s < (j.end ?? Infinity)));
-  const rel = (list) => list.map(([s, d]) => [Math.round(s - w.t0), Math.round(d)]);
-  return { long: rel(w.long), inFlight: rel(inFlight), jobs: jobs.length, frames: w.frames, ms: performance.now() - w.t0 };
+  const during = (list) => list.filter(([s]) => jobs.some((j) => s >= j.start && s < (j.end ?? Infinity)));
+  const rel = (list) => list.map(([s, ...rest]) => [Math.round(s - w.t0), ...rest.map((x) => (typeof x === 'number' ? Math.round(x) : x))]);
+  return {
+    long: rel(w.long), inFlight: rel(during(w.long)), loaf: rel(w.loaf), loafInFlight: rel(during(w.loaf)),
+    jobs: jobs.length, frames: w.frames, ms: performance.now() - w.t0,
+  };
 });
 // The window opens in a task of its own: what ran before it is not counted.
 const quiet = (page) => page.evaluate(() => new Promise((r) => setTimeout(r, 150)));
 
-// The same work on the page's thread, in a task of its own: its duration (ms) and whether the
-// observer saw it as a long task (the positive control).
-const onPageThread = (page, work, arg) => page.evaluate(async ([src, a]) => {
+// The same work on the page's thread, in a task of its own: its duration (ms), the longest
+// long task the observer saw and the longest script of a long animation frame (the positive
+// controls), and what work returned (value).
+const onPageThread = (page, work, arg) => page.evaluate(async ([src, a, entrySrc]) => {
   const { load } = await import('/wasm/js/index.js');
   const ib = await load();
-  const seen = [];
+  const entry = (0, eval)(entrySrc);
+  const seen = [], frames = [];
   const o = new PerformanceObserver((l) => { for (const e of l.getEntries()) seen.push(e.duration); });
   o.observe({ type: 'longtask' });
+  const f = new PerformanceObserver((l) => { for (const e of l.getEntries()) frames.push(entry(e)[2]); });
+  f.observe({ type: 'long-animation-frame' });
   await new Promise((r) => setTimeout(r, 50));
+  let value;
   const ms = await new Promise((r) => setTimeout(() => {
     const t0 = performance.now();
-    (0, eval)(src)(ib, a);
+    value = (0, eval)(src)(ib, a);
     r(performance.now() - t0);
   }, 0));
   await new Promise((r) => setTimeout(r, 100));
   o.disconnect();
-  return { ms, long: Math.max(0, ...seen) };
-}, [work.toString(), arg]);
+  f.disconnect();
+  return { ms, long: Math.max(0, ...seen), script: Math.max(0, ...frames), value };
+}, [work.toString(), arg, frameEntry.toString()]);
 
 // Printed, not asserted: every long task, which began while a worker request was in flight,
 // and the same work done on the page's thread. The durations are not compared: the page's
@@ -85,11 +114,17 @@ test('Shape 3D: sphere-map builds in the worker; the newest of several requests 
   const r = await stop(page);
   // On the page's thread each change would build in its own task: the heavier of the builds
   // that ran (cube -> spiky ball; cube -> vase) is the control.
+  // The worker's steps (web/shape3d.js buildInWorker): both meshes, the interpolator, its
+  // triangles, merged mesh and sphere maps (the objects' traits were found at load).
   const build = (ib, b) => {
     const plain = (m) => ({ positions: Float64Array.from(m.positions), triangles: Uint32Array.from(m.triangles) });
     const a = ib.cube({ size: 1.4, subdivisions: 4 });
     const other = b === 'spiky' ? ib.starShape({ radius: 0.55, spikes: 14, spike: 1.0, directions: 2562 }) : ib.vase({ height: 2, segments: 48, stacks: 48 });
-    ib.sphereMapInterpolator(plain(a), plain(other), { mapping: 'auto' }).dispose();
+    const interp = ib.sphereMapInterpolator(plain(a), plain(other), { mapping: 'auto' });
+    interp.triangles();
+    interp.merged();
+    interp.sphereMaps();
+    interp.dispose();
     a.dispose?.();
     other.dispose?.();
   };
@@ -102,6 +137,101 @@ test('Shape 3D: sphere-map builds in the worker; the newest of several requests 
   assert.ok(m.buildMs > 0);
   console.log(`Shape 3D: cube -> vase sphere map built in ${m.buildMs.toFixed(0)} ms in the worker; put on screen in ${m.showMs.toFixed(0)} ms`);
   assert.ok((await page.evaluate(() => window.__shape3d.liveInstances())) <= 1, 'overtaken interpolators are disposed');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('Shapes with many points: three keys resampled to 50 000 vertices in the worker; progress, the newest request wins, dragging stays live', async () => {
+  const loadAtStart = loadavg()[0];
+  const { page, problems } = await openPage();
+  await page.goto(url('web/shapes.html?pre=egg'));
+  await waitForReadyOrError(page, '__shapesReady');
+  await settle(page);
+  const first = (await page.evaluate(() => window.__shapes.builds)).length;
+  await quiet(page);
+  await watch(page);
+  // Two requests in a row: 20 000 vertices per key, then 50 000 (the first is overtaken).
+  await page.selectOption('select[data-key="vk"]', '20000');
+  await page.selectOption('select[data-key="vk"]', '50000');
+  // The status line counts the steps and seconds of the running build.
+  const shownProgress = await page.waitForFunction(() => {
+    const text = document.querySelector('#status .status-text')?.textContent ?? '';
+    return /^Building the in-between in a worker … (\d+ of \d+ · )?\d+\.\d s$/.test(text) && text;
+  }, null, { timeout: 10000, polling: 20 }).then((h) => h.jsonValue());
+  // Drag vertex 2 of key 1 while the build runs: every move is a newer request, and the handle
+  // follows the pointer at once (the last good in-between stays drawn).
+  const box = await page.locator('#stage').boundingBox();
+  const [vx, vy] = await page.evaluate(() => window.__shapes.vertexScreen(0, 2));
+  const [x, y] = [box.x + vx, box.y + vy];
+  const before = (await page.evaluate(() => window.__shapes.state)).k0[2];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let k = 1; k <= 6; k++) await page.mouse.move(x + 4 * k, y + 2 * k);
+  const during = await page.evaluate(() => ({ busy: window.__offThreadBusy, k0: window.__shapes.state.k0[2] }));
+  await page.mouse.up();
+  await page.mouse.move(2, 2);
+  await page.keyboard.press('Escape');
+  await settle(page);
+  const r = await stop(page);
+  assert.ok(during.busy, 'the drag happened while a build ran');
+  assert.ok(during.k0[0] > before[0] + 3, `the dragged vertex moved at once: ${during.k0} from ${before}`);
+
+  // The builds since the first change: the 20 000 one stopped between its steps, only the
+  // newest (50 000, with the vertex where the drag left it) was shown.
+  const builds = (await page.evaluate(() => window.__shapes.builds)).slice(first);
+  assert.equal(builds[0].vk, 20000);
+  assert.equal(builds[0].outcome, 'stopped', `the overtaken build stopped: ${JSON.stringify(builds[0])}`);
+  assert.ok(builds[0].done < builds[0].steps);
+  assert.deepEqual(builds.map((b) => b.outcome).filter((o) => o === 'shown'), ['shown']);
+  assert.equal(builds.at(-1).outcome, 'shown');
+  assert.ok(builds.every((b) => b.outcome !== 'running' && b.outcome !== 'failed'), JSON.stringify(builds));
+  const st = await page.evaluate(() => window.__shapes.state);
+  const m = await page.evaluate(() => window.__shapes.model);
+  assert.equal(m.resampled, 50000);
+  assert.equal(m.vertexCount, 50000, 'equal counts: one to one');
+  assert.deepEqual(m.counts, [20, 14, 30]);
+  assert.ok(st.k0[2][0] > before[0] + 3);
+  assert.ok(await page.evaluate(() => window.__shapes.liveInstances()) <= 1, 'overtaken interpolators are disposed');
+
+  // The same build on the page's thread: a long task (the control), and the same numbers.
+  const build = (ib, { keys, n, opts, t }) => {
+    const resample = (p) => {
+      const outline = ib.bspline(p, { degree: 1, closed: true });
+      const table = outline.arcLength();
+      const even = table.spacedPoints(n + 1).slice(0, 2 * n);
+      table.dispose();
+      outline.dispose();
+      return even;
+    };
+    const si = ib.shapeInterpolator(keys.map(resample), opts);
+    si.correspondence();
+    si.setPins([]);
+    const frame = Array.from(si.at(t));
+    si.dispose();
+    return frame;
+  };
+  const opts = { closed: st.cl, spline: st.sp, association: st.as, rotate: st.rot, reverse: st.rev, pinRadius: st.pr };
+  const control = await onPageThread(page, build, { keys: [st.k0, st.k1, st.k2], n: 50000, opts, t: st.t });
+  assert.deepEqual(control.value, await page.evaluate(() => window.__shapes.inBetween()), 'the worker build equals the page-thread build');
+  const longest = Math.max(0, ...r.inFlight.map(([, d]) => d));
+  const script = Math.max(0, ...r.loafInFlight.map(([, , sc]) => sc));
+  console.log(`Shapes (3 keys x 50 000 vertices): progress "${shownProgress}"; builds ${JSON.stringify(builds.map((b) => [b.vk, b.outcome, b.done, b.steps, Math.round(b.ms ?? 0)]))}; ` +
+    `${r.frames} frames in ${r.ms.toFixed(0)} ms (${(1000 * r.frames / r.ms).toFixed(1)} per s); long tasks ${JSON.stringify(r.long)}, while the worker computed ${JSON.stringify(r.inFlight)} (longest ${longest} ms); ` +
+    `long animation frames [start, ms, longest script] while it computed ${JSON.stringify(r.loafInFlight)} (longest script ${script} ms); ` +
+    `the same build on the page's thread ${control.ms.toFixed(0)} ms (long task ${control.long.toFixed(0)} ms, script ${control.script.toFixed(0)} ms); load average ${loadavg()[0].toFixed(1)}`);
+  // The bound is on the page's own scripts while the worker builds (each message handler,
+  // promise continuation and frame callback): a frame can also outlast 50 ms with no script
+  // in it (the tab waiting for a core), which no build caused; those long tasks are printed.
+  // The same measures see the page-thread build. Wall-clock durations stretch with the
+  // machine's load (at load 12 on 2 cores a 20 ms script takes ~90 ms): 50 ms is checked
+  // when the load average is at most the core count; always, the page's longest script
+  // stays under half the page-thread build measured in the same run.
+  assert.ok(control.long > 50 && control.script > 50, `the page-thread build is seen as a long task (${control.ms.toFixed(0)} ms)`);
+  assert.ok(script < control.script / 2, `the page's scripts while the worker builds (longest ${script} ms) are not the build (${control.script.toFixed(0)} ms on the page's thread)`);
+  const load = Math.max(loadAtStart, loadavg()[0]);
+  if (load <= availableParallelism()) assert.ok(script <= 50, `no script over 50 ms on the page while the worker builds: ${JSON.stringify(r.loafInFlight)}`);
+  else console.log(`Shapes: load average ${load.toFixed(1)} on ${availableParallelism()} cores: the 50 ms bound is not checked`);
+  assert.ok(r.frames >= r.ms / 100, `the page kept drawing: ${r.frames} frames in ${r.ms.toFixed(0)} ms`);
   assert.deepEqual(problems, []);
   await page.close();
 });

@@ -12,8 +12,9 @@
 //   interrupted). With keepOvertaken, an overtaken build's value is still returned (an
 //   animation's frame: the newest finished one is shown, or frames asked for faster than
 //   they are made would never be).
-// - progress(status, label): a status line that counts the seconds of a running build
-//   ("label ... 1.2 s", or "label ... 3 of 8 · 1.2 s" with step(done, total)).
+// - progress(status, label, { delayMs }): a status line that counts the seconds of a running
+//   build ("label ... 1.2 s", or "label ... 3 of 8 · 1.2 s" with step(done, total)), shown
+//   once the build has run delayMs (default 0).
 // - track(promise): other worker requests a page makes (a frame's positions) count as busy too.
 // - window.__offThreadIdle(): resolves when nothing tracked is running or waiting;
 //   window.__offThreadLog: { start, end } times of the last 200 tracked requests (for tests).
@@ -76,11 +77,13 @@ export function latest(work, { drop = () => {}, keepOvertaken = false } = {}) {
 
 /**
  * A status line for a running build: show() starts counting, step(done, total) adds a count
- * of steps, hide() clears it (only if the line still shows this build's text).
+ * of steps, hide() clears it (only if the line still shows this build's text). With delayMs,
+ * the line appears only once the build has run that long (a quick build shows nothing).
  */
-export function progress(status, label) {
+export function progress(status, label, { delayMs = 0 } = {}) {
   let timer = 0, t0 = 0, steps = '', shown = '';
   const render = () => {
+    if (performance.now() - t0 < delayMs) return;
     shown = `${label} … ${steps}${((performance.now() - t0) / 1000).toFixed(1)} s`;
     status.info(shown);
   };
@@ -99,7 +102,8 @@ export function progress(status, label) {
     hide() {
       clearInterval(timer);
       timer = 0;
-      if (status.text === shown) status.clear();
+      if (shown && status.text === shown) status.clear();
+      shown = '';
     },
   };
 }
