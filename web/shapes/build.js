@@ -8,8 +8,8 @@
 //   when a newer request overtook it (the newest request wins; an overtaken build stops
 //   between its steps and what it made is disposed). A build is { si (a proxy of the
 //   ShapeInterpolator held in the worker; the caller disposes it), corr, pins, trails (per
-//   pin: its vertex's positions at t = 0, 0.01, ..., 1), frame, t, counts, resampled, ms,
-//   entry, warn }. progress (kit/offthread.js progress()) gets step(done, total).
+//   pin: its vertex's positions at t = 0, 0.01, ..., 1), frame (the in-between at t), t,
+//   counts, resampled, ms, atMs (the build's and the in-between's round trips), entry, warn }. progress (kit/offthread.js progress()) gets step(done, total).
 //   log: the last 50 builds that started, { vk, steps, done, outcome: 'running' | 'stopped'
 //   (overtaken) | 'built' | 'shown' (set by the page) | 'failed', ms }.
 // choice: { keys (arrays of [x, y]), nk, cl, vk (vertices per key, 0 = as drawn), sp, as,
@@ -114,12 +114,14 @@ export function shapeBuilder({ worker, progress }) {
       const pins = await si.pins;
       const trails = await pinTrails(si, pins, stopped);
       if (!trails) return { si };
+      const t1 = performance.now();
       const frame = await si.at(choice.t);
+      const atMs = performance.now() - t1;
       step();
       entry.outcome = 'built';
       entry.ms = performance.now() - t0;
       return {
-        si, corr, pins, trails, frame, t: choice.t, ms: entry.ms, entry,
+        si, corr, pins, trails, frame, t: choice.t, ms: entry.ms, atMs, entry,
         counts: choice.keys.map((p) => p.length), resampled: vk,
         warn: dropped ? `${dropped} pin key(s) refer to vertices beyond the ${N} common vertices and are ignored.` : '',
       };
