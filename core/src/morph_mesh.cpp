@@ -5,11 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <limits>
 #include <utility>
 
 #include "morph_internal.hpp"
+#include "parallel.hpp"
 
 namespace inbetween {
 
@@ -215,50 +214,34 @@ MeshGrid interpolateGrid(const MeshGrid& a, const MeshGrid& b, double t) {
 
 namespace detail {
 
-struct MeshKernel {
-    int w = 0, h = 0;
-    std::vector<float> a, b;
-    MeshGrid ga, gb;
-    bool simd = true;
-    std::uint8_t* warpOut[2] = {nullptr, nullptr};  // frameAndWarps: where the two warps go
-    // Reused per warp.
-    std::vector<float> aux, wa, rowBuf;  // float RGBA: auxiliary image, A's warp, one row
-    std::vector<float> edges;         // pass 2: per column, its h + 1 source-y edges
-    std::vector<double> colSrc, colAux, rowAux, rowDst;
-    std::vector<float> lineBuf;
+// The work space of one band of rows or columns: every thread has its own.
+struct MeshScratch {
     Pchip sp;
+    // Per pixel line of the band, the grid lines' crossings: the 1D map of that line goes from
+    // mapFrom (output coordinate) to mapTo (input coordinate).
+    std::vector<double> mapFrom, mapTo;
+    std::vector<float> edges;       // pass 1: the source x of one row's pixel edges
+    std::vector<float> rowA, rowB;  // pass 2: one row of the band, per warp
 
-    void init(int width, int height) {
-        w = width;
-        h = height;
-        const std::size_t n = 4u * static_cast<std::size_t>(w) * h;
-        aux.resize(n);
-        wa.resize(n);
-        rowBuf.resize(4u * static_cast<std::size_t>(w));
-        edges.resize(static_cast<std::size_t>(w) * (h + 1));
-        lineBuf.resize(static_cast<std::size_t>(std::max(w, h)) + 1);
-    }
-
-    // A 1D map through (from[i], to[i]), dropping points that would fold (from not
-    // increasing), into sp.
-    void fitMap(const double* from, const double* to, int n, std::ptrdiff_t stride) {
+    // The map of one pixel line through (from[i], to[i]), dropping points that would fold
+    // (from not increasing), into sp.
+    void fitMap(const double* from, const double* to, int n) {
         sp.x.clear();
         sp.y.clear();
         for (int i = 0; i < n; ++i) {
-            const double f = from[i * stride], v = to[i * stride];
-            if (!sp.x.empty() && !(f > sp.x.back() + 1e-9)) continue;
-            sp.x.push_back(f);
-            sp.y.push_back(v);
+            if (!sp.x.empty() && !(from[i] > sp.x.back() + 1e-9)) continue;
+            sp.x.push_back(from[i]);
+            sp.y.push_back(to[i]);
         }
         sp.fit();
     }
 
     // Grid line k of `lines` as a curve value(k, i) over along(k, i), i over its `knots`
-    // grid points, sampled at the integer positions 0 .. samples - 1: sample s of line k goes
-    // to out[s * lines + k] (one row of crossings per pixel line).
+    // grid points, sampled at the integer positions first .. first + count - 1: sample s goes
+    // to out[(s - first) * lines + k] (one row of crossings per pixel line).
     template <class Along, class Value>
-    void sampleLines(int lines, int knots, int samples, Along along, Value value, std::vector<double>& out) {
-        out.resize(static_cast<std::size_t>(lines) * samples);
+    void sampleLines(int lines, int knots, int first, int count, Along along, Value value, std::vector<double>& out) {
+        out.resize(static_cast<std::size_t>(lines) * count);
         double* o = out.data();
         for (int k = 0; k < lines; ++k) {
             sp.x.resize(knots);
@@ -268,59 +251,119 @@ struct MeshKernel {
                 sp.y[i] = value(k, i);
             }
             sp.fit();
-            sp.evalIncreasing(0.0, 1.0, samples, 0.0,
+            sp.evalIncreasing(static_cast<double>(first), 1.0, count, 0.0,
                               [&](int s, double v) { o[static_cast<std::size_t>(s) * lines + k] = v; });
         }
     }
+};
 
-    // The two-pass warp of src (float RGBA) from grid `from` to grid `to` into dst.
-    // Each destination row is made in rowBuf and handed to sink(y, row) (so a frame can
-    // dissolve it at once instead of storing the second warp).
-    template <class Sink>
-    void warp(const float* src, const MeshGrid& from, const MeshGrid& to, Sink&& sink) {
-        const int cols = from.cols, rows = from.rows;
+// The mesh warp as its two passes, each over a range of its own lines (Smythe 1990):
+// pass 1 resamples rows of the source into the auxiliary image, pass 2 columns of the
+// auxiliary image into the destination. A row of pass 1 reads one source row; a column of
+// pass 2 reads one column of the auxiliary image: bands of rows, then bands of columns, are
+// independent, so threads (or workers, each with its own morph) can share a frame, and every
+// pixel is computed by the same operations whatever the bands.
+struct MeshKernel {
+    int w = 0, h = 0;
+    std::vector<float> a, b;
+    MeshGrid ga, gb;
+    bool simd = true;
+    // The first pass of both warps (float RGBA): row y holds A's auxiliary row y (4 w floats),
+    // then B's. A single warp (warpA, warpB, meshWarp) uses its own half.
+    std::vector<float> firstPass;
+    // Pass 2, per warp: the auxiliary y of every destination pixel edge, column x's h + 1 at
+    // x * (h + 1) (a band of columns writes its own part).
+    std::vector<float> edgesA, edgesB;
+
+    void init(int width, int height) {
+        w = width;
+        h = height;
+        firstPass.resize(8u * static_cast<std::size_t>(w) * h);
+        edgesA.resize(static_cast<std::size_t>(w) * (h + 1));
+        edgesB.resize(edgesA.size());
+    }
+
+    std::ptrdiff_t firstPassStride() const { return 8 * static_cast<std::ptrdiff_t>(w); }
+
+    // Pass 1 (Figs. 106-107) of the warp of src (float RGBA, w x h) from grid `from` to grid
+    // `to`, rows [y0, y1): auxiliary row y goes to aux + (y - y0) * auxStride.
+    void firstPassRows(const float* src, const MeshGrid& from, const MeshGrid& to, int y0, int y1, float* aux,
+                       std::ptrdiff_t auxStride, MeshScratch& s) const {
+        const int cols = from.cols, rows = from.rows, n = y1 - y0;
         auto P = [&](const MeshGrid& g, int r, int c) { return g.points[static_cast<std::size_t>(r) * cols + c]; };
-        // Pass 1 (Figs. 106-107). Grid column c as curves x(y) over the source rows' y: in the
-        // source (x of `from`) and in the auxiliary grid (x of `to`, y of `from`).
-        sampleLines(cols, rows, h, [&](int c, int r) { return P(from, r, c).y; },
-                    [&](int c, int r) { return P(from, r, c).x; }, colSrc);
-        sampleLines(cols, rows, h, [&](int c, int r) { return P(from, r, c).y; },
-                    [&](int c, int r) { return P(to, r, c).x; }, colAux);
-        for (int y = 0; y < h; ++y) {
-            // Scanline y: auxiliary x -> source x through the columns' crossings.
-            fitMap(&colAux[static_cast<std::size_t>(y) * cols], &colSrc[static_cast<std::size_t>(y) * cols], cols, 1);
-            float* e = lineBuf.data();
-            sp.evalIncreasing(-0.5, 1.0, w + 1, 1.0, [&](int i, double v) { e[i] = static_cast<float>(v); });
-            const float* srow = src + 4 * static_cast<std::size_t>(y) * w;
-            float* arow = aux.data() + 4 * static_cast<std::size_t>(y) * w;
+        // Grid column c as curves x(y) over the source rows' y: in the auxiliary grid (x of
+        // `to`, y of `from`) and in the source (x of `from`).
+        s.sampleLines(cols, rows, y0, n, [&](int c, int r) { return P(from, r, c).y; },
+                      [&](int c, int r) { return P(to, r, c).x; }, s.mapFrom);
+        s.sampleLines(cols, rows, y0, n, [&](int c, int r) { return P(from, r, c).y; },
+                      [&](int c, int r) { return P(from, r, c).x; }, s.mapTo);
+        s.edges.resize(static_cast<std::size_t>(w) + 1);
+        float* e = s.edges.data();
+        for (int i = 0; i < n; ++i) {
+            // Scanline y0 + i: auxiliary x -> source x through the columns' crossings.
+            s.fitMap(&s.mapFrom[static_cast<std::size_t>(i) * cols], &s.mapTo[static_cast<std::size_t>(i) * cols], cols);
+            s.sp.evalIncreasing(-0.5, 1.0, w + 1, 1.0, [&](int k, double v) { e[k] = static_cast<float>(v); });
+            const float* srow = src + 4 * static_cast<std::size_t>(y0 + i) * w;
+            float* arow = aux + auxStride * i;
             if (simd)
                 for (int x = 0; x < w; ++x) boxAverage<true>(srow, 4, w, e[x], e[x + 1], arow + 4 * x);
             else
                 for (int x = 0; x < w; ++x) boxAverage<false>(srow, 4, w, e[x], e[x + 1], arow + 4 * x);
         }
-        // Pass 2 (Fig. 108). Grid row r as curves y(x) over the destination columns' x: in the
-        // auxiliary grid (y of `from`) and in the destination (y of `to`), both at x of `to`.
-        sampleLines(rows, cols, w, [&](int r, int c) { return P(to, r, c).x; },
-                    [&](int r, int c) { return P(from, r, c).y; }, rowAux);
-        sampleLines(rows, cols, w, [&](int r, int c) { return P(to, r, c).x; },
-                    [&](int r, int c) { return P(to, r, c).y; }, rowDst);
-        for (int x = 0; x < w; ++x) {
-            // Column x: destination y -> auxiliary y through the rows' crossings.
-            fitMap(&rowDst[static_cast<std::size_t>(x) * rows], &rowAux[static_cast<std::size_t>(x) * rows], rows, 1);
-            float* ex = &edges[static_cast<std::size_t>(x) * (h + 1)];  // column-major: contiguous writes
-            sp.evalIncreasing(-0.5, 1.0, h + 1, 1.0, [&](int i, double v) { ex[i] = static_cast<float>(v); });
-        }
-        // Resample row by row (the columns' reads stay in a few neighbouring rows: cache-friendly).
-        float* drow = rowBuf.data();
+    }
+
+    // Pass 2 (Fig. 108), its maps: for columns [x0, x1) of the warp from `from` to `to`, the
+    // auxiliary y of every destination pixel edge, h + 1 per column, column by column from
+    // edges (column x0's).
+    void columnEdges(const MeshGrid& from, const MeshGrid& to, int x0, int x1, MeshScratch& s, float* edges) const {
+        const int cols = from.cols, rows = from.rows, n = x1 - x0;
+        auto P = [&](const MeshGrid& g, int r, int c) { return g.points[static_cast<std::size_t>(r) * cols + c]; };
+        // Grid row r as curves y(x) over the destination columns' x: in the destination (y of
+        // `to`) and in the auxiliary grid (y of `from`), both at x of `to`.
+        s.sampleLines(rows, cols, x0, n, [&](int r, int c) { return P(to, r, c).x; },
+                      [&](int r, int c) { return P(to, r, c).y; }, s.mapFrom);
+        s.sampleLines(rows, cols, x0, n, [&](int r, int c) { return P(to, r, c).x; },
+                      [&](int r, int c) { return P(from, r, c).y; }, s.mapTo);
         const std::size_t es = static_cast<std::size_t>(h) + 1;
+        for (int i = 0; i < n; ++i) {
+            // Column x0 + i: destination y -> auxiliary y through the rows' crossings.
+            s.fitMap(&s.mapFrom[static_cast<std::size_t>(i) * rows], &s.mapTo[static_cast<std::size_t>(i) * rows], rows);
+            float* ex = &edges[static_cast<std::size_t>(i) * es];  // column-major: contiguous writes
+            s.sp.evalIncreasing(-0.5, 1.0, h + 1, 1.0, [&](int k, double v) { ex[k] = static_cast<float>(v); });
+        }
+    }
+
+    // Pass 2, row y of n columns: column i of the auxiliary image at aux + 4 i (rows auxStride
+    // apart), its edges at edges[i * (h + 1)], resampled into out[4 i ..].
+    void resampleRow(const float* aux, std::ptrdiff_t auxStride, const float* edges, int n, int y, float* out) const {
+        const std::size_t es = static_cast<std::size_t>(h) + 1;
+        const float* e = &edges[static_cast<std::size_t>(y)];  // e[i * es], e[i * es + 1]
+        if (simd)
+            for (int i = 0; i < n; ++i) boxAverage<true>(aux + 4 * i, auxStride, h, e[i * es], e[i * es + 1], out + 4 * i);
+        else
+            for (int i = 0; i < n; ++i) boxAverage<false>(aux + 4 * i, auxStride, h, e[i * es], e[i * es + 1], out + 4 * i);
+    }
+
+    // Pass 2 of both warps to the grid `mid`, columns [x0, x1): A's auxiliary column x0 at
+    // auxA, B's at auxB (rows auxStride apart; auxB null for A's warp alone). Each destination
+    // row of the band goes to sink(y, rowA, rowB), row by row (the columns' reads stay in a few
+    // neighbouring rows: cache-friendly).
+    template <class Sink>
+    void secondPassColumns(const float* auxA, const float* auxB, std::ptrdiff_t auxStride, const MeshGrid& fromA,
+                           const MeshGrid& fromB, const MeshGrid& mid, int x0, int x1, MeshScratch& s,
+                           Sink&& sink) {
+        const int n = x1 - x0;
+        const std::size_t rowN = 4u * static_cast<std::size_t>(n);
+        float* ea = edgesA.data() + static_cast<std::size_t>(x0) * (h + 1);
+        float* eb = edgesB.data() + static_cast<std::size_t>(x0) * (h + 1);
+        columnEdges(fromA, mid, x0, x1, s, ea);
+        if (auxB) columnEdges(fromB, mid, x0, x1, s, eb);
+        s.rowA.resize(rowN);
+        s.rowB.resize(auxB ? rowN : 0);
         for (int y = 0; y < h; ++y) {
-            const float* e = &edges[static_cast<std::size_t>(y)];  // e[x * es], e[x * es + 1]
-            const std::ptrdiff_t stride = 4 * static_cast<std::ptrdiff_t>(w);
-            if (simd)
-                for (int x = 0; x < w; ++x) boxAverage<true>(aux.data() + 4 * x, stride, h, e[x * es], e[x * es + 1], drow + 4 * x);
-            else
-                for (int x = 0; x < w; ++x) boxAverage<false>(aux.data() + 4 * x, stride, h, e[x * es], e[x * es + 1], drow + 4 * x);
-            sink(y, static_cast<const float*>(drow));
+            resampleRow(auxA, auxStride, ea, n, y, s.rowA.data());
+            if (auxB) resampleRow(auxB, auxStride, eb, n, y, s.rowB.data());
+            sink(y, static_cast<const float*>(s.rowA.data()), static_cast<const float*>(s.rowB.data()));
         }
     }
 
@@ -338,27 +381,85 @@ struct MeshKernel {
         for (; i < n; ++i) out[i] = toByte(u * pa[i] + v * pb[i]);
     }
 
-    // which: 0 = A, 1 = B, 2 = the dissolved frame.
-    void render(double t, int which, std::uint8_t* out) {
+    // Rows [y0, y1) of the first pass of both warps at t into out, in firstPass's layout
+    // (8 w floats per row).
+    void firstPassBand(double t, int y0, int y1, float* out) const {
         const MeshGrid mid = lerpGrid(ga, gb, t);
-        const std::size_t rowN = 4u * static_cast<std::size_t>(w);
-        if (which != 2) {  // one warp, rounded row by row
-            warp(which == 0 ? a.data() : b.data(), which == 0 ? ga : gb, mid,
-                 [&](int y, const float* row) { toBytes(row, row, 1.0f, 0.0f, rowN, out + rowN * y, simd); });
-            return;
-        }
-        // A's warp is stored; B's is dissolved with it row by row as it is made (frameAndWarps:
-        // both warps are rounded on the way too).
-        warp(a.data(), ga, mid, [&](int y, const float* row) {
-            std::memcpy(wa.data() + rowN * y, row, rowN * sizeof(float));
-            if (warpOut[0]) toBytes(row, row, 1.0f, 0.0f, rowN, warpOut[0] + rowN * y, simd);
-        });
-        const float u = static_cast<float>(1.0 - t), v = static_cast<float>(t);
-        warp(b.data(), gb, mid, [&](int y, const float* row) {
-            toBytes(wa.data() + rowN * y, row, u, v, rowN, out + rowN * y, simd);
-            if (warpOut[1]) toBytes(row, row, 1.0f, 0.0f, rowN, warpOut[1] + rowN * y, simd);
+        const std::ptrdiff_t stride = firstPassStride();
+        const std::size_t grain = static_cast<std::size_t>(std::max(1, kPixelsPerTask / w));
+        parallel_for(static_cast<std::size_t>(y1 - y0), grain, [&](auto i0, auto i1) {
+            MeshScratch s;
+            const int b0 = y0 + static_cast<int>(i0), b1 = y0 + static_cast<int>(i1);
+            float* o = out + stride * static_cast<std::ptrdiff_t>(i0);
+            firstPassRows(a.data(), ga, mid, b0, b1, o, stride, s);
+            firstPassRows(b.data(), gb, mid, b0, b1, o + 4 * w, stride, s);
         });
     }
+
+    // Columns [x0, x1) of the frame at t from the first pass `aux` (A's column x0 at aux, B's
+    // at aux + bOffset, rows auxStride apart) into out (column x0 of row y at out + y *
+    // outStride), dissolved; warpA / warpB (if not null, laid out like out) get the warps.
+    void frameBand(double t, const float* aux, std::ptrdiff_t bOffset, std::ptrdiff_t auxStride, int x0, int x1,
+                   std::uint8_t* out, std::ptrdiff_t outStride, std::uint8_t* warpA = nullptr,
+                   std::uint8_t* warpB = nullptr) {
+        const MeshGrid mid = lerpGrid(ga, gb, t);
+        const float u = static_cast<float>(1.0 - t), v = static_cast<float>(t);
+        const std::size_t grain = static_cast<std::size_t>(std::max(1, kPixelsPerTask / h));
+        parallel_for(static_cast<std::size_t>(x1 - x0), grain, [&](auto i0, auto i1) {
+            MeshScratch s;
+            const int b0 = x0 + static_cast<int>(i0), b1 = x0 + static_cast<int>(i1);
+            const std::ptrdiff_t at = 4 * static_cast<std::ptrdiff_t>(i0);
+            const std::size_t rowN = 4u * static_cast<std::size_t>(b1 - b0);
+            secondPassColumns(aux + at, aux + bOffset + at, auxStride, ga, gb, mid, b0, b1, s,
+                              [&](int y, const float* ra, const float* rb) {
+                                  const std::ptrdiff_t o = outStride * y + at;
+                                  toBytes(ra, rb, u, v, rowN, out + o, simd);
+                                  if (warpA) toBytes(ra, ra, 1.0f, 0.0f, rowN, warpA + o, simd);
+                                  if (warpB) toBytes(rb, rb, 1.0f, 0.0f, rowN, warpB + o, simd);
+                              });
+        });
+    }
+
+    // The whole warp of src from grid `from` to grid `to`, rounded, into out (w x h RGBA8):
+    // pass 1 into the first half of firstPass's rows, then pass 2.
+    void warp(const float* src, const MeshGrid& from, const MeshGrid& to, std::uint8_t* out) {
+        const std::ptrdiff_t stride = firstPassStride();
+        float* aux = firstPass.data();
+        parallel_for(static_cast<std::size_t>(h), static_cast<std::size_t>(std::max(1, kPixelsPerTask / w)),
+                     [&](auto i0, auto i1) {
+                         MeshScratch s;
+                         firstPassRows(src, from, to, static_cast<int>(i0), static_cast<int>(i1),
+                                       aux + stride * static_cast<std::ptrdiff_t>(i0), stride, s);
+                     });
+        const std::ptrdiff_t outStride = 4 * static_cast<std::ptrdiff_t>(w);
+        parallel_for(static_cast<std::size_t>(w), static_cast<std::size_t>(std::max(1, kPixelsPerTask / h)),
+                     [&](auto i0, auto i1) {
+                         MeshScratch s;
+                         const int b0 = static_cast<int>(i0), b1 = static_cast<int>(i1);
+                         const std::size_t rowN = 4u * static_cast<std::size_t>(b1 - b0);
+                         secondPassColumns(aux + 4 * b0, nullptr, stride, from, from, to, b0, b1, s,
+                                           [&](int y, const float* r, const float*) {
+                                               toBytes(r, r, 1.0f, 0.0f, rowN, out + outStride * y + 4 * b0, simd);
+                                           });
+                     });
+    }
+
+    // which: 0 = A warped, 1 = B warped, 2 = the dissolved frame (with both warps rounded into
+    // warpA / warpB when not null).
+    void render(double t, int which, std::uint8_t* out, std::uint8_t* warpA = nullptr, std::uint8_t* warpB = nullptr) {
+        if (which != 2) {
+            const MeshGrid mid = lerpGrid(ga, gb, t);
+            warp(which == 0 ? a.data() : b.data(), which == 0 ? ga : gb, mid, out);
+            return;
+        }
+        firstPassBand(t, 0, h, firstPass.data());
+        frameBand(t, firstPass.data(), 4 * static_cast<std::ptrdiff_t>(w), firstPassStride(), 0, w, out,
+                  4 * static_cast<std::ptrdiff_t>(w), warpA, warpB);
+    }
+
+    // Pixels of one task of parallel_for (a band of rows or columns): enough to outweigh its
+    // start and its grid lines' sampling.
+    static constexpr int kPixelsPerTask = 16384;
 };
 
 }  // namespace detail
@@ -373,10 +474,7 @@ Image meshWarp(const Image& src, const MeshGrid& from, const MeshGrid& to) {
     k.init(src.width, src.height);
     const std::vector<float> f = toFloat(src);
     Image out{src.width, src.height, std::vector<std::uint8_t>(src.data.size())};
-    const std::size_t rowN = 4u * static_cast<std::size_t>(src.width);
-    k.warp(f.data(), from, to, [&](int y, const float* row) {
-        detail::MeshKernel::toBytes(row, row, 1.0f, 0.0f, rowN, out.data.data() + rowN * y, true);
-    });
+    k.warp(f.data(), from, to, out.data.data());
     return out;
 }
 
@@ -422,10 +520,7 @@ void MeshMorph::frame(double t, std::uint8_t* out) {
 }
 void MeshMorph::frameAndWarps(double t, std::uint8_t* frame, std::uint8_t* warpA, std::uint8_t* warpB) {
     requireT(t, "MeshMorph.frameAndWarps");
-    k_->warpOut[0] = warpA;
-    k_->warpOut[1] = warpB;
-    k_->render(t, 2, frame);  // throws nothing past the check above
-    k_->warpOut[0] = k_->warpOut[1] = nullptr;
+    k_->render(t, 2, frame, warpA, warpB);
 }
 void MeshMorph::warpA(double t, std::uint8_t* out) {
     requireT(t, "MeshMorph.warpA");
@@ -434,6 +529,21 @@ void MeshMorph::warpA(double t, std::uint8_t* out) {
 void MeshMorph::warpB(double t, std::uint8_t* out) {
     requireT(t, "MeshMorph.warpB");
     k_->render(t, 1, out);
+}
+void MeshMorph::firstPassRows(double t, int y0, int y1, float* out) const {
+    const char* fn = "MeshMorph.firstPassRows";
+    requireT(t, fn);
+    if (y0 < 0 || y1 > k_->h || y0 >= y1)
+        fail(fn, ": rows must satisfy 0 <= y0 < y1 <= height = ", k_->h, " (got ", y0, ", ", y1, ")");
+    k_->firstPassBand(t, y0, y1, out);
+}
+void MeshMorph::frameColumns(double t, const float* firstPass, int x0, int x1, std::uint8_t* out) {
+    const char* fn = "MeshMorph.frameColumns";
+    requireT(t, fn);
+    if (x0 < 0 || x1 > k_->w || x0 >= x1)
+        fail(fn, ": columns must satisfy 0 <= x0 < x1 <= width = ", k_->w, " (got ", x0, ", ", x1, ")");
+    const std::ptrdiff_t n = x1 - x0;
+    k_->frameBand(t, firstPass, 4 * n, 8 * n, x0, x1, out, 4 * n);
 }
 Image MeshMorph::frame(double t) { return renderedImage(k_->w, k_->h, [&](std::uint8_t* o) { frame(t, o); }); }
 Image MeshMorph::warpA(double t) { return renderedImage(k_->w, k_->h, [&](std::uint8_t* o) { warpA(t, o); }); }
