@@ -259,17 +259,20 @@ struct MeshScratch {
 
 // The mesh warp as its two passes, each over a range of its own lines (Smythe 1990):
 // pass 1 resamples rows of the source into the auxiliary image, pass 2 columns of the
-// auxiliary image into the destination. A row of pass 1 reads one source row; a column of
-// pass 2 reads one column of the auxiliary image: bands of rows, then bands of columns, are
-// independent, so threads (or workers, each with its own morph) can share a frame, and every
-// pixel is computed by the same operations whatever the bands.
+// auxiliary image into the destination. A pixel of pass 1 reads one source row, through that
+// row's map; a column of pass 2 reads one column of the auxiliary image. So bands of rows of
+// pass 1, then bands of columns of pass 2, are independent (threads sharing the auxiliary
+// image), and so is a band of columns of both passes (workers that share nothing: pass 1 made
+// for just the columns that pass 2 reads). Every pixel is computed by the same operations
+// whatever the bands.
 struct MeshKernel {
     int w = 0, h = 0;
     std::vector<float> a, b;
     MeshGrid ga, gb;
     bool simd = true;
-    // The first pass of both warps (float RGBA): row y holds A's auxiliary row y (4 w floats),
-    // then B's. A single warp (warpA, warpB, meshWarp) uses its own half.
+    // The first pass (float RGBA) of both warps for a band of n columns: row y holds A's
+    // 4 n floats, then B's (8 n floats a row); a single warp (warpA, warpB, meshWarp) uses
+    // rows of 8 w floats, A's half.
     std::vector<float> firstPass;
     // Pass 2, per warp: the auxiliary y of every destination pixel edge, column x's h + 1 at
     // x * (h + 1) (a band of columns writes its own part).
@@ -283,13 +286,12 @@ struct MeshKernel {
         edgesB.resize(edgesA.size());
     }
 
-    std::ptrdiff_t firstPassStride() const { return 8 * static_cast<std::ptrdiff_t>(w); }
-
     // Pass 1 (Figs. 106-107) of the warp of src (float RGBA, w x h) from grid `from` to grid
-    // `to`, rows [y0, y1): auxiliary row y goes to aux + (y - y0) * auxStride.
-    void firstPassRows(const float* src, const MeshGrid& from, const MeshGrid& to, int y0, int y1, float* aux,
-                       std::ptrdiff_t auxStride, MeshScratch& s) const {
-        const int cols = from.cols, rows = from.rows, n = y1 - y0;
+    // `to`, rows [y0, y1), columns [x0, x1): auxiliary pixel (x, y) goes to
+    // aux + (y - y0) * auxStride + 4 (x - x0).
+    void firstPassRows(const float* src, const MeshGrid& from, const MeshGrid& to, int y0, int y1, int x0, int x1,
+                       float* aux, std::ptrdiff_t auxStride, MeshScratch& s) const {
+        const int cols = from.cols, rows = from.rows, n = y1 - y0, nx = x1 - x0;
         auto P = [&](const MeshGrid& g, int r, int c) { return g.points[static_cast<std::size_t>(r) * cols + c]; };
         // Grid column c as curves x(y) over the source rows' y: in the auxiliary grid (x of
         // `to`, y of `from`) and in the source (x of `from`).
@@ -297,18 +299,19 @@ struct MeshKernel {
                       [&](int c, int r) { return P(to, r, c).x; }, s.mapFrom);
         s.sampleLines(cols, rows, y0, n, [&](int c, int r) { return P(from, r, c).y; },
                       [&](int c, int r) { return P(from, r, c).x; }, s.mapTo);
-        s.edges.resize(static_cast<std::size_t>(w) + 1);
+        s.edges.resize(static_cast<std::size_t>(nx) + 1);
         float* e = s.edges.data();
         for (int i = 0; i < n; ++i) {
-            // Scanline y0 + i: auxiliary x -> source x through the columns' crossings.
+            // Scanline y0 + i: auxiliary x -> source x through the columns' crossings, at the
+            // band's pixel edges x0 - 0.5 .. x1 - 0.5.
             s.fitMap(&s.mapFrom[static_cast<std::size_t>(i) * cols], &s.mapTo[static_cast<std::size_t>(i) * cols], cols);
-            s.sp.evalIncreasing(-0.5, 1.0, w + 1, 1.0, [&](int k, double v) { e[k] = static_cast<float>(v); });
+            s.sp.evalIncreasing(x0 - 0.5, 1.0, nx + 1, 1.0, [&](int k, double v) { e[k] = static_cast<float>(v); });
             const float* srow = src + 4 * static_cast<std::size_t>(y0 + i) * w;
             float* arow = aux + auxStride * i;
             if (simd)
-                for (int x = 0; x < w; ++x) boxAverage<true>(srow, 4, w, e[x], e[x + 1], arow + 4 * x);
+                for (int x = 0; x < nx; ++x) boxAverage<true>(srow, 4, w, e[x], e[x + 1], arow + 4 * x);
             else
-                for (int x = 0; x < w; ++x) boxAverage<false>(srow, 4, w, e[x], e[x + 1], arow + 4 * x);
+                for (int x = 0; x < nx; ++x) boxAverage<false>(srow, 4, w, e[x], e[x + 1], arow + 4 * x);
         }
     }
 
@@ -381,19 +384,21 @@ struct MeshKernel {
         for (; i < n; ++i) out[i] = toByte(u * pa[i] + v * pb[i]);
     }
 
-    // Rows [y0, y1) of the first pass of both warps at t into out, in firstPass's layout
-    // (8 w floats per row).
-    void firstPassBand(double t, int y0, int y1, float* out) const {
+    // Columns [x0, x1) of the first pass of both warps at t, every row, into firstPass: row y
+    // holds A's 4 (x1 - x0) floats, then B's. Bands of rows in parallel.
+    void firstPassColumns(double t, int x0, int x1) {
         const MeshGrid mid = lerpGrid(ga, gb, t);
-        const std::ptrdiff_t stride = firstPassStride();
-        const std::size_t grain = static_cast<std::size_t>(std::max(1, kPixelsPerTask / w));
-        parallel_for(static_cast<std::size_t>(y1 - y0), grain, [&](auto i0, auto i1) {
-            MeshScratch s;
-            const int b0 = y0 + static_cast<int>(i0), b1 = y0 + static_cast<int>(i1);
-            float* o = out + stride * static_cast<std::ptrdiff_t>(i0);
-            firstPassRows(a.data(), ga, mid, b0, b1, o, stride, s);
-            firstPassRows(b.data(), gb, mid, b0, b1, o + 4 * w, stride, s);
-        });
+        const int n = x1 - x0;
+        const std::ptrdiff_t stride = 8 * static_cast<std::ptrdiff_t>(n);
+        float* out = firstPass.data();
+        parallel_for(static_cast<std::size_t>(h), static_cast<std::size_t>(std::max(1, kPixelsPerTask / n)),
+                     [&](auto i0, auto i1) {
+                         MeshScratch s;
+                         const int y0 = static_cast<int>(i0), y1 = static_cast<int>(i1);
+                         float* o = out + stride * y0;
+                         firstPassRows(a.data(), ga, mid, y0, y1, x0, x1, o, stride, s);
+                         firstPassRows(b.data(), gb, mid, y0, y1, x0, x1, o + 4 * n, stride, s);
+                     });
     }
 
     // Columns [x0, x1) of the frame at t from the first pass `aux` (A's column x0 at aux, B's
@@ -423,12 +428,12 @@ struct MeshKernel {
     // The whole warp of src from grid `from` to grid `to`, rounded, into out (w x h RGBA8):
     // pass 1 into the first half of firstPass's rows, then pass 2.
     void warp(const float* src, const MeshGrid& from, const MeshGrid& to, std::uint8_t* out) {
-        const std::ptrdiff_t stride = firstPassStride();
+        const std::ptrdiff_t stride = 8 * static_cast<std::ptrdiff_t>(w);
         float* aux = firstPass.data();
         parallel_for(static_cast<std::size_t>(h), static_cast<std::size_t>(std::max(1, kPixelsPerTask / w)),
                      [&](auto i0, auto i1) {
                          MeshScratch s;
-                         firstPassRows(src, from, to, static_cast<int>(i0), static_cast<int>(i1),
+                         firstPassRows(src, from, to, static_cast<int>(i0), static_cast<int>(i1), 0, w,
                                        aux + stride * static_cast<std::ptrdiff_t>(i0), stride, s);
                      });
         const std::ptrdiff_t outStride = 4 * static_cast<std::ptrdiff_t>(w);
@@ -452,9 +457,16 @@ struct MeshKernel {
             warp(which == 0 ? a.data() : b.data(), which == 0 ? ga : gb, mid, out);
             return;
         }
-        firstPassBand(t, 0, h, firstPass.data());
-        frameBand(t, firstPass.data(), 4 * static_cast<std::ptrdiff_t>(w), firstPassStride(), 0, w, out,
-                  4 * static_cast<std::ptrdiff_t>(w), warpA, warpB);
+        frameColumns(t, 0, w, out, 4 * static_cast<std::ptrdiff_t>(w), warpA, warpB);
+    }
+
+    // Columns [x0, x1) of the frame at t: pass 1 for just those columns (every row), then
+    // pass 2 over them; out as for frameBand.
+    void frameColumns(double t, int x0, int x1, std::uint8_t* out, std::ptrdiff_t outStride,
+                      std::uint8_t* warpA = nullptr, std::uint8_t* warpB = nullptr) {
+        const std::ptrdiff_t n = x1 - x0;
+        firstPassColumns(t, x0, x1);
+        frameBand(t, firstPass.data(), 4 * n, 8 * n, x0, x1, out, outStride, warpA, warpB);
     }
 
     // Pixels of one task of parallel_for (a band of rows or columns): enough to outweigh its
@@ -530,20 +542,12 @@ void MeshMorph::warpB(double t, std::uint8_t* out) {
     requireT(t, "MeshMorph.warpB");
     k_->render(t, 1, out);
 }
-void MeshMorph::firstPassRows(double t, int y0, int y1, float* out) const {
-    const char* fn = "MeshMorph.firstPassRows";
-    requireT(t, fn);
-    if (y0 < 0 || y1 > k_->h || y0 >= y1)
-        fail(fn, ": rows must satisfy 0 <= y0 < y1 <= height = ", k_->h, " (got ", y0, ", ", y1, ")");
-    k_->firstPassBand(t, y0, y1, out);
-}
-void MeshMorph::frameColumns(double t, const float* firstPass, int x0, int x1, std::uint8_t* out) {
+void MeshMorph::frameColumns(double t, int x0, int x1, std::uint8_t* out) {
     const char* fn = "MeshMorph.frameColumns";
     requireT(t, fn);
     if (x0 < 0 || x1 > k_->w || x0 >= x1)
         fail(fn, ": columns must satisfy 0 <= x0 < x1 <= width = ", k_->w, " (got ", x0, ", ", x1, ")");
-    const std::ptrdiff_t n = x1 - x0;
-    k_->frameBand(t, firstPass, 4 * n, 8 * n, x0, x1, out, 4 * n);
+    k_->frameColumns(t, x0, x1, out, 4 * static_cast<std::ptrdiff_t>(x1 - x0));
 }
 Image MeshMorph::frame(double t) { return renderedImage(k_->w, k_->h, [&](std::uint8_t* o) { frame(t, o); }); }
 Image MeshMorph::warpA(double t) { return renderedImage(k_->w, k_->h, [&](std::uint8_t* o) { warpA(t, o); }); }

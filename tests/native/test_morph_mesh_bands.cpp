@@ -1,17 +1,24 @@
 // SPDX-License-Identifier: MIT
-// The mesh morph's two passes over bands (MeshMorph::firstPassRows, frameColumns), as
-// threads and workers split a frame: any bands give the bytes of frame(t), and both the
-// first pass and the frame match a straightforward per-pixel two-pass warp written here in
-// double precision from the method (Figs. 106-108: Smythe's auxiliary grid, monotone cubic
-// grid lines, box-filtered 1D resampling).
+// The mesh morph over bands: of columns (MeshMorph::frameColumns), as workers split a frame,
+// and of rows, then columns, on the library's threads (frame, warps, meshWarp): any bands and
+// any thread count give the bytes of frame(t); and the warps and the frame match a
+// straightforward per-pixel two-pass warp written here in double precision from the method
+// (Figs. 106-108: Smythe's auxiliary grid, monotone cubic grid lines, box-filtered 1D
+// resampling).
 #include "helpers.hpp"
 
 #include "inbetween/errors.hpp"
 #include "inbetween/morph.hpp"
+#include "inbetween/parallel.hpp"
+#include "../../core/src/parallel.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <thread>
+#include <utility>
 #include <vector>
 
 using namespace inbetween;
@@ -164,107 +171,127 @@ MeshGrid lerp(const MeshGrid& a, const MeshGrid& b, double t) {
     return g;
 }
 
-// Bands [cuts[k], cuts[k + 1]) of n lines.
-std::vector<int> cutsOf(int n, std::vector<int> inner) {
-    std::vector<int> c{0};
-    for (int v : inner)
-        if (v > c.back() && v < n) c.push_back(v);
-    c.push_back(n);
-    return c;
-}
-
-// frame(t) made band by band: firstPassRows over the row cuts into one first pass, then
-// frameColumns over the column cuts, each band reading its columns of the first pass.
-std::vector<std::uint8_t> frameInBands(MeshMorph& m, double t, const std::vector<int>& rowCuts,
-                                       const std::vector<int>& colCuts, std::vector<float>& firstPass) {
+// frame(t) made band by band: frameColumns over [cuts[k], cuts[k + 1]), each band copied into
+// its columns of the frame.
+std::vector<std::uint8_t> frameInBands(MeshMorph& m, double t, const std::vector<int>& cuts) {
     const int w = m.width(), h = m.height();
-    firstPass.assign(8u * w * h, -1.0f);
-    for (std::size_t k = 0; k + 1 < rowCuts.size(); ++k)
-        m.firstPassRows(t, rowCuts[k], rowCuts[k + 1], firstPass.data() + 8u * w * rowCuts[k]);
     std::vector<std::uint8_t> frame(4u * w * h);
-    for (std::size_t k = 0; k + 1 < colCuts.size(); ++k) {
-        const int x0 = colCuts[k], n = colCuts[k + 1] - x0;
-        std::vector<float> columns(8u * n * h);
-        for (int y = 0; y < h; ++y)
-            for (int half = 0; half < 2; ++half)  // A's part of the row, then B's
-                std::copy_n(&firstPass[8u * w * y + 4u * w * half + 4u * x0], 4u * n, &columns[8u * n * y + 4u * n * half]);
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+        const int x0 = cuts[k], n = cuts[k + 1] - x0;
         std::vector<std::uint8_t> band(4u * n * h);
-        m.frameColumns(t, columns.data(), x0, x0 + n, band.data());
+        m.frameColumns(t, x0, x0 + n, band.data());
         for (int y = 0; y < h; ++y) std::copy_n(&band[4u * n * y], 4u * n, &frame[4u * (w * y + x0)]);
     }
     return frame;
 }
 
+// The largest difference of the bytes against round(v), v clamped to [0, 255], and how many
+// bytes differ.
+std::pair<int, std::size_t> offBy(const std::vector<std::uint8_t>& bytes, const std::vector<double>& v) {
+    int worst = 0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < bytes.size(); ++i) {
+        const int d = std::abs(bytes[i] - static_cast<int>(std::floor(std::clamp(v[i], 0.0, 255.0) + 0.5)));
+        worst = std::max(worst, d);
+        count += d != 0;
+    }
+    return {worst, count};
+}
+
 }  // namespace
 
-TEST_CASE("meshMorph bands: any bands of rows and columns give frame(t)'s bytes", "[morph]") {
+TEST_CASE("meshMorph bands: any bands of columns give frame(t)'s bytes", "[morph]") {
     const int w = 53, h = 41;
     const Image a = noise(w, h, 5), b = noise(w, h, 6);
     MeshMorph m(a, b, jittered(w, h, 5, 4, 11), jittered(w, h, 5, 4, 12));
-    const std::vector<std::vector<int>> rowCuts = {cutsOf(h, {}), cutsOf(h, {20}), cutsOf(h, {1, 2, 17, 40})};
-    const std::vector<std::vector<int>> colCuts = {cutsOf(w, {}), cutsOf(w, {26}), cutsOf(w, {1, 9, 10, 52})};
-    std::vector<float> whole(8u * w * h), firstPass;
+    const std::vector<std::vector<int>> cuts = {{0, w}, {0, 26, w}, {0, 1, 9, 10, 52, w}};
     for (const double t : {0.0, 0.3, 1.0, 1.4}) {
         const Image frame = m.frame(t);
-        m.firstPassRows(t, 0, h, whole.data());
-        for (std::size_t i = 0; i < rowCuts.size(); ++i) {
-            const std::vector<std::uint8_t> banded = frameInBands(m, t, rowCuts[i], colCuts[i], firstPass);
-            CHECK(firstPass == whole);  // every band wrote its rows, the same floats
-            CHECK(banded == frame.data);
-        }
-        // The whole first pass as it is, for all columns at once.
-        std::vector<std::uint8_t> all(4u * w * h);
-        m.frameColumns(t, whole.data(), 0, w, all.data());
-        CHECK(all == frame.data);
+        for (const std::vector<int>& c : cuts) CHECK(frameInBands(m, t, c) == frame.data);
+    }
+    // One column, one row, one pixel.
+    const Image thin = noise(1, 6, 9), flat = noise(7, 1, 10), dot = noise(1, 1, 11);
+    for (const Image* im : {&thin, &flat, &dot}) {
+        MeshMorph s(*im, *im, regularGrid(im->width, im->height, 2, 2), jittered(im->width, im->height, 2, 2, 3));
+        CHECK(frameInBands(s, 0.5, {0, im->width}) == s.frame(0.5).data);
+        if (im->width > 1) CHECK(frameInBands(s, 0.5, {0, 3, im->width}) == s.frame(0.5).data);
     }
 }
 
-TEST_CASE("meshMorph bands: the first pass and the frame match a per-pixel two-pass warp", "[morph]") {
+TEST_CASE("meshMorph bands: the warps and the frame match a per-pixel two-pass warp", "[morph]") {
     const int w = 37, h = 29;
     const Image a = noise(w, h, 7), b = noise(w, h, 8);
     const MeshGrid ga = jittered(w, h, 4, 5, 21), gb = jittered(w, h, 4, 5, 22);
     MeshMorph m(a, b, ga, gb);
     const double t = 0.35;
     const MeshGrid mid = lerp(ga, gb, t);
-    const std::vector<double> auxA = referenceFirstPass(toDoubles(a), w, h, ga, mid);
-    const std::vector<double> auxB = referenceFirstPass(toDoubles(b), w, h, gb, mid);
-    std::vector<float> firstPass(8u * w * h);
-    m.firstPassRows(t, 0, h, firstPass.data());
-    double worst = 0;
-    for (int y = 0; y < h; ++y)
-        for (int i = 0; i < 4 * w; ++i) {
-            worst = std::max(worst, std::fabs(firstPass[8u * w * y + i] - auxA[4u * w * y + i]));
-            worst = std::max(worst, std::fabs(firstPass[8u * w * y + 4u * w + i] - auxB[4u * w * y + i]));
-        }
-    // Float against double: the pixel edges are floats (half an ulp below 64: 2^-19 px each)
-    // and the values change by up to 255 per pixel, so a mean of at least one pixel moves by
-    // up to 2 * 255 * 2^-19 = 1e-3, plus the float sums' own rounding.
-    CHECK(worst < 2e-3);
-    const std::vector<double> warpA = referenceSecondPass(auxA, w, h, ga, mid);
-    const std::vector<double> warpB = referenceSecondPass(auxB, w, h, gb, mid);
-    const Image frame = m.frame(t);
-    int off = 0;
-    for (std::size_t i = 0; i < frame.data.size(); ++i) {
-        const double v = std::clamp((1 - t) * warpA[i] + t * warpB[i], 0.0, 255.0);
-        off = std::max(off, static_cast<int>(std::fabs(frame.data[i] - std::floor(v + 0.5))));
+    const std::vector<double> warpA = referenceSecondPass(referenceFirstPass(toDoubles(a), w, h, ga, mid), w, h, ga, mid);
+    const std::vector<double> warpB = referenceSecondPass(referenceFirstPass(toDoubles(b), w, h, gb, mid), w, h, gb, mid);
+    std::vector<double> dissolved(warpA.size());
+    for (std::size_t i = 0; i < warpA.size(); ++i) dissolved[i] = (1 - t) * warpA[i] + t * warpB[i];
+    // Float against double: a value within float error of a half may round the other way (one
+    // byte off, and rarely: the pixel edges are floats, the values change by up to 255 per
+    // pixel, so a mean moves by up to 2 * 255 * 2^-19 = 1e-3); anything else is a different warp.
+    const std::size_t n = warpA.size();
+    for (const auto& [bytes, expected] : {std::make_pair(m.warpA(t).data, warpA), std::make_pair(m.warpB(t).data, warpB),
+                                          std::make_pair(m.frame(t).data, dissolved)}) {
+        const auto [worst, count] = offBy(bytes, expected);
+        CHECK(worst <= 1);
+        CHECK(count < n / 100);
     }
-    CHECK(off <= 1);  // rounding of values within float error of a half
+}
+
+TEST_CASE("meshMorph threads: the same bytes for 1, 2, 3 and 8 threads", "[morph][parallel]") {
+    struct Restore {
+        ~Restore() { set_thread_count(1); }
+    } restore;
+    const int w = 256, h = 200;  // bands of rows and of columns: several parts each
+    const Image a = noise(w, h, 31), b = noise(w, h, 32);
+    const MeshGrid ga = jittered(w, h, 6, 5, 41), gb = jittered(w, h, 6, 5, 42);
+    struct Result {
+        std::vector<std::uint8_t> frame, warpA, warpB, all, columns, warp;
+        bool operator==(const Result& o) const {
+            return frame == o.frame && warpA == o.warpA && warpB == o.warpB && all == o.all && columns == o.columns &&
+                   warp == o.warp;
+        }
+    };
+    auto run = [&] {
+        MeshMorph m(a, b, ga, gb);
+        Result r{m.frame(0.45).data, m.warpA(0.7).data, m.warpB(0.2).data, {}, std::vector<std::uint8_t>(4u * 101 * h),
+                 meshWarp(a, ga, gb).data};
+        r.all.resize(12u * w * h);
+        m.frameAndWarps(0.6, r.all.data(), r.all.data() + 4u * w * h, r.all.data() + 8u * w * h);
+        m.frameColumns(0.45, 100, 201, r.columns.data());
+        return r;
+    };
+    set_thread_count(1);
+    const Result one = run();
+    MeshMorph banded(a, b, ga, gb);
+    CHECK(frameInBands(banded, 0.45, {0, 100, 201, w}) == one.frame);
+    for (const unsigned n : {2u, 3u, 8u}) {
+        set_thread_count(n);
+        // The new threads start on their own: wait (bounded) until one takes a part.
+        std::atomic<int> others{0};
+        const auto caller = std::this_thread::get_id();
+        for (int i = 0; i < 2000 && others.load() == 0; ++i)
+            detail::parallel_for(64, 1, [&](std::size_t, std::size_t) {
+                if (std::this_thread::get_id() != caller) others.fetch_add(1);
+                std::this_thread::sleep_for(std::chrono::microseconds(50));
+            });
+        REQUIRE(others.load() > 0);
+        CHECK(run() == one);
+    }
 }
 
 TEST_CASE("meshMorph bands: bad ranges throw with messages", "[morph]") {
     const Image a = noise(12, 9, 1);
     const MeshGrid g = regularGrid(12, 9, 3, 3);
     MeshMorph m(a, a, g, g);
-    std::vector<float> f(8u * 12 * 9);
     std::vector<std::uint8_t> out(4u * 12 * 9);
-    CHECK_THROWS_WITH(m.firstPassRows(0.5, 3, 3, f.data()),
-                      has("MeshMorph.firstPassRows: rows must satisfy 0 <= y0 < y1 <= height = 9 (got 3, 3)"));
-    CHECK_THROWS_WITH(m.firstPassRows(0.5, -1, 4, f.data()), has("(got -1, 4)"));
-    CHECK_THROWS_WITH(m.firstPassRows(0.5, 0, 10, f.data()), has("(got 0, 10)"));
-    CHECK_THROWS_WITH(m.firstPassRows(NAN, 0, 9, f.data()), has("MeshMorph.firstPassRows: t must be finite"));
-    CHECK_THROWS_WITH(m.frameColumns(0.5, f.data(), 5, 13, out.data()),
+    CHECK_THROWS_WITH(m.frameColumns(0.5, 5, 13, out.data()),
                       has("MeshMorph.frameColumns: columns must satisfy 0 <= x0 < x1 <= width = 12 (got 5, 13)"));
-    CHECK_THROWS_WITH(m.frameColumns(INFINITY, f.data(), 0, 12, out.data()),
-                      has("MeshMorph.frameColumns: t must be finite"));
-    CHECK_THROWS_AS(m.frameColumns(0.5, f.data(), 4, 2, out.data()), InvalidArgument);
+    CHECK_THROWS_WITH(m.frameColumns(0.5, 3, 3, out.data()), has("(got 3, 3)"));
+    CHECK_THROWS_WITH(m.frameColumns(0.5, -1, 4, out.data()), has("(got -1, 4)"));
+    CHECK_THROWS_WITH(m.frameColumns(INFINITY, 0, 12, out.data()), has("MeshMorph.frameColumns: t must be finite"));
+    CHECK_THROWS_AS(m.frameColumns(0.5, 4, 2, out.data()), InvalidArgument);
 }

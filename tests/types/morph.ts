@@ -26,6 +26,9 @@ const mm = ib.meshMorph(image, image, grid, moved);
 const g = mm.gridAt(0.5);
 const n: number = g.points.length + mm.cols * mm.rows;
 mm.frame(1).data.fill(0);
+const columns: number = mm.frameColumns(0.5, 0, 1, new Uint8ClampedArray(4)).x0 + mm.frameColumns(0.5, 1, 2).width;
+// @ts-expect-error: out is a Uint8ClampedArray
+mm.frameColumns(0.5, 0, 1, new Float32Array(4));
 mm.dispose();
 
 const seq = ib.sequenceMorph([image, image], [image, image], [{ frame: 0, lines }, { frame: 1, lines }]);

@@ -190,6 +190,13 @@ void meshSetGrids(JsMeshMorph& self, int colsA, int rowsA, val pointsA, int cols
 val meshGridAt(const JsMeshMorph& self, double t) { return fromGrid(self.value.gridAt(t)); }
 int meshWidth(const JsMeshMorph& self) { return self.value.width(); }
 int meshHeight(const JsMeshMorph& self) { return self.value.height(); }
+val meshRenderColumns(JsMeshMorph& self, double t, int x0, int x1, val out) {
+    MeshMorph& m = self.value;
+    const std::size_t n = 4u * static_cast<std::size_t>(std::max(x1 - x0, 0)) * static_cast<std::size_t>(m.height());
+    std::vector<std::uint8_t>& buf = frameBuffer(n);
+    m.frameColumns(t, x0, x1, buf.data());
+    return bytesOut(buf.data(), n, out);
+}
 int meshCols(const JsMeshMorph& self) { return self.value.gridA().cols; }
 int meshRows(const JsMeshMorph& self) { return self.value.gridA().rows; }
 
@@ -288,6 +295,7 @@ EMSCRIPTEN_BINDINGS(inbetween_morph) {
         .method<&meshRenderAll>("renderAll")
         .method<&meshSetGrids>("setGrids")
         .method<&meshGridAt>("gridAt")
+        .method<&meshRenderColumns>("renderColumns", "frameColumns")
         .method<&meshWidth>("width")
         .method<&meshHeight>("height")
         .method<&meshCols>("cols")

@@ -112,6 +112,14 @@ export declare class MeshMorph extends ImageMorph {
   setGrids(gridA: MorphGrid, gridB: MorphGrid): void;
   /** The in-between grid at t. */
   gridAt(t: number): MorphGridOut;
+  /**
+   * Columns [x0, x1) (0 <= x0 < x1 <= width) of frame(t): an image x1 - x0 wide with its x0.
+   * Both passes run for just those columns (a pixel of pass 1 reads one source row, a column
+   * of pass 2 one column of pass 1), so workers, each with its own morph of the same images,
+   * can share a frame; the same bytes as those columns of frame(t). `out`: a
+   * Uint8ClampedArray of 4 * (x1 - x0) * height bytes to fill.
+   */
+  frameColumns(t: number, x0: number, x1: number, out?: Uint8ClampedArray): MorphFrame & { x0: number };
 }
 
 export declare class SequenceMorph implements Disposable {

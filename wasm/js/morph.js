@@ -125,10 +125,10 @@ function featureOptions(fn, opts) {
     boolean(fn, 'options.simd', o.simd)];
 }
 
-function outArray(fn, out, n) {
+function outArray(fn, out, n, needs = '4 * width * height') {
   if (out === undefined) return undefined;
   if (!(isArrayOf(out, Uint8ClampedArray))) throw new TypeError(`${fn}: out must be a Uint8ClampedArray (got ${describe(out)})`);
-  if (out.length !== n) throw new RangeError(`${fn}: out holds ${out.length} bytes, needs 4 * width * height = ${n}`);
+  if (out.length !== n) throw new RangeError(`${fn}: out holds ${out.length} bytes, needs ${needs} = ${n}`);
   return out;
 }
 
@@ -206,7 +206,7 @@ export class FeatureMorph extends ImageMorph {
     // Checked here too, before the output buffer is sized from them.
     if (!(y0 >= 0 && y0 < y1 && y1 <= this.height))
       throw new RangeError(`${fn}: rows must satisfy 0 <= y0 < y1 <= height = ${this.height} (got ${y0}, ${y1})`);
-    const o = outArray(fn, out, 4 * this.width * Math.max(y1 - y0, 0));
+    const o = outArray(fn, out, 4 * this.width * Math.max(y1 - y0, 0), '4 * width * (y1 - y0)');
     const f = frameOf(this.width, y1 - y0, h.renderRows(t, y0, y1, o));
     return { ...f, y0 };
   }
@@ -224,6 +224,24 @@ export class MeshMorph extends ImageMorph {
     super(handle);
     this.cols = handle.cols();
     this.rows = handle.rows();
+  }
+
+  /**
+   * Columns [x0, x1) of frame(t) as { width: x1 - x0, height, x0, data }: both passes for just
+   * those columns (a pixel of pass 1 reads one source row, a column of pass 2 one column of
+   * pass 1), so workers, each with its own morph of the same images, can share a frame.
+   */
+  frameColumns(t, x0, x1, out) {
+    const fn = 'MeshMorph.frameColumns';
+    const h = handleOf(this, fn);
+    morphTime(fn, t);
+    integer(fn, 'x0', x0);
+    integer(fn, 'x1', x1);
+    // Checked here too, before the output buffer is sized from them.
+    if (!(x0 >= 0 && x0 < x1 && x1 <= this.width))
+      throw new RangeError(`${fn}: columns must satisfy 0 <= x0 < x1 <= width = ${this.width} (got ${x0}, ${x1})`);
+    const o = outArray(fn, out, 4 * (x1 - x0) * this.height, '4 * (x1 - x0) * height');
+    return { ...frameOf(x1 - x0, this.height, h.renderColumns(t, x0, x1, o)), x0 };
   }
 
   setGrids(gridA, gridB) {
@@ -276,7 +294,7 @@ export class SequenceMorph extends Owned {
     // Checked here too, before the output buffer is sized from them.
     if (!(y0 >= 0 && y0 < y1 && y1 <= this.height))
       throw new RangeError(`${fn}: rows must satisfy 0 <= y0 < y1 <= height = ${this.height} (got ${y0}, ${y1})`);
-    const o = outArray(fn, out, 4 * this.width * (y1 - y0));
+    const o = outArray(fn, out, 4 * this.width * (y1 - y0), '4 * width * (y1 - y0)');
     return { ...frameOf(this.width, y1 - y0, h.renderRows(i, t ?? 0, t === undefined, y0, y1, o)), y0 };
   }
 

@@ -156,6 +156,29 @@ const frameBands = (outAt, accepts, rowArgs) => (args, target, workers, shared) 
   };
 };
 
+// MeshMorph.frame(t, out?): bands of columns through frameColumns(t, x0, x1). Its two-pass
+// warp resamples rows, then columns of the first pass's image; a column of pass 2 reads one
+// column of pass 1, and a pixel of pass 1 one row of the source (which every copy holds), so
+// each worker runs both passes for its own columns and nothing passes between the workers.
+// The bands are joined row by row into the frame (the caller's `out` when given).
+function meshFrame(args, target, workers) {
+  const [t, out] = args;
+  const { width, height } = target;
+  const parts = Math.min(workers, Math.floor((width * height) / MIN_ITEMS_PER_PART), width);
+  if (parts < 2 || args.length > 2 || typeof t !== 'number') return null;
+  if (out !== undefined && !(out instanceof Uint8ClampedArray && out.length === 4 * width * height)) return null;
+  return {
+    method: 'frameColumns',
+    parts: ranges(width, parts).map(([x0, x1]) => ({ args: [t, x0, x1], transfer: [] })),
+    join: (bands) => {
+      const frame = out ?? new Uint8ClampedArray(4 * width * height);
+      for (const { x0, width: n, data } of bands)
+        for (let y = 0; y < height; y++) frame.set(data.subarray(4 * n * y, 4 * n * (y + 1)), 4 * (width * y + x0));
+      return { width, height, data: frame };
+    },
+  };
+}
+
 const isImage = (v) => v !== null && typeof v === 'object' && Number.isInteger(v.width) && Number.isInteger(v.height) &&
   v.width > 0 && v.height > 0 && v.data instanceof Uint8ClampedArray && v.data.length === 4 * v.width * v.height;
 
@@ -192,6 +215,7 @@ export const SPLITS = {
   'Ease.sample': batch([[0, 1]], 1, () => 1),
   'QuaternionCurve.sample': batch([[0, 1]], 1, () => 4),
   'FeatureMorph.frame': frameBands(1, ([t]) => typeof t === 'number', ([t]) => [t]),
+  'MeshMorph.frame': meshFrame,
   'SequenceMorph.frame': frameBands(2, ([i, t]) => Number.isInteger(i) && (t === undefined || typeof t === 'number'), ([i, t]) => [i, t]),
   'GridDeformer.deform': batch([[0, 2]], 1, () => 2),
   'PolylineDeformer.deform': batch([[0, 2]], 2, () => 2),

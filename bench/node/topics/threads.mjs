@@ -4,7 +4,8 @@
 // for both), and load()'s API on this thread as the reference. speedup = 1-thread best / 2-thread
 // best; the serial fraction s follows from it by Amdahl's law (speedup(2) = 1 / (s + (1 - s) / 2),
 // so s = 2 / speedup - 1), and with it the projection for 8 threads, 1 / (s + (1 - s) / 8).
-// The kernels: a 512 x 512 feature morph frame (10 line pairs), FFD of 1M vertices (degree 3,
+// The kernels: a 512 x 512 feature morph frame (10 line pairs), a 512 x 512 mesh morph frame
+// (16 x 16 grid; two phases: rows, then columns), FFD of 1M vertices (degree 3,
 // 4x4x4), Ease.sample and Curve.points of 1M parameters, slerpBatch of 1M quaternion pairs.
 //
 //   node bench/node/topics/threads.mjs [--json OUT.json] [--quick]
@@ -36,6 +37,11 @@ for (let k = 0; k < 10; k++) {
   const a1 = [x, y], a2 = [x + len * Math.cos(th), y + len * Math.sin(th)];
   lines.push([[a1, a2], [[a1[0] + rng() * 60 - 30, a1[1] + rng() * 60 - 30], [a2[0] + rng() * 60 - 30, a2[1] + rng() * 60 - 30]]]);
 }
+// A 16 x 16 mesh grid over the image and the same grid with its inner points moved by up to
+// 10 pixels (the morph bench's scene).
+const gridA = { cols: 16, rows: 16, points: [] };
+for (let r = 0; r < 16; r++) for (let c = 0; c < 16; c++) gridA.points.push([((N - 1) * c) / 15, ((N - 1) * r) / 15]);
+const gridB = { cols: 16, rows: 16, points: gridA.points.map(([x, y], i) => (i % 16 > 0 && i % 16 < 15 && i > 15 && i < 240 ? [x + rng() * 20 - 10, y + rng() * 20 - 10] : [x, y])) };
 const vertices = Float64Array.from({ length: 3 * M }, () => rng());
 const params = Float64Array.from({ length: M }, (_, i) => i / (M - 1));
 const curveParams = Float64Array.from({ length: M }, (_, i) => (3 * i) / (M - 1));
@@ -50,6 +56,7 @@ for (let i = 0; i < M; i++) {
 // Per kernel: how to make its object with an API (local or a pool) and the call to time.
 const KERNELS = [
   ['feature morph 512^2 frame', (api) => api.featureMorph(image(0), image(1), lines), (o) => o.frame(0.5)],
+  ['mesh morph 512^2 frame', (api) => api.meshMorph(image(0), image(1), gridA, gridB), (o) => o.frame(0.5)],
   ['FFD 1M vertices (degree 3)', async (api) => {
     const L = await api.lattice();
     const cp = (await L.controlPoints()).map((v, i) => v + (((i * 37) % 11) - 5) * 0.02);
@@ -104,7 +111,7 @@ const amdahl = (speedup) => {
   const s = Math.min(1, Math.max(0, 2 / speedup - 1));
   return { s, eight: 1 / (s + (1 - s) / 8) };
 };
-const GOALS = { 'feature morph 512^2 frame': 1.7, 'FFD 1M vertices (degree 3)': 1.7, 'Ease.sample 1M': 1.6, 'Curve.points 1M': 1.6, 'slerpBatch 1M': 1.6 };
+const GOALS = { 'feature morph 512^2 frame': 1.7, 'mesh morph 512^2 frame': 1.7, 'FFD 1M vertices (degree 3)': 1.7, 'Ease.sample 1M': 1.6, 'Curve.points 1M': 1.6, 'slerpBatch 1M': 1.6 };
 for (const [name, r] of Object.entries(results)) {
   say(`  ${name}`);
   row('  load() on this thread', r.local);

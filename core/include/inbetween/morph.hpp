@@ -200,18 +200,11 @@ public:
     Image warpA(double t);
     Image warpB(double t);
 
-    // frame(t) in two steps, for workers that share a frame (each with its own morph): pass 1
-    // of both warps resamples rows, pass 2 columns of pass 1's whole image, so a frame is
-    // every band of firstPassRows, then every band of frameColumns on the joined first pass.
-    // The same bytes as frame(t), for any bands.
-    // Rows [y0, y1) (0 <= y0 < y1 <= height) of the first pass at t into out, 8 * width *
-    // (y1 - y0) floats: per row, A's auxiliary row (4 floats, RGBA, per pixel), then B's.
-    void firstPassRows(double t, int y0, int y1, float* out) const;
     // Columns [x0, x1) (0 <= x0 < x1 <= width) of frame(t) into out, 4 * (x1 - x0) * height
-    // bytes (a (x1 - x0)-wide image). firstPass holds those columns of the first pass at the
-    // same t, 8 * (x1 - x0) * height floats: per row, A's 4 * (x1 - x0) floats, then B's (for
-    // x0 = 0, x1 = width: firstPassRows(t, 0, height)'s output as it is).
-    void frameColumns(double t, const float* firstPass, int x0, int x1, std::uint8_t* out);
+    // bytes (a (x1 - x0)-wide image): both passes for just those columns (a pixel of pass 1
+    // reads one source row, a column of pass 2 one column of pass 1), so workers each holding
+    // their own morph can share a frame. The same bytes as those columns of frame(t).
+    void frameColumns(double t, int x0, int x1, std::uint8_t* out);
 
 private:
     std::unique_ptr<detail::MeshKernel> k_;

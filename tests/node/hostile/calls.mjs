@@ -242,6 +242,7 @@ export const CALLS = {
   'FeatureMorph.linesAt': { recv: feature, args: () => [0.5] },
   'MeshMorph.setGrids': { recv: meshMorph, args: () => [grid(8, 8, 3, 3), grid(8, 8, 3, 3)] },
   'MeshMorph.gridAt': { recv: meshMorph, args: () => [0.5] },
+  'MeshMorph.frameColumns': { recv: meshMorph, args: () => [0.5, 2, 5] },
   'SequenceMorph.frame': { recv: sequence, args: () => [1, 0.5] },
   'SequenceMorph.frameRows': { recv: sequence, args: () => [1, 0.5, 2, 5] },
   'SequenceMorph.linesAt': { recv: sequence, args: () => [1] },
