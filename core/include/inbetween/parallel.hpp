@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // inbetween/parallel.hpp: how many threads the data-parallel kernels use.
 //
-// The batch kernels (Lattice::deform, FeatureMorph and SequenceMorph frames, crossDissolve,
+// The batch kernels (Lattice::deform, FeatureMorph, MeshMorph and SequenceMorph frames (a
+// mesh warp: pass 1 by rows, then pass 2 by columns; meshWarp too), crossDissolve,
 // Curve::points, Ease and QuaternionCurve sample, slerpBatch, the grid and polyline
 // deformers, taper / twist / bend / deformChain) cut a large call into parts run on a pool of
 // persistent threads, the calling thread taking parts too. Every item is computed by the same
