@@ -60,6 +60,14 @@ struct LineConst {
     float q[2][6];  // per source: Q1.x, Q1.y, T.x, T.y, S'.x, S'.y (S' folds the mode's scale)
 };
 
+// One row's sums of EQ 73 over the lines, per x (w rounded up to 4): the weights and the
+// weighted source points in A (x[0], y[0]) and B (x[1], y[1]). One per band of rows that runs
+// at a time.
+struct RowSums {
+    std::vector<float> w, x[2], y[2];
+    explicit RowSums(int wp) : w(wp), x{std::vector<float>(wp), std::vector<float>(wp)}, y{std::vector<float>(wp), std::vector<float>(wp)} {}
+};
+
 struct FeatureKernel {
     int w = 0, h = 0, wp = 0;  // wp: w rounded up to 4 (the SIMD rows)
     std::vector<float> a, b;   // float RGBA
@@ -67,7 +75,8 @@ struct FeatureKernel {
     FeatureMorphOptions opt;
     // Reused per frame.
     std::vector<LineConst> lc;
-    std::vector<float> xs, sw, sx[2], sy[2];
+    std::vector<float> xs;  // 0, 1, ..., wp - 1
+    RowSums sums{0};
     std::uint8_t* warpOut[2] = {nullptr, nullptr};  // frameAndWarps: where the two warps go
 
     void init(int width, int height) {
@@ -76,8 +85,7 @@ struct FeatureKernel {
         wp = (w + 3) & ~3;
         xs.resize(wp);
         for (int x = 0; x < wp; ++x) xs[x] = static_cast<float>(x);
-        sw.resize(wp);
-        for (auto* v : {&sx[0], &sy[0], &sx[1], &sy[1]}) v->resize(wp);
+        sums = RowSums(wp);
     }
 
     // Constants for intermediate segments `mid` and source segments src[0..n).
@@ -125,15 +133,17 @@ struct FeatureKernel {
     // below the floor weigh alike, as they nearly do anyway.
     float weightFloor() const { return opt.b > 0 ? static_cast<float>(std::pow(1e-36, 1.0 / opt.b)) : 1.0f; }
 
-    // Scalar (auto-vectorized) accumulation of one line over one row.
-    template <int N, int B>
-    void accumulateScalar(const LineConst& c, float y, float a, float bexp, float capv, float floorv) {
+    // One line's terms of EQ 73's sums over one row, for every x: the weight
+    // (length^p / (a + dist))^b and the weighted source points Q (Figs. 110-111). The first
+    // line of a row stores its terms (First), the others add theirs, in line order.
+    template <int N, int B, bool First>
+    void accumulateScalar(const LineConst& c, float y, float a, float bexp, float capv, float floorv, RowSums& r) const {
         const float wy = y - c.p1y, wy2 = y - c.p2y;
-        float* __restrict ws = sw.data();
-        float* __restrict ax = sx[0].data();
-        float* __restrict ay = sy[0].data();
-        float* __restrict bx = sx[1].data();
-        float* __restrict by = sy[1].data();
+        float* __restrict ws = r.w.data();
+        float* __restrict ax = r.x[0].data();
+        float* __restrict ay = r.y[0].data();
+        float* __restrict bx = r.x[1].data();
+        float* __restrict by = r.y[1].data();
         const float* __restrict xv = xs.data();
         // Constants in locals: the stores through the row pointers cannot alias them.
         const float p1x = c.p1x, p2x = c.p2x, vx = c.vx, vy = c.vy, il2 = c.invL2, lenp = c.lenp;
@@ -155,19 +165,22 @@ struct FeatureKernel {
             else if (B == 1) wgt = base;    // b = 1
             else if (B == 2) wgt = 1.0f;    // b = 0
             else wgt = std::pow(base, bexp);
-            ws[x] += wgt;
-            ax[x] += wgt * (qa0 + v * qa2 + cr * qa4);
-            ay[x] += wgt * (qa1 + v * qa3 + cr * qa5);
+            const float tax = wgt * (qa0 + v * qa2 + cr * qa4), tay = wgt * (qa1 + v * qa3 + cr * qa5);
+            ws[x] = First ? wgt : ws[x] + wgt;
+            ax[x] = First ? tax : ax[x] + tax;
+            ay[x] = First ? tay : ay[x] + tay;
             if (N == 2) {
-                bx[x] += wgt * (qb0 + v * qb2 + cr * qb4);
-                by[x] += wgt * (qb1 + v * qb3 + cr * qb5);
+                const float tbx = wgt * (qb0 + v * qb2 + cr * qb4), tby = wgt * (qb1 + v * qb3 + cr * qb5);
+                bx[x] = First ? tbx : bx[x] + tbx;
+                by[x] = First ? tby : by[x] + tby;
             }
         }
     }
 
 #if INBETWEEN_F4
-    template <int N, int B>
-    void accumulateSimd(const LineConst& c, float y, float a, float bexp, float capv, float floorv) {
+    // accumulateScalar() 4 pixels at a time: the same operations in the same order.
+    template <int N, int B, bool First>
+    void accumulateSimd(const LineConst& c, float y, float a, float bexp, float capv, float floorv, RowSums& r) const {
         const F4 p1x = f4splat(c.p1x), p2x = f4splat(c.p2x);
         const F4 wy = f4splat(y - c.p1y), wy2 = f4splat(y - c.p2y);
         const F4 vx = f4splat(c.vx), vy = f4splat(c.vy), il2 = f4splat(c.invL2);
@@ -178,6 +191,7 @@ struct FeatureKernel {
         F4 q[2][6];
         for (int s = 0; s < N; ++s)
             for (int k = 0; k < 6; ++k) q[s][k] = f4splat(c.q[s][k]);
+        float* sw = r.w.data();
         for (int x = 0; x < wp; x += 4) {
             const F4 xv = f4load(&xs[x]);
             const F4 wx = f4sub(xv, p1x);
@@ -190,8 +204,8 @@ struct FeatureKernel {
             F4 d2 = f4select(f4gt(v, one), dAfter, dOn);
             d2 = f4select(f4lt(v, zero), dBefore, d2);
             F4 base = f4div(lenp, f4add(av, f4sqrt(d2)));
-            base = f4select(f4lt(base, cp), base, cp);
-            base = f4select(f4gt(base, fl), base, fl);  // NaN too
+            base = f4pmin(cp, base);  // base < cap ? base : cap
+            base = f4pmax(fl, base);  // floor < base ? base : floor (NaN too)
             F4 wgt;
             if (B == 0) wgt = f4mul(base, base);
             else if (B == 1) wgt = base;
@@ -202,51 +216,57 @@ struct FeatureKernel {
                 for (float& l : lanes) l = std::pow(l, bexp);
                 wgt = f4load(lanes);
             }
-            f4store(&sw[x], f4add(f4load(&sw[x]), wgt));
+            f4store(&sw[x], First ? wgt : f4add(f4load(&sw[x]), wgt));
             for (int s = 0; s < N; ++s) {
                 const F4 qx = f4add(f4add(q[s][0], f4mul(v, q[s][2])), f4mul(cr, q[s][4]));
                 const F4 qy = f4add(f4add(q[s][1], f4mul(v, q[s][3])), f4mul(cr, q[s][5]));
-                f4store(&sx[s][x], f4add(f4load(&sx[s][x]), f4mul(wgt, qx)));
-                f4store(&sy[s][x], f4add(f4load(&sy[s][x]), f4mul(wgt, qy)));
+                float* px = r.x[s].data() + x;
+                float* py = r.y[s].data() + x;
+                f4store(px, First ? f4mul(wgt, qx) : f4add(f4load(px), f4mul(wgt, qx)));
+                f4store(py, First ? f4mul(wgt, qy) : f4add(f4load(py), f4mul(wgt, qy)));
             }
         }
     }
 #endif
 
+    // EQ 73's sums of every line (lc, at least one) over row y.
     template <int N, int B>
-    void accumulateRow(float y, bool simd, float a, float bexp, float capv, float floorv) {
-        std::fill(sw.begin(), sw.end(), 0.0f);
-        for (int s = 0; s < N; ++s) {
-            std::fill(sx[s].begin(), sx[s].end(), 0.0f);
-            std::fill(sy[s].begin(), sy[s].end(), 0.0f);
-        }
+    void accumulateRow(float y, bool simd, float a, float bexp, float capv, float floorv, RowSums& r) const {
 #if INBETWEEN_F4
         if (simd) {
-            for (const LineConst& c : lc) accumulateSimd<N, B>(c, y, a, bexp, capv, floorv);
+            accumulateSimd<N, B, true>(lc[0], y, a, bexp, capv, floorv, r);
+            for (std::size_t i = 1; i < lc.size(); ++i) accumulateSimd<N, B, false>(lc[i], y, a, bexp, capv, floorv, r);
             return;
         }
 #else
         (void)simd;
 #endif
-        for (const LineConst& c : lc) accumulateScalar<N, B>(c, y, a, bexp, capv, floorv);
+        accumulateScalar<N, B, true>(lc[0], y, a, bexp, capv, floorv, r);
+        for (std::size_t i = 1; i < lc.size(); ++i) accumulateScalar<N, B, false>(lc[i], y, a, bexp, capv, floorv, r);
     }
 
     // Warps src[0..n) (float RGBA) to the lines prepared, mixing them with weights mix[0..n):
-    // n = 1 is one warp, n = 2 with (1 - t, t) a morph frame.
+    // n = 1 is one warp, n = 2 with (1 - t, t) a morph frame. Rows [y0, y1) into out (which
+    // holds those rows only); r holds one row's sums (any RowSums sized by rowSums()).
     template <int N, int B>
-    // Rows [y0, y1) into out (which holds those rows only).
-    void runRows(const float* src[2], const float mix[2], std::uint8_t* out, int y0, int y1) {
+    void runRows(const float* src[2], const float mix[2], std::uint8_t* out, int y0, int y1, RowSums& r) const {
         const bool simd = opt.simd;
         const float a = static_cast<float>(opt.a), bexp = static_cast<float>(opt.b), capv = cap(), floorv = weightFloor();
         const bool none = lc.empty();  // every line degenerate this frame: the identity
         for (int y = y0; y < y1; ++y) {
             const float fy = static_cast<float>(y);
-            if (!none) accumulateRow<N, B>(fy, simd, a, bexp, capv, floorv);
+            if (!none) accumulateRow<N, B>(fy, simd, a, bexp, capv, floorv, r);
             const std::size_t off = 4 * static_cast<std::size_t>(y - y0) * w;
             std::uint8_t* row = out + off;
             // With both warps wanted as well (frameAndWarps), their rows come from the same taps.
             std::uint8_t* rowA = warpOut[0] ? warpOut[0] + off : nullptr;
             std::uint8_t* rowB = warpOut[1] ? warpOut[1] + off : nullptr;
+#if INBETWEEN_F4
+            if (simd) {
+                resampleRowSimd<N>(src, mix, fy, none, r, row, rowA, rowB);
+                continue;
+            }
+#endif
             for (int x = 0; x < w; ++x) {
                 float qx[2], qy[2];
                 for (int s = 0; s < N; ++s) {
@@ -254,25 +274,11 @@ struct FeatureKernel {
                         qx[s] = xs[x];
                         qy[s] = fy;
                     } else {
-                        const float inv = 1.0f / sw[x];
-                        qx[s] = sx[s][x] * inv;
-                        qy[s] = sy[s][x] * inv;
+                        const float inv = 1.0f / r.w[x];  // EQ 73's sum of weights
+                        qx[s] = r.x[s][x] * inv;
+                        qy[s] = r.y[s][x] * inv;
                     }
                 }
-#if INBETWEEN_F4
-                if (simd) {
-                    const F4 c0 = bilinearSimd(src[0], w, h, qx[0], qy[0]);
-                    F4 acc = f4mul(f4splat(mix[0]), c0);
-                    if (N == 2) {
-                        const F4 c1 = bilinearSimd(src[1], w, h, qx[1], qy[1]);
-                        acc = f4add(acc, f4mul(f4splat(mix[1]), c1));
-                        if (rowA) storeBytes(c0, rowA + 4 * x);
-                        if (rowB) storeBytes(c1, rowB + 4 * x);
-                    }
-                    storeBytes(acc, row + 4 * x);
-                    continue;
-                }
-#endif
                 float c0[4], c1[4] = {0, 0, 0, 0};
                 bilinear(src[0], w, h, qx[0], qy[0], c0);
                 if (N == 2) bilinear(src[1], w, h, qx[1], qy[1], c1);
@@ -285,13 +291,45 @@ struct FeatureKernel {
         }
     }
 
+#if INBETWEEN_F4
+    // The scalar loop of runRows() over one row, 4 pixels at a time: the source points
+    // (the sums over the sum of weights), the bilinear taps (bilinear4) and the mix.
+    template <int N>
+    void resampleRowSimd(const float* src[2], const float mix[2], float fy, bool none, const RowSums& r, std::uint8_t* row,
+                         std::uint8_t* rowA, std::uint8_t* rowB) const {
+        const F4 one = f4splat(1.0f), yv = f4splat(fy), m0 = f4splat(mix[0]), m1 = f4splat(mix[1]);
+        for (int x = 0; x < w; x += 4) {
+            F4 qx[2], qy[2];
+            const F4 inv = none ? one : f4div(one, f4load(&r.w[x]));
+            for (int s = 0; s < N; ++s) {
+                qx[s] = none ? f4load(&xs[x]) : f4mul(f4load(&r.x[s][x]), inv);
+                qy[s] = none ? yv : f4mul(f4load(&r.y[s][x]), inv);
+            }
+            F4 c0[4], c1[4];
+            bilinear4(src[0], w, h, qx[0], qy[0], c0);
+            if (N == 2) bilinear4(src[1], w, h, qx[1], qy[1], c1);
+            const int lanes = std::min(4, w - x);  // the row's last pixels: the padding is not stored
+            for (int l = 0; l < lanes; ++l) {
+                std::uint8_t* o = row + 4 * (x + l);
+                if (N == 1) {
+                    storeBytes(f4mul(m0, c0[l]), o);
+                    continue;
+                }
+                storeBytes(f4add(f4mul(m0, c0[l]), f4mul(m1, c1[l])), o);
+                if (rowA) storeBytes(c0[l], rowA + 4 * (x + l));
+                if (rowB) storeBytes(c1[l], rowB + 4 * (x + l));
+            }
+        }
+    }
+#endif
+
     template <int N>
     void run(const float* src[2], const float mix[2], std::uint8_t* out, int y0, int y1) {
         const double b = opt.b;
-        if (b == 2.0) runRows<N, 0>(src, mix, out, y0, y1);
-        else if (b == 1.0) runRows<N, 1>(src, mix, out, y0, y1);
-        else if (b == 0.0) runRows<N, 2>(src, mix, out, y0, y1);
-        else runRows<N, 3>(src, mix, out, y0, y1);
+        if (b == 2.0) runRows<N, 0>(src, mix, out, y0, y1, sums);
+        else if (b == 1.0) runRows<N, 1>(src, mix, out, y0, y1, sums);
+        else if (b == 0.0) runRows<N, 2>(src, mix, out, y0, y1, sums);
+        else runRows<N, 3>(src, mix, out, y0, y1, sums);
     }
 
     // which: 0 = A, 1 = B, 2 = the dissolved frame.

@@ -27,6 +27,7 @@ using detail::fail;
 #if INBETWEEN_F4
 using simd::F4;
 using simd::f4add;
+using simd::f4broadcast;
 using simd::f4div;
 using simd::f4gt;
 using simd::f4load;
@@ -34,12 +35,16 @@ using simd::f4lt;
 using simd::f4max;
 using simd::f4min;
 using simd::f4mul;
+using simd::f4pmax;
+using simd::f4pmin;
 using simd::f4select;
 using simd::f4splat;
 using simd::f4sqrt;
 using simd::f4store;
 using simd::f4storeBytes;
+using simd::f4storeInt;
 using simd::f4sub;
+using simd::f4trunc;
 #endif
 
 // Limits: the work of a frame grows with its pixels and a grid's cells, and the weight
@@ -151,22 +156,41 @@ inline void bilinear(const float* img, int w, int h, float x, float y, float out
 }
 
 #if INBETWEEN_F4
-inline F4 bilinearSimd(const float* img, int w, int h, float x, float y) {
-    // Clamped as std::min / max would, and NaN to 0 (never cast to int).
-    x = x > 0.0f ? (x < static_cast<float>(w - 1) ? x : static_cast<float>(w - 1)) : 0.0f;
-    y = y > 0.0f ? (y < static_cast<float>(h - 1) ? y : static_cast<float>(h - 1)) : 0.0f;
-    int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
-    if (x0 > w - 2) x0 = std::max(w - 2, 0);
-    if (y0 > h - 2) y0 = std::max(h - 2, 0);
-    const F4 fx = f4splat(x - static_cast<float>(x0));
-    const F4 fy = f4splat(y - static_cast<float>(y0));
-    const std::ptrdiff_t dx = w > 1 ? 4 : 0, dy = h > 1 ? 4 * static_cast<std::ptrdiff_t>(w) : 0;
-    const float* p = img + 4 * (static_cast<std::ptrdiff_t>(y0) * w + x0);
+// One corner-and-fractions tap of bilinear(): the 4 channels at p, fractions fx, fy in all lanes.
+inline F4 bilinearTap(const float* p, std::ptrdiff_t dx, std::ptrdiff_t dy, F4 fx, F4 fy) {
     const F4 p00 = f4load(p), p10 = f4load(p + dx);
     const F4 p01 = f4load(p + dy), p11 = f4load(p + dy + dx);
     const F4 top = f4add(p00, f4mul(fx, f4sub(p10, p00)));
     const F4 bot = f4add(p01, f4mul(fx, f4sub(p11, p01)));
     return f4add(top, f4mul(fy, f4sub(bot, top)));
+}
+
+// bilinear() of four points (x, y lane by lane) at once: the clamp, the corner and the
+// fractions computed for the four in one vector each (the same operations as bilinear(), so
+// the same bits), then each point's 4 channels as one vector, out[0..3].
+inline void bilinear4(const float* img, int w, int h, F4 x, F4 y, F4 out[4]) {
+    const F4 zero = f4splat(0.0f);
+    const F4 xHi = f4splat(static_cast<float>(w - 1)), yHi = f4splat(static_cast<float>(h - 1));
+    // x > 0 ? (x < w - 1 ? x : w - 1) : 0, so NaN becomes 0: (0 < x ? x : 0), then
+    // (x < w - 1 ? x : w - 1).
+    x = f4pmin(xHi, f4pmax(zero, x));
+    y = f4pmin(yHi, f4pmax(zero, y));
+    // The corner: truncated (the clamped values are >= 0), at most w - 2 (0 for one column).
+    const F4 xMax = f4splat(static_cast<float>(std::max(w - 2, 0)));
+    const F4 yMax = f4splat(static_cast<float>(std::max(h - 2, 0)));
+    F4 x0 = f4trunc(x), y0 = f4trunc(y);
+    x0 = f4pmin(xMax, x0);
+    y0 = f4pmin(yMax, y0);
+    const F4 fx = f4sub(x, x0), fy = f4sub(y, y0);
+    alignas(16) std::int32_t xi[4], yi[4];
+    f4storeInt(x0, xi);
+    f4storeInt(y0, yi);
+    const std::ptrdiff_t dx = w > 1 ? 4 : 0, dy = h > 1 ? 4 * static_cast<std::ptrdiff_t>(w) : 0;
+    auto at = [&](int l) { return img + 4 * (static_cast<std::ptrdiff_t>(yi[l]) * w + xi[l]); };
+    out[0] = bilinearTap(at(0), dx, dy, f4broadcast<0>(fx), f4broadcast<0>(fy));
+    out[1] = bilinearTap(at(1), dx, dy, f4broadcast<1>(fx), f4broadcast<1>(fy));
+    out[2] = bilinearTap(at(2), dx, dy, f4broadcast<2>(fx), f4broadcast<2>(fy));
+    out[3] = bilinearTap(at(3), dx, dy, f4broadcast<3>(fx), f4broadcast<3>(fy));
 }
 
 // Four float channels -> four bytes, rounded half up, saturated.

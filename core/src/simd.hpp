@@ -119,6 +119,16 @@ inline F4 f4max(F4 a, F4 b) { return wasm_f32x4_max(a, b); }
 inline F4 f4lt(F4 a, F4 b) { return wasm_f32x4_lt(a, b); }
 inline F4 f4gt(F4 a, F4 b) { return wasm_f32x4_gt(a, b); }
 inline F4 f4select(F4 mask, F4 a, F4 b) { return wasm_v128_bitselect(a, b, mask); }  // mask ? a : b
+// b < a ? b : a and a < b ? b : a (NaN: a), one instruction each: a select on a comparison
+// costs three or four.
+inline F4 f4pmin(F4 a, F4 b) { return wasm_f32x4_pmin(a, b); }
+inline F4 f4pmax(F4 a, F4 b) { return wasm_f32x4_pmax(a, b); }
+// Truncated toward zero (|v| < 2^31), as a float and as int32 lanes.
+inline F4 f4trunc(F4 v) { return wasm_f32x4_convert_i32x4(wasm_i32x4_trunc_sat_f32x4(v)); }
+inline void f4storeInt(F4 v, std::int32_t* out) { wasm_v128_store(out, wasm_i32x4_trunc_sat_f32x4(v)); }
+// Lane L of v in all four lanes.
+template <int L>
+inline F4 f4broadcast(F4 v) { return wasm_i32x4_shuffle(v, v, L, L, L, L); }
 // Four float channels (already clamped to [0, 255.5)) -> four bytes, truncated.
 inline void f4storeBytes(F4 v, std::uint8_t* out) {
     const v128_t i = wasm_i32x4_trunc_sat_f32x4(v);
@@ -141,6 +151,12 @@ inline F4 f4max(F4 a, F4 b) { return _mm_max_ps(a, b); }
 inline F4 f4lt(F4 a, F4 b) { return _mm_cmplt_ps(a, b); }
 inline F4 f4gt(F4 a, F4 b) { return _mm_cmpgt_ps(a, b); }
 inline F4 f4select(F4 mask, F4 a, F4 b) { return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b)); }
+inline F4 f4pmin(F4 a, F4 b) { return _mm_min_ps(b, a); }  // minps(x, y) = x < y ? x : y
+inline F4 f4pmax(F4 a, F4 b) { return _mm_max_ps(b, a); }  // maxps(x, y) = x > y ? x : y
+inline F4 f4trunc(F4 v) { return _mm_cvtepi32_ps(_mm_cvttps_epi32(v)); }
+inline void f4storeInt(F4 v, std::int32_t* out) { _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_cvttps_epi32(v)); }
+template <int L>
+inline F4 f4broadcast(F4 v) { return _mm_shuffle_ps(v, v, _MM_SHUFFLE(L, L, L, L)); }
 inline void f4storeBytes(F4 v, std::uint8_t* out) {
     const __m128i i = _mm_cvttps_epi32(v);
     const __m128i s = _mm_packs_epi32(i, i);
