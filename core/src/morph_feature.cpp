@@ -54,10 +54,40 @@ std::vector<Segment> interpolateLines(const std::vector<LinePair>& lines, double
 
 namespace detail {
 
-// Per-line constants of one frame, in float for the kernel (Figs. 110-111, EQ 73).
+// Per-line constants of one frame (Figs. 110-111, EQ 73), in double: each row derives its
+// own float constants from them (RowLine).
 struct LineConst {
-    float p1x, p1y, p2x, p2y, vx, vy, invL2, lenp;
-    float q[2][6];  // per source: Q1.x, Q1.y, T.x, T.y, S'.x, S'.y (S' folds the mode's scale)
+    double p1x, p1y, vx, vy, l2, lenp;
+    double q[2][6];  // per source: Q1.x, Q1.y, T.x, T.y, S'.x, S'.y (S' folds the mode's scale)
+};
+
+// One line's constants over one row y, in float for the kernel. Along the row every term of
+// Fig. 110 is affine in x: with W = (x - P1.x, y - P1.y),
+//   v = W.V / |V|^2           = x av + bv
+//   cross(W, V) = u |V|       = x vy + bc
+//   Q = Q1 + v T + cross S'   = x (qa.x, qa.y) + (qb.x, qb.y)  per source
+// so a pixel costs two operations per term (the affine forms are computed here in double).
+struct RowLine {
+    float av, bv, vy, bc, l2, il2, lenp;
+    float qa[2][2], qb[2][2];  // per source: slope and value at x = 0 of Q.x, Q.y
+
+    RowLine(const LineConst& c, double y, int n) {
+        const double wy = y - c.p1y;
+        const double a = c.vx / c.l2, b = (wy * c.vy - c.p1x * c.vx) / c.l2, bcr = -c.p1x * c.vy - wy * c.vx;
+        av = static_cast<float>(a);
+        bv = static_cast<float>(b);
+        vy = static_cast<float>(c.vy);
+        bc = static_cast<float>(bcr);
+        l2 = static_cast<float>(c.l2);
+        il2 = static_cast<float>(1.0 / c.l2);
+        lenp = static_cast<float>(c.lenp);
+        for (int s = 0; s < 2; ++s)
+            for (int k = 0; k < 2; ++k) {
+                const double* q = c.q[s];
+                qa[s][k] = s < n ? static_cast<float>(a * q[2 + k] + c.vy * q[4 + k]) : 0.0f;
+                qb[s][k] = s < n ? static_cast<float>(q[k] + b * q[2 + k] + bcr * q[4 + k]) : 0.0f;
+            }
+    }
 };
 
 // One row's sums of EQ 73 over the lines, per x (w rounded up to 4): the weights and the
@@ -66,6 +96,14 @@ struct LineConst {
 struct RowSums {
     std::vector<float> w, x[2], y[2];
     explicit RowSums(int wp) : w(wp), x{std::vector<float>(wp), std::vector<float>(wp)}, y{std::vector<float>(wp), std::vector<float>(wp)} {}
+};
+
+// The weight's parameters in float (EQ 73): a, b (and b as n + 0.5 half when it is one),
+// and the clamps of the base (FeatureKernel::cap, weightFloor).
+struct Weight {
+    float a, b, cap, floor;
+    int n;
+    bool half;
 };
 
 struct FeatureKernel {
@@ -96,26 +134,24 @@ struct FeatureKernel {
             const double l2 = glm::dot(v, v), l = std::sqrt(l2);
             if (!(l > kSkipLength)) continue;  // a line that passes through zero length this frame
             LineConst c{};
-            c.p1x = static_cast<float>(mid[i].p1.x);
-            c.p1y = static_cast<float>(mid[i].p1.y);
-            c.p2x = static_cast<float>(mid[i].p2.x);
-            c.p2y = static_cast<float>(mid[i].p2.y);
-            c.vx = static_cast<float>(v.x);
-            c.vy = static_cast<float>(v.y);
-            c.invL2 = static_cast<float>(1.0 / l2);
-            c.lenp = static_cast<float>(std::pow(l, opt.p));
+            c.p1x = mid[i].p1.x;
+            c.p1y = mid[i].p1.y;
+            c.vx = v.x;
+            c.vy = v.y;
+            c.l2 = l2;
+            c.lenp = std::pow(l, opt.p);  // EQ 73's length^p, once per line
             for (int s = 0; s < n; ++s) {
                 const Segment& q = (*src[s])[i];
                 const glm::dvec2 tq = q.p2 - q.p1;
                 // cross(W, V) times this factor is u times the length of S = |T|:
                 //   Absolute: Q = Q1 + v T + (cross / |V|) S / |T|;  Relative: (cross / |V|^2) S.
                 const double f = opt.mode == LineMode::Absolute ? 1.0 / (l * glm::length(tq)) : 1.0 / l2;
-                c.q[s][0] = static_cast<float>(q.p1.x);
-                c.q[s][1] = static_cast<float>(q.p1.y);
-                c.q[s][2] = static_cast<float>(tq.x);
-                c.q[s][3] = static_cast<float>(tq.y);
-                c.q[s][4] = static_cast<float>(tq.y * f);
-                c.q[s][5] = static_cast<float>(-tq.x * f);
+                c.q[s][0] = q.p1.x;
+                c.q[s][1] = q.p1.y;
+                c.q[s][2] = tq.x;
+                c.q[s][3] = tq.y;
+                c.q[s][4] = tq.y * f;
+                c.q[s][5] = -tq.x * f;
             }
             lc.push_back(c);
         }
@@ -136,9 +172,14 @@ struct FeatureKernel {
     // One line's terms of EQ 73's sums over one row, for every x: the weight
     // (length^p / (a + dist))^b and the weighted source points Q (Figs. 110-111). The first
     // line of a row stores its terms (First), the others add theirs, in line order.
+    //
+    // dist is the distance from X to the segment P1 P2 (Beier-Neely: |u| beside the segment,
+    // the distance to P1 before it, to P2 after it), computed for all three cases at once by
+    // Pythagoras: dist^2 = u^2 + (e |V|)^2 with e = v - clamp(v, 0, 1), how far beyond the
+    // segment X lies along it (0 beside it), and u = cross(W, V) / |V|:
+    //   dist^2 = (cross^2 + (e |V|^2)^2) / |V|^2.
     template <int N, int B, bool First>
-    void accumulateScalar(const LineConst& c, float y, float a, float bexp, float capv, float floorv, RowSums& r) const {
-        const float wy = y - c.p1y, wy2 = y - c.p2y;
+    void accumulateScalar(const RowLine& c, const Weight& k, RowSums& r) const {
         float* __restrict ws = r.w.data();
         float* __restrict ax = r.x[0].data();
         float* __restrict ay = r.y[0].data();
@@ -146,84 +187,105 @@ struct FeatureKernel {
         float* __restrict by = r.y[1].data();
         const float* __restrict xv = xs.data();
         // Constants in locals: the stores through the row pointers cannot alias them.
-        const float p1x = c.p1x, p2x = c.p2x, vx = c.vx, vy = c.vy, il2 = c.invL2, lenp = c.lenp;
-        const float qa0 = c.q[0][0], qa1 = c.q[0][1], qa2 = c.q[0][2], qa3 = c.q[0][3], qa4 = c.q[0][4], qa5 = c.q[0][5];
-        const float qb0 = c.q[1][0], qb1 = c.q[1][1], qb2 = c.q[1][2], qb3 = c.q[1][3], qb4 = c.q[1][4], qb5 = c.q[1][5];
-        const float wyy = wy * wy, wyy2 = wy2 * wy2, wyvy = wy * vy, wyvx = wy * vx;
+        const float av = c.av, bv = c.bv, vy = c.vy, bc = c.bc, l2 = c.l2, il2 = c.il2, lenp = c.lenp;
+        const float qa0 = c.qa[0][0], qa1 = c.qa[0][1], qb0 = c.qb[0][0], qb1 = c.qb[0][1];
+        const float qa2 = c.qa[1][0], qa3 = c.qa[1][1], qb2 = c.qb[1][0], qb3 = c.qb[1][1];
+        const float a = k.a, capv = k.cap, floorv = k.floor;
         for (int x = 0; x < wp; ++x) {
-            const float wx = xv[x] - p1x;
-            const float v = (wx * vx + wyvy) * il2;  // Fig. 110, parenthesised
-            const float cr = wx * vy - wyvx;         // cross(W, V) = u |V|
-            const float wx2 = xv[x] - p2x;
-            const float dOn = cr * cr * il2, dBefore = wx * wx + wyy, dAfter = wx2 * wx2 + wyy2;
-            const float d2 = v < 0.0f ? dBefore : (v > 1.0f ? dAfter : dOn);
+            const float v = xv[x] * av + bv;   // Fig. 110's v
+            const float cr = xv[x] * vy + bc;  // cross(W, V) = u |V|
+            float vc = 0.0f < v ? v : 0.0f;
+            vc = vc < 1.0f ? vc : 1.0f;
+            const float g = (v - vc) * l2;
+            const float d2 = (cr * cr + g * g) * il2;
             float base = lenp / (a + __builtin_sqrtf(d2));
             base = base < capv ? base : capv;
-            base = base > floorv ? base : floorv;  // NaN too
-            float wgt;
-            if (B == 0) wgt = base * base;  // b = 2
-            else if (B == 1) wgt = base;    // b = 1
-            else if (B == 2) wgt = 1.0f;    // b = 0
-            else wgt = std::pow(base, bexp);
-            const float tax = wgt * (qa0 + v * qa2 + cr * qa4), tay = wgt * (qa1 + v * qa3 + cr * qa5);
+            base = floorv < base ? base : floorv;  // NaN too
+            const float wgt = weightOf<B>(base, k);
+            const float tax = wgt * (xv[x] * qa0 + qb0), tay = wgt * (xv[x] * qa1 + qb1);
             ws[x] = First ? wgt : ws[x] + wgt;
             ax[x] = First ? tax : ax[x] + tax;
             ay[x] = First ? tay : ay[x] + tay;
             if (N == 2) {
-                const float tbx = wgt * (qb0 + v * qb2 + cr * qb4), tby = wgt * (qb1 + v * qb3 + cr * qb5);
+                const float tbx = wgt * (xv[x] * qa2 + qb2), tby = wgt * (xv[x] * qa3 + qb3);
                 bx[x] = First ? tbx : bx[x] + tbx;
                 by[x] = First ? tby : by[x] + tby;
             }
         }
     }
 
+    // base^b: b = 2, 1 and 0 (B = 0, 1, 2), b an integer or half an odd integer (B = 3: by
+    // squaring, times sqrt(base) for the half; within a few float ulps of pow), other b (B = 4).
+    template <int B>
+    static float weightOf(float base, const Weight& k) {
+        if (B == 0) return base * base;
+        if (B == 1) return base;
+        if (B == 2) return 1.0f;
+        if (B == 3) return powByParts(base, k);
+        return std::pow(base, k.b);
+    }
+    static float powByParts(float base, const Weight& k) {
+        float r = (k.n & 1) ? base : 1.0f, sq = base;
+        for (int m = k.n >> 1; m; m >>= 1) {
+            sq = sq * sq;
+            if (m & 1) r = r * sq;
+        }
+        return k.half ? r * __builtin_sqrtf(base) : r;
+    }
 #if INBETWEEN_F4
+    static F4 powByParts(F4 base, const Weight& k) {
+        F4 r = (k.n & 1) ? base : f4splat(1.0f), sq = base;
+        for (int m = k.n >> 1; m; m >>= 1) {
+            sq = f4mul(sq, sq);
+            if (m & 1) r = f4mul(r, sq);
+        }
+        return k.half ? f4mul(r, f4sqrt(base)) : r;
+    }
+    template <int B>
+    static F4 weightOf(F4 base, const Weight& k) {
+        if (B == 0) return f4mul(base, base);
+        if (B == 1) return base;
+        if (B == 2) return f4splat(1.0f);
+        if (B == 3) return powByParts(base, k);
+        float lanes[4];
+        f4store(lanes, base);
+        for (float& l : lanes) l = std::pow(l, k.b);
+        return f4load(lanes);
+    }
+
     // accumulateScalar() 4 pixels at a time: the same operations in the same order.
     template <int N, int B, bool First>
-    void accumulateSimd(const LineConst& c, float y, float a, float bexp, float capv, float floorv, RowSums& r) const {
-        const F4 p1x = f4splat(c.p1x), p2x = f4splat(c.p2x);
-        const F4 wy = f4splat(y - c.p1y), wy2 = f4splat(y - c.p2y);
-        const F4 vx = f4splat(c.vx), vy = f4splat(c.vy), il2 = f4splat(c.invL2);
-        const F4 lenp = f4splat(c.lenp), av = f4splat(a), cp = f4splat(capv), fl = f4splat(floorv);
+    void accumulateSimd(const RowLine& c, const Weight& k, RowSums& r) const {
+        const F4 av = f4splat(c.av), bv = f4splat(c.bv), vy = f4splat(c.vy), bc = f4splat(c.bc);
+        const F4 l2 = f4splat(c.l2), il2 = f4splat(c.il2), lenp = f4splat(c.lenp);
+        const F4 a = f4splat(k.a), cp = f4splat(k.cap), fl = f4splat(k.floor);
         const F4 zero = f4splat(0.0f), one = f4splat(1.0f);
-        const F4 wyvy = f4mul(wy, vy), wyvx = f4mul(wy, vx);
-        const F4 wyy = f4mul(wy, wy), wyy2 = f4mul(wy2, wy2);
-        F4 q[2][6];
+        F4 qa[2][2], qb[2][2];
         for (int s = 0; s < N; ++s)
-            for (int k = 0; k < 6; ++k) q[s][k] = f4splat(c.q[s][k]);
+            for (int j = 0; j < 2; ++j) {
+                qa[s][j] = f4splat(c.qa[s][j]);
+                qb[s][j] = f4splat(c.qb[s][j]);
+            }
         float* sw = r.w.data();
         for (int x = 0; x < wp; x += 4) {
             const F4 xv = f4load(&xs[x]);
-            const F4 wx = f4sub(xv, p1x);
-            const F4 v = f4mul(f4add(f4mul(wx, vx), wyvy), il2);
-            const F4 cr = f4sub(f4mul(wx, vy), wyvx);
-            const F4 wx2 = f4sub(xv, p2x);
-            const F4 dBefore = f4add(f4mul(wx, wx), wyy);
-            const F4 dAfter = f4add(f4mul(wx2, wx2), wyy2);
-            const F4 dOn = f4mul(f4mul(cr, cr), il2);
-            F4 d2 = f4select(f4gt(v, one), dAfter, dOn);
-            d2 = f4select(f4lt(v, zero), dBefore, d2);
-            F4 base = f4div(lenp, f4add(av, f4sqrt(d2)));
+            const F4 v = f4add(f4mul(xv, av), bv);
+            const F4 cr = f4add(f4mul(xv, vy), bc);
+            const F4 vc = f4pmin(one, f4pmax(zero, v));  // (0 < v ? v : 0), then (< 1 ? : 1)
+            const F4 g = f4mul(f4sub(v, vc), l2);
+            const F4 d2 = f4mul(f4add(f4mul(cr, cr), f4mul(g, g)), il2);
+            F4 base = f4div(lenp, f4add(a, f4sqrt(d2)));
             base = f4pmin(cp, base);  // base < cap ? base : cap
             base = f4pmax(fl, base);  // floor < base ? base : floor (NaN too)
-            F4 wgt;
-            if (B == 0) wgt = f4mul(base, base);
-            else if (B == 1) wgt = base;
-            else if (B == 2) wgt = one;
-            else {
-                float lanes[4];
-                f4store(lanes, base);
-                for (float& l : lanes) l = std::pow(l, bexp);
-                wgt = f4load(lanes);
-            }
+            const F4 wgt = weightOf<B>(base, k);
             f4store(&sw[x], First ? wgt : f4add(f4load(&sw[x]), wgt));
             for (int s = 0; s < N; ++s) {
-                const F4 qx = f4add(f4add(q[s][0], f4mul(v, q[s][2])), f4mul(cr, q[s][4]));
-                const F4 qy = f4add(f4add(q[s][1], f4mul(v, q[s][3])), f4mul(cr, q[s][5]));
+                const F4 tx = f4mul(wgt, f4add(f4mul(xv, qa[s][0]), qb[s][0]));
+                const F4 ty = f4mul(wgt, f4add(f4mul(xv, qa[s][1]), qb[s][1]));
                 float* px = r.x[s].data() + x;
                 float* py = r.y[s].data() + x;
-                f4store(px, First ? f4mul(wgt, qx) : f4add(f4load(px), f4mul(wgt, qx)));
-                f4store(py, First ? f4mul(wgt, qy) : f4add(f4load(py), f4mul(wgt, qy)));
+                f4store(px, First ? tx : f4add(f4load(px), tx));
+                f4store(py, First ? ty : f4add(f4load(py), ty));
             }
         }
     }
@@ -231,18 +293,21 @@ struct FeatureKernel {
 
     // EQ 73's sums of every line (lc, at least one) over row y.
     template <int N, int B>
-    void accumulateRow(float y, bool simd, float a, float bexp, float capv, float floorv, RowSums& r) const {
+    void accumulateRow(int y, bool simd, const Weight& k, RowSums& r) const {
+        for (std::size_t i = 0; i < lc.size(); ++i) {
+            const RowLine c(lc[i], y, N);
 #if INBETWEEN_F4
-        if (simd) {
-            accumulateSimd<N, B, true>(lc[0], y, a, bexp, capv, floorv, r);
-            for (std::size_t i = 1; i < lc.size(); ++i) accumulateSimd<N, B, false>(lc[i], y, a, bexp, capv, floorv, r);
-            return;
-        }
+            if (simd) {
+                if (i == 0) accumulateSimd<N, B, true>(c, k, r);
+                else accumulateSimd<N, B, false>(c, k, r);
+                continue;
+            }
 #else
-        (void)simd;
+            (void)simd;
 #endif
-        accumulateScalar<N, B, true>(lc[0], y, a, bexp, capv, floorv, r);
-        for (std::size_t i = 1; i < lc.size(); ++i) accumulateScalar<N, B, false>(lc[i], y, a, bexp, capv, floorv, r);
+            if (i == 0) accumulateScalar<N, B, true>(c, k, r);
+            else accumulateScalar<N, B, false>(c, k, r);
+        }
     }
 
     // Warps src[0..n) (float RGBA) to the lines prepared, mixing them with weights mix[0..n):
@@ -251,11 +316,13 @@ struct FeatureKernel {
     template <int N, int B>
     void runRows(const float* src[2], const float mix[2], std::uint8_t* out, int y0, int y1, RowSums& r) const {
         const bool simd = opt.simd;
-        const float a = static_cast<float>(opt.a), bexp = static_cast<float>(opt.b), capv = cap(), floorv = weightFloor();
+        const double twice = 2.0 * opt.b;
+        const Weight k{static_cast<float>(opt.a), static_cast<float>(opt.b), cap(), weightFloor(), static_cast<int>(opt.b),
+                       twice == std::floor(twice) && twice != 2.0 * std::floor(opt.b)};
         const bool none = lc.empty();  // every line degenerate this frame: the identity
         for (int y = y0; y < y1; ++y) {
             const float fy = static_cast<float>(y);
-            if (!none) accumulateRow<N, B>(fy, simd, a, bexp, capv, floorv, r);
+            if (!none) accumulateRow<N, B>(y, simd, k, r);
             const std::size_t off = 4 * static_cast<std::size_t>(y - y0) * w;
             std::uint8_t* row = out + off;
             // With both warps wanted as well (frameAndWarps), their rows come from the same taps.
@@ -329,7 +396,8 @@ struct FeatureKernel {
         if (b == 2.0) runRows<N, 0>(src, mix, out, y0, y1, sums);
         else if (b == 1.0) runRows<N, 1>(src, mix, out, y0, y1, sums);
         else if (b == 0.0) runRows<N, 2>(src, mix, out, y0, y1, sums);
-        else runRows<N, 3>(src, mix, out, y0, y1, sums);
+        else if (2.0 * b == std::floor(2.0 * b)) runRows<N, 3>(src, mix, out, y0, y1, sums);  // 0.5, 1.5, 3, ...
+        else runRows<N, 4>(src, mix, out, y0, y1, sums);
     }
 
     // which: 0 = A, 1 = B, 2 = the dissolved frame.

@@ -254,11 +254,84 @@ TEST_CASE("featureMorph: several lines match an independent Beier-Neely (EQ 73)"
     }
 }
 
+// A smooth image: every channel changes by at most 12 per pixel.
+Image smoothImage(int w, int h, double phase) {
+    return makeImage(w, h, [&](int x, int y, int c) {
+        if (c == 3) return 255;
+        const double v = 128 + 100 * std::sin(x / 9.0 + phase + c) * std::cos(y / 13.0 - phase * c);
+        return static_cast<int>(std::lround(v));
+    });
+}
+
+// Bilinear tap in double, clamped to the pixel centres (the method's sampling).
+double tapDouble(const Image& im, dvec2 q, int c) {
+    const double x = std::min(std::max(q.x, 0.0), im.width - 1.0), y = std::min(std::max(q.y, 0.0), im.height - 1.0);
+    const int x0 = std::min(static_cast<int>(x), im.width - 2), y0 = std::min(static_cast<int>(y), im.height - 2);
+    const double fx = x - x0, fy = y - y0;
+    const double top = px(im, x0, y0, c) + fx * (px(im, x0 + 1, y0, c) - px(im, x0, y0, c));
+    const double bot = px(im, x0, y0 + 1, c) + fx * (px(im, x0 + 1, y0 + 1, c) - px(im, x0, y0 + 1, c));
+    return top + fy * (bot - top);
+}
+
+TEST_CASE("featureMorph: frames match a double-precision per-pixel Beier-Neely within one byte", "[morph]") {
+    // The kernel's fast forms (each line's terms affine along a row, the segment distance by
+    // Pythagoras, base^b by squaring for integer and half-integer b) against the formulas as
+    // the method states them (beierNeely above, pow, bilinear taps, in double). The images
+    // change by at most 12 per pixel and the kernel's source points (float) are within ~1e-3
+    // pixel of the double ones, so a channel differs by far less than 0.5 before rounding: a
+    // byte may differ by 1 where the exact value lies next to a rounding boundary, never by 2,
+    // and only for a small share of the bytes.
+    const int W = 97, H = 71;
+    const Image a = smoothImage(W, H, 0.3), b = smoothImage(W, H, 1.9);
+    // Lines whose pixels lie beside, before and after them; one crossing the image.
+    const std::vector<LinePair> lines = {pair({10, 10}, {60, 14}, {14, 16}, {64, 8}), pair({20, 50}, {30, 20}, {18, 52}, {34, 24}),
+                                         pair({70, 30}, {72, 55}, {66, 28}, {74, 50}), pair({90, 5}, {5, 66}, {88, 9}, {9, 60})};
+    struct Case { double a, b, p; LineMode mode; };
+    for (const Case& k : {Case{1, 2, 0.5, LineMode::Absolute}, Case{0.5, 1.5, 0.0, LineMode::Relative},
+                          Case{2, 3, 1, LineMode::Absolute}, Case{1, 0.5, 0.5, LineMode::Absolute},
+                          Case{4, 1, 0.25, LineMode::Relative}, Case{1, 1.3, 0.5, LineMode::Absolute},
+                          Case{3, 0.0, 0.5, LineMode::Absolute}, Case{1, 4, 2, LineMode::Absolute}}) {
+        FeatureMorphOptions o;
+        o.a = k.a;
+        o.b = k.b;
+        o.p = k.p;
+        o.mode = k.mode;
+        for (bool simd : {true, false}) {
+            o.simd = simd;
+            FeatureMorph m(a, b, lines, o);
+            const double t = 0.4;
+            const Image f = m.frame(t);
+            std::vector<Segment> mid = m.linesAt(t), sa, sb;
+            for (const LinePair& l : lines) {
+                sa.push_back({l.a1, l.a2});
+                sb.push_back({l.b1, l.b2});
+            }
+            int worst = 0;
+            std::size_t off = 0;
+            for (int y = 0; y < H; ++y)
+                for (int x = 0; x < W; ++x) {
+                    const dvec2 qa = beierNeely(dvec2(x, y), mid, sa, k.a, k.b, k.p, k.mode == LineMode::Relative);
+                    const dvec2 qb = beierNeely(dvec2(x, y), mid, sb, k.a, k.b, k.p, k.mode == LineMode::Relative);
+                    for (int c = 0; c < 4; ++c) {
+                        const double v = (1 - t) * tapDouble(a, qa, c) + t * tapDouble(b, qb, c);
+                        const int want = static_cast<int>(std::floor(std::min(std::max(v + 0.5, 0.0), 255.0)));
+                        const int d = std::abs(px(f, x, y, c) - want);
+                        worst = std::max(worst, d);
+                        off += d != 0;
+                    }
+                }
+            INFO("a " << k.a << " b " << k.b << " p " << k.p << " simd " << simd << ": " << off << " bytes of " << 4 * W * H << " differ");
+            CHECK(worst <= 1);
+            CHECK(off <= 4u * W * H / 1000);  // at most 0.1%
+        }
+    }
+}
+
 TEST_CASE("featureMorph: the SIMD and scalar kernels give the same bytes", "[morph]") {
     const Image a = noiseImage(61, 43, 5), b = noiseImage(61, 43, 6);  // width not a multiple of 4
     const std::vector<LinePair> lines = {pair({5, 5}, {50, 9}, {9, 12}, {55, 20}), pair({20, 38}, {24, 10}, {15, 40}, {30, 5}),
                                          pair({58, 2}, {40, 30}, {52, 8}, {44, 36})};
-    for (double bexp : {2.0, 1.0, 0.0, 1.5}) {
+    for (double bexp : {2.0, 1.0, 0.0, 1.5, 3.0, 1.3}) {
         FeatureMorphOptions o;
         o.b = bexp;
         FeatureMorph fast(a, b, lines, o);
