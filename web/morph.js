@@ -21,6 +21,8 @@ import { download, recordWebm, webmType } from './morph/export.js';
 import { codePanel } from './kit/code.js';
 import { code } from './morph/code.js';
 import { editPointer } from './morph/editor.js';
+import { drawLock } from './kit/drawlock.js';
+import { frameTimes } from './morph/frametimes.js';
 
 // ---- state ---------------------------------------------------------------------------------
 
@@ -84,7 +86,7 @@ let framesDrawn = 0;
 let lastError = '';
 const touchFirst = isTouchDevice();
 let undo = null;  // the undo stack of the lines and grids (kit/undo.js)
-let drawLock = false;  // touch: a finger draws lines only while the Draw button is on
+let draw = { on: false };  // touch: a finger draws lines only while the Draw button is on (kit/drawlock.js)
 
 function linesFromState(L) {
   return L.map((r) => ({ a: [[r[0], r[1]], [r[2], r[3]]], b: [[r[4], r[5]], [r[6], r[7]]] }));
@@ -185,16 +187,28 @@ const gridOf = (pts) => ({ cols: state.gc, rows: state.gr, points: pts.map(px) }
 
 const views = {};
 const buffers = {};
-function putFrame(id, data) {
+const pictures = {};  // the ImageData over buffers[id], made again only when the buffer changes
+// Draws data (4 * size^2 bytes) on canvas id. keep: data is the page's to hold (a frame that
+// came from the pool), drawn without a copy; else it is copied into the canvas's own buffer.
+function putFrame(id, data, { keep = false } = {}) {
   const v = views[id];
   if (v.canvas.width !== state.size) {
     v.canvas.width = v.canvas.height = state.size;
   }
   const n = 4 * state.size * state.size;
-  if (!buffers[id] || buffers[id].length !== n) buffers[id] = new Uint8ClampedArray(n);
-  if (data !== buffers[id]) buffers[id].set(data);
-  v.ctx.putImageData(new ImageData(buffers[id], state.size, state.size), 0, 0);
+  if (keep && data.length === n) buffers[id] = data;
+  else {
+    if (!buffers[id] || buffers[id].length !== n) buffers[id] = new Uint8ClampedArray(n);
+    if (data !== buffers[id]) buffers[id].set(data);
+  }
+  if (pictures[id]?.data !== buffers[id]) pictures[id] = new ImageData(buffers[id], state.size, state.size);
+  v.ctx.putImageData(pictures[id], 0, 0);
 }
+
+// Frame times while playing (morph/frametimes.js), shown under the result.
+const frameLog = frameTimes({ window: 30 });
+const threadsNow = () => (state.size >= POOL_SIZE && state.m === 'lines' ? morphPool.threads : 1);
+const playingTimes = () => (playing ? frameLog.text() : '');
 
 function render() {
   if (!images.A) return;
@@ -241,9 +255,11 @@ function render() {
       }
     }
     const all = morph.obj.frameAndWarps(t, { frame: out('result'), warpA: out('warpA'), warpB: out('warpB') });
+    const tDraw = performance.now();
     putFrame('warpA', all.warpA.data);
     putFrame('warpB', all.warpB.data);
     putFrame('result', all.frame.data);
+    if (playing) frameLog.add(tDraw - t0, performance.now() - tDraw);
     const pending = state.m === 'lines' ? pairs.filter((p) => !(p.a && p.b)).length : 0;
     if (pending) status.info(pending === 1 && pairs.some((p) => p.a && !p.b) ? 'Now drag the matching line in B.' : 'Now drag the matching line in A.');
     else status.clear();
@@ -258,7 +274,7 @@ function render() {
   // A frame that built the morph (or the page's first) is cold: say so, it is not the cost
   // of the next frames.
   document.getElementById('subR').textContent = `t = ${t.toFixed(2)} · ${lastMs.toFixed(1)} ms` +
-    (built ? ' (cold: includes building the morph)' : '');
+    (built ? ' (cold: includes building the morph)' : '') + playingTimes();
 }
 
 function renderInPool() {
@@ -267,14 +283,18 @@ function renderInPool() {
   morphPool.frame(job).then((r) => {
     if (r === undefined) return;  // overtaken before it started
     lastError = '';
-    for (const [id, data] of [['result', r.frame], ['warpA', r.warpA], ['warpB', r.warpB]]) if (data) putFrame(id, data);
+    const tDraw = performance.now();
+    putFrame('result', r.frame, { keep: !r.dissolve });
+    const drawMs = performance.now() - tDraw;
+    for (const [id, data] of [['warpA', r.warpA], ['warpB', r.warpB]]) if (data) putFrame(id, data, { keep: !r.dissolve });
+    if (playing) frameLog.add(r.ms, drawMs);
     [lastMs, lastCold] = [r.ms, r.built];
     framesDrawn++;
     if (r.dissolve) status.info('No complete line pair yet: drag a line in A, then its match in B (the result is a plain cross-dissolve).');
     else if (!recording) status.clear();
     const n = morphPool.threads, how = job.m === 'lines' ? `${n} thread${n > 1 ? 's' : ''}` : 'in a worker';
     document.getElementById('subR').textContent = `t = ${job.t.toFixed(2)} · ${r.ms.toFixed(1)} ms · ${how}` +
-      (r.built ? ' (cold: includes building the morph)' : '');
+      (r.built ? ' (cold: includes building the morph)' : '') + playingTimes();
   }, (err) => {
     lastError = describeError(err);
     status.error(err);
@@ -290,7 +310,7 @@ const editing = {
   pairs: () => pairs,
   grid: () => grids && { A: grids.A, B: grids.B, cols: state.gc, rows: state.gr },
   select: (i) => { sel = i; },
-  drawLock: () => drawLock,
+  drawLock: () => draw.on,
   redraw: () => drawEditors(),
   changed: () => changed(),
   commit: () => undo?.commit(),
@@ -531,6 +551,7 @@ function setPlaying(on) {
   b.textContent = on ? 'Pause' : 'Play';
   b.setAttribute('aria-label', on ? 'Pause' : 'Play');
   if (on) {
+    frameLog.clear();
     // Continue the ping-pong from the current t.
     playStart = performance.now() - state.t * state.dur * 1000;
     requestAnimationFrame(tick);
@@ -592,14 +613,6 @@ function setupUndo() {
   });
 }
 
-function setDrawLock(on) {
-  drawLock = on;
-  const b = document.getElementById('draw-lock');
-  b.setAttribute('aria-pressed', String(on));
-  b.classList.toggle('primary', on);
-  b.textContent = on ? 'Drawing: on' : 'Draw';
-}
-
 // ---- start ---------------------------------------------------------------------------------
 
 async function main() {
@@ -626,7 +639,7 @@ async function main() {
   codePanel(() => code(state, { lines: featureLines(), grids: grids && { A: grids.A.map(px), B: grids.B.map(px) } }));
   grids = gridsFromState();
   setupUndo();
-  document.getElementById('draw-lock').addEventListener('click', () => setDrawLock(!drawLock));
+  draw = drawLock(document.getElementById('draw-lock'));
   timeInput().addEventListener('input', () => {
     state.t = Number(timeInput().value);
     if (playing) setPlaying(false);
@@ -646,6 +659,9 @@ window.__morph = {
       ms: lastMs, cold: lastCold, error: lastError, size: state.size, grid: grids && { A: grids.A.map((p) => [...p]), B: grids.B.map((p) => [...p]) } };
   },
   get playing() { return playing; },
+  // While playing: { frameMs, drawMs (medians of the last 30 frames), fps (frames shown in the
+  // last second), frames, threads }.
+  get frameStats() { return { ...frameLog.stats(), threads: threadsNow() }; },
   play: () => setPlaying(true),
   pause: () => setPlaying(false),
   // Resolves once the frame at t is drawn (the pool draws it asynchronously).
@@ -663,8 +679,8 @@ window.__morph = {
   threads: morphPool.threads,
   flushUrl: () => url.flush(state),
   get undoSize() { return undo ? undo.size : 0; },
-  get drawLock() { return drawLock; },
-  setDrawLock,
+  get drawLock() { return draw.on; },
+  setDrawLock: (on) => draw.set(on),
 };
 
 main();

@@ -14,6 +14,7 @@ import { plot } from './kit/plot.js';
 import { field } from './kit/urlstate.js';
 import { boot } from './kit/boot.js';
 import { createPage } from './kit/page.js';
+import { drawLock } from './kit/drawlock.js';
 import { WORLD, ROUND } from './kit/units.js';
 import { PRESETS, fig62, noisySignal } from './smoothing/data.js';
 import { codePanel } from './kit/code.js';
@@ -80,7 +81,7 @@ const { state, url, status } = page;
 // The data the user edits (what Undo restores).
 const EDITED = ['d', 'p', 's', 'closed'];
 let undo = null;
-let drawLock = false;  // touch: a finger draws only while the Draw button is on
+let draw = { on: false };  // touch: a finger draws only while the Draw button is on (kit/drawlock.js)
 
 let ib = null;
 let model = null;
@@ -530,7 +531,7 @@ function setupDrawing(canvas) {
   let drawing = null; // { pointerId, lastIndex }
   canvas.style.touchAction = 'pan-y pinch-zoom';
   canvas.addEventListener('touchstart', (ev) => {
-    if (drawLock && ev.touches.length === 1) ev.preventDefault();
+    if (draw.on && ev.touches.length === 1) ev.preventDefault();
   }, { passive: false });
   const clampWorld = (p) => [ROUND(Math.max(WORLD[0], Math.min(WORLD[2], p[0]))), ROUND(Math.max(WORLD[1], Math.min(WORLD[3], p[1])))];
   const signalAt = (px, py) => {
@@ -540,7 +541,7 @@ function setupDrawing(canvas) {
   };
   canvas.addEventListener('pointerdown', (ev) => {
     if (ev.button !== 0 || !stageView) return;
-    if (ev.pointerType === 'touch' && !drawLock) return;
+    if (ev.pointerType === 'touch' && !draw.on) return;
     capture(canvas, ev);
     drawingNow = true;
     ev.preventDefault();
@@ -631,15 +632,6 @@ function reset() {
   changed({ writeUrl: false });
 }
 
-function setDrawLock(on) {
-  drawLock = on;
-  const b = document.getElementById('draw-lock');
-  b.setAttribute('aria-pressed', String(on));
-  b.classList.toggle('primary', on);
-  b.textContent = on ? 'Drawing: on' : 'Draw';
-  document.getElementById('stage').classList.toggle('drawing', on);
-}
-
 async function main() {
   renderLegend();
   buildControls();
@@ -655,10 +647,12 @@ async function main() {
   setupDrawing(canvas);
   setupSampleSelection(steps);
   const tools = document.getElementById('stage-tools');
-  const lock = button('Draw', () => setDrawLock(!drawLock), { className: 'draw-lock',
-    title: 'With a finger: draw on the canvas while this is on (a swipe scrolls the page while it is off). The mouse and a pen always draw.' });
+  const lock = document.createElement('button');
+  lock.type = 'button';
+  lock.className = 'draw-lock';
+  lock.title = 'With a finger: draw on the canvas while this is on (a swipe scrolls the page while it is off). The mouse and a pen always draw.';
   lock.id = 'draw-lock';
-  lock.setAttribute('aria-pressed', 'false');
+  draw = drawLock(lock, { target: canvas });
   tools.append(lock);
   undo = page.undo({
     capture: () => Object.fromEntries(EDITED.map((k) => [k, state[k]])),
@@ -670,7 +664,7 @@ async function main() {
     into: tools,
   });
   page.expose({
-    setDrawLock,
+    setDrawLock: (on) => draw.set(on),
     get undoSize() { return undo.size; },
     get model() {
       return model && {

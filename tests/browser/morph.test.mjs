@@ -342,3 +342,67 @@ test('phone: a swipe over an editor scrolls, a touch on an endpoint drags, a tap
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+// The frame maths alone, in a module worker of this page (the package's load(), one thread):
+// the page's lines on two size x size images, best of `runs` for the whole frame and for
+// each half of the rows (the part each of two workers computes), in ms.
+const frameMaths = async (page, size, runs) => page.evaluate(async ([n, count, L]) => {
+  const src = `
+    import { load } from '${new URL('/wasm/js/index.js', location.href)}';
+    onmessage = async ({ data: [n, count, L] }) => {
+      const ib = await load();
+      const img = (k) => {
+        const d = new Uint8ClampedArray(4 * n * n);
+        for (let i = 0; i < n * n; i++) {
+          const x = i % n, y = (i / n) | 0;
+          d[4 * i] = (x + k * y) & 255; d[4 * i + 1] = (y * 3) & 255; d[4 * i + 2] = ((x ^ y) * k) & 255; d[4 * i + 3] = 255;
+        }
+        return { width: n, height: n, data: d };
+      };
+      const s = n - 1;
+      const lines = L.map((r) => [[[r[0] * s, r[1] * s], [r[2] * s, r[3] * s]], [[r[4] * s, r[5] * s], [r[6] * s, r[7] * s]]]);
+      const m = ib.featureMorph(img(1), img(2), lines);
+      const best = (f) => { let b = Infinity; for (let i = 0; i < count; i++) { const t0 = performance.now(); f(); b = Math.min(b, performance.now() - t0); } return b; };
+      const out = new Uint8ClampedArray(4 * n * n);
+      const whole = best(() => m.frame(0.5, out));
+      const top = best(() => m.frameRows(0.5, 0, n >> 1)), bottom = best(() => m.frameRows(0.5, n >> 1, n));
+      m.dispose();
+      postMessage({ whole, top, bottom });
+    };`;
+  const w = new Worker(URL.createObjectURL(new Blob([src], { type: 'text/javascript' })), { type: 'module' });
+  const r = await new Promise((resolve, reject) => {
+    w.onmessage = (e) => resolve(e.data);
+    w.onerror = (e) => reject(new Error(e.message));
+    w.postMessage([n, count, L]);
+  });
+  w.terminate();
+  return r;
+}, [size, runs, (await st(page)).L]);
+
+test('1024 x 1024 on the pool: frame times and fps while playing (printed, with the frame maths alone)', async () => {
+  const { page, problems } = await openPage();
+  await goto(page, '?size=1024');
+  const threads = await page.evaluate(() => window.__morph.threads);
+  const isolated = await page.evaluate(() => crossOriginIsolated);
+  await page.evaluate(() => window.__morph.play());
+  await page.waitForTimeout(6000);  // the first frames build the pool's morphs: let them pass
+  const stats = await page.evaluate(() => window.__morph.frameStats);
+  const sub = await page.textContent('#subR');
+  await page.evaluate(() => window.__morph.pause());
+  await settle(page);
+  const maths = await frameMaths(page, 1024, 5);
+  const twoThreads = Math.max(maths.top, maths.bottom);
+  const { loadavg } = await import('node:os');
+  console.log(`# Morph page 1024^2, ${threads} pool workers (crossOriginIsolated ${isolated}), load average ${loadavg()[0].toFixed(1)}:\n` +
+    `#   frame maths alone (one worker): whole frame ${maths.whole.toFixed(1)} ms, half the rows ${maths.top.toFixed(1)} / ${maths.bottom.toFixed(1)} ms\n` +
+    `#   playing: frame from the pool ${stats.frameMs.toFixed(1)} ms (maths ~${twoThreads.toFixed(1)} + rows to and from the workers ~${(stats.frameMs - twoThreads).toFixed(1)}), ` +
+    `draw ${stats.drawMs.toFixed(1)} ms, ${stats.fps} fps (${stats.frames} frames logged)\n` +
+    `#   30 fps needs <= 33.3 ms a frame: ${twoThreads > 33.3 ? 'the maths alone is over it on 2 threads' : 'the maths allows it'}; shown under the result: "${sub}"`);
+  assert.equal(stats.threads, threads);
+  assert.ok(stats.frames >= 5 && stats.fps >= 1, `the pool drew frames while playing: ${JSON.stringify(stats)}`);
+  assert.ok(Number.isFinite(stats.frameMs) && Number.isFinite(stats.drawMs), JSON.stringify(stats));
+  assert.match(sub, /· frame [\d.]+ ms · draw [\d.]+ ms · \d+ fps$/);
+  // The maths of half the rows is about half the frame's (rows are independent).
+  assert.ok(twoThreads < 0.8 * maths.whole, JSON.stringify(maths));
+  assert.deepEqual(problems, []);
+});
