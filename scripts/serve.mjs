@@ -19,9 +19,15 @@
 // keeps them, revalidates each visit (304 while unchanged) and reuses its code cache, the
 // compiled machine code V8 stores beside a cached .wasm.
 //
+// Cross-origin isolation (`isolated: true`, or ISOLATED=1 for the script): every response
+// also carries Cross-Origin-Opener-Policy: same-origin, Cross-Origin-Embedder-Policy:
+// require-corp and Cross-Origin-Resource-Policy: same-origin, so pages get
+// crossOriginIsolated === true, SharedArrayBuffer, and load()'s threaded module
+// (docs/threads.md). Off by default: a page then behaves as on an ordinary host.
+//
 // As a script: `PORT=8080 node scripts/serve.mjs` (PORT=0 picks a free port) prints
 //   inbetween playground: http://127.0.0.1:PORT/
-// and keeps serving. As a module: `startServer({ port, host }) -> { url, port, close() }`.
+// and keeps serving. As a module: `startServer({ port, host, isolated }) -> { url, port, close() }`.
 import { createServer } from 'node:http';
 import { stat, readFile } from 'node:fs/promises';
 import { resolve, join, extname, sep } from 'node:path';
@@ -50,6 +56,12 @@ const MIME = {
   '.md': 'text/plain; charset=utf-8',
   '.ts': 'text/plain; charset=utf-8',
   '.obj': 'text/plain; charset=utf-8',
+};
+
+const ISOLATION_HEADERS = {
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+  'Cross-Origin-Resource-Policy': 'same-origin',
 };
 
 function send(res, status, body, headers = {}) {
@@ -83,8 +95,9 @@ function resolvePath(root, urlPath) {
   return { file, isPrefixRoot: file === base };
 }
 
-function handler(root) {
+function handler(root, isolated) {
   return async (req, res) => {
+    if (isolated) for (const [name, value] of Object.entries(ISOLATION_HEADERS)) res.setHeader(name, value);
     try {
       if (req.method !== 'GET' && req.method !== 'HEAD') {
         send(res, 405, 'method not allowed\n', { Allow: 'GET, HEAD' });
@@ -159,13 +172,14 @@ function handler(root) {
 
 /**
  * Starts the static server.
- * @param {{ port?: number, host?: string, root?: string }} [options]
+ * @param {{ port?: number, host?: string, root?: string, isolated?: boolean }} [options]
  *   port: default 8080, 0 picks a free port; host: default 127.0.0.1;
- *   root: the folder holding web/, wasm/js/ and dist/ (default: this repository).
+ *   root: the folder holding web/, wasm/js/ and dist/ (default: this repository);
+ *   isolated: send the cross-origin isolation headers (default false).
  * @returns {Promise<{ url: string, port: number, close(): Promise<void> }>}
  */
-export function startServer({ port = 8080, host = '127.0.0.1', root = REPO } = {}) {
-  const server = createServer(handler(resolve(root)));
+export function startServer({ port = 8080, host = '127.0.0.1', root = REPO, isolated = false } = {}) {
+  const server = createServer(handler(resolve(root), isolated === true));
   return new Promise((resolvePromise, reject) => {
     server.once('error', reject);
     server.listen(port, host, () => {
@@ -194,8 +208,9 @@ if (isMain) {
     console.error(`serve.mjs: PORT must be an integer in [0, 65535], got ${JSON.stringify(raw)}`);
     process.exit(2);
   }
-  startServer({ port, host: process.env.HOST || '127.0.0.1' }).then(
-    ({ url }) => console.log(`inbetween playground: ${url}`),
+  const isolated = process.env.ISOLATED === '1';
+  startServer({ port, host: process.env.HOST || '127.0.0.1', isolated }).then(
+    ({ url }) => console.log(`inbetween playground: ${url}${isolated ? ' (cross-origin isolated)' : ''}`),
     (err) => {
       console.error(`serve.mjs: cannot listen on port ${port}: ${err.message}`);
       process.exit(1);

@@ -3,7 +3,8 @@
 // scripts/sizes.mjs: what the package weighs, and where the WebAssembly's bytes go.
 //
 //   node scripts/sizes.mjs                 raw / gzip -9 / brotli -11 sizes of dist/inbetween.wasm,
-//                                          the glue (dist/inbetween.mjs) and the JS layer (wasm/js/*.js)
+//                                          the glue (dist/inbetween.mjs) and the JS layer (wasm/js/*.js);
+//                                          the eases' module and the threaded module's files beside
 //   node scripts/sizes.mjs --breakdown [N] also the wasm's sections and its code by origin and
 //                                          the N biggest functions (default 25); names come
 //                                          from build-wasm/wasm/inbetween.mjs.symbols (emcc --emit-symbol-map)
@@ -21,6 +22,8 @@ import { fileURLToPath } from 'node:url';
 const ROOT = resolve(fileURLToPath(new URL('..', import.meta.url)));
 const WASM = join(ROOT, 'dist/inbetween.wasm');
 const EASING_WASM = join(ROOT, 'dist/inbetween-easing.wasm');  // the subpath 'inbetween/easing'
+// load({ threads }) with threads > 1: the threaded module, its glue and its pthreads' worker script.
+const THREADS_FILES = ['inbetween-threads.wasm', 'inbetween-threads.mjs', 'inbetween-threads.worker.js'].map((f) => join(ROOT, 'dist', f));
 const GLUE = join(ROOT, 'dist/inbetween.mjs');
 const JS_DIR = join(ROOT, 'wasm/js');
 const SYMBOLS = join(ROOT, 'build-wasm/wasm/inbetween.mjs.symbols');
@@ -61,7 +64,8 @@ export async function sizes() {
   const glue = readFileSync(GLUE);
   const js = jsLayer();
   return { wasm: measure(wasm), glue: measure(glue), js: measure(js), glueAndJs: measure(Buffer.concat([glue, js])),
-    glueAndJsMinified: await minifiedBundle(), easingWasm: existsSync(EASING_WASM) ? measure(readFileSync(EASING_WASM)) : null };
+    glueAndJsMinified: await minifiedBundle(), easingWasm: existsSync(EASING_WASM) ? measure(readFileSync(EASING_WASM)) : null,
+    threads: THREADS_FILES.every((f) => existsSync(f)) ? THREADS_FILES.map((f) => measure(readFileSync(f))) : null };
 }
 
 const kb = (n) => `${(n / 1000).toFixed(1)} KB`;
@@ -72,7 +76,9 @@ export function formatSizes(s) {
   const rows = [['dist/inbetween.wasm', s.wasm], ['dist/inbetween.mjs (glue)', s.glue],
     ['wasm/js/*.js (JS layer)', s.js], ['glue + JS layer', s.glueAndJs],
     ...(s.glueAndJsMinified ? [['glue + JS, bundled + minified', s.glueAndJsMinified]] : []),
-    ...(s.easingWasm ? [['dist/inbetween-easing.wasm', s.easingWasm]] : [])];
+    ...(s.easingWasm ? [['dist/inbetween-easing.wasm', s.easingWasm]] : []),
+    ...(s.threads ? [['dist/inbetween-threads.wasm', s.threads[0]], ['dist/inbetween-threads.mjs', s.threads[1]],
+      ['dist/inbetween-threads.worker.js', s.threads[2]]] : [])];
   const lines = ['size                          raw         gzip -9     brotli -11'];
   for (const [name, m] of rows) {
     lines.push(`${name.padEnd(30)}${kb(m.raw).padEnd(12)}${kb(m.gzip).padEnd(12)}${kb(m.brotli)}`);

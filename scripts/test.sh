@@ -10,7 +10,8 @@
 #             explores INBETWEEN_FUZZ_SECONDS (default 20) each, two at a time, its findings
 #             reported as warnings (moderate numbers unless INBETWEEN_FUZZ_NUMBERS=full); one
 #             target longer: `scripts/fuzz.sh curves 600` (tests/fuzz/README.md)
-#   wasm      scripts/build-wasm.sh (CMake, wasm/CMakeLists.txt) -> dist/inbetween.mjs, .wasm, dist/js/
+#   wasm      scripts/build-wasm.sh (CMake, wasm/CMakeLists.txt) -> dist/inbetween.mjs, .wasm, the eases'
+#             and the threaded modules (dist/inbetween-easing.*, dist/inbetween-threads.*), dist/js/
 #   types     tsc --noEmit --strict over the hand-written .d.ts and tests/types; the size
 #             rules of scripts/code-size.mjs
 #   node      node --test tests/node/
@@ -137,6 +138,7 @@ wasm() {
   bash scripts/build-wasm.sh
   local f
   for f in dist/inbetween.mjs dist/inbetween.wasm dist/inbetween-easing.mjs dist/inbetween-easing.wasm \
+           dist/inbetween-threads.mjs dist/inbetween-threads.wasm dist/inbetween-threads.worker.js \
            dist/js/index.js dist/js/worker.js dist/js/easing.js; do
     [ -s "$f" ] || die "scripts/build-wasm.sh did not produce $f"
   done
@@ -187,11 +189,12 @@ pack() {
   for f in package/package.json package/README.md package/dist/inbetween.mjs \
            package/dist/inbetween.wasm package/dist/js/index.js package/dist/js/worker.js \
            package/dist/inbetween-easing.mjs package/dist/inbetween-easing.wasm package/dist/js/easing.js \
+           package/dist/inbetween-threads.mjs package/dist/inbetween-threads.wasm package/dist/inbetween-threads.worker.js \
            package/wasm/js/index.js package/wasm/js/index.d.ts package/wasm/js/easing-entry.d.ts; do
     grep -qx "$f" "$dir/contents" || die "tarball lacks $f"
   done
   local extra
-  extra="$(grep -Ev '^package/(package\.json|README\.md|LICENSE[^/]*|dist/inbetween(-easing)?\.(mjs|wasm)|dist/js/(index|worker|easing)\.js|wasm/js/.+)$' "$dir/contents" || true)"
+  extra="$(grep -Ev '^package/(package\.json|README\.md|LICENSE[^/]*|dist/inbetween(-easing|-threads)?\.(mjs|wasm)|dist/inbetween-threads\.worker\.js|dist/js/(index|worker|easing)\.js|wasm/js/.+)$' "$dir/contents" || true)"
   [ -z "$extra" ] || die "tarball holds files a user does not need: $extra"
   # What a user downloads (goals: wasm <= 600 KB raw, 200 KB gzip; glue + JS <= 40 KB gzip).
   node scripts/sizes.mjs
@@ -226,6 +229,22 @@ own.dispose();
 console.log('pack smoke: ok');
 JS
   (cd "$app" && node smoke.mjs)
+  # load({ threads: 2 }) from the tarball: the threaded module and its worker script are there,
+  # its pthreads start in worker_threads, and Node exits by itself when the script ends (the
+  # pthreads are unref()'d; `timeout` turns a hang into a failure).
+  cat > "$app/threads.mjs" <<'JS'
+import assert from 'node:assert/strict';
+import { load } from 'inbetween';
+
+const [one, two] = await Promise.all([load({ threads: 1 }), load({ threads: 2 })]);
+await two.threadsStarted();
+assert.equal(two.threads, 2);
+const vertices = new Float64Array(3 * 100000).map((_, i) => (i % 101) / 101);
+const deform = (ib) => { const l = ib.lattice(); l.setControlPoint(1, 1, 1, [0.6, 0.5, 0.4]); const r = l.deform(vertices); l.dispose(); return r; };
+assert.deepEqual(deform(two), deform(one), 'threads 2 gives the bytes of threads 1');
+console.log('pack threads: ok');
+JS
+  (cd "$app" && timeout 60 node threads.mjs)
   # The same package bundled by esbuild and vite, loaded in a Web Worker, from a plain page
   # with an import map, each run in Chromium (tests/pack/apps.mjs; budget ~2 min).
   node tests/pack/apps.mjs "$app"

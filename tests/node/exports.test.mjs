@@ -70,6 +70,10 @@ test('Object.keys(ib) equals the members of the Inbetween interface; namespace o
         `ib.${p.getName()} is a function in the runtime and callable in the .d.ts`);
       continue;
     }
+    if (typeof value === 'number') {  // ib.threads
+      assert.ok(checker.getTypeOfSymbol(p).flags & ts.TypeFlags.Number, `ib.${p.getName()} is a number in the .d.ts`);
+      continue;
+    }
     namespaces++;
     const declared = names(checker.getTypeOfSymbolAtLocation(p, p.valueDeclaration));
     assert.deepEqual(sorted(Object.keys(value)), sorted(declared), `ib.${p.getName()}`);

@@ -47,8 +47,11 @@ describe('float64Buffer', () => {
     const b = ib.float64Buffer([1, 2, 3]);
     const before = b.array;
     // 64 MB more than the heap holds now makes WASM memory grow, which detaches old views
+    // (a shared memory, the threaded module's, never detaches: an old view stays valid)
     const big = ib.float64Buffer(8 << 20);
-    assert.equal(before.length, 0, 'the old view is detached by the growth');
+    if (ib.threads === 1) assert.equal(before.length, 0, 'the old view is detached by the growth');
+    else assert.deepEqual(Array.from(before), [1, 2, 3], 'the old view of the shared memory still reads the buffer');
+    assert.notEqual(b.array.buffer, before.buffer, 'a new view on the grown memory');
     assert.deepEqual(Array.from(b.array), [1, 2, 3]);
     big.dispose();
     b.dispose();

@@ -9,6 +9,8 @@
 // The view: growing the WASM memory (any call that allocates may) replaces its ArrayBuffer and
 // leaves earlier views empty, so `buffer.array` makes a new view whenever the memory has moved.
 // Read `buffer.array` after each call instead of keeping the typed array it returned.
+// In the threaded module the memory is a SharedArrayBuffer that another thread may have grown:
+// currentHeapBuffer() (wasm/glue/threads.pre.js) is its buffer as it is now.
 import { disposeSymbol } from './owned.js';
 import { describe, heapBufferBrand, integer, isTypedArray, numbers } from './args.js';
 
@@ -44,7 +46,7 @@ class HeapBuffer {
   #arrayFor(fn) {
     const name = this.constructor.name;
     if (this.#address === 0) throw new Error(`${fn}: this ${name} has been disposed`);
-    const heap = this.#m.HEAPF64.buffer;
+    const heap = this.#m.currentHeapBuffer?.() ?? this.#m.HEAPF64.buffer;
     if (this.#view === null || this.#view.buffer !== heap) this.#view = new this.#ArrayType(heap, this.#address, this.length);
     return this.#view;
   }

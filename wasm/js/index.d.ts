@@ -60,15 +60,30 @@ export { Float64Buffer, Float32Buffer } from './heap.js';
 export type * from './remote.js';
 export { loadWorker, transfer } from './remote.js';
 
-/** Options for `load()`; only the first call's options take effect. */
+/**
+ * Options for `load()`. One instance per thread count: the first call for a count decides its
+ * other options, later calls for that count return the same API object.
+ */
 export interface LoadOptions {
+  /**
+   * Threads the split kernels use, an integer in 1..64 (docs/threads.md). Default: the
+   * hardware's threads (`navigator.hardwareConcurrency`, `os.availableParallelism()`, at most
+   * 64) where the threaded module can run (Node; a page or worker with
+   * `crossOriginIsolated === true`), else 1 (or the count of `wasm`'s module, when given).
+   * 1 is the single-thread module, `dist/inbetween.wasm`; more is the threaded module,
+   * `dist/inbetween-threads.wasm`: one shared memory, calls still synchronous, each split over
+   * the threads. Where shared memory is missing, more than 1 falls back to the single-thread
+   * module: the API object's `threads` says which you got.
+   */
+  threads?: number;
   /** Receives the module's standard output (the library itself prints nothing). */
   print?: (text: string) => void;
   /** Receives the module's standard error. */
   printErr?: (text: string) => void;
   /**
-   * Where the WebAssembly comes from (default: `dist/inbetween.wasm` next to the package's
-   * JS, fetched in browsers and workers, read from disk in Node). A URL (or URL string; a
+   * Where the WebAssembly comes from (default: `dist/inbetween.wasm`, or with threads > 1
+   * `dist/inbetween-threads.wasm`, next to the package's JS, fetched in browsers and workers,
+   * read from disk in Node). A URL (or URL string; a
    * relative one resolves against `location`), a `Response` or a promise of one, the bytes,
    * or an already compiled `WebAssembly.Module` (e.g. one posted to a worker).
    */
@@ -80,7 +95,14 @@ export interface Inbetween extends CurvesApi, EasingApi, SpringApi, SvgPathApi, 
   SmoothingApi, MeshApi, SurfaceApi, ShapesApi, DeformApi, FfdApi, MorphApi, Shape3dApi, HeapApi {
   /** C++ objects (curves, tables, eases, motions, quaternion curves) not yet freed; tests use it to find leaks. */
   liveInstances(): number;
+  /** The threads this instance's split kernels use: `options.threads`, or 1 where it fell back. */
+  readonly threads: number;
+  /**
+   * Resolves when this instance's threads are running (at once for 1 thread). load() does not
+   * wait for them: a split call made before runs on fewer threads (the same bytes).
+   */
+  threadsStarted(): Promise<void>;
 }
 
-/** Instantiates the WASM module once (later calls return the same API object). */
+/** Instantiates the WASM module once per thread count (later calls return the same API object). */
 export function load(options?: LoadOptions): Promise<Inbetween>;

@@ -20,7 +20,7 @@ import { shape3dApi } from './shape3d.js';
 import { heapApi } from './heap.js';
 import { springApi } from './spring.js';
 import { svgPathApi } from './svgpath.js';
-import { moduleLoader } from './loader.js';
+import { threadsLoader } from './loader.js';
 
 export { Curve } from './curves.js';
 export { ArcLengthTable } from './arclength.js';
@@ -39,12 +39,25 @@ export { Float64Buffer, Float32Buffer } from './heap.js';
 export { loadWorker, transfer } from './remote.js';
 
 // dist/inbetween.mjs is the Emscripten glue (one file for Node and browsers); loader.js
-// compiles dist/inbetween.wasm (or options.wasm) alongside and hands it to the factory.
-export const load = moduleLoader({
-  importGlue: () => import('../../dist/inbetween.mjs'),
-  glueName: 'dist/inbetween.mjs',
-  wasmUrl: new URL('../../dist/inbetween.wasm', import.meta.url),
-  api: (m) => ({
+// compiles dist/inbetween.wasm (or options.wasm) alongside and hands it to the factory. With
+// threads > 1, the threaded module (threads.js): dist/inbetween-threads.mjs + .wasm, and the
+// script its pthreads' Workers run, dist/inbetween-threads.worker.js. Its glue is imported by
+// URL, not bundled: each pthread imports the same file.
+const THREADS_GLUE = new URL('../../dist/inbetween-threads.mjs', import.meta.url);
+export const load = threadsLoader({
+  single: {
+    importGlue: () => import('../../dist/inbetween.mjs'),
+    glueName: 'dist/inbetween.mjs',
+    wasmUrl: new URL('../../dist/inbetween.wasm', import.meta.url),
+  },
+  threaded: {
+    importGlue: () => import(/* @vite-ignore */ THREADS_GLUE.href),
+    glueName: 'dist/inbetween-threads.mjs',
+    glueUrl: THREADS_GLUE,
+    wasmUrl: new URL('../../dist/inbetween-threads.wasm', import.meta.url),
+    workerUrl: new URL('../../dist/inbetween-threads.worker.js', import.meta.url),
+  },
+  api: (m, { threads, started }) => ({
     ...curvesApi(m),
     ...easingApi(m),
     ...springApi(m),
@@ -63,5 +76,7 @@ export const load = moduleLoader({
     ...shape3dApi(m),
     ...heapApi(m),
     liveInstances: () => m.liveInstances(),
+    threads,
+    threadsStarted: started,
   }),
 });

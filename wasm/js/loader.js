@@ -11,6 +11,7 @@
 // file: URL from disk.
 
 import { describe, isTypedArray, options as checkedOptions } from './args.js';
+import { checkThreads, defaultThreads, isThreadedModule, pthreadsStarted, threadedModuleOptions, threadsAvailable } from './threads.js';
 
 const WHAT = 'a URL, a Response (or a promise of one), bytes (ArrayBuffer or a typed array) '
   + 'or a WebAssembly.Module';
@@ -108,28 +109,40 @@ export async function instantiateModule(createModule, module, moduleOptions) {
   })]);
 }
 
-// The load() of an entry point. Its first call instantiates the module and resolves to the
-// frozen API object api(m) builds; every later call returns the same promise, and a failed
-// load may be retried. importGlue() imports the Emscripten glue (glueName, for messages);
-// wasmUrl is the default .wasm.
+// Imports an entry point's glue and instantiates `module` (a compiled module or a promise of
+// one, compiled meanwhile) with it: the frozen API object api(m, extra(m)) builds.
+// moduleOptions go to the factory besides print / printErr.
+async function instantiateApi({ importGlue, glueName, module, api, print, printErr, moduleOptions, extra }) {
+  const glue = importGlue().catch((e) => {
+    throw new Error(`inbetween: cannot load ${glueName} (build it with \`npm run build\`): ${e.message}`, { cause: e });
+  });
+  // The glue builds each binding's invoker on its first call and restores the C stack after
+  // a failed one (wasm/glue/invokers.pre.js).
+  const [{ default: createModule }, compiled] = await Promise.all([glue, module]);
+  const m = await instantiateModule(createModule, compiled, {
+    ...moduleOptions,
+    ...(print && { print }),
+    ...(printErr && { printErr }),
+  });
+  return Object.freeze(api(m, extra?.(m)));
+}
+
+function checkHooks(print, printErr) {
+  for (const [name, hook] of [['print', print], ['printErr', printErr]]) {
+    if (hook !== undefined && typeof hook !== 'function') throw new TypeError(`load: options.${name} must be a function (got ${describe(hook)})`);
+  }
+}
+
+// The load() of an entry point with one module. Its first call instantiates the module and
+// resolves to the frozen API object api(m) builds; every later call returns the same promise,
+// and a failed load may be retried. importGlue() imports the Emscripten glue (glueName, for
+// messages); wasmUrl is the default .wasm.
 export function moduleLoader({ importGlue, glueName, wasmUrl, api }) {
   let ready;
   async function instantiate(options) {
     const { print, printErr, wasm } = checkedOptions('load', options, { print: undefined, printErr: undefined, wasm: undefined });
-    for (const [name, hook] of [['print', print], ['printErr', printErr]]) {
-      if (hook !== undefined && typeof hook !== 'function') throw new TypeError(`load: options.${name} must be a function (got ${describe(hook)})`);
-    }
-    const glue = importGlue().catch((e) => {
-      throw new Error(`inbetween: cannot load ${glueName} (build it with \`npm run build\`): ${e.message}`, { cause: e });
-    });
-    // The glue builds each binding's invoker on its first call and restores the C stack after
-    // a failed one (wasm/glue/invokers.pre.js).
-    const [{ default: createModule }, module] = await Promise.all([glue, compileWasm(wasm, wasmUrl)]);
-    const m = await instantiateModule(createModule, module, {
-      ...(print && { print }),
-      ...(printErr && { printErr }),
-    });
-    return Object.freeze(api(m));
+    checkHooks(print, printErr);
+    return instantiateApi({ importGlue, glueName, module: compileWasm(wasm, wasmUrl), api, print, printErr });
   }
   return async function load(options = {}) {
     ready ??= instantiate(options).catch((e) => {
@@ -137,5 +150,72 @@ export function moduleLoader({ importGlue, glueName, wasmUrl, api }) {
       throw e;
     });
     return ready;
+  };
+}
+
+// The load() of the package's main entry point: the single-thread module (`single`) for
+// threads = 1, the threaded one (`threaded`, with its worker script) for threads > 1
+// (threads.js). One instance per thread count: the first call for a count instantiates it and
+// every later call for that count returns the same promise (a failed one may be retried).
+// The thread count: options.threads if given; else that of options.wasm if given (the
+// single-thread or the threaded module); else defaultThreads(). Where the threaded module
+// cannot run, threads > 1 gets the single-thread module; api(m, { threads, started }) reports
+// the count and threadsStarted() (threads.js).
+export function threadsLoader({ single, threaded, api }) {
+  const ready = new Map();
+  let defaultCompile;  // the threaded module's default .wasm, compiled once for every count
+  const compileThreaded = () => (defaultCompile ??= compileWasm(undefined, threaded.wasmUrl).catch((e) => {
+    defaultCompile = undefined;
+    throw e;
+  }));
+
+  async function plan(options) {
+    const o = checkedOptions('load', options, { print: undefined, printErr: undefined, wasm: undefined, threads: undefined });
+    checkHooks(o.print, o.printErr);
+    let threads = checkThreads(o.threads);
+    let module;
+    if (o.wasm !== undefined) {
+      module = await compileWasm(o.wasm, single.wasmUrl);
+      const isThreaded = isThreadedModule(module);
+      if (threads === undefined) threads = isThreaded ? await defaultThreads() : 1;
+      if (isThreaded !== threads > 1 || (isThreaded && !threadsAvailable())) {
+        throw new TypeError(`load: options.wasm is the ${isThreaded ? 'threaded module (dist/inbetween-threads.wasm)' : 'single-thread module (dist/inbetween.wasm)'}`
+          + `, which cannot run ${threads > 1 ? `threads: ${threads}` : 'with threads: 1'}${isThreaded && !threadsAvailable() ? ' here (no shared memory: the page is not cross-origin isolated)' : ''}`);
+      }
+    }
+    threads ??= await defaultThreads();
+    if (threads > 1 && !threadsAvailable()) threads = 1;
+    return { o, threads, module };
+  }
+
+  async function instantiate({ o, threads, module }) {
+    const { print, printErr } = o;
+    if (threads === 1) {
+      const started = () => Promise.resolve();
+      return instantiateApi({ ...single, module: module ?? compileWasm(undefined, single.wasmUrl), api, print, printErr,
+        extra: () => ({ threads: 1, started }) });
+    }
+    const compiled = module ?? compileThreaded();
+    const moduleOptions = await threadedModuleOptions(threaded.glueUrl, threaded.workerUrl);
+    // The pthreads start now, each in a Worker of its own; load() does not wait for them: a
+    // kernel called before they run splits over the threads already running (none: serial).
+    return instantiateApi({ ...threaded, module: compiled, api, print, printErr, moduleOptions,
+      extra: (m) => {
+        m.setThreadCount(threads);
+        return { threads, started: pthreadsStarted(m) };
+      } });
+  }
+
+  return async function load(options = {}) {
+    const p = await plan(options);
+    let promise = ready.get(p.threads);
+    if (promise === undefined) {
+      promise = instantiate(p).catch((e) => {
+        ready.delete(p.threads);
+        throw e;
+      });
+      ready.set(p.threads, promise);
+    }
+    return promise;
   };
 }

@@ -56,7 +56,7 @@ export type RemoteObject<T> = {
 
 /** load()'s API, every function async and run in the worker. */
 export type InbetweenWorker = {
-  readonly [K in keyof Inbetween]: RemoteFunction<Inbetween[K]>;
+  readonly [K in Exclude<keyof Inbetween, 'threads'>]: RemoteFunction<Inbetween[K]>;
 } & {
   /** Ends the worker: pending and later calls reject, held objects are gone. */
   close(): Promise<void>;

@@ -93,7 +93,8 @@ async function handle(msg) {
       const { print, printErr, ...options } = msg.options;
       if (print) options.print = (text) => port.postMessage({ op: 'print', text });
       if (printErr) options.printErr = (text) => port.postMessage({ op: 'printErr', text });
-      api = await load(options);
+      // One thread per worker: a pool of loadWorker's splits calls over workers instead.
+      api = await load({ ...options, threads: 1 });
       return { functions: Object.keys(api).filter((k) => typeof api[k] === 'function') };
     }
     case 'call': {

@@ -6,8 +6,11 @@
 //      process against WebAssembly.compile of the same bytes in another fresh process (V8
 //      reuses a module compiled from the same bytes within one process), and the same from
 //      the unbundled sources (wasm/js/index.js); median of several processes. Goal: load()
-//      <= 2x compile and <= 60 ms. The same for the subpath 'inbetween/easing' (its own,
-//      smaller .wasm). The machine's load average is printed beside it.
+//      <= 2x compile and <= 60 ms. load() is the default (in Node the hardware's threads: the
+//      threaded module when there are 2 or more), and beside it load({ threads: 1 }) (the
+//      single-thread module) and load({ threads: 2 }) against compiling the threaded .wasm.
+//      The same for the subpath 'inbetween/easing' (its own, smaller .wasm). The machine's
+//      load average is printed beside it.
 //   3. first call: per kernel, a fresh process loads the package, times the kernel's first
 //      call (cold: V8 runs new WebAssembly from its baseline compiler, Liftoff, and optimizes
 //      hot functions in the background) and then its settled time (warm). Goals: a first
@@ -34,6 +37,7 @@ const SOURCES = new URL('../../../wasm/js/index.js', import.meta.url).href;
 const EASING = import.meta.resolve('inbetween/easing');
 const EASING_WASM = new URL('../../../dist/inbetween-easing.wasm', import.meta.url).href;
 const WASM = new URL('../../../dist/inbetween.wasm', import.meta.url).href;
+const THREADS_WASM = new URL('../../../dist/inbetween-threads.wasm', import.meta.url).href;
 const PROCESSES = quick ? 3 : 7;
 const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
 const ms = (x) => `${x.toFixed(x < 10 ? 2 : 1)} ms`;
@@ -49,25 +53,37 @@ const node = (code) => JSON.parse(execFileSync(process.execPath, ['--input-type=
 const compileCode = (wasm) => `import { readFileSync } from 'node:fs';
   const b = readFileSync(new URL(${JSON.stringify(wasm)}));
   const t = performance.now(); await WebAssembly.compile(b); console.log(performance.now() - t);`;
-const loadCode = (entry) => `const t = performance.now();
-  const { load } = await import(${JSON.stringify(entry)}); await load();
+const loadCode = (entry, options = '') => `const t = performance.now();
+  const { load } = await import(${JSON.stringify(entry)}); await load(${options});
   console.log(performance.now() - t);`;
 const compiles = [], loads = [], sourceLoads = [], easingCompiles = [], easingLoads = [];
+const threadsCompiles = [], oneLoads = [], twoLoads = [];
+const defaultThreads = node(`const { load } = await import(${JSON.stringify(INDEX)}); console.log((await load()).threads);`);
 for (let i = 0; i < PROCESSES; i++) {
   compiles.push(node(compileCode(WASM)));
   loads.push(node(loadCode(INDEX)));
+  threadsCompiles.push(node(compileCode(THREADS_WASM)));
+  oneLoads.push(node(loadCode(INDEX, '{ threads: 1 }')));
+  twoLoads.push(node(loadCode(INDEX, '{ threads: 2 }')));
   sourceLoads.push(node(loadCode(SOURCES)));
   easingCompiles.push(node(compileCode(EASING_WASM)));
   easingLoads.push(node(loadCode(EASING)));
 }
-json.load = { compileMs: median(compiles), loadMs: median(loads), sourcesLoadMs: median(sourceLoads),
+json.load = { compileMs: median(compiles), loadMs: median(loads), sourcesLoadMs: median(sourceLoads), defaultThreads,
+  threadsCompileMs: median(threadsCompiles), oneThreadLoadMs: median(oneLoads), twoThreadsLoadMs: median(twoLoads),
   easing: { compileMs: median(easingCompiles), loadMs: median(easingLoads) }, processes: PROCESSES };
-const ratio = json.load.loadMs / json.load.compileMs;
+const L = json.load;
+// The default loads the threaded module where it has more than 1 thread: its compile is the reference.
+const defaultCompileMs = defaultThreads > 1 ? L.threadsCompileMs : L.compileMs;
+const ratio = L.loadMs / defaultCompileMs;
 console.log(`\n## startup: load() in Node (median of ${PROCESSES} fresh processes each; load average ${loadAverage()})`);
-console.log(`import + await load()          ${ms(json.load.loadMs)}   (the package: dist/js/index.js)`);
-console.log(`  the same from wasm/js/       ${ms(json.load.sourcesLoadMs)}   (the unbundled sources)`);
-console.log(`WebAssembly.compile(bytes)     ${ms(json.load.compileMs)}`);
-console.log(`ratio ${ratio.toFixed(2)}  (goal: <= 2 and <= 60 ms: ${ratio <= 2 && json.load.loadMs <= 60 ? 'met' : 'missed'})`);
+console.log(`import + await load()          ${ms(L.loadMs)}   (the package: dist/js/index.js; the default, threads: ${defaultThreads})`);
+console.log(`  the same from wasm/js/       ${ms(L.sourcesLoadMs)}   (the unbundled sources)`);
+console.log(`import + load({ threads: 1 })  ${ms(L.oneThreadLoadMs)}   (dist/inbetween.wasm)`);
+console.log(`import + load({ threads: 2 })  ${ms(L.twoThreadsLoadMs)}   (dist/inbetween-threads.wasm; resolves before the pthreads run)`);
+console.log(`WebAssembly.compile(bytes)     ${ms(L.compileMs)} (dist/inbetween.wasm), ${ms(L.threadsCompileMs)} (dist/inbetween-threads.wasm)`);
+console.log(`ratio ${ratio.toFixed(2)} (the default against its module's compile; goal: <= 2 and <= 60 ms: ${ratio <= 2 && L.loadMs <= 60 ? 'met' : 'missed'}); `
+  + `threads 2 / threads 1: ${(L.twoThreadsLoadMs / L.oneThreadLoadMs).toFixed(2)}`);
 const e = json.load.easing, easingRatio = e.loadMs / e.compileMs;
 console.log(`subpath 'inbetween/easing': import + await load() ${ms(e.loadMs)}, WebAssembly.compile of its .wasm ${ms(e.compileMs)}, `
   + `ratio ${easingRatio.toFixed(2)} (${easingRatio <= 2 && e.loadMs <= 60 ? 'met' : 'missed'})`);
@@ -109,7 +125,7 @@ warm.sort((a, b) => a - b);
 console.log(JSON.stringify({ cold, warm: warm[7] }));`;
 
 const kernelNames = Object.keys(new Function(`${KERNELS}; return KERNELS;`)());
-console.log(`\n## startup: first call after load() in Node (median of ${PROCESSES} fresh processes; load average ${loadAverage()})`);
+console.log(`\n## startup: first call after load() in Node (the default, threads: ${defaultThreads}; median of ${PROCESSES} fresh processes; load average ${loadAverage()})`);
 console.log('kernel                                        cold         warm      cold/warm');
 for (const name of kernelNames) {
   const runs = Array.from({ length: PROCESSES }, () => node(firstCallCode(name)));

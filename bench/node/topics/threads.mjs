@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
-// bench/node/topics/threads.mjs: the split methods of loadWorker({ threads }) (wasm/js/split.js)
-// with a pool of 1 and of 2 workers side by side, timed in alternation (the same machine state
-// for both), and load()'s API on this thread as the reference. speedup = 1-thread best / 2-thread
-// best; the serial fraction s follows from it by Amdahl's law (speedup(2) = 1 / (s + (1 - s) / 2),
+// bench/node/topics/threads.mjs: the two ways to use both cores, each with 1 and 2 threads,
+// timed in alternation (the same machine state for all four): load({ threads }) (the split
+// kernels of the threaded module, synchronous calls on this thread; threads: 1 is the
+// single-thread module, the reference) and loadWorker({ threads }) (wasm/js/split.js, a pool of
+// workers). speedup = 1-thread best / 2-thread best; the serial fraction s follows from it by Amdahl's law (speedup(2) = 1 / (s + (1 - s) / 2),
 // so s = 2 / speedup - 1), and with it the projection for 8 threads, 1 / (s + (1 - s) / 8).
 // The kernels: a 512 x 512 feature morph frame (10 line pairs), FFD of 1M vertices (degree 3,
 // 4x4x4), Ease.sample and Curve.points of 1M parameters, slerpBatch of 1M quaternion pairs.
@@ -72,33 +73,59 @@ const same = (a, b) => {
   return true;
 };
 
-const ib = await load();
+const [ib, ib2] = await Promise.all([load({ threads: 1 }), load({ threads: 2 })]);
+await ib2.threadsStarted();  // the first runs then split (before, they would run on one thread)
 const [one, two] = await Promise.all([loadWorker({ threads: 1 }), loadWorker({ threads: 2 })]);
 const results = {};
 for (const [name, make, call] of KERNELS) {
-  const local = await make(ib), a = await make(one), b = await make(two);
-  const tl = [], t1 = [], t2 = [];
-  let ra, rb;
+  const local = await make(ib), local2 = await make(ib2), a = await make(one), b = await make(two);
+  const tl = [], tl2 = [], t1 = [], t2 = [];
   for (let r = 0; r < RUNS; r++) {
     let t0 = performance.now();
     const rl = call(local);
     tl.push(performance.now() - t0);
     t0 = performance.now();
-    ra = await call(a);
+    const rl2 = call(local2);
+    tl2.push(performance.now() - t0);
+    t0 = performance.now();
+    const ra = await call(a);
     t1.push(performance.now() - t0);
     t0 = performance.now();
-    rb = await call(b);
+    const rb = await call(b);
     t2.push(performance.now() - t0);
-    if (r === 0) results[name] = { identical: same(rl, ra) && same(rl, rb) };
+    if (r === 0) results[name] = { identical: same(rl, rl2) && same(rl, ra) && same(rl, rb) };
   }
-  Object.assign(results[name], { local: summary(tl), one: summary(t1), two: summary(t2) });
+  Object.assign(results[name], { local: summary(tl), local2: summary(tl2), one: summary(t1), two: summary(t2) });
   local.dispose();
+  local2.dispose();
   await Promise.all([a.dispose(), b.dispose()]);
 }
 await Promise.all([one.close(), two.close()]);
 
+// Small calls, not split: what the threaded glue's growable-heap views (each of its heap
+// accesses checks whether another thread grew the memory) and the shared memory cost a call.
+const SMALL = 100000;
+const smallCalls = (api) => {
+  const e = api.cubicBezierEase(0.42, 0, 0.58, 1), c = api.catmullRom(P);
+  return { run: () => { let sum = 0; for (let i = 0; i < SMALL; i++) sum += e.at(i / SMALL) + c.point((3 * i) / SMALL)[1]; return sum; },
+    dispose: () => { e.dispose(); c.dispose(); } };
+};
+const s1 = smallCalls(ib), s2 = smallCalls(ib2), ts1 = [], ts2 = [];
+for (let r = 0; r < RUNS; r++) {
+  let t0 = performance.now();
+  const v1 = s1.run();
+  ts1.push(performance.now() - t0);
+  t0 = performance.now();
+  const v2 = s2.run();
+  ts2.push(performance.now() - t0);
+  if (r === 0) results.smallCalls = { identical: Object.is(v1, v2) };
+}
+Object.assign(results.smallCalls, { one: summary(ts1), two: summary(ts2) });
+s1.dispose();
+s2.dispose();
+
 const { lines: out, say, row, head, target, printTargets } = createTable();
-intro(say, 'threads: loadWorker({ threads: 1 }) vs ({ threads: 2 })', startLoad, `${RUNS} runs each, in alternation`);
+intro(say, 'threads: load({ threads: 1 | 2 }) and loadWorker({ threads: 1 | 2 })', startLoad, `${RUNS} runs each, in alternation`);
 head('ms per call');
 const amdahl = (speedup) => {
   const s = Math.min(1, Math.max(0, 2 / speedup - 1));
@@ -106,19 +133,27 @@ const amdahl = (speedup) => {
 };
 const GOALS = { 'feature morph 512^2 frame': 1.7, 'FFD 1M vertices (degree 3)': 1.7, 'Ease.sample 1M': 1.6, 'Curve.points 1M': 1.6, 'slerpBatch 1M': 1.6 };
 for (const [name, r] of Object.entries(results)) {
+  if (name === 'smallCalls') continue;
   say(`  ${name}`);
-  row('  load() on this thread', r.local);
-  row('  loadWorker, 1 thread', r.one, r.local, 'local');
-  row('  loadWorker, 2 threads', r.two, r.one, '1 thread');
-  const speedup = r.one.best / r.two.best;
-  const { s, eight } = amdahl(speedup);
-  r.speedup = speedup;
-  r.serialFraction = s;
-  r.projected8 = eight;
-  say(`    speedup 2 threads ${fmt(speedup)}x (median ${fmt(r.one.settled / r.two.settled)}x); serial fraction ${fmt(s)}; ` +
-    `Amdahl projection for 8 threads ${fmt(eight)}x; same bytes for 1 and 2 threads and load(): ${r.identical}`);
-  target(`${name}: 2 threads vs 1`, `>= ${GOALS[name]}x`, `${fmt(speedup)}x`, speedup >= GOALS[name]);
+  row('  load({ threads: 1 }), this thread', r.local);
+  row('  load({ threads: 2 }), this thread', r.local2, r.local, 'threads 1');
+  row('  loadWorker, 1 thread', r.one, r.local, 'threads 1');
+  row('  loadWorker, 2 threads', r.two, r.one, 'worker 1');
+  for (const [key, label, base, two2] of [['shared', 'load({ threads: 2 })', r.local, r.local2], ['pool', 'loadWorker, 2 threads', r.one, r.two]]) {
+    const speedup = base.best / two2.best;
+    const { s, eight } = amdahl(speedup);
+    r[key] = { speedup, serialFraction: s, projected8: eight };
+    say(`    ${label}: speedup ${fmt(speedup)}x (median ${fmt(base.settled / two2.settled)}x); serial fraction ${fmt(s)}; ` +
+      `Amdahl projection for 8 threads ${fmt(eight)}x`);
+    target(`${name}: ${label} vs 1`, `>= ${GOALS[name]}x`, `${fmt(speedup)}x`, speedup >= GOALS[name]);
+  }
+  say(`    same bytes for load({ threads: 1 }), load({ threads: 2 }) and loadWorker 1 and 2: ${r.identical}`);
   target(`${name}: identical results`, 'equal', String(r.identical), r.identical);
 }
+say(`  ${SMALL / 1000}k small calls (Ease.at + Curve.point each), not split`);
+row('  load({ threads: 1 })', results.smallCalls.one);
+row('  load({ threads: 2 })', results.smallCalls.two, results.smallCalls.one, 'threads 1');
+say(`    the threaded module's cost per small call: ${fmt((1000 * (results.smallCalls.two.best - results.smallCalls.one.best)) / SMALL)} us; same values: ${results.smallCalls.identical}`);
+say(`load average at the end: ${os.loadavg().map((v) => v.toFixed(2)).join(', ')} (1, 5, 15 min; 2 cores)`);
 say();
 finish({ lines: out, say, printTargets }, { jsonOut, results, notes: [] });

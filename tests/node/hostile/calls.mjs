@@ -266,6 +266,7 @@ export const CALLS = {
   'SphereMapInterpolator.positions': { recv: sphereMap, args: () => [] },
   'SphereMapInterpolator.sphereMaps': { recv: sphereMap, args: () => [] },
   liveInstances: { args: () => [] },
+  threadsStarted: { args: () => [] },
   // ---- SVG paths, springs
   parseSvgPath: { args: () => ['M 0 0 C 1 2 3 3 4 1 L 5 0', {}] },
   fromSvgPath: { args: () => ['M 0 0 C 1 2 3 3 4 1', {}] },
