@@ -14,3 +14,12 @@ var Worker = Module['pthreadWorker'] || globalThis.Worker;
 Module['currentHeapBuffer'] = function () {
   return GROWABLE_HEAP_U8().buffer;
 };
+
+// The calling thread waits for the parts of a split call that pthreads are running (with
+// Atomics.wait in Node and workers; a browser page spins instead, as Emscripten does on the
+// page's thread). Emscripten warns once on the console about blocking the main thread, because
+// a thread that waits for work only the main thread can do would deadlock it. The core's pool
+// never does: the caller waits only for parts already running, and a running part needs
+// nothing from the caller (core/src/parallel.cpp). The warning would only alarm every page
+// that uses threads; reassigning the hoisted library function here replaces it.
+_emscripten_check_blocking_allowed = function () {};

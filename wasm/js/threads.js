@@ -99,6 +99,13 @@ function nodePthreadWorker(NodeWorker) {
  * imported), and in Node the Worker class above.
  */
 export async function threadedModuleOptions(glueUrl, workerUrl) {
+  // A bundler may inline the small worker script as a data: URL (vite does under 4 KB); a
+  // Worker started from one runs in an opaque origin, which cannot share memory with the page.
+  // A blob: URL of the same script keeps the page's origin (and its cross-origin isolation).
+  if (workerUrl.protocol === 'data:' && !inNode()) {
+    const script = await (await fetch(workerUrl)).blob();
+    workerUrl = new URL(URL.createObjectURL(new Blob([script], { type: 'text/javascript' })));
+  }
   const options = {
     locateFile: (path, prefix) => (path.endsWith('.worker.js') ? workerUrl.href : prefix + path),
     mainScriptUrlOrBlob: glueUrl.href,
