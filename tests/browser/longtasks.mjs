@@ -157,7 +157,8 @@ export function tasksOf(events, origin) {
     return e.name;
   };
   const KINDS = new Set(['FunctionCall', 'EventDispatch', 'TimerFire', 'FireAnimationFrame', 'Layout', 'UpdateLayoutTree',
-    'Paint', 'Commit', 'MajorGC', 'MinorGC', 'V8.GC_MARK_COMPACTOR', 'V8.GC_SCAVENGER', 'v8.compile', 'ParseHTML', 'EvaluateScript']);
+    'Paint', 'Commit', 'MajorGC', 'MinorGC', 'V8.GC_MARK_COMPACTOR', 'V8.GC_SCAVENGER', 'v8.compile', 'ParseHTML', 'EvaluateScript',
+    'RunMicrotasks']);
   let j = 0;
   return tasks.map((t) => {
     const end = t.ts + t.dur;
