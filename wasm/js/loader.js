@@ -197,12 +197,13 @@ export function threadsLoader({ single, threaded, api }) {
     }
     const compiled = module ?? compileThreaded();
     const moduleOptions = await threadedModuleOptions(threaded.glueUrl, threaded.workerUrl);
-    // The pthreads start now, each in a Worker of its own; load() does not wait for them: a
-    // kernel called before they run splits over the threads already running (none: serial).
+    // load() does not wait for the pthreads: they are started in a task after it resolves
+    // (making their Workers costs ~5-10 ms), each in a Worker of its own, and a kernel called
+    // before they run splits over the threads already running (none: serial, the same bytes).
     return instantiateApi({ ...threaded, module: compiled, api, print, printErr, moduleOptions,
       extra: (m) => {
-        m.setThreadCount(threads);
-        return { threads, started: pthreadsStarted(m) };
+        const starting = new Promise((resolve) => setTimeout(() => resolve(m.setThreadCount(threads)), 0));
+        return { threads, started: pthreadsStarted(m, starting) };
       } });
   }
 

@@ -125,13 +125,13 @@ export const THREADS_START_TIMEOUT_MS = 60000;
  * each one's Worker having loaded the module and been told to run (a split call made after it
  * uses them); it rejects if they are not up after THREADS_START_TIMEOUT_MS. The glue's PThread
  * keeps the Workers that host a pthread (runningWorkers, `loaded` once the Worker has
- * instantiated the module); set_thread_count has made them all when this is called. Polled
+ * instantiated the module); set_thread_count has made them all when `starting` resolves. Polled
  * only while someone waits: the timer keeps Node running until the answer.
  */
-export function pthreadsStarted(m) {
-  const workers = m.PThread?.runningWorkers ?? [];
+export function pthreadsStarted(m, starting) {
   let started;
-  return () => (started ??= new Promise((resolve, reject) => {
+  return () => (started ??= starting.then(() => new Promise((resolve, reject) => {
+    const workers = m.PThread?.runningWorkers ?? [];
     const t0 = performance.now();
     const check = () => {
       if (workers.every((w) => w.loaded)) resolve();
@@ -140,5 +140,5 @@ export function pthreadsStarted(m) {
       else setTimeout(check, 5);
     };
     check();
-  }));
+  })));
 }
