@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "check.hpp"
+#include "parallel.hpp"
 #include "simd.hpp"
 
 namespace inbetween {
@@ -220,19 +221,36 @@ namespace {
 using simd::Lane2;
 #endif
 
+// Parameters per part of a split batch (inbetween/parallel.hpp): fewer than twice as many
+// stay on the calling thread.
+constexpr std::size_t kPointsPerPart = 4096;
+
 // Returns n, or the index of the first u outside [-slack, segs + slack] (NaN included).
 // Branch-free body: the range test only accumulates a flag (the first bad index is found
 // afterwards), and the clamps are compare-selects rather than std::min/max, whose NaN rules
 // cost V8 a branchy sequence each.
+// Per segment: (x, y) of d, c, b, a as four lane pairs, built once per call and shared by its
+// parts (empty without lane vectors).
+struct CubicLanes {
+#ifdef INBETWEEN_LANE2
+    std::vector<Lane2> xy;
+    CubicLanes(const dvec3* coeffs, int segs) : xy(static_cast<std::size_t>(segs) * 4) {
+        for (int s = 0; s < segs; ++s)
+            for (int k = 0; k < 4; ++k) xy[4 * s + k] = Lane2{coeffs[4 * s + k].x, coeffs[4 * s + k].y};
+    }
+#else
+    CubicLanes(const dvec3*, int) {}
+#endif
+};
+
 template <int DIM>
-std::size_t cubicUnitPoints(const dvec3* coeffs, int segs, double slack, const double* us, std::size_t n,
-                            double* out) {
+std::size_t cubicUnitPoints(const dvec3* coeffs, const CubicLanes& lanes, int segs, double slack, const double* us,
+                            std::size_t n, double* out) {
     const double hi = segs;
 #ifdef INBETWEEN_LANE2
-    // Per segment: (x, y) of d, c, b, a as four lane pairs.
-    std::vector<Lane2> xy(static_cast<std::size_t>(segs) * 4);
-    for (int s = 0; s < segs; ++s)
-        for (int k = 0; k < 4; ++k) xy[4 * s + k] = Lane2{coeffs[4 * s + k].x, coeffs[4 * s + k].y};
+    const std::vector<Lane2>& xy = lanes.xy;
+#else
+    (void)lanes;
 #endif
     bool bad = false;
     std::size_t i = 0;
@@ -306,25 +324,36 @@ void Curve::derivatives(const double* us, std::size_t n, int order, double* out)
     const bool unit = lo == 0.0 && hi == static_cast<double>(segs) &&
                       std::all_of(breaks_.begin(), breaks_.end(), [](double b) { return b == std::floor(b); });
     if (unit && order == 0 && degree_ == 3 && dim_ >= 2 && basis_ == Basis::Power) {
-        const std::size_t done = dim_ == 2 ? cubicUnitPoints<2>(coeffs_.data(), segs, slack, us, n, out)
-                                           : cubicUnitPoints<3>(coeffs_.data(), segs, slack, us, n, out);
-        if (done < n) reject(done);
+        const CubicLanes lanes(coeffs_.data(), segs);
+        // Parts of whole pairs: the WASM loop takes two u at a time, and each pair then comes out
+        // of the same instructions whatever the thread count.
+        detail::parallel_for((n + 1) / 2, kPointsPerPart / 2, [&](std::size_t b, std::size_t e) {
+            const std::size_t begin = 2 * b, m = std::min(2 * e, n) - begin;
+            const std::size_t done =
+                dim_ == 2 ? cubicUnitPoints<2>(coeffs_.data(), lanes, segs, slack, us + begin, m, out + 2 * begin)
+                          : cubicUnitPoints<3>(coeffs_.data(), lanes, segs, slack, us + begin, m, out + 3 * begin);
+            if (done < m) reject(begin + done);  // the lowest part's: the first bad u
+        });
         return;
     }
     for (std::size_t i = 0; i < n; ++i)
         if (!(us[i] >= lo - slack && us[i] <= hi + slack)) reject(i);
     const std::size_t stride = static_cast<std::size_t>(dim_);
-    for (std::size_t i = 0; i < n; ++i) {
-        const double u = std::min(std::max(us[i], lo), hi);
-        const auto it = std::upper_bound(breaks_.begin(), breaks_.end(), u);
-        const int s = std::min(std::max(static_cast<int>(it - breaks_.begin()) - 1, 0), segs - 1);
-        const double a = breaks_[s], h = breaks_[s + 1] - a;
-        const dvec3 p = evalLocal(s, (u - a) / h, order) / std::pow(h, order);
-        if (!detail::finite(p)) derivativeOverflow(u, order, s);
-        out[i * stride] = p.x;
-        if (stride >= 2) out[i * stride + 1] = p.y;
-        if (stride == 3) out[i * stride + 2] = p.z;
-    }
+    // Every u is valid now; a part stops at its first overflowing derivative, and the lowest
+    // part's error is the first one in us.
+    detail::parallel_for(n, kPointsPerPart, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const double u = std::min(std::max(us[i], lo), hi);
+            const auto it = std::upper_bound(breaks_.begin(), breaks_.end(), u);
+            const int s = std::min(std::max(static_cast<int>(it - breaks_.begin()) - 1, 0), segs - 1);
+            const double a = breaks_[s], h = breaks_[s + 1] - a;
+            const dvec3 p = evalLocal(s, (u - a) / h, order) / std::pow(h, order);
+            if (!detail::finite(p)) derivativeOverflow(u, order, s);
+            out[i * stride] = p.x;
+            if (stride >= 2) out[i * stride + 1] = p.y;
+            if (stride == 3) out[i * stride + 2] = p.z;
+        }
+    });
 }
 
 std::vector<glm::dvec3> Curve::bezierControlPoints(int segment) const {

@@ -24,6 +24,7 @@
 
 #include "check.hpp"
 #include "deform_internal.hpp"
+#include "parallel.hpp"
 
 namespace inbetween {
 
@@ -34,6 +35,18 @@ using glm::dvec3;
 using detail::fail;
 using deform_detail::requireFinite2;
 using deform_detail::requireFinitePoints2;
+
+// Vertices per part of a split batch (inbetween/parallel.hpp): fewer than twice as many stay
+// on the calling thread.
+constexpr std::size_t kVerticesPerPart = 4096;
+
+// out[i] = map(in[i]) for every i, in parts across the pool: each vertex on its own.
+template <class In, class Out, class Map>
+void mapEach(const std::vector<In>& in, std::vector<Out>& out, const Map& map) {
+    detail::parallel_for(in.size(), kVerticesPerPart, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) out[i] = map(in[i]);
+    });
+}
 
 constexpr int kMaxHops = 1000000;
 constexpr int kMaxCells = 1024;
@@ -438,7 +451,7 @@ glm::dvec2 GridDeformer::map(dvec2 p) const {
 std::vector<glm::dvec2> GridDeformer::deform(const std::vector<dvec2>& points) const {
     requireFinitePoints2(points, "GridDeformer.deform", "points");
     std::vector<dvec2> out(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) out[i] = apply(locate(points[i]));
+    mapEach(points, out, [this](const dvec2& p) { return apply(locate(p)); });
     requireMapped(out, "GridDeformer.deform", "points");
     return out;
 }
@@ -452,7 +465,7 @@ void GridDeformer::embed(const std::vector<dvec2>& points) {
 
 std::vector<glm::dvec2> GridDeformer::deformed() const {
     std::vector<dvec2> out(embedded_.size());
-    for (std::size_t i = 0; i < embedded_.size(); ++i) out[i] = apply(embedded_[i]);
+    mapEach(embedded_, out, [this](const Cell& c) { return apply(c); });
     requireMapped(out, "GridDeformer.deformed", "the embedded points");
     return out;
 }
@@ -470,7 +483,7 @@ std::vector<dvec3> taper(const std::vector<dvec3>& vertices, const Taper& t) {
     const Profile prof = makeProfile(t, fn);
     checkVertices(vertices, fn);
     std::vector<dvec3> out(vertices.size());
-    for (std::size_t i = 0; i < vertices.size(); ++i) out[i] = taperPoint(vertices[i], f, prof);
+    mapEach(vertices, out, [&](const dvec3& p) { return taperPoint(p, f, prof); });
     requireDeformed(out, fn);
     return out;
 }
@@ -481,7 +494,7 @@ std::vector<dvec3> twist(const std::vector<dvec3>& vertices, const Twist& t) {
     const AxisFrame f = checkAxis(t.axis, fn);
     checkVertices(vertices, fn);
     std::vector<dvec3> out(vertices.size());
-    for (std::size_t i = 0; i < vertices.size(); ++i) out[i] = twistPoint(vertices[i], f, t.rate);
+    mapEach(vertices, out, [&](const dvec3& p) { return twistPoint(p, f, t.rate); });
     requireDeformed(out, fn);
     return out;
 }
@@ -491,7 +504,7 @@ std::vector<dvec3> bend(const std::vector<dvec3>& vertices, const Bend& b) {
     const BendFrame f = checkBend(b, fn);
     checkVertices(vertices, fn);
     std::vector<dvec3> out(vertices.size());
-    for (std::size_t i = 0; i < vertices.size(); ++i) out[i] = bendPoint(vertices[i], f, b);
+    mapEach(vertices, out, [&](const dvec3& p) { return bendPoint(p, f, b); });
     requireDeformed(out, fn);
     return out;
 }
@@ -540,14 +553,14 @@ std::vector<dvec3> GlobalDeformation::apply(const std::vector<dvec3>& vertices) 
         if (const auto* t = std::get_if<Taper>(&s)) {
             const AxisFrame f = checkAxis(t->axis, name.c_str());
             const Profile prof = makeProfile(*t, name.c_str());
-            for (dvec3& p : v) p = taperPoint(p, f, prof);
+            mapEach(v, v, [&](const dvec3& p) { return taperPoint(p, f, prof); });
         } else if (const auto* w = std::get_if<Twist>(&s)) {
             const AxisFrame f = checkAxis(w->axis, name.c_str());
-            for (dvec3& p : v) p = twistPoint(p, f, w->rate);
+            mapEach(v, v, [&](const dvec3& p) { return twistPoint(p, f, w->rate); });
         } else {
             const Bend& b = std::get<Bend>(s);
             const BendFrame f = checkBend(b, name.c_str());
-            for (dvec3& p : v) p = bendPoint(p, f, b);
+            mapEach(v, v, [&](const dvec3& p) { return bendPoint(p, f, b); });
         }
         requireDeformed(v, name.c_str());
     }

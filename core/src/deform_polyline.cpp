@@ -16,6 +16,7 @@
 
 #include "check.hpp"
 #include "deform_internal.hpp"
+#include "parallel.hpp"
 
 namespace inbetween {
 
@@ -107,41 +108,49 @@ std::vector<PolylineCoord> PolylineDeformer::locate(const std::vector<dvec2>& po
     const Frame2 f = polylineFrame(p, fn, "polyline");
     const std::size_t segs = p.size() - 1;
     std::vector<PolylineCoord> out(points.size());
-    for (std::size_t k = 0; k < points.size(); ++k) {
-        const dvec2 q = points[k];
-        std::size_t best = segs, nearest = 0;
-        double bestDist = std::numeric_limits<double>::infinity(), nearestDist = bestDist;
-        for (std::size_t j = 0; j < segs; ++j) {
-            const double dist = segmentDistance(q, p[j], f.t[j], f.len[j]);
-            if (dist < nearestDist) {
-                nearestDist = dist;
-                nearest = j;
+    // Each point on its own, in parts of ~64k segment tests (at least 64 points) across the pool.
+    const std::size_t grain = std::max<std::size_t>(64, 65536 / segs);
+    detail::parallel_for(points.size(), grain, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const dvec2 q = points[k];
+            std::size_t best = segs, nearest = 0;
+            double bestDist = std::numeric_limits<double>::infinity(), nearestDist = bestDist;
+            for (std::size_t j = 0; j < segs; ++j) {
+                const double dist = segmentDistance(q, p[j], f.t[j], f.len[j]);
+                if (dist < nearestDist) {
+                    nearestDist = dist;
+                    nearest = j;
+                }
+                const bool afterStart = j == 0 || glm::dot(q - p[j], f.m[j]) >= 0.0;
+                const bool beforeEnd = j + 1 == segs || glm::dot(q - p[j + 1], f.m[j + 1]) <= 0.0;
+                if (afterStart && beforeEnd && dist < bestDist) {
+                    bestDist = dist;
+                    best = j;
+                }
             }
-            const bool afterStart = j == 0 || glm::dot(q - p[j], f.m[j]) >= 0.0;
-            const bool beforeEnd = j + 1 == segs || glm::dot(q - p[j + 1], f.m[j + 1]) <= 0.0;
-            if (afterStart && beforeEnd && dist < bestDist) {
-                bestDist = dist;
-                best = j;
+            const std::size_t j = best < segs ? best : nearest;
+            PolylineCoord c;
+            c.segment = static_cast<int>(j);
+            c.offset = glm::dot(q - p[j], f.n[j]);
+            const Chord ch = chordAt(p, f, j, c.offset);
+            const double chord = glm::dot(ch.span, f.t[j]);
+            if (chord > 1e-9 * f.len[j]) {
+                c.along = glm::dot((q - p[j]) - ch.fromVertex, f.t[j]) / chord;
+            } else {
+                c.alongSegment = true;
+                c.along = glm::dot(q - p[j], f.t[j]) / f.len[j];
             }
+            out[k] = c;
         }
-        const std::size_t j = best < segs ? best : nearest;
-        PolylineCoord c;
-        c.segment = static_cast<int>(j);
-        c.offset = glm::dot(q - p[j], f.n[j]);
-        const Chord ch = chordAt(p, f, j, c.offset);
-        const double chord = glm::dot(ch.span, f.t[j]);
-        if (chord > 1e-9 * f.len[j]) {
-            c.along = glm::dot((q - p[j]) - ch.fromVertex, f.t[j]) / chord;
-        } else {
-            c.alongSegment = true;
-            c.along = glm::dot(q - p[j], f.t[j]) / f.len[j];
-        }
-        out[k] = c;
-    }
+    });
     return out;
 }
 
 namespace {
+
+// Points per part of a split remap (inbetween/parallel.hpp): fewer than twice as many stay on
+// the calling thread.
+constexpr std::size_t kPointsPerPart = 4096;
 
 // Fig. 89: points rebuilt from their coordinates against np; fn names the caller.
 std::vector<dvec2> remapPoints(const std::vector<dvec2>& rest, const std::vector<PolylineCoord>& coords,
@@ -151,18 +160,22 @@ std::vector<dvec2> remapPoints(const std::vector<dvec2>& rest, const std::vector
     const Frame2 f = polylineFrame(np, fn, "newPolyline");
     const int segs = static_cast<int>(np.size()) - 1;
     std::vector<dvec2> out(coords.size());
-    for (std::size_t k = 0; k < coords.size(); ++k) {
-        const PolylineCoord& c = coords[k];
-        if (c.segment < 0 || c.segment >= segs || !std::isfinite(c.along) || !std::isfinite(c.offset))
-            fail(fn, ": coords[", k, "] must have a segment in 0..", segs - 1, " and finite along and offset");
-        const std::size_t j = static_cast<std::size_t>(c.segment);
-        if (c.alongSegment) {
-            out[k] = np[j] + c.along * f.len[j] * f.t[j] + c.offset * f.n[j];
-            continue;
+    // Each point on its own; a part stops at its first bad coords[k], and the lowest part's
+    // error is the serial loop's.
+    detail::parallel_for(coords.size(), kPointsPerPart, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const PolylineCoord& c = coords[k];
+            if (c.segment < 0 || c.segment >= segs || !std::isfinite(c.along) || !std::isfinite(c.offset))
+                fail(fn, ": coords[", k, "] must have a segment in 0..", segs - 1, " and finite along and offset");
+            const std::size_t j = static_cast<std::size_t>(c.segment);
+            if (c.alongSegment) {
+                out[k] = np[j] + c.along * f.len[j] * f.t[j] + c.offset * f.n[j];
+                continue;
+            }
+            const Chord ch = chordAt(np, f, j, c.offset);
+            out[k] = np[j] + (ch.fromVertex + c.along * ch.span);
         }
-        const Chord ch = chordAt(np, f, j, c.offset);
-        out[k] = np[j] + (ch.fromVertex + c.along * ch.span);
-    }
+    });
     for (std::size_t k = 0; k < out.size(); ++k)
         if (!(std::isfinite(out[k].x) && std::isfinite(out[k].y)))
             fail(fn, ": coords[", k, "] (along ", coords[k].along, ", offset ", coords[k].offset,

@@ -17,6 +17,7 @@
 #include "check.hpp"
 #include "constants.hpp"
 #include "easing_internal.hpp"
+#include "parallel.hpp"
 #include "simd.hpp"
 
 namespace inbetween {
@@ -50,31 +51,35 @@ void DistanceTime::sample(const double* ts, std::size_t n, double* out) const {
     if (ts == nullptr) fail("DistanceTime::sample: ts must not be null");
     if (out == nullptr) fail("DistanceTime::sample: out must not be null");
     constexpr std::size_t kBlock = 512;
-    double buf[kBlock];
-    for (std::size_t b = 0; b < n; b += kBlock) {
-        const std::size_t m = std::min(kBlock, n - b);
-        bool ok = true;
-        std::size_t i = 0;
+    // Parts of whole blocks (8 = 4096 values; fewer than twice that stay on the calling
+    // thread): every block is the serial call's, whatever the thread count.
+    detail::parallel_for((n + kBlock - 1) / kBlock, 8, [&](std::size_t firstBlock, std::size_t endBlock) {
+        double buf[kBlock];
+        for (std::size_t b = firstBlock * kBlock; b < std::min(n, endBlock * kBlock); b += kBlock) {
+            const std::size_t m = std::min(kBlock, n - b);
+            bool ok = true;
+            std::size_t i = 0;
 #ifdef INBETWEEN_LANE2
-        simd::Mask2 okv = {-1, -1};
-        for (; i + 2 <= m; i += 2) {
-            const simd::Lane2 t = {ts[b + i], ts[b + i + 1]};
-            okv &= (t >= -kTSlack) & (t <= 1.0 + kTSlack);  // false for NaN
-            const simd::Lane2 c = simd::minWith(simd::maxWith(t, 0.0), 1.0);
-            buf[i] = c[0];
-            buf[i + 1] = c[1];
-        }
-        ok = (okv[0] & okv[1]) != 0;
+            simd::Mask2 okv = {-1, -1};
+            for (; i + 2 <= m; i += 2) {
+                const simd::Lane2 t = {ts[b + i], ts[b + i + 1]};
+                okv &= (t >= -kTSlack) & (t <= 1.0 + kTSlack);  // false for NaN
+                const simd::Lane2 c = simd::minWith(simd::maxWith(t, 0.0), 1.0);
+                buf[i] = c[0];
+                buf[i + 1] = c[1];
+            }
+            ok = (okv[0] & okv[1]) != 0;
 #endif
-        for (; i < m; ++i) {
-            const double t = ts[b + i];
-            ok &= (t >= -kTSlack) & (t <= 1.0 + kTSlack);
-            buf[i] = std::min(1.0, std::max(0.0, t));
+            for (; i < m; ++i) {
+                const double t = ts[b + i];
+                ok &= (t >= -kTSlack) & (t <= 1.0 + kTSlack);
+                buf[i] = std::min(1.0, std::max(0.0, t));
+            }
+            if (!ok)
+                for (i = 0; i < m; ++i) detail::clampIntoDomain(ts[b + i], 0.0, 1.0, "DistanceTime::sample", "ts", b + i);
+            values(buf, m, out + b);
         }
-        if (!ok)
-            for (i = 0; i < m; ++i) detail::clampIntoDomain(ts[b + i], 0.0, 1.0, "DistanceTime::sample", "ts", b + i);
-        values(buf, m, out + b);
-    }
+    });
 }
 
 void DistanceTime::values(const double* ts, std::size_t n, double* out) const {

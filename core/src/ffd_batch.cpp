@@ -13,6 +13,7 @@
 
 #include "check.hpp"
 #include "ffd_internal.hpp"
+#include "parallel.hpp"
 
 namespace inbetween {
 
@@ -21,6 +22,10 @@ using detail::fail;
 using namespace ffd_detail;  // kMargin, kMaxDegree, kTwoPi, spanIndex, solveFrame
 
 namespace {
+
+// Points per part of a split call (inbetween/parallel.hpp): ~0.1 ms of work, so a call of
+// fewer than twice as many stays on the calling thread.
+constexpr std::size_t kPointsPerPart = 4096;
 
 // The non-zero basis values at x from the per-span polynomials (Horner in the offset from
 // the span's start); returns the first control index (periodic: not yet wrapped). D > 0 fixes
@@ -203,24 +208,33 @@ std::size_t powerKernel3(const Lattice::Axis* ax, const double* cells, const Lat
 
 void Lattice::deform(const double* in, double* out, std::size_t n) const {
     const bool keep = o_.outside == OutsidePoints::Keep;
-    std::size_t bad = 0;
-    if (fastDegree_ == 3) bad = powerKernel3(axes_.data(), cells_.data(), frame_, o_.origin, keep, in, out, n);
-    else if (fastDegree_ == 2) bad = powerKernel<2>(axes_.data(), cells_.data(), frame_, o_.origin, keep, in, out, n);
-    else if (fastDegree_ == 1) bad = powerKernel<1>(axes_.data(), cells_.data(), frame_, o_.origin, keep, in, out, n);
-    else {
-        const bool cyl = o_.kind == LatticeKind::Cylinder;
-        const dvec3* P = cyl ? offsets_.data() : points_.data();
-        const int d = axes_[0].degree;
-        const bool same = !cyl && axes_[1].degree == d && axes_[2].degree == d;
-        if (same && d == 3) bad = deformKernel<3>(axes_.data(), P, frame_, o_.origin, keep, false, in, out, n);
-        else if (same && d == 2) bad = deformKernel<2>(axes_.data(), P, frame_, o_.origin, keep, false, in, out, n);
-        else if (same && d == 1) bad = deformKernel<1>(axes_.data(), P, frame_, o_.origin, keep, false, in, out, n);
-        else bad = deformKernel<0>(axes_.data(), P, frame_, o_.origin, keep, cyl, in, out, n);
-    }
-    // Checked in the same pass (no second sweep over the input); out is then unspecified.
-    if (bad)
-        fail("Lattice.deform: vertices[", bad - 1, "] must be finite (got a NaN, infinite or overflowing coordinate, "
-             "or a point extrapolated so far outside the lattice that its image leaves the double range)");
+    // Points [begin, end), each on its own: a part's bytes do not depend on where it starts.
+    auto part = [&](std::size_t begin, std::size_t end) {
+        const double* pin = in + 3 * begin;
+        double* pout = out + 3 * begin;
+        const std::size_t m = end - begin;
+        std::size_t bad = 0;
+        if (fastDegree_ == 3) bad = powerKernel3(axes_.data(), cells_.data(), frame_, o_.origin, keep, pin, pout, m);
+        else if (fastDegree_ == 2) bad = powerKernel<2>(axes_.data(), cells_.data(), frame_, o_.origin, keep, pin, pout, m);
+        else if (fastDegree_ == 1) bad = powerKernel<1>(axes_.data(), cells_.data(), frame_, o_.origin, keep, pin, pout, m);
+        else {
+            const bool cyl = o_.kind == LatticeKind::Cylinder;
+            const dvec3* P = cyl ? offsets_.data() : points_.data();
+            const int d = axes_[0].degree;
+            const bool same = !cyl && axes_[1].degree == d && axes_[2].degree == d;
+            if (same && d == 3) bad = deformKernel<3>(axes_.data(), P, frame_, o_.origin, keep, false, pin, pout, m);
+            else if (same && d == 2) bad = deformKernel<2>(axes_.data(), P, frame_, o_.origin, keep, false, pin, pout, m);
+            else if (same && d == 1) bad = deformKernel<1>(axes_.data(), P, frame_, o_.origin, keep, false, pin, pout, m);
+            else bad = deformKernel<0>(axes_.data(), P, frame_, o_.origin, keep, cyl, pin, pout, m);
+        }
+        // Checked in the same pass (no second sweep over the input); out is then unspecified.
+        // The lowest part's error is the one parallel_for rethrows: the first bad point.
+        if (bad)
+            fail("Lattice.deform: vertices[", begin + bad - 1,
+                 "] must be finite (got a NaN, infinite or overflowing coordinate, "
+                 "or a point extrapolated so far outside the lattice that its image leaves the double range)");
+    };
+    detail::parallel_for(n, kPointsPerPart, part);
 }
 
 std::vector<glm::dvec3> Lattice::deform(const std::vector<glm::dvec3>& points) const {

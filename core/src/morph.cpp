@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "morph_internal.hpp"
+#include "parallel.hpp"
 
 namespace inbetween {
 
@@ -62,8 +63,11 @@ Image crossDissolve(const Image& a, const Image& b, double t) {
     requireT(t, fn);
     Image out{a.width, a.height, std::vector<std::uint8_t>(a.data.size())};
     const float s = static_cast<float>(1.0 - t), u = static_cast<float>(t);
-    for (std::size_t i = 0; i < a.data.size(); ++i)
-        out.data[i] = toByte(s * static_cast<float>(a.data[i]) + u * static_cast<float>(b.data[i]));
+    // Each byte on its own, in parts of 64 KiB (16384 pixels) across the pool.
+    detail::parallel_for(a.data.size(), 65536, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+            out.data[i] = toByte(s * static_cast<float>(a.data[i]) + u * static_cast<float>(b.data[i]));
+    });
     return out;
 }
 

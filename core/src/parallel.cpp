@@ -47,6 +47,7 @@ unsigned thread_count() { return 1; }
 
 namespace detail {
 bool parallelWorthIt(std::size_t, std::size_t) { return false; }
+unsigned parallelReadyWorkers() { return 0; }
 void parallelRun(std::size_t count, std::size_t, RangeFunction fn) { fn(0, count); }
 }  // namespace detail
 
@@ -169,6 +170,11 @@ public:
         if (job.error) std::rethrow_exception(job.error);
     }
 
+    unsigned ready() {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return ready_;
+    }
+
     std::mutex callMutex;  // held by a split call and by set_thread_count
 
 private:
@@ -244,6 +250,8 @@ bool parallelWorthIt(std::size_t count, std::size_t grain) {
 void parallelRun(std::size_t count, std::size_t grain, RangeFunction fn) {
     pool().run(count, grain < 1 ? 1 : grain, fn);
 }
+
+unsigned parallelReadyWorkers() { return pool().ready(); }
 
 }  // namespace detail
 

@@ -33,6 +33,10 @@ bool parallelWorthIt(std::size_t count, std::size_t grain);
 // thread_count(); the caller and the pool's ready threads take parts until none is left.
 void parallelRun(std::size_t count, std::size_t grain, RangeFunction fn);
 
+// Pool threads that have started and wait for parts (tests wait for them before measuring a
+// split; 0 where threads do not exist).
+unsigned parallelReadyWorkers();
+
 // fn(begin, end) over [0, count) in contiguous parts of at least `grain` items (grain >= 1).
 // fn must compute each item on its own (no state carried from one item to the next that could
 // change a result), so the bytes are the same for every thread count. If parts throw, the

@@ -33,6 +33,7 @@
 
 #include "check.hpp"
 #include "constants.hpp"
+#include "parallel.hpp"
 #include "simd.hpp"
 
 namespace inbetween {
@@ -311,6 +312,10 @@ Quat nlerp(const Quat& q1, const Quat& q2, double u, bool shortest) {
     return scaled(s, 1.0 / n);
 }
 
+// Quaternions per part of a split batch (inbetween/parallel.hpp): fewer than twice as many stay
+// on the calling thread.
+constexpr std::size_t kPairsPerPart = 4096;
+
 // ---- slerpBatch kernel -----------------------------------------------------------------
 // The angle is scalar slerp's, 2 atan2(|q1 - q2|, |q1 + q2|), written without sqrt, division
 // or atan: its cosine is c = 2 (q1 . q2) / (|q1|^2 + |q2|^2) (the same angle for off-unit
@@ -394,17 +399,17 @@ inline M slerpStep(const V& ax, const V& ay, const V& az, const V& aw, const V& 
 // the kernel above); u outside [0, 1] (extrapolation) and validation failures are flagged
 // there and handled in a second pass (scalar slerp / throw naming the first bad index; out
 // may then be partly written).
-void slerpBatch(const double* q1s, const double* q2s, const double* us, std::size_t n, double* out) {
-    if (n == 0) return;
-    if (!q1s) fail("slerpBatch: q1s must not be null");
-    if (!q2s) fail("slerpBatch: q2s must not be null");
-    if (!us) fail("slerpBatch: us must not be null");
-    if (!out) fail("slerpBatch: out must not be null");
+namespace {
+
+// Pairs [begin, end) of slerpBatch (begin even: the vector loop takes the same pairs two at a
+// time as a call over all of them).
+void slerpBatchPart(const double* q1s, const double* q2s, const double* us, std::size_t begin, std::size_t end,
+                    double* out) {
     bool allOk = true;
-    std::size_t i = 0;
+    std::size_t i = begin;
 #ifdef INBETWEEN_LANE2
     Mask2 okv = Mask2{-1, -1};
-    for (; i + 2 <= n; i += 2) {
+    for (; i + 2 <= end; i += 2) {
         const double* a = q1s + 4 * i;
         const double* b = q2s + 4 * i;
         using simd::highs;
@@ -424,7 +429,7 @@ void slerpBatch(const double* q1s, const double* q2s, const double* us, std::siz
     }
     allOk = okv[0] != 0 && okv[1] != 0;
 #endif
-    for (; i < n; ++i) {
+    for (; i < end; ++i) {
         const double* a = q1s + 4 * i;
         const double* b = q2s + 4 * i;
         double* o = out + 4 * i;
@@ -432,7 +437,7 @@ void slerpBatch(const double* q1s, const double* q2s, const double* us, std::siz
                                          o[2], o[3]);
     }
     if (!allOk) {
-        for (std::size_t p = 0; p < n; ++p) {
+        for (std::size_t p = begin; p < end; ++p) {
             const double* a = q1s + 4 * p;
             const double* b = q2s + 4 * p;
             const double n1 = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]);
@@ -448,6 +453,21 @@ void slerpBatch(const double* q1s, const double* q2s, const double* us, std::siz
             }
         }
     }
+}
+
+}  // namespace
+
+void slerpBatch(const double* q1s, const double* q2s, const double* us, std::size_t n, double* out) {
+    if (n == 0) return;
+    if (!q1s) fail("slerpBatch: q1s must not be null");
+    if (!q2s) fail("slerpBatch: q2s must not be null");
+    if (!us) fail("slerpBatch: us must not be null");
+    if (!out) fail("slerpBatch: out must not be null");
+    // Parts of whole 2-pair steps, 4096 pairs at least; the lowest part's error names the
+    // first bad index, as one part would.
+    detail::parallel_for((n + 1) / 2, kPairsPerPart / 2, [&](std::size_t b, std::size_t e) {
+        slerpBatchPart(q1s, q2s, us, 2 * b, std::min(2 * e, n), out);
+    });
 }
 
 Quat exp(const Quat& pure) {
@@ -638,10 +658,14 @@ void QuaternionCurve::sample(const double* us, std::size_t n, double* out) const
     if (n == 0) return;
     if (!us) fail("QuaternionCurve.sample: us must not be null");
     if (!out) fail("QuaternionCurve.sample: out must not be null");
-    for (std::size_t i = 0; i < n; ++i) {
-        const Quat q = at(us[i]);
-        out[4 * i] = q.x; out[4 * i + 1] = q.y; out[4 * i + 2] = q.z; out[4 * i + 3] = q.w;
-    }
+    // Each u on its own (at() keeps no state); a part stops at its first bad u, and the lowest
+    // part's error is the serial loop's.
+    detail::parallel_for(n, kPairsPerPart, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const Quat q = at(us[i]);
+            out[4 * i] = q.x; out[4 * i + 1] = q.y; out[4 * i + 2] = q.z; out[4 * i + 3] = q.w;
+        }
+    });
 }
 
 glm::dvec3 QuaternionCurve::angularVelocity(double u) const {
