@@ -18,6 +18,7 @@
 
 #include "constants.hpp"
 #include "morph_internal.hpp"
+#include "parallel.hpp"
 
 namespace inbetween {
 
@@ -325,9 +326,11 @@ struct FeatureKernel {
             if (!none) accumulateRow<N, B>(y, simd, k, r);
             const std::size_t off = 4 * static_cast<std::size_t>(y - y0) * w;
             std::uint8_t* row = out + off;
-            // With both warps wanted as well (frameAndWarps), their rows come from the same taps.
-            std::uint8_t* rowA = warpOut[0] ? warpOut[0] + off : nullptr;
-            std::uint8_t* rowB = warpOut[1] ? warpOut[1] + off : nullptr;
+            // With both warps wanted as well (frameAndWarps), their rows come from the same taps;
+            // warpOut holds whole frames, so row y is at the same place for any band of rows.
+            const std::size_t warpOff = 4 * static_cast<std::size_t>(y) * w;
+            std::uint8_t* rowA = warpOut[0] ? warpOut[0] + warpOff : nullptr;
+            std::uint8_t* rowB = warpOut[1] ? warpOut[1] + warpOff : nullptr;
 #if INBETWEEN_F4
             if (simd) {
                 resampleRowSimd<N>(src, mix, fy, none, r, row, rowA, rowB);
@@ -390,14 +393,30 @@ struct FeatureKernel {
     }
 #endif
 
+    // Rows [y0, y1) in bands across the pool (inbetween/parallel.hpp), each band with its own
+    // row sums: every row is computed on its own, so the bytes do not depend on the bands.
+    // Bands of at least 16384 pixels; a smaller frame stays on the calling thread.
+    template <int N, int B>
+    void runBands(const float* src[2], const float mix[2], std::uint8_t* out, int y0, int y1) {
+        const std::size_t rows = static_cast<std::size_t>(y1 - y0);
+        const std::size_t grain = std::max<std::size_t>(1, 16384 / static_cast<std::size_t>(w));
+        detail::parallel_for(rows, grain, [&](std::size_t b, std::size_t e) {
+            std::uint8_t* band = out + 4 * b * static_cast<std::size_t>(w);
+            const int from = y0 + static_cast<int>(b), to = y0 + static_cast<int>(e);
+            if (b == 0 && e == rows) return runRows<N, B>(src, mix, band, from, to, sums);
+            RowSums own(wp);
+            runRows<N, B>(src, mix, band, from, to, own);
+        });
+    }
+
     template <int N>
     void run(const float* src[2], const float mix[2], std::uint8_t* out, int y0, int y1) {
         const double b = opt.b;
-        if (b == 2.0) runRows<N, 0>(src, mix, out, y0, y1, sums);
-        else if (b == 1.0) runRows<N, 1>(src, mix, out, y0, y1, sums);
-        else if (b == 0.0) runRows<N, 2>(src, mix, out, y0, y1, sums);
-        else if (2.0 * b == std::floor(2.0 * b)) runRows<N, 3>(src, mix, out, y0, y1, sums);  // 0.5, 1.5, 3, ...
-        else runRows<N, 4>(src, mix, out, y0, y1, sums);
+        if (b == 2.0) runBands<N, 0>(src, mix, out, y0, y1);
+        else if (b == 1.0) runBands<N, 1>(src, mix, out, y0, y1);
+        else if (b == 0.0) runBands<N, 2>(src, mix, out, y0, y1);
+        else if (2.0 * b == std::floor(2.0 * b)) runBands<N, 3>(src, mix, out, y0, y1);  // 0.5, 1.5, 3, ...
+        else runBands<N, 4>(src, mix, out, y0, y1);
     }
 
     // which: 0 = A, 1 = B, 2 = the dissolved frame.

@@ -399,3 +399,62 @@ TEST_CASE("crossDissolve: the same bytes for every thread count and round((1 - t
         exact &= out[i] == static_cast<std::uint8_t>(std::floor(0.7f * a.data[i] + 0.3f * b.data[i] + 0.5f));
     CHECK(exact);
 }
+
+TEST_CASE("FeatureMorph: frames, warps and rows the same bytes for every thread count; identical lines dissolve",
+          "[parallel]") {
+    const Image a = testImage(256, 192, 3), b = testImage(256, 192, 4);
+    const std::vector<LinePair> lines{{{30, 40}, {200, 60}, {50, 20}, {180, 90}},
+                                      {{60, 150}, {90, 30}, {40, 160}, {120, 40}},
+                                      {{220, 170}, {130, 120}, {210, 150}, {140, 100}}};
+    for (double pb : {2.0, 1.3}) {  // b = 2 and a general b: two of the kernel's variants
+        FeatureMorphOptions o;
+        o.b = pb;
+        FeatureMorph morph(a, b, lines, o);
+        const auto frame = sameForEveryThreadCount([&] { return morph.frame(0.4).data; });
+        const auto warpA = sameForEveryThreadCount([&] { return morph.warpA(0.4).data; });
+        const auto all = sameForEveryThreadCount([&] {
+            std::vector<std::uint8_t> f(frame.size()), wa(frame.size()), wb(frame.size());
+            morph.frameAndWarps(0.4, f.data(), wa.data(), wb.data());
+            f.insert(f.end(), wa.begin(), wa.end());
+            f.insert(f.end(), wb.begin(), wb.end());
+            return f;
+        });
+        // frameAndWarps gives frame's and warpA's bytes (the same taps).
+        CHECK(std::memcmp(all.data(), frame.data(), frame.size()) == 0);
+        CHECK(std::memcmp(all.data() + frame.size(), warpA.data(), frame.size()) == 0);
+        // Rows 50..170 alone: the frame's rows.
+        const auto rows = sameForEveryThreadCount([&] {
+            std::vector<std::uint8_t> r(4u * 256 * 120);
+            morph.frameRows(0.4, 50, 170, r.data());
+            return r;
+        });
+        CHECK(std::memcmp(rows.data(), frame.data() + 4u * 256 * 50, rows.size()) == 0);
+    }
+    // The same line in A and B: the warps are the identity, and the frame is the cross-dissolve
+    // (within one level: the warped positions are float sums).
+    std::vector<LinePair> same = lines;
+    for (LinePair& l : same) {
+        l.b1 = l.a1;
+        l.b2 = l.a2;
+    }
+    FeatureMorph identity(a, b, same);
+    const auto frame = sameForEveryThreadCount([&] { return identity.frame(0.5).data; });
+    const Image dissolve = crossDissolve(a, b, 0.5);
+    int worst = 0;
+    for (std::size_t i = 0; i < frame.size(); ++i) worst = std::max(worst, std::abs(frame[i] - dissolve.data[i]));
+    CHECK(worst <= 1);
+}
+
+TEST_CASE("SequenceMorph::frame: the same bytes for every thread count, and the frame's FeatureMorph", "[parallel]") {
+    std::vector<Image> fa, fb;
+    for (int i = 0; i < 3; ++i) {
+        fa.push_back(testImage(200, 160, i));
+        fb.push_back(testImage(200, 160, 5 + i));
+    }
+    const std::vector<LineKey> keys{{0.0, {{{20, 30}, {150, 40}, {30, 20}, {140, 70}}}},
+                                    {2.0, {{{40, 120}, {170, 100}, {20, 140}, {160, 90}}}}};
+    SequenceMorph seq(fa, fb, keys);
+    const auto out = sameForEveryThreadCount([&] { return seq.frame(1, 0.3).data; });
+    FeatureMorph alone(fa[1], fb[1], linesAtFrame(keys, 1.0));
+    CHECK(sameBytes(out, alone.frame(0.3).data));
+}
