@@ -195,8 +195,10 @@ std::size_t powerKernel(const Lattice::Axis* ax, const double* cells, const Latt
 // The tricubic kernel, compiled three times on x86-64 Linux with GCC: AVX-512 (x86-64-v4),
 // AVX2 + FMA (x86-64-v3) and the SSE2 baseline, the copy picked once at load time for the CPU
 // (an ifunc). 1M points here: 16 ms (v4), 24 ms (v3), 35 ms (baseline). Elsewhere, and in
-// WASM (SIMD128: two doubles, no fused multiply-add), one baseline copy.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+// WASM (SIMD128: two doubles, no fused multiply-add), one baseline copy. Not under
+// ThreadSanitizer: the ifunc resolver runs while the program is loaded, before TSan's runtime
+// is up, and its instrumented code crashes there.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && !defined(__SANITIZE_THREAD__)
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
 std::size_t powerKernel3(const Lattice::Axis* ax, const double* cells, const Lattice::Frame& frame, const dvec3& p0,

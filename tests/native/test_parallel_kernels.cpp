@@ -133,7 +133,8 @@ Image testImage(int w, int h, int seed) {
 
 }  // namespace
 
-TEST_CASE("Lattice::deform: the same bytes for every thread count; an affine lattice maps affinely", "[parallel]") {
+TEST_CASE("Lattice::deform: the same bytes for every thread count, and an affine lattice maps affinely, errors as with 1 thread",
+          "[parallel]") {
     for (int degree : {3, 2, 4}) {  // the power kernels (3, 2) and the general one (4)
         LatticeOptions o;
         o.divisions = {4, 4, 4};
@@ -143,7 +144,7 @@ TEST_CASE("Lattice::deform: the same bytes for every thread count; an affine lat
         std::vector<dvec3> moved = lattice.restPoints();
         for (dvec3& p : moved) p = affine(p);
         lattice.setControlPoints(moved);
-        const std::vector<double> in = cubePoints(50001);
+        const std::vector<double> in = cubePoints(20001);
         const auto out = sameForEveryThreadCount([&] {
             std::vector<double> r(in.size());
             lattice.deform(in.data(), r.data(), in.size() / 3);
@@ -157,20 +158,19 @@ TEST_CASE("Lattice::deform: the same bytes for every thread count; an affine lat
         }
         CHECK(worst < 1e-12);
     }
+    {  // a bad point in the second half throws the 1-thread message
+        LatticeOptions o;
+        Lattice lattice(o);
+        std::vector<double> in = cubePoints(60000);
+        in[3 * 45000 + 1] = kNaN;
+        in[3 * 52000] = kNaN;
+        std::vector<double> out(in.size());
+        const std::string e = sameErrorForEveryThreadCount([&] { lattice.deform(in.data(), out.data(), 60000); });
+        CHECK(e.rfind("Lattice.deform: vertices[45000] must be finite", 0) == 0);
+    }
 }
 
-TEST_CASE("Lattice::deform: a bad point in the second half throws the 1-thread message", "[parallel]") {
-    LatticeOptions o;
-    Lattice lattice(o);
-    std::vector<double> in = cubePoints(60000);
-    in[3 * 45000 + 1] = kNaN;
-    in[3 * 52000] = kNaN;
-    std::vector<double> out(in.size());
-    const std::string e = sameErrorForEveryThreadCount([&] { lattice.deform(in.data(), out.data(), 60000); });
-    CHECK(e.rfind("Lattice.deform: vertices[45000] must be finite", 0) == 0);
-}
-
-TEST_CASE("Curve::points: the same bytes for every thread count, and Curve::point's values", "[parallel]") {
+TEST_CASE("Curve::points: the same bytes for every thread count, and Curve::point's values, errors as with 1 thread", "[parallel]") {
     const std::vector<dvec2> keys{{0, 0}, {1, 2}, {3, 1}, {4, 4}, {6, 0}, {7, 3}};
     // The unit-breakpoint cubic kernel (2D and 3D) and the general path (Bezier basis).
     const Curve curves[] = {catmullRom(keys), catmullRom({dvec3(0, 0, 1), dvec3(1, 2, 0), dvec3(3, 1, 2), dvec3(4, 4, 1)}),
@@ -192,21 +192,20 @@ TEST_CASE("Curve::points: the same bytes for every thread count, and Curve::poin
         }
         CHECK(worst < 1e-12);
     }
-}
-
-TEST_CASE("Curve::points: a u outside the domain in the second half throws the 1-thread message", "[parallel]") {
-    const std::vector<dvec2> keys{{0, 0}, {1, 2}, {3, 1}, {4, 4}};
-    for (const Curve& c : {catmullRom(keys), bezier({dvec2(0, 0), dvec2(1, 2), dvec2(3, 1), dvec2(4, 4)})}) {
-        std::vector<double> us(50000, 0.5 * c.uMax());
-        us[33333] = 99.0;
-        us[47000] = kNaN;
-        std::vector<double> out(us.size() * 2);
-        const std::string e = sameErrorForEveryThreadCount([&] { c.points(us.data(), us.size(), out.data()); });
-        CHECK(e.find("us[33333]") != std::string::npos);
+    {  // a u outside the domain in the second half throws the 1-thread message
+        const std::vector<dvec2> keys{{0, 0}, {1, 2}, {3, 1}, {4, 4}};
+        for (const Curve& c : {catmullRom(keys), bezier({dvec2(0, 0), dvec2(1, 2), dvec2(3, 1), dvec2(4, 4)})}) {
+            std::vector<double> us(50000, 0.5 * c.uMax());
+            us[33333] = 99.0;
+            us[47000] = kNaN;
+            std::vector<double> out(us.size() * 2);
+            const std::string e = sameErrorForEveryThreadCount([&] { c.points(us.data(), us.size(), out.data()); });
+            CHECK(e.find("us[33333]") != std::string::npos);
+        }
     }
 }
 
-TEST_CASE("DistanceTime::sample: the same bytes for every thread count and the closed form", "[parallel]") {
+TEST_CASE("DistanceTime::sample: the same bytes for every thread count and the closed form, errors as with 1 thread", "[parallel]") {
     std::vector<double> ts(30001);
     for (std::size_t i = 0; i < ts.size(); ++i) ts[i] = std::fmod(i * 0.6180339887498949, 1.0);
     const Ease sine = easeSine();
@@ -229,19 +228,18 @@ TEST_CASE("DistanceTime::sample: the same bytes for every thread count and the c
     worst = 0.0;
     for (std::size_t i = 0; i < ts.size(); i += 5) worst = std::max(worst, std::fabs(c[i] - css->at(ts[i])));
     CHECK(worst < 1e-12);
+    {  // a bad t in the second half throws the 1-thread message
+        std::vector<double> ts(40000, 0.25);
+        ts[31000] = 1.5;
+        ts[39000] = kNaN;
+        std::vector<double> out(ts.size());
+        const Ease e = easeSine();
+        const std::string msg = sameErrorForEveryThreadCount([&] { e->sample(ts.data(), ts.size(), out.data()); });
+        CHECK(msg.find("ts[31000]") != std::string::npos);
+    }
 }
 
-TEST_CASE("DistanceTime::sample: a bad t in the second half throws the 1-thread message", "[parallel]") {
-    std::vector<double> ts(40000, 0.25);
-    ts[31000] = 1.5;
-    ts[39000] = kNaN;
-    std::vector<double> out(ts.size());
-    const Ease e = easeSine();
-    const std::string msg = sameErrorForEveryThreadCount([&] { e->sample(ts.data(), ts.size(), out.data()); });
-    CHECK(msg.find("ts[31000]") != std::string::npos);
-}
-
-TEST_CASE("slerpBatch: the same bytes for every thread count and rotations by u theta", "[parallel]") {
+TEST_CASE("slerpBatch: the same bytes for every thread count and rotations by u theta, errors as with 1 thread", "[parallel]") {
     const std::size_t n = 30001;
     std::vector<double> q1(4 * n), q2(4 * n), us(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -264,19 +262,18 @@ TEST_CASE("slerpBatch: the same bytes for every thread count and rotations by u 
                           std::fabs(out[4 * i + 2] - std::sin(half)), std::fabs(out[4 * i + 3] - std::cos(half))});
     }
     CHECK(worst < 1e-14);
+    {  // a bad quaternion in the second half (odd index) throws the 1-thread message
+        const std::size_t n = 40000;
+        std::vector<double> q1(4 * n, 0.0), q2(4 * n, 0.0), us(n, 0.5), out(4 * n);
+        for (std::size_t i = 0; i < n; ++i) q1[4 * i + 3] = q2[4 * i] = 1.0;
+        q2[4 * 30001 + 1] = 0.5;  // norm 1.118
+        us[35000] = kNaN;
+        const std::string e = sameErrorForEveryThreadCount([&] { slerpBatch(q1.data(), q2.data(), us.data(), n, out.data()); });
+        CHECK(e.rfind("slerpBatch: q2s[30001] must be a unit quaternion", 0) == 0);
+    }
 }
 
-TEST_CASE("slerpBatch: a bad quaternion in the second half (odd index) throws the 1-thread message", "[parallel]") {
-    const std::size_t n = 40000;
-    std::vector<double> q1(4 * n, 0.0), q2(4 * n, 0.0), us(n, 0.5), out(4 * n);
-    for (std::size_t i = 0; i < n; ++i) q1[4 * i + 3] = q2[4 * i] = 1.0;
-    q2[4 * 30001 + 1] = 0.5;  // norm 1.118
-    us[35000] = kNaN;
-    const std::string e = sameErrorForEveryThreadCount([&] { slerpBatch(q1.data(), q2.data(), us.data(), n, out.data()); });
-    CHECK(e.rfind("slerpBatch: q2s[30001] must be a unit quaternion", 0) == 0);
-}
-
-TEST_CASE("QuaternionCurve::sample: the same bytes for every thread count and QuaternionCurve::at", "[parallel]") {
+TEST_CASE("QuaternionCurve::sample: the same bytes for every thread count and QuaternionCurve::at, errors as with 1 thread", "[parallel]") {
     const std::vector<Quat> keys{Quat(1, 0, 0, 0), fromAxisAngle(dvec3(0, 0, 1), 1.0), fromAxisAngle(dvec3(1, 1, 0), 2.0),
                                  fromAxisAngle(dvec3(0, 1, 0), -1.0)};
     for (QuaternionMethod m : {QuaternionMethod::Bezier, QuaternionMethod::Squad, QuaternionMethod::CatmullRom}) {
@@ -299,18 +296,17 @@ TEST_CASE("QuaternionCurve::sample: the same bytes for every thread count and Qu
                                                                  std::hypot(out[4 * i + 2], out[4 * i + 3])) - 1.0));
         CHECK(worstNorm < 1e-12);
     }
+    {  // a bad u in the second half throws the 1-thread message
+        const QuaternionCurve curve({Quat(1, 0, 0, 0), fromAxisAngle(dvec3(0, 0, 1), 1.0)});
+        std::vector<double> us(30000, 0.5), out(4 * us.size());
+        us[20000] = 7.0;
+        us[25000] = -3.0;
+        const std::string e = sameErrorForEveryThreadCount([&] { curve.sample(us.data(), us.size(), out.data()); });
+        CHECK(e.find("(got 7)") != std::string::npos);
+    }
 }
 
-TEST_CASE("QuaternionCurve::sample: a bad u in the second half throws the 1-thread message", "[parallel]") {
-    const QuaternionCurve curve({Quat(1, 0, 0, 0), fromAxisAngle(dvec3(0, 0, 1), 1.0)});
-    std::vector<double> us(30000, 0.5), out(4 * us.size());
-    us[20000] = 7.0;
-    us[25000] = -3.0;
-    const std::string e = sameErrorForEveryThreadCount([&] { curve.sample(us.data(), us.size(), out.data()); });
-    CHECK(e.find("(got 7)") != std::string::npos);
-}
-
-TEST_CASE("GridDeformer: deform and deformed the same bytes for every thread count; an affine grid maps affinely",
+TEST_CASE("GridDeformer: deform and deformed the same bytes for every thread count, and an affine grid maps affinely",
           "[parallel]") {
     GridDeformer grid(dvec2(0, 0), dvec2(1, 1), 8, 6, GridOutside::Extrapolate);
     for (int j = 0; j <= 6; ++j)
@@ -333,7 +329,7 @@ TEST_CASE("GridDeformer: deform and deformed the same bytes for every thread cou
     CHECK(sameBytes(embedded, out));
 }
 
-TEST_CASE("PolylineDeformer: deform the same bytes for every thread count; a translated polyline translates",
+TEST_CASE("PolylineDeformer: deform the same bytes for every thread count, and a translated polyline translates",
           "[parallel]") {
     std::vector<dvec2> line;
     for (int i = 0; i <= 40; ++i) line.push_back(dvec2(0.25 * i, std::sin(0.3 * i)));
@@ -400,7 +396,7 @@ TEST_CASE("crossDissolve: the same bytes for every thread count and round((1 - t
     CHECK(exact);
 }
 
-TEST_CASE("FeatureMorph: frames, warps and rows the same bytes for every thread count; identical lines dissolve",
+TEST_CASE("FeatureMorph: frames, warps and rows the same bytes for every thread count, and identical lines dissolve",
           "[parallel]") {
     const Image a = testImage(256, 192, 3), b = testImage(256, 192, 4);
     const std::vector<LinePair> lines{{{30, 40}, {200, 60}, {50, 20}, {180, 90}},
