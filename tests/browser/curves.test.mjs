@@ -11,7 +11,7 @@
 // INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReady, settle, statusText, canvasPixels, assertSamePixels, scrollAtRest, touchScreen } from './harness.mjs';
+import { useBrowser, waitForReady, settle, statusText, canvasPixels, assertSamePixels, assertSwipeScrolls, touchScreen } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -253,12 +253,7 @@ test('phone: a swipe over the canvas scrolls, a touch on a point drags it, a tap
   const s0 = await pageState(page);
   const spot = await emptySpot(page);
   assert.ok(spot, 'the stage has an empty spot');
-  const y0 = await page.evaluate(() => window.scrollY);
-  await touch(Array.from({ length: 10 }, (_, k) => [spot[0], spot[1] - 12 * k]));
-  const y1 = await scrollAtRest(page, y0);
-  assert.ok(y1 > y0 + 20, `the page scrolled (${y0} -> ${y1})`);
-  await settle(page);
-  assert.deepEqual(await pageState(page), s0, 'the swipe edited nothing');
+  await assertSwipeScrolls(page, touch, spot, () => pageState(page));
 
   // A touch that starts on point 1 drags it, even straight up, without scrolling.
   await page.evaluate(() => window.scrollTo(0, 0));

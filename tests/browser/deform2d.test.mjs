@@ -8,7 +8,7 @@
 // that doubles back shows the library's message; C++ objects do not leak.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReady, settle, statusText, statusLineText, canvasPixels, assertSamePixels, inkedShare, scrollAtRest } from './harness.mjs';
+import { useBrowser, waitForReady, settle, statusText, statusLineText, canvasPixels, assertSamePixels, inkedShare, assertSwipeScrolls, touchScreen } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -222,26 +222,10 @@ test('phone: a vertical swipe over the canvas scrolls, a touch on a vertex drags
   const { page, problems } = await openPage();
   await page.setViewportSize({ width: 390, height: 844 });
   await gotoPage(page);
-  const cdp = await page.context().newCDPSession(page);
-  await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 5 });
-  const s0 = await pageState(page);
-  const touch = async (points) => {
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: points[0][0], y: points[0][1] }] });
-    for (const [px, py] of points.slice(1)) {
-      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: px, y: py }] });
-    }
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-  };
+  const touch = await touchScreen(page);
   // Swipe up from empty canvas (the left margin, away from the grid).
   const box = await page.locator('#stage').boundingBox();
-  const sx = box.x + 20;
-  const sy = box.y + box.height * 0.8;
-  const y0 = await page.evaluate(() => window.scrollY);
-  await touch(Array.from({ length: 10 }, (_, k) => [sx, sy - 12 * k]));
-  const y1 = await scrollAtRest(page, y0);
-  assert.ok(y1 > y0 + 20, `the page scrolled (${y0} -> ${y1})`);
-  await settle(page);
-  assert.deepEqual(await pageState(page), s0, 'the swipe edited nothing');
+  await assertSwipeScrolls(page, touch, [box.x + 20, box.y + box.height * 0.8], () => pageState(page));
 
   // A touch that starts on grid vertex (4, 4) drags it, even straight up.
   await page.evaluate(() => window.scrollTo(0, 0));

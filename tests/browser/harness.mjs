@@ -5,7 +5,8 @@
 // port and one headless Chromium (playwright-core) context, and returns url() for the
 // server and openPage() for a fresh page that records its problems. The other exports are
 // small page helpers the demo tests share: waiting until a page is ready, settling
-// renders, reading / comparing canvas pixels, and counting the 3D views' renders.
+// renders, reading / comparing canvas pixels, touch swipes that must scroll, labels that must
+// not cover a drawing, and counting the 3D views' renders.
 // Pages see window.__inbetweenTest = true (kit/view3d.js then preserves the drawing buffer).
 //
 // Set CHROMIUM to use another browser binary, INBETWEEN_SERVE_ROOT to serve another folder.
@@ -173,6 +174,28 @@ export async function touchScreen(page) {
     }
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   };
+}
+
+// Asserts that a one-finger swipe up from viewport point [x, y] (ten moves of 12 px) scrolls
+// the page or its stage (scrollOffset) by more than 20 px once at rest, and leaves what
+// readState() reads as it was: a swipe over a picture scrolls, only a touch on a handle edits.
+export async function assertSwipeScrolls(page, touch, [x, y], readState) {
+  const before = await readState();
+  const from = await scrollOffset(page);
+  await touch(Array.from({ length: 10 }, (_, k) => [x, y - 12 * k]));
+  const to = await scrollAtRest(page, from);
+  assert.ok(to > from + 20, `the swipe scrolled (${from} -> ${to})`);
+  await settle(page);
+  assert.deepEqual(await readState(), before, 'the swipe edited nothing');
+}
+
+// Asserts that every element matching one of selectors is visible and covers no drawn pixel
+// of the canvas with this id (inkedUnder is 0); what names the case in the messages.
+export async function assertLabelsClear(page, id, selectors, what) {
+  for (const sel of selectors) {
+    assert.equal(await page.locator(sel).isVisible(), true, `${what}: ${sel} shown`);
+    assert.equal(await inkedUnder(page, id, sel), 0, `${what}: ${sel} covers drawn pixels`);
+  }
 }
 
 // Frames drawn so far by the page's 3D views (kit/view3d.js lists them in window.__views3d).

@@ -12,7 +12,7 @@
 // INBETWEEN_SERVE_ROOT to serve another folder (holding web/, wasm/js/, dist/, node_modules/three).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReady, waitForReadyOrError, settle, canvasPixels, inkedShare, inkedUnder, assertIdle } from './harness.mjs';
+import { useBrowser, waitForReady, waitForReadyOrError, settle, canvasPixels, inkedShare, assertLabelsClear, assertIdle } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -167,11 +167,7 @@ test('labels never cover the views (desktop and phone); idle page draws nothing'
   for (const size of [{ width: 1280, height: 900 }, { width: 390, height: 844 }]) {
     await page.setViewportSize(size);
     await goto(page);
-    for (const m of ['euler', 'slerp', 'bezier', 'squad']) {
-      const sel = `#view-labels [data-method="${m}"]`;
-      assert.equal(await page.locator(sel).isVisible(), true);
-      assert.equal(await inkedUnder(page, 'views', sel), 0, `${size.width}px: the ${m} label covers drawn pixels`);
-    }
+    await assertLabelsClear(page, 'views', ['euler', 'slerp', 'bezier', 'squad'].map((m) => `#view-labels [data-method="${m}"]`), `${size.width}px`);
   }
   await assertIdle(page, 'Orientation', { poke: () => page.evaluate(() => window.__orientation.setTime(0.3)) });
   assert.deepEqual(problems, []);

@@ -15,7 +15,7 @@
 // Needs dist/inbetween.mjs with the shape3d API and /usr/bin/chromium.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReadyOrError, settle, canvasPixels, inkedShare, inkedUnder, statusText, assertIdle } from './harness.mjs';
+import { useBrowser, waitForReadyOrError, settle, canvasPixels, inkedShare, assertLabelsClear, statusText, assertIdle } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -136,10 +136,7 @@ test('labels never cover the views (desktop and phone); idle page draws nothing'
     await goto(page);
     await page.evaluate(() => new Promise((r) => setTimeout(r, 100)));
     await settle(page);
-    for (const id of ['label-left', 'label-right', 'label-a', 'label-b']) {
-      assert.equal(await page.locator(`#${id}`).isVisible(), true, `${id} shown`);
-      assert.equal(await inkedUnder(page, 'view', `#${id}`), 0, `${size.width}px: #${id} covers drawn pixels`);
-    }
+    await assertLabelsClear(page, 'view', ['#label-left', '#label-right', '#label-a', '#label-b'], `${size.width}px`);
     const cells = await page.evaluate(() => window.__shape3d.cells());
     for (const k of ['a', 'b']) {
       const share = await page.evaluate(([c]) => {

@@ -5,10 +5,12 @@
 // dragging a key vertex with the mouse changes the state, the URL and the correspondence;
 // the shared URL reloads to the same state and pixels; every preset builds; pin mode pins
 // the in-between at the clicked place; a shape with too few vertices shows a friendly
-// message; garbage in the URL falls back to the defaults; C++ objects do not leak.
+// message; garbage in the URL falls back to the defaults; C++ objects do not leak; on a
+// phone, with keys resampled to 20 000 vertices, a swipe over the canvas scrolls and a touch
+// on a vertex drags it.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReady, settle, statusText, canvasPixels, inkedShare, assertSamePixels } from './harness.mjs';
+import { useBrowser, waitForReady, settle, statusText, canvasPixels, inkedShare, assertSamePixels, assertSwipeScrolls, touchScreen, scrollHome, scrollOffset } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -152,6 +154,37 @@ test('pin mode pins the in-between where clicked (Fig. 80); bad input and garbag
   assert.equal(g.k0.length, 4);
   assert.deepEqual(g.pins, []);
   assert.equal(await statusText(page), '');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('phone: keys of 20 000 vertices; a swipe over the canvas scrolls, a touch on a vertex drags it', async () => {
+  const { page, problems } = await openPage();
+  await page.setViewportSize({ width: 390, height: 844 });
+  await gotoShapes(page, '?pre=starBlob&vk=20000&t=0.4');
+  const m = await page.evaluate(() => window.__shapes.model);
+  assert.equal(m.resampled, 20000);
+  assert.equal(m.vertexCount, 20000);
+  assert.equal((await page.evaluate(() => window.__shapes.inBetween())).length, 40000);
+  const touch = await touchScreen(page);
+  // From the canvas's empty bottom-left corner (world (4, 96), away from every key).
+  const [cx, cy] = await pageXY(page, await page.evaluate(() => window.__shapes.toScreen([4, 96])));
+  await assertSwipeScrolls(page, touch, [cx, cy], () => pageState(page));
+
+  // A touch that starts on vertex 0 of key 1 drags it straight up, without scrolling; the
+  // in-between is built anew in the worker for the moved key.
+  await scrollHome(page);
+  await settle(page);
+  const s0 = await pageState(page);
+  const before = await page.evaluate(() => window.__shapes.inBetween());
+  const [hx, hy] = await pageXY(page, await page.evaluate(() => window.__shapes.vertexScreen(0, 0)));
+  await touch(Array.from({ length: 8 }, (_, k) => [hx, hy - 4 * k]));
+  await settle(page);
+  const s1 = await pageState(page);
+  assert.ok(s1.k0[0][1] < s0.k0[0][1] - 3, `vertex 0 of key 1 dragged up: ${s0.k0[0]} -> ${s1.k0[0]}`);
+  assert.equal(s1.k0[0][0], s0.k0[0][0]);
+  assert.equal(await scrollOffset(page), 0, 'the drag did not scroll');
+  assert.notDeepEqual(await page.evaluate(() => window.__shapes.inBetween()), before, 'the in-between follows the moved key');
   assert.deepEqual(problems, []);
   await page.close();
 });

@@ -10,7 +10,7 @@
 // Needs dist/inbetween.mjs with the smoothing API and /usr/bin/chromium.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, waitForReadyOrError, settle, canvasPixels, inkedShare, statusText, scrollAtRest, scrollOffset } from './harness.mjs';
+import { useBrowser, waitForReadyOrError, settle, canvasPixels, inkedShare, statusText, assertSwipeScrolls, touchScreen } from './harness.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -172,25 +172,11 @@ test('phone: a swipe over the canvas scrolls and keeps the data; Draw lets a fin
   const { page, problems } = await openPage();
   await page.setViewportSize({ width: 390, height: 844 });
   await goto(page);
-  const cdp = await page.context().newCDPSession(page);
-  await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 5 });
-  const touch = async (points) => {
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: points[0][0], y: points[0][1] }] });
-    for (const [x, y] of points.slice(1)) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y }] });
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-  };
+  const touch = await touchScreen(page);
   const s0 = await st(page);
   const box = await page.locator('#stage').boundingBox();
-  const x0 = box.x + box.width / 2;
-  const y0 = box.y + box.height * 0.8;
-  const swipe = Array.from({ length: 10 }, (_, k) => [x0, y0 - 12 * k]);
   // The phone's sticky stage scrolls inside its 62vh first (then the page): both count.
-  const scroll0 = await scrollOffset(page);
-  await touch(swipe);
-  const scrolled = await scrollAtRest(page, scroll0);
-  assert.ok(scrolled > scroll0 + 20, `the swipe scrolled (${scroll0} -> ${scrolled})`);
-  await settle(page);
-  assert.deepEqual(await st(page), s0, 'the swipe did not replace the data');
+  await assertSwipeScrolls(page, touch, [box.x + box.width / 2, box.y + box.height * 0.8], () => st(page));
   // With Draw on, the same finger draws a new path.
   await page.evaluate(() => window.scrollTo(0, 0));
   await settle(page);
