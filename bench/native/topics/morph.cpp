@@ -70,6 +70,27 @@ ib::MeshGrid sceneGrid(Mulberry32& rng) {
     return g;
 }
 
+// The scene at n x n: each pixel the kSize scene's pixel at (x * kSize / n, y * kSize / n), the
+// lines scaled by n / kSize (bench/node/topics/morph.mjs builds the same).
+ib::Image scaledImage(const ib::Image& im, int n) {
+    ib::Image out{n, n, std::vector<std::uint8_t>(4u * n * n)};
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x)
+            for (int c = 0; c < 4; ++c)
+                out.data[4u * (y * n + x) + c] = im.data[4u * ((y * kSize / n) * kSize + x * kSize / n) + c];
+    return out;
+}
+std::vector<ib::LinePair> scaledLines(std::vector<ib::LinePair> lines, int n) {
+    const double k = static_cast<double>(n) / kSize;
+    for (ib::LinePair& l : lines) {
+        l.a1 *= k;
+        l.a2 *= k;
+        l.b1 *= k;
+        l.b2 *= k;
+    }
+    return lines;
+}
+
 int main(int argc, char** argv) {
     bool quick = false;
     if (!parseArgs(argc, argv, quick)) return 2;
@@ -105,6 +126,16 @@ int main(int argc, char** argv) {
         const Timing w = settle([&] { m.warpA(0.5, out.data()); sink = sink + out[1000]; }, budget);
         emit("{\"bench\":\"featureWarp\",\"impl\":\"native\",\"unit\":\"ms/warp\"," + timingJson(w, 1e-3) +
              ",\"checksum\":" + num(checksum()) + "}");
+    }
+    {
+        constexpr int kBig = 1024;
+        ib::FeatureMorph m(scaledImage(a, kBig), scaledImage(b, kBig), scaledLines(lines, kBig));
+        std::vector<std::uint8_t> frame(4u * kBig * kBig);
+        const Timing t = settle([&] { m.frame(0.5, frame.data()); sink = sink + frame[1000]; }, budget);
+        double s = 0;
+        for (std::uint8_t v : frame) s += v;
+        emit("{\"bench\":\"feature1024\",\"impl\":\"native\",\"unit\":\"ms/frame\"," + timingJson(t, 1e-3) +
+             ",\"checksum\":" + num(s) + "}");
     }
     {
         ib::MeshMorph m(a, b, ga, gb);

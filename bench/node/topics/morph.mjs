@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// bench/node/topics/morph.mjs: image morphing at 512 x 512: native (from
+// bench/node/topics/morph.mjs: image morphing at 512 x 512 (and the feature frame at 1024 x 1024): native (from
 // bench/native/topics/morph.cpp's JSON lines), the WASM package (SIMD and scalar kernels), and
 // plain JS implementations of the same algorithms written here: Beier-Neely with 10 line
 // pairs (two warps sharing one weight per pixel and line, bilinear taps, dissolve) and the
@@ -53,11 +53,27 @@ for (let r = 1; r < 15; r++)
     p[0] += rng() * 20 - 10;
     p[1] += rng() * 20 - 10;
   }
+// The scene at BIG x BIG: each pixel the 512 scene's pixel at (x * 512 / BIG, y * 512 / BIG),
+// the lines scaled (bench/native/topics/morph.cpp builds the same).
+const BIG = 1024;
+function scaledScene(n) {
+  const image = (im) => {
+    const data = new Uint8ClampedArray(4 * n * n);
+    for (let y = 0; y < n; y++)
+      for (let x = 0; x < n; x++) {
+        const from = 4 * (Math.floor((y * N) / n) * N + Math.floor((x * N) / n));
+        data.set(im.data.subarray(from, from + 4), 4 * (y * n + x));
+      }
+    return { width: n, height: n, data };
+  };
+  const k = n / N, scale = (p) => [p[0] * k, p[1] * k];
+  return { A: image(A), B: image(B), lines: lines.map(([[a1, a2], [b1, b2]]) => [[scale(a1), scale(a2)], [scale(b1), scale(b2)]]) };
+}
 const sum = (a) => { let s = 0; for (let i = 0; i < a.length; i++) s += a[i]; return s; };
 const toFloat = (im) => Float32Array.from(im.data);
 
 // ---- plain JS Beier-Neely (a = 1, b = 2, p = 0.5, absolute) ----------------------------------
-function plainFeatureFrame(fa, fb, pairs, t, out) {
+function plainFeatureFrame(fa, fb, pairs, t, out, n = N) {
   const L = pairs.map(([[a1, a2], [b1, b2]]) => {
     const p1 = [a1[0] + (b1[0] - a1[0]) * t, a1[1] + (b1[1] - a1[1]) * t];
     const p2 = [a2[0] + (b2[0] - a2[0]) * t, a2[1] + (b2[1] - a2[1]) * t];
@@ -69,13 +85,13 @@ function plainFeatureFrame(fa, fb, pairs, t, out) {
     return { p1, p2, vx, vy, il2: 1 / l2, lenp: Math.sqrt(l), src };
   });
   const sample = (img, x, y, c) => {
-    x = Math.min(Math.max(x, 0), N - 1); y = Math.min(Math.max(y, 0), N - 1);
-    const x0 = Math.min(x | 0, N - 2), y0 = Math.min(y | 0, N - 2), fx = x - x0, fy = y - y0;
-    const i = 4 * (y0 * N + x0) + c, top = img[i] + fx * (img[i + 4] - img[i]), bot = img[i + 4 * N] + fx * (img[i + 4 * N + 4] - img[i + 4 * N]);
+    x = Math.min(Math.max(x, 0), n - 1); y = Math.min(Math.max(y, 0), n - 1);
+    const x0 = Math.min(x | 0, n - 2), y0 = Math.min(y | 0, n - 2), fx = x - x0, fy = y - y0;
+    const i = 4 * (y0 * n + x0) + c, top = img[i] + fx * (img[i + 4] - img[i]), bot = img[i + 4 * n] + fx * (img[i + 4 * n + 4] - img[i + 4 * n]);
     return top + fy * (bot - top);
   };
-  for (let y = 0; y < N; y++)
-    for (let x = 0; x < N; x++) {
+  for (let y = 0; y < n; y++)
+    for (let x = 0; x < n; x++) {
       let ws = 0, ax = 0, ay = 0, bx = 0, by = 0;
       for (const l of L) {
         const wx = x - l.p1[0], wy = y - l.p1[1];
@@ -87,7 +103,7 @@ function plainFeatureFrame(fa, fb, pairs, t, out) {
         ax += w * (qa[0] + v * qa[2] + cr * qa[4]); ay += w * (qa[1] + v * qa[3] + cr * qa[5]);
         bx += w * (qb[0] + v * qb[2] + cr * qb[4]); by += w * (qb[1] + v * qb[3] + cr * qb[5]);
       }
-      const o = 4 * (y * N + x);
+      const o = 4 * (y * n + x);
       for (let c = 0; c < 4; c++)
         out[o + c] = Math.floor((1 - t) * sample(fa, ax / ws, ay / ws, c) + t * sample(fb, bx / ws, by / ws, c) + 0.5);  // half up; the array clamps
     }
@@ -192,6 +208,15 @@ const budget = quick ? 1.0 : 4.0;
   results.featureJs.meanDiff = meanDiff(js, lib);
 }
 {
+  const big = scaledScene(BIG), frame = new Uint8ClampedArray(4 * BIG * BIG);
+  const m = ib.featureMorph(big.A, big.B, big.lines);
+  results.feature1024 = per(settle(() => { m.frame(0.5, frame); sink += frame[1000]; }, { budget }), unit);
+  results.feature1024.checksum = sum(frame);
+  m.dispose();
+  const fa = toFloat(big.A), fb = toFloat(big.B), js = new Uint8ClampedArray(4 * BIG * BIG);
+  results.feature1024Js = per(settle(() => { plainFeatureFrame(fa, fb, big.lines, 0.5, js, BIG); sink += js[1000]; }, { budget, minRuns: 2 }), unit);
+}
+{
   const m = ib.meshMorph(A, B, gridA, gridB);
   results.mesh = per(settle(() => { m.frame(0.5, out); sink += out[1000]; }, { budget }), unit);
   results.mesh.checksum = sum(out);
@@ -257,6 +282,9 @@ row('feature, 10 lines: WASM scalar', results.featureScalar, results.feature, 'S
 row('feature, 10 lines: WASM, new array', results.featureFresh, results.feature, 'out');
 row('feature, 10 lines: plain JS', results.featureJs, results.feature, 'WASM');
 row('feature, 10 lines: 2 Workers (rows)', results.featureWorkers, results.feature, 'WASM');
+row(`feature ${BIG}^2, 10 lines: native`, n('feature1024'));
+row(`feature ${BIG}^2, 10 lines: WASM SIMD`, results.feature1024, n('feature1024'), 'native');
+row(`feature ${BIG}^2, 10 lines: plain JS`, results.feature1024Js, results.feature1024, 'WASM');
 row('feature, one warp: native', n('featureWarp'));
 row('feature, one warp: WASM SIMD', results.featureWarp, n('featureWarp'), 'native');
 row('mesh 16x16: native (C++)', n('mesh'));
@@ -268,6 +296,7 @@ target('feature frame, WASM', '<= 40 ms', `${results.feature.best.toFixed(1)} ms
 target('feature frame, native', '<= 25 ms', nf ? `${nf.best.toFixed(1)} ms` : '', nf && nf.best <= 25);
 target('mesh frame, WASM', '<= 20 ms', `${results.mesh.best.toFixed(1)} ms`, results.mesh.best <= 20);
 target('feature: WASM bytes = native (checksum)', 'equal', nf ? `${results.feature.checksum} vs ${nf.checksum}` : '', nf && Math.abs(results.feature.checksum - nf.checksum) <= 1e-6 * nf.checksum);
+target(`feature ${BIG}^2: WASM bytes = native (checksum)`, 'equal', n('feature1024') ? `${results.feature1024.checksum} vs ${n('feature1024').checksum}` : '', n('feature1024') && Math.abs(results.feature1024.checksum - n('feature1024').checksum) <= 1e-6 * n('feature1024').checksum);
 target('mesh: WASM bytes = native (checksum)', 'equal', nm ? `${results.mesh.checksum} vs ${nm.checksum}` : '', nm && Math.abs(results.mesh.checksum - nm.checksum) <= 1e-6 * nm.checksum);
 target('2 Workers frame = one WASM frame', 'equal', results.featureWorkers ? `${results.featureWorkers.checksum} vs ${results.feature.checksum}` : results.featureWorkersError ?? '', results.featureWorkers?.checksum === results.feature.checksum);
 target('plain JS feature frame = WASM', 'mean |diff| <= 0.05', results.featureJs.meanDiff.toFixed(4), results.featureJs.meanDiff <= 0.05);
