@@ -208,7 +208,14 @@ function putFrame(id, data, { keep = false } = {}) {
 // Frame times while playing (morph/frametimes.js), shown under the result.
 const frameLog = frameTimes({ window: 30 });
 const threadsNow = () => (state.size >= POOL_SIZE && state.m === 'lines' ? morphPool.threads : 1);
-const playingTimes = () => (playing ? frameLog.text() : '');
+// The line under the three pictures: "1024 x 1024 on 2 threads: frame 24.1 ms · draw 0.3 ms ·
+// 31 fps" while playing, hidden otherwise.
+function showFrameTimes() {
+  const el = document.getElementById('frame-times'), text = playing ? frameLog.text() : '';
+  el.hidden = !text;
+  const n = threadsNow();
+  el.textContent = text && `${state.size} x ${state.size} on ${n} thread${n > 1 ? 's' : ''}: ${text}`;
+}
 
 function render() {
   if (!images.A) return;
@@ -274,7 +281,8 @@ function render() {
   // A frame that built the morph (or the page's first) is cold: say so, it is not the cost
   // of the next frames.
   document.getElementById('subR').textContent = `t = ${t.toFixed(2)} · ${lastMs.toFixed(1)} ms` +
-    (built ? ' (cold: includes building the morph)' : '') + playingTimes();
+    (built ? ' (cold: includes building the morph)' : '');
+  showFrameTimes();
 }
 
 function renderInPool() {
@@ -294,7 +302,8 @@ function renderInPool() {
     else if (!recording) status.clear();
     const n = morphPool.threads, how = job.m === 'lines' ? `${n} thread${n > 1 ? 's' : ''}` : 'in a worker';
     document.getElementById('subR').textContent = `t = ${job.t.toFixed(2)} · ${r.ms.toFixed(1)} ms · ${how}` +
-      (r.built ? ' (cold: includes building the morph)' : '') + playingTimes();
+      (r.built ? ' (cold: includes building the morph)' : '');
+    showFrameTimes();
   }, (err) => {
     lastError = describeError(err);
     status.error(err);
@@ -558,6 +567,7 @@ function setPlaying(on) {
   } else {
     changed({ render: false });
   }
+  showFrameTimes();
 }
 function tick(now) {
   if (!playing) return;

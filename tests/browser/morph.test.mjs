@@ -365,7 +365,8 @@ const frameMaths = async (page, size, runs) => page.evaluate(async ([n, count, L
       const best = (f) => { let b = Infinity; for (let i = 0; i < count; i++) { const t0 = performance.now(); f(); b = Math.min(b, performance.now() - t0); } return b; };
       const out = new Uint8ClampedArray(4 * n * n);
       const whole = best(() => m.frame(0.5, out));
-      const top = best(() => m.frameRows(0.5, 0, n >> 1)), bottom = best(() => m.frameRows(0.5, n >> 1, n));
+      const half = new Uint8ClampedArray(4 * n * (n >> 1));  // reused, as out is: a fresh array costs its page faults
+      const top = best(() => m.frameRows(0.5, 0, n >> 1, half)), bottom = best(() => m.frameRows(0.5, n >> 1, n, half));
       m.dispose();
       postMessage({ whole, top, bottom });
     };`;
@@ -387,7 +388,8 @@ test('1024 x 1024 on the pool: frame times and fps while playing (printed, with 
   await page.evaluate(() => window.__morph.play());
   await page.waitForTimeout(6000);  // the first frames build the pool's morphs: let them pass
   const stats = await page.evaluate(() => window.__morph.frameStats);
-  const sub = await page.textContent('#subR');
+  const sub = await page.textContent('#frame-times');
+  const shown = await page.isVisible('#frame-times');
   await page.evaluate(() => window.__morph.pause());
   await settle(page);
   const maths = await frameMaths(page, 1024, 5);
@@ -397,11 +399,13 @@ test('1024 x 1024 on the pool: frame times and fps while playing (printed, with 
     `#   frame maths alone (one worker): whole frame ${maths.whole.toFixed(1)} ms, half the rows ${maths.top.toFixed(1)} / ${maths.bottom.toFixed(1)} ms\n` +
     `#   playing: frame from the pool ${stats.frameMs.toFixed(1)} ms (maths ~${twoThreads.toFixed(1)} + rows to and from the workers ~${(stats.frameMs - twoThreads).toFixed(1)}), ` +
     `draw ${stats.drawMs.toFixed(1)} ms, ${stats.fps} fps (${stats.frames} frames logged)\n` +
-    `#   30 fps needs <= 33.3 ms a frame: ${twoThreads > 33.3 ? 'the maths alone is over it on 2 threads' : 'the maths allows it'}; shown under the result: "${sub}"`);
+    `#   30 fps needs <= 33.3 ms a frame: ${twoThreads > 33.3 ? 'the maths alone is over it on 2 threads' : 'the maths allows it'}; shown under the pictures: "${sub}"`);
   assert.equal(stats.threads, threads);
   assert.ok(stats.frames >= 5 && stats.fps >= 1, `the pool drew frames while playing: ${JSON.stringify(stats)}`);
   assert.ok(Number.isFinite(stats.frameMs) && Number.isFinite(stats.drawMs), JSON.stringify(stats));
-  assert.match(sub, /· frame [\d.]+ ms · draw [\d.]+ ms · \d+ fps$/);
+  assert.ok(shown, 'the frame times are shown while playing');
+  assert.match(sub, /^1024 x 1024 on \d+ threads?: frame [\d.]+ ms · draw [\d.]+ ms · \d+ fps$/);
+  assert.equal(await page.isVisible('#frame-times'), false, 'hidden once paused');
   // The maths of half the rows is about half the frame's (rows are independent).
   assert.ok(twoThreads < 0.8 * maths.whole, JSON.stringify(maths));
   assert.deepEqual(problems, []);

@@ -5,8 +5,8 @@
 //
 // frameTimes({ window }) -> { add(frameMs, drawMs), clear(), stats(), text() }
 // stats(): { frameMs, drawMs (medians of the last `window` frames), fps (frames added in the
-// last second), frames (how many are logged) }; text(): " · frame 24.1 ms · draw 2.3 ms ·
-// 31 fps", or "" before two frames are logged.
+// last second), frames (how many are logged) }; text(): "frame 24.1 ms · draw 2.3 ms · 31 fps",
+// or "" before two frames are logged.
 
 const median = (xs) => {
   if (!xs.length) return NaN;
@@ -33,7 +33,7 @@ export function frameTimes({ window: size = 30 } = {}) {
     text() {
       if (log.frame.length < 2) return '';
       const f = stats();
-      return ` · frame ${f.frameMs.toFixed(1)} ms · draw ${f.drawMs.toFixed(1)} ms · ${f.fps} fps`;
+      return `frame ${f.frameMs.toFixed(1)} ms · draw ${f.drawMs.toFixed(1)} ms · ${f.fps} fps`;
     },
   };
 }
