@@ -200,6 +200,12 @@ public:
     Image warpA(double t);
     Image warpB(double t);
 
+    // Columns [x0, x1) (0 <= x0 < x1 <= width) of frame(t) into out, 4 * (x1 - x0) * height
+    // bytes (a (x1 - x0)-wide image): both passes for just those columns (a pixel of pass 1
+    // reads one source row, a column of pass 2 one column of pass 1), so workers each holding
+    // their own morph can share a frame. The same bytes as those columns of frame(t).
+    void frameColumns(double t, int x0, int x1, std::uint8_t* out);
+
 private:
     std::unique_ptr<detail::MeshKernel> k_;
 };
