@@ -5,14 +5,15 @@
 // Morph plays 1024 x 1024 frames on the worker pool, the page keeps drawing frames; a newer
 // request overtakes an older one (only the newest build is shown). The long tasks (> 50 ms,
 // PerformanceObserver 'longtask') are printed beside the same work done on the page's thread;
-// for Shapes (2D drawing only) none may begin while the build runs, and the page-thread build
-// gives the same numbers.
+// for Shapes (2D drawing only) no task of the page may compute over 50 ms while the build runs
+// (CPU time, Chromium's trace), and the page-thread build gives the same numbers.
 //
 // Needs dist/inbetween.wasm (scripts/build-wasm.sh) and /usr/bin/chromium.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { availableParallelism, loadavg } from 'node:os';
 import { useBrowser, waitForReadyOrError, settle } from './harness.mjs';
+import { startTrace, tasksOf, describeCpu } from './longtasks.mjs';
 
 const { url, openPage } = useBrowser();
 
@@ -149,6 +150,7 @@ test('Shapes with many points: three keys resampled to 50 000 vertices in the wo
   await settle(page);
   const first = (await page.evaluate(() => window.__shapes.builds)).length;
   await quiet(page);
+  const stopTrace = await startTrace(page);
   await watch(page);
   // Two requests in a row: 20 000 vertices per key, then 50 000 (the first is overtaken).
   await page.selectOption('select[data-key="vk"]', '20000');
@@ -173,6 +175,7 @@ test('Shapes with many points: three keys resampled to 50 000 vertices in the wo
   await page.keyboard.press('Escape');
   await settle(page);
   const r = await stop(page);
+  const tasks = tasksOf(await stopTrace(), url(''));
   assert.ok(during.busy, 'the drag happened while a build ran');
   assert.ok(during.k0[0] > before[0] + 3, `the dragged vertex moved at once: ${during.k0} from ${before}`);
 
@@ -212,7 +215,9 @@ test('Shapes with many points: three keys resampled to 50 000 vertices in the wo
     return frame;
   };
   const opts = { closed: st.cl, spline: st.sp, association: st.as, rotate: st.rot, reverse: st.rev, pinRadius: st.pr };
+  const stopControlTrace = await startTrace(page);
   const control = await onPageThread(page, build, { keys: [st.k0, st.k1, st.k2], n: 50000, opts, t: st.t });
+  const controlTasks = tasksOf(await stopControlTrace(), url(''));
   assert.deepEqual(control.value, await page.evaluate(() => window.__shapes.inBetween()), 'the worker build equals the page-thread build');
   const longest = Math.max(0, ...r.inFlight.map(([, d]) => d));
   const script = Math.max(0, ...r.loafInFlight.map(([, , sc]) => sc));
@@ -220,18 +225,24 @@ test('Shapes with many points: three keys resampled to 50 000 vertices in the wo
     `${r.frames} frames in ${r.ms.toFixed(0)} ms (${(1000 * r.frames / r.ms).toFixed(1)} per s); long tasks ${JSON.stringify(r.long)}, while the worker computed ${JSON.stringify(r.inFlight)} (longest ${longest} ms); ` +
     `long animation frames [start, ms, longest script] while it computed ${JSON.stringify(r.loafInFlight)} (longest script ${script} ms); ` +
     `the same build on the page's thread ${control.ms.toFixed(0)} ms (long task ${control.long.toFixed(0)} ms, script ${control.script.toFixed(0)} ms); load average ${loadavg()[0].toFixed(1)}`);
-  // The bound is on the page's own scripts while the worker builds (each message handler,
-  // promise continuation and frame callback): a frame can also outlast 50 ms with no script
-  // in it (the tab waiting for a core), which no build caused; those long tasks are printed.
-  // The same measures see the page-thread build. Wall-clock durations stretch with the
-  // machine's load (at load 12 on 2 cores a 20 ms script takes ~90 ms): 50 ms is checked
-  // when the load average is at most the core count; always, the page's longest script
-  // stays under half the page-thread build measured in the same run.
+  console.log(`Shapes (trace) while the worker built: ${describeCpu(tasks, 50)}; the page-thread build: ${describeCpu(controlTasks, 50)}`);
+  // The bound, at any load: no task of the page's thread computes for over 50 ms (its CPU
+  // time in Chromium's trace, tests/browser/longtasks.mjs) while the worker builds; the
+  // page-thread build's task does. Wall-clock durations stretch with the machine's load (at
+  // load 12 on 2 cores a 20 ms script takes ~90 ms), and a frame can outlast 50 ms with no
+  // script in it (the tab waiting for a core), which no build caused; those long tasks are
+  // printed. On the wall clock, the page's own scripts (a long animation frame's longest:
+  // a message handler, promise continuation or frame callback) stay within 50 ms when the
+  // load average is at most the core count, and always under half the page-thread build
+  // measured in the same run; the observers see the page-thread build.
+  const overCpu = tasks.filter((t) => t.cpu > 50).map((t) => `${Math.round(t.cpu)} ms CPU: ${t.what.join(', ')}`);
+  assert.deepEqual(overCpu, [], 'no task of the page computes over 50 ms while the worker builds');
+  assert.ok(controlTasks.some((t) => t.cpu > 50 && t.what.some((w) => w.startsWith('timer'))), 'the page-thread build is a task of over 50 ms CPU');
   assert.ok(control.long > 50 && control.script > 50, `the page-thread build is seen as a long task (${control.ms.toFixed(0)} ms)`);
   assert.ok(script < control.script / 2, `the page's scripts while the worker builds (longest ${script} ms) are not the build (${control.script.toFixed(0)} ms on the page's thread)`);
   const load = Math.max(loadAtStart, loadavg()[0]);
   if (load <= availableParallelism()) assert.ok(script <= 50, `no script over 50 ms on the page while the worker builds: ${JSON.stringify(r.loafInFlight)}`);
-  else console.log(`Shapes: load average ${load.toFixed(1)} on ${availableParallelism()} cores: the 50 ms bound is not checked`);
+  else console.log(`Shapes: load average ${load.toFixed(1)} on ${availableParallelism()} cores: the wall-clock 50 ms bound on the page's scripts is not checked (the CPU-time bound is)`);
   assert.ok(r.frames >= r.ms / 100, `the page kept drawing: ${r.frames} frames in ${r.ms.toFixed(0)} ms`);
   assert.deepEqual(problems, []);
   await page.close();
