@@ -207,7 +207,7 @@ function putFrame(id, data, { keep = false } = {}) {
 
 // Frame times while playing (morph/frametimes.js), shown under the result.
 const frameLog = frameTimes({ window: 30 });
-const threadsNow = () => (state.size >= POOL_SIZE && state.m === 'lines' ? morphPool.threads : 1);
+const threadsNow = () => (state.size >= POOL_SIZE ? morphPool.threads : 1);
 // The line under the three pictures: "1024 x 1024 on 2 threads: frame 24.1 ms · draw 0.3 ms ·
 // 31 fps" while playing, hidden otherwise.
 function showFrameTimes() {

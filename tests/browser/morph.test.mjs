@@ -5,7 +5,8 @@
 // t changes the morph (t = 0 shows image A, t = 1 image B); drawing a line in A then in B
 // adds a matched pair (and the URL); the mesh mode from the URL, dragging a grid point;
 // a zero-length line from the URL shows the library's message; PNG and WebM export download;
-// a user image through the file picker;
+// a user image through the file picker; at 1024 x 1024 the pool draws feature and mesh
+// frames split across its workers (frame times printed);
 // Play moves t; Reset; live C++ objects stay bounded; undo / redo of line and grid edits
 // (Ctrl+Z, Ctrl+Shift+Z, the buttons); on a phone (CDP touch) a swipe over an editor scrolls,
 // a touch on an endpoint or a grid point drags it, a tap adds a line, Draw lets a finger draw.
@@ -408,5 +409,28 @@ test('1024 x 1024 on the pool: frame times and fps while playing (printed, with 
   assert.equal(await page.isVisible('#frame-times'), false, 'hidden once paused');
   // The maths of half the rows is about half the frame's (rows are independent).
   assert.ok(twoThreads < 0.8 * maths.whole, JSON.stringify(maths));
+  assert.deepEqual(problems, []);
+});
+
+test('1024 x 1024 mesh morph on the pool: split by columns while playing (frame times printed)', async () => {
+  const { page, problems } = await openPage();
+  await goto(page, '?size=1024&m=mesh');
+  const threads = await page.evaluate(() => window.__morph.threads);
+  await page.evaluate(() => window.__morph.play());
+  await page.waitForTimeout(4000);
+  const stats = await page.evaluate(() => window.__morph.frameStats);
+  const sub = await page.textContent('#frame-times');
+  await page.evaluate(() => window.__morph.pause());
+  await settle(page);
+  const { loadavg } = await import('node:os');
+  console.log(`# Morph page 1024^2 mesh morph, ${threads} pool workers, load average ${loadavg()[0].toFixed(1)}: ` +
+    `frame from the pool ${stats.frameMs.toFixed(1)} ms, draw ${stats.drawMs.toFixed(1)} ms, ${stats.fps} fps (${stats.frames} frames logged)`);
+  // The mesh frame is split across the pool's workers too, and the line says so.
+  assert.equal(stats.threads, threads);
+  assert.ok(stats.frames >= 3 && stats.fps >= 1, `the pool drew mesh frames while playing: ${JSON.stringify(stats)}`);
+  assert.match(sub, new RegExp(`^1024 x 1024 on ${threads} threads?: frame [\\d.]+ ms · draw [\\d.]+ ms · \\d+ fps$`));
+  // Paused: the warps are drawn beside the frame.
+  for (const id of ['warpA', 'warpB', 'result']) assert.ok((await inkedShare(page, id)) > 0.5, `${id} drawn`);
+  assert.equal((await model(page)).error, '');
   assert.deepEqual(problems, []);
 });

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // morph/pool.js: the Morph page's frames drawn by a pool of workers (the package's
-// loadWorker({ threads }), one worker per core): a feature morph's frame is split by rows
-// across them (docs/threads.md); the mesh morph's frame and the warps beside a frame run whole
-// in one worker. The pool holds one morph, for the images and method of the last frame.
+// loadWorker({ threads }), one worker per core): a feature morph's frame is split by bands of
+// rows across them, a mesh morph's by bands of columns (docs/threads.md); the warps beside a
+// frame (a paused page only) run whole in one worker. The pool holds one morph, for the images
+// and method of the last frame.
 //
 // poolMorph(loadWorker) -> { threads, frame(job), forget(kind?), liveInstances() }
 // job: { m: 'lines' | 'mesh', t, A, B (ImageData), lines, opts, ga, gb, withWarps, firstFrame }
@@ -54,7 +55,7 @@ export function poolMorph(loadWorker) {
       return { frame: f.data, warpA: job.A.data, warpB: job.B.data, ms: performance.now() - t0, built: false, dissolve: true };
     }
     const built = await morphFor(job, w);
-    if (job.m === 'mesh' || (job.withWarps && job.firstFrame)) {
+    if (job.withWarps && job.firstFrame) {
       const all = await remote.obj.frameAndWarps(job.t);
       return { frame: all.frame.data, warpA: all.warpA.data, warpB: all.warpB.data, ms: performance.now() - t0, built };
     }
