@@ -75,6 +75,36 @@ function unstage(held) {
   }
 }
 
+// Idle ArrayBuffers for the bands of frames computed without shared memory: a band's buffer
+// goes to its worker as the band's `out` and comes back, moved, with the band, so a run of
+// split frames of one size makes no new buffers (each would cost a page fault per page on
+// its first write). Kept up to MAX_STAGED_BYTES.
+const idleBands = [];
+
+// A band's `out` of `bytes` bytes from the idle buffers (moved to its worker), or undefined:
+// the worker makes one, and it is kept when the band comes back.
+function bandOut(bytes) {
+  const i = idleBands.findIndex((b) => b.byteLength === bytes);
+  return i < 0 ? undefined : new Uint8ClampedArray(idleBands.splice(i, 1)[0]);
+}
+
+// The bands' buffers, joined into the frame, back to the idle ones (only a band that is its
+// whole buffer, as a posted result is).
+function recycleBands(bands) {
+  for (const d of bands) if (d.byteOffset === 0 && d.byteLength === d.buffer.byteLength && d.buffer instanceof ArrayBuffer) idleBands.unshift(d.buffer);
+  let total = 0;
+  for (let i = 0; i < idleBands.length; i++) {
+    total += idleBands[i].byteLength;
+    if (total > MAX_STAGED_BYTES) idleBands.splice(i--, 1);
+  }
+}
+
+// One band's call: its arguments, with a recycled `out` (transferred) when there is one.
+function bandPart(args, bytes) {
+  const out = bandOut(bytes);
+  return out ? { args: [...args, out], transfer: [out.buffer] } : { args, transfer: [] };
+}
+
 // The arguments of one part: args up to outAt with the items' slices, then `out` if given.
 function partArgs(args, outAt, arrays, slices, out) {
   const a = args.slice(0, outAt);
@@ -129,9 +159,11 @@ const batch = (arrays, outAt, outStride) => (args, target, workers, shared) => {
 };
 
 // A frame call frame(..., out?) of an object with width and height: bands of rows through
-// frameRows(...rowArgs(args), y0, y1), `out` (if any) the argument at outAt. With shared memory
-// the bands are written into one shared frame, copied once into the result: an ImageData
-// cannot hold shared memory, so a frame's data is always an ordinary Uint8ClampedArray.
+// frameRows(...rowArgs(args), y0, y1), `out` (if any) the argument at outAt, which then holds
+// the joined frame. With shared memory the bands are written into one shared frame, copied
+// once into the result: an ImageData cannot hold shared memory, so a frame's data is always
+// an ordinary Uint8ClampedArray. Without, each band comes back in a buffer of its own,
+// recycled as a later band's out (bandPart).
 const frameBands = (outAt, accepts, rowArgs) => (args, target, workers, shared) => {
   const { width, height } = target;
   const parts = Math.min(workers, Math.floor((width * height) / MIN_ITEMS_PER_PART), height);
@@ -145,14 +177,19 @@ const frameBands = (outAt, accepts, rowArgs) => (args, target, workers, shared) 
     return {
       method: 'frameRows',
       parts: bands.map(([y0, y1]) => ({ args: [...rowArgs(args), y0, y1, frame.subarray(4 * width * y0, 4 * width * y1)], transfer: [] })),
-      join: () => ({ width, height, data: frame.slice() }),
+      join: () => ({ width, height, data: out ? (out.set(frame), out) : frame.slice() }),
       release: () => unstage(held),
     };
   }
   return {
     method: 'frameRows',
-    parts: bands.map(([y0, y1]) => ({ args: [...rowArgs(args), y0, y1], transfer: [] })),
-    join: (frames) => ({ width, height, data: joinArrays(frames.map((f) => f.data)) }),
+    parts: bands.map(([y0, y1]) => bandPart([...rowArgs(args), y0, y1], 4 * width * (y1 - y0))),
+    join: (frames) => {
+      const data = out ?? new Uint8ClampedArray(4 * width * height);
+      frames.forEach((f, k) => data.set(f.data, 4 * width * bands[k][0]));
+      recycleBands(frames.map((f) => f.data));
+      return { width, height, data };
+    },
   };
 };
 
@@ -160,7 +197,8 @@ const frameBands = (outAt, accepts, rowArgs) => (args, target, workers, shared) 
 // warp resamples rows, then columns of the first pass's image; a column of pass 2 reads one
 // column of pass 1, and a pixel of pass 1 one row of the source (which every copy holds), so
 // each worker runs both passes for its own columns and nothing passes between the workers.
-// The bands are joined row by row into the frame (the caller's `out` when given).
+// The bands are joined row by row into the frame (the caller's `out` when given); their
+// buffers are recycled as later bands' out (bandPart).
 function meshFrame(args, target, workers) {
   const [t, out] = args;
   const { width, height } = target;
@@ -169,11 +207,12 @@ function meshFrame(args, target, workers) {
   if (out !== undefined && !(out instanceof Uint8ClampedArray && out.length === 4 * width * height)) return null;
   return {
     method: 'frameColumns',
-    parts: ranges(width, parts).map(([x0, x1]) => ({ args: [t, x0, x1], transfer: [] })),
+    parts: ranges(width, parts).map(([x0, x1]) => bandPart([t, x0, x1], 4 * (x1 - x0) * height)),
     join: (bands) => {
       const frame = out ?? new Uint8ClampedArray(4 * width * height);
       for (const { x0, width: n, data } of bands)
         for (let y = 0; y < height; y++) frame.set(data.subarray(4 * n * y, 4 * n * (y + 1)), 4 * (width * y + x0));
+      recycleBands(bands.map((b) => b.data));
       return { width, height, data: frame };
     },
   };
