@@ -17,7 +17,7 @@ before(async () => { isolatedServer = await startServer({ port: 0, isolated: tru
 after(async () => { await isolatedServer?.close(); });
 
 // Runs in the page: a morph frame, an FFD deform and a Curve.points big enough to be split,
-// with 1 and 2 threads (the second after the pthreads have had time to start), as bytes.
+// with 1 and 2 threads (once the pthreads are up), as bytes.
 async function compareThreads() {
   const { load } = await import('/wasm/js/index.js');
   const [one, two] = await Promise.all([load({ threads: 1 }), load({ threads: 2 })]);
@@ -46,8 +46,8 @@ async function compareThreads() {
     try { ib.catmullRom([[0, 0]]); } catch (e) { error = `${e.constructor.name}: ${e.message}`; }
     return { points: bytes(points), moved: bytes(moved), frame: bytes(frame.data), error };
   };
-  // Give the pthreads time to start (they start when this thread yields).
-  await new Promise((r) => setTimeout(r, 500));
+  // The pthreads start when this thread yields: wait for them, so that the calls split.
+  await Promise.all([one.threadsStarted(), two.threadsStarted()]);
   const a = run(one), b = run(two);
   return {
     isolated: globalThis.crossOriginIsolated === true,
