@@ -10,14 +10,11 @@
 #include "inbetween/errors.hpp"
 #include "inbetween/morph.hpp"
 #include "inbetween/parallel.hpp"
-#include "../../core/src/parallel.hpp"
+#include "pool_helpers.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -271,14 +268,7 @@ TEST_CASE("meshMorph threads: the same bytes for 1, 2, 3 and 8 threads", "[morph
     for (const unsigned n : {2u, 3u, 8u}) {
         set_thread_count(n);
         // The new threads start on their own: wait (bounded) until one takes a part.
-        std::atomic<int> others{0};
-        const auto caller = std::this_thread::get_id();
-        for (int i = 0; i < 2000 && others.load() == 0; ++i)
-            detail::parallel_for(64, 1, [&](std::size_t, std::size_t) {
-                if (std::this_thread::get_id() != caller) others.fetch_add(1);
-                std::this_thread::sleep_for(std::chrono::microseconds(50));
-            });
-        REQUIRE(others.load() > 0);
+        REQUIRE(th::poolTakesParts());
         CHECK(run() == one);
     }
 }

@@ -12,6 +12,7 @@
 
 #include "inbetween/parallel.hpp"
 #include "../../core/src/parallel.hpp"
+#include "pool_helpers.hpp"
 
 using namespace inbetween;
 using th::has;
@@ -68,16 +69,7 @@ TEST_CASE("parallel_for visits every item once, in parts of at least the grain",
 TEST_CASE("parallel_for splits a large call across threads", "[parallel]") {
     ThreadCountGuard guard;
     set_thread_count(2);
-    // The new worker starts on its own; wait (bounded) until a split call sees it.
-    std::atomic<int> otherThreadParts{0};
-    const auto caller = std::this_thread::get_id();
-    for (int attempt = 0; attempt < 2000 && otherThreadParts.load() == 0; ++attempt) {
-        detail::parallel_for(64, 1, [&](std::size_t, std::size_t) {
-            if (std::this_thread::get_id() != caller) otherThreadParts.fetch_add(1);
-            std::this_thread::sleep_for(std::chrono::microseconds(50));
-        });
-    }
-    CHECK(otherThreadParts.load() > 0);
+    CHECK(th::poolTakesParts());
 }
 
 TEST_CASE("parallel_for rethrows the lowest part's exception after every part finished", "[parallel]") {
