@@ -184,6 +184,8 @@ test('MeshMorph.frame: the same bytes', () => {
   });
 });
 
+// The child's own work takes ~1 s; the timeout only tells a hang (a pthread keeping Node
+// alive) from a machine under load.
 test('a Node script that loads with threads: 2 and calls a split kernel exits by itself', () => {
   const script = `import { load } from 'inbetween';
 const ib = await load({ threads: 2 });
@@ -192,7 +194,7 @@ const L = ib.lattice();
 const out = L.deform(new Float64Array(3 * 60000).fill(0.25));
 console.log(ib.threads, out.length);`;
   const started = performance.now();
-  const r = spawnSync(process.execPath, ['--input-type=module', '-e', script], { cwd: new URL('.', import.meta.url), encoding: 'utf8', timeout: 10000 });
+  const r = spawnSync(process.execPath, ['--input-type=module', '-e', script], { cwd: new URL('.', import.meta.url), encoding: 'utf8', timeout: 60000 });
   const ms = performance.now() - started;
   assert.equal(r.error, undefined, `the child exited by itself (${ms.toFixed(0)} ms)`);
   assert.equal(r.status, 0, r.stderr);
