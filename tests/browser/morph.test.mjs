@@ -406,7 +406,7 @@ test('1024 x 1024 on the pool: frame times and fps while playing (printed, with 
   assert.ok(shown, 'the frame times are shown while playing');
   assert.match(sub, /^1024 x 1024 on \d+ threads?: frame [\d.]+ ms · draw [\d.]+ ms · \d+ fps$/);
   assert.equal(await page.isVisible('#frame-times'), false, 'hidden once paused');
-  // The maths of half the rows is about half the frame's (rows are independent).
-  assert.ok(twoThreads < 0.8 * maths.whole, JSON.stringify(maths));
+  // The times are printed, not asserted (a timing comparison flakes under load; speed goals
+  // live in the morph bench); that bands of rows join into the frame is frameRows' own test.
   assert.deepEqual(problems, []);
 });
