@@ -33,7 +33,8 @@ async function compareThreads() {
     const vertices = new Float64Array(3 * 50000).map((_, i) => (i % 997) / 997);
     const moved = lattice.deform(vertices);
     lattice.dispose();
-    const w = 96, h = 80;
+    // 3 x 16384 pixels: the core splits a morph frame only from 2 x 16384 on.
+    const w = 256, h = 192;
     const image = (seed) => {
       const d = new Uint8ClampedArray(w * h * 4);
       for (let i = 0; i < d.length; i++) d[i] = (i * seed + (i >> 7)) % 251;
