@@ -9,7 +9,8 @@
 // not cover a drawing, and counting the 3D views' renders.
 // Pages see window.__inbetweenTest = true (kit/view3d.js then preserves the drawing buffer).
 //
-// Set CHROMIUM to use another browser binary, INBETWEEN_SERVE_ROOT to serve another folder.
+// Set CHROMIUM to use another browser binary, INBETWEEN_SERVE_ROOT to serve another folder,
+// INBETWEEN_SERVE_ISOLATED=1 to serve the pages cross-origin isolated (scripts/serve.mjs).
 import { before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
@@ -20,6 +21,7 @@ import { startServer } from '../../scripts/serve.mjs';
 
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 const root = process.env.INBETWEEN_SERVE_ROOT;
+const isolated = process.env.INBETWEEN_SERVE_ISOLATED === '1';  // pages cross-origin isolated
 
 // Call once at the top level of a test file.
 export function useBrowser() {
@@ -29,7 +31,7 @@ export function useBrowser() {
 
   before(async () => {
     assert.ok(existsSync(CHROMIUM), `Chromium not found at ${CHROMIUM}`);
-    server = await startServer({ port: 0, ...(root ? { root } : {}) });
+    server = await startServer({ port: 0, isolated, ...(root ? { root } : {}) });
     userDataDir = mkdtempSync(join(tmpdir(), 'inbetween-chromium-'));
     context = await chromium.launchPersistentContext(userDataDir, {
       executablePath: CHROMIUM,

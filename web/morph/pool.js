@@ -16,6 +16,16 @@ export function poolMorph(loadWorker) {
   const threads = Math.max(1, Math.min(64, navigator.hardwareConcurrency || 1));
   const pool = workerApi(loadWorker, { threads });
   let remote = null;  // { kind, A, B, obj (a pool proxy), setup }
+  // Two frames' buffers, taken in turn as a split frame's out (the pool joins the bands into
+  // it), so a playing page allocates no frames: the page draws each frame (putImageData
+  // copies it) as soon as it arrives, before the frame after next is joined.
+  const outs = [null, null];
+  let turn = 0;
+  const nextOut = (n) => {
+    turn ^= 1;
+    if (outs[turn]?.length !== n) outs[turn] = new Uint8ClampedArray(n);
+    return outs[turn];
+  };
 
   const forget = (kind) => {
     if (!remote || (kind && remote.kind !== kind)) return;
@@ -59,7 +69,8 @@ export function poolMorph(loadWorker) {
       const all = await remote.obj.frameAndWarps(job.t);
       return { frame: all.frame.data, warpA: all.warpA.data, warpB: all.warpB.data, ms: performance.now() - t0, built };
     }
-    const frame = (await remote.obj.frame(job.t)).data;
+    // One worker posts its frame back whole: an out would only be copied there and back.
+    const frame = (await (threads > 1 ? remote.obj.frame(job.t, nextOut(4 * job.A.width * job.A.height)) : remote.obj.frame(job.t))).data;
     const ms = performance.now() - t0;
     const warps = job.withWarps && !stale() ? await remote.obj.frameAndWarps(job.t) : null;
     return { frame, warpA: warps?.warpA.data, warpB: warps?.warpB.data, ms, built };
