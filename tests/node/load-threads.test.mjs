@@ -145,6 +145,17 @@ test('Curve.points, Ease.sample, QuaternionCurve.sample, slerpBatch: the same by
   }
   sameBytes('slerpBatch', (ib) => ib.slerpBatch(q1s, q2s, ts));
   sameError('slerpBatch, a NaN in the last part', (ib) => ib.slerpBatch(q1s, q2s, withNaN(ts, N - 5)));
+  // More pairs than one round of the binding's heap scratch (2^18 pairs with threads), so a
+  // round boundary falls inside the batch, and a bad pair in the second round.
+  const M = (1 << 18) + 12345;
+  const r1s = new Float64Array(4 * M), r2s = new Float64Array(4 * M), rus = new Float64Array(M);
+  for (let i = 0; i < M; i++) {
+    r1s.set(quat(i * 1e-5, 0.3), 4 * i);
+    r2s.set(quat(2 - i * 3e-6, 0.9), 4 * i);
+    rus[i] = (i % 977) / 976;
+  }
+  sameBytes('slerpBatch, two rounds', (ib) => ib.slerpBatch(r1s, r2s, rus));
+  sameError('slerpBatch, a NaN in the second round', (ib) => ib.slerpBatch(r1s, r2s, withNaN(rus, M - 7)));
 });
 
 test('grid and polyline deformers, taper / twist / bend / deformChain: the same bytes and errors', () => {

@@ -9,6 +9,7 @@
 #include "common.hpp"
 
 #include "inbetween/errors.hpp"
+#include "inbetween/parallel.hpp"
 #include "inbetween/quaternion.hpp"
 
 #include <algorithm>
@@ -53,8 +54,15 @@ Quat jsNlerp(const Quat& a, const Quat& b, double u, bool shortest) {
 // The fast path. Lengths were checked in JS (4n, 4n, n; out >= 4n numbers). The pairs go
 // through the heap in rounds of kSlerpChunk (13 doubles each: ~0.8 MiB of scratch, which
 // stays in cache from copy-in through the kernel to copy-out; one pass over 1M pairs would
-// stream 104 MiB of scratch through memory twice). The scratch buffers are reused.
+// stream 104 MiB of scratch through memory twice). The scratch buffers are reused. With
+// threads (set_thread_count), a round is 16 chunks per thread, at most 2^18 pairs (27 MiB of
+// scratch): each round is one split call, whose fixed cost (waking the pool's Workers and
+// waiting for them, tens of microseconds) a chunk of ~0.1 ms of work cannot repay.
 constexpr std::size_t kSlerpChunk = 8192;
+std::size_t slerpRound() {
+    const unsigned threads = thread_count();
+    return threads == 1 ? kSlerpChunk : std::min<std::size_t>(kSlerpChunk * 16 * threads, std::size_t{1} << 18);
+}
 struct BatchScratch {
     std::vector<double> q1, q2, u, out;
 };
@@ -67,10 +75,11 @@ val jsSlerpBatch(val q1s, val q2s, val us, val out) {
     BatchScratch& s = batchScratch();
     const std::size_t n = lengthOf(us);
     val dst = out.isUndefined() ? val::global("Float64Array").new_(4 * n) : out;
-    if (s.out.size() < 4 * kSlerpChunk) s.out.resize(4 * kSlerpChunk);
+    const std::size_t round = std::min(slerpRound(), n);
+    if (s.out.size() < 4 * round) s.out.resize(4 * round);
     try {
-        for (std::size_t p = 0; p < n; p += kSlerpChunk) {
-            const std::size_t m = std::min(kSlerpChunk, n - p);
+        for (std::size_t p = 0; p < n; p += round) {
+            const std::size_t m = std::min(round, n - p);
             copyIn(q1s.call<val>("subarray", 4 * p, 4 * (p + m)), s.q1);  // each view is made
             copyIn(q2s.call<val>("subarray", 4 * p, 4 * (p + m)), s.q2);  // after its own resize
             copyIn(us.call<val>("subarray", p, p + m), s.u);

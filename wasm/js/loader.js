@@ -197,12 +197,27 @@ export function threadsLoader({ single, threaded, api }) {
     }
     const compiled = module ?? compileThreaded();
     const moduleOptions = await threadedModuleOptions(threaded.glueUrl, threaded.workerUrl);
-    // load() does not wait for the pthreads: they are started in a task after it resolves
-    // (making their Workers costs ~5-10 ms), each in a Worker of its own, and a kernel called
-    // before they run splits over the threads already running (none: serial, the same bytes).
+    // load() does not wait for the pthreads: they are started after it resolves, one per task
+    // (making a pthread's Worker costs ~5-10 ms: 16 in one task would hold the page for over
+    // 50 ms), each in a Worker of its own, and a kernel called before they run splits over the
+    // threads already running (none: serial, the same bytes).
     return instantiateApi({ ...threaded, module: compiled, api, print, printErr, moduleOptions,
       extra: (m) => {
-        const starting = new Promise((resolve) => setTimeout(() => resolve(m.setThreadCount(threads)), 0));
+        const starting = new Promise((resolve, reject) => {
+          let count = 1;
+          const next = () => {
+            try {
+              m.setThreadCount(++count);
+            } catch (e) {
+              reject(e);
+              return;
+            }
+            if (count < threads) setTimeout(next, 0);
+            else resolve();
+          };
+          setTimeout(next, 0);
+        });
+        starting.catch(() => {});  // threadsStarted() reports it
         return { threads, started: pthreadsStarted(m, starting) };
       } });
   }

@@ -122,11 +122,13 @@ export const THREADS_START_TIMEOUT_MS = 60000;
 
 /**
  * threadsStarted() of a threaded instance: a promise that resolves when its pthreads are up,
- * each one's Worker having loaded the module and been told to run (a split call made after it
- * uses them); it rejects if they are not up after THREADS_START_TIMEOUT_MS. The glue's PThread
- * keeps the Workers that host a pthread (runningWorkers, `loaded` once the Worker has
- * instantiated the module); set_thread_count has made them all when `starting` resolves. Polled
- * only while someone waits: the timer keeps Node running until the answer.
+ * each one's Worker having loaded the module and its pool thread waiting for parts (a split
+ * call made after it uses them); it rejects if they are not up after THREADS_START_TIMEOUT_MS,
+ * or with the error that stopped their start. The glue's PThread keeps the Workers that host a
+ * pthread (runningWorkers, `loaded` once the Worker has instantiated the module);
+ * set_thread_count has made them all when `starting` resolves, and readyThreads() counts the
+ * pool threads that run. Polled only while someone waits: the timer keeps Node running until
+ * the answer.
  */
 export function pthreadsStarted(m, starting) {
   let started;
@@ -134,7 +136,7 @@ export function pthreadsStarted(m, starting) {
     const workers = m.PThread?.runningWorkers ?? [];
     const t0 = performance.now();
     const check = () => {
-      if (workers.every((w) => w.loaded)) resolve();
+      if (workers.every((w) => w.loaded) && m.readyThreads() >= workers.length) resolve();
       else if (performance.now() - t0 > THREADS_START_TIMEOUT_MS)
         reject(new Error(`threadsStarted: the threads did not start in ${THREADS_START_TIMEOUT_MS / 1000} s`));
       else setTimeout(check, 5);

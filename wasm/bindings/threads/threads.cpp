@@ -5,6 +5,7 @@
 #include "inbetween/parallel.hpp"
 
 #include "../common.hpp"
+#include "../../../core/src/parallel.hpp"
 
 namespace inbetween::wasm {
 namespace {
@@ -14,11 +15,15 @@ void setThreadCount(double n) { set_thread_count(static_cast<unsigned>(n)); }
 
 double threadCount() { return static_cast<double>(thread_count()); }
 
+// Pool threads running and able to take parts (threadsStarted() waits for thread_count() - 1).
+double readyThreads() { return static_cast<double>(detail::parallelReadyWorkers()); }
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(inbetween_threads) {
     IB_FUNCTION_AS("setThreadCount", setThreadCount, "load");
     IB_FUNCTION_AS("threadCount", threadCount, nullptr);
+    IB_FUNCTION_AS("readyThreads", readyThreads, nullptr);
 }
 
 }  // namespace inbetween::wasm
