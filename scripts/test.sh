@@ -7,7 +7,7 @@
 #   consumer  cmake --install build, then tests/consumer built against the install prefix
 #   fuzz      scripts/fuzz.sh: the libFuzzer targets of tests/fuzz (clang++-19, ASan + UBSan)
 #             built in build-fuzz/; replays tests/fuzz/corpus/ (fails on any finding), then
-#             explores INBETWEEN_FUZZ_SECONDS (default 20) each, two at a time, its findings
+#             explores INBETWEEN_FUZZ_SECONDS (12 here, scripts/fuzz.sh's own default 20) each, two at a time, its findings
 #             reported as warnings (moderate numbers unless INBETWEEN_FUZZ_NUMBERS=full); one
 #             target longer: `scripts/fuzz.sh curves 600` (tests/fuzz/README.md)
 #   wasm      scripts/build-wasm.sh (CMake, wasm/CMakeLists.txt) -> dist/inbetween.mjs, .wasm, the eases'
@@ -126,7 +126,10 @@ fuzz() {
   # fuzzes them too.
   # The replay of tests/fuzz/corpus/ gates; exploration findings are reported (advisory):
   # exploration is not repeatable, so it must not fail a change at random (scripts/fuzz.sh).
+  # 12 s of exploration per target (13 targets, two at a time: ~80 s) keeps the whole run
+  # within its 20-minute budget; longer campaigns are scripts/fuzz.sh's (tests/fuzz/README.md).
   INBETWEEN_FUZZ_NUMBERS="${INBETWEEN_FUZZ_NUMBERS:-moderate}" \
+    INBETWEEN_FUZZ_SECONDS="${INBETWEEN_FUZZ_SECONDS:-12}" \
     INBETWEEN_FUZZ_EXPLORE="${INBETWEEN_FUZZ_EXPLORE:-advisory}" bash scripts/fuzz.sh
   if [ -s build-fuzz/advisory.txt ]; then
     SUMMARY+=("fuzz: WARNING exploration findings in $(tr '\n' ' ' < build-fuzz/advisory.txt)(build-fuzz/artifacts/)")
