@@ -179,14 +179,16 @@ test('Shapes with many points: three keys resampled to 50 000 vertices in the wo
   assert.ok(during.busy, 'the drag happened while a build ran');
   assert.ok(during.k0[0] > before[0] + 3, `the dragged vertex moved at once: ${during.k0} from ${before}`);
 
-  // The builds since the first change: the 20 000 one stopped between its steps (never
-  // shown), so did every build a drag move overtook; the newest (50 000, with the vertex
-  // where the drag left it) is on screen. (The first 50 000 build may finish before the drag.)
+  // The builds since the first change: the 20 000 one, overtaken, was either replaced while
+  // it waited (never started: no entry) or stopped between its steps, never shown; so was
+  // every build a drag move overtook; the newest (50 000, with the vertex where the drag left
+  // it) is on screen. (The first 50 000 build may finish before the drag.)
   const builds = (await page.evaluate(() => window.__shapes.builds)).slice(first);
-  assert.equal(builds[0].vk, 20000);
-  assert.equal(builds[0].outcome, 'stopped', `the overtaken build stopped: ${JSON.stringify(builds[0])}`);
+  const overtaken = builds.filter((b) => b.vk === 20000);
+  assert.ok(overtaken.length <= 1 && builds.findIndex((b) => b.vk === 20000) <= 0, JSON.stringify(builds));
+  assert.ok(overtaken.every((b) => b.outcome === 'stopped'), `the overtaken build stopped: ${JSON.stringify(overtaken)}`);
   assert.ok(builds.every((b) => b.outcome !== 'stopped' || b.done < b.steps), JSON.stringify(builds));
-  assert.ok(builds.slice(1).every((b) => b.vk === 50000), JSON.stringify(builds));
+  assert.ok(builds.filter((b) => b.vk !== 20000).every((b) => b.vk === 50000), JSON.stringify(builds));
   assert.equal(builds.at(-1).outcome, 'shown');
   assert.ok(builds.every((b) => b.outcome !== 'running' && b.outcome !== 'failed'), JSON.stringify(builds));
   const st = await page.evaluate(() => window.__shapes.state);

@@ -59,7 +59,15 @@ test('sphere mapping renders, reproduces A at t = 0, controls change the picture
     await settle(page);
     assert.equal((await model(page)).method, method);
     assert.equal(await statusText(page), '');
-    assert.ok((await inkedShare(page, 'view')) > 0.03);
+    // The new object reaches the screen a frame or two after its build (shape3d.js puts a
+    // result on screen over two tasks): wait for it, up to 5 s.
+    let ink = 0;
+    for (let k = 0; k < 50 && ink <= 0.03; k++) {
+      if (k > 0) await page.waitForTimeout(100);
+      ink = await inkedShare(page, 'view');
+    }
+    console.log(`# ${method}: inked share ${ink.toFixed(3)}`);
+    assert.ok(ink > 0.03, `${method}: the object is drawn (inked share ${ink})`);
   }
   await page.selectOption('select[data-key="smp"]', 'contours');
   await settle(page);
